@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(mdock VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MDOCK_BUILD_TOOLS "Build the OpenCV-based libraries and the mdock tool" ON)
+option(MDOCK_BUILD_TESTS "Build the tests" ON)
+option(MDOCK_BUILD_BENCH "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# Core: plain C++17, no dependencies, nothing allocated per frame.
+add_subdirectory(src)
+
+if(MDOCK_BUILD_TOOLS)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+  find_package(yaml-cpp REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_subdirectory(src/config)
+  add_subdirectory(src/synth)
+  add_subdirectory(src/io)
+  add_subdirectory(apps/mdock)
+endif()
+
+if(MDOCK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(MDOCK_BUILD_BENCH AND MDOCK_BUILD_TOOLS)
+  add_subdirectory(bench)
+endif()
+
+# Installed package: find_package(mdock) gives mdock::core (and mdock::config).
+install(DIRECTORY include/mdock DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT mdockTargets NAMESPACE mdock:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdock)
+configure_package_config_file(cmake/mdockConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mdockConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdock)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mdockConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mdockConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mdockConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdock)

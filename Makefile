@@ -1,0 +1,29 @@
+# The two commands of the README: `make demo` and `make test`; `make bench` for speed.
+BUILD_DIR ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build test demo bench clean
+
+all: build
+
+deps:
+	@bash tools/install-deps.sh
+
+configure: deps
+	@cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+demo: build
+	@bash tools/demo.sh $(BUILD_DIR)
+
+bench: build
+	@$(BUILD_DIR)/bench/mdock_bench --benchmark_counters_tabular=true
+
+clean:
+	@rm -rf $(BUILD_DIR) out

@@ -1,0 +1,42 @@
+// What the detector found in one frame, with the quality of the measurement.
+#pragma once
+
+#include <cstdint>
+
+namespace mdock::vision {
+
+enum class DetectStatus : std::uint8_t {
+  kFound,
+  kInvalidImage,        // the view failed ImageView::Check()
+  kNoCandidates,        // no pixel passed the four-pixel check
+  kGroupTooSmall,       // the largest group has NG < TN
+  kTooFewBorderPoints,  // H_GS not traced on both sides of Ih
+};
+
+const char* ToString(DetectStatus status);
+
+// The image features of the benchmark (uh, kh, su) and how they were measured.
+// Image coordinates are pixel indices: pixel (u, v) has its centre at (u, v), u to the
+// right, v down; the border between columns c - 1 and c lies at u = c - 0.5.
+struct Detection {
+  DetectStatus status = DetectStatus::kNoCandidates;
+  bool found() const { return status == DetectStatus::kFound; }
+
+  double uh_px = 0.0;  // Ih, the midpoint of H_GS (mean of the candidate squares' centres)
+  double vh_px = 0.0;
+  double kh = 0.0;     // imaged slope of H_GS, dv/du (eq. 5)
+  int su_px = 0;       // horizontal length of H_GS: columns from the leftmost to the
+                       // rightmost lateral border point
+
+  int ng = 0;                // NG, pixels in the chosen candidate group
+  int num_candidates = 0;    // pixels that passed the four-pixel check
+  int num_groups = 0;        // candidate groups formed
+  int border_left = 0;       // lateral border points found left and right of Ih
+  int border_right = 0;
+  double fit_rms_px = 0.0;   // RMS of v residuals about the fitted H_GS line
+  bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
+  bool tracked = false;      // found inside the tracking window (no full-frame search)
+  double time_us = 0.0;      // wall time of the call
+};
+
+}  // namespace mdock::vision

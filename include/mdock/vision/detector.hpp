@@ -1,0 +1,67 @@
+// The benchmark detector of section 3.1: finds Ih, kh and su of the red/green benchmark.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mdock/vision/detection.hpp"
+#include "mdock/vision/detector_params.hpp"
+#include "mdock/vision/image_view.hpp"
+
+namespace mdock::vision {
+
+enum class DetectorImpl : std::uint8_t {
+  kReference,  // reads like section 3.1: classifies pixels one by one
+  kFast,       // classifies each frame once into bit masks with SIMD
+};
+
+// The instruction set the fast detector dispatched to at run time.
+enum class SimdLevel : std::uint8_t { kScalar, kSse2, kAvx2, kAvx512 };
+const char* ToString(SimdLevel level);
+// The best level this CPU supports (and this build was compiled for).
+SimdLevel DetectCpuSimdLevel();
+
+struct PointPx {
+  float u, v;
+};
+
+// Owns its working memory: after the first frame of a given size, Detect() allocates
+// nothing. Not thread-safe; use one detector per thread.
+class Detector {
+ public:
+  // Throws std::invalid_argument listing every invalid parameter.
+  explicit Detector(const DetectorParams& params, DetectorImpl impl = DetectorImpl::kFast);
+  // Forces a SIMD level (at most DetectCpuSimdLevel()), for tests and benchmarks.
+  Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel simd);
+  ~Detector();
+  Detector(Detector&&) noexcept;
+  Detector& operator=(Detector&&) noexcept;
+
+  // Searches the whole frame. Not found is a normal result (see Detection::status).
+  Detection Detect(const ImageView& image);
+
+  // Searches a window around the previous detection first and falls back to the whole
+  // frame; identical to Detect() when the benchmark lies inside the window.
+  Detection DetectTracked(const ImageView& image, const Detection& previous);
+
+  // Grows the working memory for frames up to this size, so that even the first such
+  // frame allocates nothing.
+  void Reserve(int width_px, int height_px);
+
+  // Diagnostics of the last call (for overlays), valid until the next call: the corner
+  // pixels of the chosen group and the lateral border points, left then right.
+  const std::vector<PointPx>& chosen_group() const;
+  const std::vector<PointPx>& border_points() const;
+
+  const DetectorParams& params() const;
+  DetectorImpl impl() const;
+  SimdLevel simd_level() const;
+
+  struct Workspace;  // private working memory (src/vision/detector_pipeline.hpp)
+
+ private:
+  std::unique_ptr<Workspace> ws_;
+};
+
+}  // namespace mdock::vision

@@ -1,0 +1,66 @@
+// A non-owning view of a camera frame in one of the formats small CMOS cameras deliver.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace mdock::vision {
+
+enum class PixelFormat : std::uint8_t {
+  kRgb888,  // 3 bytes: R, G, B
+  kBgr888,  // 3 bytes: B, G, R (OpenCV's default order)
+  kRgb565,  // 2 bytes, little-endian: RRRRRGGG GGGBBBBB
+  kYuyv,    // 4 bytes per 2 pixels: Y0 U Y1 V, BT.601 limited range
+};
+
+const char* ToString(PixelFormat format);
+
+// Bytes per pixel, or per two pixels over two for YUYV (i.e. 2).
+int BytesPerPixel(PixelFormat format);
+
+enum class ImageViewError : std::uint8_t {
+  kOk,
+  kNullData,
+  kNonPositiveSize,
+  kTooLarge,         // beyond kMaxImageSidePx on a side
+  kStrideTooSmall,
+  kOddWidthForYuyv,  // YUYV packs pixel pairs
+};
+
+const char* ToString(ImageViewError error);
+
+// Frames beyond this on a side are rejected as absurd, not processed.
+inline constexpr int kMaxImageSidePx = 16384;
+
+struct ImageView {
+  const std::uint8_t* data = nullptr;
+  int width_px = 0;
+  int height_px = 0;
+  std::ptrdiff_t stride_bytes = 0;  // bytes from one row to the next
+  PixelFormat format = PixelFormat::kRgb888;
+
+  // A tightly packed view (stride = width * bytes per pixel).
+  static ImageView Packed(const std::uint8_t* data, int width_px, int height_px,
+                          PixelFormat format);
+
+  ImageViewError Check() const;
+
+  const std::uint8_t* Row(int v) const { return data + v * stride_bytes; }
+
+  // The sub-rectangle [u0, u0 + w) x [v0, v0 + h). For YUYV, u0 and w must be even.
+  // The caller keeps it inside the frame.
+  ImageView Crop(int u0, int v0, int w, int h) const;
+};
+
+struct Rgb {
+  std::uint8_t r, g, b;
+};
+
+// Decodes pixel (u, v) to 8-bit RGB; this is the one definition of each format's
+// colours, shared by every implementation so that they agree bit for bit.
+Rgb DecodePixel(const ImageView& image, int u, int v);
+
+// Converts a whole frame to tightly packed RGB888 (dst holds width * height * 3 bytes).
+void DecodeToRgb888(const ImageView& image, std::uint8_t* dst);
+
+}  // namespace mdock::vision

@@ -1,0 +1,34 @@
+# mdock::core - vision and geometry; what runs on the child's own board.
+add_library(mdock_core
+  vision/image_view.cpp
+  vision/colour_rule.cpp
+  vision/detector_params.cpp
+  vision/detector.cpp
+  vision/mask_classify.cpp
+  geometry/camera.cpp
+  geometry/benchmark_projection.cpp
+  geometry/docking_conditions.cpp
+  geometry/precision.cpp
+)
+add_library(mdock::core ALIAS mdock_core)
+set_target_properties(mdock_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mdock_core)
+target_include_directories(mdock_core PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(mdock_core PUBLIC cxx_std_17)
+target_compile_options(mdock_core PRIVATE ${MDOCK_WARNINGS})
+
+# SIMD kernels of the fast detector: each compiled for its own instruction set and
+# chosen at run time (mask_classify.cpp), so one binary runs on any x86-64 CPU.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(mdock_core PRIVATE vision/classify_sse2.cpp vision/classify_avx2.cpp
+    vision/classify_avx512.cpp)
+  set_source_files_properties(vision/classify_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  set_source_files_properties(vision/classify_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl")
+  target_compile_definitions(mdock_core PRIVATE MDOCK_HAVE_X86_KERNELS=1)
+endif()
+
+install(TARGETS mdock_core EXPORT mdockTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,344 @@
+#include "mdock/vision/detector.hpp"
+
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+#include "detector_pipeline.hpp"
+
+namespace mdock::vision {
+
+const char* ToString(DetectStatus status) {
+  switch (status) {
+    case DetectStatus::kFound: return "found";
+    case DetectStatus::kInvalidImage: return "invalid_image";
+    case DetectStatus::kNoCandidates: return "no_candidates";
+    case DetectStatus::kGroupTooSmall: return "group_too_small";
+    case DetectStatus::kTooFewBorderPoints: return "too_few_border_points";
+  }
+  return "unknown";
+}
+
+const char* ToString(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kScalar: return "scalar";
+    case SimdLevel::kSse2: return "sse2";
+    case SimdLevel::kAvx2: return "avx2";
+    case SimdLevel::kAvx512: return "avx512";
+  }
+  return "unknown";
+}
+
+void Detector::Workspace::Grow(int width_px, int height_px) {
+  if (width_px <= capacity_width && height_px <= capacity_height) return;
+  capacity_width = std::max(capacity_width, width_px);
+  capacity_height = std::max(capacity_height, height_px);
+  // One spare word a row lets the shifted-mask reads run past the last pixel.
+  words_per_row = (capacity_width + 63) / 64 + 1;
+  red_bits.assign(static_cast<std::size_t>(words_per_row) * capacity_height, 0);
+  green_bits.assign(static_cast<std::size_t>(words_per_row) * capacity_height, 0);
+  border_points.reserve(static_cast<std::size_t>(capacity_width));
+}
+
+void GroupCandidates(Detector::Workspace& ws) {
+  const std::int64_t radius = ws.params.group_radius_px;
+  ws.groups.clear();
+  for (Candidate& c : ws.candidates) {
+    int best = -1;
+    std::int64_t best_num = 0, best_den = 1;  // distance to the best centroid = num / den
+    for (int g = 0; g < static_cast<int>(ws.groups.size()); ++g) {
+      const CandidateGroup& grp = ws.groups[g];
+      const std::int64_t n = grp.count;
+      const std::int64_t du = std::llabs(c.u * n - grp.sum_u);
+      const std::int64_t dv = std::llabs(c.v * n - grp.sum_v);
+      const std::int64_t num = std::max(du, dv);
+      if (num > radius * n) continue;
+      if (best < 0 || num * best_den < best_num * n) {
+        best = g;
+        best_num = num;
+        best_den = n;
+      }
+    }
+    if (best < 0) {
+      if (ws.groups.size() == ws.groups.capacity()) {
+        ws.capacity_exceeded = true;
+        continue;
+      }
+      CandidateGroup grp;
+      grp.min_u = grp.max_u = c.u;
+      grp.min_v = grp.max_v = c.v;
+      ws.groups.push_back(grp);
+      best = static_cast<int>(ws.groups.size()) - 1;
+    }
+    c.group = best;
+    CandidateGroup& grp = ws.groups[best];
+    grp.sum_u += c.u;
+    grp.sum_v += c.v;
+    ++grp.count;
+    grp.min_u = std::min(grp.min_u, c.u);
+    grp.max_u = std::max(grp.max_u, c.u);
+    grp.min_v = std::min(grp.min_v, c.v);
+    grp.max_v = std::max(grp.max_v, c.v);
+  }
+}
+
+int ChooseGroup(const Detector::Workspace& ws) {
+  int best = -1;
+  for (int g = 0; g < static_cast<int>(ws.groups.size()); ++g) {
+    if (best < 0 || ws.groups[g].count > ws.groups[best].count) best = g;
+  }
+  return best;
+}
+
+void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
+  const CandidateGroup& grp = ws.groups[group_index];
+  const double half = 0.5 * ws.params.check_offset_px;
+  // The centre of each candidate square, (u + o/2, v + o/2), lies near Ih (NOTES.md):
+  // averaging centres rather than corners removes a bias of o/2.
+  d.uh_px = static_cast<double>(grp.sum_u) / grp.count + half;
+  d.vh_px = static_cast<double>(grp.sum_v) / grp.count + half;
+  d.ng = grp.count;
+  ws.chosen_group.clear();
+  for (const Candidate& c : ws.candidates) {
+    if (c.group != group_index) continue;
+    ws.chosen_group.push_back(PointPx{static_cast<float>(c.u), static_cast<float>(c.v)});
+  }
+}
+
+void FitBorder(Detector::Workspace& ws, Detection& d) {
+  const auto& pts = ws.border_points;
+  if (d.border_left < ws.params.min_border_points_per_side ||
+      d.border_right < ws.params.min_border_points_per_side) {
+    d.status = DetectStatus::kTooFewBorderPoints;
+    return;
+  }
+  double mean_u = 0.0, mean_v = 0.0;
+  float min_u = pts.front().u, max_u = pts.front().u;
+  for (const PointPx& p : pts) {
+    mean_u += p.u;
+    mean_v += p.v;
+    min_u = std::min(min_u, p.u);
+    max_u = std::max(max_u, p.u);
+  }
+  mean_u /= static_cast<double>(pts.size());
+  mean_v /= static_cast<double>(pts.size());
+  double s_uv = 0.0, s_uu = 0.0;
+  for (const PointPx& p : pts) {
+    s_uv += (p.u - mean_u) * (p.v - mean_v);
+    s_uu += (p.u - mean_u) * (p.u - mean_u);
+  }
+  d.kh = s_uv / s_uu;  // eq. 5
+  double sq = 0.0;
+  for (const PointPx& p : pts) {
+    const double r = p.v - (mean_v + d.kh * (p.u - mean_u));
+    sq += r * r;
+  }
+  d.fit_rms_px = std::sqrt(sq / static_cast<double>(pts.size()));
+  d.su_px = static_cast<int>(max_u - min_u) + 1;
+  d.status = DetectStatus::kFound;
+}
+
+void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
+  const int o = ws.params.check_offset_px;
+  const ColourRule& rule = ws.rule;
+  auto main_component = [&](int u, int v) {
+    const Rgb c = DecodePixel(image, u, v);
+    return ClassifyPixel(c.r, c.g, c.b, rule);
+  };
+  // Section 3.1: from the upper left, a red pixel (u, v) passes when (u + o, v),
+  // (u + o, v + o) and (u, v + o) are green, red and green.
+  for (int v = 0; v + o < image.height_px; ++v) {
+    for (int u = 0; u + o < image.width_px; ++u) {
+      if (main_component(u, v) != MainComponent::kRed) continue;
+      if (main_component(u + o, v) != MainComponent::kGreen) continue;
+      if (main_component(u + o, v + o) != MainComponent::kRed) continue;
+      if (main_component(u, v + o) != MainComponent::kGreen) continue;
+      ws.AddCandidate(u, v);
+    }
+  }
+}
+
+namespace {
+
+struct PixelQuery {
+  const ImageView* image;
+  ColourRule rule;
+  bool Red(int u, int v) const { return Is(u, v, MainComponent::kRed); }
+  bool Green(int u, int v) const { return Is(u, v, MainComponent::kGreen); }
+  bool Is(int u, int v, MainComponent m) const {
+    const Rgb c = DecodePixel(*image, u, v);
+    return ClassifyPixel(c.r, c.g, c.b, rule) == m;
+  }
+};
+
+template <class ClassQuery>
+void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int width_px, int height_px,
+                 Detection& d) {
+  ws.border_points.clear();
+  d.border_left =
+      TraceBorder(query, width_px, height_px, ws.params, d.uh_px, d.vh_px, -1, ws.border_points);
+  d.border_right =
+      TraceBorder(query, width_px, height_px, ws.params, d.uh_px, d.vh_px, +1, ws.border_points);
+  FitBorder(ws, d);
+}
+
+// The whole pipeline on one view; coordinates relative to the view.
+Detection DetectInView(Detector::Workspace& ws, const ImageView& image) {
+  Detection d;
+  ws.candidates.clear();
+  ws.groups.clear();
+  ws.chosen_group.clear();
+  ws.border_points.clear();
+  ws.capacity_exceeded = false;
+  if (ws.impl == DetectorImpl::kReference) {
+    FindCandidatesReference(ws, image);
+  } else {
+    ClassifyIntoMasks(ws, image);
+    FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+  }
+  d.num_candidates = static_cast<int>(ws.candidates.size());
+  if (ws.candidates.empty()) {
+    d.status = DetectStatus::kNoCandidates;
+    d.capacity_exceeded = ws.capacity_exceeded;
+    return d;
+  }
+  GroupCandidates(ws);
+  d.num_groups = static_cast<int>(ws.groups.size());
+  const int chosen = ChooseGroup(ws);
+  FillFromGroup(ws, chosen, d);
+  if (d.ng < ws.params.min_group_size) {
+    d.status = DetectStatus::kGroupTooSmall;
+  } else if (ws.impl == DetectorImpl::kReference) {
+    TraceAndFit(ws, PixelQuery{&image, ws.rule}, image.width_px, image.height_px, d);
+  } else {
+    TraceAndFit(ws, MaskQuery{ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row},
+                image.width_px, image.height_px, d);
+  }
+  d.capacity_exceeded = ws.capacity_exceeded;
+  return d;
+}
+
+double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void Offset(Detector::Workspace& ws, Detection& d, int du, int dv) {
+  d.uh_px += du;
+  d.vh_px += dv;
+  for (PointPx& p : ws.chosen_group) {
+    p.u += static_cast<float>(du);
+    p.v += static_cast<float>(dv);
+  }
+  for (PointPx& p : ws.border_points) {
+    p.u += static_cast<float>(du);
+    p.v += static_cast<float>(dv);
+  }
+}
+
+}  // namespace
+
+Detector::Detector(const DetectorParams& params, DetectorImpl impl)
+    : Detector(params, impl, DetectCpuSimdLevel()) {}
+
+Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel simd)
+    : ws_(std::make_unique<Workspace>()) {
+  const std::vector<std::string> errors = params.Validate();
+  if (!errors.empty()) {
+    std::string message = "invalid detector parameters: ";
+    for (std::size_t i = 0; i < errors.size(); ++i) message += (i ? "; " : "") + errors[i];
+    throw std::invalid_argument(message);
+  }
+  if (static_cast<int>(simd) > static_cast<int>(DetectCpuSimdLevel())) {
+    throw std::invalid_argument(std::string("SIMD level ") + ToString(simd) +
+                                " is not supported by this CPU or build");
+  }
+  ws_->params = params;
+  ws_->rule = params.colour_rule();
+  ws_->impl = impl;
+  ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;
+  ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));
+  ws_->groups.reserve(static_cast<std::size_t>(params.max_groups));
+  ws_->chosen_group.reserve(static_cast<std::size_t>(params.max_candidates));
+  Reserve(640, 480);
+}
+
+Detector::~Detector() = default;
+Detector::Detector(Detector&&) noexcept = default;
+Detector& Detector::operator=(Detector&&) noexcept = default;
+
+void Detector::Reserve(int width_px, int height_px) { ws_->Grow(width_px, height_px); }
+
+Detection Detector::Detect(const ImageView& image) {
+  const auto start = std::chrono::steady_clock::now();
+  if (image.Check() != ImageViewError::kOk) {
+    Detection d;
+    d.status = DetectStatus::kInvalidImage;
+    return d;
+  }
+  ws_->Grow(image.width_px, image.height_px);
+  Detection d = DetectInView(*ws_, image);
+  d.time_us = MicrosecondsSince(start);
+  return d;
+}
+
+Detection Detector::DetectTracked(const ImageView& image, const Detection& previous) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!previous.found() || image.Check() != ImageViewError::kOk) return Detect(image);
+  const DetectorParams& p = ws_->params;
+  const int half = std::max(p.tracking_min_half_size_px,
+                            static_cast<int>(std::ceil(p.tracking_window_scale * previous.su_px)));
+  int u0 = std::max(0, static_cast<int>(std::floor(previous.uh_px)) - half);
+  int u1 = std::min(image.width_px, static_cast<int>(std::floor(previous.uh_px)) + half + 1);
+  const int v0 = std::max(0, static_cast<int>(std::floor(previous.vh_px)) - half);
+  const int v1 = std::min(image.height_px, static_cast<int>(std::floor(previous.vh_px)) + half + 1);
+  if (image.format == PixelFormat::kYuyv) {
+    u0 &= ~1;
+    u1 = std::min(image.width_px, (u1 + 1) & ~1);
+  }
+  if (u1 - u0 < 2 * p.check_offset_px || v1 - v0 < 2 * p.check_offset_px) return Detect(image);
+
+  ws_->Grow(image.width_px, image.height_px);
+  const ImageView window = image.Crop(u0, v0, u1 - u0, v1 - v0);
+  Detection d = DetectInView(*ws_, window);
+  bool inside = d.found();
+  if (inside) {
+    // Whatever decided the result must lie clear of the window's cut edges, or a pixel
+    // outside could have changed it: the chosen group (with its grouping radius and the
+    // check offset) and both ends of the border trace (with the gap it may bridge).
+    const CandidateGroup& grp = ws_->groups[ChooseGroup(*ws_)];
+    const int group_margin = p.group_radius_px + p.check_offset_px + 1;
+    const int trace_margin = p.border_max_gap_px + 2;
+    const int row_margin = p.border_offset_px + p.border_search_rows + 1;
+    const int w = window.width_px, h = window.height_px;
+    const bool cut_left = u0 > 0, cut_right = u1 < image.width_px;
+    const bool cut_top = v0 > 0, cut_bottom = v1 < image.height_px;
+    if (cut_left && grp.min_u < group_margin) inside = false;
+    if (cut_top && grp.min_v < group_margin) inside = false;
+    if (cut_right && grp.max_u + p.check_offset_px > w - 1 - group_margin) inside = false;
+    if (cut_bottom && grp.max_v + p.check_offset_px > h - 1 - group_margin) inside = false;
+    for (const PointPx& pt : ws_->border_points) {
+      if (cut_left && pt.u < static_cast<float>(trace_margin)) inside = false;
+      if (cut_right && pt.u > static_cast<float>(w - 1 - trace_margin)) inside = false;
+      if (cut_top && pt.v < static_cast<float>(row_margin)) inside = false;
+      if (cut_bottom && pt.v > static_cast<float>(h - 1 - row_margin)) inside = false;
+    }
+  }
+  if (!inside) {
+    Detection full = Detect(image);
+    full.time_us = MicrosecondsSince(start);
+    return full;
+  }
+  Offset(*ws_, d, u0, v0);
+  d.tracked = true;
+  d.time_us = MicrosecondsSince(start);
+  return d;
+}
+
+const std::vector<PointPx>& Detector::chosen_group() const { return ws_->chosen_group; }
+const std::vector<PointPx>& Detector::border_points() const { return ws_->border_points; }
+const DetectorParams& Detector::params() const { return ws_->params; }
+DetectorImpl Detector::impl() const { return ws_->impl; }
+SimdLevel Detector::simd_level() const { return ws_->simd; }
+
+}  // namespace mdock::vision

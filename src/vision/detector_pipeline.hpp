@@ -1,0 +1,132 @@
+// Private: the steps of section 3.1 that the reference and the fast detector share, so
+// that the two differ only in how they classify pixels and find candidate pixels.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "mdock/vision/detector.hpp"
+
+namespace mdock::vision {
+
+struct Candidate {
+  std::int32_t u, v;        // corner pixel of a passing four-pixel square
+  std::int32_t group = -1;  // set by GroupCandidates; -1 when dropped for capacity
+};
+
+struct CandidateGroup {
+  std::int64_t sum_u = 0, sum_v = 0;
+  std::int32_t count = 0;
+  std::int32_t min_u = 0, max_u = 0, min_v = 0, max_v = 0;
+};
+
+struct Detector::Workspace {
+  DetectorParams params;
+  ColourRule rule;
+  DetectorImpl impl = DetectorImpl::kFast;
+  SimdLevel simd = SimdLevel::kScalar;
+
+  // Fast path: one bit per pixel, words_per_row 64-bit words a row, for red and green.
+  std::vector<std::uint64_t> red_bits, green_bits;
+  int words_per_row = 0;
+  int capacity_width = 0, capacity_height = 0;
+
+  std::vector<Candidate> candidates;   // capacity params.max_candidates
+  std::vector<CandidateGroup> groups;  // capacity params.max_groups
+  std::vector<PointPx> chosen_group, border_points;
+  bool capacity_exceeded = false;
+
+  void Grow(int width_px, int height_px);
+  // Appends a candidate unless the capacity is reached.
+  void AddCandidate(int u, int v) {
+    if (candidates.size() < candidates.capacity()) {
+      candidates.push_back(Candidate{u, v, -1});
+    } else {
+      capacity_exceeded = true;
+    }
+  }
+};
+
+// Groups candidates in raster order: each joins the group whose centroid is nearest
+// (Chebyshev) if within radius, else starts a new group. Integer arithmetic, so the
+// result depends on nothing but the candidate list.
+void GroupCandidates(Detector::Workspace& ws);
+
+// Index of the largest group (the first on ties), or -1.
+int ChooseGroup(const Detector::Workspace& ws);
+
+// Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column and appends
+// the lateral border points (u, v) to ws.border_points. `query` answers Red(u, v) and
+// Green(u, v). Returns how many points it appended.
+template <class ClassQuery>
+int TraceBorder(const ClassQuery& query, int width_px, int height_px, const DetectorParams& p,
+                double uh, double vh, int dir, std::vector<PointPx>& out) {
+  const int b = p.border_offset_px;
+  const int w = p.border_search_rows;
+  int u = static_cast<int>(std::floor(uh)) + (dir < 0 ? 0 : 1);
+  double v_pred = vh;
+  int gap = 0;
+  int found = 0;
+  for (; u >= 0 && u < width_px; u += dir) {
+    const int centre = static_cast<int>(std::lround(v_pred));
+    const int v_lo = std::max(b, centre - w);
+    const int v_hi = std::min(height_px - 1 - b, centre + w);
+    double best = 0.0;
+    double best_dist = std::numeric_limits<double>::infinity();
+    int run_start = -1;
+    for (int v = v_lo; v <= v_hi + 1; ++v) {
+      bool pass = false;
+      if (v <= v_hi) {
+        pass = dir < 0 ? (query.Red(u, v - b) && query.Green(u, v + b))
+                       : (query.Green(u, v - b) && query.Red(u, v + b));
+      }
+      if (pass && run_start < 0) run_start = v;
+      if (!pass && run_start >= 0) {
+        const double run_centre = 0.5 * (run_start + v - 1);
+        const double dist = std::fabs(run_centre - v_pred);
+        if (dist < best_dist) {
+          best_dist = dist;
+          best = run_centre;
+        }
+        run_start = -1;
+      }
+    }
+    if (best_dist < std::numeric_limits<double>::infinity()) {
+      if (out.size() < out.capacity()) out.push_back(PointPx{static_cast<float>(u), static_cast<float>(best)});
+      v_pred = best;
+      gap = 0;
+      ++found;
+    } else if (++gap > p.border_max_gap_px) {
+      break;
+    }
+  }
+  return found;
+}
+
+// Fills uh, vh, ng and the chosen group's points from the chosen group.
+void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d);
+
+// Fits kh (eq. 5) and su from ws.border_points; sets the status.
+void FitBorder(Detector::Workspace& ws, Detection& d);
+
+// Candidate search of each implementation (raster order into ws.candidates).
+void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
+void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image);
+void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px);
+
+// Bit masks of the fast path, read back for the border search.
+struct MaskQuery {
+  const std::uint64_t* red;
+  const std::uint64_t* green;
+  int words_per_row;
+  bool Red(int u, int v) const { return Bit(red, u, v); }
+  bool Green(int u, int v) const { return Bit(green, u, v); }
+  bool Bit(const std::uint64_t* plane, int u, int v) const {
+    return (plane[static_cast<std::size_t>(v) * words_per_row + (u >> 6)] >> (u & 63)) & 1u;
+  }
+};
+
+}  // namespace mdock::vision

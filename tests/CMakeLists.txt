@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# mdock_add_test(NAME SOURCES... [LIBS libs...]): one gtest binary per unit.
+function(mdock_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MDOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(vision)
+add_subdirectory(geometry)
+if(MDOCK_BUILD_TOOLS)
+  add_subdirectory(config)
+  add_subdirectory(io)
+  add_subdirectory(synth)
+  add_subdirectory(apps)
+endif()
