@@ -1,0 +1,189 @@
+// Behaviour of the detector on hand-made frames whose answer is known exactly.
+#include "mdock/vision/detector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <random>
+#include <vector>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Counts every heap allocation of this test binary.
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mdock::vision {
+namespace {
+
+constexpr std::uint8_t kRed[3] = {200, 35, 40};
+constexpr std::uint8_t kGreen[3] = {40, 170, 60};
+constexpr std::uint8_t kGrey[3] = {120, 120, 120};
+
+struct Frame {
+  int width = 640, height = 480;
+  std::vector<std::uint8_t> rgb = std::vector<std::uint8_t>(640 * 480 * 3, 120);
+  ImageView view() const { return ImageView::Packed(rgb.data(), width, height, PixelFormat::kRgb888); }
+  void Set(int u, int v, const std::uint8_t* c) {
+    std::uint8_t* p = &rgb[(static_cast<std::size_t>(v) * width + u) * 3];
+    p[0] = c[0];
+    p[1] = c[1];
+    p[2] = c[2];
+  }
+};
+
+// A 2x2 checker with its crossing between columns cu - 1 | cu and rows cv - 1 | cv, blocks
+// of `block` px; the horizontal border is v = cv - 0.5 + slope (u - (cu - 0.5)).
+Frame Checker(int cu, int cv, int block, double slope = 0.0) {
+  Frame f;
+  for (int v = cv - block; v < cv + block; ++v) {
+    for (int u = cu - block; u < cu + block; ++u) {
+      const double border_v = cv - 0.5 + slope * (u - (cu - 0.5));
+      const bool top = v < border_v;
+      const bool left = u < cu;
+      f.Set(u, v, top == left ? kRed : kGreen);
+    }
+  }
+  return f;
+}
+
+TEST(Detector, AxisAlignedCheckerGivesTheExactCrossing) {
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    const Detection d = detector.Detect(Checker(301, 201, 40).view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
+    EXPECT_DOUBLE_EQ(d.vh_px, 200.5);
+    EXPECT_DOUBLE_EQ(d.kh, 0.0);
+    EXPECT_EQ(d.ng, 64);  // the 8 x 8 corners whose square straddles the crossing
+    EXPECT_EQ(d.num_groups, 1);
+    EXPECT_EQ(d.su_px, 80);  // every column of both blocks
+    EXPECT_EQ(d.border_left, 40);
+    EXPECT_EQ(d.border_right, 40);
+    EXPECT_DOUBLE_EQ(d.fit_rms_px, 0.0);
+    EXPECT_EQ(detector.chosen_group().size(), 64u);
+    EXPECT_EQ(detector.border_points().size(), 80u);
+  }
+}
+
+TEST(Detector, SlopedBorderGivesItsSlope) {
+  for (double slope : {-0.3, -0.08, 0.05, 0.25}) {
+    Detector detector(DetectorParams{}, DetectorImpl::kReference);
+    const Detection d = detector.Detect(Checker(320, 240, 60, slope).view());
+    ASSERT_TRUE(d.found()) << slope;
+    EXPECT_NEAR(d.kh, slope, 0.01) << slope;
+    EXPECT_NEAR(d.uh_px, 319.5, 1.0);
+    EXPECT_NEAR(d.vh_px, 239.5, 1.0);
+  }
+}
+
+TEST(Detector, EmptyFrameHasNoCandidates) {
+  Detector detector(DetectorParams{});
+  const Detection d = detector.Detect(Frame{}.view());
+  EXPECT_FALSE(d.found());
+  EXPECT_EQ(d.status, DetectStatus::kNoCandidates);
+}
+
+TEST(Detector, BlocksOfHalfTheCheckOffsetOrLessAreNotSeen) {
+  Detector detector(DetectorParams{});
+  EXPECT_EQ(detector.Detect(Checker(320, 240, 4).view()).status, DetectStatus::kNoCandidates);
+  // 6 px blocks pass for 4 x 4 corners only: NG = 16 < TN = 32.
+  const Detection d = detector.Detect(Checker(320, 240, 6).view());
+  EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);
+  EXPECT_EQ(d.ng, 16);
+}
+
+TEST(Detector, GroupBelowTnIsRejected) {
+  DetectorParams p;
+  p.min_group_size = 65;  // more than the 64 a crisp crossing gives
+  Detector detector(p);
+  const Detection d = detector.Detect(Checker(320, 240, 40).view());
+  EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);
+  EXPECT_EQ(d.ng, 64);
+}
+
+TEST(Detector, SwappedCheckerIsNotTheBenchmark) {
+  Frame f;
+  for (int v = 200; v < 280; ++v)
+    for (int u = 280; u < 360; ++u) f.Set(u, v, (v < 240) == (u < 320) ? kGreen : kRed);
+  Detector detector(DetectorParams{});
+  EXPECT_FALSE(detector.Detect(f.view()).found());
+}
+
+TEST(Detector, InvalidViewIsANormalResult) {
+  Detector detector(DetectorParams{});
+  ImageView v;
+  EXPECT_EQ(detector.Detect(v).status, DetectStatus::kInvalidImage);
+}
+
+TEST(Detector, LargestGroupWins) {
+  Frame f = Checker(200, 200, 30);
+  // A second, smaller crossing: blocks of 10 px give fewer passing pixels... still 64 on a
+  // crisp image, so make the second one partial by cutting its top-right block short.
+  for (int v = 300; v < 340; ++v)
+    for (int u = 440; u < 480; ++u) {
+      const bool top = v < 320, left = u < 460;
+      if (top && !left && u >= 464) continue;
+      f.Set(u, v, top == left ? kRed : kGreen);
+    }
+  Detector detector(DetectorParams{});
+  const Detection d = detector.Detect(f.view());
+  ASSERT_TRUE(d.found());
+  EXPECT_EQ(d.num_groups, 2);
+  EXPECT_DOUBLE_EQ(d.uh_px, 199.5);
+}
+
+TEST(Detector, TrackedEqualsFullFrameAndMarksIt) {
+  Detector detector(DetectorParams{});
+  const Detection first = detector.Detect(Checker(300, 220, 40).view());
+  ASSERT_TRUE(first.found());
+  const Frame moved = Checker(306, 224, 40);
+  const Detection full = detector.Detect(moved.view());
+  const Detection tracked = detector.DetectTracked(moved.view(), first);
+  EXPECT_TRUE(tracked.tracked);
+  EXPECT_FALSE(full.tracked);
+  EXPECT_EQ(tracked.uh_px, full.uh_px);
+  EXPECT_EQ(tracked.vh_px, full.vh_px);
+  EXPECT_EQ(tracked.kh, full.kh);
+  EXPECT_EQ(tracked.su_px, full.su_px);
+  EXPECT_EQ(tracked.ng, full.ng);
+  // Far away from the window: falls back to the full frame.
+  const Frame far = Checker(100, 400, 30);
+  const Detection fallback = detector.DetectTracked(far.view(), first);
+  ASSERT_TRUE(fallback.found());
+  EXPECT_FALSE(fallback.tracked);
+  EXPECT_DOUBLE_EQ(fallback.uh_px, 99.5);
+}
+
+TEST(Detector, NoHeapAllocationPerFrame) {
+  std::mt19937 rng(7);
+  Frame noisy = Checker(320, 240, 50, 0.1);
+  for (auto& byte : noisy.rgb) byte = static_cast<std::uint8_t>(std::clamp<int>(byte + static_cast<int>(rng() % 21) - 10, 0, 255));
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    Detection last = detector.Detect(noisy.view());
+    ASSERT_TRUE(last.found());
+    const long before = g_allocations.load();
+    for (int i = 0; i < 20; ++i) {
+      last = detector.DetectTracked(noisy.view(), last);
+      last = detector.Detect(noisy.view());
+      detector.Detect(Frame{}.view().Crop(0, 0, 320, 240));
+    }
+    // Frame{} itself allocates its buffer: count only what Detect does by subtracting.
+    const long frames_built = 20;
+    EXPECT_EQ(g_allocations.load() - before, frames_built) << "impl " << static_cast<int>(impl);
+  }
+}
+
+}  // namespace
+}  // namespace mdock::vision
