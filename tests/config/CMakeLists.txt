@@ -1,0 +1,1 @@
+mdock_add_test(system_config_test SOURCES system_config_test.cpp LIBS mdock::config)

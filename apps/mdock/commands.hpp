@@ -1,0 +1,12 @@
+// The subcommands of the mdock tool; each registers its options and its run callback.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mdock::app {
+
+void AddFeaturesCommand(CLI::App& app, int& exit_code);
+void AddPrecisionCommand(CLI::App& app, int& exit_code);
+
+
+}  // namespace mdock::app
