@@ -134,8 +134,10 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
     r.Read(n, p, "tracking_min_half_size_px", d.tracking_min_half_size_px);
   });
   r.RejectUnknown(root, "");
+  // Fields that failed to parse kept their defaults, so validating the rest adds no
+  // false reports.
   std::vector<std::string> problems = r.problems();
-  if (problems.empty()) problems = c.Validate();
+  for (std::string& p : c.Validate()) problems.push_back(std::move(p));
   if (!problems.empty()) throw ConfigError(source_name, problems);
   return c;
 }

@@ -1,6 +1,11 @@
 #include "mdock/io/image_source.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
@@ -40,8 +45,11 @@ std::int64_t Le32(const std::vector<std::uint8_t>& b, std::size_t i) {
 struct Header {
   std::string kind;  // png, jpeg, bmp, pnm; empty if unrecognised
   long long width = 0, height = 0;
+  bool size_known = false;  // width and height were read from the header
   std::string problem;  // truncation or a bad header
 };
+
+std::string CheckPngChunks(const std::vector<std::uint8_t>& b);
 
 Header ParsePng(const std::vector<std::uint8_t>& b) {
   Header h;
@@ -52,11 +60,45 @@ Header ParsePng(const std::vector<std::uint8_t>& b) {
   }
   h.width = Be32(b, 16);
   h.height = Be32(b, 20);
+  h.size_known = true;
   // A complete PNG ends with the IEND chunk (4-byte length, "IEND", CRC).
   if (b.size() < 45 || std::string(b.end() - 8, b.end() - 4) != "IEND") {
     h.problem = "truncated PNG (no IEND chunk at the end)";
+  } else {
+    h.problem = CheckPngChunks(b);
   }
   return h;
+}
+
+std::uint32_t Crc32(const std::uint8_t* data, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ data[i]) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+// Walks the chunks: each must fit in the file and match its CRC.
+std::string CheckPngChunks(const std::vector<std::uint8_t>& b) {
+  std::size_t i = 8;
+  while (i + 12 <= b.size()) {
+    const std::size_t length = Be32(b, i);
+    const std::string type(b.begin() + static_cast<std::ptrdiff_t>(i + 4), b.begin() + static_cast<std::ptrdiff_t>(i + 8));
+    if (length > b.size() - i - 12) return "truncated PNG (chunk " + type + " runs past the end)";
+    if (Crc32(&b[i + 4], length + 4) != Be32(b, i + 8 + length)) {
+      return "corrupt PNG (CRC mismatch in chunk " + type + ")";
+    }
+    if (type == "IEND") return "";
+    i += length + 12;
+  }
+  return "truncated PNG (no IEND chunk)";
 }
 
 Header ParseJpeg(const std::vector<std::uint8_t>& b) {
@@ -78,6 +120,7 @@ Header ParseJpeg(const std::vector<std::uint8_t>& b) {
     if (sof) {
       h.height = Be16(b, i + 5);
       h.width = Be16(b, i + 7);
+      h.size_known = true;
       break;
     }
     i += 2 + Be16(b, i + 2);
@@ -109,6 +152,7 @@ Header ParseBmp(const std::vector<std::uint8_t>& b) {
   const std::int64_t declared = Le32(b, 2);
   h.width = std::llabs(Le32(b, 18));
   h.height = std::llabs(Le32(b, 22));
+  h.size_known = true;
   if (declared > static_cast<std::int64_t>(b.size())) h.problem = "truncated BMP (file shorter than its header says)";
   return h;
 }
@@ -133,6 +177,7 @@ Header ParsePnm(const std::vector<std::uint8_t>& b) {
     h.problem = "corrupt PPM/PGM header";
     return h;
   }
+  h.size_known = true;
   if (magic == "P6" || magic == "P5") {
     const long long channels = magic == "P6" ? 3 : 1;
     const long long bytes = h.width * h.height * channels * (maxval > 255 ? 2 : 1);
@@ -149,6 +194,30 @@ Header ParseHeader(const std::vector<std::uint8_t>& b) {
   if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') return ParsePnm(b);
   return Header{};
 }
+
+// Redirects file descriptor 2 to /dev/null for its lifetime (single-threaded use).
+class StderrMuted {
+ public:
+  StderrMuted() {
+    std::fflush(stderr);
+    saved_ = ::dup(2);
+    const int null_fd = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null_fd >= 0) ::dup2(null_fd, 2);
+    if (null_fd >= 0) ::close(null_fd);
+  }
+  ~StderrMuted() {
+    std::fflush(stderr);
+    if (saved_ >= 0) {
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+  }
+  StderrMuted(const StderrMuted&) = delete;
+  StderrMuted& operator=(const StderrMuted&) = delete;
+
+ private:
+  int saved_ = -1;
+};
 
 }  // namespace
 
@@ -200,7 +269,9 @@ LoadedImage LoadImageFile(const std::string& path) {
     out.error = path + ": not a PNG, JPEG, BMP or PPM image";
     return out;
   }
-  if (!h.problem.empty()) {
+  // The size comes first: a file claiming an absurd size is rejected for that, whatever
+  // else is wrong with it.
+  if (!h.size_known) {
     out.error = path + ": " + h.problem;
     return out;
   }
@@ -215,10 +286,19 @@ LoadedImage LoadImageFile(const std::string& path) {
                 " px a side and " + std::to_string(kMaxFramePixels) + " px)";
     return out;
   }
-  try {
-    out.bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    out.bgr.release();
+  if (!h.problem.empty()) {
+    out.error = path + ": " + h.problem;
+    return out;
+  }
+  {
+    // libpng and libjpeg print their own complaints straight to stderr; ours is the one
+    // line below, so theirs are muted while decoding.
+    const StderrMuted muted;
+    try {
+      out.bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+    } catch (const cv::Exception&) {
+      out.bgr.release();
+    }
   }
   if (out.bgr.empty() || out.bgr.type() != CV_8UC3) {
     out.bgr.release();

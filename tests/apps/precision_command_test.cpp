@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace mdock::testing {
+namespace {
+
+TEST(PrecisionCommand, JsonWithTable1HasExactlyTheKeysAndThePapersValues) {
+  const CliResult r = RunMdock("precision --json --config " MDOCK_SOURCE_DIR "/config/paper.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const char* keys[] = {"Duf", "Eu", "Dvi", "Ek", "dxe_cm", "dalpha_deg", "eq8_lhs_cm",
+                        "eq8_rhs_cm", "feasible"};
+  EXPECT_EQ(j.size(), std::size(keys));
+  for (const char* k : keys) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["Eu"].get<double>(), 0.8165, 5e-5);
+  EXPECT_NEAR(j["Ek"].get<double>(), 0.001383, 5e-7);
+  EXPECT_NEAR(j["dxe_cm"].get<double>(), 0.817, 5e-4);
+  EXPECT_NEAR(j["dalpha_deg"].get<double>(), 1.637, 2e-3);
+  EXPECT_TRUE(j["feasible"].get<bool>());
+}
+
+TEST(PrecisionCommand, DefaultIsTable1) {
+  const CliResult a = RunMdock("precision --json");
+  const CliResult b = RunMdock("precision --json --config " MDOCK_SOURCE_DIR "/config/paper.yaml");
+  ASSERT_EQ(a.exit_code, 0);
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(PrecisionCommand, TextOutputSaysFeasible) {
+  const CliResult r = RunMdock("precision");
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("docking feasible"), std::string::npos);
+}
+
+TEST(PrecisionCommand, BadConfigIsOneLineNamingTheFields) {
+  const auto path = std::filesystem::temp_directory_path() / "mdock_bad_precision.yaml";
+  std::ofstream(path) << "camera:\n  tilt_deg: -3\ngeometry:\n  child_width_cm: wide\n";
+  const CliResult r = RunMdock("precision --config " + path.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("camera.tilt_deg"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("geometry.child_width_cm"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(PrecisionCommand, MissingConfigFile) {
+  const CliResult r = RunMdock("precision --config /nonexistent.yaml");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_NE(r.err.find("/nonexistent.yaml: cannot open the file"), std::string::npos);
+}
+
+TEST(PrecisionCommand, HelpWorks) {
+  const CliResult r = RunMdock("precision --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--config"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mdock::testing
