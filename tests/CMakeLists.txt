@@ -19,3 +19,9 @@ if(MDOCK_BUILD_TOOLS)
   add_subdirectory(synth)
   add_subdirectory(apps)
 endif()
+
+if(MDOCK_BUILD_TOOLS)
+  add_test(NAME package.find_package_consumer
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(package.find_package_consumer PROPERTIES TIMEOUT 300)
+endif()

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   mdock::app::AddFeaturesCommand(app, exit_code);
   mdock::app::AddPrecisionCommand(app, exit_code);
+  mdock::app::AddSynthCommand(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

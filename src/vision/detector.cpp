@@ -97,7 +97,10 @@ void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
   // averaging centres rather than corners removes a bias of o/2.
   d.uh_px = static_cast<double>(grp.sum_u) / grp.count + half;
   d.vh_px = static_cast<double>(grp.sum_v) / grp.count + half;
-  d.ng = grp.count;
+  // Each passing check is a "sub-team" of four pixel points (section 3.4), and NG counts
+  // pixel points: that is what makes eq. 10 read sqrt(4 Duf / TN), the variance of a mean
+  // of NG / 4 centres, and how Fig. 3 reaches NG = 120 with at most 64 squares.
+  d.ng = 4 * grp.count;
   ws.chosen_group.clear();
   for (const Candidate& c : ws.candidates) {
     if (c.group != group_index) continue;

@@ -65,7 +65,7 @@ TEST_F(FeaturesCommand, JsonLinesHaveTheKeysAndTheExactFeatures) {
     EXPECT_DOUBLE_EQ(j["vh"].get<double>(), 200.5);
     EXPECT_DOUBLE_EQ(j["kh"].get<double>(), 0.0);
     EXPECT_EQ(j["su"].get<int>(), 80);
-    EXPECT_EQ(j["ng"].get<int>(), 64);
+    EXPECT_EQ(j["ng"].get<int>(), 256);
     EXPECT_EQ(j["frame"].get<int>(), 0);
   }
 }

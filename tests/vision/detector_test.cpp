@@ -65,7 +65,9 @@ TEST(Detector, AxisAlignedCheckerGivesTheExactCrossing) {
     EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
     EXPECT_DOUBLE_EQ(d.vh_px, 200.5);
     EXPECT_DOUBLE_EQ(d.kh, 0.0);
-    EXPECT_EQ(d.ng, 64);  // the 8 x 8 corners whose square straddles the crossing
+    // The 8 x 8 corners whose square straddles the crossing, four pixel points each.
+    EXPECT_EQ(d.ng, 256);
+    EXPECT_EQ(d.num_candidates, 64);
     EXPECT_EQ(d.num_groups, 1);
     EXPECT_EQ(d.su_px, 80);  // every column of both blocks
     EXPECT_EQ(d.border_left, 40);
@@ -97,19 +99,23 @@ TEST(Detector, EmptyFrameHasNoCandidates) {
 TEST(Detector, BlocksOfHalfTheCheckOffsetOrLessAreNotSeen) {
   Detector detector(DetectorParams{});
   EXPECT_EQ(detector.Detect(Checker(320, 240, 4).view()).status, DetectStatus::kNoCandidates);
-  // 6 px blocks pass for 4 x 4 corners only: NG = 16 < TN = 32.
-  const Detection d = detector.Detect(Checker(320, 240, 6).view());
+  // 5 px blocks pass for 2 x 2 corners only: NG = 16 < TN = 32.
+  Detection d = detector.Detect(Checker(320, 240, 5).view());
   EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);
   EXPECT_EQ(d.ng, 16);
+  // 6 px blocks: 4 x 4 corners, NG = 64.
+  d = detector.Detect(Checker(320, 240, 6).view());
+  EXPECT_EQ(d.ng, 64);
+  EXPECT_TRUE(d.found()) << ToString(d.status);
 }
 
 TEST(Detector, GroupBelowTnIsRejected) {
   DetectorParams p;
-  p.min_group_size = 65;  // more than the 64 a crisp crossing gives
+  p.min_group_size = 257;  // more than the 4 x 64 a crisp crossing gives
   Detector detector(p);
   const Detection d = detector.Detect(Checker(320, 240, 40).view());
   EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);
-  EXPECT_EQ(d.ng, 64);
+  EXPECT_EQ(d.ng, 256);
 }
 
 TEST(Detector, SwappedCheckerIsNotTheBenchmark) {

@@ -28,8 +28,9 @@ struct Detection {
   int su_px = 0;       // horizontal length of H_GS: columns from the leftmost to the
                        // rightmost lateral border point
 
-  int ng = 0;                // NG, pixels in the chosen candidate group
-  int num_candidates = 0;    // pixels that passed the four-pixel check
+  int ng = 0;                // NG, pixel points in the chosen candidate group: four per
+                             // passing check (its "sub-team", section 3.4)
+  int num_candidates = 0;    // corner pixels that passed the four-pixel check
   int num_groups = 0;        // candidate groups formed
   int border_left = 0;       // lateral border points found left and right of Ih
   int border_right = 0;

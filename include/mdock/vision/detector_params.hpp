@@ -11,7 +11,8 @@ namespace mdock::vision {
 struct DetectorParams {
   // Candidate check: pixel (u, v) red, (u + o, v) green, (u + o, v + o) red, (u, v + o) green.
   int check_offset_px = 8;
-  // TN: the chosen candidate group must hold at least this many pixels.
+  // TN: the chosen candidate group must hold at least this many pixel points (NG counts
+  // four per passing check, so 32 means 8 passing squares).
   int min_group_size = 32;
   // A passing pixel joins the nearest group whose centroid lies within this distance
   // (Chebyshev, pixels); otherwise it starts a new group.

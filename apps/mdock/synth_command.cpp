@@ -1,0 +1,84 @@
+// mdock synth: writes synthetic camera frames of the benchmark with their ground truth, to
+// try the detector (and your own) on frames whose answer is known.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "commands.hpp"
+#include "mdock/synth/benchmark_scene.hpp"
+
+namespace mdock::app {
+
+namespace {
+
+struct SynthOptions {
+  std::string out_dir;
+  int positives = 8, negatives = 1, decoys = 1;
+  std::uint64_t seed = 2024;
+  std::string format = "png";
+};
+
+int Run(const SynthOptions& opt) {
+  std::error_code ec;
+  std::filesystem::create_directories(opt.out_dir, ec);
+  if (ec) {
+    std::cerr << "mdock synth: " << opt.out_dir << ": cannot create the directory (" << ec.message() << ")\n";
+    return 2;
+  }
+  synth::CorpusOptions corpus;
+  corpus.positives = opt.positives;
+  corpus.negatives = opt.negatives;
+  corpus.decoys = opt.decoys;
+  corpus.seed = opt.seed;
+  const std::vector<synth::SceneSpec> specs = synth::MakeCorpus(corpus);
+  const std::string truth_path = (std::filesystem::path(opt.out_dir) / "truth.csv").string();
+  std::ofstream truth(truth_path);
+  if (!truth) {
+    std::cerr << "mdock synth: " << truth_path << ": cannot write\n";
+    return 2;
+  }
+  truth << "file,present,decoy,uh_px,vh_px,kh,su_px,seed\n";
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const synth::SyntheticFrame f = synth::RenderScene(specs[i]);
+    char name[64];
+    std::snprintf(name, sizeof name, "frame_%04zu.%s", i, opt.format.c_str());
+    const std::string path = (std::filesystem::path(opt.out_dir) / name).string();
+    std::vector<int> params;
+    if (opt.format == "jpg") params = {cv::IMWRITE_JPEG_QUALITY, 92};
+    if (!cv::imwrite(path, f.bgr, params)) {
+      std::cerr << "mdock synth: " << path << ": cannot write\n";
+      return 2;
+    }
+    char row[256];
+    std::snprintf(row, sizeof row, "%s,%d,%s,%.4f,%.4f,%.6f,%.2f,%llu\n", name,
+                  f.truth.present ? 1 : 0, synth::ToString(specs[i].decoy), f.truth.uh_px,
+                  f.truth.vh_px, f.truth.kh, f.truth.su_px,
+                  static_cast<unsigned long long>(specs[i].seed));
+    truth << row;
+  }
+  std::printf("wrote %zu frames and truth.csv to %s (seed %llu)\n", specs.size(),
+              opt.out_dir.c_str(), static_cast<unsigned long long>(opt.seed));
+  return 0;
+}
+
+}  // namespace
+
+void AddSynthCommand(CLI::App& app, int& exit_code) {
+  auto opt = std::make_shared<SynthOptions>();
+  auto* cmd = app.add_subcommand(
+      "synth", "Write synthetic benchmark frames with ground truth (truth.csv)");
+  cmd->add_option("--out", opt->out_dir, "Output directory")->required();
+  cmd->add_option("--positives", opt->positives, "Frames with the benchmark")->check(CLI::Range(0, 100000));
+  cmd->add_option("--negatives", opt->negatives, "Frames without it")->check(CLI::Range(0, 100000));
+  cmd->add_option("--decoys", opt->decoys, "Frames with a red/green pattern that is not it")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--seed", opt->seed, "Seed of the corpus");
+  cmd->add_option("--format", opt->format, "Image format")->check(CLI::IsMember({"png", "jpg", "bmp", "ppm"}));
+  cmd->callback([opt, &exit_code] { exit_code = Run(*opt); });
+}
+
+}  // namespace mdock::app
