@@ -26,8 +26,18 @@ void ClassifyRowScalar(const std::uint8_t* row, int width_px, PixelFormat format
 }
 
 SimdLevel DetectCpuSimdLevel() {
-#if defined(__x86_64__) || defined(__i386__)
-  return SimdLevel::kSse2;
+#if defined(MDOCK_HAVE_X86_KERNELS)
+  static const SimdLevel level = [] {
+    __builtin_cpu_init();
+    // __builtin_cpu_supports also checks that the OS saves the AVX / AVX-512 state.
+    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512vl")) {
+      return SimdLevel::kAvx512;
+    }
+    if (__builtin_cpu_supports("avx2")) return SimdLevel::kAvx2;
+    return SimdLevel::kSse2;  // the x86-64 baseline
+  }();
+  return level;
 #else
   return SimdLevel::kScalar;
 #endif
@@ -35,7 +45,28 @@ SimdLevel DetectCpuSimdLevel() {
 
 namespace {
 
-ClassifyRowFn KernelFor(SimdLevel /*level*/) { return &ClassifyRowScalar; }
+// The kernel of a level; the Detector has checked that the CPU supports it.
+ClassifyRowFn KernelFor(SimdLevel level) {
+#if defined(MDOCK_HAVE_X86_KERNELS)
+  switch (level) {
+    case SimdLevel::kScalar: return &ClassifyRowScalar;
+    case SimdLevel::kSse2: return &ClassifyRowSse2;
+    case SimdLevel::kAvx2: return &ClassifyRowAvx2;
+    case SimdLevel::kAvx512: {
+      // VBMI (Ice Lake, Zen 4 on) deinterleaves RGB in fewer steps; F + BW suffice else.
+      static const bool vbmi = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx512vbmi") != 0;
+      }();
+      return vbmi ? &ClassifyRowAvx512Vbmi : &ClassifyRowAvx512;
+    }
+  }
+  return &ClassifyRowScalar;
+#else
+  (void)level;
+  return &ClassifyRowScalar;
+#endif
+}
 
 // Bits u..u+63 of a row shifted down by `shift` bits (bit u of the result is bit u + shift).
 inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift) {
@@ -71,6 +102,9 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
     const std::uint64_t* r1 = r0 + static_cast<std::size_t>(o) * words;
     const std::uint64_t* g1 = g0 + static_cast<std::size_t>(o) * words;
     for (int w = 0; w < used; ++w) {
+      // Most words have no red pixel above a green one o rows down: test that first.
+      const std::uint64_t column_pair = r0[w] & g1[w];
+      if (column_pair == 0) continue;
       const int ws_word = w + shift_words;
       const std::uint64_t g0s = ws_word < words - 1 ? ShiftedWord(g0, ws_word, shift_bits)
                                                     : (ws_word < words ? g0[ws_word] >> shift_bits : 0);
@@ -79,7 +113,7 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
       // Pixel u passes: red at (u, v), green at (u + o, v), red at (u + o, v + o),
       // green at (u, v + o). Bits with u + o >= width are zero because the shifted
       // words read zeros past the row.
-      std::uint64_t pass = r0[w] & g0s & r1s & g1[w];
+      std::uint64_t pass = column_pair & g0s & r1s;
       while (pass != 0) {
         const int bit = __builtin_ctzll(pass);
         ws.AddCandidate(64 * w + bit, v);

@@ -10,11 +10,68 @@ namespace mdock::vision {
 
 // Writes bit (u & 63) of word u >> 6 of red_row / green_row for u in [0, width);
 // bits at and past width are zero. Every kernel gives exactly ClassifyPixel's answer.
+// A kernel reads the bytes DecodePixel reads for pixels 0 .. width - 1 and no others
+// (for YUYV with an odd width, that includes the last pixel pair's Y1 and V).
 using ClassifyRowFn = void (*)(const std::uint8_t* row, int width_px, PixelFormat format,
                                const ColourRule& rule, std::uint64_t* red_row,
                                std::uint64_t* green_row);
 
 void ClassifyRowScalar(const std::uint8_t* row, int width_px, PixelFormat format,
                        const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+
+// SIMD kernels (src/vision/classify_*.cpp), built on x86-64 only; the caller checks the
+// CPU (DetectCpuSimdLevel, __builtin_cpu_supports) before calling one.
+#if defined(__x86_64__) || defined(MDOCK_HAVE_X86_KERNELS)
+#define MDOCK_X86_KERNELS_DECLARED 1
+// SSE2 (the x86-64 baseline).
+void ClassifyRowSse2(const std::uint8_t* row, int width_px, PixelFormat format,
+                     const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+// AVX2.
+void ClassifyRowAvx2(const std::uint8_t* row, int width_px, PixelFormat format,
+                     const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+// AVX-512 F + BW (Skylake-X and later); RGB/BGR through 16-bit word permutes.
+void ClassifyRowAvx512(const std::uint8_t* row, int width_px, PixelFormat format,
+                       const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+// AVX-512 F + BW + VBMI (Ice Lake, Zen 4 and later); RGB/BGR through byte permutes
+// and a 256-entry threshold table held in four registers.
+void ClassifyRowAvx512Vbmi(const std::uint8_t* row, int width_px, PixelFormat format,
+                           const ColourRule& rule, std::uint64_t* red_row,
+                           std::uint64_t* green_row);
+#endif
+
+// Helpers of the kernels. Static, so that a copy compiled for AVX2 or AVX-512 in a
+// kernel's file can never stand in for the baseline copy.
+namespace classify_detail {
+
+// The SIMD kernels compute in 16-bit lanes and rely on red and green excluding each
+// other, both of which hold for ratio_q5 in [32, 128] (the range DetectorParams allows);
+// for any other rule they hand the row to the scalar kernel.
+static inline bool SimdCanUse(const ColourRule& rule) {
+  return rule.ratio_q5 >= 32 && rule.ratio_q5 <= 128;
+}
+
+// min_intensity clamped to [0, 256]: below 0 it passes every channel, from 256 on none.
+static inline int ClampedMinIntensity(const ColourRule& rule) {
+  return rule.min_intensity < 0 ? 0 : (rule.min_intensity > 256 ? 256 : rule.min_intensity);
+}
+
+// Bytes of a row that DecodePixel reads for pixels 0 .. width - 1.
+static inline int RowBytes(PixelFormat format, int width_px) {
+  switch (format) {
+    case PixelFormat::kRgb888:
+    case PixelFormat::kBgr888: return 3 * width_px;
+    case PixelFormat::kRgb565: return 2 * width_px;
+    case PixelFormat::kYuyv: return 4 * ((width_px + 1) / 2);
+  }
+  return 0;
+}
+
+// Mask of the valid bits of word w of a row of width_px pixels.
+static inline std::uint64_t ValidBits(int width_px, int w) {
+  const int n = width_px - 64 * w;
+  return n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+}
+
+}  // namespace classify_detail
 
 }  // namespace mdock::vision
