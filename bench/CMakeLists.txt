@@ -1,0 +1,14 @@
+# mdock_bench: Google Benchmark binary (`make bench`); see bench/README.md.
+find_package(benchmark REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(APRILTAG REQUIRED IMPORTED_TARGET apriltag)
+
+add_executable(mdock_bench
+  bench_main.cpp
+  bench_frames.cpp
+  opencv_baseline.cpp
+  summary.cpp)
+target_link_libraries(mdock_bench PRIVATE
+  mdock::core mdock::synth benchmark::benchmark PkgConfig::APRILTAG
+  opencv_core opencv_imgproc)
+target_compile_options(mdock_bench PRIVATE ${MDOCK_WARNINGS})

@@ -126,6 +126,7 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
     r.Read(n, p, "border_search_rows", d.border_search_rows);
     r.Read(n, p, "border_max_gap_px", d.border_max_gap_px);
     r.Read(n, p, "min_border_points_per_side", d.min_border_points_per_side);
+    r.Read(n, p, "max_fit_rms_px", d.max_fit_rms_px);
     r.Read(n, p, "dominance_ratio", d.dominance_ratio);
     r.Read(n, p, "min_intensity", d.min_intensity);
     r.Read(n, p, "max_candidates", d.max_candidates);

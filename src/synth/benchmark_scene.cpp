@@ -131,51 +131,67 @@ enum Stream : std::uint64_t { kBackground = 1, kDistractors, kPlate, kLighting, 
 // ---------------------------------------------------------------------------------------
 // Colours (BGR, 0..255)
 
+// (The random draws below are separate statements: the order in which a function's
+// arguments are evaluated is unspecified, and the frames must not depend on the compiler.)
+
 cv::Scalar Bgr(double r, double g, double b) { return cv::Scalar(b, g, r); }
 
-// A muted colour: channels within +-12 % of a grey level, so that no channel dominates the
-// others by anything like the detector's 1.5 ratio.
+// Uniform in a box of RGB colours.
+cv::Scalar RandomBgr(Random& rng, double r_lo, double r_hi, double g_lo, double g_hi, double b_lo,
+                     double b_hi) {
+  const double r = rng.Uniform(r_lo, r_hi);
+  const double g = rng.Uniform(g_lo, g_hi);
+  const double b = rng.Uniform(b_lo, b_hi);
+  return Bgr(r, g, b);
+}
+
+cv::Point RandomPoint(Random& rng, int u_lo, int u_hi, int v_lo, int v_hi) {
+  const int u = rng.Int(u_lo, u_hi);
+  const int v = rng.Int(v_lo, v_hi);
+  return {u, v};
+}
+
+// A muted colour: channels within +-4 % of a grey level. Under the strongest colour cast of
+// the corpus (1.15 / 0.85) no channel then exceeds another by the detector's 1.5 ratio, so
+// the scenery is never red or green itself: the red and green in a frame are the
+// benchmark, the decoys and the distractors.
 cv::Scalar MutedColour(Random& rng, double lo, double hi) {
   const double level = rng.Uniform(lo, hi);
-  return Bgr(level * rng.Uniform(0.88, 1.12), level * rng.Uniform(0.88, 1.12),
-             level * rng.Uniform(0.88, 1.12));
+  return RandomBgr(rng, 0.96 * level, 1.04 * level, 0.96 * level, 1.04 * level, 0.96 * level,
+                   1.04 * level);
 }
 
-cv::Scalar Jitter(Random& rng, const cv::Scalar& c, double amount) {
-  cv::Scalar out;
-  for (int i = 0; i < 3; ++i) out[i] = std::clamp(c[i] + rng.Uniform(-amount, amount), 0.0, 255.0);
-  return out;
-}
-
-// Brightness jitter: the same offset on every channel, plus a slight tint.
+// Brightness jitter: the same offset on every channel, plus a tint of at most 1.5 %.
 cv::Scalar ShadeJitter(Random& rng, const cv::Scalar& c, double amount) {
   const double d = rng.Uniform(-amount, amount);
   cv::Scalar out;
-  for (int i = 0; i < 3; ++i) out[i] = std::clamp(c[i] + d + rng.Uniform(-2.0, 2.0), 0.0, 255.0);
+  for (int i = 0; i < 3; ++i) {
+    out[i] = std::clamp((c[i] + d) * rng.Uniform(0.985, 1.015), 0.0, 255.0);
+  }
   return out;
 }
 
 // Printed reds and greens of varied shades (not pure), for the benchmark and distractors.
 cv::Scalar BenchmarkRed(Random& rng) {
-  return Bgr(rng.Uniform(185, 215), rng.Uniform(25, 45), rng.Uniform(30, 50));
+  return RandomBgr(rng, 185, 215, 25, 45, 30, 50);
 }
 cv::Scalar BenchmarkGreen(Random& rng) {
-  return Bgr(rng.Uniform(30, 50), rng.Uniform(155, 185), rng.Uniform(50, 70));
+  return RandomBgr(rng, 30, 50, 155, 185, 50, 70);
 }
 cv::Scalar DistractorRed(Random& rng) {
   switch (rng.Int(0, 3)) {
     case 0: return BenchmarkRed(rng);
-    case 1: return Bgr(rng.Uniform(120, 160), rng.Uniform(15, 35), rng.Uniform(20, 40));   // maroon
-    case 2: return Bgr(rng.Uniform(210, 240), rng.Uniform(60, 90), rng.Uniform(40, 70));   // scarlet
-    default: return Bgr(rng.Uniform(200, 235), rng.Uniform(90, 120), rng.Uniform(20, 50));  // orange
+    case 1: return RandomBgr(rng, 120, 160, 15, 35, 20, 40);   // maroon
+    case 2: return RandomBgr(rng, 210, 240, 60, 90, 40, 70);   // scarlet
+    default: return RandomBgr(rng, 200, 235, 90, 120, 20, 50);  // orange
   }
 }
 cv::Scalar DistractorGreen(Random& rng) {
   switch (rng.Int(0, 3)) {
     case 0: return BenchmarkGreen(rng);
-    case 1: return Bgr(rng.Uniform(20, 40), rng.Uniform(100, 130), rng.Uniform(30, 50));   // dark
-    case 2: return Bgr(rng.Uniform(90, 120), rng.Uniform(190, 220), rng.Uniform(40, 70));  // lime
-    default: return Bgr(rng.Uniform(30, 60), rng.Uniform(160, 190), rng.Uniform(90, 115));  // teal
+    case 1: return RandomBgr(rng, 20, 40, 100, 130, 30, 50);   // dark
+    case 2: return RandomBgr(rng, 90, 120, 190, 220, 40, 70);  // lime
+    default: return RandomBgr(rng, 30, 60, 160, 190, 90, 115);  // teal
   }
 }
 
@@ -241,7 +257,7 @@ void DrawFloor(cv::Mat& img, cv::Rect area, Random& rng, cv::RNG& cvrng) {
         cv::rectangle(roi, cv::Rect(u, v, tile, tile), ShadeJitter(rng, base, 8), cv::FILLED);
       }
     }
-    const cv::Scalar grout = Jitter(rng, base * rng.Uniform(0.55, 1.25), 5);
+    const cv::Scalar grout = ShadeJitter(rng, base * rng.Uniform(0.55, 1.25), 5);
     for (int v = -ov; v < area.height; v += tile) {
       cv::line(roi, cv::Point(0, v), cv::Point(area.width, v), grout, 2, cv::LINE_AA);
     }
@@ -256,14 +272,15 @@ void DrawFloor(cv::Mat& img, cv::Rect area, Random& rng, cv::RNG& cvrng) {
 void DrawWall(cv::Mat& img, cv::Rect area, Random& rng, cv::RNG& cvrng, bool baseboard) {
   cv::Mat roi = img(area);
   const cv::Scalar a = MutedColour(rng, 130, 230);
-  const cv::Scalar b = Jitter(rng, a * rng.Uniform(0.65, 1.0), 6);
+  const cv::Scalar b = ShadeJitter(rng, a * rng.Uniform(0.65, 1.0), 6);
   FillGradient(area.size(), a, b, rng.Uniform(0, 6.283185307179586)).copyTo(roi);
   // A few fixtures: frames, switches, a door edge.
   const int fixtures = rng.Int(0, 4);
   for (int i = 0; i < fixtures; ++i) {
     const int w = rng.Int(10, std::max(11, area.width / 4));
     const int h = rng.Int(10, std::max(11, area.height / 3));
-    const cv::Rect r(rng.Int(-w / 2, area.width - w / 2), rng.Int(-h / 2, area.height - h / 2), w, h);
+    const cv::Point at = RandomPoint(rng, -w / 2, area.width - w / 2, -h / 2, area.height - h / 2);
+    const cv::Rect r(at.x, at.y, w, h);
     const cv::Scalar c = MutedColour(rng, 60, 220);
     if (rng.Chance(0.5)) {
       cv::rectangle(roi, r, c, cv::FILLED, cv::LINE_AA);
@@ -287,15 +304,16 @@ void DrawClutter(cv::Mat& img, Random& rng, cv::RNG& cvrng) {
   for (int i = 0; i < n; ++i) {
     cv::Scalar c = MutedColour(rng, 30, 240);
     if (rng.Chance(0.15)) {
-      // Some saturated colours the detector ignores: blue, yellow, purple, cyan.
+      // Some saturated colours that stay neither red nor green under any cast of the
+      // corpus: blue, yellow (red ~ green), purple (blue >= red), cyan (blue >= green).
       switch (rng.Int(0, 3)) {
-        case 0: c = Bgr(rng.Uniform(30, 70), rng.Uniform(60, 110), rng.Uniform(150, 220)); break;
-        case 1: c = Bgr(rng.Uniform(190, 230), rng.Uniform(180, 215), rng.Uniform(30, 70)); break;
-        case 2: c = Bgr(rng.Uniform(120, 160), rng.Uniform(50, 80), rng.Uniform(140, 180)); break;
-        default: c = Bgr(rng.Uniform(40, 70), rng.Uniform(160, 200), rng.Uniform(170, 210)); break;
+        case 0: c = RandomBgr(rng, 30, 70, 60, 110, 150, 220); break;
+        case 1: c = RandomBgr(rng, 190, 215, 190, 215, 30, 70); break;
+        case 2: c = RandomBgr(rng, 110, 140, 50, 80, 150, 180); break;
+        default: c = RandomBgr(rng, 40, 70, 150, 180, 185, 215); break;
       }
     }
-    const cv::Point p(rng.Int(-20, w + 20), rng.Int(-20, h + 20));
+    const cv::Point p = RandomPoint(rng, -20, w + 20, -20, h + 20);
     const int s = rng.Int(8, std::max(9, std::min(w, h) / 4));
     switch (rng.Int(0, 4)) {
       case 0:
@@ -303,16 +321,23 @@ void DrawClutter(cv::Mat& img, Random& rng, cv::RNG& cvrng) {
         break;
       case 1: cv::circle(img, p, s / 2, c, cv::FILLED, cv::LINE_AA); break;
       case 2:
-        cv::ellipse(img, p, cv::Size(s / 2 + 1, rng.Int(3, s)), rng.Uniform(0, 180), 0, 360, c,
-                    cv::FILLED, cv::LINE_AA);
+      {
+        const int minor = rng.Int(3, s);
+        const double angle = rng.Uniform(0, 180);
+        cv::ellipse(img, p, cv::Size(s / 2 + 1, minor), angle, 0, 360, c, cv::FILLED, cv::LINE_AA);
+      }
         break;
       case 3:
-        cv::line(img, p, cv::Point(p.x + rng.Int(-2 * s, 2 * s), p.y + rng.Int(-2 * s, 2 * s)), c,
-                 rng.Int(1, 6), cv::LINE_AA);
+      {
+        const cv::Point q = p + RandomPoint(rng, -2 * s, 2 * s, -2 * s, 2 * s);
+        const int thickness = rng.Int(1, 6);
+        cv::line(img, p, q, c, thickness, cv::LINE_AA);
+      }
         break;
       default: {
-        std::vector<cv::Point> tri{p, cv::Point(p.x + rng.Int(-s, s), p.y + rng.Int(-s, s)),
-                                   cv::Point(p.x + rng.Int(-s, s), p.y + rng.Int(-s, s))};
+        const cv::Point q = p + RandomPoint(rng, -s, s, -s, s);
+        const cv::Point t = p + RandomPoint(rng, -s, s, -s, s);
+        const std::vector<cv::Point> tri{p, q, t};
         cv::fillConvexPoly(img, tri, c, cv::LINE_AA);
       }
     }
@@ -339,10 +364,9 @@ cv::Mat RenderBackground(const SceneSpec& spec) {
                MutedColour(rng, 30, 90), rng.Int(2, 8));
       // A soft shadow on the floor.
       cv::Mat shade(img.size(), CV_32FC1, cv::Scalar(0));
-      cv::ellipse(shade,
-                  cv::Point(rng.Int(0, spec.width_px), rng.Int(horizon, spec.height_px)),
-                  cv::Size(rng.Int(40, spec.width_px / 2 + 41), rng.Int(15, spec.height_px / 5 + 16)),
-                  0, 0, 360, cv::Scalar(1), cv::FILLED);
+      const cv::Point centre = RandomPoint(rng, 0, spec.width_px, horizon, spec.height_px);
+      const cv::Point axes = RandomPoint(rng, 40, spec.width_px / 2 + 41, 15, spec.height_px / 5 + 16);
+      cv::ellipse(shade, centre, cv::Size(axes.x, axes.y), 0, 0, 360, cv::Scalar(1), cv::FILLED);
       cv::GaussianBlur(shade, shade, cv::Size(0, 0), 12);
       AddField(img, shade, -rng.Uniform(15, 45));
       break;
@@ -411,7 +435,9 @@ void DrawDistractor(cv::Mat& img, int kind, cv::Point2d c, double r, Random& rng
       break;
     }
     case 1: {  // bar
-      FillPolygon(img, Rect(c, r, r * rng.Uniform(0.12, 0.35), rng.Uniform(0, 3.14159)), one);
+      const double thickness = rng.Uniform(0.12, 0.35);
+      const double turn = rng.Uniform(0, 3.14159);
+      FillPolygon(img, Rect(c, r, r * thickness, turn), one);
       break;
     }
     case 2: {  // blob: a smooth random star-shaped polygon
@@ -437,11 +463,12 @@ void DrawDistractor(cv::Mat& img, int kind, cv::Point2d c, double r, Random& rng
       FillPolygon(img, Square(c + d, half, angle), red_first ? green : red);
       break;
     }
-    case 4: {  // three blocks of the checker with the fourth missing (or grey)
+    case 4: {  // three blocks of the checker on a grey plate, the fourth block grey
       const double half = r * 0.5;
       const double ca = std::cos(angle), sa = std::sin(angle);
       const cv::Point2d ex(ca * half, sa * half), ey(-sa * half, ca * half);
       const int missing = rng.Int(0, 3);
+      FillPolygon(img, Square(c, 1.15 * r, angle), cv::Scalar::all(rng.Uniform(150, 235)));
       const cv::Point2d centres[4] = {c - ex - ey, c + ex - ey, c - ex + ey, c + ex + ey};
       const cv::Scalar colours[4] = {red, green, green, red};
       for (int i = 0; i < 4; ++i) {
@@ -471,8 +498,10 @@ void DrawDistractors(cv::Mat& img, const SceneSpec& spec, const Box* keep_out) {
     const int kind = rng.Int(0, 5);
     const double r = rng.LogUniform(5, std::max(6.0, 0.12 * min_side));
     for (int attempt = 0; attempt < 60; ++attempt) {
-      const cv::Point2d c(rng.Uniform(0, spec.width_px - 1), rng.Uniform(0, spec.height_px - 1));
-      const double ext = 1.5 * r + 3;
+      const double cu = rng.Uniform(0, spec.width_px - 1);
+      const double cv_ = rng.Uniform(0, spec.height_px - 1);
+      const cv::Point2d c(cu, cv_);
+      const double ext = 1.7 * r + 3;  // covers every kind at any of its turns
       const Box box{c.x - ext, c.y - ext, c.x + ext, c.y + ext};
       if (keep_out != nullptr && box.Overlaps(*keep_out)) continue;
       bool clash = false;
@@ -534,8 +563,9 @@ void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_t
   const int rho = std::clamp(10 * static_cast<int>(std::ceil(px_per_unit / 10.0)), 20, 400);
   const int n = static_cast<int>(std::lround(2 * kPlateHalfSize * rho));
   // Texel i covers plate x in [-m + i / rho, -m + (i + 1) / rho]; its centre x_i.
-  const cv::Scalar plate_colour = rng.Chance(0.6) ? Jitter(rng, cv::Scalar::all(rng.Uniform(205, 240)), 5)
-                                                  : Jitter(rng, cv::Scalar::all(rng.Uniform(160, 205)), 5);
+  const bool white = rng.Chance(0.6);
+  const double plate_level = white ? rng.Uniform(205, 240) : rng.Uniform(160, 205);
+  const cv::Scalar plate_colour = ShadeJitter(rng, cv::Scalar::all(plate_level), 5);
   const cv::Scalar red = BenchmarkRed(rng), green = BenchmarkGreen(rng);
   cv::Mat texture(n, n, CV_8UC3);
   for (int j = 0; j < n; ++j) {

@@ -15,6 +15,7 @@ const char* ToString(DetectStatus status) {
     case DetectStatus::kNoCandidates: return "no_candidates";
     case DetectStatus::kGroupTooSmall: return "group_too_small";
     case DetectStatus::kTooFewBorderPoints: return "too_few_border_points";
+    case DetectStatus::kPoorBorderFit: return "poor_border_fit";
   }
   return "unknown";
 }
@@ -138,7 +139,8 @@ void FitBorder(Detector::Workspace& ws, Detection& d) {
   }
   d.fit_rms_px = std::sqrt(sq / static_cast<double>(pts.size()));
   d.su_px = static_cast<int>(max_u - min_u) + 1;
-  d.status = DetectStatus::kFound;
+  d.status = d.fit_rms_px <= ws.params.max_fit_rms_px ? DetectStatus::kFound
+                                                       : DetectStatus::kPoorBorderFit;
 }
 
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
@@ -166,27 +168,35 @@ namespace {
 struct PixelQuery {
   const ImageView* image;
   ColourRule rule;
+  int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
   bool Red(int u, int v) const { return Is(u, v, MainComponent::kRed); }
   bool Green(int u, int v) const { return Is(u, v, MainComponent::kGreen); }
+  int RedMinusGreen(int u, int v) const {
+    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
+    return c.r - c.g;
+  }
   bool Is(int u, int v, MainComponent m) const {
-    const Rgb c = DecodePixel(*image, u, v);
+    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
     return ClassifyPixel(c.r, c.g, c.b, rule) == m;
   }
 };
 
 template <class ClassQuery>
-void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int width_px, int height_px,
-                 Detection& d) {
+void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int u_begin, int v_begin,
+                 int u_end, int v_end, Detection& d) {
   ws.border_points.clear();
-  d.border_left =
-      TraceBorder(query, width_px, height_px, ws.params, d.uh_px, d.vh_px, -1, ws.border_points);
-  d.border_right =
-      TraceBorder(query, width_px, height_px, ws.params, d.uh_px, d.vh_px, +1, ws.border_points);
+  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
+                              -1, ws.border_points);
+  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px,
+                               d.vh_px, +1, ws.border_points);
   FitBorder(ws, d);
 }
 
-// The whole pipeline on one view; coordinates relative to the view.
-Detection DetectInView(Detector::Workspace& ws, const ImageView& image) {
+// The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
+// Everything after the candidate search works in frame coordinates, so that a window and
+// the full frame do the same arithmetic and agree bit for bit.
+Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int origin_u,
+                       int origin_v) {
   Detection d;
   ws.candidates.clear();
   ws.groups.clear();
@@ -198,6 +208,10 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image) {
   } else {
     ClassifyIntoMasks(ws, image);
     FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+  }
+  for (Candidate& c : ws.candidates) {
+    c.u += origin_u;
+    c.v += origin_v;
   }
   d.num_candidates = static_cast<int>(ws.candidates.size());
   if (ws.candidates.empty()) {
@@ -212,10 +226,13 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image) {
   if (d.ng < ws.params.min_group_size) {
     d.status = DetectStatus::kGroupTooSmall;
   } else if (ws.impl == DetectorImpl::kReference) {
-    TraceAndFit(ws, PixelQuery{&image, ws.rule}, image.width_px, image.height_px, d);
+    TraceAndFit(ws, PixelQuery{&image, ws.rule, origin_u, origin_v}, origin_u, origin_v,
+                origin_u + image.width_px, origin_v + image.height_px, d);
   } else {
-    TraceAndFit(ws, MaskQuery{ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row},
-                image.width_px, image.height_px, d);
+    TraceAndFit(ws,
+                MaskQuery{ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row, &image,
+                          origin_u, origin_v},
+                origin_u, origin_v, origin_u + image.width_px, origin_v + image.height_px, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;
@@ -224,19 +241,6 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image) {
 double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
       .count();
-}
-
-void Offset(Detector::Workspace& ws, Detection& d, int du, int dv) {
-  d.uh_px += du;
-  d.vh_px += dv;
-  for (PointPx& p : ws.chosen_group) {
-    p.u += static_cast<float>(du);
-    p.v += static_cast<float>(dv);
-  }
-  for (PointPx& p : ws.border_points) {
-    p.u += static_cast<float>(du);
-    p.v += static_cast<float>(dv);
-  }
 }
 
 }  // namespace
@@ -280,7 +284,7 @@ Detection Detector::Detect(const ImageView& image) {
     return d;
   }
   ws_->Grow(image.width_px, image.height_px);
-  Detection d = DetectInView(*ws_, image);
+  Detection d = DetectInView(*ws_, image, 0, 0);
   d.time_us = MicrosecondsSince(start);
   return d;
 }
@@ -303,7 +307,7 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
 
   ws_->Grow(image.width_px, image.height_px);
   const ImageView window = image.Crop(u0, v0, u1 - u0, v1 - v0);
-  Detection d = DetectInView(*ws_, window);
+  Detection d = DetectInView(*ws_, window, u0, v0);
   bool inside = d.found();
   if (inside) {
     // Whatever decided the result must lie clear of the window's cut edges, or a pixel
@@ -314,17 +318,18 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     const int trace_margin = p.border_max_gap_px + 2;
     const int row_margin = p.border_offset_px + p.border_search_rows + 1;
     const int w = window.width_px, h = window.height_px;
+    // Frame coordinates below are taken relative to the window.
     const bool cut_left = u0 > 0, cut_right = u1 < image.width_px;
     const bool cut_top = v0 > 0, cut_bottom = v1 < image.height_px;
-    if (cut_left && grp.min_u < group_margin) inside = false;
-    if (cut_top && grp.min_v < group_margin) inside = false;
-    if (cut_right && grp.max_u + p.check_offset_px > w - 1 - group_margin) inside = false;
-    if (cut_bottom && grp.max_v + p.check_offset_px > h - 1 - group_margin) inside = false;
+    if (cut_left && grp.min_u - u0 < group_margin) inside = false;
+    if (cut_top && grp.min_v - v0 < group_margin) inside = false;
+    if (cut_right && grp.max_u - u0 + p.check_offset_px > w - 1 - group_margin) inside = false;
+    if (cut_bottom && grp.max_v - v0 + p.check_offset_px > h - 1 - group_margin) inside = false;
     for (const PointPx& pt : ws_->border_points) {
-      if (cut_left && pt.u < static_cast<float>(trace_margin)) inside = false;
-      if (cut_right && pt.u > static_cast<float>(w - 1 - trace_margin)) inside = false;
-      if (cut_top && pt.v < static_cast<float>(row_margin)) inside = false;
-      if (cut_bottom && pt.v > static_cast<float>(h - 1 - row_margin)) inside = false;
+      if (cut_left && pt.u < static_cast<float>(u0 + trace_margin)) inside = false;
+      if (cut_right && pt.u > static_cast<float>(u0 + w - 1 - trace_margin)) inside = false;
+      if (cut_top && pt.v < static_cast<float>(v0 + row_margin)) inside = false;
+      if (cut_bottom && pt.v > static_cast<float>(v0 + h - 1 - row_margin)) inside = false;
     }
   }
   if (!inside) {
@@ -332,7 +337,6 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     full.time_us = MicrosecondsSince(start);
     return full;
   }
-  Offset(*ws_, d, u0, v0);
   d.tracked = true;
   d.time_us = MicrosecondsSince(start);
   return d;

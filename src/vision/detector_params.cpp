@@ -28,6 +28,7 @@ std::vector<std::string> DetectorParams::Validate() const {
   RequireRange(e, "border_search_rows", border_search_rows, 0, 64);
   RequireRange(e, "border_max_gap_px", border_max_gap_px, 0, 64);
   RequireRange(e, "min_border_points_per_side", min_border_points_per_side, 1, 4096);
+  RequireRange(e, "max_fit_rms_px", max_fit_rms_px, 0.0, 1000.0);
   RequireRange(e, "dominance_ratio", dominance_ratio, 1.0, 4.0);
   RequireRange(e, "min_intensity", min_intensity, 0, 255);
   RequireRange(e, "max_candidates", max_candidates, 1, 1 << 22);

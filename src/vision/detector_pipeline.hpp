@@ -58,11 +58,39 @@ void GroupCandidates(Detector::Workspace& ws);
 // Index of the largest group (the first on ties), or -1.
 int ChooseGroup(const Detector::Workspace& ws);
 
-// Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column and appends
-// the lateral border points (u, v) to ws.border_points. `query` answers Red(u, v) and
+// Sub-pixel row of the red/green border in column u near `row`: where R - G crosses
+// halfway between its values on the solid colour either side. The run of passing rows is
+// centred on the unclassified band between the blocks, which leans towards the colour
+// that classifies less readily; the halfway crossing does not, for any symmetric blur.
+template <class ClassQuery>
+double RefineBorderRow(const ClassQuery& query, int u, double row, int b, int v_begin, int v_end) {
+  const int centre = static_cast<int>(std::lround(row));
+  const int top = centre - b - 1, bottom = centre + b + 1;
+  if (top < v_begin || bottom >= v_end) return row;
+  const int d_top = query.RedMinusGreen(u, top);
+  const int d_bottom = query.RedMinusGreen(u, bottom);
+  if (d_top == d_bottom) return row;
+  // 2 d(v) - (d_top + d_bottom) changes sign at the crossing; integers, so exact.
+  const int sum = d_top + d_bottom;
+  int prev = 2 * d_top - sum;
+  for (int v = top + 1; v <= bottom; ++v) {
+    const int cur = 2 * query.RedMinusGreen(u, v) - sum;
+    if ((prev < 0) != (cur < 0) || cur == 0) {
+      if (cur == prev) return v;
+      return (v - 1) + static_cast<double>(prev) / (prev - cur);
+    }
+    prev = cur;
+  }
+  return row;
+}
+
+// Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column, inside
+// [u_begin, u_end) x [v_begin, v_end) in frame coordinates, and appends the lateral border
+// points (u, v) to out. `query` answers Red(u, v) and
 // Green(u, v). Returns how many points it appended.
 template <class ClassQuery>
-int TraceBorder(const ClassQuery& query, int width_px, int height_px, const DetectorParams& p,
+int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, int v_end,
+                const DetectorParams& p,
                 double uh, double vh, int dir, std::vector<PointPx>& out) {
   const int b = p.border_offset_px;
   const int w = p.border_search_rows;
@@ -70,10 +98,10 @@ int TraceBorder(const ClassQuery& query, int width_px, int height_px, const Dete
   double v_pred = vh;
   int gap = 0;
   int found = 0;
-  for (; u >= 0 && u < width_px; u += dir) {
+  for (; u >= u_begin && u < u_end; u += dir) {
     const int centre = static_cast<int>(std::lround(v_pred));
-    const int v_lo = std::max(b, centre - w);
-    const int v_hi = std::min(height_px - 1 - b, centre + w);
+    const int v_lo = std::max(v_begin + b, centre - w);
+    const int v_hi = std::min(v_end - 1 - b, centre + w);
     double best = 0.0;
     double best_dist = std::numeric_limits<double>::infinity();
     int run_start = -1;
@@ -95,11 +123,14 @@ int TraceBorder(const ClassQuery& query, int width_px, int height_px, const Dete
       }
     }
     if (best_dist < std::numeric_limits<double>::infinity()) {
+      best = RefineBorderRow(query, u, best, b, v_begin, v_end);
       if (out.size() < out.capacity()) out.push_back(PointPx{static_cast<float>(u), static_cast<float>(best)});
       v_pred = best;
       gap = 0;
       ++found;
-    } else if (++gap > p.border_max_gap_px) {
+    } else if (++gap > p.border_max_gap_px + (found == 0 ? p.check_offset_px : 0)) {
+      // Next to Ih the vertical border, tilted under roll or perspective, can hide H_GS
+      // from the first columns: the first point may lie up to a check offset further out.
       break;
     }
   }
@@ -122,8 +153,14 @@ struct MaskQuery {
   const std::uint64_t* red;
   const std::uint64_t* green;
   int words_per_row;
-  bool Red(int u, int v) const { return Bit(red, u, v); }
-  bool Green(int u, int v) const { return Bit(green, u, v); }
+  const ImageView* image;
+  int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
+  int RedMinusGreen(int u, int v) const {
+    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
+    return c.r - c.g;
+  }
+  bool Red(int u, int v) const { return Bit(red, u - origin_u, v - origin_v); }
+  bool Green(int u, int v) const { return Bit(green, u - origin_u, v - origin_v); }
   bool Bit(const std::uint64_t* plane, int u, int v) const {
     return (plane[static_cast<std::size_t>(v) * words_per_row + (u >> 6)] >> (u & 63)) & 1u;
   }

@@ -58,8 +58,7 @@ struct SceneSpec {
   // tilting), roll about the optical axis.
   double centre_u_px = 320;
   double centre_v_px = 240;
-  double checker_width_px = 120;  // (the header first named this width_px, which clashed
-                                  // with the image width above)
+  double checker_width_px = 120;  // the checker's width in the image when fronto-parallel
   double roll_rad = 0;
   double yaw_rad = 0;
   double pitch_rad = 0;
@@ -118,13 +117,15 @@ std::string Describe(const SceneSpec& spec);
 // A reproducible corpus of specs: fair positives (benchmark wide enough and fully in
 // view, under the full range of degradations), frames without the benchmark, and decoys.
 //
-// Fair positive: checker width (in the image, fronto-parallel) in [min_width_px,
-// max_width_px], |roll| <= max_roll_deg, |yaw| <= max_yaw_deg, |pitch| <= max_pitch_deg,
-// the whole plate inside the frame at least 4 px from its edges, and every imaged
-// half-border at least min_half_border_px long (blocks larger than the 8 px check
-// offset), and (when set) max_border_tilt_deg; specs that break these are redrawn. Then gain 0.6..1.3, cast 0.85..1.15
-// per channel, blur sigma 0..1 px, noise sigma 0..6, JPEG quality 60..95 (none for about a
-// third), 0..6 distractors, every background style.
+// Fair positive: checker width (in the image, fronto-parallel; log-uniform) in
+// [min_width_px, max_width_px], |roll| <= max_roll_deg, |yaw| <= max_yaw_deg,
+// |pitch| <= max_pitch_deg (uniform), the whole plate inside the frame at least 4 px from
+// its edges, every imaged half-border at least min_half_border_px long (blocks larger than
+// the 8 px check offset) and, when set, border tilt <= max_border_tilt_deg; poses that
+// break these are redrawn. Then gain 0.6..1.3, cast 0.85..1.15 per channel, blur sigma
+// 0..1 px, noise sigma 0..6, JPEG quality 60..95 (none for about a third), 0..6
+// distractors, every background style. Negatives: no plate, 2..8 distractors. Decoys: a
+// fair positive's pose and degradations with each Decoy kind in turn on the plate.
 struct CorpusOptions {
   int positives = 300;
   int negatives = 40;

@@ -11,6 +11,7 @@ enum class DetectStatus : std::uint8_t {
   kNoCandidates,        // no pixel passed the four-pixel check
   kGroupTooSmall,       // the largest group has NG < TN
   kTooFewBorderPoints,  // H_GS not traced on both sides of Ih
+  kPoorBorderFit,       // the border points do not lie on one line (fit RMS too large)
 };
 
 const char* ToString(DetectStatus status);

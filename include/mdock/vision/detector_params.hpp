@@ -26,6 +26,9 @@ struct DetectorParams {
   int border_max_gap_px = 2;
   // Each side of Ih must give at least this many border points, or H_GS is not seen.
   int min_border_points_per_side = 3;
+  // The border points must fit a line to this RMS (pixels), or what was traced is not
+  // one straight H_GS (stripes under perspective, clutter).
+  double max_fit_rms_px = 1.5;
   // Loose colour attributes: see ColourRule.
   double dominance_ratio = 1.5;
   int min_intensity = 40;
