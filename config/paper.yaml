@@ -23,7 +23,7 @@ detector:
   border_search_rows: 4       # rows searched around the predicted border row
   border_max_gap_px: 2        # columns without a border point before a side stops
   min_border_points_per_side: 3
-  max_fit_rms_px: 1.5         # border points must fit one line to this RMS
+  max_fit_rms_px: 1.2         # border points must fit one line to this RMS
   dominance_ratio: 1.5        # main component exceeds both others by this ratio
   min_intensity: 40           # main component at least this bright (0-255)
   max_candidates: 8192        # fixed capacities: no allocation per frame

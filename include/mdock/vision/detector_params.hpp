@@ -28,7 +28,7 @@ struct DetectorParams {
   int min_border_points_per_side = 3;
   // The border points must fit a line to this RMS (pixels), or what was traced is not
   // one straight H_GS (stripes under perspective, clutter).
-  double max_fit_rms_px = 1.5;
+  double max_fit_rms_px = 1.2;
   // Loose colour attributes: see ColourRule.
   double dominance_ratio = 1.5;
   int min_intensity = 40;
