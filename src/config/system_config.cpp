@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
 
+#include "mdock/util/range_check.hpp"
 #include "yaml_fields.hpp"
 
 namespace mdock::config {
@@ -21,37 +21,27 @@ std::string JoinProblems(const std::string& source, const std::vector<std::strin
   return line;
 }
 
-void Range(std::vector<std::string>& e, const std::string& field, double value, double lo,
-           double hi, bool open_low = false) {
-  const bool low_ok = open_low ? value > lo : value >= lo;
-  if (!std::isfinite(value) || !low_ok || value > hi) {
-    std::ostringstream msg;
-    msg << field << ": must be in " << (open_low ? "(" : "[") << lo << ", " << hi << "], got "
-        << value;
-    e.push_back(msg.str());
-  }
-}
-
 }  // namespace
 
 ConfigError::ConfigError(const std::string& source, const std::vector<std::string>& problems)
     : std::runtime_error(JoinProblems(source, problems)), problems_(problems) {}
 
 std::vector<std::string> SystemConfig::Validate() const {
+  using util::Bound;
+  using util::CheckRange;
   std::vector<std::string> e;
-  Range(e, "camera.width_px", camera.width_px, 16, 16384);
-  Range(e, "camera.height_px", camera.height_px, 16, 16384);
-  Range(e, "camera.tilt_deg", camera.tilt_deg, 0, 90, true);
-  if (camera.tilt_deg >= 90) e.push_back("camera.tilt_deg: must be below 90");
-  Range(e, "camera.fov_diagonal_deg", camera.fov_diagonal_deg, 1, 179);
-  Range(e, "camera.optical_deviation_deg", camera.optical_deviation_deg, 0, 45);
-  Range(e, "geometry.benchmark_height_cm", geometry.benchmark_height_cm, 0, 1000, true);
-  Range(e, "geometry.entrance_width_cm", geometry.entrance_width_cm, 0, 1000, true);
-  Range(e, "geometry.child_width_cm", geometry.child_width_cm, 0, 1000, true);
-  Range(e, "docking.tolerance_u_px", docking.tolerance_u_px, 0, 10000, true);
-  Range(e, "docking.tolerance_k", docking.tolerance_k, 0, 100, true);
-  Range(e, "docking.criterion_distance_cm", docking.criterion_distance_cm, 0, 10000, true);
-  Range(e, "docking.criterion_su_px", docking.criterion_su_px, 2, 16384);
+  CheckRange(e, "camera.width_px", camera.width_px, 16, 16384);
+  CheckRange(e, "camera.height_px", camera.height_px, 16, 16384);
+  CheckRange(e, "camera.tilt_deg", camera.tilt_deg, 0, 90, Bound::kOpen, Bound::kOpen);
+  CheckRange(e, "camera.fov_diagonal_deg", camera.fov_diagonal_deg, 1, 179);
+  CheckRange(e, "camera.optical_deviation_deg", camera.optical_deviation_deg, 0, 45);
+  CheckRange(e, "geometry.benchmark_height_cm", geometry.benchmark_height_cm, 0, 1000, Bound::kOpen);
+  CheckRange(e, "geometry.entrance_width_cm", geometry.entrance_width_cm, 0, 1000, Bound::kOpen);
+  CheckRange(e, "geometry.child_width_cm", geometry.child_width_cm, 0, 1000, Bound::kOpen);
+  CheckRange(e, "docking.tolerance_u_px", docking.tolerance_u_px, 0, 10000, Bound::kOpen);
+  CheckRange(e, "docking.tolerance_k", docking.tolerance_k, 0, 100, Bound::kOpen);
+  CheckRange(e, "docking.criterion_distance_cm", docking.criterion_distance_cm, 0, 10000, Bound::kOpen);
+  CheckRange(e, "docking.criterion_su_px", docking.criterion_su_px, 2, 16384);
   for (const std::string& problem : detector.Validate()) e.push_back("detector." + problem);
   return e;
 }

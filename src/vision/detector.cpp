@@ -145,11 +145,8 @@ void FitBorder(Detector::Workspace& ws, Detection& d) {
 
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
   const int o = ws.params.check_offset_px;
-  const ColourRule& rule = ws.rule;
-  auto main_component = [&](int u, int v) {
-    const Rgb c = DecodePixel(image, u, v);
-    return ClassifyPixel(c.r, c.g, c.b, rule);
-  };
+  const PixelQuery pixels{{&image, 0, 0}, ws.rule};
+  auto main_component = [&](int u, int v) { return pixels.ComponentAt(u, v); };
   // Section 3.1: from the upper left, a red pixel (u, v) passes when (u + o, v),
   // (u + o, v + o) and (u, v + o) are green, red and green.
   for (int v = 0; v + o < image.height_px; ++v) {
@@ -164,22 +161,6 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
 }
 
 namespace {
-
-struct PixelQuery {
-  const ImageView* image;
-  ColourRule rule;
-  int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
-  bool Red(int u, int v) const { return Is(u, v, MainComponent::kRed); }
-  bool Green(int u, int v) const { return Is(u, v, MainComponent::kGreen); }
-  int RedMinusGreen(int u, int v) const {
-    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
-    return c.r - c.g;
-  }
-  bool Is(int u, int v, MainComponent m) const {
-    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
-    return ClassifyPixel(c.r, c.g, c.b, rule) == m;
-  }
-};
 
 template <class ClassQuery>
 void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int u_begin, int v_begin,
@@ -200,6 +181,7 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   Detection d;
   ws.candidates.clear();
   ws.groups.clear();
+  ws.chosen = -1;
   ws.chosen_group.clear();
   ws.border_points.clear();
   ws.capacity_exceeded = false;
@@ -221,17 +203,17 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   }
   GroupCandidates(ws);
   d.num_groups = static_cast<int>(ws.groups.size());
-  const int chosen = ChooseGroup(ws);
-  FillFromGroup(ws, chosen, d);
+  ws.chosen = ChooseGroup(ws);
+  FillFromGroup(ws, ws.chosen, d);
   if (d.ng < ws.params.min_group_size) {
     d.status = DetectStatus::kGroupTooSmall;
   } else if (ws.impl == DetectorImpl::kReference) {
-    TraceAndFit(ws, PixelQuery{&image, ws.rule, origin_u, origin_v}, origin_u, origin_v,
+    TraceAndFit(ws, PixelQuery{{&image, origin_u, origin_v}, ws.rule}, origin_u, origin_v,
                 origin_u + image.width_px, origin_v + image.height_px, d);
   } else {
     TraceAndFit(ws,
-                MaskQuery{ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row, &image,
-                          origin_u, origin_v},
+                MaskQuery{{&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(),
+                          ws.words_per_row},
                 origin_u, origin_v, origin_u + image.width_px, origin_v + image.height_px, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
@@ -313,7 +295,7 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     // Whatever decided the result must lie clear of the window's cut edges, or a pixel
     // outside could have changed it: the chosen group (with its grouping radius and the
     // check offset) and both ends of the border trace (with the gap it may bridge).
-    const CandidateGroup& grp = ws_->groups[ChooseGroup(*ws_)];
+    const CandidateGroup& grp = ws_->groups[ws_->chosen];
     const int group_margin = p.group_radius_px + p.check_offset_px + 1;
     const int trace_margin = p.border_max_gap_px + 2;
     const int row_margin = p.border_offset_px + p.border_search_rows + 1;

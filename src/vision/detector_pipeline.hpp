@@ -36,6 +36,7 @@ struct Detector::Workspace {
 
   std::vector<Candidate> candidates;   // capacity params.max_candidates
   std::vector<CandidateGroup> groups;  // capacity params.max_groups
+  int chosen = -1;                     // index of the chosen group, -1 if none
   std::vector<PointPx> chosen_group, border_points;
   bool capacity_exceeded = false;
 
@@ -148,17 +149,33 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image);
 void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px);
 
-// Bit masks of the fast path, read back for the border search.
-struct MaskQuery {
+// Pixels of a view addressed in frame coordinates; what both class queries share.
+struct FramePixels {
+  const ImageView* image;
+  int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
+  Rgb At(int u, int v) const { return DecodePixel(*image, u - origin_u, v - origin_v); }
+  int RedMinusGreen(int u, int v) const {
+    const Rgb c = At(u, v);
+    return c.r - c.g;
+  }
+};
+
+// The reference path: classifies each pixel it is asked about.
+struct PixelQuery : FramePixels {
+  ColourRule rule;
+  MainComponent ComponentAt(int u, int v) const {
+    const Rgb c = At(u, v);
+    return ClassifyPixel(c.r, c.g, c.b, rule);
+  }
+  bool Red(int u, int v) const { return ComponentAt(u, v) == MainComponent::kRed; }
+  bool Green(int u, int v) const { return ComponentAt(u, v) == MainComponent::kGreen; }
+};
+
+// The fast path: reads the bit masks, and the pixels only for the sub-pixel refinement.
+struct MaskQuery : FramePixels {
   const std::uint64_t* red;
   const std::uint64_t* green;
   int words_per_row;
-  const ImageView* image;
-  int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
-  int RedMinusGreen(int u, int v) const {
-    const Rgb c = DecodePixel(*image, u - origin_u, v - origin_v);
-    return c.r - c.g;
-  }
   bool Red(int u, int v) const { return Bit(red, u - origin_u, v - origin_v); }
   bool Green(int u, int v) const { return Bit(green, u - origin_u, v - origin_v); }
   bool Bit(const std::uint64_t* plane, int u, int v) const {

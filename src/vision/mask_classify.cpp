@@ -68,10 +68,13 @@ ClassifyRowFn KernelFor(SimdLevel level) {
 #endif
 }
 
-// Bits u..u+63 of a row shifted down by `shift` bits (bit u of the result is bit u + shift).
-inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift) {
-  if (shift == 0) return row[word];
-  return (row[word] >> shift) | (row[word + 1] << (64 - shift));
+// Word `word` of a row of `words` words shifted down by `shift` < 64 bits (bit i of the
+// result is bit 64 word + i + shift of the row), zeros past the row's end.
+inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift, int words) {
+  if (word >= words) return 0;
+  const std::uint64_t low = row[word] >> shift;
+  if (shift == 0 || word + 1 >= words) return low;
+  return low | (row[word + 1] << (64 - shift));
 }
 
 }  // namespace
@@ -106,10 +109,8 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
       const std::uint64_t column_pair = r0[w] & g1[w];
       if (column_pair == 0) continue;
       const int ws_word = w + shift_words;
-      const std::uint64_t g0s = ws_word < words - 1 ? ShiftedWord(g0, ws_word, shift_bits)
-                                                    : (ws_word < words ? g0[ws_word] >> shift_bits : 0);
-      const std::uint64_t r1s = ws_word < words - 1 ? ShiftedWord(r1, ws_word, shift_bits)
-                                                    : (ws_word < words ? r1[ws_word] >> shift_bits : 0);
+      const std::uint64_t g0s = ShiftedWord(g0, ws_word, shift_bits, words);
+      const std::uint64_t r1s = ShiftedWord(r1, ws_word, shift_bits, words);
       // Pixel u passes: red at (u, v), green at (u + o, v), red at (u + o, v + o),
       // green at (u, v + o). Bits with u + o >= width are zero because the shifted
       // words read zeros past the row.

@@ -1,0 +1,27 @@
+// The one range check every validator uses, so that all of them word a problem alike.
+#pragma once
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace mdock::util {
+
+enum class Bound { kClosed, kOpen };
+
+// Appends "<field>: must be in [lo, hi], got <value>" (with ( or ) for open bounds)
+// unless value is finite and within the bounds.
+inline void CheckRange(std::vector<std::string>& problems, const std::string& field, double value,
+                       double lo, double hi, Bound low = Bound::kClosed,
+                       Bound high = Bound::kClosed) {
+  const bool low_ok = low == Bound::kOpen ? value > lo : value >= lo;
+  const bool high_ok = high == Bound::kOpen ? value < hi : value <= hi;
+  if (std::isfinite(value) && low_ok && high_ok) return;
+  std::ostringstream msg;
+  msg << field << ": must be in " << (low == Bound::kOpen ? "(" : "[") << lo << ", " << hi
+      << (high == Bound::kOpen ? ")" : "]") << ", got " << value;
+  problems.push_back(msg.str());
+}
+
+}  // namespace mdock::util
