@@ -8,7 +8,6 @@
 // RGB565 and YUYV decode in 16-bit lanes, as in the SSE2 kernel.
 #include <immintrin.h>
 
-#include <cstring>
 
 #include "mask_classify.hpp"
 
@@ -17,7 +16,6 @@ namespace {
 
 using classify_detail::ClampedMinIntensity;
 using classify_detail::RowBytes;
-using classify_detail::ValidBits;
 
 inline __m256i Load(const std::uint8_t* p) {
   return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
@@ -108,19 +106,9 @@ template <int kR, int kB>
 void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule,
             std::uint64_t* red_row, std::uint64_t* green_row) {
   const Rule8 k(rule);
-  const int row_bytes = RowBytes(PixelFormat::kRgb888, width_px);
-  const int words = (width_px + 63) / 64;
-  int w = 0;
-  for (; w < words && 192 * (w + 1) <= row_bytes; ++w) {
-    WordRgb<kR, kB>(row + 192 * w, k, red_row + w, green_row + w);
-  }
-  if (w < words) {
-    alignas(32) std::uint8_t buf[192] = {};
-    std::memcpy(buf, row + 192 * w, static_cast<std::size_t>(row_bytes - 192 * w));
-    WordRgb<kR, kB>(buf, k, red_row + w, green_row + w);
-    red_row[w] &= ValidBits(width_px, w);
-    green_row[w] &= ValidBits(width_px, w);
-  }
+  classify_detail::ForEachWordPadded<192, 32>(
+      row, width_px, RowBytes(PixelFormat::kRgb888, width_px), red_row, green_row,
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { WordRgb<kR, kB>(p, k, r, g); });
 }
 
 // ---- 16-bit lanes: RGB565 and YUYV ----
@@ -210,22 +198,9 @@ template <PixelFormat kFormat>
 void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule,
            std::uint64_t* red_row, std::uint64_t* green_row) {
   const Rule16 k(rule);
-  const int row_bytes = RowBytes(kFormat, width_px);
-  const int words = (width_px + 63) / 64;
-  int w = 0;
-  for (; w < words && 128 * (w + 1) <= row_bytes; ++w) {
-    Word16<kFormat>(row + 128 * w, k, red_row + w, green_row + w);
-  }
-  if (w < words) {
-    alignas(32) std::uint8_t buf[128] = {};
-    std::memcpy(buf, row + 128 * w, static_cast<std::size_t>(row_bytes - 128 * w));
-    Word16<kFormat>(buf, k, red_row + w, green_row + w);
-  }
-  // An odd YUYV width leaves the last pair's second pixel in the last word.
-  if (words > 0) {
-    red_row[words - 1] &= ValidBits(width_px, words - 1);
-    green_row[words - 1] &= ValidBits(width_px, words - 1);
-  }
+  classify_detail::ForEachWordPadded<128, 32>(
+      row, width_px, RowBytes(kFormat, width_px), red_row, green_row,
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { Word16<kFormat>(p, k, r, g); });
 }
 
 }  // namespace

@@ -265,22 +265,9 @@ template <PixelFormat kFormat>
 void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule,
            std::uint64_t* red_row, std::uint64_t* green_row) {
   const Rule16 k(rule);
-  const int row_bytes = RowBytes(kFormat, width_px);
-  const int words = (width_px + 63) / 64;
-  int w = 0;
-  for (; w < words && 128 * (w + 1) <= row_bytes; ++w) {
-    Word16<kFormat>(row + 128 * w, k, red_row + w, green_row + w);
-  }
-  for (; w < words; ++w) {
-    alignas(16) std::uint8_t buf[128] = {};
-    std::memcpy(buf, row + 128 * w, static_cast<std::size_t>(row_bytes - 128 * w));
-    Word16<kFormat>(buf, k, red_row + w, green_row + w);
-  }
-  // An odd YUYV width leaves the last pair's second pixel in the last word.
-  if (words > 0) {
-    red_row[words - 1] &= ValidBits(width_px, words - 1);
-    green_row[words - 1] &= ValidBits(width_px, words - 1);
-  }
+  classify_detail::ForEachWordPadded<128, 16>(
+      row, width_px, RowBytes(kFormat, width_px), red_row, green_row,
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { Word16<kFormat>(p, k, r, g); });
 }
 
 }  // namespace

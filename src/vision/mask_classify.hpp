@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 
 #include "mdock/vision/colour_rule.hpp"
 #include "mdock/vision/image_view.hpp"
@@ -70,6 +71,31 @@ static inline int RowBytes(PixelFormat format, int width_px) {
 static inline std::uint64_t ValidBits(int width_px, int w) {
   const int n = width_px - 64 * w;
   return n >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+}
+
+// Runs word_fn(bytes, red_word, green_word) on each 64-pixel word of a row whose pixels
+// take kBytesPerWord bytes a word: whole words straight from the row, the last partial
+// word from a zero-padded copy, so that nothing past row_bytes is read; then clears the
+// bits past the width. Static, so each instruction set's file gets its own copy.
+template <int kBytesPerWord, int kAlign, class WordFn>
+static inline void ForEachWordPadded(const std::uint8_t* row, int width_px, int row_bytes,
+                                     std::uint64_t* red_row, std::uint64_t* green_row,
+                                     WordFn word_fn) {
+  const int words = (width_px + 63) / 64;
+  int w = 0;
+  for (; w < words && kBytesPerWord * (w + 1) <= row_bytes; ++w) {
+    word_fn(row + kBytesPerWord * w, red_row + w, green_row + w);
+  }
+  if (w < words) {
+    alignas(kAlign) std::uint8_t buf[kBytesPerWord] = {};
+    std::memcpy(buf, row + kBytesPerWord * w, static_cast<std::size_t>(row_bytes - kBytesPerWord * w));
+    word_fn(buf, red_row + w, green_row + w);
+  }
+  // Also covers an odd YUYV width, whose last pair's second pixel lands in the last word.
+  if (words > 0) {
+    red_row[words - 1] &= ValidBits(width_px, words - 1);
+    green_row[words - 1] &= ValidBits(width_px, words - 1);
+  }
 }
 
 }  // namespace classify_detail
