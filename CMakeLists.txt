@@ -29,6 +29,7 @@ if(MDOCK_BUILD_TOOLS)
   add_subdirectory(src/config)
   add_subdirectory(src/synth)
   add_subdirectory(src/io)
+  add_subdirectory(src/sim)
   add_subdirectory(apps/mdock)
 endif()
 

@@ -7,8 +7,9 @@ add_executable(mdock_bench
   bench_main.cpp
   bench_frames.cpp
   opencv_baseline.cpp
-  summary.cpp)
+  summary.cpp
+  render_bench.cpp)
 target_link_libraries(mdock_bench PRIVATE
-  mdock::core mdock::synth benchmark::benchmark PkgConfig::APRILTAG
+  mdock::core mdock::synth mdock::sim benchmark::benchmark PkgConfig::APRILTAG
   opencv_core opencv_imgproc)
 target_compile_options(mdock_bench PRIVATE ${MDOCK_WARNINGS})

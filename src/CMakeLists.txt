@@ -9,6 +9,12 @@ add_library(mdock_core
   geometry/benchmark_projection.cpp
   geometry/docking_conditions.cpp
   geometry/precision.cpp
+  geometry/pose_from_features.cpp
+  control/calibration.cpp
+  control/child_control_law.cpp
+  control/child_task.cpp
+  control/mother_control_law.cpp
+  control/mother_task.cpp
 )
 add_library(mdock::core ALIAS mdock_core)
 set_target_properties(mdock_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mdock_core)

@@ -13,10 +13,12 @@ endfunction()
 
 add_subdirectory(vision)
 add_subdirectory(geometry)
+add_subdirectory(control)
 if(MDOCK_BUILD_TOOLS)
   add_subdirectory(config)
   add_subdirectory(io)
   add_subdirectory(synth)
+  add_subdirectory(sim)
   add_subdirectory(apps)
 endif()
 

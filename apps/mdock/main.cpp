@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   mdock::app::AddFeaturesCommand(app, exit_code);
   mdock::app::AddPrecisionCommand(app, exit_code);
   mdock::app::AddSynthCommand(app, exit_code);
+  mdock::app::AddCalibrateCommand(app, exit_code);
+  mdock::app::AddSimulateCommand(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

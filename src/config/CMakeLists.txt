@@ -1,5 +1,5 @@
 # mdock::config - YAML loading of the configuration structs (yaml-cpp).
-add_library(mdock_config system_config.cpp)
+add_library(mdock_config system_config.cpp calibration_file.cpp)
 add_library(mdock::config ALIAS mdock_config)
 set_target_properties(mdock_config PROPERTIES EXPORT_NAME config)
 target_link_libraries(mdock_config PUBLIC mdock::core PRIVATE yaml-cpp)

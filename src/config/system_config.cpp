@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "mdock/util/range_check.hpp"
+#include "system_sections.hpp"
 #include "yaml_fields.hpp"
 
 namespace mdock::config {
@@ -76,7 +77,7 @@ geometry::PrecisionInputs SystemConfig::precision_inputs() const {
   return in;
 }
 
-SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& source_name) {
+YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& source_name) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
@@ -84,11 +85,21 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
     throw ConfigError(source_name, {"YAML syntax error at line " + std::to_string(ex.mark.line + 1) +
                                         ": " + ex.msg});
   }
-  SystemConfig c;
-  FieldReader r;
   if (!root.IsNull() && !root.IsMap()) {
     throw ConfigError(source_name, {"top level: expected a mapping of sections"});
   }
+  return root;
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, {"cannot open the file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void ReadSystemSections(FieldReader& r, const YAML::Node& root, SystemConfig& c) {
   r.Section(root, "camera", [&](const YAML::Node& n, const std::string& p) {
     r.Read(n, p, "width_px", c.camera.width_px);
     r.Read(n, p, "height_px", c.camera.height_px);
@@ -124,6 +135,16 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
     r.Read(n, p, "tracking_window_scale", d.tracking_window_scale);
     r.Read(n, p, "tracking_min_half_size_px", d.tracking_min_half_size_px);
   });
+}
+
+SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node root = LoadYamlDocument(yaml_text, source_name);
+  SystemConfig c;
+  FieldReader r;
+  ReadSystemSections(r, root, c);
+  // A world file (config/world.yaml) is also a valid system file: its simulator
+  // sections are read and checked by the simulator's loader.
+  for (const char* section : kWorldSections) r.Skip(root, section);
   r.RejectUnknown(root, "");
   // Fields that failed to parse kept their defaults, so validating the rest adds no
   // false reports.
@@ -134,11 +155,7 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
 }
 
 SystemConfig LoadSystemConfig(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, {"cannot open the file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseSystemConfig(text.str(), path);
+  return ParseSystemConfig(ReadTextFile(path), path);
 }
 
 }  // namespace mdock::config

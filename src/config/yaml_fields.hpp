@@ -80,6 +80,80 @@ class FieldReader {
     RejectUnknown(node, name);
   }
 
+  // Marks a key as known without reading it (another loader reads it).
+  void Skip(const YAML::Node& parent, const std::string& key) {
+    (void)parent;
+    Known("", key);
+  }
+
+  // Reads a sequence of scalars into values (numbers, for colours and lists).
+  template <class T>
+  void ReadList(const YAML::Node& node, const std::string& prefix, const std::string& key,
+                std::vector<T>& values) {
+    Known(prefix, key);
+    const YAML::Node field = node[key];
+    if (!field) return;
+    const std::string name = Join(prefix, key);
+    if (!field.IsSequence()) {
+      problems_.push_back(name + ": expected a list");
+      return;
+    }
+    std::vector<T> parsed(field.size());
+    for (std::size_t i = 0; i < field.size(); ++i) {
+      YAML::Node wrapper;
+      wrapper["v"] = field[i];
+      const std::size_t before = problems_.size();
+      Read(wrapper, name + "[" + std::to_string(i) + "]", "v", parsed[i]);
+      if (problems_.size() != before) {
+        // Name the element, not the wrapper key.
+        std::string& p = problems_.back();
+        const std::string wrapped = name + "[" + std::to_string(i) + "].v";
+        if (p.rfind(wrapped, 0) == 0) p = name + "[" + std::to_string(i) + "]" + p.substr(wrapped.size());
+        return;
+      }
+    }
+    values = std::move(parsed);
+  }
+
+  // Calls body(element, "prefix[i]") for each mapping of a sequence, rejecting unknown keys.
+  void Sequence(const YAML::Node& node, const std::string& prefix, const std::string& key,
+                const std::function<void(const YAML::Node&, const std::string&)>& body) {
+    Known(prefix, key);
+    const YAML::Node field = node[key];
+    if (!field || field.IsNull()) return;
+    const std::string name = Join(prefix, key);
+    if (!field.IsSequence()) {
+      problems_.push_back(name + ": expected a list");
+      return;
+    }
+    for (std::size_t i = 0; i < field.size(); ++i) {
+      const std::string element = name + "[" + std::to_string(i) + "]";
+      if (!field[i].IsMap()) {
+        problems_.push_back(element + ": expected a mapping");
+        continue;
+      }
+      body(field[i], element);
+      RejectUnknown(field[i], element);
+    }
+  }
+
+  // Like Section, for a mapping nested in another one.
+  void Subsection(const YAML::Node& parent, const std::string& prefix, const std::string& name,
+                  const std::function<void(const YAML::Node&, const std::string&)>& body) {
+    Known(prefix, name);
+    const YAML::Node node = parent[name];
+    if (!node || node.IsNull()) return;
+    const std::string full = Join(prefix, name);
+    if (!node.IsMap()) {
+      problems_.push_back(full + ": expected a mapping");
+      return;
+    }
+    body(node, full);
+    RejectUnknown(node, full);
+  }
+
+  void AddProblem(std::string problem) { problems_.push_back(std::move(problem)); }
+
   // Records every key of node not read through Read/Section under this prefix.
   void RejectUnknown(const YAML::Node& node, const std::string& prefix) {
     if (!node.IsMap()) return;

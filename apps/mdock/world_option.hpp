@@ -1,0 +1,48 @@
+// The --config and --calibration options of the simulator's subcommands.
+#pragma once
+
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "mdock/config/calibration_file.hpp"
+#include "mdock/sim/calibration_run.hpp"
+#include "mdock/sim/world_config.hpp"
+
+namespace mdock::app {
+
+// The built-in defaults are config/world.yaml's values.
+inline std::optional<sim::WorldConfig> LoadWorldOrReport(const std::string& path,
+                                                         const char* command) {
+  if (path.empty()) return sim::WorldConfig::Defaults();
+  try {
+    return sim::LoadWorldConfig(path);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "mdock " << command << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+// The calibration: the file given, else the world file's calibration_file; with neither
+// (built-in world), measured now in the simulated world, as `mdock calibrate` would.
+inline std::optional<control::Calibration> LoadCalibrationOrReport(
+    const sim::WorldConfig& world, const std::string& world_path,
+    const std::string& calibration_path, const char* command) {
+  std::string path = calibration_path;
+  if (path.empty() && !world_path.empty()) path = world.CalibrationPath();
+  try {
+    if (path.empty()) return sim::CalibrateInSimulation(world).calibration;
+    return config::LoadCalibrationFile(path).calibration;
+  } catch (const config::ConfigError& e) {
+    std::cerr << "mdock " << command << ": " << e.what()
+              << (calibration_path.empty() ? " (make it with `mdock calibrate --config " +
+                                                 world_path + " --out " + path + "`)"
+                                           : std::string())
+              << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "mdock " << command << ": " << e.what() << "\n";
+  }
+  return std::nullopt;
+}
+
+}  // namespace mdock::app

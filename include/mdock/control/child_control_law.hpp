@@ -1,0 +1,95 @@
+// The child's control laws: small pure functions of the image features (the paper gives
+// none). Commands are (v forward, omega counter-clockwise = left positive); the robot
+// applies its own saturations and acceleration limits.
+#pragma once
+
+#include "mdock/control/features.hpp"
+#include "mdock/geometry/camera.hpp"
+#include "mdock/geometry/docking_conditions.hpp"
+#include "mdock/geometry/pose_from_features.hpp"
+
+namespace mdock::control {
+
+struct ChildCommand {
+  double v_mps = 0.0;
+  double omega_radps = 0.0;
+};
+
+struct ChildGains {
+  // Steering by uh: omega = k_bearing * bearing(uh), saturated.
+  double k_bearing_per_s = 2.0;
+  double max_omega_radps = 1.0;
+  // v is scaled by max(0, 1 - |bearing| / bearing_slowdown_rad): turn before advancing.
+  double bearing_slowdown_rad = 0.6;
+  // Advancing by su: v = k_advance (seu / su - 1) de, clamped to [min, max].
+  double k_advance_per_s = 0.5;
+  double approach_min_speed_mps = 0.05;
+  double approach_max_speed_mps = 0.25;
+  double matching_min_speed_mps = 0.03;
+  double matching_max_speed_mps = 0.08;
+  // Matching advances and rotates alternately: no advance while |uh - W/2| >= this.
+  double matching_centre_first_px = 15.0;
+  // Coordinated matching: wait (v = 0) for the mother while |kh| >= dk and su >= this * seu.
+  double matching_wait_su_ratio = 0.85;
+  // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
+  // max(fraction * distance along the axis to E, min), never beyond E.
+  double lookahead_fraction = 0.5;
+  double lookahead_min_m = 0.15;
+  // Independent mode: keep Ih (and half of H_GS, su / 2) this far inside the image edge.
+  double fov_margin_px = 40.0;
+};
+
+// Steering by uh: omega = k * atan((u0 - uh) / kx), saturated (turn toward Ih).
+double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px);
+
+// Turn before advancing: 1 - |bearing| / slowdown, in [0, 1].
+double BearingSpeedScale(const ChildGains& g, double bearing_rad);
+
+// Advancing by su: v = clamp(k (seu / su - 1) de, v_min, v_max); seu / su ~ d / de, so this
+// is k (d - de) for a head-on approach.
+double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double de_m,
+                    double v_min_mps, double v_max_mps);
+
+// Approaching in coordinated mode: aim at Ih, advance by su.
+ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             double seu_px, double de_m, const Features& f);
+
+// Matching in coordinated mode (section 3.3, "advance and rotate alternately"): centre uh,
+// advance slowly until su >= seu, and stop to wait for the mother while |kh| >= dk near seu.
+ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             const geometry::EntryTolerances& tol, double de_m, const Features& f);
+
+// Independent mode: where the child aims to reach the entry axis.
+struct AxisAim {
+  bool valid = false;          // the pose estimate was valid
+  double offset_right_m = 0.0; // child's signed distance from the entry axis, > 0 when it is
+                               // right of the axis looking along V_E: ye cos a - xe sin a
+  double along_m = 0.0;        // child's position along the axis from E (< 0 before the entry)
+  double aim_x_m = 0.0;        // aim point on the axis, in {R}
+  double aim_y_m = 0.0;
+  double aim_azimuth_rad = 0.0;  // of the aim point from Y_R, counter-clockwise (left) positive
+  double ih_bearing_rad = 0.0;   // camera bearing of Ih
+  double fov_limit_rad = 0.0;    // largest |bearing of Ih| allowed after the turn
+  double heading_change_rad = 0.0;  // the aim azimuth clamped to keep Ih in view
+};
+
+// The largest |bearing| at which Ih and half of H_GS stay fov_margin_px inside the image:
+// atan((W/2 - su/2 - margin) / kx), at least 0.
+double FovLimitRad(const ChildGains& g, const geometry::CameraIntrinsics& camera, double su_px);
+
+// Pure pursuit toward the entry axis from the estimated pose (EstimatePose): the aim point is
+// on the axis at along_m + max(fraction |along_m|, lookahead_min), but not past E; the heading
+// change toward it is clamped to [b - limit, b + limit], b the bearing of Ih, so Ih stays in
+// view after the turn.
+AxisAim ComputeAxisAim(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                       const geometry::PoseEstimate& pose, const Features& f);
+
+// Independent mode, approaching or matching: omega = k_bearing * heading change of the aim
+// (SteerTowardIh when the pose is not valid); v as ApproachCommand / MatchingCommand without
+// the wait for the mother.
+ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                                const geometry::CameraMount& mount,
+                                const geometry::EntryTolerances& tol, double de_m,
+                                const Features& f, bool matching);
+
+}  // namespace mdock::control

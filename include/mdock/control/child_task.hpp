@@ -1,0 +1,176 @@
+// The child's task machine (section 3.3, Figs. 5 and 6) as a pure function
+// (params, state, inputs) -> (next state, command). No allocation, no hidden state: all
+// memory of the past is in ChildTaskState.
+//
+//   linking --C1--> approaching --C2--> matching --C3--> directed --on platform, raised--> docked
+//      ^               |                   |   \                                       |
+//      +-- C4 (lost for a few frames, then moved on c4_move_on_m) --+   backing off    undock
+//                      ^                       |  (close, eq. 7 not met)               v
+//                      +------- retries + 1 ---+                   undocking --> undocked
+// Any phase that outlasts its timeout, and a retry beyond max_retries, ends in failed.
+// Failed, docked and undocked always command exactly zero velocity.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mdock/control/calibration.hpp"
+#include "mdock/control/child_control_law.hpp"
+#include "mdock/control/features.hpp"
+#include "mdock/geometry/benchmark_projection.hpp"
+#include "mdock/geometry/camera.hpp"
+#include "mdock/geometry/docking_conditions.hpp"
+
+namespace mdock::control {
+
+inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+
+enum class ChildState {
+  kLinking,
+  kApproaching,
+  kMatching,
+  kDirected,
+  kBackingOff,
+  kDocked,
+  kUndocking,
+  kUndocked,
+  kFailed,
+};
+const char* ToString(ChildState s);
+// Fig. 14's c_state: 1..4 for linking, approaching, matching, directed; 0 otherwise.
+int PaperCState(ChildState s);
+// Docked, undocked and failed: the child no longer moves.
+bool IsTerminal(ChildState s);
+
+enum class FailureCause { kNone, kNotFound, kLost, kTimeout, kCollision, kMisaligned, kChildFailed };
+// "none", "not_found", "lost", "timeout", "collision", "misaligned", "child_failed".
+const char* ToString(FailureCause c);
+
+enum class DockingMode { kCoordinated, kIndependent };
+const char* ToString(DockingMode m);
+
+struct ChildInputs {
+  Features features;                 // this frame's detection
+  double dt_s = 0.0;                 // time since the last step
+  double odometry_distance_m = 0.0;  // signed distance driven since the last step (encoders)
+  double odometry_yaw_rad = 0.0;     // turned since the last step, counter-clockwise positive
+  bool on_platform = false;          // the mother's platform sensor
+  bool platform_raised = false;
+  bool platform_lowered = false;
+  bool undock_request = false;
+};
+
+struct ChildTimeouts {
+  double linking_s = 40.0;
+  double approaching_s = 90.0;
+  double matching_s = 60.0;
+  double directed_s = 15.0;  // driving onto the platform and waiting for it to rise
+  double backing_off_s = 10.0;
+  double undocking_s = 20.0;
+  double total_s = 0.0;      // whole task from the first step; 0 = no limit
+};
+
+struct ChildTaskParams {
+  DockingMode mode = DockingMode::kCoordinated;
+  // Table 1: 640 x 480, 61 deg diagonal field of view, tilt 15 deg, h = 23 cm.
+  geometry::CameraIntrinsics camera =
+      geometry::IntrinsicsFromDiagonalFov(640, 480, 61.0 * kRadPerDeg);
+  geometry::CameraMount mount{15.0 * kRadPerDeg, 0.23};
+  geometry::EntryTolerances tolerances{5.0, 0.02, 203.0};  // eq. 7: du, dk, seu (W: camera)
+  // Remark 2's flist and eq. 7's de, seu. The default is recorded from the model (eqs. 1-6)
+  // with Table 1 and an 8.13 cm H_GS (which gives seu = 203 px at de = 22 cm); rebuild it
+  // (ModelCalibration, or recorded on the robot) when the camera, mount or benchmark changes.
+  Calibration calibration =
+      ModelCalibration(camera, mount, 0.0813, /*matching_distance_m=*/0.5, /*de=*/0.22);
+  ChildGains gains;
+
+  int c1_frames = 2;           // C1: found in this many successive frames
+  int c2_frames = 2;           // C2 (Remark 2) held this many successive frames
+  int c3_frames = 2;           // C3 (eq. 7) held this many successive frames
+  int lost_frames_for_c4 = 5;  // C4: not found in this many successive frames
+  double c4_move_on_m = 0.15;  // after C4, move on this far (odometry) before linking
+  double c4_move_on_speed_mps = 0.08;  // at least this fast, straight ahead
+  double c4_move_on_max_s = 3.0;       // ... or for at most this long
+  double link_turn_speed_radps = 0.6;  // linking: on the spot toward the last seen side
+
+  // Retries: close (su >= close_su_ratio * seu) and eq. 7 not met for matching_stuck_s ->
+  // back off. Independent mode also backs off when close with |kh| >= independent_backoff_kh
+  // for independent_backoff_confirm_s (too misaligned to fix without room).
+  double close_su_ratio = 1.0;
+  double matching_stuck_s = 10.0;
+  double independent_backoff_kh = 0.06;
+  double independent_backoff_confirm_s = 1.0;
+  double backoff_distance_m = 0.30;
+  double backoff_speed_mps = 0.10;
+  int max_retries = 3;
+
+  double directed_speed_mps = 0.10;   // straight onto the platform
+  double directed_distance_m = 0.30;  // odometry, then stop and wait for the platform
+  double undock_speed_mps = 0.10;     // reverse off the lowered platform
+  double undock_distance_m = 0.40;
+
+  // Collision: commanded |v| >= stall_min_speed_mps for stall_window_s while the odometry
+  // moved less than stall_min_ratio of it. stall_window_s = 0 disables the check.
+  double stall_window_s = 2.0;
+  double stall_min_ratio = 0.2;
+  double stall_min_speed_mps = 0.02;
+
+  ChildTimeouts timeouts;
+
+  // One line per bad field ("gains.k_bearing_per_s: must be in ..."); empty when usable.
+  std::vector<std::string> Validate() const;
+};
+
+struct ChildTaskState {
+  ChildState state = ChildState::kLinking;
+  double time_in_state_s = 0.0;
+  double distance_in_state_m = 0.0;  // signed odometry since entering the state
+  double total_time_s = 0.0;
+  int found_streak = 0;              // successive frames with usable features
+  int lost_frames = 0;               // successive frames without
+  bool ever_found = false;
+  double last_bearing_rad = 0.0;     // bearing of Ih when last seen (> 0: left)
+  int c2_streak = 0;
+  int c3_streak = 0;
+  bool moving_on = false;            // C4 has fired; moving on before linking
+  double distance_since_lost_m = 0.0;  // |odometry| since C4 fired
+  double time_since_lost_s = 0.0;
+  double close_unaligned_s = 0.0;    // matching: close but eq. 7 not met, continuously
+  double misaligned_s = 0.0;         // independent matching: close with |kh| too large
+  bool directed_arrived = false;     // directed: drove directed_distance_m (or stalled on it)
+  double stall_time_s = 0.0;         // collision check window
+  double stall_expected_m = 0.0;
+  double stall_moved_m = 0.0;
+  int retries = 0;
+  int c4_events = 0;
+  FailureCause failure = FailureCause::kNone;
+  ChildCommand last_command;         // what was commanded in the previous step
+};
+
+struct Transition {
+  ChildState from = ChildState::kLinking;
+  ChildState to = ChildState::kLinking;
+  const char* cause = "";  // static string, e.g. "C1: benchmark captured"
+};
+
+struct ChildStep {
+  ChildTaskState next;
+  ChildCommand command;
+  bool transitioned = false;
+  Transition transition;
+};
+
+// Conditions of Fig. 5, as named functions.
+// C1: the benchmark captured, found in c1_frames successive frames.
+bool C1BenchmarkCaptured(const ChildTaskParams& p, int found_streak);
+// C2 (Remark 2): within the criterion distance by flist.
+bool C2WithinCriterionDistance(const ChildTaskParams& p, const Features& f);
+// C3 (Remark 3, eq. 7): kh in (-dk, dk), uh in (W/2 - du, W/2 + du), su >= seu.
+bool C3EntryConditionHolds(const ChildTaskParams& p, const Features& f);
+// C4: features lost for lost_frames_for_c4 successive frames.
+bool C4FeaturesLost(const ChildTaskParams& p, int lost_frames);
+
+// One step of the task machine.
+ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in);
+
+}  // namespace mdock::control

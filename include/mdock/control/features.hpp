@@ -1,0 +1,33 @@
+// The image features the child steers by and sends to the mother (section 2).
+#pragma once
+
+#include "mdock/vision/detection.hpp"
+
+namespace mdock::control {
+
+// One frame's measurement of the benchmark: Ih = (uh, vh), the imaged slope kh of H_GS
+// and its horizontal pixel length su. Meaningless unless found.
+struct Features {
+  bool found = false;
+  double uh_px = 0.0;
+  double vh_px = 0.0;
+  double kh = 0.0;
+  double su_px = 0.0;
+};
+
+// The detector's result as features (found only when the detection is).
+inline Features FeaturesFromDetection(const vision::Detection& d) {
+  Features f;
+  f.found = d.found();
+  if (!f.found) return f;
+  f.uh_px = d.uh_px;
+  f.vh_px = d.vh_px;
+  f.kh = d.kh;
+  f.su_px = d.su_px;
+  return f;
+}
+
+// Found, with every value finite and su positive: what the controllers may act on.
+bool FeaturesUsable(const Features& f);
+
+}  // namespace mdock::control

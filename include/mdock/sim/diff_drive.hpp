@@ -1,0 +1,44 @@
+// A differential-drive (unicycle) base with speed and acceleration limits and wheel errors.
+#pragma once
+
+#include "mdock/sim/world.hpp"
+
+namespace mdock::sim {
+
+struct DriveLimits {
+  double max_speed_mps = 0.3;
+  double max_accel_mps2 = 0.6;
+  double max_angular_speed_radps = 1.5;
+  double max_angular_accel_radps2 = 4.0;
+  double wheel_base_m = 0.15;
+};
+
+struct DriveState {
+  Pose2 X_WB;                // the base's pose in the world
+  double v_mps = 0.0;        // the motor controllers' speed set-point (accel-limited)
+  double omega_radps = 0.0;  // ... and turn rate, counter-clockwise
+  // What the wheels actually did over the last step (what the encoders measure).
+  double v_actual_mps = 0.0;
+  double omega_actual_radps = 0.0;
+};
+
+// Relative errors of the two wheels' speeds for one step (actual = commanded * (1 + e)).
+struct WheelErrors {
+  double left = 0.0;
+  double right = 0.0;
+};
+
+// The commanded (v, omega), clamped to the limits and moved toward from the current
+// velocities by at most the acceleration limits over dt. Pure.
+void LimitCommand(const DriveLimits& limits, double v_now, double omega_now, double dt_s,
+                  double& v_cmd, double& omega_cmd);
+
+// One step of dt: the velocities follow the command within the limits, each wheel then
+// runs off by its error, and the pose integrates the resulting arc exactly.
+DriveState StepDrive(const DriveLimits& limits, const DriveState& state, double v_cmd_mps,
+                     double omega_cmd_radps, const WheelErrors& errors, double dt_s);
+
+// The pose after driving at constant (v, omega) for dt (the exact arc).
+Pose2 IntegrateArc(const Pose2& X_WB, double v_mps, double omega_radps, double dt_s);
+
+}  // namespace mdock::sim

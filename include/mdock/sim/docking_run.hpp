@@ -1,0 +1,139 @@
+// One docking in the simulated world, closed through the real vision code: every control
+// step renders the child's camera image from the true poses, the detector extracts the
+// features, the child's task machine steers by them and sends them over the lossy link,
+// and the mother's task machine turns her by what she receives. Nothing in control sees
+// the true poses; this runner owns them, and time.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "mdock/control/calibration.hpp"
+#include "mdock/control/child_task.hpp"
+#include "mdock/control/mother_task.hpp"
+#include "mdock/sim/lossy_link.hpp"
+#include "mdock/sim/world_config.hpp"
+
+namespace mdock::sim {
+
+// Experiment II: at at_time_s the child is lifted and put down at child_pose_W (velocity
+// zero), as if moved by hand.
+struct Interference {
+  double at_time_s = 0.0;
+  Pose2 child_pose_W;
+};
+
+struct RunOptions {
+  control::DockingMode mode = control::DockingMode::kCoordinated;
+  Pose2 child_start_M;             // the child's start in the mother's frame
+  std::uint64_t seed = 1;
+  std::string profile = "realistic";
+  double max_time_s = 0.0;         // 0: the configuration's simulation.max_time_s
+  bool undock = false;             // after docking, lower the platform and reverse out
+  std::vector<Interference> interferences;
+};
+
+// One row per control step.
+struct TrajectoryRow {
+  double t_s;
+  Pose2 X_WK;  // child
+  double mother_yaw_rad;
+  double child_v_mps, child_omega_radps, mother_omega_radps;
+  bool platform_raised;
+};
+
+struct FeatureRow {
+  double t_s;
+  std::uint32_t frame;
+  bool found;
+  double uh_px, vh_px, kh, su_px;
+  int ng;
+  double fit_rms_px;
+  // The truth ({R} of the nominal camera) and what the paper's model predicts from it.
+  double true_alpha_rad, true_xe_m, true_ye_m;
+  bool model_in_view;
+  double model_uh_px, model_vh_px, model_kh, model_su_px;
+};
+
+struct StateRow {
+  double t_s;
+  control::ChildState child;
+  control::MotherState mother;
+};
+
+struct EventRow {
+  double t_s;
+  std::string robot;  // "child", "mother" or "world"
+  std::string from, to, cause;
+};
+
+struct RunRecord {
+  std::vector<TrajectoryRow> trajectory;
+  std::vector<FeatureRow> features;
+  std::vector<StateRow> states;
+  std::vector<EventRow> events;
+};
+
+struct RunSummary {
+  bool success = false;
+  std::string failure = "none";    // control::FailureCause names, or "collision"
+  std::string failure_detail;      // e.g. the part hit, or the phase that timed out
+  double time_s = 0.0;             // until docked (or undocked), or the failure
+  double child_path_m = 0.0;
+  double mother_rotation_rad = 0.0;  // total |turn|
+  // At the moment the child entered the directed state (eq. 8's dxe and dalpha): the true
+  // x of E in {R} and alpha - pi/2; NaN if it never did.
+  bool entered_directed = false;
+  double final_dxe_cm = 0.0;
+  double final_dalpha_deg = 0.0;
+  double entry_time_s = 0.0;
+  // The same moment, measured physically: the child centre's offset from the entry axis
+  // and its heading's angle to the entry direction.
+  double entry_axis_offset_cm = 0.0;
+  double entry_heading_error_deg = 0.0;
+  int c4_events = 0;
+  int retries = 0;
+  int frames = 0;
+  int frames_found = 0;
+  LinkStats link;
+  double wall_time_s = 0.0;        // for the realtime factor; not part of the result
+  // The trial's draws from the profile, reported for reproduction.
+  double gain = 1.0, cast_r = 1.0, cast_g = 1.0, cast_b = 1.0, blur_sigma_px = 0.0;
+};
+
+// What an observer (the video writer) sees at each control step.
+struct FrameView {
+  double t_s;
+  std::uint32_t frame;
+  const cv::Mat& camera_bgr;
+  Pose2 X_WK;
+  Pose2 X_WM;
+  control::ChildState child;
+  control::MotherState mother;
+  bool found;
+};
+using FrameObserver = std::function<void(const FrameView&)>;
+
+// The child's and the mother's task parameters for this world, calibration and mode.
+struct TaskParams {
+  control::ChildTaskParams child;
+  control::MotherTaskParams mother;
+};
+TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration& calibration,
+                          control::DockingMode mode);
+
+// Problems with a start pose (inside or touching the mother, outside the room), one
+// message each; empty when the start is possible.
+std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& child_start_M);
+
+// Runs one docking. record and observer may be null. Deterministic: the same inputs give
+// the same summary (except wall_time_s) and records, bit for bit.
+RunSummary RunDocking(const WorldConfig& config, const control::Calibration& calibration,
+                      const RunOptions& options, RunRecord* record = nullptr,
+                      const FrameObserver& observer = nullptr);
+
+}  // namespace mdock::sim

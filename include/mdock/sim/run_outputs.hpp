@@ -1,0 +1,22 @@
+// A run's records and summary as files: trajectory.csv, features.csv, states.csv,
+// events.csv and summary.json (the formats tools/plot_run.py reads).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "mdock/sim/docking_run.hpp"
+
+namespace mdock::sim {
+
+// The summary object of `mdock simulate --json` and summary.json.
+nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
+                           const RunSummary& summary);
+
+// Writes the four CSV files and summary.json into dir (created if missing). Throws
+// std::runtime_error naming the file that cannot be written.
+void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const RunOptions& options,
+                     const RunSummary& summary, const RunRecord& record);
+
+}  // namespace mdock::sim

@@ -1,0 +1,103 @@
+#include "mdock/control/child_control_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mdock::control {
+
+bool FeaturesUsable(const Features& f) {
+  return f.found && std::isfinite(f.uh_px) && std::isfinite(f.vh_px) && std::isfinite(f.kh) &&
+         std::isfinite(f.su_px) && f.su_px > 0.0;
+}
+
+double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px) {
+  const double omega = g.k_bearing_per_s * geometry::BearingOfIhRad(camera, uh_px);
+  return std::clamp(omega, -g.max_omega_radps, g.max_omega_radps);
+}
+
+double BearingSpeedScale(const ChildGains& g, double bearing_rad) {
+  return std::clamp(1.0 - std::fabs(bearing_rad) / g.bearing_slowdown_rad, 0.0, 1.0);
+}
+
+double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double de_m,
+                    double v_min_mps, double v_max_mps) {
+  return std::clamp(k_advance_per_s * (seu_px / su_px - 1.0) * de_m, v_min_mps, v_max_mps);
+}
+
+ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             double seu_px, double de_m, const Features& f) {
+  ChildCommand c;
+  c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
+  c.v_mps = AdvanceSpeed(g.k_advance_per_s, seu_px, f.su_px, de_m, g.approach_min_speed_mps,
+                         g.approach_max_speed_mps) *
+            BearingSpeedScale(g, geometry::BearingOfIhRad(camera, f.uh_px));
+  return c;
+}
+
+ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             const geometry::EntryTolerances& tol, double de_m, const Features& f) {
+  ChildCommand c;
+  c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
+  const double centre_u = 0.5 * (camera.width_px - 1);
+  const bool centred = std::fabs(f.uh_px - centre_u) < g.matching_centre_first_px;
+  const bool reached = f.su_px >= tol.seu_px;
+  const bool wait_for_mother =
+      std::fabs(f.kh) >= tol.dk && f.su_px >= g.matching_wait_su_ratio * tol.seu_px;
+  if (centred && !reached && !wait_for_mother) {
+    c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m,
+                           g.matching_min_speed_mps, g.matching_max_speed_mps);
+  }
+  return c;
+}
+
+double FovLimitRad(const ChildGains& g, const geometry::CameraIntrinsics& camera, double su_px) {
+  const double half_width_px = 0.5 * (camera.width_px - 1);
+  return std::atan(std::max(0.0, half_width_px - 0.5 * su_px - g.fov_margin_px) / camera.kx_px);
+}
+
+AxisAim ComputeAxisAim(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                       const geometry::PoseEstimate& pose, const Features& f) {
+  AxisAim a;
+  a.ih_bearing_rad = geometry::BearingOfIhRad(camera, f.uh_px);
+  a.fov_limit_rad = FovLimitRad(g, camera, f.su_px);
+  a.valid = pose.valid;
+  if (!a.valid) {
+    a.aim_azimuth_rad = a.heading_change_rad = a.ih_bearing_rad;
+    return a;
+  }
+  const double ca = std::cos(pose.alpha_rad);
+  const double sa = std::sin(pose.alpha_rad);
+  // The axis is E + s V_E; the child (the origin) projects onto it at s = -E . V_E.
+  a.along_m = -(pose.xe_m * ca + pose.ye_m * sa);
+  a.offset_right_m = pose.ye_m * ca - pose.xe_m * sa;
+  const double lookahead_m = std::max(g.lookahead_fraction * std::fabs(a.along_m), g.lookahead_min_m);
+  const double s_aim = std::min(a.along_m + lookahead_m, 0.0);
+  a.aim_x_m = pose.xe_m + s_aim * ca;
+  a.aim_y_m = pose.ye_m + s_aim * sa;
+  a.aim_azimuth_rad = std::atan2(-a.aim_x_m, a.aim_y_m);
+  a.heading_change_rad = std::clamp(a.aim_azimuth_rad, a.ih_bearing_rad - a.fov_limit_rad,
+                                    a.ih_bearing_rad + a.fov_limit_rad);
+  return a;
+}
+
+ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                                const geometry::CameraMount& mount,
+                                const geometry::EntryTolerances& tol, double de_m,
+                                const Features& f, bool matching) {
+  ChildCommand c;
+  if (matching && f.su_px >= tol.seu_px) {  // at the entrance: only centre Ih (eq. 7)
+    c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
+    return c;
+  }
+  const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
+  const AxisAim aim = ComputeAxisAim(g, camera, pose, f);
+  c.omega_radps = std::clamp(g.k_bearing_per_s * aim.heading_change_rad, -g.max_omega_radps,
+                             g.max_omega_radps);
+  const double v_min = matching ? g.matching_min_speed_mps : g.approach_min_speed_mps;
+  const double v_max = matching ? g.matching_max_speed_mps : g.approach_max_speed_mps;
+  c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, v_min, v_max) *
+            BearingSpeedScale(g, aim.heading_change_rad);
+  return c;
+}
+
+}  // namespace mdock::control

@@ -1,0 +1,412 @@
+#include "mdock/control/child_task.hpp"
+
+#include <cmath>
+
+#include "mdock/util/range_check.hpp"
+
+namespace mdock::control {
+
+const char* ToString(ChildState s) {
+  switch (s) {
+    case ChildState::kLinking: return "linking";
+    case ChildState::kApproaching: return "approaching";
+    case ChildState::kMatching: return "matching";
+    case ChildState::kDirected: return "directed";
+    case ChildState::kBackingOff: return "backing_off";
+    case ChildState::kDocked: return "docked";
+    case ChildState::kUndocking: return "undocking";
+    case ChildState::kUndocked: return "undocked";
+    case ChildState::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+int PaperCState(ChildState s) {
+  switch (s) {
+    case ChildState::kLinking: return 1;
+    case ChildState::kApproaching: return 2;
+    case ChildState::kMatching: return 3;
+    case ChildState::kDirected: return 4;
+    default: return 0;
+  }
+}
+
+bool IsTerminal(ChildState s) {
+  return s == ChildState::kDocked || s == ChildState::kUndocked || s == ChildState::kFailed;
+}
+
+const char* ToString(FailureCause c) {
+  switch (c) {
+    case FailureCause::kNone: return "none";
+    case FailureCause::kNotFound: return "not_found";
+    case FailureCause::kLost: return "lost";
+    case FailureCause::kTimeout: return "timeout";
+    case FailureCause::kCollision: return "collision";
+    case FailureCause::kMisaligned: return "misaligned";
+    case FailureCause::kChildFailed: return "child_failed";
+  }
+  return "unknown";
+}
+
+const char* ToString(DockingMode m) {
+  return m == DockingMode::kCoordinated ? "coordinated" : "independent";
+}
+
+std::vector<std::string> ChildTaskParams::Validate() const {
+  std::vector<std::string> e;
+  using util::Bound;
+  using util::CheckRange;
+  if (mode != DockingMode::kCoordinated && mode != DockingMode::kIndependent) {
+    e.push_back("mode: must be coordinated or independent, got " +
+                std::to_string(static_cast<int>(mode)));
+  }
+  CheckRange(e, "camera.width_px", camera.width_px, 1, 1 << 16);
+  CheckRange(e, "camera.height_px", camera.height_px, 1, 1 << 16);
+  CheckRange(e, "camera.kx_px", camera.kx_px, 0.0, 1e6, Bound::kOpen);
+  CheckRange(e, "camera.ky_px", camera.ky_px, 0.0, 1e6, Bound::kOpen);
+  CheckRange(e, "camera.u0_px", camera.u0_px, -0.5, camera.width_px - 0.5);
+  CheckRange(e, "camera.v0_px", camera.v0_px, -0.5, camera.height_px - 0.5);
+  CheckRange(e, "mount.tilt_rad", mount.tilt_rad, 0.0, 0.5 * 3.14159265358979323846, Bound::kOpen,
+             Bound::kOpen);
+  CheckRange(e, "mount.benchmark_height_m", mount.benchmark_height_m, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "tolerances.du_px", tolerances.du_px, 0.0, 1e4, Bound::kOpen);
+  CheckRange(e, "tolerances.dk", tolerances.dk, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "tolerances.seu_px", tolerances.seu_px, 0.0, 1e6, Bound::kOpen);
+  for (const std::string& problem : calibration.Validate()) e.push_back("calibration." + problem);
+  if (std::isfinite(tolerances.seu_px) && std::isfinite(calibration.seu_px) &&
+      std::fabs(tolerances.seu_px - calibration.seu_px) > 1.0) {
+    e.push_back("tolerances.seu_px: must match calibration.seu_px (" +
+                std::to_string(calibration.seu_px) + ") within 1 px, got " +
+                std::to_string(tolerances.seu_px));
+  }
+
+  CheckRange(e, "gains.k_bearing_per_s", gains.k_bearing_per_s, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "gains.max_omega_radps", gains.max_omega_radps, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "gains.bearing_slowdown_rad", gains.bearing_slowdown_rad, 0.0, 3.2, Bound::kOpen);
+  CheckRange(e, "gains.k_advance_per_s", gains.k_advance_per_s, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "gains.approach_min_speed_mps", gains.approach_min_speed_mps, 0.0,
+             gains.approach_max_speed_mps);
+  CheckRange(e, "gains.approach_max_speed_mps", gains.approach_max_speed_mps, 0.0, 10.0,
+             Bound::kOpen);
+  CheckRange(e, "gains.matching_min_speed_mps", gains.matching_min_speed_mps, 0.0,
+             gains.matching_max_speed_mps);
+  CheckRange(e, "gains.matching_max_speed_mps", gains.matching_max_speed_mps, 0.0, 10.0,
+             Bound::kOpen);
+  CheckRange(e, "gains.matching_centre_first_px", gains.matching_centre_first_px, 0.0, 1e4,
+             Bound::kOpen);
+  CheckRange(e, "gains.matching_wait_su_ratio", gains.matching_wait_su_ratio, 0.0, 1.0,
+             Bound::kOpen);
+  CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);
+  CheckRange(e, "gains.lookahead_min_m", gains.lookahead_min_m, 0.0, 100.0);
+  CheckRange(e, "gains.fov_margin_px", gains.fov_margin_px, 0.0, 1e4);
+
+  CheckRange(e, "c1_frames", c1_frames, 1, 1000);
+  CheckRange(e, "c2_frames", c2_frames, 1, 1000);
+  CheckRange(e, "c3_frames", c3_frames, 1, 1000);
+  CheckRange(e, "lost_frames_for_c4", lost_frames_for_c4, 1, 1000);
+  CheckRange(e, "c4_move_on_m", c4_move_on_m, 0.0, 10.0);
+  CheckRange(e, "c4_move_on_speed_mps", c4_move_on_speed_mps, 0.0, 10.0);
+  CheckRange(e, "c4_move_on_max_s", c4_move_on_max_s, 0.0, 600.0);
+  CheckRange(e, "link_turn_speed_radps", link_turn_speed_radps, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "close_su_ratio", close_su_ratio, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "matching_stuck_s", matching_stuck_s, 0.0, 3600.0, Bound::kOpen);
+  CheckRange(e, "independent_backoff_kh", independent_backoff_kh, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "independent_backoff_confirm_s", independent_backoff_confirm_s, 0.0, 3600.0);
+  CheckRange(e, "backoff_distance_m", backoff_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "backoff_speed_mps", backoff_speed_mps, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "max_retries", max_retries, 0, 1000);
+  CheckRange(e, "directed_speed_mps", directed_speed_mps, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "undock_speed_mps", undock_speed_mps, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "undock_distance_m", undock_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "stall_window_s", stall_window_s, 0.0, 600.0);
+  CheckRange(e, "stall_min_ratio", stall_min_ratio, 0.0, 1.0);
+  CheckRange(e, "stall_min_speed_mps", stall_min_speed_mps, 0.0, 10.0, Bound::kOpen);
+
+  CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.approaching_s", timeouts.approaching_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.matching_s", timeouts.matching_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.directed_s", timeouts.directed_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.backing_off_s", timeouts.backing_off_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.undocking_s", timeouts.undocking_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.total_s", timeouts.total_s, 0.0, 1e6);
+  return e;
+}
+
+bool C1BenchmarkCaptured(const ChildTaskParams& p, int found_streak) {
+  return found_streak >= p.c1_frames;
+}
+
+bool C2WithinCriterionDistance(const ChildTaskParams& p, const Features& f) {
+  return FeaturesUsable(f) && WithinCriterionDistance(p.calibration, f.kh, f.su_px);
+}
+
+bool C3EntryConditionHolds(const ChildTaskParams& p, const Features& f) {
+  return FeaturesUsable(f) &&
+         geometry::EntryConditionHolds(f.uh_px, f.kh, f.su_px, p.camera.width_px, p.tolerances);
+}
+
+bool C4FeaturesLost(const ChildTaskParams& p, int lost_frames) {
+  return lost_frames >= p.lost_frames_for_c4;
+}
+
+namespace {
+
+void Enter(ChildStep& step, ChildState to, const char* cause) {
+  ChildTaskState& n = step.next;
+  step.transitioned = true;
+  step.transition = Transition{n.state, to, cause};
+  n.state = to;
+  n.time_in_state_s = 0.0;
+  n.distance_in_state_m = 0.0;
+  n.c2_streak = 0;
+  n.c3_streak = 0;
+  n.moving_on = false;
+  n.distance_since_lost_m = 0.0;
+  n.time_since_lost_s = 0.0;
+  n.close_unaligned_s = 0.0;
+  n.misaligned_s = 0.0;
+  n.directed_arrived = false;
+  n.stall_time_s = 0.0;
+  n.stall_expected_m = 0.0;
+  n.stall_moved_m = 0.0;
+}
+
+void Fail(ChildStep& step, FailureCause cause, const char* text) {
+  Enter(step, ChildState::kFailed, text);
+  step.next.failure = cause;
+}
+
+bool Drives(ChildState s) {
+  return s == ChildState::kApproaching || s == ChildState::kMatching ||
+         s == ChildState::kDirected || s == ChildState::kBackingOff ||
+         s == ChildState::kUndocking;
+}
+
+// The collision check: one window of commanded motion against the odometry. True when a
+// full window moved less than stall_min_ratio of what was commanded.
+bool UpdateStall(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in,
+                 ChildTaskState& n) {
+  const double v_last = std::fabs(s.last_command.v_mps);
+  if (p.stall_window_s <= 0.0 || !Drives(s.state) || v_last < p.stall_min_speed_mps) {
+    n.stall_time_s = n.stall_expected_m = n.stall_moved_m = 0.0;
+    return false;
+  }
+  n.stall_time_s += in.dt_s;
+  n.stall_expected_m += v_last * in.dt_s;
+  n.stall_moved_m += std::fabs(in.odometry_distance_m);
+  if (n.stall_time_s < p.stall_window_s) return false;
+  const bool stalled = n.stall_moved_m < p.stall_min_ratio * n.stall_expected_m;
+  n.stall_time_s = n.stall_expected_m = n.stall_moved_m = 0.0;
+  return stalled;
+}
+
+void BackOffOrFail(const ChildTaskParams& p, ChildStep& step, const char* cause) {
+  if (step.next.retries >= p.max_retries) {
+    Fail(step, FailureCause::kMisaligned, "misaligned: eq. 7 not met after max_retries");
+    return;
+  }
+  ++step.next.retries;
+  Enter(step, ChildState::kBackingOff, cause);
+}
+
+// Approaching and matching without features: hold the last command until C4, then move on
+// straight ahead for c4_move_on_m (experiment II) before linking. True if it went to linking.
+bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  ChildTaskState& n = step.next;
+  n.c2_streak = n.c3_streak = 0;
+  if (n.moving_on) {
+    n.distance_since_lost_m += std::fabs(in.odometry_distance_m);
+    n.time_since_lost_s += in.dt_s;
+  } else if (C4FeaturesLost(p, n.lost_frames)) {
+    n.moving_on = true;
+    n.distance_since_lost_m = 0.0;
+    n.time_since_lost_s = 0.0;
+    ++n.c4_events;
+  }
+  if (n.moving_on && (n.distance_since_lost_m >= p.c4_move_on_m ||
+                      n.time_since_lost_s >= p.c4_move_on_max_s)) {
+    Enter(step, ChildState::kLinking, "C4: features lost, moved on");
+    return true;
+  }
+  return false;
+}
+
+void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usable,
+                     ChildStep& step) {
+  ChildTaskState& n = step.next;
+  if (n.time_in_state_s >= p.timeouts.approaching_s) {
+    Fail(step, FailureCause::kTimeout, "timeout: approaching");
+    return;
+  }
+  if (!usable) {
+    HandleLost(p, in, step);
+    return;
+  }
+  n.moving_on = false;
+  n.c2_streak = C2WithinCriterionDistance(p, in.features) ? n.c2_streak + 1 : 0;
+  if (n.c2_streak >= p.c2_frames) Enter(step, ChildState::kMatching, "C2: within the criterion distance (Remark 2)");
+}
+
+void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, ChildStep& step) {
+  ChildTaskState& n = step.next;
+  if (n.time_in_state_s >= p.timeouts.matching_s) {
+    Fail(step, FailureCause::kTimeout, "timeout: matching");
+    return;
+  }
+  if (!usable) {
+    HandleLost(p, in, step);
+    return;
+  }
+  n.moving_on = false;
+  const Features& f = in.features;
+  const bool c3 = C3EntryConditionHolds(p, f);
+  n.c3_streak = c3 ? n.c3_streak + 1 : 0;
+  if (n.c3_streak >= p.c3_frames) {
+    Enter(step, ChildState::kDirected, "C3: entry condition (eq. 7) holds");
+    return;
+  }
+  const bool close = f.su_px >= p.close_su_ratio * p.tolerances.seu_px;
+  n.close_unaligned_s = close && !c3 ? n.close_unaligned_s + in.dt_s : 0.0;
+  const bool misaligned = p.mode == DockingMode::kIndependent && close &&
+                          std::fabs(f.kh) >= p.independent_backoff_kh;
+  n.misaligned_s = misaligned ? n.misaligned_s + in.dt_s : 0.0;
+  if (n.close_unaligned_s >= p.matching_stuck_s) {
+    BackOffOrFail(p, step, "retry: at the entrance but eq. 7 not met");
+  } else if (misaligned && n.misaligned_s >= p.independent_backoff_confirm_s) {
+    BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
+  }
+}
+
+ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
+                        const ChildTaskState& n, const Features& f, bool usable) {
+  ChildCommand c;
+  switch (n.state) {
+    case ChildState::kLinking:
+      c.omega_radps = n.last_bearing_rad >= 0.0 ? p.link_turn_speed_radps : -p.link_turn_speed_radps;
+      return c;
+    case ChildState::kApproaching:
+    case ChildState::kMatching: {
+      const bool matching = n.state == ChildState::kMatching;
+      if (usable) {
+        if (p.mode == DockingMode::kIndependent) {
+          return IndependentCommand(p.gains, p.camera, p.mount, p.tolerances,
+                                    p.calibration.criterion_distance_m, f, matching);
+        }
+        return matching ? MatchingCommand(p.gains, p.camera, p.tolerances,
+                                          p.calibration.criterion_distance_m, f)
+                        : ApproachCommand(p.gains, p.camera, p.tolerances.seu_px,
+                                          p.calibration.criterion_distance_m, f);
+      }
+      if (n.moving_on) {
+        c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
+                            std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
+        return c;
+      }
+      return prev.last_command;  // a few frames lost: carry on as before (until C4)
+    }
+    case ChildState::kDirected:
+      if (!n.directed_arrived) c.v_mps = p.directed_speed_mps;
+      return c;
+    case ChildState::kBackingOff:
+      c.v_mps = -p.backoff_speed_mps;
+      return c;
+    case ChildState::kUndocking:
+      c.v_mps = -p.undock_speed_mps;
+      return c;
+    case ChildState::kDocked:
+    case ChildState::kUndocked:
+    case ChildState::kFailed:
+      return c;
+  }
+  return c;
+}
+
+}  // namespace
+
+ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in) {
+  ChildStep step;
+  step.next = s;
+  ChildTaskState& n = step.next;
+  n.total_time_s += in.dt_s;
+  n.time_in_state_s += in.dt_s;
+  n.distance_in_state_m += in.odometry_distance_m;
+
+  const bool usable = FeaturesUsable(in.features);
+  if (usable) {
+    ++n.found_streak;
+    n.lost_frames = 0;
+    n.ever_found = true;
+    n.last_bearing_rad = geometry::BearingOfIhRad(p.camera, in.features.uh_px);
+  } else {
+    n.found_streak = 0;
+    ++n.lost_frames;
+  }
+  const bool stalled = UpdateStall(p, s, in, n);
+
+  if (!IsTerminal(s.state) && p.timeouts.total_s > 0.0 && n.total_time_s >= p.timeouts.total_s) {
+    Fail(step, FailureCause::kTimeout, "timeout: total");
+  } else if (stalled && s.state != ChildState::kDirected) {
+    Fail(step, FailureCause::kCollision, "collision: no progress while driving");
+  } else {
+    switch (s.state) {
+      case ChildState::kLinking:
+        if (C1BenchmarkCaptured(p, n.found_streak)) {
+          Enter(step, ChildState::kApproaching, "C1: benchmark captured");
+        } else if (n.time_in_state_s >= p.timeouts.linking_s) {
+          Fail(step, n.ever_found ? FailureCause::kLost : FailureCause::kNotFound,
+               n.ever_found ? "timeout: linking, benchmark lost" : "timeout: linking, benchmark not found");
+        }
+        break;
+      case ChildState::kApproaching:
+        StepApproaching(p, in, usable, step);
+        break;
+      case ChildState::kMatching:
+        StepMatching(p, in, usable, step);
+        break;
+      case ChildState::kDirected:
+        if (n.distance_in_state_m >= p.directed_distance_m) n.directed_arrived = true;
+        if (stalled) {
+          if (in.on_platform) {
+            n.directed_arrived = true;  // stopped against the station's back, on the platform
+          } else {
+            Fail(step, FailureCause::kCollision, "collision: blocked before reaching the platform");
+            break;
+          }
+        }
+        if (n.directed_arrived && in.on_platform && in.platform_raised) {
+          Enter(step, ChildState::kDocked, "docked: on the platform, platform raised");
+        } else if (n.time_in_state_s >= p.timeouts.directed_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: directed");
+        }
+        break;
+      case ChildState::kBackingOff:
+        if (-n.distance_in_state_m >= p.backoff_distance_m) {
+          Enter(step, ChildState::kApproaching, "backed off: retrying");
+        } else if (n.time_in_state_s >= p.timeouts.backing_off_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: backing off");
+        }
+        break;
+      case ChildState::kDocked:
+        if (in.undock_request && in.platform_lowered) {
+          Enter(step, ChildState::kUndocking, "undock requested, platform lowered");
+        }
+        break;
+      case ChildState::kUndocking:
+        if (-n.distance_in_state_m >= p.undock_distance_m) {
+          Enter(step, ChildState::kUndocked, "undocked: reversed off the platform");
+        } else if (n.time_in_state_s >= p.timeouts.undocking_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: undocking");
+        }
+        break;
+      case ChildState::kUndocked:
+      case ChildState::kFailed:
+        break;
+    }
+  }
+  step.command = CommandFor(p, s, n, in.features, usable);
+  n.last_command = step.command;
+  return step;
+}
+
+}  // namespace mdock::control

@@ -1,0 +1,203 @@
+#include "mdock/control/mother_task.hpp"
+
+#include "mdock/util/range_check.hpp"
+
+namespace mdock::control {
+
+const char* ToString(MotherState s) {
+  switch (s) {
+    case MotherState::kLinking: return "linking";
+    case MotherState::kAligning: return "aligning";
+    case MotherState::kDirecting: return "directing";
+    case MotherState::kLifting: return "lifting";
+    case MotherState::kHolding: return "holding";
+    case MotherState::kLowering: return "lowering";
+    case MotherState::kIdle: return "idle";
+    case MotherState::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+int PaperMState(MotherState s) {
+  switch (s) {
+    case MotherState::kLinking: return 1;
+    case MotherState::kAligning: return 2;
+    case MotherState::kDirecting: return 3;
+    default: return 0;
+  }
+}
+
+const char* ToString(PlatformCommand c) {
+  switch (c) {
+    case PlatformCommand::kHold: return "hold";
+    case PlatformCommand::kRaise: return "raise";
+    case PlatformCommand::kLower: return "lower";
+  }
+  return "unknown";
+}
+
+std::vector<std::string> MotherTaskParams::Validate() const {
+  std::vector<std::string> e;
+  using util::Bound;
+  using util::CheckRange;
+  if (mode != DockingMode::kCoordinated && mode != DockingMode::kIndependent) {
+    e.push_back("mode: must be coordinated or independent, got " +
+                std::to_string(static_cast<int>(mode)));
+  }
+  CheckRange(e, "gains.k_align_radps", gains.k_align_radps, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "gains.max_omega_radps", gains.max_omega_radps, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "gains.min_omega_radps", gains.min_omega_radps, 0.0, gains.max_omega_radps);
+  CheckRange(e, "gains.dead_band", gains.dead_band, 0.0, 10.0);
+  CheckRange(e, "gains.max_su_scale", gains.max_su_scale, 0.0, 1000.0, Bound::kOpen);
+  CheckRange(e, "seu_px", seu_px, 0.0, 1e6, Bound::kOpen);
+  CheckRange(e, "link_omega_radps", link_omega_radps, 0.0, 100.0);
+  CheckRange(e, "feature_timeout_s", feature_timeout_s, 0.0, 60.0, Bound::kOpen);
+  CheckRange(e, "lift_delay_s", lift_delay_s, 0.0, 60.0);
+  CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.aligning_s", timeouts.aligning_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.directing_s", timeouts.directing_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.lifting_s", timeouts.lifting_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.lowering_s", timeouts.lowering_s, 0.0, 1e5, Bound::kOpen);
+  return e;
+}
+
+bool SeqNewer(std::uint32_t a, std::uint32_t b) {
+  return a != b && static_cast<std::uint32_t>(a - b) < 0x80000000u;
+}
+
+bool ChildCapturedBenchmark(ChildState s) {
+  return s == ChildState::kApproaching || s == ChildState::kMatching ||
+         s == ChildState::kDirected || s == ChildState::kBackingOff || s == ChildState::kDocked;
+}
+
+bool ChildDirected(ChildState s) { return s == ChildState::kDirected || s == ChildState::kDocked; }
+
+namespace {
+
+void Enter(MotherStep& step, MotherState to, const char* cause) {
+  step.transitioned = true;
+  step.transition = MotherTransition{step.next.state, to, cause};
+  step.next.state = to;
+  step.next.time_in_state_s = 0.0;
+  step.next.on_platform_s = 0.0;
+}
+
+void Fail(MotherStep& step, FailureCause cause, const char* text) {
+  Enter(step, MotherState::kFailed, text);
+  step.next.failure = cause;
+}
+
+// The turn a newly accepted message asks for: none while the child is linking or has lost
+// the benchmark (the mother keeps aligning but holds still), or is driving in.
+double AlignOmegaFor(const MotherTaskParams& p, const FeatureMessage& m) {
+  if (p.mode != DockingMode::kCoordinated || !FeaturesUsable(m.features)) return 0.0;
+  const ChildState c = m.child_state;
+  if (c != ChildState::kApproaching && c != ChildState::kMatching && c != ChildState::kBackingOff) {
+    return 0.0;
+  }
+  return AlignOmega(p.gains, m.features.kh, m.features.su_px, p.seu_px);
+}
+
+}  // namespace
+
+MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in) {
+  MotherStep step;
+  step.next = s;
+  MotherTaskState& n = step.next;
+  n.total_time_s += in.dt_s;
+  n.time_in_state_s += in.dt_s;
+  n.message_age_s += in.dt_s;
+
+  // Never act twice on one message, nor on one older than what was already acted on.
+  bool accepted = false;
+  if (in.new_message) {
+    if (!s.have_message || SeqNewer(in.message.seq, s.last_seq)) {
+      accepted = true;
+      n.have_message = true;
+      n.last_seq = in.message.seq;
+      n.last_message = in.message;
+      n.message_age_s = in.message_age_s;
+      n.align_omega_radps = AlignOmegaFor(p, in.message);
+      ++n.accepted;
+    } else {
+      ++n.rejected;
+    }
+  }
+  const ChildState child = n.last_message.child_state;
+  n.on_platform_s = in.child_on_platform ? n.on_platform_s + in.dt_s : 0.0;
+
+  const bool active = s.state == MotherState::kLinking || s.state == MotherState::kAligning ||
+                      s.state == MotherState::kDirecting;
+  if (active && accepted && child == ChildState::kFailed) {
+    Fail(step, FailureCause::kChildFailed, "child failed");
+  } else {
+    switch (s.state) {
+      case MotherState::kLinking:
+      case MotherState::kAligning:
+        if (in.child_on_platform) {
+          Enter(step, MotherState::kDirecting, "platform sensor: child on the platform");
+        } else if (accepted && ChildDirected(child)) {
+          Enter(step, MotherState::kDirecting, "C3: child directed");
+        } else if (s.state == MotherState::kLinking && accepted && ChildCapturedBenchmark(child)) {
+          Enter(step, MotherState::kAligning, "C1: child captured the benchmark");
+        } else if (s.state == MotherState::kLinking && n.time_in_state_s >= p.timeouts.linking_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: linking");
+        } else if (s.state == MotherState::kAligning && n.time_in_state_s >= p.timeouts.aligning_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: aligning");
+        }
+        if (step.transitioned && step.next.state == MotherState::kDirecting) {
+          n.on_platform_s = in.child_on_platform ? in.dt_s : 0.0;
+        }
+        break;
+      case MotherState::kDirecting:
+        if (n.on_platform_s >= p.lift_delay_s && in.child_on_platform) {
+          Enter(step, MotherState::kLifting, "child on the platform: lifting");
+        } else if (n.time_in_state_s >= p.timeouts.directing_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: directing");
+        }
+        break;
+      case MotherState::kLifting:
+        if (in.platform_raised) {
+          Enter(step, MotherState::kHolding, "platform raised");
+        } else if (n.time_in_state_s >= p.timeouts.lifting_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: lifting");
+        }
+        break;
+      case MotherState::kHolding:
+        if (in.undock_request) Enter(step, MotherState::kLowering, "undock requested");
+        break;
+      case MotherState::kLowering:
+        if (in.platform_lowered) {
+          Enter(step, MotherState::kIdle, "platform lowered");
+        } else if (n.time_in_state_s >= p.timeouts.lowering_s) {
+          Fail(step, FailureCause::kTimeout, "timeout: lowering");
+        }
+        break;
+      case MotherState::kIdle:
+      case MotherState::kFailed:
+        break;
+    }
+  }
+
+  MotherCommand& c = step.command;
+  const bool fresh = n.have_message && n.message_age_s <= p.feature_timeout_s;
+  switch (n.state) {
+    case MotherState::kLinking:
+      c.omega_radps = p.mode == DockingMode::kCoordinated ? p.link_omega_radps : 0.0;
+      break;
+    case MotherState::kAligning:
+      c.omega_radps = p.mode == DockingMode::kCoordinated && fresh ? n.align_omega_radps : 0.0;
+      break;
+    case MotherState::kLifting:
+      c.platform = PlatformCommand::kRaise;
+      break;
+    case MotherState::kLowering:
+      c.platform = PlatformCommand::kLower;
+      break;
+    default:
+      break;
+  }
+  return step;
+}
+
+}  // namespace mdock::control

@@ -1,0 +1,29 @@
+# mdock::sim - the simulated world: robots, station, collision, the rendered child camera,
+# noise profiles, the features link, and the closed-loop runner (OpenCV, Boost.Geometry).
+# Not part of the core: nothing in core or control includes it.
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(mdock_sim
+  world.cpp
+  world_config.cpp
+  noise_profile.cpp
+  diff_drive.cpp
+  collision.cpp
+  docking_run.cpp
+  calibration_run.cpp
+  run_outputs.cpp
+  topdown_view.cpp
+  video_recorder.cpp
+  camera_pose.cpp
+  camera_renderer.cpp
+  coverage_raster.cpp
+)
+add_library(mdock::sim ALIAS mdock_sim)
+target_include_directories(mdock_sim PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(mdock_sim PUBLIC mdock::core mdock::config opencv_core opencv_imgproc
+  opencv_videoio nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+target_include_directories(mdock_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
+target_link_libraries(mdock_sim PUBLIC Eigen3::Eigen)
+target_compile_options(mdock_sim PRIVATE ${MDOCK_WARNINGS})

@@ -1,0 +1,94 @@
+#include "mdock/sim/calibration_run.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <opencv2/core.hpp>
+
+#include "mdock/geometry/benchmark_projection.hpp"
+#include "mdock/sim/camera_pose.hpp"
+#include "mdock/sim/camera_renderer.hpp"
+#include "mdock/vision/detector.hpp"
+#include "mdock/vision/image_view.hpp"
+
+namespace mdock::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+
+}  // namespace
+
+Pose2 CalibrationPose(const WorldConfig& config, double distance_m, double angle_deg) {
+  const MotherParts parts = BuildMotherParts(config.world);
+  // The entry axis leaves the station along -x of M; positive angles swing to +y.
+  const double a = angle_deg * kDegToRad;
+  const Point2 camera{parts.ih_x_m - distance_m * std::cos(a), parts.ih_y_m + distance_m * std::sin(a)};
+  const double yaw = std::atan2(parts.ih_y_m - camera.y_m, parts.ih_x_m - camera.x_m);
+  const double f = config.world.child.camera_forward_m;
+  return {camera.x_m - f * std::cos(yaw), camera.y_m - f * std::sin(yaw), yaw};
+}
+
+config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
+                                              std::vector<CalibrationSample>* samples) {
+  const MotherParts parts = BuildMotherParts(config.world);
+  const geometry::CameraIntrinsics intrinsics = config.system.intrinsics();
+  const double tilt_rad = config.system.camera.tilt_deg * kDegToRad;
+  const geometry::CameraMount mount = NominalMount(config.world, tilt_rad);
+  CameraRenderer renderer(config.world, intrinsics);
+  vision::Detector detector(config.system.detector, vision::DetectorImpl::kFast);
+  cv::Mat image;
+  const Photometry ideal;
+
+  auto measure = [&](double distance_m, double angle_deg) {
+    const Pose2 X_WK = CalibrationPose(config, distance_m, angle_deg);
+    renderer.Render(ChildCameraPose(config.world.child, tilt_rad, X_WK), Pose2{}, ideal, 0, image);
+    const vision::Detection d = detector.Detect(vision::ImageView::Packed(
+        image.data, image.cols, image.rows, vision::PixelFormat::kBgr888));
+    const geometry::PredictedFeatures model = geometry::PredictFeatures(
+        intrinsics, mount, TrueBenchmarkPose(config.world, parts, X_WK, Pose2{}),
+        config.world.benchmark.width_m);
+    CalibrationSample s;
+    s.angle_deg = angle_deg;
+    s.distance_m = distance_m;
+    s.found = d.status == vision::DetectStatus::kFound;
+    s.uh_px = d.uh_px;
+    s.kh = d.kh;
+    s.su_px = d.su_px;
+    s.model_kh = model.kh;
+    s.model_su_px = model.su_px;
+    if (samples) samples->push_back(s);
+    return s;
+  };
+
+  config::CalibrationFile file;
+  file.source = "simulation";
+  control::Calibration& c = file.calibration;
+  c.matching_distance_m = config.calibration.matching_distance_m;
+  c.criterion_distance_m = config.system.docking.criterion_distance_cm / 100.0;
+
+  const CalibrationSample head_on = measure(c.criterion_distance_m, 0.0);
+  if (!head_on.found) {
+    throw std::runtime_error("calibrate: the benchmark is not found head-on at the criterion "
+                             "distance (docking.criterion_distance_cm); no seu");
+  }
+  c.seu_px = head_on.su_px;
+
+  const double step = config.calibration.angle_step_deg;
+  const int n = static_cast<int>(std::floor(config.calibration.max_angle_deg / step + 1e-9));
+  for (int i = -n; i <= n; ++i) {
+    const CalibrationSample s = measure(c.matching_distance_m, i * step);
+    if (!s.found) continue;
+    c.flist.push_back({s.kh, s.su_px});
+    file.angles_deg.push_back(s.angle_deg);
+  }
+  if (c.flist.empty()) {
+    throw std::runtime_error("calibrate: the benchmark is found at no angle at the matching "
+                             "distance (calibration.matching_distance_m)");
+  }
+  control::PrepareLookup(c);
+  return file;
+}
+
+}  // namespace mdock::sim

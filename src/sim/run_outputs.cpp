@@ -1,0 +1,155 @@
+#include "mdock/sim/run_outputs.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace mdock::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+const char* ModeName(control::DockingMode mode) {
+  return mode == control::DockingMode::kCoordinated ? "coordinated" : "independent";
+}
+
+// Fixed formatting, so that the same run gives the same bytes.
+std::string Num(double value, int decimals = 6) {
+  if (!std::isfinite(value)) return "nan";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  return buf;
+}
+
+class CsvFile {
+ public:
+  CsvFile(const std::filesystem::path& path, const char* header) : path_(path), out_(path) {
+    if (!out_) throw std::runtime_error(path_.string() + ": cannot be written");
+    out_ << header << "\n";
+  }
+  std::ofstream& out() { return out_; }
+  void Close() {
+    out_.close();
+    if (!out_) throw std::runtime_error(path_.string() + ": write failed");
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream out_;
+};
+
+}  // namespace
+
+nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
+                           const RunSummary& s) {
+  nlohmann::json j;
+  j["success"] = s.success;
+  j["failure"] = s.failure;
+  j["failure_detail"] = s.failure_detail;
+  j["time_s"] = s.time_s;
+  j["child_path_m"] = s.child_path_m;
+  j["mother_rotation_rad"] = s.mother_rotation_rad;
+  j["entered_directed"] = s.entered_directed;
+  j["final_dxe_cm"] = s.entered_directed ? nlohmann::json(s.final_dxe_cm) : nlohmann::json();
+  j["final_dalpha_deg"] = s.entered_directed ? nlohmann::json(s.final_dalpha_deg) : nlohmann::json();
+  j["entry_time_s"] = s.entered_directed ? nlohmann::json(s.entry_time_s) : nlohmann::json();
+  j["entry_axis_offset_cm"] =
+      s.entered_directed ? nlohmann::json(s.entry_axis_offset_cm) : nlohmann::json();
+  j["entry_heading_error_deg"] =
+      s.entered_directed ? nlohmann::json(s.entry_heading_error_deg) : nlohmann::json();
+  j["c4_events"] = s.c4_events;
+  j["retries"] = s.retries;
+  j["frames"] = s.frames;
+  j["frames_found"] = s.frames_found;
+  j["mode"] = ModeName(options.mode);
+  j["profile"] = options.profile;
+  j["seed"] = options.seed;
+  j["start"] = {{"x_m", options.child_start_M.x_m},
+                {"y_m", options.child_start_M.y_m},
+                {"yaw_deg", options.child_start_M.yaw_rad * 180.0 / kPi}};
+  j["link"] = {{"sent", s.link.sent}, {"lost", s.link.lost}, {"delivered", s.link.delivered}};
+  j["trial"] = {{"gain", s.gain},
+                {"cast_r", s.cast_r},
+                {"cast_g", s.cast_g},
+                {"cast_b", s.cast_b},
+                {"blur_sigma_px", s.blur_sigma_px}};
+  j["camera"] = {{"width_px", config.system.camera.width_px},
+                 {"height_px", config.system.camera.height_px}};
+  const WorldSpec& w = config.world;
+  j["world"] = {{"body_length_m", w.mother.body_length_m},
+                {"body_width_m", w.mother.body_width_m},
+                {"station_depth_m", w.station.depth_m},
+                {"entrance_width_m", w.station.entrance_width_m},
+                {"wall_thickness_m", w.station.wall_thickness_m},
+                {"child_length_m", w.child.length_m},
+                {"child_width_m", w.child.width_m}};
+  return j;
+}
+
+void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const RunOptions& options,
+                     const RunSummary& summary, const RunRecord& record) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the directory: " + ec.message());
+  const fs::path base(dir);
+  {
+    CsvFile f(base / "trajectory.csv",
+              "t_s,child_x_m,child_y_m,child_yaw_rad,mother_yaw_rad,child_v_mps,"
+              "child_omega_radps,mother_omega_radps,platform_raised");
+    for (const TrajectoryRow& r : record.trajectory) {
+      f.out() << Num(r.t_s, 4) << ',' << Num(r.X_WK.x_m) << ',' << Num(r.X_WK.y_m) << ','
+              << Num(r.X_WK.yaw_rad) << ',' << Num(r.mother_yaw_rad) << ',' << Num(r.child_v_mps)
+              << ',' << Num(r.child_omega_radps) << ',' << Num(r.mother_omega_radps) << ','
+              << (r.platform_raised ? 1 : 0) << '\n';
+    }
+    f.Close();
+  }
+  {
+    CsvFile f(base / "features.csv",
+              "t_s,frame,found,uh_px,vh_px,kh,su_px,ng,fit_rms_px,true_alpha_rad,true_xe_m,"
+              "true_ye_m,model_in_view,model_uh_px,model_vh_px,model_kh,model_su_px");
+    for (const FeatureRow& r : record.features) {
+      f.out() << Num(r.t_s, 4) << ',' << r.frame << ',' << (r.found ? 1 : 0) << ','
+              << Num(r.uh_px, 3) << ',' << Num(r.vh_px, 3) << ',' << Num(r.kh) << ','
+              << Num(r.su_px, 1) << ',' << r.ng << ',' << Num(r.fit_rms_px, 3) << ','
+              << Num(r.true_alpha_rad) << ',' << Num(r.true_xe_m) << ',' << Num(r.true_ye_m) << ','
+              << (r.model_in_view ? 1 : 0) << ',' << Num(r.model_uh_px, 3) << ','
+              << Num(r.model_vh_px, 3) << ',' << Num(r.model_kh) << ',' << Num(r.model_su_px, 1)
+              << '\n';
+    }
+    f.Close();
+  }
+  {
+    CsvFile f(base / "states.csv", "t_s,child_state,mother_state,c_state,m_state");
+    for (const StateRow& r : record.states) {
+      f.out() << Num(r.t_s, 4) << ',' << control::ToString(r.child) << ','
+              << control::ToString(r.mother) << ',' << control::PaperCState(r.child) << ','
+              << control::PaperMState(r.mother) << '\n';
+    }
+    f.Close();
+  }
+  {
+    CsvFile f(base / "events.csv", "t_s,robot,from,to,cause");
+    for (const EventRow& r : record.events) {
+      std::string cause = r.cause;
+      for (char& c : cause) {
+        if (c == ',' || c == '"' || c == '\n') c = ';';
+      }
+      f.out() << Num(r.t_s, 4) << ',' << r.robot << ',' << r.from << ',' << r.to << ',' << cause
+              << '\n';
+    }
+    f.Close();
+  }
+  const fs::path summary_path = base / "summary.json";
+  std::ofstream out(summary_path);
+  if (!out) throw std::runtime_error(summary_path.string() + ": cannot be written");
+  nlohmann::json j = SummaryJson(config, options, summary);
+  out << j.dump(2) << "\n";
+  if (!out) throw std::runtime_error(summary_path.string() + ": write failed");
+}
+
+}  // namespace mdock::sim

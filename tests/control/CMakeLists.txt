@@ -1,0 +1,3 @@
+# One line per unit: add yours with its own mdock_add_test line.
+mdock_add_test(calibration_test SOURCES calibration_test.cpp LIBS mdock::core)
+mdock_add_test(child_control_law_test SOURCES child_control_law_test.cpp LIBS mdock::core)

@@ -1,0 +1,177 @@
+#include "mdock/control/child_control_law.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mdock::control {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+geometry::CameraIntrinsics Cam() { return geometry::IntrinsicsFromDiagonalFov(640, 480, 61 * kDeg); }
+geometry::CameraMount Mount() { return geometry::CameraMount{15 * kDeg, 0.12}; }
+constexpr double kLength = 0.12;
+
+Features Seen(const geometry::BenchmarkPose& pose) {
+  const geometry::PredictedFeatures p = geometry::PredictFeatures(Cam(), Mount(), pose, kLength);
+  return Features{true, p.uh_px, p.vh_px, p.kh, p.su_px};
+}
+
+Features At(double uh, double kh, double su) { return Features{true, uh, 200.0, kh, su}; }
+
+// The child as seen after turning by psi (counter-clockwise) on the spot.
+geometry::BenchmarkPose Turned(const geometry::BenchmarkPose& p, double psi) {
+  return {p.xe_m * std::cos(psi) + p.ye_m * std::sin(psi),
+          -p.xe_m * std::sin(psi) + p.ye_m * std::cos(psi), p.alpha_rad - psi};
+}
+
+TEST(ChildControlLaw, TurnsTowardIh) {
+  const ChildGains g;
+  const geometry::CameraIntrinsics c = Cam();
+  EXPECT_GT(SteerTowardIh(g, c, 100), 0.0);   // Ih left of centre: turn left (ccw)
+  EXPECT_LT(SteerTowardIh(g, c, 540), 0.0);   // right of centre: turn right
+  EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, c.u0_px), 0.0);
+  EXPECT_NEAR(SteerTowardIh(g, c, 300), g.k_bearing_per_s * std::atan((c.u0_px - 300) / c.kx_px),
+              1e-12);
+  EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, -2000), g.max_omega_radps);  // saturated
+  EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, 3000), -g.max_omega_radps);
+  // A benchmark to the child's left in {R} makes it turn left.
+  EXPECT_GT(ApproachCommand(g, c, 203, 0.3, Seen({-0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
+  EXPECT_LT(ApproachCommand(g, c, 203, 0.3, Seen({0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
+}
+
+TEST(ChildControlLaw, AdvanceSlowsAsSuGrowsAndIsClamped) {
+  EXPECT_DOUBLE_EQ(AdvanceSpeed(0.5, 200, 100, 0.3, 0.05, 0.25), 0.15);  // 0.5 * 1 * 0.3
+  EXPECT_DOUBLE_EQ(AdvanceSpeed(0.5, 200, 10, 0.3, 0.05, 0.25), 0.25);
+  EXPECT_DOUBLE_EQ(AdvanceSpeed(0.5, 200, 199, 0.3, 0.05, 0.25), 0.05);
+  EXPECT_DOUBLE_EQ(AdvanceSpeed(0.5, 200, 400, 0.3, 0.0, 0.25), 0.0);
+  double last = 1e9;
+  for (double su = 20; su < 250; su += 5) {
+    const double v = AdvanceSpeed(0.5, 200, su, 0.3, 0.0, 0.25);
+    EXPECT_LE(v, last);
+    last = v;
+  }
+}
+
+TEST(ChildControlLaw, TurnsBeforeAdvancing) {
+  const ChildGains g;
+  EXPECT_DOUBLE_EQ(BearingSpeedScale(g, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(BearingSpeedScale(g, -g.bearing_slowdown_rad), 0.0);
+  EXPECT_DOUBLE_EQ(BearingSpeedScale(g, 2.0), 0.0);
+  const geometry::CameraIntrinsics c = Cam();
+  EXPECT_GT(ApproachCommand(g, c, 203, 0.3, At(319.5, 0, 60)).v_mps,
+            ApproachCommand(g, c, 203, 0.3, At(60, 0, 60)).v_mps);
+}
+
+TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
+  const ChildGains g;
+  const geometry::CameraIntrinsics c = Cam();
+  const geometry::EntryTolerances tol{5, 0.02, 203};
+  // Centred, aligned, not yet at seu: advance slowly.
+  const ChildCommand go = MatchingCommand(g, c, tol, 0.3, At(319.5, 0.0, 150));
+  EXPECT_GE(go.v_mps, g.matching_min_speed_mps);
+  EXPECT_LE(go.v_mps, g.matching_max_speed_mps);
+  // Off-centre: rotate only.
+  const ChildCommand turn = MatchingCommand(g, c, tol, 0.3, At(280, 0.0, 150));
+  EXPECT_EQ(turn.v_mps, 0.0);
+  EXPECT_GT(turn.omega_radps, 0.0);
+  // Near seu with |kh| outside the tolerance: wait for the mother.
+  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 190)).v_mps, 0.0);
+  // ... but far from seu it still advances.
+  EXPECT_GT(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 120)).v_mps, 0.0);
+  // At seu: stop.
+  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.0, 203)).v_mps, 0.0);
+}
+
+TEST(ChildControlLaw, AxisAimTurnsTowardTheEntryAxis) {
+  const ChildGains g;
+  const geometry::CameraIntrinsics c = Cam();
+  // The entry parallel to the heading (alpha = pi/2), the axis 0.3 m to the right: the
+  // aim point lies right of Ih, so the child turns right of Ih.
+  for (double side : {1.0, -1.0}) {
+    const geometry::BenchmarkPose truth{side * 0.3, 1.2, M_PI / 2};
+    const Features f = Seen(truth);
+    const geometry::PoseEstimate e = geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh);
+    const AxisAim a = ComputeAxisAim(g, c, e, f);
+    ASSERT_TRUE(a.valid);
+    EXPECT_NEAR(a.offset_right_m, -side * 0.3, 1e-9);
+    EXPECT_NEAR(a.along_m, -1.2, 1e-9);
+    EXPECT_NEAR(a.aim_x_m, side * 0.3, 1e-9);  // on the axis
+    EXPECT_NEAR(a.aim_y_m, 1.2 - 0.6, 1e-9);   // half way along it
+    EXPECT_LT(side * a.heading_change_rad, side * a.ih_bearing_rad);
+    EXPECT_LT(side * IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, f, false).omega_radps,
+              side * SteerTowardIh(g, c, f.uh_px));
+  }
+  // On the axis, facing the entry: aim at Ih.
+  const Features f = Seen({0.0, 1.0, M_PI / 2});
+  const AxisAim a = ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
+  EXPECT_NEAR(a.heading_change_rad, 0.0, 1e-9);
+  EXPECT_NEAR(a.offset_right_m, 0.0, 1e-9);
+  // The entry turned away: child at the origin, E straight ahead, V_E pointing to the
+  // upper left (alpha = 120 deg), so the axis passes to the child's right and it turns right.
+  const Features g120 = Seen({0.0, 1.0, 120 * kDeg});
+  const AxisAim a120 =
+      ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), g120.uh_px, g120.vh_px, g120.kh), g120);
+  EXPECT_NEAR(a120.offset_right_m, -0.5, 1e-9);  // left of the axis looking along V_E
+  EXPECT_LT(a120.heading_change_rad, 0.0);
+}
+
+TEST(ChildControlLaw, AxisAimIsClampedToKeepIhInView) {
+  const ChildGains g;
+  const geometry::CameraIntrinsics c = Cam();
+  int clamped = 0;
+  for (double xe : {-1.0, -0.5, -0.2, -0.05, 0.0, 0.05, 0.2, 0.5, 1.0}) {
+    for (double ye : {0.35, 0.5, 0.8, 1.5}) {
+      for (double alpha_deg : {40.0, 50.0, 70.0, 90.0, 110.0, 130.0, 140.0}) {
+        const geometry::BenchmarkPose truth{xe, ye, alpha_deg * kDeg};
+        const geometry::PredictedFeatures p = geometry::PredictFeatures(c, Mount(), truth, kLength);
+        if (!p.in_view) continue;
+        const Features f{true, p.uh_px, p.vh_px, p.kh, p.su_px};
+        const AxisAim a = ComputeAxisAim(
+            g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
+        ASSERT_TRUE(a.valid);
+        EXPECT_LE(std::fabs(a.heading_change_rad - a.ih_bearing_rad), a.fov_limit_rad + 1e-12);
+        if (std::fabs(a.heading_change_rad - a.aim_azimuth_rad) > 1e-12) {
+          ++clamped;
+          EXPECT_NEAR(std::fabs(a.heading_change_rad - a.ih_bearing_rad), a.fov_limit_rad, 1e-12);
+        }
+        // After turning by the clamped heading change, the benchmark is still fully in view.
+        const geometry::PredictedFeatures after =
+            geometry::PredictFeatures(c, Mount(), Turned(truth, a.heading_change_rad), kLength);
+        EXPECT_TRUE(after.in_view) << xe << " " << ye << " " << alpha_deg;
+      }
+    }
+  }
+  EXPECT_GT(clamped, 10);
+  // The limit: atan((W/2 - su/2 - margin) / kx), never negative.
+  EXPECT_NEAR(FovLimitRad(g, c, 100), std::atan((319.5 - 50 - 40) / c.kx_px), 1e-12);
+  EXPECT_DOUBLE_EQ(FovLimitRad(g, c, 600), 0.0);
+}
+
+TEST(ChildControlLaw, IndependentFallsBackToIhWithoutAPose) {
+  const ChildGains g;
+  const geometry::CameraIntrinsics c = Cam();
+  const Features f = At(250, 0.0, 100);
+  Features bad = f;
+  bad.vh_px = 479;  // below the horizon: no pose
+  ASSERT_FALSE(geometry::EstimatePose(c, Mount(), bad.uh_px, bad.vh_px, bad.kh).valid);
+  EXPECT_NEAR(IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, bad, false).omega_radps,
+              SteerTowardIh(g, c, 250), 1e-12);
+  // At seu in matching: centre Ih only, no advance.
+  const ChildCommand at_seu = IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3,
+                                                 At(250, 0.1, 210), true);
+  EXPECT_EQ(at_seu.v_mps, 0.0);
+  EXPECT_NEAR(at_seu.omega_radps, SteerTowardIh(g, c, 250), 1e-12);
+}
+
+TEST(ChildControlLaw, UsableFeatures) {
+  EXPECT_TRUE(FeaturesUsable(At(1, 2, 3)));
+  EXPECT_FALSE(FeaturesUsable(Features{}));
+  EXPECT_FALSE(FeaturesUsable(At(NAN, 0, 3)));
+  EXPECT_FALSE(FeaturesUsable(At(1, INFINITY, 3)));
+  EXPECT_FALSE(FeaturesUsable(At(1, 0, 0)));
+}
+
+}  // namespace
+}  // namespace mdock::control
