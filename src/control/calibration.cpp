@@ -26,8 +26,7 @@ std::vector<std::string> Calibration::Validate() const {
     CheckRange(e, at + "su_px", flist[i].su_px, 0.0, 1e6, Bound::kOpen);
   }
   if (matching_distance_m > 0.0 && std::isfinite(matching_distance_m) &&
-      std::isfinite(criterion_distance_m) &&
-      criterion_distance_m > matching_distance_m) {
+      std::isfinite(criterion_distance_m) && criterion_distance_m > matching_distance_m) {
     e.push_back("criterion_distance_m: must not exceed matching_distance_m (" +
                 std::to_string(matching_distance_m) + "), got " +
                 std::to_string(criterion_distance_m));
@@ -67,7 +66,8 @@ bool WithinCriterionDistance(const Calibration& calibration, double kh, double s
     // Entries with |kh_i| <= |kh| are a prefix; the smallest su_i among them decides.
     const auto end = std::upper_bound(l.abs_kh_ascending.begin(), l.abs_kh_ascending.end(), abs_kh);
     if (end == l.abs_kh_ascending.begin()) return false;
-    return su_px >= l.su_prefix_min_px[static_cast<std::size_t>(end - l.abs_kh_ascending.begin()) - 1];
+    return su_px >=
+           l.su_prefix_min_px[static_cast<std::size_t>(end - l.abs_kh_ascending.begin()) - 1];
   }
   for (const CalibrationEntry& c : calibration.flist) {
     if (abs_kh >= std::fabs(c.kh) && su_px >= c.su_px) return true;
@@ -88,15 +88,17 @@ Calibration ModelCalibration(const geometry::CameraIntrinsics& camera,
   Calibration c;
   c.matching_distance_m = matching_distance_m;
   c.criterion_distance_m = criterion_distance_m;
-  c.seu_px = geometry::PredictFeatures(camera, mount, {0.0, criterion_distance_m, kHalfPi},
-                                       hgs_length_m)
-                 .su_px;
+  c.seu_px =
+      geometry::PredictFeatures(camera, mount, {0.0, criterion_distance_m, kHalfPi}, hgs_length_m)
+          .su_px;
   const int steps = static_cast<int>(std::floor(max_offset_rad / offset_step_rad + 1e-9));
   for (int i = -steps; i <= steps; ++i) {
     const geometry::BenchmarkPose pose{0.0, matching_distance_m, kHalfPi + i * offset_step_rad};
     const geometry::PredictedFeatures f =
         geometry::PredictFeatures(camera, mount, pose, hgs_length_m);
-    if (f.in_front) c.flist.push_back(CalibrationEntry{f.kh, f.su_px});
+    // Head-on, eq. 6 gives kh = 0 exactly; cos(pi/2) in floating point would give ~1e-17,
+    // which no measured |kh| = 0 could reach.
+    if (f.in_front) c.flist.push_back(CalibrationEntry{i == 0 ? 0.0 : f.kh, f.su_px});
   }
   PrepareLookup(c);
   return c;

@@ -34,6 +34,14 @@ ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsi
   return c;
 }
 
+double SlopeAtCriterionDistance(double kh, double su_px, double seu_px) {
+  return kh * seu_px / su_px;
+}
+
+bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f) {
+  return std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, tol.seu_px)) < tol.dk;
+}
+
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f) {
   ChildCommand c;
@@ -41,11 +49,10 @@ ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsi
   const double centre_u = 0.5 * (camera.width_px - 1);
   const bool centred = std::fabs(f.uh_px - centre_u) < g.matching_centre_first_px;
   const bool reached = f.su_px >= tol.seu_px;
-  const bool wait_for_mother =
-      std::fabs(f.kh) >= tol.dk && f.su_px >= g.matching_wait_su_ratio * tol.seu_px;
-  if (centred && !reached && !wait_for_mother) {
-    c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m,
-                           g.matching_min_speed_mps, g.matching_max_speed_mps);
+  const bool wait_at_gate = f.su_px >= g.gate_su_ratio * tol.seu_px && !AlignedForEntry(tol, f);
+  if (centred && !reached && !wait_at_gate) {
+    c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, g.matching_min_speed_mps,
+                           g.matching_max_speed_mps);
   }
   return c;
 }
@@ -70,7 +77,8 @@ AxisAim ComputeAxisAim(const ChildGains& g, const geometry::CameraIntrinsics& ca
   // The axis is E + s V_E; the child (the origin) projects onto it at s = -E . V_E.
   a.along_m = -(pose.xe_m * ca + pose.ye_m * sa);
   a.offset_right_m = pose.ye_m * ca - pose.xe_m * sa;
-  const double lookahead_m = std::max(g.lookahead_fraction * std::fabs(a.along_m), g.lookahead_min_m);
+  const double lookahead_m =
+      std::max(g.lookahead_fraction * std::fabs(a.along_m), g.lookahead_min_m);
   const double s_aim = std::min(a.along_m + lookahead_m, 0.0);
   a.aim_x_m = pose.xe_m + s_aim * ca;
   a.aim_y_m = pose.ye_m + s_aim * sa;
@@ -85,14 +93,13 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
                                 const geometry::EntryTolerances& tol, double de_m,
                                 const Features& f, bool matching) {
   ChildCommand c;
-  if (matching && f.su_px >= tol.seu_px) {  // at the entrance: only centre Ih (eq. 7)
-    c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
-    return c;
+  if (matching && f.su_px >= g.gate_su_ratio * tol.seu_px) {  // at the gate: as coordinated
+    return MatchingCommand(g, camera, tol, de_m, f);
   }
   const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
   const AxisAim aim = ComputeAxisAim(g, camera, pose, f);
-  c.omega_radps = std::clamp(g.k_bearing_per_s * aim.heading_change_rad, -g.max_omega_radps,
-                             g.max_omega_radps);
+  c.omega_radps =
+      std::clamp(g.k_bearing_per_s * aim.heading_change_rad, -g.max_omega_radps, g.max_omega_radps);
   const double v_min = matching ? g.matching_min_speed_mps : g.approach_min_speed_mps;
   const double v_max = matching ? g.matching_max_speed_mps : g.approach_max_speed_mps;
   c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, v_min, v_max) *

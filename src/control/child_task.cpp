@@ -94,8 +94,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
              Bound::kOpen);
   CheckRange(e, "gains.matching_centre_first_px", gains.matching_centre_first_px, 0.0, 1e4,
              Bound::kOpen);
-  CheckRange(e, "gains.matching_wait_su_ratio", gains.matching_wait_su_ratio, 0.0, 1.0,
-             Bound::kOpen);
+  CheckRange(e, "gains.gate_su_ratio", gains.gate_su_ratio, 0.0, 1.0, Bound::kOpen);
   CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);
   CheckRange(e, "gains.lookahead_min_m", gains.lookahead_min_m, 0.0, 100.0);
   CheckRange(e, "gains.fov_margin_px", gains.fov_margin_px, 0.0, 1e4);
@@ -105,10 +104,10 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "c3_frames", c3_frames, 1, 1000);
   CheckRange(e, "lost_frames_for_c4", lost_frames_for_c4, 1, 1000);
   CheckRange(e, "c4_move_on_m", c4_move_on_m, 0.0, 10.0);
+  CheckRange(e, "c4_move_on_matching_m", c4_move_on_matching_m, 0.0, 10.0);
   CheckRange(e, "c4_move_on_speed_mps", c4_move_on_speed_mps, 0.0, 10.0);
   CheckRange(e, "c4_move_on_max_s", c4_move_on_max_s, 0.0, 600.0);
   CheckRange(e, "link_turn_speed_radps", link_turn_speed_radps, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "close_su_ratio", close_su_ratio, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "matching_stuck_s", matching_stuck_s, 0.0, 3600.0, Bound::kOpen);
   CheckRange(e, "independent_backoff_kh", independent_backoff_kh, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "independent_backoff_confirm_s", independent_backoff_confirm_s, 0.0, 3600.0);
@@ -152,6 +151,13 @@ bool C4FeaturesLost(const ChildTaskParams& p, int lost_frames) {
 
 namespace {
 
+// Elapsed times are sums of dt: a threshold of 1 s is reached after 10 steps of 0.1 s.
+constexpr double kTimeEpsS = 1e-9;
+bool Elapsed(double elapsed_s, double limit_s) { return elapsed_s >= limit_s - kTimeEpsS; }
+// Likewise for odometry sums.
+constexpr double kDistanceEpsM = 1e-9;
+bool Reached(double distance_m, double limit_m) { return distance_m >= limit_m - kDistanceEpsM; }
+
 void Enter(ChildStep& step, ChildState to, const char* cause) {
   ChildTaskState& n = step.next;
   step.transitioned = true;
@@ -179,8 +185,7 @@ void Fail(ChildStep& step, FailureCause cause, const char* text) {
 
 bool Drives(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
-         s == ChildState::kDirected || s == ChildState::kBackingOff ||
-         s == ChildState::kUndocking;
+         s == ChildState::kDirected || s == ChildState::kBackingOff || s == ChildState::kUndocking;
 }
 
 // The collision check: one window of commanded motion against the odometry. True when a
@@ -195,7 +200,7 @@ bool UpdateStall(const ChildTaskParams& p, const ChildTaskState& s, const ChildI
   n.stall_time_s += in.dt_s;
   n.stall_expected_m += v_last * in.dt_s;
   n.stall_moved_m += std::fabs(in.odometry_distance_m);
-  if (n.stall_time_s < p.stall_window_s) return false;
+  if (!Elapsed(n.stall_time_s, p.stall_window_s)) return false;
   const bool stalled = n.stall_moved_m < p.stall_min_ratio * n.stall_expected_m;
   n.stall_time_s = n.stall_expected_m = n.stall_moved_m = 0.0;
   return stalled;
@@ -211,7 +216,8 @@ void BackOffOrFail(const ChildTaskParams& p, ChildStep& step, const char* cause)
 }
 
 // Approaching and matching without features: hold the last command until C4, then move on
-// straight ahead for c4_move_on_m (experiment II) before linking. True if it went to linking.
+// straight ahead for c4_move_on_m (c4_move_on_matching_m in matching; experiment II) before
+// linking. True if it went to linking.
 bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
   ChildTaskState& n = step.next;
   n.c2_streak = n.c3_streak = 0;
@@ -224,8 +230,10 @@ bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step
     n.time_since_lost_s = 0.0;
     ++n.c4_events;
   }
-  if (n.moving_on && (n.distance_since_lost_m >= p.c4_move_on_m ||
-                      n.time_since_lost_s >= p.c4_move_on_max_s)) {
+  const double move_on_m =
+      n.state == ChildState::kMatching ? p.c4_move_on_matching_m : p.c4_move_on_m;
+  if (n.moving_on && (Reached(n.distance_since_lost_m, move_on_m) ||
+                      Elapsed(n.time_since_lost_s, p.c4_move_on_max_s))) {
     Enter(step, ChildState::kLinking, "C4: features lost, moved on");
     return true;
   }
@@ -235,7 +243,7 @@ bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step
 void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usable,
                      ChildStep& step) {
   ChildTaskState& n = step.next;
-  if (n.time_in_state_s >= p.timeouts.approaching_s) {
+  if (Elapsed(n.time_in_state_s, p.timeouts.approaching_s)) {
     Fail(step, FailureCause::kTimeout, "timeout: approaching");
     return;
   }
@@ -245,12 +253,13 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
   }
   n.moving_on = false;
   n.c2_streak = C2WithinCriterionDistance(p, in.features) ? n.c2_streak + 1 : 0;
-  if (n.c2_streak >= p.c2_frames) Enter(step, ChildState::kMatching, "C2: within the criterion distance (Remark 2)");
+  if (n.c2_streak >= p.c2_frames)
+    Enter(step, ChildState::kMatching, "C2: within the criterion distance (Remark 2)");
 }
 
 void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, ChildStep& step) {
   ChildTaskState& n = step.next;
-  if (n.time_in_state_s >= p.timeouts.matching_s) {
+  if (Elapsed(n.time_in_state_s, p.timeouts.matching_s)) {
     Fail(step, FailureCause::kTimeout, "timeout: matching");
     return;
   }
@@ -266,14 +275,15 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
     Enter(step, ChildState::kDirected, "C3: entry condition (eq. 7) holds");
     return;
   }
-  const bool close = f.su_px >= p.close_su_ratio * p.tolerances.seu_px;
+  const bool close = f.su_px >= p.gains.gate_su_ratio * p.tolerances.seu_px;
   n.close_unaligned_s = close && !c3 ? n.close_unaligned_s + in.dt_s : 0.0;
   const bool misaligned = p.mode == DockingMode::kIndependent && close &&
-                          std::fabs(f.kh) >= p.independent_backoff_kh;
+                          std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, p.tolerances.seu_px)) >=
+                              p.independent_backoff_kh;
   n.misaligned_s = misaligned ? n.misaligned_s + in.dt_s : 0.0;
-  if (n.close_unaligned_s >= p.matching_stuck_s) {
+  if (Elapsed(n.close_unaligned_s, p.matching_stuck_s)) {
     BackOffOrFail(p, step, "retry: at the entrance but eq. 7 not met");
-  } else if (misaligned && n.misaligned_s >= p.independent_backoff_confirm_s) {
+  } else if (misaligned && Elapsed(n.misaligned_s, p.independent_backoff_confirm_s)) {
     BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
   }
 }
@@ -283,7 +293,8 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
   ChildCommand c;
   switch (n.state) {
     case ChildState::kLinking:
-      c.omega_radps = n.last_bearing_rad >= 0.0 ? p.link_turn_speed_radps : -p.link_turn_speed_radps;
+      c.omega_radps =
+          n.last_bearing_rad >= 0.0 ? p.link_turn_speed_radps : -p.link_turn_speed_radps;
       return c;
     case ChildState::kApproaching:
     case ChildState::kMatching: {
@@ -308,16 +319,11 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
     case ChildState::kDirected:
       if (!n.directed_arrived) c.v_mps = p.directed_speed_mps;
       return c;
-    case ChildState::kBackingOff:
-      c.v_mps = -p.backoff_speed_mps;
-      return c;
-    case ChildState::kUndocking:
-      c.v_mps = -p.undock_speed_mps;
-      return c;
+    case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
+    case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
     case ChildState::kDocked:
     case ChildState::kUndocked:
-    case ChildState::kFailed:
-      return c;
+    case ChildState::kFailed: return c;
   }
   return c;
 }
@@ -344,7 +350,8 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   }
   const bool stalled = UpdateStall(p, s, in, n);
 
-  if (!IsTerminal(s.state) && p.timeouts.total_s > 0.0 && n.total_time_s >= p.timeouts.total_s) {
+  if (!IsTerminal(s.state) && p.timeouts.total_s > 0.0 &&
+      Elapsed(n.total_time_s, p.timeouts.total_s)) {
     Fail(step, FailureCause::kTimeout, "timeout: total");
   } else if (stalled && s.state != ChildState::kDirected) {
     Fail(step, FailureCause::kCollision, "collision: no progress while driving");
@@ -353,19 +360,16 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
       case ChildState::kLinking:
         if (C1BenchmarkCaptured(p, n.found_streak)) {
           Enter(step, ChildState::kApproaching, "C1: benchmark captured");
-        } else if (n.time_in_state_s >= p.timeouts.linking_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
           Fail(step, n.ever_found ? FailureCause::kLost : FailureCause::kNotFound,
-               n.ever_found ? "timeout: linking, benchmark lost" : "timeout: linking, benchmark not found");
+               n.ever_found ? "timeout: linking, benchmark lost"
+                            : "timeout: linking, benchmark not found");
         }
         break;
-      case ChildState::kApproaching:
-        StepApproaching(p, in, usable, step);
-        break;
-      case ChildState::kMatching:
-        StepMatching(p, in, usable, step);
-        break;
+      case ChildState::kApproaching: StepApproaching(p, in, usable, step); break;
+      case ChildState::kMatching: StepMatching(p, in, usable, step); break;
       case ChildState::kDirected:
-        if (n.distance_in_state_m >= p.directed_distance_m) n.directed_arrived = true;
+        if (Reached(n.distance_in_state_m, p.directed_distance_m)) n.directed_arrived = true;
         if (stalled) {
           if (in.on_platform) {
             n.directed_arrived = true;  // stopped against the station's back, on the platform
@@ -376,14 +380,14 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
         }
         if (n.directed_arrived && in.on_platform && in.platform_raised) {
           Enter(step, ChildState::kDocked, "docked: on the platform, platform raised");
-        } else if (n.time_in_state_s >= p.timeouts.directed_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.directed_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: directed");
         }
         break;
       case ChildState::kBackingOff:
-        if (-n.distance_in_state_m >= p.backoff_distance_m) {
+        if (Reached(-n.distance_in_state_m, p.backoff_distance_m)) {
           Enter(step, ChildState::kApproaching, "backed off: retrying");
-        } else if (n.time_in_state_s >= p.timeouts.backing_off_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.backing_off_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: backing off");
         }
         break;
@@ -393,15 +397,14 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
         }
         break;
       case ChildState::kUndocking:
-        if (-n.distance_in_state_m >= p.undock_distance_m) {
+        if (Reached(-n.distance_in_state_m, p.undock_distance_m)) {
           Enter(step, ChildState::kUndocked, "undocked: reversed off the platform");
-        } else if (n.time_in_state_s >= p.timeouts.undocking_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.undocking_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: undocking");
         }
         break;
       case ChildState::kUndocked:
-      case ChildState::kFailed:
-        break;
+      case ChildState::kFailed: break;
     }
   }
   step.command = CommandFor(p, s, n, in.features, usable);

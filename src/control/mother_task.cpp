@@ -74,6 +74,10 @@ bool ChildDirected(ChildState s) { return s == ChildState::kDirected || s == Chi
 
 namespace {
 
+// Elapsed times are sums of dt: a threshold of 1 s is reached after 10 steps of 0.1 s.
+constexpr double kTimeEpsS = 1e-9;
+bool Elapsed(double elapsed_s, double limit_s) { return elapsed_s >= limit_s - kTimeEpsS; }
+
 void Enter(MotherStep& step, MotherState to, const char* cause) {
   step.transitioned = true;
   step.transition = MotherTransition{step.next.state, to, cause};
@@ -140,9 +144,11 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
           Enter(step, MotherState::kDirecting, "C3: child directed");
         } else if (s.state == MotherState::kLinking && accepted && ChildCapturedBenchmark(child)) {
           Enter(step, MotherState::kAligning, "C1: child captured the benchmark");
-        } else if (s.state == MotherState::kLinking && n.time_in_state_s >= p.timeouts.linking_s) {
+        } else if (s.state == MotherState::kLinking &&
+                   Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: linking");
-        } else if (s.state == MotherState::kAligning && n.time_in_state_s >= p.timeouts.aligning_s) {
+        } else if (s.state == MotherState::kAligning &&
+                   Elapsed(n.time_in_state_s, p.timeouts.aligning_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: aligning");
         }
         if (step.transitioned && step.next.state == MotherState::kDirecting) {
@@ -150,16 +156,16 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
         }
         break;
       case MotherState::kDirecting:
-        if (n.on_platform_s >= p.lift_delay_s && in.child_on_platform) {
+        if (Elapsed(n.on_platform_s, p.lift_delay_s) && in.child_on_platform) {
           Enter(step, MotherState::kLifting, "child on the platform: lifting");
-        } else if (n.time_in_state_s >= p.timeouts.directing_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.directing_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: directing");
         }
         break;
       case MotherState::kLifting:
         if (in.platform_raised) {
           Enter(step, MotherState::kHolding, "platform raised");
-        } else if (n.time_in_state_s >= p.timeouts.lifting_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.lifting_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: lifting");
         }
         break;
@@ -169,13 +175,12 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
       case MotherState::kLowering:
         if (in.platform_lowered) {
           Enter(step, MotherState::kIdle, "platform lowered");
-        } else if (n.time_in_state_s >= p.timeouts.lowering_s) {
+        } else if (Elapsed(n.time_in_state_s, p.timeouts.lowering_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: lowering");
         }
         break;
       case MotherState::kIdle:
-      case MotherState::kFailed:
-        break;
+      case MotherState::kFailed: break;
     }
   }
 
@@ -188,14 +193,9 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
     case MotherState::kAligning:
       c.omega_radps = p.mode == DockingMode::kCoordinated && fresh ? n.align_omega_radps : 0.0;
       break;
-    case MotherState::kLifting:
-      c.platform = PlatformCommand::kRaise;
-      break;
-    case MotherState::kLowering:
-      c.platform = PlatformCommand::kLower;
-      break;
-    default:
-      break;
+    case MotherState::kLifting: c.platform = PlatformCommand::kRaise; break;
+    case MotherState::kLowering: c.platform = PlatformCommand::kLower; break;
+    default: break;
   }
   return step;
 }

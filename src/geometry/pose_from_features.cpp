@@ -14,7 +14,7 @@ double ForwardDistanceFromRow(const CameraIntrinsics& camera, const CameraMount&
   const double t = mount.tilt_rad;
   const double h = mount.benchmark_height_m;
   const double r = (vh_px - camera.v0_px) / camera.ky_px;  // cy / cz of eq. 4
-  const double below_horizon = std::tan(t) - r;              // = h / ((d + h tan t) cos^2 t)
+  const double below_horizon = std::tan(t) - r;            // = h / ((d + h tan t) cos^2 t)
   if (!(below_horizon > 0.0)) return std::numeric_limits<double>::quiet_NaN();
   const double c = std::cos(t);
   return h / (below_horizon * c * c) - h * std::tan(t);

@@ -37,10 +37,11 @@ using detail::Vertex2;
 using Eigen::Vector3d;
 
 constexpr double kNearPlaneM = 0.01;  // clip polygons to z_C >= 1 cm before projecting
-// Noise tile: standard normal values times kNoiseUnits, stored as int8 (+-7.9 sigma), and
-// read at one of kNoiseOffsets offsets chosen by the frame seed.
-constexpr double kNoiseUnits = 16.0;
-constexpr std::size_t kNoiseOffsets = std::size_t{1} << 18;
+// Noise: a tile of deterministic standard normals, scaled to the frame's sigma (rounded to
+// 8-bit units, as a camera's would be) once per new sigma; each image row reads it at an
+// offset drawn from the frame seed and the row. 256 KiB stays in the L2 cache, so adding
+// the noise costs about one pass over the image.
+constexpr std::size_t kNoiseTileBytes = std::size_t{1} << 18;
 
 struct Plane {  // n . p <= d inside the object
   Vector3d n;
@@ -72,6 +73,7 @@ struct SolidFrame {  // per-frame state of one solid
   std::vector<Vector3d> world;  // its vertices in W
   std::vector<Plane> planes;    // in W
   int first_polygon = 0, polygon_count = 0;
+  Polygon silhouette;  // drawn under the faces of a box (count 0: none)
   double u_min = 0, u_max = 0, v_min = 0, v_max = 0;  // image bounding box of its polygons
   double distance_m = 0;
 };
@@ -165,12 +167,15 @@ struct CameraRenderer::Impl {
   std::vector<Vertex2> vertices2;
   std::vector<Polygon> polygons;
   std::vector<Vector3d> clip_a, clip_b;
+  std::vector<Vertex2> hull_in;
   std::vector<std::uint8_t> before;  // before[a * n + b]: a must be drawn before b
   std::vector<int> indegree, order, visible;
   std::vector<std::uint8_t> done;
   detail::CoverageRaster raster;
   cv::Mat blur_scratch;
-  std::vector<std::int8_t> noise_tile;
+  std::vector<float> noise_unit;           // standard normals
+  std::vector<std::int8_t> noise_scaled;   // times noise_sigma, rounded, clamped to +-127
+  double noise_scaled_sigma = -1.0;
   cv::Rect plate_rect;
 
   Impl(const WorldSpec& world, const geometry::CameraIntrinsics& intrinsics)
@@ -195,12 +200,13 @@ struct CameraRenderer::Impl {
       frames[i].planes.resize(solids[i].planes.size());
       faces += solids[i].faces.size();
     }
-    // A quad clipped by the near plane and the image has at most 4 + 5 vertices; the
-    // near plane alone gives at most 5.
-    vertices2.reserve(faces * 8);
+    // A quad clipped by the near plane keeps at most 5 vertices (the rasterizer clips to
+    // the image in its own buffers).
+    vertices2.reserve(faces * 5 * 2);  // and as much again for the silhouettes
     polygons.reserve(faces);
     clip_a.reserve(16);
     clip_b.reserve(16);
+    hull_in.reserve(64);
     before.resize(n * n);
     indegree.resize(n);
     done.resize(n);
@@ -208,22 +214,20 @@ struct CameraRenderer::Impl {
     visible.reserve(n);
     blur_scratch.create(camera.height_px, camera.width_px, CV_8UC3);
 
-    // Noise tile: deterministic standard normals (SplitMix64 and Box-Muller, so it is the
-    // same on every platform), enough for a frame at any of the offsets.
-    const std::size_t bytes = static_cast<std::size_t>(camera.width_px) * camera.height_px * 3;
-    noise_tile.resize(bytes + kNoiseOffsets);
+    // The noise tile: SplitMix64 and Box-Muller, so it is the same on every platform.
+    const std::size_t tile_bytes = std::max(kNoiseTileBytes, std::size_t{12} * static_cast<std::size_t>(camera.width_px));
+    noise_unit.resize(tile_bytes);
+    noise_scaled.resize(tile_bytes);
     std::uint64_t state = 0x6D646F636B2D6E73ull;  // "mdock-ns"
     constexpr double kTwoPi = 6.283185307179586;
-    for (std::size_t i = 0; i < noise_tile.size(); i += 2) {
+    for (std::size_t i = 0; i < noise_unit.size(); i += 2) {
       state = SplitMix64(state);
       const double u1 = (static_cast<double>(state >> 11) + 1.0) / 9007199254740993.0;  // (0, 1]
       state = SplitMix64(state);
       const double u2 = static_cast<double>(state >> 11) / 9007199254740992.0;
       const double r = std::sqrt(-2.0 * std::log(u1));
-      const double z[2] = {r * std::cos(kTwoPi * u2), r * std::sin(kTwoPi * u2)};
-      for (int k = 0; k < 2 && i + k < noise_tile.size(); ++k) {
-        noise_tile[i + k] = static_cast<std::int8_t>(std::clamp(std::lround(z[k] * kNoiseUnits), -127L, 127L));
-      }
+      noise_unit[i] = static_cast<float>(r * std::cos(kTwoPi * u2));
+      if (i + 1 < noise_unit.size()) noise_unit[i + 1] = static_cast<float>(r * std::sin(kTwoPi * u2));
     }
   }
 
@@ -297,6 +301,10 @@ struct CameraRenderer::Impl {
     return 0;
   }
 
+  static bool Overlap(const SolidFrame& a, const SolidFrame& b) {
+    return a.u_max >= b.u_min && b.u_max >= a.u_min && a.v_max >= b.v_min && b.v_max >= a.v_min;
+  }
+
   void DrawOrder(const Vector3d& camera_W) {
     const int n = static_cast<int>(solids.size());
     visible.clear();
@@ -309,11 +317,7 @@ struct CameraRenderer::Impl {
     for (std::size_t x = 0; x < visible.size(); ++x) {
       for (std::size_t y = x + 1; y < visible.size(); ++y) {
         const int a = visible[x], b = visible[y];
-        const SolidFrame& fa = frames[a];
-        const SolidFrame& fb = frames[b];
-        if (fa.u_max < fb.u_min || fb.u_max < fa.u_min || fa.v_max < fb.v_min || fb.v_max < fa.v_min) {
-          continue;  // cannot overlap in the image
-        }
+        if (!Overlap(frames[a], frames[b])) continue;  // cannot hide one another
         const int c = Constraint(a, b, camera_W);
         if (c > 0) before[a * n + b] = 1, ++indegree[b];
         if (c < 0) before[b * n + a] = 1, ++indegree[a];
@@ -336,25 +340,63 @@ struct CameraRenderer::Impl {
     }
   }
 
+  // The convex hull of the solid's projected faces (its silhouette: the image of a convex
+  // solid cut by the near plane is convex), filled under the faces in their mean colour.
+  // Without it, a pixel on an edge between two faces covering c and 1 - c of it would
+  // keep (1 - c) c of what lies behind (the plate could show through a wall's edge).
+  void AddSilhouette(SolidFrame& f) {
+    f.silhouette.count = 0;
+    if (f.polygon_count < 2) return;
+    hull_in.clear();
+    float b = 0, g = 0, r = 0;
+    for (int p = f.first_polygon; p < f.first_polygon + f.polygon_count; ++p) {
+      for (int k = polygons[p].first; k < polygons[p].first + polygons[p].count; ++k) hull_in.push_back(vertices2[k]);
+      b += polygons[p].colour.b, g += polygons[p].colour.g, r += polygons[p].colour.r;
+    }
+    const float n = static_cast<float>(f.polygon_count);
+    std::sort(hull_in.begin(), hull_in.end(), [](const Vertex2& x, const Vertex2& y) {
+      return x.u_px < y.u_px || (x.u_px == y.u_px && x.v_px < y.v_px);
+    });
+    // Andrew's monotone chain, appended to vertices2.
+    const int first = static_cast<int>(vertices2.size());
+    auto cross = [](const Vertex2& o, const Vertex2& a, const Vertex2& c) {
+      return (a.u_px - o.u_px) * (c.v_px - o.v_px) - (a.v_px - o.v_px) * (c.u_px - o.u_px);
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+      const int chain_start = static_cast<int>(vertices2.size());
+      for (std::size_t k = 0; k < hull_in.size(); ++k) {
+        const Vertex2& p = pass == 0 ? hull_in[k] : hull_in[hull_in.size() - 1 - k];
+        while (static_cast<int>(vertices2.size()) >= chain_start + 2 &&
+               cross(vertices2[vertices2.size() - 2], vertices2.back(), p) <= 0.0) {
+          vertices2.pop_back();
+        }
+        vertices2.push_back(p);
+      }
+      vertices2.pop_back();  // the last point starts the other chain
+    }
+    f.silhouette = {first, static_cast<int>(vertices2.size()) - first, {b / n, g / n, r / n}};
+  }
+
   void Fill(const Polygon& p, cv::Mat& bgr) {
     raster.FillConvex(&vertices2[p.first], p.count, p.colour, bgr);
   }
 
-  void AddNoise(double sigma, std::uint64_t frame_seed, cv::Mat& bgr) const {
-    const std::uint64_t h = SplitMix64(frame_seed);
-    const std::size_t offset = static_cast<std::size_t>(h % kNoiseOffsets);
-    // Fixed point: noise = tile * sigma / kNoiseUnits = (tile * scale) / 256, the sign
-    // flipped by the seed too.
-    int scale = static_cast<int>(std::lround(sigma * 256.0 / kNoiseUnits));
-    if ((h >> 63) != 0) scale = -scale;
-    const std::int8_t* tile = noise_tile.data() + offset;
+  void AddNoise(double sigma, std::uint64_t frame_seed, cv::Mat& bgr) {
+    if (sigma != noise_scaled_sigma) {
+      for (std::size_t i = 0; i < noise_unit.size(); ++i) {
+        noise_scaled[i] = static_cast<std::int8_t>(std::clamp(std::lround(noise_unit[i] * sigma), -127L, 127L));
+      }
+      noise_scaled_sigma = sigma;
+    }
     const int row_bytes = bgr.cols * 3;
+    const std::uint64_t span = noise_scaled.size() - static_cast<std::size_t>(row_bytes);
+    const std::uint64_t frame_key = SplitMix64(frame_seed);
     for (int v = 0; v < bgr.rows; ++v) {
       std::uint8_t* p = bgr.ptr<std::uint8_t>(v);
-      const std::int8_t* t = tile + static_cast<std::size_t>(v) * row_bytes;
-      for (int i = 0; i < row_bytes; ++i) {
-        const int value = p[i] + ((t[i] * scale + 128) >> 8);
-        p[i] = static_cast<std::uint8_t>(std::clamp(value, 0, 255));
+      const std::int8_t* n = noise_scaled.data() + SplitMix64(frame_key + static_cast<std::uint64_t>(v)) % span;
+      for (int i = 0; i < row_bytes; ++i) {  // saturating; vectorizes
+        const int value = p[i] + n[i];
+        p[i] = static_cast<std::uint8_t>(value < 0 ? 0 : (value > 255 ? 255 : value));
       }
     }
   }
@@ -386,6 +428,7 @@ struct CameraRenderer::Impl {
       f.first_polygon = static_cast<int>(polygons.size());
       f.polygon_count = AddSolid(s, X_WF, in_mother ? X_CM : X_CW, in_mother ? camera_M : camera_W, ph);
       if (f.polygon_count == 0) continue;
+      if (static_cast<int>(i) != kPlate) AddSilhouette(f);  // the plate's faces nest, one plane
       Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
       for (std::size_t k = 0; k < s.vertices.size(); ++k) {
         f.world[k] = X_WF * s.vertices[k];
@@ -410,7 +453,13 @@ struct CameraRenderer::Impl {
     }
 
     DrawOrder(camera_W);
-    for (int i : order) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int i = order[k];
+      // The underlay matters only over another object (over the room a face edge would
+      // blend grey wall into itself); it is skipped elsewhere, as it costs a fill.
+      bool over_another = false;
+      for (std::size_t j = 0; j < k && !over_another; ++j) over_another = Overlap(frames[order[j]], frames[i]);
+      if (over_another && frames[i].silhouette.count >= 3) Fill(frames[i].silhouette, bgr);
       for (int p = frames[i].first_polygon; p < frames[i].first_polygon + frames[i].polygon_count; ++p) {
         Fill(polygons[p], bgr);
       }
@@ -434,33 +483,21 @@ struct CameraRenderer::Impl {
                             static_cast<int>(std::ceil(v1)) + 1 - y0) & image;
     }
 
-    if (ph.blur_sigma_px > 0.0) {
+    // Blur where it changes what the detector measures: the benchmark plate, with 3 sigma
+    // around it. Blurring the whole frame would cost about 0.5 ms (OpenCV, one core) and
+    // only soften edges the detector ignores; the clutter stays sharp, the harder case for
+    // false positives.
+    if (ph.blur_sigma_px > 0.0 && !plate_rect.empty()) {
       const int margin = static_cast<int>(std::ceil(3.0 * ph.blur_sigma_px)) + 1;
-      cv::Rect region = image;  // see the note at kBlurWholeFrame
-      if (!kBlurWholeFrame) {
-        region = cv::Rect();
-        for (int i : order) {
-          const SolidFrame& f = frames[i];
-          const cv::Rect r(static_cast<int>(std::floor(std::max(f.u_min, -1.0))) - margin,
-                           static_cast<int>(std::floor(std::max(f.v_min, -1.0))) - margin,
-                           0, 0);
-          const int x1 = static_cast<int>(std::ceil(std::min(f.u_max, camera.width_px + 1.0))) + margin;
-          const int y1 = static_cast<int>(std::ceil(std::min(f.v_max, camera.height_px + 1.0))) + margin;
-          const cv::Rect box = cv::Rect(r.x, r.y, x1 - r.x, y1 - r.y) & image;
-          region = region.area() == 0 ? box : (region | box);
-        }
-      }
-      if (region.area() > 0) {
-        cv::Mat dst = blur_scratch(region);
-        cv::GaussianBlur(bgr(region), dst, cv::Size(0, 0), ph.blur_sigma_px, ph.blur_sigma_px,
-                         cv::BORDER_REPLICATE);
-        dst.copyTo(bgr(region));
-      }
+      const cv::Rect region = cv::Rect(plate_rect.x - margin, plate_rect.y - margin,
+                                       plate_rect.width + 2 * margin, plate_rect.height + 2 * margin) & image;
+      cv::Mat dst = blur_scratch(region);  // a view of a buffer of the image's size: no allocation
+      cv::GaussianBlur(bgr(region), dst, cv::Size(0, 0), ph.blur_sigma_px, ph.blur_sigma_px,
+                       cv::BORDER_REPLICATE);
+      dst.copyTo(bgr(region));
     }
     if (ph.noise_sigma > 0.0) AddNoise(ph.noise_sigma, frame_seed, bgr);
   }
-
-  static constexpr bool kBlurWholeFrame = true;
 };
 
 CameraRenderer::CameraRenderer(const WorldSpec& world, const geometry::CameraIntrinsics& camera)

@@ -7,6 +7,7 @@
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace mdock::sim {
@@ -85,6 +86,15 @@ bool CollisionModel::OverlapsMother(const Pose2& X_WK, const Pose2& X_WM) const 
          bg::intersects(child, FootprintInWorld(parts_.left_wall, X_WM)) ||
          bg::intersects(child, FootprintInWorld(parts_.right_wall, X_WM)) ||
          bg::intersects(child, FootprintInWorld(parts_.platform, X_WM));
+}
+
+double CollisionModel::DistanceToMother(const Point2& p_W, const Pose2& X_WM) const {
+  const BgPoint p(p_W.x_m, p_W.y_m);
+  double d = bg::distance(p, FootprintInWorld(parts_.body, X_WM));
+  for (const Box* part : {&parts_.left_wall, &parts_.right_wall, &parts_.platform}) {
+    d = std::min(d, static_cast<double>(bg::distance(p, FootprintInWorld(*part, X_WM))));
+  }
+  return d;
 }
 
 }  // namespace mdock::sim

@@ -107,6 +107,19 @@ TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration&
   return p;
 }
 
+Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bearing_rad,
+                        double heading_rad) {
+  const CollisionModel collision(config.world, BuildMotherParts(config.world));
+  const double c = std::cos(bearing_rad), s = std::sin(bearing_rad);
+  // The clearance grows monotonically along a ray from the mother's centre, once outside.
+  double lo = 0.0, hi = config.world.room.half_size_m * 2.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2.0;
+    (collision.DistanceToMother({mid * c, mid * s}, Pose2{}) < distance_m ? lo : hi) = mid;
+  }
+  return {hi * c, hi * s, WrapAngle(heading_rad)};
+}
+
 std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& child_start_M) {
   std::vector<std::string> problems;
   if (!std::isfinite(child_start_M.x_m) || !std::isfinite(child_start_M.y_m) ||

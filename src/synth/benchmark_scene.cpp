@@ -80,6 +80,8 @@ GroundTruth ComputeGroundTruth(const SceneSpec& spec) {
   g.vh_px = c.y;
   // H_GS images to a straight line, so its slope at Ih is that of its two ends.
   g.kh = (r.y - l.y) / (r.x - l.x);
+  // Likewise the vertical border x = 0, as du/dv.
+  g.kv = (b.x - t.x) / (b.y - t.y);
   g.su_px = std::fabs(r.x - l.x);
   // Border directions at Ih (the derivative of the homography there).
   const cv::Point2d dh = ProjectPlatePoint(h, 1e-4, 0) - ProjectPlatePoint(h, -1e-4, 0);

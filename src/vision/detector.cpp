@@ -39,6 +39,7 @@ void Detector::Workspace::Grow(int width_px, int height_px) {
   red_bits.assign(static_cast<std::size_t>(words_per_row) * capacity_height, 0);
   green_bits.assign(static_cast<std::size_t>(words_per_row) * capacity_height, 0);
   border_points.reserve(static_cast<std::size_t>(capacity_width));
+  vertical_points.reserve(static_cast<std::size_t>(capacity_height));  // one point a row
 }
 
 void GroupCandidates(Detector::Workspace& ws) {
@@ -109,6 +110,32 @@ void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
   }
 }
 
+LineFit FitLine(const std::vector<PointPx>& pts, bool transposed) {
+  const auto along = [transposed](const PointPx& p) { return transposed ? p.v : p.u; };
+  const auto across = [transposed](const PointPx& p) { return transposed ? p.u : p.v; };
+  const double n = static_cast<double>(pts.size());
+  LineFit fit;
+  for (const PointPx& p : pts) {
+    fit.mean_along += along(p);
+    fit.mean_across += across(p);
+  }
+  fit.mean_along /= n;
+  fit.mean_across /= n;
+  double s_xy = 0.0, s_xx = 0.0;
+  for (const PointPx& p : pts) {
+    s_xy += (along(p) - fit.mean_along) * (across(p) - fit.mean_across);
+    s_xx += (along(p) - fit.mean_along) * (along(p) - fit.mean_along);
+  }
+  fit.slope = s_xy / s_xx;
+  double sq = 0.0;
+  for (const PointPx& p : pts) {
+    const double r = across(p) - (fit.mean_across + fit.slope * (along(p) - fit.mean_along));
+    sq += r * r;
+  }
+  fit.rms_px = std::sqrt(sq / n);
+  return fit;
+}
+
 void FitBorder(Detector::Workspace& ws, Detection& d) {
   const auto& pts = ws.border_points;
   if (d.border_left < ws.params.min_border_points_per_side ||
@@ -116,31 +143,34 @@ void FitBorder(Detector::Workspace& ws, Detection& d) {
     d.status = DetectStatus::kTooFewBorderPoints;
     return;
   }
-  double mean_u = 0.0, mean_v = 0.0;
-  float min_u = pts.front().u, max_u = pts.front().u;
-  for (const PointPx& p : pts) {
-    mean_u += p.u;
-    mean_v += p.v;
-    min_u = std::min(min_u, p.u);
-    max_u = std::max(max_u, p.u);
-  }
-  mean_u /= static_cast<double>(pts.size());
-  mean_v /= static_cast<double>(pts.size());
-  double s_uv = 0.0, s_uu = 0.0;
-  for (const PointPx& p : pts) {
-    s_uv += (p.u - mean_u) * (p.v - mean_v);
-    s_uu += (p.u - mean_u) * (p.u - mean_u);
-  }
-  d.kh = s_uv / s_uu;  // eq. 5
-  double sq = 0.0;
-  for (const PointPx& p : pts) {
-    const double r = p.v - (mean_v + d.kh * (p.u - mean_u));
-    sq += r * r;
-  }
-  d.fit_rms_px = std::sqrt(sq / static_cast<double>(pts.size()));
-  d.su_px = static_cast<int>(max_u - min_u) + 1;
+  const auto [min_it, max_it] = std::minmax_element(
+      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
+  const LineFit fit = FitLine(pts, /*transposed=*/false);
+  d.kh = fit.slope;  // eq. 5
+  d.fit_rms_px = fit.rms_px;
+  d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
   d.status = d.fit_rms_px <= ws.params.max_fit_rms_px ? DetectStatus::kFound
                                                        : DetectStatus::kPoorBorderFit;
+}
+
+void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d) {
+  d.vertical_points = above + below;
+  d.kv = 0.0;
+  d.vertical_fit_rms_px = 0.0;
+  if (above >= ws.params.min_border_points_per_side &&
+      below >= ws.params.min_border_points_per_side) {
+    const LineFit fit = FitLine(ws.vertical_points, /*transposed=*/true);
+    d.vertical_fit_rms_px = fit.rms_px;
+    if (fit.rms_px <= ws.params.max_fit_rms_px) d.kv = fit.slope;
+  }
+  // tan(atan(kh) + atan(kv)): a roll r adds r to the angle of H_GS and -r to that of the
+  // vertical border (tests/synth/detector_accuracy_test.cpp, RollInvariance).
+  d.kh_roll_corrected = (d.kh + d.kv) / (1.0 - d.kh * d.kv);
+}
+
+int VerticalTraceSkipRows(const DetectorParams& p, double kh) {
+  const int reach_px = p.border_search_rows + p.border_offset_px + 1;
+  return p.border_offset_px + static_cast<int>(std::ceil(std::fabs(kh) * reach_px));
 }
 
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
@@ -167,10 +197,21 @@ void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int u_begin, 
                  int u_end, int v_end, Detection& d) {
   ws.border_points.clear();
   d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
-                              -1, ws.border_points);
+                              -1, 0, ws.border_points);
   d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px,
-                               d.vh_px, +1, ws.border_points);
+                               d.vh_px, +1, 0, ws.border_points);
   FitBorder(ws, d);
+  d.kh_roll_corrected = d.kh;
+  if (!d.found()) return;
+  // The vertical border, row by row: the same trace on the transposed frame.
+  const Transposed<ClassQuery> transposed{query};
+  const int skip = VerticalTraceSkipRows(ws.params, d.kh);
+  ws.vertical_points.clear();
+  const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
+                                d.uh_px, -1, skip, ws.vertical_points);
+  const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
+                                d.uh_px, +1, skip, ws.vertical_points);
+  FitVerticalBorder(ws, above, below, d);
 }
 
 // The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
@@ -184,6 +225,7 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   ws.chosen = -1;
   ws.chosen_group.clear();
   ws.border_points.clear();
+  ws.vertical_points.clear();
   ws.capacity_exceeded = false;
   if (ws.impl == DetectorImpl::kReference) {
     FindCandidatesReference(ws, image);
@@ -307,12 +349,20 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     if (cut_top && grp.min_v - v0 < group_margin) inside = false;
     if (cut_right && grp.max_u - u0 + p.check_offset_px > w - 1 - group_margin) inside = false;
     if (cut_bottom && grp.max_v - v0 + p.check_offset_px > h - 1 - group_margin) inside = false;
-    for (const PointPx& pt : ws_->border_points) {
-      if (cut_left && pt.u < static_cast<float>(u0 + trace_margin)) inside = false;
-      if (cut_right && pt.u > static_cast<float>(u0 + w - 1 - trace_margin)) inside = false;
-      if (cut_top && pt.v < static_cast<float>(v0 + row_margin)) inside = false;
-      if (cut_bottom && pt.v > static_cast<float>(v0 + h - 1 - row_margin)) inside = false;
-    }
+    // Points within margin_u / margin_v of a cut edge: the trace there may have been
+    // stopped, or its search and refinement cut, by the window.
+    const auto near_cut = [&](const std::vector<PointPx>& points, int margin_u, int margin_v) {
+      for (const PointPx& pt : points) {
+        if (cut_left && pt.u < static_cast<float>(u0 + margin_u)) return true;
+        if (cut_right && pt.u > static_cast<float>(u0 + w - 1 - margin_u)) return true;
+        if (cut_top && pt.v < static_cast<float>(v0 + margin_v)) return true;
+        if (cut_bottom && pt.v > static_cast<float>(v0 + h - 1 - margin_v)) return true;
+      }
+      return false;
+    };
+    // H_GS is traced along u and searched along v, the vertical border the other way.
+    if (near_cut(ws_->border_points, trace_margin, row_margin)) inside = false;
+    if (near_cut(ws_->vertical_points, row_margin, trace_margin)) inside = false;
   }
   if (!inside) {
     Detection full = Detect(image);
@@ -326,6 +376,9 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
 
 const std::vector<PointPx>& Detector::chosen_group() const { return ws_->chosen_group; }
 const std::vector<PointPx>& Detector::border_points() const { return ws_->border_points; }
+const std::vector<PointPx>& Detector::vertical_border_points() const {
+  return ws_->vertical_points;
+}
 const DetectorParams& Detector::params() const { return ws_->params; }
 DetectorImpl Detector::impl() const { return ws_->impl; }
 SimdLevel Detector::simd_level() const { return ws_->simd; }

@@ -38,6 +38,7 @@ struct Detector::Workspace {
   std::vector<CandidateGroup> groups;  // capacity params.max_groups
   int chosen = -1;                     // index of the chosen group, -1 if none
   std::vector<PointPx> chosen_group, border_points;
+  std::vector<PointPx> vertical_points;  // the vertical border's points, above then below Ih
   bool capacity_exceeded = false;
 
   void Grow(int width_px, int height_px);
@@ -59,13 +60,22 @@ void GroupCandidates(Detector::Workspace& ws);
 // Index of the largest group (the first on ties), or -1.
 int ChooseGroup(const Detector::Workspace& ws);
 
+// std::lround for pixel coordinates (|x| < 2^31), without its library call: the traces
+// round once per border point.
+inline int RoundToInt(double x) {
+  const int i = static_cast<int>(x);  // towards zero; x - i is exact
+  const double frac = x - i;
+  return frac >= 0.5 ? i + 1 : (frac <= -0.5 ? i - 1 : i);
+}
+
 // Sub-pixel row of the red/green border in column u near `row`: where R - G crosses
-// halfway between its values on the solid colour either side. The run of passing rows is
+// halfway between its values on the solid colour either side (on a Transposed query: the
+// sub-pixel column of the vertical border in a row). The run of passing rows is
 // centred on the unclassified band between the blocks, which leans towards the colour
 // that classifies less readily; the halfway crossing does not, for any symmetric blur.
 template <class ClassQuery>
 double RefineBorderRow(const ClassQuery& query, int u, double row, int b, int v_begin, int v_end) {
-  const int centre = static_cast<int>(std::lround(row));
+  const int centre = RoundToInt(row);
   const int top = centre - b - 1, bottom = centre + b + 1;
   if (top < v_begin || bottom >= v_end) return row;
   const int d_top = query.RedMinusGreen(u, top);
@@ -86,21 +96,31 @@ double RefineBorderRow(const ClassQuery& query, int u, double row, int b, int v_
 }
 
 // Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column, inside
-// [u_begin, u_end) x [v_begin, v_end) in frame coordinates, and appends the lateral border
-// points (u, v) to out. `query` answers Red(u, v) and
-// Green(u, v). Returns how many points it appended.
+// [u_begin, u_end) x [v_begin, v_end) in frame coordinates, starting skip_steps columns
+// out from Ih, and appends the lateral border points (u, v) to out (as query.ToPoint(u, v)).
+// `query` answers Red(u, v), Green(u, v) and RedMinusGreen(u, v). Returns how many points
+// it appended. On a Transposed query (u and v swapped throughout) it traces the vertical
+// border row by row instead: dir -1 up (red left of it), +1 down (green left).
+inline constexpr int kTracePrefetchSteps = 4;
+
 template <class ClassQuery>
 int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, int v_end,
-                const DetectorParams& p,
-                double uh, double vh, int dir, std::vector<PointPx>& out) {
+                const DetectorParams& p, double uh, double vh, int dir, int skip_steps,
+                std::vector<PointPx>& out) {
   const int b = p.border_offset_px;
   const int w = p.border_search_rows;
-  int u = static_cast<int>(std::floor(uh)) + (dir < 0 ? 0 : 1);
+  int u = static_cast<int>(std::floor(uh)) + (dir < 0 ? -skip_steps : 1 + skip_steps);
   double v_pred = vh;
   int gap = 0;
   int found = 0;
   for (; u >= u_begin && u < u_end; u += dir) {
-    const int centre = static_cast<int>(std::lround(v_pred));
+    const int centre = RoundToInt(v_pred);
+    // Each row of the vertical trace is a new cache line of the frame, which the
+    // classification has mostly evicted by now: ask for it a few steps ahead.
+    const int u_ahead = u + dir * kTracePrefetchSteps;
+    if (u_ahead >= u_begin && u_ahead < u_end && centre >= v_begin && centre < v_end) {
+      query.Prefetch(u_ahead, centre);
+    }
     const int v_lo = std::max(v_begin + b, centre - w);
     const int v_hi = std::min(v_end - 1 - b, centre + w);
     double best = 0.0;
@@ -125,7 +145,9 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
     }
     if (best_dist < std::numeric_limits<double>::infinity()) {
       best = RefineBorderRow(query, u, best, b, v_begin, v_end);
-      if (out.size() < out.capacity()) out.push_back(PointPx{static_cast<float>(u), static_cast<float>(best)});
+      if (out.size() < out.capacity()) {
+        out.push_back(query.ToPoint(static_cast<float>(u), static_cast<float>(best)));
+      }
       v_pred = best;
       gap = 0;
       ++found;
@@ -141,8 +163,28 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
 // Fills uh, vh, ng and the chosen group's points from the chosen group.
 void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d);
 
+// Least-squares line through points read as (along, across): (u, v), or (v, u) when
+// `transposed`; across = mean_across + slope (along - mean_along), with the RMS of the
+// across residuals. Needs two distinct `along` values.
+struct LineFit {
+  double mean_along = 0.0, mean_across = 0.0;
+  double slope = 0.0;
+  double rms_px = 0.0;
+};
+LineFit FitLine(const std::vector<PointPx>& pts, bool transposed);
+
 // Fits kh (eq. 5) and su from ws.border_points; sets the status.
 void FitBorder(Detector::Workspace& ws, Detection& d);
+
+// Fits kv from ws.vertical_points (above, below: how many of them lie on each side of Ih)
+// and sets kh_roll_corrected; leaves kv 0, so kh_roll_corrected = kh, when the vertical
+// border was not seen on both sides or does not fit one line.
+void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d);
+
+// Rows (or columns) next to H_GS that the vertical trace skips: where the pixels it reads,
+// up to border_search_rows + border_offset_px + 1 columns either side of the vertical
+// border, may still see H_GS, tilted by kh, or its blur.
+int VerticalTraceSkipRows(const DetectorParams& p, double kh);
 
 // Candidate search of each implementation (raster order into ws.candidates).
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
@@ -157,6 +199,10 @@ struct FramePixels {
   int RedMinusGreen(int u, int v) const {
     const Rgb c = At(u, v);
     return c.r - c.g;
+  }
+  static PointPx ToPoint(float u, float v) { return PointPx{u, v}; }
+  void Prefetch(int u, int v) const {
+    __builtin_prefetch(image->Row(v - origin_v) + (u - origin_u) * BytesPerPixel(image->format));
   }
 };
 
@@ -181,6 +227,25 @@ struct MaskQuery : FramePixels {
   bool Bit(const std::uint64_t* plane, int u, int v) const {
     return (plane[static_cast<std::size_t>(v) * words_per_row + (u >> 6)] >> (u & 63)) & 1u;
   }
+  void Prefetch(int u, int v) const {
+    FramePixels::Prefetch(u, v);
+    const std::size_t word =
+        static_cast<std::size_t>(v - origin_v) * words_per_row + ((u - origin_u) >> 6);
+    __builtin_prefetch(red + word);
+    __builtin_prefetch(green + word);
+  }
+};
+
+// A class query with u and v swapped, so that TraceBorder, written for H_GS column by
+// column, traces the vertical border row by row, and its points come out as (u, v).
+template <class ClassQuery>
+struct Transposed {
+  const ClassQuery& query;
+  bool Red(int a, int b) const { return query.Red(b, a); }
+  bool Green(int a, int b) const { return query.Green(b, a); }
+  int RedMinusGreen(int a, int b) const { return query.RedMinusGreen(b, a); }
+  static PointPx ToPoint(float a, float b) { return PointPx{b, a}; }
+  void Prefetch(int a, int b) const { query.Prefetch(b, a); }
 };
 
 }  // namespace mdock::vision

@@ -27,8 +27,8 @@ bool Brute(const Calibration& c, double kh, double su) {
 
 TEST(Calibration, C2ExactEqualityCounts) {
   const Calibration c = Hand({{0.05, 150}, {0.0, 200}, {-0.10, 120}});
-  EXPECT_TRUE(WithinCriterionDistance(c, 0.0, 200));     // |kh| = |kh_1|, su = su_1
-  EXPECT_TRUE(WithinCriterionDistance(c, -0.05, 150));   // sign of kh does not matter
+  EXPECT_TRUE(WithinCriterionDistance(c, 0.0, 200));    // |kh| = |kh_1|, su = su_1
+  EXPECT_TRUE(WithinCriterionDistance(c, -0.05, 150));  // sign of kh does not matter
   EXPECT_TRUE(WithinCriterionDistance(c, 0.10, 120));
   EXPECT_FALSE(WithinCriterionDistance(c, 0.0, 199.999));
   EXPECT_FALSE(WithinCriterionDistance(c, 0.0499, 199));  // only the kh = 0 entry qualifies
@@ -53,8 +53,8 @@ TEST(Calibration, C2NonFiniteIsNotWithin) {
 }
 
 TEST(Calibration, LookupMatchesTheLiteralConditionAndTheScan) {
-  const Calibration prepared = Hand({{0.03, 180}, {-0.07, 140}, {0.01, 210}, {0.07, 150},
-                                     {-0.12, 100}, {0.2, 130}, {0.0, 230}});
+  const Calibration prepared = Hand(
+      {{0.03, 180}, {-0.07, 140}, {0.01, 210}, {0.07, 150}, {-0.12, 100}, {0.2, 130}, {0.0, 230}});
   const Calibration scan = Hand(prepared.flist, /*prepare=*/false);
   ASSERT_EQ(prepared.lookup.abs_kh_ascending.size(), 7u);
   for (std::size_t i = 1; i < 7; ++i) {
@@ -115,11 +115,11 @@ TEST(Calibration, ModelCalibrationSeparatesNearFromFar) {
   const Calibration c = ModelCalibration(cam, m, length, 0.6, 0.3);
   EXPECT_TRUE(c.Validate().empty());
   EXPECT_EQ(c.flist.size(), 25u);  // 0, +-12 steps of 2.5 deg
-  EXPECT_NEAR(c.seu_px,
-              geometry::PredictFeatures(cam, m, {0, 0.3, M_PI / 2}, length).su_px, 1e-9);
+  EXPECT_NEAR(c.seu_px, geometry::PredictFeatures(cam, m, {0, 0.3, M_PI / 2}, length).su_px, 1e-9);
   // Pointing at Ih with the entry turned by up to 30 deg: within at 0.55 m, not at 0.7 m.
   for (double off_deg : {0.0, 5.0, -12.0, 20.0, 29.0}) {
-    const auto near = geometry::PredictFeatures(cam, m, {0, 0.55, M_PI / 2 + off_deg * kDeg}, length);
+    const auto near =
+        geometry::PredictFeatures(cam, m, {0, 0.55, M_PI / 2 + off_deg * kDeg}, length);
     const auto far = geometry::PredictFeatures(cam, m, {0, 0.7, M_PI / 2 + off_deg * kDeg}, length);
     EXPECT_TRUE(WithinCriterionDistance(c, near.kh, near.su_px)) << off_deg;
     EXPECT_FALSE(WithinCriterionDistance(c, far.kh, far.su_px)) << off_deg;

@@ -9,7 +9,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-geometry::CameraIntrinsics Cam() { return geometry::IntrinsicsFromDiagonalFov(640, 480, 61 * kDeg); }
+geometry::CameraIntrinsics Cam() {
+  return geometry::IntrinsicsFromDiagonalFov(640, 480, 61 * kDeg);
+}
 geometry::CameraMount Mount() { return geometry::CameraMount{15 * kDeg, 0.12}; }
 constexpr double kLength = 0.12;
 
@@ -29,8 +31,8 @@ geometry::BenchmarkPose Turned(const geometry::BenchmarkPose& p, double psi) {
 TEST(ChildControlLaw, TurnsTowardIh) {
   const ChildGains g;
   const geometry::CameraIntrinsics c = Cam();
-  EXPECT_GT(SteerTowardIh(g, c, 100), 0.0);   // Ih left of centre: turn left (ccw)
-  EXPECT_LT(SteerTowardIh(g, c, 540), 0.0);   // right of centre: turn right
+  EXPECT_GT(SteerTowardIh(g, c, 100), 0.0);  // Ih left of centre: turn left (ccw)
+  EXPECT_LT(SteerTowardIh(g, c, 540), 0.0);  // right of centre: turn right
   EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, c.u0_px), 0.0);
   EXPECT_NEAR(SteerTowardIh(g, c, 300), g.k_bearing_per_s * std::atan((c.u0_px - 300) / c.kx_px),
               1e-12);
@@ -76,7 +78,9 @@ TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
   const ChildCommand turn = MatchingCommand(g, c, tol, 0.3, At(280, 0.0, 150));
   EXPECT_EQ(turn.v_mps, 0.0);
   EXPECT_GT(turn.omega_radps, 0.0);
-  // Near seu with |kh| outside the tolerance: wait for the mother.
+  // Past the gate (0.75 seu) with |kh seu / su| outside the tolerance: wait for the mother.
+  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);  // 0.0203
+  EXPECT_GT(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.015, 160)).v_mps, 0.0);  // 0.0190
   EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 190)).v_mps, 0.0);
   // ... but far from seu it still advances.
   EXPECT_GT(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 120)).v_mps, 0.0);
@@ -97,22 +101,23 @@ TEST(ChildControlLaw, AxisAimTurnsTowardTheEntryAxis) {
     ASSERT_TRUE(a.valid);
     EXPECT_NEAR(a.offset_right_m, -side * 0.3, 1e-9);
     EXPECT_NEAR(a.along_m, -1.2, 1e-9);
-    EXPECT_NEAR(a.aim_x_m, side * 0.3, 1e-9);  // on the axis
-    EXPECT_NEAR(a.aim_y_m, 1.2 - 0.6, 1e-9);   // half way along it
+    EXPECT_NEAR(a.aim_x_m, side * 0.3, 1e-9);                  // on the axis
+    EXPECT_NEAR(a.aim_y_m, 1.2 * g.lookahead_fraction, 1e-9);  // lookahead past the child
     EXPECT_LT(side * a.heading_change_rad, side * a.ih_bearing_rad);
     EXPECT_LT(side * IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, f, false).omega_radps,
               side * SteerTowardIh(g, c, f.uh_px));
   }
   // On the axis, facing the entry: aim at Ih.
   const Features f = Seen({0.0, 1.0, M_PI / 2});
-  const AxisAim a = ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
+  const AxisAim a =
+      ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
   EXPECT_NEAR(a.heading_change_rad, 0.0, 1e-9);
   EXPECT_NEAR(a.offset_right_m, 0.0, 1e-9);
   // The entry turned away: child at the origin, E straight ahead, V_E pointing to the
   // upper left (alpha = 120 deg), so the axis passes to the child's right and it turns right.
   const Features g120 = Seen({0.0, 1.0, 120 * kDeg});
-  const AxisAim a120 =
-      ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), g120.uh_px, g120.vh_px, g120.kh), g120);
+  const AxisAim a120 = ComputeAxisAim(
+      g, c, geometry::EstimatePose(c, Mount(), g120.uh_px, g120.vh_px, g120.kh), g120);
   EXPECT_NEAR(a120.offset_right_m, -0.5, 1e-9);  // left of the axis looking along V_E
   EXPECT_LT(a120.heading_change_rad, 0.0);
 }
@@ -128,8 +133,8 @@ TEST(ChildControlLaw, AxisAimIsClampedToKeepIhInView) {
         const geometry::PredictedFeatures p = geometry::PredictFeatures(c, Mount(), truth, kLength);
         if (!p.in_view) continue;
         const Features f{true, p.uh_px, p.vh_px, p.kh, p.su_px};
-        const AxisAim a = ComputeAxisAim(
-            g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
+        const AxisAim a =
+            ComputeAxisAim(g, c, geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh), f);
         ASSERT_TRUE(a.valid);
         EXPECT_LE(std::fabs(a.heading_change_rad - a.ih_bearing_rad), a.fov_limit_rad + 1e-12);
         if (std::fabs(a.heading_change_rad - a.aim_azimuth_rad) > 1e-12) {
@@ -145,7 +150,7 @@ TEST(ChildControlLaw, AxisAimIsClampedToKeepIhInView) {
   }
   EXPECT_GT(clamped, 10);
   // The limit: atan((W/2 - su/2 - margin) / kx), never negative.
-  EXPECT_NEAR(FovLimitRad(g, c, 100), std::atan((319.5 - 50 - 40) / c.kx_px), 1e-12);
+  EXPECT_NEAR(FovLimitRad(g, c, 100), std::atan((319.5 - 50 - g.fov_margin_px) / c.kx_px), 1e-12);
   EXPECT_DOUBLE_EQ(FovLimitRad(g, c, 600), 0.0);
 }
 
@@ -159,10 +164,17 @@ TEST(ChildControlLaw, IndependentFallsBackToIhWithoutAPose) {
   EXPECT_NEAR(IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, bad, false).omega_radps,
               SteerTowardIh(g, c, 250), 1e-12);
   // At seu in matching: centre Ih only, no advance.
-  const ChildCommand at_seu = IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3,
-                                                 At(250, 0.1, 210), true);
+  const ChildCommand at_seu =
+      IndependentCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, At(250, 0.1, 210), true);
   EXPECT_EQ(at_seu.v_mps, 0.0);
   EXPECT_NEAR(at_seu.omega_radps, SteerTowardIh(g, c, 250), 1e-12);
+}
+
+TEST(ChildControlLaw, SlopeScaledToTheCriterionDistance) {
+  EXPECT_DOUBLE_EQ(SlopeAtCriterionDistance(0.01, 100, 200), 0.02);
+  EXPECT_TRUE(AlignedForEntry({5, 0.02, 200}, At(319.5, -0.0099, 100)));
+  EXPECT_FALSE(AlignedForEntry({5, 0.02, 200}, At(319.5, -0.0101, 100)));
+  EXPECT_TRUE(AlignedForEntry({5, 0.02, 200}, At(319.5, 0.0199, 200)));
 }
 
 TEST(ChildControlLaw, UsableFeatures) {

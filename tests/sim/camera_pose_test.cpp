@@ -119,8 +119,11 @@ TEST(CameraPose, ProjectionAgreesWithThePaper) {
             ++positive;
           }
           // A heading offset to the left (positive) puts Ih right of centre.
-          if (yaw_offset_deg > 0) EXPECT_GT(f.uh_px, camera.u0_px);
-          if (yaw_offset_deg < 0) EXPECT_LT(f.uh_px, camera.u0_px);
+          if (yaw_offset_deg > 0) {
+            EXPECT_GT(f.uh_px, camera.u0_px);
+          } else if (yaw_offset_deg < 0) {
+            EXPECT_LT(f.uh_px, camera.u0_px);
+          }
           ++checked;
         }
       }

@@ -167,7 +167,8 @@ struct Stats {
   double Quantile(double q) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
-    return v[static_cast<std::size_t>(std::min<double>(v.size() - 1, std::floor(q * (v.size() - 1) + 0.5)))];
+    const double last = static_cast<double>(v.size() - 1);
+    return v[static_cast<std::size_t>(std::min(last, std::floor(q * last + 0.5)))];
   }
   std::string Line(const char* name) {
     char buf[160];
@@ -209,6 +210,7 @@ bool FairView(const geometry::PredictedFeatures& f, const geometry::CameraIntrin
 }
 
 struct AccuracyResult {
+  int poses = 0, out_of_view = 0, steep = 0, hidden = 0;  // the grid, and why views were left out
   int fair = 0, found = 0;
   Stats du, dv, dk_ratio, dsu, dk;
 };
@@ -236,7 +238,20 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
         const geometry::BenchmarkPose pose = TrueBenchmarkPose(world, parts, X_WK, X_WM);
         const geometry::PredictedFeatures f = geometry::PredictFeatures(cam, mount, pose, world.benchmark.width_m);
         const int visible = VisibleCheckerPoints(world, parts, X_WM, X_WC.translation());
-        if (!FairView(f, cam, visible)) continue;
+        ++r.poses;
+        if (!FairView(f, cam, visible)) {
+          if (!f.in_view) {
+            ++r.out_of_view;
+          } else if (std::fabs(f.kh) > 0.30) {
+            ++r.steep;
+          } else if (visible < 81) {
+            ++r.hidden;
+            if (std::getenv("MDOCK_RENDER_VERBOSE")) std::printf("  hidden %d/81: d %.2f bearing %.0f offset %.0f\n", 81 - visible, distance, bearing_deg, offset_deg);
+          } else {
+            ++r.out_of_view;  // within 6 px of the image's side
+          }
+          continue;
+        }
         ++r.fair;
         const Photometry ph = realistic ? RealisticPhotometry(rng) : Photometry{};
         renderer.Render(X_WC, X_WM, ph, static_cast<std::uint64_t>(index), bgr);
@@ -257,8 +272,9 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
       }
     }
   }
-  std::printf("%s photometry: found %d / %d fair views (distances 0.35-%.1f m, bearings up to 60 deg)\n%s%s%s%s%s",
-              realistic ? "realistic" : "ideal", r.found, r.fair, max_distance_m, r.du.Line("uh - pred, px").c_str(),
+  std::printf("%s photometry: found %d / %d fair views (distances 0.35-%.1f m, bearings up to 60 deg; of %d "
+              "poses %d out of view, %d with |kh| > 0.30, %d partly hidden)\n%s%s%s%s%s",
+              realistic ? "realistic" : "ideal", r.found, r.fair, max_distance_m, r.poses, r.out_of_view, r.steep, r.hidden, r.du.Line("uh - pred, px").c_str(),
               r.dv.Line("vh - pred, px").c_str(), r.dk.Line("kh - pred").c_str(),
               r.dk_ratio.Line("kh - pred| / (3 Ek(su) + 0.005)").c_str(), r.dsu.Line("su - pred, px").c_str());
   return r;
@@ -312,6 +328,58 @@ TEST(CameraRenderer, HeadOnViewIsFound) {
   EXPECT_NEAR(v.detection.kh, 0.0, 0.01);
 }
 
+// On the entry axis, facing Ih: with H_GS 0.12 m above the camera and the 15 deg tilt, the
+// benchmark is in view (and detected) from about 0.22 m to beyond 2.9 m.
+TEST(CameraRenderer, HeadOnDistanceRange) {
+  const WorldSpec world = ClutteredWorld();
+  const MotherParts parts = BuildMotherParts(world);
+  const geometry::CameraIntrinsics cam = Intrinsics();
+  CameraRenderer renderer(world, cam);
+  vision::Detector detector(vision::DetectorParams{});
+  const Pose2 X_WM{0.0, 0.0, 0.0};
+  cv::Mat bgr;
+  double nearest = 1e9, farthest = 0.0;
+  for (double d = 0.16; d <= 3.3001; d += 0.02) {
+    const Pose2 X_WK = ChildFacingIh(world, parts, X_WM, d, 0.0, 0.0);
+    renderer.Render(ChildCameraPose(world.child, kTilt, X_WK), X_WM, Photometry{}, 1, bgr);
+    const vision::Detection det = detector.Detect(io::ViewOfBgrMat(bgr));
+    if (det.found()) {
+      nearest = std::min(nearest, d);
+      farthest = std::max(farthest, d);
+    } else if (d >= 0.22 && d <= 2.9) {
+      ADD_FAILURE() << "not found head-on at " << d << " m: " << vision::ToString(det.status);
+    }
+  }
+  std::printf("head-on: found from %.2f m to %.2f m (searched 0.16-3.30 m)\n", nearest, farthest);
+}
+
+// The renderer draws through the real camera pose: with a mounting error the detector
+// follows the erroneous camera, not the paper's nominal prediction.
+TEST(CameraRenderer, MountErrorMovesTheImage) {
+  const WorldSpec world = ClutteredWorld();
+  const MotherParts parts = BuildMotherParts(world);
+  const geometry::CameraIntrinsics cam = Intrinsics();
+  const Pose2 X_WM{0.0, 0.0, 1.1};
+  const Pose2 X_WK = ChildFacingIh(world, parts, X_WM, 1.2, 15.0 * kDeg, 0.0);
+  CameraMountError error;
+  error.yaw_rad = 2.0 * kDeg, error.pitch_rad = -1.0 * kDeg, error.roll_rad = 1.0 * kDeg;
+  error.lateral_m = 0.003, error.vertical_m = -0.002;
+  const Eigen::Isometry3d X_WC = ChildCameraPose(world.child, kTilt, X_WK, error);
+  CameraRenderer renderer(world, cam);
+  cv::Mat bgr;
+  renderer.Render(X_WC, X_WM, Photometry{}, 1, bgr);
+  vision::Detector detector(vision::DetectorParams{});
+  const vision::Detection d = detector.Detect(io::ViewOfBgrMat(bgr));
+  ASSERT_TRUE(d.found());
+  geometry::ImagePointPx ih;
+  ASSERT_TRUE(ProjectWorldPoint(cam, X_WC, IhInWorld(parts, X_WM), &ih));
+  EXPECT_NEAR(d.uh_px, ih.u_px, 1.0);
+  EXPECT_NEAR(d.vh_px, ih.v_px, 1.0);
+  const geometry::PredictedFeatures nominal = geometry::PredictFeatures(
+      cam, NominalMount(world, kTilt), TrueBenchmarkPose(world, parts, X_WK, X_WM), world.benchmark.width_m);
+  EXPECT_GT(d.uh_px - nominal.uh_px, 15.0);  // turned 2 deg left: Ih about 24 px further right
+}
+
 TEST(CameraRenderer, BodyHidesTheBenchmarkFromTheFront) {
   const WorldSpec world = ClutteredWorld();
   const MotherParts parts = BuildMotherParts(world);
@@ -332,16 +400,20 @@ TEST(CameraRenderer, BodyHidesTheBenchmarkFromTheFront) {
 }
 
 // The station walls (0.12 m) are lower than the checker's bottom edge (0.15 m) and the
-// camera is at 0.08 m, so a wall can hide the checker only from very close to its outer
-// face: from a camera 1 cm outside the left wall, beside it, looking at Ih (the child's
-// body would touch the wall there; the renderer does not care). Every point of the checker
-// is then behind the wall (checked by the slab test), and the image holds no red or green.
-TEST(CameraRenderer, StationWallHidesThePlateFromCloseOffAxis) {
+// camera is at 0.08 m, so a ray to the checker clears the wall tops once it is 4/7 of the
+// way there: a wall hides part of the checker only from within about 0.6 m of the plate,
+// H_GS only from within 0.38 m. All of it is hidden from just outside the entrance, off
+// axis: the camera 2 cm beyond the left wall's end, in line with its outer face (0.30 m
+// from Ih, 25 deg off the axis; the child's footprint is clear of the walls there), sees
+// the plate only across the wall's end. The slab test confirms every checker point is
+// behind the wall; the image holds no red or green and the detector finds nothing. With
+// the walls lowered the same view is detected.
+TEST(CameraRenderer, StationWallHidesThePlateNearTheEntrance) {
   WorldSpec world;  // no clutter: only the wall can hide it
   const MotherParts parts = BuildMotherParts(world);
   const Pose2 X_WM{0.0, 0.0, 0.0};
   const double outer_y = parts.left_wall.X_PB.y_m + world.station.wall_thickness_m / 2;
-  const Point2 g{parts.rear_x_m - 0.15, outer_y + 0.01};
+  const Point2 g{parts.entrance_x_m - 0.02, outer_y + 0.005};
   const double to_ih = std::atan2(parts.ih_y_m - g.y_m, parts.ih_x_m - g.x_m);
   const Pose2 X_WK = ChildWithCameraAt(world, g, to_ih);
   const Eigen::Vector3d camera_W = ChildCameraPose(world.child, kTilt, X_WK).translation();
@@ -351,13 +423,22 @@ TEST(CameraRenderer, StationWallHidesThePlateFromCloseOffAxis) {
   EXPECT_FALSE(v.plate_rect.empty());  // the plate faces the camera, in the image ...
   EXPECT_EQ(RedGreenPixels(v.bgr), 0);  // ... and the wall hides all of the checker
   EXPECT_FALSE(v.detection.found());
+  // Not even a trace along the edges between the wall's faces (the silhouette underlay).
+  int max_red_excess = 0;
+  for (int r = 0; r < v.bgr.rows; ++r) {
+    for (int c = 0; c < v.bgr.cols; ++c) {
+      const cv::Vec3b p = v.bgr.at<cv::Vec3b>(r, c);
+      max_red_excess = std::max(max_red_excess, int{p[2]} - std::max(int{p[1]}, int{p[0]}));
+    }
+  }
+  EXPECT_LE(max_red_excess, 12);
 
-  // Control: the same view with the walls lowered to 1 cm shows the checker.
   WorldSpec low = world;
   low.station.wall_height_m = 0.01;
   const View control = RenderAndDetect(low, X_WK, X_WM);
   Dump("wall_lowered", control.bgr);
   EXPECT_GT(RedGreenPixels(control.bgr), 2000);
+  EXPECT_TRUE(control.detection.found());
 }
 
 TEST(CameraRenderer, ClutterBoxHidesTheBenchmark) {
@@ -462,10 +543,12 @@ TEST(CameraRenderer, NearPlaneAndCameraInsideSolids) {
     const cv::Scalar mean = cv::mean(bgr);
     EXPECT_GT(mean[0] + mean[1] + mean[2], 30.0) << c.name;  // something was drawn
   }
-  // Right in front of the plate the checker fills the view.
-  renderer.Render(ChildCameraPose(world.child, kTilt, ChildWithCameraAt(world, cases[0].ground, 0.0)), X_WM,
-                  Photometry{}, 1, bgr);
-  EXPECT_GT(RedGreenPixels(bgr), 640 * 480 / 4);
+  // Inside the station 0.2 m from the plate, the lower half of the checker fills the view
+  // (closer than about 0.15 m it is above the field of view).
+  renderer.Render(ChildCameraPose(world.child, kTilt, ChildWithCameraAt(world, {parts.ih_x_m - 0.2, 0.0}, 0.0)),
+                  X_WM, Photometry{}, 1, bgr);
+  Dump("in_station_20cm_from_plate", bgr);
+  EXPECT_GT(RedGreenPixels(bgr), 20000);
 }
 
 // The rasterizer itself: exact area coverage, so the drawn area is the polygon's area and

@@ -28,8 +28,10 @@ TEST_F(CollisionTest, OneCentimetreClearanceEachSide) {
   EXPECT_EQ(model.FirstContact({-0.42, 0.009, 0.0}, {}), ContactPart::kNone);
   EXPECT_EQ(model.FirstContact({-0.42, 0.011, 0.0}, {}), ContactPart::kLeftWall);
   EXPECT_EQ(model.FirstContact({-0.42, -0.011, 0.0}, {}), ContactPart::kRightWall);
-  // A slight turn inside the station also touches.
-  EXPECT_NE(model.FirstContact({-0.42, 0.0, 6.0 * kPi / 180.0}, {}), ContactPart::kNone);
+  // Turned by t, the child's half width is 0.10 sin t + 0.085 cos t: 9.36 cm at 5 deg
+  // (clear), 9.66 cm at 7 deg (touches the 9.5 cm half entrance).
+  EXPECT_EQ(model.FirstContact({-0.42, 0.0, 5.0 * kPi / 180.0}, {}), ContactPart::kNone);
+  EXPECT_NE(model.FirstContact({-0.42, 0.0, 7.0 * kPi / 180.0}, {}), ContactPart::kNone);
 }
 
 TEST_F(CollisionTest, FollowsTheMothersTurn) {

@@ -286,6 +286,7 @@ TEST(BenchmarkScene, GroundTruthOfSimplePoses) {
   EXPECT_NEAR(t.uh_px, 250, 1e-9);
   EXPECT_NEAR(t.vh_px, 190, 1e-9);
   EXPECT_NEAR(t.kh, 0, 1e-12);
+  EXPECT_NEAR(t.kv, 0, 1e-12);
   EXPECT_NEAR(t.su_px, 100, 1e-9);
   EXPECT_NEAR(t.min_half_border_px, 50, 1e-9);
   const cv::Point2d tl = mdock::synth::ProjectPlatePoint(t.plate_to_image, -1, -1);
@@ -297,6 +298,8 @@ TEST(BenchmarkScene, GroundTruthOfSimplePoses) {
   t = mdock::synth::ComputeGroundTruth(s);
   EXPECT_NEAR(t.uh_px, 250, 1e-9);
   EXPECT_NEAR(t.kh, std::tan(20 * kDeg), 1e-12);
+  // ... and the vertical border the other way in du/dv (v points down).
+  EXPECT_NEAR(t.kv, -std::tan(20 * kDeg), 1e-12);
   EXPECT_NEAR(t.su_px, 100 * std::cos(20 * kDeg), 1e-9);
 
   // Yaw about the vertical axis through the optical axis leaves H_GS horizontal and
@@ -323,6 +326,8 @@ TEST(BenchmarkScene, GroundTruthOfSimplePoses) {
   for (double x = -1; x <= 1; x += 0.25) {
     const cv::Point2d p = mdock::synth::ProjectPlatePoint(t.plate_to_image, x, 0);
     EXPECT_NEAR(p.y - t.vh_px, t.kh * (p.x - t.uh_px), 1e-9) << x;
+    const cv::Point2d q = mdock::synth::ProjectPlatePoint(t.plate_to_image, 0, x);
+    EXPECT_NEAR(q.x - t.uh_px, t.kv * (q.y - t.vh_px), 1e-9) << x;
   }
   // Without the benchmark or with a decoy, nothing is present.
   s.with_benchmark = false;

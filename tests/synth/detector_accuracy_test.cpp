@@ -76,12 +76,13 @@ ImageView BgrView(const cv::Mat& bgr) {
 }
 
 std::string Show(const Detection& d) {
-  char buf[320];
+  char buf[400];
   std::snprintf(buf, sizeof buf,
                 "status=%s uh=%.3f vh=%.3f kh=%.5f su=%d ng=%d cand=%d groups=%d border=%d/%d "
-                "rms=%.3f cap=%d tracked=%d",
+                "rms=%.3f kv=%.5f vertical=%d vrms=%.3f kh_rc=%.5f cap=%d tracked=%d",
                 mdock::vision::ToString(d.status), d.uh_px, d.vh_px, d.kh, d.su_px, d.ng,
                 d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px,
+                d.kv, d.vertical_points, d.vertical_fit_rms_px, d.kh_roll_corrected,
                 d.capacity_exceeded ? 1 : 0, d.tracked ? 1 : 0);
   return buf;
 }
@@ -89,7 +90,8 @@ std::string Show(const Detection& d) {
 std::string Context(std::size_t index, const SyntheticFrame& f) {
   std::ostringstream s;
   s << "frame " << index << ": " << mdock::synth::Describe(f.spec) << " | truth uh=" << f.truth.uh_px
-    << " vh=" << f.truth.vh_px << " kh=" << f.truth.kh << " su=" << f.truth.su_px
+    << " vh=" << f.truth.vh_px << " kh=" << f.truth.kh << " kv=" << f.truth.kv
+    << " su=" << f.truth.su_px
     << " border tilt=" << f.truth.max_border_tilt_rad * 57.29577951308232 << " deg";
   return s.str();
 }
@@ -108,8 +110,11 @@ void SaveFailure(std::size_t index, const SyntheticFrame& f, const char* what) {
                     a.kh == b.kh && a.su_px == b.su_px && a.ng == b.ng &&
                     a.num_candidates == b.num_candidates && a.num_groups == b.num_groups &&
                     a.border_left == b.border_left && a.border_right == b.border_right &&
-                    a.fit_rms_px == b.fit_rms_px && a.capacity_exceeded == b.capacity_exceeded &&
-                    a.tracked == b.tracked;
+                    a.fit_rms_px == b.fit_rms_px && a.kv == b.kv &&
+                    a.vertical_points == b.vertical_points &&
+                    a.vertical_fit_rms_px == b.vertical_fit_rms_px &&
+                    a.kh_roll_corrected == b.kh_roll_corrected &&
+                    a.capacity_exceeded == b.capacity_exceeded && a.tracked == b.tracked;
   if (same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "\n  " << Show(a) << "\n  " << Show(b);
 }
@@ -238,6 +243,138 @@ TEST(DetectorAccuracy, DefaultParamsMeetThePaperOnTheCorpus) {
   RecordProperty("median_vh_err_px", std::to_string(med_v));
 }
 
+// The vertical border's slope kv at Ih against the truth from the homography, on every
+// found fair positive; and how many of them measured it (kv is left 0 otherwise).
+TEST(DetectorAccuracy, VerticalBorderSlopeMatchesTruth) {
+  const auto& frames = Corpus();
+  Detector detector(DetectorParams{}, DetectorImpl::kFast);
+  std::vector<double> dkv, dkv_ratio;
+  int found = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const SyntheticFrame& f = frames[i];
+    if (!f.truth.present) continue;
+    const Detection d = detector.Detect(BgrView(f.bgr));
+    if (!d.found()) continue;  // reported by DefaultParamsMeetThePaperOnTheCorpus
+    ++found;
+    if (d.kv == 0.0) {
+      ADD_FAILURE() << "vertical border not measured on " << Context(i, f) << "\n  " << Show(d);
+      continue;
+    }
+    dkv.push_back(std::fabs(d.kv - f.truth.kv));
+    // The same tolerance as kh's, with the vertical border's extent in place of su.
+    const auto& pts = detector.vertical_border_points();
+    const auto [top, bottom] = std::minmax_element(
+        pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.v < b.v; });
+    const double tol =
+        3.0 * mdock::geometry::SlopeStdDev(kDvi, static_cast<int>(bottom->v - top->v) + 1) +
+        kSlopeSlack;
+    dkv_ratio.push_back(dkv.back() / tol);
+    EXPECT_LE(dkv.back(), tol) << "kv off by " << d.kv - f.truth.kv << " on " << Context(i, f)
+                               << "\n  " << Show(d);
+  }
+  std::printf(
+      "[vertical] %zu / %d found positives measured kv | |kv err| median %.5f p95 %.5f max "
+      "%.5f | err / (3 Ek(extent) + %.3f) median %.3f max %.3f\n",
+      dkv.size(), found, Median(dkv), Percentile(dkv, 0.95), Max(dkv), kSlopeSlack,
+      Median(dkv_ratio), Max(dkv_ratio));
+  std::fflush(stdout);
+  EXPECT_GT(found, 0);
+  EXPECT_EQ(static_cast<int>(dkv.size()), found);
+}
+
+// The scene as a camera rolled by roll_rad about its optical axis sees it: the plate's
+// roll and its centre both turned about the principal point (the image centre).
+SceneSpec WithCameraRoll(const SceneSpec& spec, double roll_rad) {
+  SceneSpec s = spec;
+  const double pu = 0.5 * (s.width_px - 1), pv = 0.5 * (s.height_px - 1);
+  const double du = s.centre_u_px - pu, dv = s.centre_v_px - pv;
+  s.centre_u_px = pu + std::cos(roll_rad) * du - std::sin(roll_rad) * dv;
+  s.centre_v_px = pv + std::sin(roll_rad) * du + std::cos(roll_rad) * dv;
+  s.roll_rad += roll_rad;
+  return s;
+}
+
+double Spread(const std::vector<double>& x) {
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  return *hi - *lo;
+}
+
+// Least-squares slope of y over x.
+double RegressionSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    mx += x[i];
+    my += y[i];
+  }
+  mx /= static_cast<double>(x.size());
+  my /= static_cast<double>(x.size());
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxy += (x[i] - mx) * (y[i] - my);
+    sxx += (x[i] - mx) * (x[i] - mx);
+  }
+  return sxy / sxx;
+}
+
+// A camera roll r turns H_GS by r and the vertical border by -r in du/dv, so kh moves by
+// about tan r while kh_roll_corrected, their angle, stays. The first fair positives of the
+// corpus, each rendered at roll -2, -1, 0, 1, 2 degrees.
+TEST(DetectorAccuracy, RollCorrectedSlopeIsInvariantToCameraRoll) {
+  const auto& frames = Corpus();
+  constexpr double kDeg = 3.14159265358979 / 180.0;
+  constexpr double kMinLargeWidthPx = 80;  // su at the criterion distance is 203 px
+  Detector detector(DetectorParams{}, DetectorImpl::kFast);
+  std::vector<double> kh_spread, corrected_spread, large_corrected_spread, wrong_sign_spread;
+  int scenes = 0;
+  for (std::size_t i = 0; i < frames.size() && scenes < 60; ++i) {
+    const SyntheticFrame& f = frames[i];
+    if (!f.truth.present) continue;
+    std::vector<double> tan_roll, kh, kv, corrected, wrong_sign;
+    for (double roll_deg = -2; roll_deg <= 2; roll_deg += 1) {
+      const SceneSpec s = WithCameraRoll(f.spec, roll_deg * kDeg);
+      if (mdock::synth::ComputeGroundTruth(s).plate_margin_px < 0) break;  // rolled out of view
+      const Detection d = detector.Detect(BgrView(mdock::synth::RenderScene(s).bgr));
+      if (!d.found() || d.kv == 0.0) break;
+      tan_roll.push_back(std::tan(roll_deg * kDeg));
+      kh.push_back(d.kh);
+      kv.push_back(d.kv);
+      corrected.push_back(d.kh_roll_corrected);
+      wrong_sign.push_back(std::tan(std::atan(d.kh) - std::atan(d.kv)));
+    }
+    if (tan_roll.size() < 5) continue;
+    ++scenes;
+    // The sign: kh rises with the roll and kv falls, each by about (1 + k^2) tan r.
+    EXPECT_GT(RegressionSlope(tan_roll, kh), 0.5) << Context(i, f);
+    EXPECT_LT(RegressionSlope(tan_roll, kh), 2.0) << Context(i, f);
+    EXPECT_LT(RegressionSlope(tan_roll, kv), -0.5) << Context(i, f);
+    EXPECT_GT(RegressionSlope(tan_roll, kv), -2.0) << Context(i, f);
+    kh_spread.push_back(Spread(kh));
+    corrected_spread.push_back(Spread(corrected));
+    wrong_sign_spread.push_back(Spread(wrong_sign));
+    if (f.spec.checker_width_px >= kMinLargeWidthPx) large_corrected_spread.push_back(Spread(corrected));
+  }
+  std::printf(
+      "[roll] %d scenes at roll -2..2 deg | spread of kh median %.5f max %.5f | of "
+      "kh_roll_corrected median %.5f p95 %.5f max %.5f; %zu scenes >= %.0f px wide: median "
+      "%.5f max %.5f | of tan(atan kh - atan kv) median %.5f\n",
+      scenes, Median(kh_spread), Max(kh_spread), Median(corrected_spread),
+      Percentile(corrected_spread, 0.95), Max(corrected_spread), large_corrected_spread.size(),
+      kMinLargeWidthPx, Median(large_corrected_spread), Max(large_corrected_spread),
+      Median(wrong_sign_spread));
+  std::fflush(stdout);
+  EXPECT_GE(scenes, 40);
+  EXPECT_GE(large_corrected_spread.size(), 15u);
+  // 4 deg of roll moves kh by tan(4 deg) = 0.070 (times 1 + kh^2). What is left of it in
+  // kh_roll_corrected is the noise of the two measured slopes (3 Ek is 0.015 at 87 px),
+  // within dk = 0.02 once the benchmark is large; the other sign would double the roll's
+  // effect instead.
+  EXPECT_GT(Median(kh_spread), 0.065);
+  EXPECT_LT(Median(corrected_spread), 0.01);
+  EXPECT_LT(Median(large_corrected_spread), 0.005);
+  EXPECT_LT(Max(large_corrected_spread), 0.02);
+  EXPECT_GT(Median(wrong_sign_spread), 0.12);
+}
+
 // The reference (pixel by pixel, as section 3.1 reads) and the fast detector (bit masks) at
 // every SIMD level this CPU has give the same result, down to the diagnostics.
 TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
@@ -260,6 +397,9 @@ TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
       EXPECT_TRUE(SamePoints(reference.chosen_group(), d.chosen_group()))
           << "chosen group, SIMD " << mdock::vision::ToString(d.simd_level()) << " on "
           << Context(i, f);
+      EXPECT_TRUE(SamePoints(reference.vertical_border_points(), d.vertical_border_points()))
+          << "vertical border points, SIMD " << mdock::vision::ToString(d.simd_level())
+          << " on " << Context(i, f);
     }
   }
 }
@@ -360,8 +500,14 @@ TEST(DetectorAccuracy, TrackingMatchesFullSearch) {
       EXPECT_EQ(got.kh, expect.kh) << Context(i, g);
       EXPECT_EQ(got.su_px, expect.su_px) << Context(i, g);
       EXPECT_EQ(got.ng, expect.ng) << Context(i, g);
+      EXPECT_EQ(got.kv, expect.kv) << Context(i, g);
+      EXPECT_EQ(got.vertical_points, expect.vertical_points) << Context(i, g);
+      EXPECT_EQ(got.vertical_fit_rms_px, expect.vertical_fit_rms_px) << Context(i, g);
+      EXPECT_EQ(got.kh_roll_corrected, expect.kh_roll_corrected) << Context(i, g);
       if (got.found()) {
         EXPECT_TRUE(SamePoints(d->border_points(), full.border_points())) << Context(i, g);
+        EXPECT_TRUE(SamePoints(d->vertical_border_points(), full.vertical_border_points()))
+            << Context(i, g);
       }
       if (d == &tracker) {
         ++compared;

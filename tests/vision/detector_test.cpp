@@ -43,14 +43,16 @@ struct Frame {
 };
 
 // A 2x2 checker with its crossing between columns cu - 1 | cu and rows cv - 1 | cv, blocks
-// of `block` px; the horizontal border is v = cv - 0.5 + slope (u - (cu - 0.5)).
-Frame Checker(int cu, int cv, int block, double slope = 0.0) {
+// of `block` px; the horizontal border is v = cv - 0.5 + slope (u - (cu - 0.5)), the
+// vertical one u = cu - 0.5 + vertical_slope (v - (cv - 0.5)).
+Frame Checker(int cu, int cv, int block, double slope = 0.0, double vertical_slope = 0.0) {
   Frame f;
   for (int v = cv - block; v < cv + block; ++v) {
     for (int u = cu - block; u < cu + block; ++u) {
       const double border_v = cv - 0.5 + slope * (u - (cu - 0.5));
+      const double border_u = cu - 0.5 + vertical_slope * (v - (cv - 0.5));
       const bool top = v < border_v;
-      const bool left = u < cu;
+      const bool left = u < border_u;
       f.Set(u, v, top == left ? kRed : kGreen);
     }
   }
@@ -75,7 +77,54 @@ TEST(Detector, AxisAlignedCheckerGivesTheExactCrossing) {
     EXPECT_DOUBLE_EQ(d.fit_rms_px, 0.0);
     EXPECT_EQ(detector.chosen_group().size(), 64u);
     EXPECT_EQ(detector.border_points().size(), 80u);
+    // The vertical border, every row of both blocks but the 2 next to H_GS on each side.
+    EXPECT_EQ(d.vertical_points, 76);
+    EXPECT_EQ(detector.vertical_border_points().size(), 76u);
+    EXPECT_DOUBLE_EQ(d.kv, 0.0);
+    EXPECT_DOUBLE_EQ(d.vertical_fit_rms_px, 0.0);
+    EXPECT_DOUBLE_EQ(d.kh_roll_corrected, 0.0);
+    for (const PointPx& p : detector.vertical_border_points()) EXPECT_FLOAT_EQ(p.u, 300.5f);
   }
+}
+
+TEST(Detector, TiltedVerticalBorderGivesItsSlope) {
+  for (double vertical_slope : {-0.3, -0.1, 0.04, 0.2}) {
+    for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+      Detector detector(DetectorParams{}, impl);
+      const Detection d = detector.Detect(Checker(320, 240, 60, 0.0, vertical_slope).view());
+      ASSERT_TRUE(d.found()) << vertical_slope;
+      EXPECT_NEAR(d.kv, vertical_slope, 0.01) << vertical_slope;
+      EXPECT_GT(d.vertical_points, 100) << vertical_slope;
+      EXPECT_LT(d.vertical_fit_rms_px, 0.5) << vertical_slope;
+    }
+  }
+}
+
+// A checker turned in the image plane by r: H_GS has dv/du = tan r, the vertical border
+// du/dv = -tan r, and the slope of H_GS from the vertical border's perpendicular is 0.
+TEST(Detector, RollCorrectedSlopeOfARotatedCheckerIsZero) {
+  for (double roll_deg : {-8.0, -2.0, 1.0, 5.0}) {
+    const double t = std::tan(roll_deg * 3.14159265358979 / 180.0);
+    Detector detector(DetectorParams{});
+    const Detection d = detector.Detect(Checker(320, 240, 60, t, -t).view());
+    ASSERT_TRUE(d.found()) << roll_deg;
+    EXPECT_NEAR(d.kh, t, 0.01) << roll_deg;
+    EXPECT_NEAR(d.kv, -t, 0.01) << roll_deg;
+    EXPECT_NEAR(d.kh_roll_corrected, 0.0, 0.01) << roll_deg;
+  }
+}
+
+// Too short a vertical border does not reject the benchmark; kh is then left as it is.
+TEST(Detector, UnseenVerticalBorderLeavesKhUncorrected) {
+  DetectorParams p;
+  p.min_border_points_per_side = 39;  // H_GS gives 40 a side here, the vertical border 38
+  Detector detector(p);
+  const Detection d = detector.Detect(Checker(301, 201, 40, 0.1, 0.1).view());
+  ASSERT_TRUE(d.found()) << ToString(d.status);
+  EXPECT_EQ(d.kv, 0.0);
+  EXPECT_GT(d.vertical_points, 0);
+  EXPECT_LT(d.vertical_points, 2 * 39);
+  EXPECT_EQ(d.kh_roll_corrected, d.kh);
 }
 
 TEST(Detector, SlopedBorderGivesItsSlope) {
@@ -163,6 +212,10 @@ TEST(Detector, TrackedEqualsFullFrameAndMarksIt) {
   EXPECT_EQ(tracked.kh, full.kh);
   EXPECT_EQ(tracked.su_px, full.su_px);
   EXPECT_EQ(tracked.ng, full.ng);
+  EXPECT_EQ(tracked.kv, full.kv);
+  EXPECT_EQ(tracked.vertical_points, full.vertical_points);
+  EXPECT_EQ(tracked.vertical_fit_rms_px, full.vertical_fit_rms_px);
+  EXPECT_EQ(tracked.kh_roll_corrected, full.kh_roll_corrected);
   // Far away from the window: falls back to the full frame.
   const Frame far = Checker(100, 400, 30);
   const Detection fallback = detector.DetectTracked(far.view(), first);

@@ -400,6 +400,10 @@ void ExpectSame(const Detection& a, const Detection& b, const std::string& what)
   EXPECT_EQ(a.border_left, b.border_left) << what;
   EXPECT_EQ(a.border_right, b.border_right) << what;
   EXPECT_EQ(a.fit_rms_px, b.fit_rms_px) << what;
+  EXPECT_EQ(a.kv, b.kv) << what;
+  EXPECT_EQ(a.vertical_points, b.vertical_points) << what;
+  EXPECT_EQ(a.vertical_fit_rms_px, b.vertical_fit_rms_px) << what;
+  EXPECT_EQ(a.kh_roll_corrected, b.kh_roll_corrected) << what;
   EXPECT_EQ(a.capacity_exceeded, b.capacity_exceeded) << what;
 }
 
@@ -448,6 +452,9 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
           ExpectSame(fast.Detect(view), want, what);
           EXPECT_TRUE(SamePoints(fast.chosen_group(), reference.chosen_group())) << what;
           EXPECT_TRUE(SamePoints(fast.border_points(), reference.border_points())) << what;
+          EXPECT_TRUE(SamePoints(fast.vertical_border_points(),
+                                 reference.vertical_border_points()))
+              << what;
         }
       }
     }

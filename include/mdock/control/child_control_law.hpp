@@ -29,11 +29,14 @@ struct ChildGains {
   double matching_max_speed_mps = 0.08;
   // Matching advances and rotates alternately: no advance while |uh - W/2| >= this.
   double matching_centre_first_px = 15.0;
-  // Coordinated matching: wait (v = 0) for the mother while |kh| >= dk and su >= this * seu.
-  double matching_wait_su_ratio = 0.85;
+  // The gate before the station entrance: su = gate_su_ratio * seu (set it to su at the
+  // entrance over seu; about 0.75 when de lies inside the station walls). The child passes it
+  // only aligned (|kh seu / su| < dk): in matching it waits there for the mother (coordinated)
+  // or for the task machine to back off (independent).
+  double gate_su_ratio = 0.75;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.
-  double lookahead_fraction = 0.5;
+  double lookahead_fraction = 0.3;
   double lookahead_min_m = 0.15;
   // Independent mode: keep Ih (and half of H_GS, su / 2) this far inside the image edge.
   double fov_margin_px = 40.0;
@@ -54,22 +57,30 @@ double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double 
 ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              double seu_px, double de_m, const Features& f);
 
-// Matching in coordinated mode (section 3.3, "advance and rotate alternately"): centre uh,
-// advance slowly until su >= seu, and stop to wait for the mother while |kh| >= dk near seu.
+// Remark 2: kh scaled to the criterion distance, kh seu / su (|kh| and su both grow about as
+// 1 / distance, so this measures the entry offset alone).
+double SlopeAtCriterionDistance(double kh, double su_px, double seu_px);
+
+// Aligned enough to pass the gate: |kh seu / su| < dk.
+bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f);
+
+// Matching (section 3.3, "advance and rotate alternately"): centre uh (rotating only while
+// |uh - W/2| >= matching_centre_first_px), advance slowly until su >= seu, and stop at the gate
+// (su >= gate_su_ratio seu) while not AlignedForEntry, waiting for the mother.
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f);
 
 // Independent mode: where the child aims to reach the entry axis.
 struct AxisAim {
-  bool valid = false;          // the pose estimate was valid
-  double offset_right_m = 0.0; // child's signed distance from the entry axis, > 0 when it is
-                               // right of the axis looking along V_E: ye cos a - xe sin a
-  double along_m = 0.0;        // child's position along the axis from E (< 0 before the entry)
-  double aim_x_m = 0.0;        // aim point on the axis, in {R}
+  bool valid = false;           // the pose estimate was valid
+  double offset_right_m = 0.0;  // child's signed distance from the entry axis, > 0 when it is
+                                // right of the axis looking along V_E: ye cos a - xe sin a
+  double along_m = 0.0;         // child's position along the axis from E (< 0 before the entry)
+  double aim_x_m = 0.0;         // aim point on the axis, in {R}
   double aim_y_m = 0.0;
-  double aim_azimuth_rad = 0.0;  // of the aim point from Y_R, counter-clockwise (left) positive
-  double ih_bearing_rad = 0.0;   // camera bearing of Ih
-  double fov_limit_rad = 0.0;    // largest |bearing of Ih| allowed after the turn
+  double aim_azimuth_rad = 0.0;     // of the aim point from Y_R, counter-clockwise (left) positive
+  double ih_bearing_rad = 0.0;      // camera bearing of Ih
+  double fov_limit_rad = 0.0;       // largest |bearing of Ih| allowed after the turn
   double heading_change_rad = 0.0;  // the aim azimuth clamped to keep Ih in view
 };
 
@@ -85,8 +96,8 @@ AxisAim ComputeAxisAim(const ChildGains& g, const geometry::CameraIntrinsics& ca
                        const geometry::PoseEstimate& pose, const Features& f);
 
 // Independent mode, approaching or matching: omega = k_bearing * heading change of the aim
-// (SteerTowardIh when the pose is not valid); v as ApproachCommand / MatchingCommand without
-// the wait for the mother.
+// (SteerTowardIh when the pose is not valid), v by su as ApproachCommand; in matching at the
+// gate it is MatchingCommand (past the gate the offset can no longer be corrected).
 ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                 const geometry::CameraMount& mount,
                                 const geometry::EntryTolerances& tol, double de_m,

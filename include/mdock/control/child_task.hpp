@@ -42,7 +42,15 @@ int PaperCState(ChildState s);
 // Docked, undocked and failed: the child no longer moves.
 bool IsTerminal(ChildState s);
 
-enum class FailureCause { kNone, kNotFound, kLost, kTimeout, kCollision, kMisaligned, kChildFailed };
+enum class FailureCause {
+  kNone,
+  kNotFound,
+  kLost,
+  kTimeout,
+  kCollision,
+  kMisaligned,
+  kChildFailed
+};
 // "none", "not_found", "lost", "timeout", "collision", "misaligned", "child_failed".
 const char* ToString(FailureCause c);
 
@@ -67,7 +75,7 @@ struct ChildTimeouts {
   double directed_s = 15.0;  // driving onto the platform and waiting for it to rise
   double backing_off_s = 10.0;
   double undocking_s = 20.0;
-  double total_s = 0.0;      // whole task from the first step; 0 = no limit
+  double total_s = 0.0;  // whole task from the first step; 0 = no limit
 };
 
 struct ChildTaskParams {
@@ -84,23 +92,24 @@ struct ChildTaskParams {
       ModelCalibration(camera, mount, 0.0813, /*matching_distance_m=*/0.5, /*de=*/0.22);
   ChildGains gains;
 
-  int c1_frames = 2;           // C1: found in this many successive frames
-  int c2_frames = 2;           // C2 (Remark 2) held this many successive frames
-  int c3_frames = 2;           // C3 (eq. 7) held this many successive frames
-  int lost_frames_for_c4 = 5;  // C4: not found in this many successive frames
-  double c4_move_on_m = 0.15;  // after C4, move on this far (odometry) before linking
-  double c4_move_on_speed_mps = 0.08;  // at least this fast, straight ahead
-  double c4_move_on_max_s = 3.0;       // ... or for at most this long
-  double link_turn_speed_radps = 0.6;  // linking: on the spot toward the last seen side
+  int c1_frames = 2;                    // C1: found in this many successive frames
+  int c2_frames = 2;                    // C2 (Remark 2) held this many successive frames
+  int c3_frames = 2;                    // C3 (eq. 7) held this many successive frames
+  int lost_frames_for_c4 = 5;           // C4: not found in this many successive frames
+  double c4_move_on_m = 0.15;           // after C4 in approaching, move on this far before linking
+  double c4_move_on_matching_m = 0.05;  // ... in matching, near the station walls: less
+  double c4_move_on_speed_mps = 0.08;   // at least this fast, straight ahead
+  double c4_move_on_max_s = 3.0;        // ... or for at most this long
+  double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side
 
-  // Retries: close (su >= close_su_ratio * seu) and eq. 7 not met for matching_stuck_s ->
-  // back off. Independent mode also backs off when close with |kh| >= independent_backoff_kh
-  // for independent_backoff_confirm_s (too misaligned to fix without room).
-  double close_su_ratio = 1.0;
+  // Retries: at the gate (su >= gains.gate_su_ratio * seu) and eq. 7 not met for
+  // matching_stuck_s -> back off. Independent mode also backs off when at the gate with
+  // |kh seu / su| >= independent_backoff_kh for independent_backoff_confirm_s (the offset from
+  // the entry axis can no longer be corrected without room).
   double matching_stuck_s = 10.0;
-  double independent_backoff_kh = 0.06;
+  double independent_backoff_kh = 0.02;
   double independent_backoff_confirm_s = 1.0;
-  double backoff_distance_m = 0.30;
+  double backoff_distance_m = 0.50;
   double backoff_speed_mps = 0.10;
   int max_retries = 3;
 
@@ -126,25 +135,25 @@ struct ChildTaskState {
   double time_in_state_s = 0.0;
   double distance_in_state_m = 0.0;  // signed odometry since entering the state
   double total_time_s = 0.0;
-  int found_streak = 0;              // successive frames with usable features
-  int lost_frames = 0;               // successive frames without
+  int found_streak = 0;  // successive frames with usable features
+  int lost_frames = 0;   // successive frames without
   bool ever_found = false;
-  double last_bearing_rad = 0.0;     // bearing of Ih when last seen (> 0: left)
+  double last_bearing_rad = 0.0;  // bearing of Ih when last seen (> 0: left)
   int c2_streak = 0;
   int c3_streak = 0;
-  bool moving_on = false;            // C4 has fired; moving on before linking
+  bool moving_on = false;              // C4 has fired; moving on before linking
   double distance_since_lost_m = 0.0;  // |odometry| since C4 fired
   double time_since_lost_s = 0.0;
-  double close_unaligned_s = 0.0;    // matching: close but eq. 7 not met, continuously
-  double misaligned_s = 0.0;         // independent matching: close with |kh| too large
-  bool directed_arrived = false;     // directed: drove directed_distance_m (or stalled on it)
-  double stall_time_s = 0.0;         // collision check window
+  double close_unaligned_s = 0.0;  // matching: close but eq. 7 not met, continuously
+  double misaligned_s = 0.0;       // independent matching: close with |kh| too large
+  bool directed_arrived = false;   // directed: drove directed_distance_m (or stalled on it)
+  double stall_time_s = 0.0;       // collision check window
   double stall_expected_m = 0.0;
   double stall_moved_m = 0.0;
   int retries = 0;
   int c4_events = 0;
   FailureCause failure = FailureCause::kNone;
-  ChildCommand last_command;         // what was commanded in the previous step
+  ChildCommand last_command;  // what was commanded in the previous step
 };
 
 struct Transition {

@@ -10,7 +10,7 @@ struct MotherGains {
   double k_align_radps = 1.5;
   double max_omega_radps = 0.3;   // the mother turns slowly (section 3.3)
   double min_omega_radps = 0.02;  // outside the dead band, turn at least this fast
-  double dead_band = 0.01;        // |kh_n| below this: aligned, no turn
+  double dead_band = 0.005;       // |kh_n| below this: aligned, no turn (dk / 4)
   double max_su_scale = 3.0;      // far away kh is noisy: do not amplify it more than this
 };
 

@@ -19,7 +19,16 @@
 
 namespace mdock::control {
 
-enum class MotherState { kLinking, kAligning, kDirecting, kLifting, kHolding, kLowering, kIdle, kFailed };
+enum class MotherState {
+  kLinking,
+  kAligning,
+  kDirecting,
+  kLifting,
+  kHolding,
+  kLowering,
+  kIdle,
+  kFailed
+};
 const char* ToString(MotherState s);
 // Fig. 14's m_state: 1..3 for linking, aligning, directing; 0 otherwise.
 int PaperMState(MotherState s);
@@ -36,9 +45,9 @@ struct FeatureMessage {
 };
 
 struct MotherInputs {
-  FeatureMessage message;       // the latest message the link delivered
-  bool new_message = false;     // message arrived during this step (it may still be old)
-  double message_age_s = 0.0;   // now - message.capture_time_s
+  FeatureMessage message;      // the latest message the link delivered
+  bool new_message = false;    // message arrived during this step (it may still be old)
+  double message_age_s = 0.0;  // now - message.capture_time_s
   double dt_s = 0.0;
   bool child_on_platform = false;  // platform sensor
   bool platform_raised = false;
@@ -62,10 +71,10 @@ struct MotherTimeouts {
 struct MotherTaskParams {
   DockingMode mode = DockingMode::kCoordinated;
   MotherGains gains;
-  double seu_px = 203.0;               // eq. 7's su criterion, to normalise kh
-  double link_omega_radps = 0.15;      // linking: slower than the child's 0.6 rad/s
-  double feature_timeout_s = 0.3;      // older features are stale: stop turning
-  double lift_delay_s = 0.5;           // child on the platform this long before lifting
+  double seu_px = 203.0;           // eq. 7's su criterion, to normalise kh
+  double link_omega_radps = 0.15;  // linking: slower than the child's 0.6 rad/s
+  double feature_timeout_s = 0.3;  // older features are stale: stop turning
+  double lift_delay_s = 0.5;       // child on the platform this long before lifting
   MotherTimeouts timeouts;
 
   std::vector<std::string> Validate() const;
@@ -75,14 +84,14 @@ struct MotherTaskState {
   MotherState state = MotherState::kLinking;
   double time_in_state_s = 0.0;
   double total_time_s = 0.0;
-  bool have_message = false;      // a message has been accepted
-  std::uint32_t last_seq = 0;     // seq of the last accepted message
-  FeatureMessage last_message;    // the last accepted message
-  double message_age_s = 1e9;     // its age now
-  double align_omega_radps = 0.0; // computed from the last accepted message
-  double on_platform_s = 0.0;     // child on the platform continuously
-  int accepted = 0;               // messages accepted
-  int rejected = 0;               // duplicate or late messages ignored
+  bool have_message = false;       // a message has been accepted
+  std::uint32_t last_seq = 0;      // seq of the last accepted message
+  FeatureMessage last_message;     // the last accepted message
+  double message_age_s = 1e9;      // its age now
+  double align_omega_radps = 0.0;  // computed from the last accepted message
+  double on_platform_s = 0.0;      // child on the platform continuously
+  int accepted = 0;                // messages accepted
+  int rejected = 0;                // duplicate or late messages ignored
   FailureCause failure = FailureCause::kNone;
 };
 

@@ -8,7 +8,8 @@
 // pinhole model of eq. 4 in pixel-index coordinates, and filled with exact area coverage
 // (anti-aliased, sub-pixel accurate edges). Occlusion by painter's order between convex
 // objects, decided by separating planes (see camera_renderer.cpp). Then the photometry:
-// light gain and colour cast on the part colours, Gaussian blur, seeded Gaussian noise.
+// light gain and colour cast on the part colours, Gaussian blur over the benchmark plate,
+// Gaussian noise seeded by the frame (its tile is rescaled once when sigma changes).
 // Same inputs give bit-identical images; nothing is allocated per frame after the first.
 #pragma once
 
@@ -46,8 +47,9 @@ class CameraRenderer {
 
   const geometry::CameraIntrinsics& intrinsics() const;
 
-  // The image rectangle the benchmark plate covered in the last Render (empty when it was
-  // culled or off-image), before occlusion: where the blur was applied at least.
+  // The image rectangle of the benchmark plate in the last Render, before occlusion (empty
+  // when it faced away or lay off the image). The blur is applied there (with 3 sigma
+  // around it) and nowhere else: elsewhere it would only soften edges the detector ignores.
   cv::Rect last_plate_rect() const;
 
   struct Impl;  // scene, scratch buffers and the noise tile (camera_renderer.cpp)

@@ -26,6 +26,10 @@ class CollisionModel {
   // platform): a start pose there is impossible.
   bool OverlapsMother(const Pose2& X_WK, const Pose2& X_WM) const;
 
+  // Distance from a point of the floor to the mother's footprint (body, walls and
+  // platform); 0 inside it.
+  double DistanceToMother(const Point2& p_W, const Pose2& X_WM) const;
+
   // The child's footprint corners in W.
   std::vector<Point2> ChildFootprint(const Pose2& X_WK) const;
 

@@ -130,6 +130,14 @@ TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration&
 // message each; empty when the start is possible.
 std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& child_start_M);
 
+// A start for the child at a mother-child distance and a bearing around the mother (mother
+// frame, bearing 0 = her forward, pi/2 = her left), the child's heading given in the
+// mother's frame. The distance is the clearance from the child's centre to the mother's
+// footprint (body, walls, platform), so every distance allows the mother to turn on the
+// spot without sweeping into the child (her station reaches 0.61 m from her centre).
+Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bearing_rad,
+                        double heading_rad);
+
 // Runs one docking. record and observer may be null. Deterministic: the same inputs give
 // the same summary (except wall_time_s) and records, bit for bit.
 RunSummary RunDocking(const WorldConfig& config, const control::Calibration& calibration,

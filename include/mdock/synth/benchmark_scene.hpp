@@ -79,6 +79,7 @@ struct GroundTruth {
   // Ih and H_GS in pixel-index coordinates (pixel (u, v) centred at (u, v)).
   double uh_px = 0, vh_px = 0;
   double kh = 0;         // slope dv/du of the imaged H_GS at Ih
+  double kv = 0;         // slope du/dv of the imaged vertical border (x = 0) at Ih
   double su_px = 0;      // horizontal extent of the imaged H_GS
   cv::Matx33d plate_to_image;  // homography from plate coordinates to the image
   // The shortest of the four imaged half-borders from Ih (to the left and right ends of

@@ -36,6 +36,19 @@ struct Detection {
   int border_left = 0;       // lateral border points found left and right of Ih
   int border_right = 0;
   double fit_rms_px = 0.0;   // RMS of v residuals about the fitted H_GS line
+
+  // The vertical border (between the red and green columns, through Ih), traced row by
+  // row above and below H_GS once the benchmark is found. With no camera roll it images
+  // vertical at uh = u0 whatever the benchmark's yaw, and a roll r turns both borders by r:
+  // kh by +r, kv by -r (v down), so their angle is what roll cannot change.
+  double kv = 0.0;                    // du/dv of the vertical border at Ih (the fit
+                                      // u = a + kv (v - vh)); 0 when not measured (too
+                                      // few points on either side, or fit RMS too large)
+  int vertical_points = 0;            // vertical border points found, above plus below
+  double vertical_fit_rms_px = 0.0;   // RMS of u residuals (when both sides had enough)
+  // kh measured from the perpendicular of the vertical border: tan(atan(kh) + atan(kv)).
+  // Equals kh when kv was not measured.
+  double kh_roll_corrected = 0.0;
   bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
   bool tracked = false;      // found inside the tracking window (no full-frame search)
   double time_us = 0.0;      // wall time of the call

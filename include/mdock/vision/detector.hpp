@@ -50,9 +50,11 @@ class Detector {
   void Reserve(int width_px, int height_px);
 
   // Diagnostics of the last call (for overlays), valid until the next call: the corner
-  // pixels of the chosen group and the lateral border points, left then right.
+  // pixels of the chosen group, the lateral border points, left then right, and the
+  // vertical border points, above then below Ih (empty unless found).
   const std::vector<PointPx>& chosen_group() const;
   const std::vector<PointPx>& border_points() const;
+  const std::vector<PointPx>& vertical_border_points() const;
 
   const DetectorParams& params() const;
   DetectorImpl impl() const;

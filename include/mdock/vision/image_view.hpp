@@ -56,9 +56,51 @@ struct Rgb {
   std::uint8_t r, g, b;
 };
 
+namespace image_view_detail {
+inline std::uint8_t Clamp255(int x) {
+  return static_cast<std::uint8_t>(x < 0 ? 0 : (x > 255 ? 255 : x));
+}
+// BT.601 limited range, the usual integer approximation.
+inline Rgb YuvToRgb(int y, int u, int v) {
+  const int c = y - 16;
+  const int d = u - 128;
+  const int e = v - 128;
+  return Rgb{Clamp255((298 * c + 409 * e + 128) >> 8),
+             Clamp255((298 * c - 100 * d - 208 * e + 128) >> 8),
+             Clamp255((298 * c + 516 * d + 128) >> 8)};
+}
+}  // namespace image_view_detail
+
 // Decodes pixel (u, v) to 8-bit RGB; this is the one definition of each format's
-// colours, shared by every implementation so that they agree bit for bit.
-Rgb DecodePixel(const ImageView& image, int u, int v);
+// colours, shared by every implementation so that they agree bit for bit. Inline: the
+// border traces call it for a few pixels per point, where a call costs more than the read.
+inline Rgb DecodePixel(const ImageView& image, int u, int v) {
+  const std::uint8_t* row = image.Row(v);
+  switch (image.format) {
+    case PixelFormat::kRgb888: {
+      const std::uint8_t* p = row + 3 * u;
+      return Rgb{p[0], p[1], p[2]};
+    }
+    case PixelFormat::kBgr888: {
+      const std::uint8_t* p = row + 3 * u;
+      return Rgb{p[2], p[1], p[0]};
+    }
+    case PixelFormat::kRgb565: {
+      const int x = row[2 * u] | (row[2 * u + 1] << 8);
+      const int r5 = (x >> 11) & 31;
+      const int g6 = (x >> 5) & 63;
+      const int b5 = x & 31;
+      return Rgb{static_cast<std::uint8_t>((r5 << 3) | (r5 >> 2)),
+                 static_cast<std::uint8_t>((g6 << 2) | (g6 >> 4)),
+                 static_cast<std::uint8_t>((b5 << 3) | (b5 >> 2))};
+    }
+    case PixelFormat::kYuyv: {
+      const std::uint8_t* pair = row + 4 * (u / 2);
+      return image_view_detail::YuvToRgb(pair[(u & 1) ? 2 : 0], pair[1], pair[3]);
+    }
+  }
+  return Rgb{0, 0, 0};
+}
 
 // Converts a whole frame to tightly packed RGB888 (dst holds width * height * 3 bytes).
 void DecodeToRgb888(const ImageView& image, std::uint8_t* dst);

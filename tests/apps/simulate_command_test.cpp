@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace mdock::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kWorld = " --config " MDOCK_SOURCE_DIR "/config/world.yaml";
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mdock_sim_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(SimulateCommand, JsonSummaryHasTheDocumentedKeysAndDocks) {
+  const CliResult r = RunMdock("simulate --json --profile ideal --child=-1.2,0.4,150" + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"success", "failure", "time_s", "child_path_m", "mother_rotation_rad",
+                        "final_dxe_cm", "final_dalpha_deg", "c4_events", "retries", "frames"}) {
+    EXPECT_TRUE(j.contains(k)) << k;
+  }
+  EXPECT_TRUE(j["success"].get<bool>());
+  EXPECT_EQ(j["failure"], "none");
+  EXPECT_GT(j["frames"].get<int>(), 10);
+  EXPECT_NEAR(j["start"]["x_m"].get<double>(), -1.2, 1e-12);
+  EXPECT_NEAR(j["start"]["yaw_deg"].get<double>(), 150.0, 1e-9);
+}
+
+TEST(SimulateCommand, SameSeedSameResult) {
+  const std::string args = "simulate --json --seed 11 --child=-1.4,-0.3,-120" + kWorld;
+  auto a = nlohmann::json::parse(RunMdock(args).out);
+  auto b = nlohmann::json::parse(RunMdock(args).out);
+  a.erase("realtime_factor");
+  b.erase("realtime_factor");
+  EXPECT_EQ(a.dump(), b.dump());
+}
+
+TEST(SimulateCommand, OutWritesTheRecordsAndPlots) {
+  const fs::path dir = TempDir("out");
+  const CliResult r = RunMdock("simulate --profile ideal --out " + dir.string() + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  for (const char* f : {"trajectory.csv", "features.csv", "states.csv", "events.csv",
+                        "summary.json", "trajectory.png", "features.png", "states.png"}) {
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_GT(fs::file_size(dir / f), 100u) << f;
+  }
+  const std::string states = ReadAll((dir / "states.csv").string());
+  EXPECT_EQ(states.rfind("t_s,child_state,mother_state,c_state,m_state\n", 0), 0u);
+  EXPECT_NE(states.find("directed"), std::string::npos);
+  const std::string events = ReadAll((dir / "events.csv").string());
+  EXPECT_NE(events.find("C1"), std::string::npos);
+  EXPECT_NE(events.find("C2"), std::string::npos);
+  EXPECT_NE(events.find("C3"), std::string::npos);
+}
+
+TEST(SimulateCommand, VideoWritesAFileOpenCvCanRead) {
+  const fs::path dir = TempDir("video");
+  const CliResult r = RunMdock("simulate --profile ideal --max-time 4 --video " +
+                               (dir / "run.mp4").string() + kWorld);
+  // 4 s is too short to dock: exit 3 (not docked) with a timeout, and a 60-frame video.
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.out.find("timeout"), std::string::npos) << r.out;
+  EXPECT_GT(fs::file_size(dir / "run.mp4"), 1000u);
+}
+
+TEST(SimulateCommand, BadInputIsOneLineAndNonZero) {
+  struct Case {
+    std::string args, expected;
+  };
+  const fs::path dir = TempDir("bad");
+  const std::string bad_world = (dir / "bad.yaml").string();
+  std::ofstream(bad_world) << "world:\n  child: {length_m: -1}\n";
+  const std::string no_calibration = (dir / "nocal.yaml").string();
+  std::ofstream(no_calibration) << "simulation: {calibration_file: missing.yaml}\n";
+  const std::string bad_calibration = (dir / "badcal.yaml").string();
+  std::ofstream(bad_calibration) << "calibration: {seu_px: -3, flist: [{kh: 0.1}]}\n";
+  const Case cases[] = {
+      {"simulate --child=0,0,0" + kWorld, "overlaps the mother"},
+      {"simulate --child=-0.42,0,0" + kWorld, "overlaps the mother"},
+      {"simulate --child=9,0,0" + kWorld, "outside the room"},
+      {"simulate --child=1,2" + kWorld, "expected X,Y,YAW"},
+      {"simulate --child=1,x,3" + kWorld, "'x' is not a finite number"},
+      {"simulate --child=nan,1,3" + kWorld, "is not a finite number"},
+      {"simulate --profile foggy" + kWorld, "'foggy' is not a profile"},
+      {"simulate --config " + bad_world, "world.child.length_m: must be in"},
+      {"simulate --config " + no_calibration, "missing.yaml: cannot open the file"},
+      {"simulate --calibration " + bad_calibration + kWorld, "calibration.flist[0].su_px: missing"},
+      {"simulate --video " + (dir / "x.gif").string() + kWorld, "x.gif"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = RunMdock(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(CountLines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+TEST(CalibrateCommand, ShippedCalibrationIsWhatCalibrateMeasures) {
+  const fs::path dir = TempDir("cal");
+  const std::string out = (dir / "calibration.yaml").string();
+  const CliResult r = RunMdock("calibrate --out " + out + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The header comment names the command line; the data must match the shipped file.
+  auto data = [](const std::string& text) { return text.substr(text.find("calibration:")); };
+  EXPECT_EQ(data(ReadAll(out)), data(ReadAll(MDOCK_SOURCE_DIR "/config/calibration.yaml")));
+  const auto j = nlohmann::json::parse(RunMdock("calibrate --json" + kWorld).out);
+  EXPECT_GT(j["seu_px"].get<double>(), 300.0);
+  for (const auto& s : j["samples"]) {
+    EXPECT_TRUE(s["found"].get<bool>()) << s.dump();
+    EXPECT_NEAR(s["kh"].get<double>(), s["model_kh"].get<double>(), 0.002) << s.dump();
+    EXPECT_NEAR(s["su_px"].get<double>(), s["model_su_px"].get<double>(), 2.0) << s.dump();
+  }
+}
+
+}  // namespace
+}  // namespace mdock::testing

@@ -1,0 +1,554 @@
+#include "mdock/control/child_task.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace mdock::control {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kDt = 0.1;
+
+ChildTaskParams Params(DockingMode mode = DockingMode::kCoordinated) {
+  ChildTaskParams p;
+  p.mode = mode;
+  p.mount = geometry::CameraMount{15 * kDeg, 0.12};
+  p.calibration = ModelCalibration(p.camera, p.mount, 0.12, 0.6, 0.3);
+  p.tolerances.seu_px = p.calibration.seu_px;
+  return p;
+}
+
+// Feature sets relative to the calibration.
+Features Far(const ChildTaskParams& p) {
+  return {true, 319.5, 150, 0.0, 0.3 * p.tolerances.seu_px};
+}
+Features Near(const ChildTaskParams& p) {
+  return {true, 319.5, 150, 0.0, 0.8 * p.tolerances.seu_px};
+}
+Features AtEntry(const ChildTaskParams& p) {
+  return {true, 319.5, 150, 0.0, p.tolerances.seu_px + 5};
+}
+Features Misaligned(const ChildTaskParams& p) {
+  return {true, 319.5, 150, 0.1, p.tolerances.seu_px + 5};
+}
+Features Lost() { return Features{}; }
+
+// Steps the machine with perfect odometry (what was commanded last step, over dt).
+struct Harness {
+  ChildTaskParams p;
+  ChildTaskState s;
+  ChildStep last;
+  std::vector<Transition> transitions;
+  ChildInputs base;  // platform flags and requests
+  double odometry_scale = 1.0;
+
+  explicit Harness(ChildTaskParams params) : p(std::move(params)) {
+    EXPECT_TRUE(p.Validate().empty());
+  }
+  const ChildStep& Step(const Features& f) {
+    ChildInputs in = base;
+    in.features = f;
+    in.dt_s = kDt;
+    in.odometry_distance_m = odometry_scale * s.last_command.v_mps * kDt;
+    in.odometry_yaw_rad = s.last_command.omega_radps * kDt;
+    last = StepChild(p, s, in);
+    if (last.transitioned) {
+      EXPECT_EQ(last.transition.from, s.state);
+      EXPECT_EQ(last.transition.to, last.next.state);
+      EXPECT_NE(last.transition.cause, nullptr);
+      EXPECT_GT(std::strlen(last.transition.cause), 3u);
+      transitions.push_back(last.transition);
+    } else {
+      EXPECT_EQ(last.next.state, s.state);
+    }
+    s = last.next;
+    return last;
+  }
+  void Steps(const Features& f, int n) {
+    for (int i = 0; i < n; ++i) Step(f);
+  }
+  // Steps until the state changes or max_steps pass; true if it changed to `to`.
+  bool RunUntil(const Features& f, ChildState to, int max_steps = 5000) {
+    for (int i = 0; i < max_steps; ++i) {
+      Step(f);
+      if (s.state == to) return true;
+    }
+    return false;
+  }
+  const char* LastCause() const { return transitions.empty() ? "" : transitions.back().cause; }
+  void ToMatching() {
+    Steps(Far(p), p.c1_frames);
+    ASSERT_EQ(s.state, ChildState::kApproaching);
+    Steps(Near(p), p.c2_frames);
+    ASSERT_EQ(s.state, ChildState::kMatching);
+  }
+  void ToDirected() {
+    ToMatching();
+    Steps(AtEntry(p), p.c3_frames);
+    ASSERT_EQ(s.state, ChildState::kDirected);
+  }
+  void ToDocked() {
+    ToDirected();
+    base.on_platform = true;
+    base.platform_raised = true;
+    ASSERT_TRUE(RunUntil(Lost(), ChildState::kDocked, 200));
+  }
+};
+
+bool StartsWith(const char* s, const char* prefix) {
+  return std::strncmp(s, prefix, std::strlen(prefix)) == 0;
+}
+
+TEST(ChildTask, NamesAndPaperStates) {
+  EXPECT_STREQ(ToString(ChildState::kLinking), "linking");
+  EXPECT_STREQ(ToString(ChildState::kBackingOff), "backing_off");
+  EXPECT_STREQ(ToString(FailureCause::kNotFound), "not_found");
+  EXPECT_STREQ(ToString(FailureCause::kLost), "lost");
+  EXPECT_STREQ(ToString(FailureCause::kTimeout), "timeout");
+  EXPECT_STREQ(ToString(FailureCause::kCollision), "collision");
+  EXPECT_STREQ(ToString(FailureCause::kMisaligned), "misaligned");
+  EXPECT_EQ(PaperCState(ChildState::kLinking), 1);
+  EXPECT_EQ(PaperCState(ChildState::kApproaching), 2);
+  EXPECT_EQ(PaperCState(ChildState::kMatching), 3);
+  EXPECT_EQ(PaperCState(ChildState::kDirected), 4);
+  for (ChildState s : {ChildState::kBackingOff, ChildState::kDocked, ChildState::kUndocking,
+                       ChildState::kUndocked, ChildState::kFailed}) {
+    EXPECT_EQ(PaperCState(s), 0);
+  }
+}
+
+TEST(ChildTask, DefaultsAreValid) {
+  EXPECT_TRUE(ChildTaskParams{}.Validate().empty());
+  EXPECT_TRUE(Params().Validate().empty());
+}
+
+TEST(ChildTask, ValidateNamesEachBadField) {
+  ChildTaskParams p = Params();
+  p.gains.k_bearing_per_s = NAN;
+  p.backoff_distance_m = -0.1;
+  p.c1_frames = 0;
+  p.timeouts.linking_s = -1;
+  p.mount.tilt_rad = 2.0;
+  p.camera.kx_px = 0;
+  p.tolerances.seu_px = p.calibration.seu_px + 10;
+  p.calibration.flist[0].su_px = NAN;
+  const std::vector<std::string> e = p.Validate();
+  for (const char* field :
+       {"gains.k_bearing_per_s:", "backoff_distance_m:", "c1_frames:", "timeouts.linking_s:",
+        "mount.tilt_rad:", "camera.kx_px:", "tolerances.seu_px:", "calibration.flist[0].su_px:"}) {
+    bool found = false;
+    for (const std::string& s : e) found = found || s.rfind(field, 0) == 0;
+    EXPECT_TRUE(found) << field;
+  }
+  EXPECT_EQ(e.size(), 8u);
+  ChildTaskParams q = Params();
+  q.mode = static_cast<DockingMode>(7);
+  ASSERT_EQ(q.Validate().size(), 1u);
+  EXPECT_EQ(q.Validate()[0].rfind("mode:", 0), 0u);
+}
+
+TEST(ChildTask, LinkingTurnsLeftByDefaultThenTowardTheLastSeenSide) {
+  Harness h(Params());
+  const ChildStep& first = h.Step(Lost());
+  EXPECT_EQ(first.next.state, ChildState::kLinking);
+  EXPECT_EQ(first.command.v_mps, 0.0);
+  EXPECT_DOUBLE_EQ(first.command.omega_radps, h.p.link_turn_speed_radps);
+  // Seen once on the right (one frame, no C1), then lost: turn right.
+  h.Step(Features{true, 600, 150, 0.0, 50});
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  EXPECT_LT(h.s.last_bearing_rad, 0.0);
+  EXPECT_DOUBLE_EQ(h.Step(Lost()).command.omega_radps, -h.p.link_turn_speed_radps);
+}
+
+TEST(ChildTask, C1NeedsSuccessiveFrames) {
+  Harness h(Params());
+  h.Step(Far(h.p));
+  h.Step(Lost());
+  h.Step(Far(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  h.Step(Far(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+  EXPECT_STREQ(h.LastCause(), "C1: benchmark captured");
+  EXPECT_GT(h.last.command.v_mps, 0.0);  // approaches at once
+}
+
+TEST(ChildTask, C2ThenC3ThenDirected) {
+  Harness h(Params());
+  h.Steps(Far(h.p), 2);
+  h.Steps(Far(h.p), 20);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+  h.Step(Near(h.p));
+  h.Step(Far(h.p));  // C2 interrupted
+  h.Step(Near(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+  h.Step(Near(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kMatching);
+  EXPECT_TRUE(StartsWith(h.LastCause(), "C2"));
+  h.Step(AtEntry(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kMatching);
+  h.Step(AtEntry(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_TRUE(StartsWith(h.LastCause(), "C3"));
+  EXPECT_DOUBLE_EQ(h.last.command.v_mps, h.p.directed_speed_mps);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+}
+
+void ExpectC4WithMoveOn(Harness& h, ChildState from) {
+  ASSERT_EQ(h.s.state, from);
+  const ChildCommand before = h.s.last_command;
+  // Up to C4: hold the last command.
+  for (int i = 1; i < h.p.lost_frames_for_c4; ++i) {
+    h.Step(Lost());
+    EXPECT_EQ(h.s.state, from);
+    EXPECT_FALSE(h.s.moving_on);
+    EXPECT_EQ(h.last.command.v_mps, before.v_mps);
+    EXPECT_EQ(h.last.command.omega_radps, before.omega_radps);
+  }
+  h.Step(Lost());              // C4
+  EXPECT_EQ(h.s.state, from);  // does not change its state immediately (experiment II)
+  EXPECT_TRUE(h.s.moving_on);
+  EXPECT_EQ(h.s.c4_events, 1);
+  EXPECT_GE(h.last.command.v_mps, h.p.c4_move_on_speed_mps);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  double moved = 0.0;
+  while (h.s.state == from) {
+    moved += h.s.last_command.v_mps * kDt;
+    h.Step(Lost());
+    ASSERT_LT(moved, 1.0);
+  }
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  EXPECT_TRUE(StartsWith(h.LastCause(), "C4"));
+  const double move_on_m =
+      from == ChildState::kMatching ? h.p.c4_move_on_matching_m : h.p.c4_move_on_m;
+  EXPECT_GT(move_on_m, 0.0);
+  EXPECT_GE(moved + 1e-12, move_on_m);
+  EXPECT_LT(moved, move_on_m + h.p.gains.approach_max_speed_mps * kDt + 1e-9);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_NE(h.last.command.omega_radps, 0.0);
+}
+
+TEST(ChildTask, C4FromApproachingMovesOnThenLinks) {
+  Harness h(Params());
+  h.Steps(Far(h.p), 5);
+  ExpectC4WithMoveOn(h, ChildState::kApproaching);
+  // Linking again, and C1 again.
+  h.Steps(Far(h.p), 2);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+}
+
+TEST(ChildTask, C4FromMatchingMovesOnThenLinks) {
+  Harness h(Params());
+  h.ToMatching();
+  h.Steps(Near(h.p), 3);
+  ExpectC4WithMoveOn(h, ChildState::kMatching);
+}
+
+TEST(ChildTask, RefoundDuringMoveOnResumes) {
+  for (bool matching : {false, true}) {
+    Harness h(Params());
+    if (matching) {
+      h.ToMatching();
+    } else {
+      h.Steps(Far(h.p), 3);
+    }
+    const ChildState from = h.s.state;
+    h.Steps(Lost(), h.p.lost_frames_for_c4);
+    ASSERT_TRUE(h.s.moving_on);
+    h.Step(Lost());
+    h.Step(matching ? Near(h.p) : Far(h.p));
+    EXPECT_EQ(h.s.state, from);
+    EXPECT_FALSE(h.s.moving_on);
+    h.Steps(Lost(), h.p.lost_frames_for_c4 - 1);
+    EXPECT_FALSE(h.s.moving_on);  // the lost count starts again
+    EXPECT_EQ(h.s.state, from);
+  }
+}
+
+TEST(ChildTask, MoveOnEndsAfterItsTimeEvenWithoutProgress) {
+  ChildTaskParams p = Params();
+  p.stall_window_s = 0.0;  // no collision check
+  Harness h(p);
+  h.odometry_scale = 0.0;
+  h.Steps(Far(h.p), 3);
+  h.Steps(Lost(), h.p.lost_frames_for_c4);
+  ASSERT_TRUE(h.s.moving_on);
+  const int steps = static_cast<int>(std::ceil(h.p.c4_move_on_max_s / kDt));
+  h.Steps(Lost(), steps - 1);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+}
+
+TEST(ChildTask, LinkingTimeoutIsNotFoundOrLost) {
+  Harness h(Params());
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kNotFound);
+  EXPECT_NEAR(h.s.total_time_s, h.p.timeouts.linking_s, kDt);
+  EXPECT_TRUE(StartsWith(h.LastCause(), "timeout: linking"));
+
+  Harness g(Params());
+  g.Steps(Far(g.p), 3);
+  EXPECT_TRUE(g.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_EQ(g.s.failure, FailureCause::kLost);
+  EXPECT_EQ(g.transitions.size(), 3u);  // C1, C4, timeout
+}
+
+TEST(ChildTask, ApproachingTimeout) {
+  Harness h(Params());
+  h.Steps(Far(h.p), 2);
+  ASSERT_EQ(h.s.state, ChildState::kApproaching);
+  EXPECT_TRUE(h.RunUntil(Far(h.p), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+  EXPECT_STREQ(h.LastCause(), "timeout: approaching");
+  EXPECT_NEAR(h.s.total_time_s - 2 * kDt, h.p.timeouts.approaching_s, kDt + 1e-9);
+}
+
+TEST(ChildTask, MatchingTimeout) {
+  ChildTaskParams p = Params();
+  p.matching_stuck_s = 1000;  // no retry first
+  Harness h(p);
+  h.ToMatching();
+  EXPECT_TRUE(h.RunUntil(Misaligned(h.p), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+  EXPECT_STREQ(h.LastCause(), "timeout: matching");
+}
+
+TEST(ChildTask, DirectedTimeoutWithoutThePlatform) {
+  Harness h(Params());
+  h.ToDirected();
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+  EXPECT_STREQ(h.LastCause(), "timeout: directed");
+}
+
+TEST(ChildTask, TotalTimeout) {
+  ChildTaskParams p = Params();
+  p.timeouts.total_s = 5.0;
+  Harness h(p);
+  EXPECT_TRUE(h.RunUntil(Far(h.p), ChildState::kFailed));
+  EXPECT_STREQ(h.LastCause(), "timeout: total");
+  EXPECT_NEAR(h.s.total_time_s, 5.0, 1e-9);
+}
+
+TEST(ChildTask, DirectedDockedUndockingUndocked) {
+  Harness h(Params());
+  h.ToDirected();
+  // Drives straight for directed_distance_m, then stops and waits.
+  double driven = 0.0;
+  while (h.last.command.v_mps > 0.0) {
+    EXPECT_EQ(h.last.command.omega_radps, 0.0);
+    driven += h.last.command.v_mps * kDt;
+    h.Step(Lost());  // features lost on the platform: irrelevant now
+    ASSERT_EQ(h.s.state, ChildState::kDirected);
+  }
+  EXPECT_NEAR(driven, h.p.directed_distance_m, h.p.directed_speed_mps * kDt + 1e-9);
+  h.Steps(Lost(), 5);
+  EXPECT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  h.base.on_platform = true;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kDirected);  // not raised yet
+  h.base.platform_raised = true;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kDocked);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  h.base.undock_request = true;
+  h.Steps(Lost(), 10);
+  EXPECT_EQ(h.s.state, ChildState::kDocked);  // platform still up
+  h.base.platform_raised = false;
+  h.base.platform_lowered = true;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kUndocking);
+  EXPECT_DOUBLE_EQ(h.last.command.v_mps, -h.p.undock_speed_mps);
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kUndocked, 200));
+  EXPECT_LE(h.s.distance_in_state_m, 0.0);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  std::vector<ChildState> path;
+  for (const Transition& t : h.transitions) path.push_back(t.to);
+  EXPECT_EQ(path, (std::vector<ChildState>{ChildState::kApproaching, ChildState::kMatching,
+                                           ChildState::kDirected, ChildState::kDocked,
+                                           ChildState::kUndocking, ChildState::kUndocked}));
+}
+
+TEST(ChildTask, UndockingTimeout) {
+  Harness h(Params());
+  h.ToDocked();
+  h.base.undock_request = true;
+  h.base.platform_lowered = true;
+  h.Step(Lost());
+  ASSERT_EQ(h.s.state, ChildState::kUndocking);
+  ChildTaskParams p = h.p;
+  p.stall_window_s = 0.0;
+  h.p = p;
+  h.odometry_scale = 0.0;  // wheels spin, nothing moves
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_STREQ(h.LastCause(), "timeout: undocking");
+}
+
+TEST(ChildTask, RetriesThenMisaligned) {
+  Harness h(Params());
+  h.ToMatching();
+  for (int retry = 1; retry <= h.p.max_retries; ++retry) {
+    ASSERT_TRUE(h.RunUntil(Misaligned(h.p), ChildState::kBackingOff,
+                           static_cast<int>(h.p.matching_stuck_s / kDt) + 2));
+    EXPECT_EQ(h.s.retries, retry);
+    EXPECT_TRUE(StartsWith(h.LastCause(), "retry"));
+    EXPECT_DOUBLE_EQ(h.last.command.v_mps, -h.p.backoff_speed_mps);
+    EXPECT_EQ(h.last.command.omega_radps, 0.0);
+    double reversed = 0.0;
+    while (h.s.state == ChildState::kBackingOff) {
+      reversed -= h.s.last_command.v_mps * kDt;
+      h.Step(Lost());
+    }
+    EXPECT_EQ(h.s.state, ChildState::kApproaching);
+    EXPECT_NEAR(reversed, h.p.backoff_distance_m, h.p.backoff_speed_mps * kDt + 1e-9);
+    h.Steps(Near(h.p), h.p.c2_frames);
+    ASSERT_EQ(h.s.state, ChildState::kMatching);
+  }
+  ASSERT_TRUE(h.RunUntil(Misaligned(h.p), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kMisaligned);
+  EXPECT_EQ(h.s.retries, h.p.max_retries);
+}
+
+TEST(ChildTask, CoordinatedMatchingWaitsWhileMisaligned) {
+  Harness h(Params());
+  h.ToMatching();
+  Features f = Misaligned(h.p);
+  f.su_px = 0.9 * h.p.tolerances.seu_px;  // past the gate, |kh seu / su| outside dk
+  h.Steps(f, 20);
+  EXPECT_EQ(h.s.state, ChildState::kMatching);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_NEAR(h.s.close_unaligned_s, 20 * kDt, 1e-9);  // the retry clock runs
+  // Before the gate it advances whatever kh.
+  f.su_px = 0.5 * h.p.tolerances.seu_px;
+  h.Step(f);
+  EXPECT_GT(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.s.close_unaligned_s, 0.0);
+}
+
+TEST(ChildTask, IndependentBacksOffWhenTooMisalignedAtTheEntrance) {
+  Harness h(Params(DockingMode::kIndependent));
+  h.ToMatching();
+  const int steps = static_cast<int>(std::ceil(h.p.independent_backoff_confirm_s / kDt));
+  h.Steps(Misaligned(h.p), steps - 1);
+  EXPECT_EQ(h.s.state, ChildState::kMatching);
+  h.Step(Misaligned(h.p));
+  EXPECT_EQ(h.s.state, ChildState::kBackingOff);
+  EXPECT_STREQ(h.LastCause(), "retry: too misaligned to correct at the entrance");
+  // Coordinated mode waits for the mother instead.
+  Harness c(Params());
+  c.ToMatching();
+  c.Steps(Misaligned(c.p), steps + 5);
+  EXPECT_EQ(c.s.state, ChildState::kMatching);
+}
+
+TEST(ChildTask, BackingOffTimeout) {
+  ChildTaskParams p = Params();
+  p.stall_window_s = 0.0;
+  p.matching_stuck_s = 0.5;
+  Harness h(p);
+  h.ToMatching();
+  ASSERT_TRUE(h.RunUntil(Misaligned(h.p), ChildState::kBackingOff));
+  h.odometry_scale = 0.0;
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_STREQ(h.LastCause(), "timeout: backing off");
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+}
+
+TEST(ChildTask, StallIsACollision) {
+  Harness h(Params());
+  h.Steps(Far(h.p), 2);
+  h.odometry_scale = 0.0;
+  ASSERT_TRUE(h.RunUntil(Far(h.p), ChildState::kFailed, 100));
+  EXPECT_EQ(h.s.failure, FailureCause::kCollision);
+  EXPECT_NEAR(h.s.total_time_s, 0.2 + h.p.stall_window_s, 2 * kDt);
+}
+
+TEST(ChildTask, StallOnThePlatformCountsAsArrived) {
+  Harness h(Params());
+  h.ToDirected();
+  h.Steps(Lost(), 3);
+  h.odometry_scale = 0.0;  // against the station's back
+  h.base.on_platform = true;
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kDirected, 1) || h.s.state == ChildState::kDirected);
+  h.Steps(Lost(), static_cast<int>(h.p.stall_window_s / kDt) + 2);
+  EXPECT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_TRUE(h.s.directed_arrived);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  // Blocked before the platform: a collision.
+  Harness g(Params());
+  g.ToDirected();
+  g.odometry_scale = 0.0;
+  ASSERT_TRUE(g.RunUntil(Lost(), ChildState::kFailed, 100));
+  EXPECT_EQ(g.s.failure, FailureCause::kCollision);
+}
+
+TEST(ChildTask, TerminalStatesCommandExactlyZero) {
+  std::vector<Harness> terminal;
+  {
+    Harness h(Params());
+    h.RunUntil(Lost(), ChildState::kFailed);
+    terminal.push_back(h);
+  }
+  {
+    Harness h(Params());
+    h.ToDocked();
+    terminal.push_back(h);
+  }
+  {
+    Harness h(Params());
+    h.ToDocked();
+    h.base.undock_request = true;
+    h.base.platform_lowered = true;
+    h.RunUntil(Lost(), ChildState::kUndocked);
+    terminal.push_back(h);
+  }
+  ASSERT_EQ(terminal.size(), 3u);
+  for (Harness& h : terminal) {
+    ASSERT_TRUE(IsTerminal(h.s.state));
+    EXPECT_EQ(h.last.command.v_mps, 0.0);
+    EXPECT_EQ(h.last.command.omega_radps, 0.0);
+    const ChildState state = h.s.state;
+    h.base.undock_request = false;  // so docked stays docked
+    for (const Features& f : {Far(h.p), Near(h.p), AtEntry(h.p), Misaligned(h.p), Lost()}) {
+      for (int i = 0; i < 50; ++i) {
+        h.Step(f);
+        EXPECT_EQ(h.s.state, state);
+        EXPECT_EQ(h.last.command.v_mps, 0.0);
+        EXPECT_EQ(h.last.command.omega_radps, 0.0);
+      }
+    }
+  }
+}
+
+TEST(ChildTask, NonFiniteFeaturesCountAsLost) {
+  Harness h(Params());
+  h.Steps(Features{true, NAN, 150, 0, 50}, 5);
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  EXPECT_EQ(h.s.found_streak, 0);
+  EXPECT_FALSE(h.s.ever_found);
+}
+
+TEST(ChildTask, IndependentApproachAimsAtTheAxis) {
+  // E ahead-right with the entry parallel to the heading: coordinated mode turns toward Ih,
+  // independent mode turns further right, toward the axis.
+  ChildTaskParams p = Params(DockingMode::kIndependent);
+  const geometry::PredictedFeatures pf =
+      geometry::PredictFeatures(p.camera, p.mount, {0.3, 1.5, M_PI / 2}, 0.12);
+  const Features f{true, pf.uh_px, pf.vh_px, pf.kh, pf.su_px};
+  Harness ind(p);
+  ind.Steps(f, 2);
+  ASSERT_EQ(ind.s.state, ChildState::kApproaching);
+  Harness co(Params());
+  co.Steps(f, 2);
+  EXPECT_LT(co.last.command.omega_radps, 0.0);
+  EXPECT_LT(ind.last.command.omega_radps, co.last.command.omega_radps);
+}
+
+}  // namespace
+}  // namespace mdock::control
