@@ -8,7 +8,8 @@ add_executable(mdock_bench
   bench_frames.cpp
   opencv_baseline.cpp
   summary.cpp
-  render_bench.cpp)
+  render_bench.cpp
+  docking_bench.cpp)
 target_link_libraries(mdock_bench PRIVATE
   mdock::core mdock::synth mdock::sim benchmark::benchmark PkgConfig::APRILTAG
   opencv_core opencv_imgproc)

@@ -197,6 +197,9 @@ int PrintSummary(std::ostream& out, const CollectingReporter& results, const Sum
          "not run");
   target("AprilTag36h11 / fast/" + ctx.best_level, Ratio(apriltag, best_warm), 100.0, false,
          "not run");
+  // Simulated time over the loop's CPU time of whole dockings (render + detect + control).
+  target("whole docking (realistic), x real time",
+         results.Value("BM_WholeDocking/realistic", "x_realtime"), 50.0, false, "not run");
   return missed;
 }
 

@@ -115,12 +115,6 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
   int found = 0;
   for (; u >= u_begin && u < u_end; u += dir) {
     const int centre = RoundToInt(v_pred);
-    // Each row of the vertical trace is a new cache line of the frame, which the
-    // classification has mostly evicted by now: ask for it a few steps ahead.
-    const int u_ahead = u + dir * kTracePrefetchSteps;
-    if (u_ahead >= u_begin && u_ahead < u_end && centre >= v_begin && centre < v_end) {
-      query.Prefetch(u_ahead, centre);
-    }
     const int v_lo = std::max(v_begin + b, centre - w);
     const int v_hi = std::min(v_end - 1 - b, centre + w);
     double best = 0.0;
