@@ -53,16 +53,16 @@ world:
   room:
     half_size_m: 4.0          # the room is [-4, 4]^2 m around the mother
     wall_height_m: 1.2
-    clutter:                  # red and green objects among them, to tempt the detector
-      - {x_m: -3.2, y_m: 1.5, yaw_deg: 10, length_m: 0.5, width_m: 0.4, height_m: 0.45, colour: [185, 35, 35]}
-      - {x_m: -3.0, y_m: -1.8, yaw_deg: -20, length_m: 0.4, width_m: 0.4, height_m: 0.6, colour: [40, 150, 60]}
-      - {x_m: -2.2, y_m: 3.3, yaw_deg: 0, length_m: 0.9, width_m: 0.4, height_m: 0.7, colour: [120, 85, 55]}
-      - {x_m: 1.0, y_m: 3.2, yaw_deg: 30, length_m: 0.35, width_m: 0.35, height_m: 0.35, colour: [200, 40, 40]}
-      - {x_m: 2.8, y_m: 2.6, yaw_deg: 0, length_m: 0.6, width_m: 0.6, height_m: 0.8, colour: [60, 60, 160]}
-      - {x_m: 3.1, y_m: -0.5, yaw_deg: 0, length_m: 0.4, width_m: 0.8, height_m: 0.5, colour: [45, 160, 70]}
-      - {x_m: 1.6, y_m: -3.2, yaw_deg: -15, length_m: 0.7, width_m: 0.4, height_m: 0.4, colour: [170, 160, 150]}
-      - {x_m: -1.2, y_m: -3.3, yaw_deg: 5, length_m: 0.5, width_m: 0.5, height_m: 0.3, colour: [190, 60, 40]}
-      - {x_m: -3.3, y_m: -3.3, yaw_deg: 0, length_m: 0.5, width_m: 0.5, height_m: 1.0, colour: [50, 140, 50]}
+    clutter:                  # red and green among them, to tempt the detector; all beyond 3.3 m
+      - {x_m: -3.6, y_m: 1.5, yaw_deg: 10, length_m: 0.5, width_m: 0.4, height_m: 0.45, colour: [185, 35, 35]}  # red box
+      - {x_m: -3.5, y_m: -1.8, yaw_deg: -20, length_m: 0.4, width_m: 0.4, height_m: 0.6, colour: [40, 150, 60]}  # green box
+      - {x_m: -2.2, y_m: 3.65, yaw_deg: 0, length_m: 0.9, width_m: 0.4, height_m: 0.7, colour: [120, 85, 55]}  # brown cabinet
+      - {x_m: 1.0, y_m: 3.6, yaw_deg: 30, length_m: 0.35, width_m: 0.35, height_m: 0.35, colour: [200, 40, 40]}  # red crate
+      - {x_m: 3.3, y_m: 3.3, yaw_deg: 0, length_m: 0.6, width_m: 0.6, height_m: 0.8, colour: [60, 60, 160]}  # blue shelf
+      - {x_m: 3.6, y_m: -0.5, yaw_deg: 0, length_m: 0.4, width_m: 0.8, height_m: 0.5, colour: [45, 160, 70]}  # green bin
+      - {x_m: 1.6, y_m: -3.65, yaw_deg: -15, length_m: 0.7, width_m: 0.4, height_m: 0.4, colour: [170, 160, 150]}  # grey box
+      - {x_m: -1.2, y_m: -3.6, yaw_deg: 5, length_m: 0.5, width_m: 0.5, height_m: 0.3, colour: [190, 60, 40]}  # orange-red box
+      - {x_m: -3.5, y_m: -3.5, yaw_deg: 0, length_m: 0.5, width_m: 0.5, height_m: 1.0, colour: [50, 140, 50]}  # green plant stand
 simulation:
   camera_rate_hz: 15          # one control step per frame
   physics_substeps: 4

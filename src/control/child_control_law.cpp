@@ -42,14 +42,28 @@ bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f) {
   return std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, tol.seu_px)) < tol.dk;
 }
 
+double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                               const geometry::CameraMount& mount, const Features& f) {
+  const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
+  if (!pose.valid) return 0.0;
+  const double d = g.mother_centre_behind_ih_m;
+  return std::hypot(pose.xe_m + d * std::cos(pose.alpha_rad), pose.ye_m + d * std::sin(pose.alpha_rad));
+}
+
+bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+            const geometry::CameraMount& mount, const Features& f) {
+  return DistanceToMotherCentreM(g, camera, mount, f) <= g.gate_radius_m;
+}
+
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f) {
   ChildCommand c;
   c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
   const double centre_u = 0.5 * (camera.width_px - 1);
   const bool centred = std::fabs(f.uh_px - centre_u) < g.matching_centre_first_px;
   const bool reached = f.su_px >= tol.seu_px;
-  const bool wait_at_gate = f.su_px >= g.gate_su_ratio * tol.seu_px && !AlignedForEntry(tol, f);
+  const bool wait_at_gate = AtGate(g, camera, mount, f) && !AlignedForEntry(tol, f);
   if (centred && !reached && !wait_at_gate) {
     c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, g.matching_min_speed_mps,
                            g.matching_max_speed_mps);
@@ -93,8 +107,8 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
                                 const geometry::EntryTolerances& tol, double de_m,
                                 const Features& f, bool matching) {
   ChildCommand c;
-  if (matching && f.su_px >= g.gate_su_ratio * tol.seu_px) {  // at the gate: as coordinated
-    return MatchingCommand(g, camera, tol, de_m, f);
+  if (matching && AtGate(g, camera, mount, f)) {  // at the gate: as coordinated
+    return MatchingCommand(g, camera, mount, tol, de_m, f);
   }
   const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
   const AxisAim aim = ComputeAxisAim(g, camera, pose, f);

@@ -94,7 +94,8 @@ std::vector<std::string> ChildTaskParams::Validate() const {
              Bound::kOpen);
   CheckRange(e, "gains.matching_centre_first_px", gains.matching_centre_first_px, 0.0, 1e4,
              Bound::kOpen);
-  CheckRange(e, "gains.gate_su_ratio", gains.gate_su_ratio, 0.0, 1.0, Bound::kOpen);
+  CheckRange(e, "gains.gate_radius_m", gains.gate_radius_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
   CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);
   CheckRange(e, "gains.lookahead_min_m", gains.lookahead_min_m, 0.0, 100.0);
   CheckRange(e, "gains.fov_margin_px", gains.fov_margin_px, 0.0, 1e4);
@@ -115,6 +116,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "backoff_speed_mps", backoff_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "max_retries", max_retries, 0, 1000);
   CheckRange(e, "directed_speed_mps", directed_speed_mps, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "trim_time_constant_s", trim_time_constant_s, 0.0, 600.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "undock_speed_mps", undock_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "undock_distance_m", undock_distance_m, 0.0, 10.0, Bound::kOpen);
@@ -275,7 +277,7 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
     Enter(step, ChildState::kDirected, "C3: entry condition (eq. 7) holds");
     return;
   }
-  const bool close = f.su_px >= p.gains.gate_su_ratio * p.tolerances.seu_px;
+  const bool close = AtGate(p.gains, p.camera, p.mount, f);
   n.close_unaligned_s = close && !c3 ? n.close_unaligned_s + in.dt_s : 0.0;
   const bool misaligned = p.mode == DockingMode::kIndependent && close &&
                           std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, p.tolerances.seu_px)) >=
@@ -286,6 +288,20 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
   } else if (misaligned && Elapsed(n.misaligned_s, p.independent_backoff_confirm_s)) {
     BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
   }
+}
+
+// Advancing on Ih in matching, the steering's average turn per metre is what the wheels'
+// bias asks for (the target is still: the mother holds, the child is near): a first-order
+// average of omega / v over trim_time_constant_s.
+void UpdateCurvatureTrim(const ChildTaskParams& p, const ChildInputs& in, bool usable,
+                         const ChildCommand& c, ChildTaskState& n) {
+  constexpr double kMinSpeedMps = 0.01;
+  if (p.trim_time_constant_s <= 0.0 || n.state != ChildState::kMatching || !usable ||
+      c.v_mps < kMinSpeedMps) {
+    return;
+  }
+  const double weight = std::min(1.0, in.dt_s / p.trim_time_constant_s);
+  n.curvature_trim_per_m += weight * (c.omega_radps / c.v_mps - n.curvature_trim_per_m);
 }
 
 ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
@@ -304,12 +320,18 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
           return IndependentCommand(p.gains, p.camera, p.mount, p.tolerances,
                                     p.calibration.criterion_distance_m, f, matching);
         }
-        return matching ? MatchingCommand(p.gains, p.camera, p.tolerances,
+        return matching ? MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
                                           p.calibration.criterion_distance_m, f)
                         : ApproachCommand(p.gains, p.camera, p.tolerances.seu_px,
                                           p.calibration.criterion_distance_m, f);
       }
       if (n.moving_on) {
+        if (matching) {
+          // Near the station the way ahead may be a wall that hid the benchmark: move the
+          // short distance back, away from it.
+          c.v_mps = -p.c4_move_on_speed_mps;
+          return c;
+        }
         c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
                             std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
         return c;
@@ -317,7 +339,10 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       return prev.last_command;  // a few frames lost: carry on as before (until C4)
     }
     case ChildState::kDirected:
-      if (!n.directed_arrived) c.v_mps = p.directed_speed_mps;
+      if (!n.directed_arrived) {
+        c.v_mps = p.directed_speed_mps;
+        c.omega_radps = n.curvature_trim_per_m * c.v_mps;
+      }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
@@ -409,6 +434,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   }
   step.command = CommandFor(p, s, n, in.features, usable);
   n.last_command = step.command;
+  UpdateCurvatureTrim(p, in, usable, step.command, n);
   return step;
 }
 

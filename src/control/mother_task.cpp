@@ -53,6 +53,7 @@ std::vector<std::string> MotherTaskParams::Validate() const {
   CheckRange(e, "link_omega_radps", link_omega_radps, 0.0, 100.0);
   CheckRange(e, "feature_timeout_s", feature_timeout_s, 0.0, 60.0, Bound::kOpen);
   CheckRange(e, "lift_delay_s", lift_delay_s, 0.0, 60.0);
+  CheckRange(e, "hold_su_ratio", hold_su_ratio, 0.0, 2.0);
   CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.aligning_s", timeouts.aligning_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.directing_s", timeouts.directing_s, 0.0, 1e5, Bound::kOpen);
@@ -99,6 +100,7 @@ double AlignOmegaFor(const MotherTaskParams& p, const FeatureMessage& m) {
   if (c != ChildState::kApproaching && c != ChildState::kMatching && c != ChildState::kBackingOff) {
     return 0.0;
   }
+  if (p.hold_su_ratio > 0.0 && m.features.su_px >= p.hold_su_ratio * p.seu_px) return 0.0;
   return AlignOmega(p.gains, m.features.kh, m.features.su_px, p.seu_px);
 }
 

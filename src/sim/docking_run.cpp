@@ -63,18 +63,6 @@ TrialDraws DrawTrial(const NoiseProfile& p, std::uint64_t seed) {
   return d;
 }
 
-control::Features ToFeatures(const vision::Detection& d) {
-  control::Features f;
-  f.found = d.status == vision::DetectStatus::kFound;
-  if (f.found) {
-    f.uh_px = d.uh_px;
-    f.vh_px = d.vh_px;
-    f.kh = d.kh;
-    f.su_px = d.su_px;
-  }
-  return f;
-}
-
 // The mother's turn on the spot, with her limits and her wheels' errors.
 struct MotherDrive {
   double yaw_rad = 0.0;
@@ -97,11 +85,25 @@ TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration&
   // Directed: from the camera at de from Ih, drive until the camera is
   // directed_stop_distance_m from it: the child's front then stops short of the plate
   // with the whole child on the platform.
-  const MotherParts parts = BuildMotherParts(config.world);
-  const double front_to_camera_m = config.world.child.length_m / 2.0 - config.world.child.camera_forward_m;
-  const double stop_distance_m = front_to_camera_m + config.world.benchmark.standoff_m + 0.015;
+  const WorldSpec& w = config.world;
+  const double front_to_camera_m = w.child.length_m / 2.0 - w.child.camera_forward_m;
+  const double stop_distance_m = front_to_camera_m + w.benchmark.standoff_m + 0.015;
   p.child.directed_distance_m = calibration.criterion_distance_m - stop_distance_m;
-  (void)parts;
+  // The gate: 3 cm outside the circle the station's entrance corners sweep as the mother
+  // turns (her centre is -ih_x behind Ih). The mother holds still once the child is 2 cm
+  // inside it (su of a head-on view there, over seu).
+  const MotherParts parts = BuildMotherParts(w);
+  p.child.gains.mother_centre_behind_ih_m = -parts.ih_x_m;
+  p.child.gains.gate_radius_m =
+      std::hypot(parts.entrance_x_m, w.station.entrance_width_m / 2.0 + w.station.wall_thickness_m) + 0.03;
+  const double gate_range_m = p.child.gains.gate_radius_m + parts.ih_x_m;
+  const geometry::CameraIntrinsics camera = config.system.intrinsics();
+  auto su_at = [&](double range_m) {
+    return geometry::PredictFeatures(camera, p.child.mount, {0.0, range_m, kPi / 2.0},
+                                     w.benchmark.width_m)
+        .su_px;
+  };
+  p.mother.hold_su_ratio = su_at(gate_range_m - 0.02) / su_at(calibration.criterion_distance_m);
   p.mother.mode = mode;
   p.mother.seu_px = calibration.seu_px;
   return p;
@@ -239,7 +241,7 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
         have_previous ? detector.DetectTracked(view, previous) : detector.Detect(view);
     previous = detection;
     have_previous = detection.status == vision::DetectStatus::kFound;
-    const control::Features measured = ToFeatures(detection);
+    const control::Features measured = control::FeaturesFromDetection(detection);
     ++summary.frames;
     if (measured.found) ++summary.frames_found;
 

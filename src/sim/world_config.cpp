@@ -110,23 +110,24 @@ void ReadWorld(config::FieldReader& r, const YAML::Node& n, const std::string& p
   });
 }
 
-// The room's default clutter: furniture-like boxes along the walls, some of them red or
-// green, so the detector sees the benchmark's colours where the benchmark is not.
+// The room's default clutter: furniture-like boxes along the walls (beyond 3.3 m from the
+// mother, clear of every start up to 2.6 m from her), some of them red or green, so the
+// detector sees the benchmark's colours where the benchmark is not.
 std::vector<Box> DefaultClutter() {
   struct Item {
     double x, y, yaw_deg, l, w, h;
     Rgb c;
   };
   const Item items[] = {
-      {-3.2, 1.5, 10, 0.5, 0.4, 0.45, {185, 35, 35}},   // red box
-      {-3.0, -1.8, -20, 0.4, 0.4, 0.6, {40, 150, 60}},  // green box
-      {-2.2, 3.3, 0, 0.9, 0.4, 0.7, {120, 85, 55}},     // brown cabinet
-      {1.0, 3.2, 30, 0.35, 0.35, 0.35, {200, 40, 40}},  // red crate
-      {2.8, 2.6, 0, 0.6, 0.6, 0.8, {60, 60, 160}},      // blue shelf
-      {3.1, -0.5, 0, 0.4, 0.8, 0.5, {45, 160, 70}},     // green bin
-      {1.6, -3.2, -15, 0.7, 0.4, 0.4, {170, 160, 150}}, // grey box
-      {-1.2, -3.3, 5, 0.5, 0.5, 0.3, {190, 60, 40}},    // orange-red box
-      {-3.3, -3.3, 0, 0.5, 0.5, 1.0, {50, 140, 50}},    // green plant stand
+      {-3.6, 1.5, 10, 0.5, 0.4, 0.45, {185, 35, 35}},  // red box
+      {-3.5, -1.8, -20, 0.4, 0.4, 0.6, {40, 150, 60}},  // green box
+      {-2.2, 3.65, 0, 0.9, 0.4, 0.7, {120, 85, 55}},  // brown cabinet
+      {1.0, 3.6, 30, 0.35, 0.35, 0.35, {200, 40, 40}},  // red crate
+      {3.3, 3.3, 0, 0.6, 0.6, 0.8, {60, 60, 160}},  // blue shelf
+      {3.6, -0.5, 0, 0.4, 0.8, 0.5, {45, 160, 70}},  // green bin
+      {1.6, -3.65, -15, 0.7, 0.4, 0.4, {170, 160, 150}},  // grey box
+      {-1.2, -3.6, 5, 0.5, 0.5, 0.3, {190, 60, 40}},  // orange-red box
+      {-3.5, -3.5, 0, 0.5, 0.5, 1.0, {50, 140, 50}},  // green plant stand
   };
   std::vector<Box> out;
   for (const Item& it : items) {

@@ -163,8 +163,9 @@ void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection&
     d.vertical_fit_rms_px = fit.rms_px;
     if (fit.rms_px <= ws.params.max_fit_rms_px) d.kv = fit.slope;
   }
-  // tan(atan(kh) + atan(kv)): a roll r adds r to the angle of H_GS and -r to that of the
-  // vertical border (tests/synth/detector_accuracy_test.cpp, RollInvariance).
+  // tan(atan(kh) + atan(kv)): a camera roll r adds r to atan(kh) and -r to atan(kv)
+  // (DetectorAccuracy.RollCorrectedSlopeIsInvariantToCameraRoll); (kh + kv) / (1 - kh kv)
+  // is exactly kh when kv = 0.
   d.kh_roll_corrected = (d.kh + d.kv) / (1.0 - d.kh * d.kv);
 }
 

@@ -101,8 +101,6 @@ double RefineBorderRow(const ClassQuery& query, int u, double row, int b, int v_
 // `query` answers Red(u, v), Green(u, v) and RedMinusGreen(u, v). Returns how many points
 // it appended. On a Transposed query (u and v swapped throughout) it traces the vertical
 // border row by row instead: dir -1 up (red left of it), +1 down (green left).
-inline constexpr int kTracePrefetchSteps = 4;
-
 template <class ClassQuery>
 int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, int v_end,
                 const DetectorParams& p, double uh, double vh, int dir, int skip_steps,
@@ -175,7 +173,7 @@ void FitBorder(Detector::Workspace& ws, Detection& d);
 // border was not seen on both sides or does not fit one line.
 void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d);
 
-// Rows (or columns) next to H_GS that the vertical trace skips: where the pixels it reads,
+// Rows next to H_GS that the vertical trace skips: where the pixels it reads,
 // up to border_search_rows + border_offset_px + 1 columns either side of the vertical
 // border, may still see H_GS, tilted by kh, or its blur.
 int VerticalTraceSkipRows(const DetectorParams& p, double kh);
@@ -195,9 +193,6 @@ struct FramePixels {
     return c.r - c.g;
   }
   static PointPx ToPoint(float u, float v) { return PointPx{u, v}; }
-  void Prefetch(int u, int v) const {
-    __builtin_prefetch(image->Row(v - origin_v) + (u - origin_u) * BytesPerPixel(image->format));
-  }
 };
 
 // The reference path: classifies each pixel it is asked about.
@@ -221,13 +216,6 @@ struct MaskQuery : FramePixels {
   bool Bit(const std::uint64_t* plane, int u, int v) const {
     return (plane[static_cast<std::size_t>(v) * words_per_row + (u >> 6)] >> (u & 63)) & 1u;
   }
-  void Prefetch(int u, int v) const {
-    FramePixels::Prefetch(u, v);
-    const std::size_t word =
-        static_cast<std::size_t>(v - origin_v) * words_per_row + ((u - origin_u) >> 6);
-    __builtin_prefetch(red + word);
-    __builtin_prefetch(green + word);
-  }
 };
 
 // A class query with u and v swapped, so that TraceBorder, written for H_GS column by
@@ -239,7 +227,6 @@ struct Transposed {
   bool Green(int a, int b) const { return query.Green(b, a); }
   int RedMinusGreen(int a, int b) const { return query.RedMinusGreen(b, a); }
   static PointPx ToPoint(float a, float b) { return PointPx{b, a}; }
-  void Prefetch(int a, int b) const { query.Prefetch(b, a); }
 };
 
 }  // namespace mdock::vision

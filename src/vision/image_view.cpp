@@ -1,7 +1,5 @@
 #include "mdock/vision/image_view.hpp"
 
-#include <algorithm>
-
 namespace mdock::vision {
 
 const char* ToString(PixelFormat format) {

@@ -20,7 +20,15 @@ Features Seen(const geometry::BenchmarkPose& pose) {
   return Features{true, p.uh_px, p.vh_px, p.kh, p.su_px};
 }
 
-Features At(double uh, double kh, double su) { return Features{true, uh, 200.0, kh, su}; }
+// Features with vh where a head-on benchmark is imaged at the range su implies (Table 1's
+// seu = 203 px at de = 0.3 m in these tests: range = de seu / su), so that the gate, which
+// reads the range from vh, agrees with su.
+Features At(double uh, double kh, double su) {
+  const double range_m = 0.3 * 203.0 / su;
+  const geometry::PredictedFeatures p =
+      geometry::PredictFeatures(Cam(), Mount(), {0.0, range_m, M_PI / 2}, kLength);
+  return Features{true, uh, p.vh_px, kh, su};
+}
 
 // The child as seen after turning by psi (counter-clockwise) on the spot.
 geometry::BenchmarkPose Turned(const geometry::BenchmarkPose& p, double psi) {
@@ -67,25 +75,27 @@ TEST(ChildControlLaw, TurnsBeforeAdvancing) {
 }
 
 TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
-  const ChildGains g;
+  ChildGains g;
+  g.gate_radius_m = 0.4;  // head-on: su >= 152 px
+  g.mother_centre_behind_ih_m = 0.0;
   const geometry::CameraIntrinsics c = Cam();
   const geometry::EntryTolerances tol{5, 0.02, 203};
   // Centred, aligned, not yet at seu: advance slowly.
-  const ChildCommand go = MatchingCommand(g, c, tol, 0.3, At(319.5, 0.0, 150));
+  const ChildCommand go = MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.0, 150));
   EXPECT_GE(go.v_mps, g.matching_min_speed_mps);
   EXPECT_LE(go.v_mps, g.matching_max_speed_mps);
   // Off-centre: rotate only.
-  const ChildCommand turn = MatchingCommand(g, c, tol, 0.3, At(280, 0.0, 150));
+  const ChildCommand turn = MatchingCommand(g, c, Mount(), tol, 0.3, At(280, 0.0, 150));
   EXPECT_EQ(turn.v_mps, 0.0);
   EXPECT_GT(turn.omega_radps, 0.0);
-  // Past the gate (0.75 seu) with |kh seu / su| outside the tolerance: wait for the mother.
-  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);  // 0.0203
-  EXPECT_GT(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.015, 160)).v_mps, 0.0);  // 0.0190
-  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 190)).v_mps, 0.0);
+  // Past the gate (0.4 m from Ih) with |kh seu / su| outside the tolerance: wait for the mother.
+  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);  // 0.0203
+  EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.015, 160)).v_mps, 0.0);  // 0.0190
+  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 190)).v_mps, 0.0);
   // ... but far from seu it still advances.
-  EXPECT_GT(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.05, 120)).v_mps, 0.0);
+  EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 120)).v_mps, 0.0);
   // At seu: stop.
-  EXPECT_EQ(MatchingCommand(g, c, tol, 0.3, At(319.5, 0.0, 203)).v_mps, 0.0);
+  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.0, 203)).v_mps, 0.0);
 }
 
 TEST(ChildControlLaw, AxisAimTurnsTowardTheEntryAxis) {

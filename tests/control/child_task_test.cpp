@@ -19,21 +19,25 @@ ChildTaskParams Params(DockingMode mode = DockingMode::kCoordinated) {
   p.mount = geometry::CameraMount{15 * kDeg, 0.12};
   p.calibration = ModelCalibration(p.camera, p.mount, 0.12, 0.6, 0.3);
   p.tolerances.seu_px = p.calibration.seu_px;
+  p.gains.gate_radius_m = 0.66;  // de = 0.3 m here: the gate head-on at su ~ 0.83 seu
+  p.gains.mother_centre_behind_ih_m = 0.3;
   return p;
 }
 
+// Features centred, with slope kh and length su, and vh where a head-on benchmark is imaged
+// at the range su implies (de seu / su), so that the gate (read from vh) agrees with su.
+Features Centred(const ChildTaskParams& p, double kh, double su_px) {
+  const double range_m = p.calibration.criterion_distance_m * p.tolerances.seu_px / su_px;
+  const geometry::PredictedFeatures f =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, range_m, M_PI / 2}, 0.12);
+  return {true, 319.5, f.vh_px, kh, su_px};
+}
 // Feature sets relative to the calibration.
-Features Far(const ChildTaskParams& p) {
-  return {true, 319.5, 150, 0.0, 0.3 * p.tolerances.seu_px};
-}
-Features Near(const ChildTaskParams& p) {
-  return {true, 319.5, 150, 0.0, 0.8 * p.tolerances.seu_px};
-}
-Features AtEntry(const ChildTaskParams& p) {
-  return {true, 319.5, 150, 0.0, p.tolerances.seu_px + 5};
-}
+Features Far(const ChildTaskParams& p) { return Centred(p, 0.0, 0.3 * p.tolerances.seu_px); }
+Features Near(const ChildTaskParams& p) { return Centred(p, 0.0, 0.8 * p.tolerances.seu_px); }
+Features AtEntry(const ChildTaskParams& p) { return Centred(p, 0.0, p.tolerances.seu_px + 5); }
 Features Misaligned(const ChildTaskParams& p) {
-  return {true, 319.5, 150, 0.1, p.tolerances.seu_px + 5};
+  return Centred(p, 0.1, p.tolerances.seu_px + 5);
 }
 Features Lost() { return Features{}; }
 
@@ -212,11 +216,14 @@ void ExpectC4WithMoveOn(Harness& h, ChildState from) {
   EXPECT_EQ(h.s.state, from);  // does not change its state immediately (experiment II)
   EXPECT_TRUE(h.s.moving_on);
   EXPECT_EQ(h.s.c4_events, 1);
-  EXPECT_GE(h.last.command.v_mps, h.p.c4_move_on_speed_mps);
+  // Approaching moves on ahead; matching, near the station walls, moves back.
+  const double direction = from == ChildState::kMatching ? -1.0 : 1.0;
+  EXPECT_GE(direction * h.last.command.v_mps, h.p.c4_move_on_speed_mps);
   EXPECT_EQ(h.last.command.omega_radps, 0.0);
   double moved = 0.0;
   while (h.s.state == from) {
-    moved += h.s.last_command.v_mps * kDt;
+    moved += direction * h.s.last_command.v_mps * kDt;
+    EXPECT_GT(direction * h.s.last_command.v_mps, 0.0);
     h.Step(Lost());
     ASSERT_LT(moved, 1.0);
   }
@@ -418,15 +425,13 @@ TEST(ChildTask, RetriesThenMisaligned) {
 TEST(ChildTask, CoordinatedMatchingWaitsWhileMisaligned) {
   Harness h(Params());
   h.ToMatching();
-  Features f = Misaligned(h.p);
-  f.su_px = 0.9 * h.p.tolerances.seu_px;  // past the gate, |kh seu / su| outside dk
+  Features f = Centred(h.p, 0.1, 0.9 * h.p.tolerances.seu_px);  // past the gate, misaligned
   h.Steps(f, 20);
   EXPECT_EQ(h.s.state, ChildState::kMatching);
   EXPECT_EQ(h.last.command.v_mps, 0.0);
   EXPECT_NEAR(h.s.close_unaligned_s, 20 * kDt, 1e-9);  // the retry clock runs
   // Before the gate it advances whatever kh.
-  f.su_px = 0.5 * h.p.tolerances.seu_px;
-  h.Step(f);
+  h.Step(Centred(h.p, 0.1, 0.5 * h.p.tolerances.seu_px));
   EXPECT_GT(h.last.command.v_mps, 0.0);
   EXPECT_EQ(h.s.close_unaligned_s, 0.0);
 }

@@ -29,11 +29,14 @@ struct ChildGains {
   double matching_max_speed_mps = 0.08;
   // Matching advances and rotates alternately: no advance while |uh - W/2| >= this.
   double matching_centre_first_px = 15.0;
-  // The gate before the station entrance: su = gate_su_ratio * seu (set it to su at the
-  // entrance over seu; about 0.75 when de lies inside the station walls). The child passes it
-  // only aligned (|kh seu / su| < dk): in matching it waits there for the mother (coordinated)
-  // or for the task machine to back off (independent).
-  double gate_su_ratio = 0.75;
+  // The gate: the circle of gate_radius_m about the mother's centre, which lies
+  // mother_centre_behind_ih_m behind Ih along the entry direction. Outside it the child is
+  // clear of the station walls, even while the mother turns (they sweep a circle about her
+  // centre). The child enters it only aligned (|kh seu / su| < dk): in matching it waits at
+  // it for the mother (coordinated) or for the task machine to back off (independent). The
+  // child locates the centre from its features (geometry::EstimatePose), never from truth.
+  double gate_radius_m = 0.62;
+  double mother_centre_behind_ih_m = 0.305;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.
   double lookahead_fraction = 0.3;
@@ -66,9 +69,20 @@ bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f);
 
 // Matching (section 3.3, "advance and rotate alternately"): centre uh (rotating only while
 // |uh - W/2| >= matching_centre_first_px), advance slowly until su >= seu, and stop at the gate
-// (su >= gate_su_ratio seu) while not AlignedForEntry, waiting for the mother.
+// (AtGate) while not AlignedForEntry, waiting for the mother.
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                             const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f);
+
+// The distance from the camera's ground point to the mother's centre, E + V_E *
+// mother_centre_behind_ih_m, from the features by the inverse model (geometry::EstimatePose);
+// 0 when the inversion is not valid (treated as close).
+double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                               const geometry::CameraMount& mount, const Features& f);
+
+// At or inside the gate: DistanceToMotherCentreM <= gate_radius_m.
+bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+            const geometry::CameraMount& mount, const Features& f);
 
 // Independent mode: where the child aims to reach the entry axis.
 struct AxisAim {

@@ -97,12 +97,12 @@ struct ChildTaskParams {
   int c3_frames = 2;                    // C3 (eq. 7) held this many successive frames
   int lost_frames_for_c4 = 5;           // C4: not found in this many successive frames
   double c4_move_on_m = 0.15;           // after C4 in approaching, move on this far before linking
-  double c4_move_on_matching_m = 0.05;  // ... in matching, near the station walls: less
+  double c4_move_on_matching_m = 0.05;  // ... in matching, near the station walls: back, less
   double c4_move_on_speed_mps = 0.08;   // at least this fast, straight ahead
   double c4_move_on_max_s = 3.0;        // ... or for at most this long
   double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side
 
-  // Retries: at the gate (su >= gains.gate_su_ratio * seu) and eq. 7 not met for
+  // Retries: at the gate (gains.gate_range_m) and eq. 7 not met for
   // matching_stuck_s -> back off. Independent mode also backs off when at the gate with
   // |kh seu / su| >= independent_backoff_kh for independent_backoff_confirm_s (the offset from
   // the entry axis can no longer be corrected without room).
@@ -114,6 +114,10 @@ struct ChildTaskParams {
   int max_retries = 3;
 
   double directed_speed_mps = 0.10;   // straight onto the platform
+  // Directed is blind once the benchmark leaves the view, so the wheels' bias would curve
+  // the child into a wall. While matching advances on Ih, the turn per metre the steering
+  // needs is averaged over this time constant (0: off) and fed forward when directed.
+  double trim_time_constant_s = 2.0;
   double directed_distance_m = 0.30;  // odometry, then stop and wait for the platform
   double undock_speed_mps = 0.10;     // reverse off the lowered platform
   double undock_distance_m = 0.40;
@@ -154,6 +158,7 @@ struct ChildTaskState {
   int c4_events = 0;
   FailureCause failure = FailureCause::kNone;
   ChildCommand last_command;  // what was commanded in the previous step
+  double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
 };
 
 struct Transition {

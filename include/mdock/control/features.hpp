@@ -22,7 +22,10 @@ inline Features FeaturesFromDetection(const vision::Detection& d) {
   if (!f.found) return f;
   f.uh_px = d.uh_px;
   f.vh_px = d.vh_px;
-  f.kh = d.kh;
+  // The slope relative to the imaged vertical border, which cancels the camera's roll
+  // (a 1 deg mounting roll adds 0.017 to the raw kh, as much as eq. 7's dk); it equals the
+  // raw kh when the vertical border was not measured.
+  f.kh = d.kh_roll_corrected;
   f.su_px = d.su_px;
   return f;
 }

@@ -75,6 +75,10 @@ struct MotherTaskParams {
   double link_omega_radps = 0.15;  // linking: slower than the child's 0.6 rad/s
   double feature_timeout_s = 0.3;  // older features are stale: stop turning
   double lift_delay_s = 0.5;       // child on the platform this long before lifting
+  // Hold still once su >= hold_su_ratio * seu: the child has passed its gate (aligned) and
+  // its front is near or between the station walls, which her turn would sweep into it.
+  // 0 turns the hold off.
+  double hold_su_ratio = 0.0;
   MotherTimeouts timeouts;
 
   std::vector<std::string> Validate() const;

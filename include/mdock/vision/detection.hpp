@@ -39,8 +39,9 @@ struct Detection {
 
   // The vertical border (between the red and green columns, through Ih), traced row by
   // row above and below H_GS once the benchmark is found. With no camera roll it images
-  // vertical at uh = u0 whatever the benchmark's yaw, and a roll r turns both borders by r:
-  // kh by +r, kv by -r (v down), so their angle is what roll cannot change.
+  // vertical at uh = u0 whatever the benchmark's yaw; a camera roll r turns the whole
+  // image, adding r to atan(kh) and -r to atan(kv) (v points down), so the angle between
+  // the two borders is what roll cannot change.
   double kv = 0.0;                    // du/dv of the vertical border at Ih (the fit
                                       // u = a + kv (v - vh)); 0 when not measured (too
                                       // few points on either side, or fit RMS too large)

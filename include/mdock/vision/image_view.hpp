@@ -74,6 +74,8 @@ inline Rgb YuvToRgb(int y, int u, int v) {
 // Decodes pixel (u, v) to 8-bit RGB; this is the one definition of each format's
 // colours, shared by every implementation so that they agree bit for bit. Inline: the
 // border traces call it for a few pixels per point, where a call costs more than the read.
+// (The AVX2 / AVX-512 kernel files must not call it: their copy of an inline function
+// could stand in for the baseline one.)
 inline Rgb DecodePixel(const ImageView& image, int u, int v) {
   const std::uint8_t* row = image.Row(v);
   switch (image.format) {
