@@ -11,6 +11,7 @@ add_library(mdock_core
   geometry/precision.cpp
   geometry/pose_from_features.cpp
   control/calibration.cpp
+  control/features.cpp
   control/child_control_law.cpp
   control/child_task.cpp
   control/mother_control_law.cpp

@@ -1,13 +1,30 @@
 #include "mdock/control/child_control_law.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 
 namespace mdock::control {
 
-bool FeaturesUsable(const Features& f) {
-  return f.found && std::isfinite(f.uh_px) && std::isfinite(f.vh_px) && std::isfinite(f.kh) &&
-         std::isfinite(f.su_px) && f.su_px > 0.0;
+
+OdometryPose IntegrateOdometry(const OdometryPose& pose, double distance_m, double yaw_rad) {
+  const double mid = pose.yaw_rad + 0.5 * yaw_rad;
+  return {pose.x_m + distance_m * std::cos(mid), pose.y_m + distance_m * std::sin(mid),
+          pose.yaw_rad + yaw_rad};
+}
+
+double OffAxisAngleRad(const geometry::PoseEstimate& pose) {
+  // In {R}: the child at the origin, E = (xe, ye); the axis leaves E along -V_E.
+  const double cx = -pose.xe_m, cy = -pose.ye_m;  // E to the child
+  const double ax = -std::cos(pose.alpha_rad), ay = -std::sin(pose.alpha_rad);
+  return std::atan2(ax * cy - ay * cx, ax * cx + ay * cy);
+}
+
+OdometryPose PreDockWaypoint(const geometry::PoseEstimate& pose, double predock_m) {
+  const double ca = std::cos(pose.alpha_rad), sa = std::sin(pose.alpha_rad);
+  // P = E - predock V_E in {R} (X_R right, Y_R forward); K has x = Y_R, y = -X_R.
+  const double px_r = pose.xe_m - predock_m * ca, py_r = pose.ye_m - predock_m * sa;
+  return {py_r, -px_r, std::atan2(-ca, sa)};
 }
 
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px) {

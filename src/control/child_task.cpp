@@ -1,5 +1,6 @@
 #include "mdock/control/child_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mdock/util/range_check.hpp"
@@ -13,6 +14,7 @@ const char* ToString(ChildState s) {
     case ChildState::kMatching: return "matching";
     case ChildState::kDirected: return "directed";
     case ChildState::kBackingOff: return "backing_off";
+    case ChildState::kRepositioning: return "repositioning";
     case ChildState::kDocked: return "docked";
     case ChildState::kUndocking: return "undocking";
     case ChildState::kUndocked: return "undocked";
@@ -129,6 +131,13 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "timeouts.matching_s", timeouts.matching_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.directed_s", timeouts.directed_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.backing_off_s", timeouts.backing_off_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "timeouts.repositioning_s", timeouts.repositioning_s, 0.0, 1e5, Bound::kOpen);
+  CheckRange(e, "gains.reposition_angle_rad", gains.reposition_angle_rad, 0.0, 3.2, Bound::kOpen);
+  CheckRange(e, "gains.predock_distance_m", gains.predock_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "gains.reposition_speed_mps", gains.reposition_speed_mps, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "gains.reposition_turn_radps", gains.reposition_turn_radps, 0.0, 20.0, Bound::kOpen);
+  CheckRange(e, "gains.reposition_heading_gain_per_s", gains.reposition_heading_gain_per_s, 0.0,
+             100.0, Bound::kOpen);
   CheckRange(e, "timeouts.undocking_s", timeouts.undocking_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.total_s", timeouts.total_s, 0.0, 1e6);
   return e;
@@ -187,7 +196,8 @@ void Fail(ChildStep& step, FailureCause cause, const char* text) {
 
 bool Drives(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
-         s == ChildState::kDirected || s == ChildState::kBackingOff || s == ChildState::kUndocking;
+         s == ChildState::kDirected || s == ChildState::kBackingOff ||
+         s == ChildState::kRepositioning || s == ChildState::kUndocking;
 }
 
 // The collision check: one window of commanded motion against the odometry. True when a
@@ -215,6 +225,63 @@ void BackOffOrFail(const ChildTaskParams& p, ChildStep& step, const char* cause)
   }
   ++step.next.retries;
   Enter(step, ChildState::kBackingOff, cause);
+}
+
+// Independent mode: too far off the entry axis to reach it with the benchmark in view.
+bool FarOffAxis(const ChildTaskParams& p, const Features& f, geometry::PoseEstimate* pose) {
+  if (p.mode != DockingMode::kIndependent) return false;
+  *pose = geometry::EstimatePose(p.camera, p.mount, f.uh_px, f.vh_px, f.kh);
+  return pose->valid && std::fabs(OffAxisAngleRad(*pose)) > p.gains.reposition_angle_rad;
+}
+
+// Counts as a retry; beyond max_retries the child fails, misaligned.
+void RepositionOrFail(const ChildTaskParams& p, ChildStep& step, const geometry::PoseEstimate& pose,
+                      const char* cause) {
+  if (step.next.retries >= p.max_retries) {
+    Fail(step, FailureCause::kMisaligned, "misaligned: off the entry axis after max_retries");
+    return;
+  }
+  ++step.next.retries;
+  Enter(step, ChildState::kRepositioning, cause);
+  step.next.reposition_phase = 0;
+  step.next.reposition_goal = PreDockWaypoint(pose, p.gains.predock_distance_m);
+  step.next.odometry = OdometryPose{};
+}
+
+// Angle errors of the repositioning phases, wrapped into (-pi, pi].
+double WrapRad(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double BearingToGoalRad(const ChildTaskState& n) {
+  return std::atan2(n.reposition_goal.y_m - n.odometry.y_m, n.reposition_goal.x_m - n.odometry.x_m);
+}
+double RepositionHeadingErrorRad(const ChildTaskState& n) {
+  const double target =
+      n.reposition_phase == 2 ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
+  return WrapRad(target - n.odometry.yaw_rad);
+}
+
+void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
+  constexpr double kHeadingToleranceRad = 0.03;
+  constexpr double kArrivedM = 0.02;
+  ChildTaskState& n = step.next;
+  if (Elapsed(n.time_in_state_s, p.timeouts.repositioning_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: repositioning");
+    return;
+  }
+  if (n.reposition_phase == 0 && std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+    n.reposition_phase = 1;
+  } else if (n.reposition_phase == 1) {
+    const double dx = n.reposition_goal.x_m - n.odometry.x_m;
+    const double dy = n.reposition_goal.y_m - n.odometry.y_m;
+    const bool passed = dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
+    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = 2;
+  } else if (n.reposition_phase == 2 &&
+             std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+    if (usable) {
+      Enter(step, ChildState::kApproaching, "repositioned on the entry axis: benchmark in view");
+    } else {
+      Enter(step, ChildState::kLinking, "repositioned on the entry axis: finding the benchmark");
+    }
+  }
 }
 
 // Approaching and matching without features: hold the last command until C4, then move on
@@ -255,8 +322,14 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
   }
   n.moving_on = false;
   n.c2_streak = C2WithinCriterionDistance(p, in.features) ? n.c2_streak + 1 : 0;
-  if (n.c2_streak >= p.c2_frames)
-    Enter(step, ChildState::kMatching, "C2: within the criterion distance (Remark 2)");
+  if (n.c2_streak >= p.c2_frames) {
+    geometry::PoseEstimate pose;
+    if (FarOffAxis(p, in.features, &pose)) {
+      RepositionOrFail(p, step, pose, "independent: C2 but far off the entry axis, repositioning");
+    } else {
+      Enter(step, ChildState::kMatching, "C2: within the criterion distance (Remark 2)");
+    }
+  }
 }
 
 void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, ChildStep& step) {
@@ -286,7 +359,12 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
   if (Elapsed(n.close_unaligned_s, p.matching_stuck_s)) {
     BackOffOrFail(p, step, "retry: at the entrance but eq. 7 not met");
   } else if (misaligned && Elapsed(n.misaligned_s, p.independent_backoff_confirm_s)) {
-    BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
+    geometry::PoseEstimate pose;
+    if (FarOffAxis(p, f, &pose)) {
+      RepositionOrFail(p, step, pose, "retry: far off the entry axis at the gate, repositioning");
+    } else {
+      BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
+    }
   }
 }
 
@@ -345,6 +423,13 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
+    case ChildState::kRepositioning: {
+      const double turn = p.gains.reposition_turn_radps;
+      c.omega_radps = std::clamp(p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n),
+                                 -turn, turn);
+      if (n.reposition_phase == 1) c.v_mps = p.gains.reposition_speed_mps;
+      return c;
+    }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
     case ChildState::kDocked:
     case ChildState::kUndocked:
@@ -362,6 +447,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   n.total_time_s += in.dt_s;
   n.time_in_state_s += in.dt_s;
   n.distance_in_state_m += in.odometry_distance_m;
+  n.odometry = IntegrateOdometry(n.odometry, in.odometry_distance_m, in.odometry_yaw_rad);
 
   const bool usable = FeaturesUsable(in.features);
   if (usable) {
@@ -409,6 +495,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
           Fail(step, FailureCause::kTimeout, "timeout: directed");
         }
         break;
+      case ChildState::kRepositioning: StepRepositioning(p, usable, step); break;
       case ChildState::kBackingOff:
         if (Reached(-n.distance_in_state_m, p.backoff_distance_m)) {
           Enter(step, ChildState::kApproaching, "backed off: retrying");

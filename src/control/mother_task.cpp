@@ -68,7 +68,8 @@ bool SeqNewer(std::uint32_t a, std::uint32_t b) {
 
 bool ChildCapturedBenchmark(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
-         s == ChildState::kDirected || s == ChildState::kBackingOff || s == ChildState::kDocked;
+         s == ChildState::kDirected || s == ChildState::kBackingOff ||
+         s == ChildState::kRepositioning || s == ChildState::kDocked;
 }
 
 bool ChildDirected(ChildState s) { return s == ChildState::kDirected || s == ChildState::kDocked; }

@@ -72,4 +72,16 @@ PredictedFeatures PredictFeatures(const CameraIntrinsics& camera, const CameraMo
   return f;
 }
 
+double NominalVerticalSlope(const CameraIntrinsics& camera, double tilt_rad, double u_px,
+                            double v_px) {
+  return (u_px - camera.u0_px) / (v_px - camera.v0_px + camera.ky_px / std::tan(tilt_rad));
+}
+
+double RollFromVerticalSlope(const CameraIntrinsics& camera, double tilt_rad, double uh_px,
+                             double vh_px, double kv) {
+  return std::atan(NominalVerticalSlope(camera, tilt_rad, uh_px, vh_px)) - std::atan(kv);
+}
+
+double RollCorrectedSlope(double kh, double roll_rad) { return std::tan(std::atan(kh) - roll_rad); }
+
 }  // namespace mdock::geometry

@@ -241,7 +241,7 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
         have_previous ? detector.DetectTracked(view, previous) : detector.Detect(view);
     previous = detection;
     have_previous = detection.status == vision::DetectStatus::kFound;
-    const control::Features measured = control::FeaturesFromDetection(detection);
+    const control::Features measured = control::FeaturesFromDetection(detection, intrinsics, tilt_rad);
     ++summary.frames;
     if (measured.found) ++summary.frames_found;
 

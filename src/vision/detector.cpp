@@ -156,12 +156,16 @@ void FitBorder(Detector::Workspace& ws, Detection& d) {
 void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d) {
   d.vertical_points = above + below;
   d.kv = 0.0;
+  d.kv_measured = false;
   d.vertical_fit_rms_px = 0.0;
   if (above >= ws.params.min_border_points_per_side &&
       below >= ws.params.min_border_points_per_side) {
     const LineFit fit = FitLine(ws.vertical_points, /*transposed=*/true);
     d.vertical_fit_rms_px = fit.rms_px;
-    if (fit.rms_px <= ws.params.max_fit_rms_px) d.kv = fit.slope;
+    if (fit.rms_px <= ws.params.max_fit_rms_px) {
+      d.kv = fit.slope;
+      d.kv_measured = true;
+    }
   }
   // tan(atan(kh) + atan(kv)): a camera roll r adds r to atan(kh) and -r to atan(kv)
   // (DetectorAccuracy.RollCorrectedSlopeIsInvariantToCameraRoll); (kh + kv) / (1 - kh kv)

@@ -43,7 +43,32 @@ struct ChildGains {
   double lookahead_min_m = 0.15;
   // Independent mode: keep Ih (and half of H_GS, su / 2) this far inside the image edge.
   double fov_margin_px = 40.0;
+  // Independent mode, too far off the entry axis to reach it in view (seen from E, more
+  // than reposition_angle_rad from the axis): drive blind, by odometry, to the pre-dock
+  // point predock_distance_m out on the axis, turn to face E, and find it again.
+  double reposition_angle_rad = 0.35;
+  double predock_distance_m = 0.8;
+  double reposition_speed_mps = 0.2;
+  double reposition_turn_radps = 0.8;
+  double reposition_heading_gain_per_s = 2.0;
 };
+
+// A planar pose in the child's frame K at some instant: x forward, y left.
+struct OdometryPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// Advances an odometry pose by one step's distance and turn (midpoint heading).
+OdometryPose IntegrateOdometry(const OdometryPose& pose, double distance_m, double yaw_rad);
+
+// The angle between the entry axis and the child's position seen from E (0 on the axis).
+double OffAxisAngleRad(const geometry::PoseEstimate& pose);
+
+// The pre-dock point on the entry axis predock_m out from E, with the heading there facing
+// E, in K (x forward, y left) at the moment of the estimate.
+OdometryPose PreDockWaypoint(const geometry::PoseEstimate& pose, double predock_m);
 
 // Steering by uh: omega = k * atan((u0 - uh) / kx), saturated (turn toward Ih).
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px);

@@ -31,6 +31,7 @@ enum class ChildState {
   kMatching,
   kDirected,
   kBackingOff,
+  kRepositioning,  // independent mode: to the pre-dock point on the entry axis, by odometry
   kDocked,
   kUndocking,
   kUndocked,
@@ -74,6 +75,7 @@ struct ChildTimeouts {
   double matching_s = 60.0;
   double directed_s = 15.0;  // driving onto the platform and waiting for it to rise
   double backing_off_s = 10.0;
+  double repositioning_s = 40.0;
   double undocking_s = 20.0;
   double total_s = 0.0;  // whole task from the first step; 0 = no limit
 };
@@ -159,6 +161,11 @@ struct ChildTaskState {
   FailureCause failure = FailureCause::kNone;
   ChildCommand last_command;  // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
+  // Repositioning: 0 turn toward the waypoint, 1 drive to it, 2 turn to face E; the
+  // waypoint and the odometry since it was set, in K at that moment.
+  int reposition_phase = 0;
+  OdometryPose reposition_goal;
+  OdometryPose odometry;
 };
 
 struct Transition {

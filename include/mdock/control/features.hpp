@@ -1,6 +1,7 @@
 // The image features the child steers by and sends to the mother (section 2).
 #pragma once
 
+#include "mdock/geometry/camera.hpp"
 #include "mdock/vision/detection.hpp"
 
 namespace mdock::control {
@@ -15,20 +16,13 @@ struct Features {
   double su_px = 0.0;
 };
 
-// The detector's result as features (found only when the detection is).
-inline Features FeaturesFromDetection(const vision::Detection& d) {
-  Features f;
-  f.found = d.found();
-  if (!f.found) return f;
-  f.uh_px = d.uh_px;
-  f.vh_px = d.vh_px;
-  // The slope relative to the imaged vertical border, which cancels the camera's roll
-  // (a 1 deg mounting roll adds 0.017 to the raw kh, as much as eq. 7's dk); it equals the
-  // raw kh when the vertical border was not measured.
-  f.kh = d.kh_roll_corrected;
-  f.su_px = d.su_px;
-  return f;
-}
+// The detector's result as features (found only when the detection is). kh is measured
+// against the checker's imaged vertical border, which cancels the camera's roll (a 1 deg
+// mounting roll adds 0.017 to the raw kh, as much as eq. 7's dk): the roll is the angle from
+// the vertical border the nominal camera would image at Ih to the measured one
+// (geometry::RollFromVerticalSlope). The raw kh when the vertical border was not measured.
+Features FeaturesFromDetection(const vision::Detection& d, const geometry::CameraIntrinsics& camera,
+                               double tilt_rad);
 
 // Found, with every value finite and su positive: what the controllers may act on.
 bool FeaturesUsable(const Features& f);

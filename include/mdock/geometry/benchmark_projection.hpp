@@ -49,6 +49,22 @@ ImagePointPx ProjectPointAlongHgs(const CameraIntrinsics& camera, const CameraMo
 double TheoreticalSlope(const CameraIntrinsics& camera, const CameraMount& mount,
                         const BenchmarkPose& pose);
 
+// The imaged slope du/dv of a vertical world line through image point (u, v), for the
+// nominal camera (tilted up by theta about X_C, no roll): the line passes through the
+// vanishing point of verticals, (u0, v0 - ky cot theta), so du/dv = (u - u0) /
+// (v - v0 + ky cot theta). Zero on the centre column.
+double NominalVerticalSlope(const CameraIntrinsics& camera, double tilt_rad, double u_px,
+                            double v_px);
+
+// The camera's roll from the imaged vertical border of the checker at Ih: the angle from
+// the measured slope kv (du/dv) to the nominal one there; positive turns the image from
+// X toward Y (it adds to atan(kh)).
+double RollFromVerticalSlope(const CameraIntrinsics& camera, double tilt_rad, double uh_px,
+                             double vh_px, double kv);
+
+// kh with the camera's roll removed: tan(atan(kh) - roll).
+double RollCorrectedSlope(double kh, double roll_rad);
+
 struct PredictedFeatures {
   bool in_front = false;     // eq. 2 holds and both ends of H_GS lie in front of the camera
   bool in_view = false;      // ... and Ih and both ends project inside the image

@@ -45,10 +45,14 @@ struct Detection {
   double kv = 0.0;                    // du/dv of the vertical border at Ih (the fit
                                       // u = a + kv (v - vh)); 0 when not measured (too
                                       // few points on either side, or fit RMS too large)
+  bool kv_measured = false;           // kv is a fit (else 0: not measured)
   int vertical_points = 0;            // vertical border points found, above plus below
   double vertical_fit_rms_px = 0.0;   // RMS of u residuals (when both sides had enough)
   // kh measured from the perpendicular of the vertical border: tan(atan(kh) + atan(kv)).
-  // Equals kh when kv was not measured.
+  // Equals kh when kv was not measured. A pure image quantity: it cancels the camera's roll
+  // only where the unrolled camera images verticals vertical (the centre column of a
+  // camera tilted about its X axis); control::FeaturesFromDetection corrects for the
+  // perspective of a tilted camera elsewhere.
   double kh_roll_corrected = 0.0;
   bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
   bool tracked = false;      // found inside the tracking window (no full-frame search)
