@@ -119,6 +119,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "max_retries", max_retries, 0, 1000);
   CheckRange(e, "directed_speed_mps", directed_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "trim_time_constant_s", trim_time_constant_s, 0.0, 600.0);
+  CheckRange(e, "directed_heading_gain_per_s", directed_heading_gain_per_s, 0.0, 100.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "undock_speed_mps", undock_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "undock_distance_m", undock_distance_m, 0.0, 10.0, Bound::kOpen);
@@ -176,6 +177,7 @@ void Enter(ChildStep& step, ChildState to, const char* cause) {
   n.state = to;
   n.time_in_state_s = 0.0;
   n.distance_in_state_m = 0.0;
+  n.odometry = OdometryPose{};
   n.c2_streak = 0;
   n.c3_streak = 0;
   n.moving_on = false;
@@ -418,8 +420,11 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
     }
     case ChildState::kDirected:
       if (!n.directed_arrived) {
+        // Blind once the benchmark leaves the view: hold the heading C3 was met at, by the
+        // wheel encoders, with the bias learned in matching fed forward.
         c.v_mps = p.directed_speed_mps;
-        c.omega_radps = n.curvature_trim_per_m * c.v_mps;
+        c.omega_radps = n.curvature_trim_per_m * c.v_mps -
+                        p.directed_heading_gain_per_s * n.odometry.yaw_rad;
       }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;

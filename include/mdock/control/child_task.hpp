@@ -120,6 +120,8 @@ struct ChildTaskParams {
   // the child into a wall. While matching advances on Ih, the turn per metre the steering
   // needs is averaged over this time constant (0: off) and fed forward when directed.
   double trim_time_constant_s = 2.0;
+  // ... and the heading C3 was met at is held by the wheel encoders with this gain.
+  double directed_heading_gain_per_s = 2.0;
   double directed_distance_m = 0.30;  // odometry, then stop and wait for the platform
   double undock_speed_mps = 0.10;     // reverse off the lowered platform
   double undock_distance_m = 0.40;
@@ -162,10 +164,10 @@ struct ChildTaskState {
   ChildCommand last_command;  // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
   // Repositioning: 0 turn toward the waypoint, 1 drive to it, 2 turn to face E; the
-  // waypoint and the odometry since it was set, in K at that moment.
+  // waypoint in K at the moment the state was entered.
   int reposition_phase = 0;
   OdometryPose reposition_goal;
-  OdometryPose odometry;
+  OdometryPose odometry;  // integrated wheel odometry since entering the state, in K then
 };
 
 struct Transition {
