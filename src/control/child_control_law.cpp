@@ -42,12 +42,14 @@ double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double 
 }
 
 ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
-                             double seu_px, double de_m, const Features& f) {
+                             const geometry::CameraMount& mount,
+                             const geometry::EntryTolerances& tol, double de_m, const Features& f) {
   ChildCommand c;
   c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
-  c.v_mps = AdvanceSpeed(g.k_advance_per_s, seu_px, f.su_px, de_m, g.approach_min_speed_mps,
+  c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, g.approach_min_speed_mps,
                          g.approach_max_speed_mps) *
             BearingSpeedScale(g, geometry::BearingOfIhRad(camera, f.uh_px));
+  c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
   return c;
 }
 
@@ -72,6 +74,16 @@ bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
   return DistanceToMotherCentreM(g, camera, mount, f) <= g.gate_radius_m;
 }
 
+double GateSpeedLimit(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                      const geometry::CameraMount& mount, const geometry::EntryTolerances& tol,
+                      const Features& f) {
+  constexpr double kNoLimit = 1e9;
+  if (AlignedForEntry(tol, f)) return kNoLimit;
+  const double distance_m = DistanceToMotherCentreM(g, camera, mount, f);
+  if (distance_m > g.gate_radius_m) return kNoLimit;
+  return distance_m > g.gate_radius_m - g.gate_band_m ? 0.0 : -g.matching_min_speed_mps;
+}
+
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f) {
@@ -80,11 +92,11 @@ ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsi
   const double centre_u = 0.5 * (camera.width_px - 1);
   const bool centred = std::fabs(f.uh_px - centre_u) < g.matching_centre_first_px;
   const bool reached = f.su_px >= tol.seu_px;
-  const bool wait_at_gate = AtGate(g, camera, mount, f) && !AlignedForEntry(tol, f);
-  if (centred && !reached && !wait_at_gate) {
+  if (centred && !reached) {
     c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, g.matching_min_speed_mps,
                            g.matching_max_speed_mps);
   }
+  c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
   return c;
 }
 
@@ -135,6 +147,7 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
   const double v_max = matching ? g.matching_max_speed_mps : g.approach_max_speed_mps;
   c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, v_min, v_max) *
             BearingSpeedScale(g, aim.heading_change_rad);
+  c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
   return c;
 }
 

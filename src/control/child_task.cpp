@@ -97,6 +97,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "gains.matching_centre_first_px", gains.matching_centre_first_px, 0.0, 1e4,
              Bound::kOpen);
   CheckRange(e, "gains.gate_radius_m", gains.gate_radius_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "gains.gate_band_m", gains.gate_band_m, 0.0, gains.gate_radius_m);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
   CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);
   CheckRange(e, "gains.lookahead_min_m", gains.lookahead_min_m, 0.0, 100.0);
@@ -119,6 +120,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "max_retries", max_retries, 0, 1000);
   CheckRange(e, "directed_speed_mps", directed_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "trim_time_constant_s", trim_time_constant_s, 0.0, 600.0);
+  CheckRange(e, "near_station_margin_m", near_station_margin_m, 0.0, 10.0);
   CheckRange(e, "directed_heading_gain_per_s", directed_heading_gain_per_s, 0.0, 100.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "undock_speed_mps", undock_speed_mps, 0.0, 10.0, Bound::kOpen);
@@ -286,6 +288,12 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
   }
 }
 
+// Where the benchmark was last seen, the child was this close to the gate circle: near
+// the station, where the walls may hide the benchmark and blind moves go back, not on.
+bool NearStation(const ChildTaskParams& p, const ChildTaskState& n) {
+  return n.last_mother_distance_m < p.gains.gate_radius_m + p.near_station_margin_m;
+}
+
 // Approaching and matching without features: hold the last command until C4, then move on
 // straight ahead for c4_move_on_m (c4_move_on_matching_m in matching; experiment II) before
 // linking. True if it went to linking.
@@ -301,8 +309,9 @@ bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step
     n.time_since_lost_s = 0.0;
     ++n.c4_events;
   }
-  const double move_on_m =
-      n.state == ChildState::kMatching ? p.c4_move_on_matching_m : p.c4_move_on_m;
+  const double move_on_m = n.state == ChildState::kMatching || NearStation(p, n)
+                               ? p.c4_move_on_matching_m
+                               : p.c4_move_on_m;
   if (n.moving_on && (Reached(n.distance_since_lost_m, move_on_m) ||
                       Elapsed(n.time_since_lost_s, p.c4_move_on_max_s))) {
     Enter(step, ChildState::kLinking, "C4: features lost, moved on");
@@ -402,11 +411,12 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
         }
         return matching ? MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
                                           p.calibration.criterion_distance_m, f)
-                        : ApproachCommand(p.gains, p.camera, p.tolerances.seu_px,
+                        : ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
                                           p.calibration.criterion_distance_m, f);
       }
+      const bool near = NearStation(p, n);
       if (n.moving_on) {
-        if (matching) {
+        if (matching || near) {
           // Near the station the way ahead may be a wall that hid the benchmark: move the
           // short distance back, away from it.
           c.v_mps = -p.c4_move_on_speed_mps;
@@ -416,7 +426,11 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
                             std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
         return c;
       }
-      return prev.last_command;  // a few frames lost: carry on as before (until C4)
+      // A few frames lost: carry on as before (until C4), but near the station never
+      // forward: a wall may be what hides the benchmark.
+      c = prev.last_command;
+      if (near) c.v_mps = std::min(c.v_mps, 0.0);
+      return c;
     }
     case ChildState::kDirected:
       if (!n.directed_arrived) {
@@ -460,6 +474,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
     n.lost_frames = 0;
     n.ever_found = true;
     n.last_bearing_rad = geometry::BearingOfIhRad(p.camera, in.features.uh_px);
+    n.last_mother_distance_m = DistanceToMotherCentreM(p.gains, p.camera, p.mount, in.features);
   } else {
     n.found_streak = 0;
     ++n.lost_frames;

@@ -47,8 +47,8 @@ TEST(ChildControlLaw, TurnsTowardIh) {
   EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, -2000), g.max_omega_radps);  // saturated
   EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, 3000), -g.max_omega_radps);
   // A benchmark to the child's left in {R} makes it turn left.
-  EXPECT_GT(ApproachCommand(g, c, 203, 0.3, Seen({-0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
-  EXPECT_LT(ApproachCommand(g, c, 203, 0.3, Seen({0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
+  EXPECT_GT(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({-0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
+  EXPECT_LT(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
 }
 
 TEST(ChildControlLaw, AdvanceSlowsAsSuGrowsAndIsClamped) {
@@ -70,8 +70,8 @@ TEST(ChildControlLaw, TurnsBeforeAdvancing) {
   EXPECT_DOUBLE_EQ(BearingSpeedScale(g, -g.bearing_slowdown_rad), 0.0);
   EXPECT_DOUBLE_EQ(BearingSpeedScale(g, 2.0), 0.0);
   const geometry::CameraIntrinsics c = Cam();
-  EXPECT_GT(ApproachCommand(g, c, 203, 0.3, At(319.5, 0, 60)).v_mps,
-            ApproachCommand(g, c, 203, 0.3, At(60, 0, 60)).v_mps);
+  EXPECT_GT(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, At(319.5, 0, 60)).v_mps,
+            ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, At(60, 0, 60)).v_mps);
 }
 
 TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
@@ -91,7 +91,13 @@ TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
   // Past the gate (0.4 m from Ih) with |kh seu / su| outside the tolerance: wait for the mother.
   EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);  // 0.0203
   EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.015, 160)).v_mps, 0.0);  // 0.0190
-  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 190)).v_mps, 0.0);
+  // Deeper inside (0.32 m, beyond the 4 cm band), misaligned: reverse out of the gate.
+  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 190)).v_mps,
+            -g.matching_min_speed_mps);
+  // The same limit holds for the approach law.
+  EXPECT_EQ(ApproachCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 190)).v_mps,
+            -g.matching_min_speed_mps);
+  EXPECT_EQ(ApproachCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);
   // ... but far from seu it still advances.
   EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 120)).v_mps, 0.0);
   // At seu: stop.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -204,12 +205,16 @@ TEST(ChildTask, C2ThenC3ThenDirected) {
 void ExpectC4WithMoveOn(Harness& h, ChildState from) {
   ASSERT_EQ(h.s.state, from);
   const ChildCommand before = h.s.last_command;
-  // Up to C4: hold the last command.
+  // Up to C4: hold the last command, but near the station never forward.
+  const bool near_station =
+      h.s.last_mother_distance_m < h.p.gains.gate_radius_m + h.p.near_station_margin_m;
+  EXPECT_EQ(near_station, from == ChildState::kMatching);  // as these features place it
+  const double held_v = near_station ? std::min(before.v_mps, 0.0) : before.v_mps;
   for (int i = 1; i < h.p.lost_frames_for_c4; ++i) {
     h.Step(Lost());
     EXPECT_EQ(h.s.state, from);
     EXPECT_FALSE(h.s.moving_on);
-    EXPECT_EQ(h.last.command.v_mps, before.v_mps);
+    EXPECT_EQ(h.last.command.v_mps, held_v);
     EXPECT_EQ(h.last.command.omega_radps, before.omega_radps);
   }
   h.Step(Lost());              // C4

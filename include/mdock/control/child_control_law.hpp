@@ -36,6 +36,7 @@ struct ChildGains {
   // it for the mother (coordinated) or for the task machine to back off (independent). The
   // child locates the centre from its features (geometry::EstimatePose), never from truth.
   double gate_radius_m = 0.62;
+  double gate_band_m = 0.04;
   double mother_centre_behind_ih_m = 0.305;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.
@@ -81,9 +82,10 @@ double BearingSpeedScale(const ChildGains& g, double bearing_rad);
 double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double de_m,
                     double v_min_mps, double v_max_mps);
 
-// Approaching in coordinated mode: aim at Ih, advance by su.
+// Approaching in coordinated mode: aim at Ih, advance by su, within the gate's limit.
 ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
-                             double seu_px, double de_m, const Features& f);
+                             const geometry::CameraMount& mount,
+                             const geometry::EntryTolerances& tol, double de_m, const Features& f);
 
 // Remark 2: kh scaled to the criterion distance, kh seu / su (|kh| and su both grow about as
 // 1 / distance, so this measures the entry offset alone).
@@ -108,6 +110,13 @@ double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrin
 // At or inside the gate: DistanceToMotherCentreM <= gate_radius_m.
 bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
             const geometry::CameraMount& mount, const Features& f);
+
+// The gate as a limit on the forward speed, for every law that advances: none when aligned
+// (AlignedForEntry) or outside the gate circle; 0 (wait) within gate_band_m inside it;
+// reversing at matching_min_speed_mps deeper inside (out of the walls' sweep).
+double GateSpeedLimit(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                      const geometry::CameraMount& mount, const geometry::EntryTolerances& tol,
+                      const Features& f);
 
 // Independent mode: where the child aims to reach the entry axis.
 struct AxisAim {

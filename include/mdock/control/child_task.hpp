@@ -99,7 +99,9 @@ struct ChildTaskParams {
   int c3_frames = 2;                    // C3 (eq. 7) held this many successive frames
   int lost_frames_for_c4 = 5;           // C4: not found in this many successive frames
   double c4_move_on_m = 0.15;           // after C4 in approaching, move on this far before linking
-  double c4_move_on_matching_m = 0.05;  // ... in matching, near the station walls: back, less
+  double c4_move_on_matching_m = 0.05;  // ... in matching or near the station: back, less
+  // Near the station: last seen within this of the gate circle (gains.gate_radius_m).
+  double near_station_margin_m = 0.15;
   double c4_move_on_speed_mps = 0.08;   // at least this fast, straight ahead
   double c4_move_on_max_s = 3.0;        // ... or for at most this long
   double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side
@@ -147,6 +149,7 @@ struct ChildTaskState {
   int lost_frames = 0;   // successive frames without
   bool ever_found = false;
   double last_bearing_rad = 0.0;  // bearing of Ih when last seen (> 0: left)
+  double last_mother_distance_m = 1e9;  // DistanceToMotherCentreM when last seen
   int c2_streak = 0;
   int c3_streak = 0;
   bool moving_on = false;              // C4 has fired; moving on before linking
