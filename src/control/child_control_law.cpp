@@ -66,7 +66,11 @@ double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrin
   const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
   if (!pose.valid) return 0.0;
   const double d = g.mother_centre_behind_ih_m;
-  return std::hypot(pose.xe_m + d * std::cos(pose.alpha_rad), pose.ye_m + d * std::sin(pose.alpha_rad));
+  // The mother's centre in {R}; the child's front corners are +-w along X_R.
+  const double mx = pose.xe_m + d * std::cos(pose.alpha_rad);
+  const double my = pose.ye_m + d * std::sin(pose.alpha_rad);
+  const double w = g.child_front_half_width_m;
+  return std::min({std::hypot(mx, my), std::hypot(mx - w, my), std::hypot(mx + w, my)});
 }
 
 bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,

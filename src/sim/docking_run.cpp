@@ -94,6 +94,7 @@ TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration&
   // inside it (su of a head-on view there, over seu).
   const MotherParts parts = BuildMotherParts(w);
   p.child.gains.mother_centre_behind_ih_m = -parts.ih_x_m;
+  p.child.gains.child_front_half_width_m = w.child.width_m / 2.0;
   p.child.gains.gate_radius_m =
       std::hypot(parts.entrance_x_m, w.station.entrance_width_m / 2.0 + w.station.wall_thickness_m) + 0.03;
   const double gate_range_m = p.child.gains.gate_radius_m + parts.ih_x_m;

@@ -38,6 +38,9 @@ struct ChildGains {
   double gate_radius_m = 0.62;
   double gate_band_m = 0.04;
   double mother_centre_behind_ih_m = 0.305;
+  // The gate is kept by the camera and by the child's front corners, this far to either
+  // side of it (bc / 2).
+  double child_front_half_width_m = 0.085;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.
   double lookahead_fraction = 0.3;
@@ -101,9 +104,9 @@ ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsi
                              const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f);
 
-// The distance from the camera's ground point to the mother's centre, E + V_E *
-// mother_centre_behind_ih_m, from the features by the inverse model (geometry::EstimatePose);
-// 0 when the inversion is not valid (treated as close).
+// The distance to the mother's centre, E + V_E * mother_centre_behind_ih_m, from the nearest
+// of the camera's ground point and the child's two front corners, from the features by the
+// inverse model (geometry::EstimatePose); 0 when the inversion is not valid (treated as close).
 double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                const geometry::CameraMount& mount, const Features& f);
 
