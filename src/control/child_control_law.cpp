@@ -82,7 +82,8 @@ double GateSpeedLimit(const ChildGains& g, const geometry::CameraIntrinsics& cam
                       const geometry::CameraMount& mount, const geometry::EntryTolerances& tol,
                       const Features& f) {
   constexpr double kNoLimit = 1e9;
-  if (AlignedForEntry(tol, f)) return kNoLimit;
+  const double kh_n = SlopeAtCriterionDistance(f.kh, f.su_px, tol.seu_px);
+  if (std::fabs(kh_n) < g.gate_dk_ratio * tol.dk) return kNoLimit;
   const double distance_m = DistanceToMotherCentreM(g, camera, mount, f);
   if (distance_m > g.gate_radius_m) return kNoLimit;
   return distance_m > g.gate_radius_m - g.gate_band_m ? 0.0 : -g.matching_min_speed_mps;

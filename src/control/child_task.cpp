@@ -98,6 +98,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
              Bound::kOpen);
   CheckRange(e, "gains.gate_radius_m", gains.gate_radius_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "gains.gate_band_m", gains.gate_band_m, 0.0, gains.gate_radius_m);
+  CheckRange(e, "gains.gate_dk_ratio", gains.gate_dk_ratio, 0.0, 1.0, Bound::kOpen);
   CheckRange(e, "gains.child_front_half_width_m", gains.child_front_half_width_m, 0.0, 5.0);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
   CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);

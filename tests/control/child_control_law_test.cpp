@@ -89,8 +89,9 @@ TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
   EXPECT_EQ(turn.v_mps, 0.0);
   EXPECT_GT(turn.omega_radps, 0.0);
   // Past the gate (0.4 m from Ih) with |kh seu / su| outside the tolerance: wait for the mother.
-  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.016, 160)).v_mps, 0.0);  // 0.0203
-  EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.015, 160)).v_mps, 0.0);  // 0.0190
+  // |kh seu / su| against half of dk (gains.gate_dk_ratio).
+  EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.0080, 160)).v_mps, 0.0);  // 0.0102
+  EXPECT_GT(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.0077, 160)).v_mps, 0.0);  // 0.0098
   // Deeper inside (0.32 m, beyond the 4 cm band), misaligned: reverse out of the gate.
   EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.05, 190)).v_mps,
             -g.matching_min_speed_mps);

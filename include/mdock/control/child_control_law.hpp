@@ -37,6 +37,10 @@ struct ChildGains {
   // child locates the centre from its features (geometry::EstimatePose), never from truth.
   double gate_radius_m = 0.62;
   double gate_band_m = 0.04;
+  // ... and only this well aligned: |kh seu / su| < gate_dk_ratio dk. Eq. 7's dk = 0.02 is
+  // 2.3 deg of entry angle, 1.2 cm off the axis at the gate, more than the 1 cm the child
+  // has to either side in the entrance; half of it is 6 mm.
+  double gate_dk_ratio = 0.5;
   double mother_centre_behind_ih_m = 0.305;
   // The gate is kept by the camera and by the child's front corners, this far to either
   // side of it (bc / 2).
@@ -115,7 +119,7 @@ bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
             const geometry::CameraMount& mount, const Features& f);
 
 // The gate as a limit on the forward speed, for every law that advances: none when aligned
-// (AlignedForEntry) or outside the gate circle; 0 (wait) within gate_band_m inside it;
+// (|kh seu / su| < gate_dk_ratio dk) or outside the gate circle; 0 (wait) within gate_band_m inside it;
 // reversing at matching_min_speed_mps deeper inside (out of the walls' sweep).
 double GateSpeedLimit(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                       const geometry::CameraMount& mount, const geometry::EntryTolerances& tol,
