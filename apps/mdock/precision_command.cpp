@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "mdock/config/calibration_file.hpp"
 #include "mdock/geometry/precision.hpp"
 
 namespace mdock::app {
@@ -15,13 +16,27 @@ void AddPrecisionCommand(CLI::App& app, int& exit_code) {
       "precision", "Bounds on the docking offsets from the precision analysis (eqs. 9-16, 8)");
   auto config_path = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
+  auto calibration_path = std::make_shared<std::string>();
   cmd->add_option("--config", *config_path, "YAML configuration (default: Table 1 of the paper)");
+  cmd->add_option("--calibration", *calibration_path,
+                  "Take seu and de from this calibration file (mdock calibrate)");
   cmd->add_flag("--json", *json, "Print one JSON object");
-  cmd->callback([config_path, json, &exit_code] {
-    const auto cfg = LoadConfigOrReport(*config_path, "precision");
+  cmd->callback([config_path, calibration_path, json, &exit_code] {
+    auto cfg = LoadConfigOrReport(*config_path, "precision");
     if (!cfg) {
       exit_code = 2;
       return;
+    }
+    if (!calibration_path->empty()) {
+      try {
+        const config::CalibrationFile file = config::LoadCalibrationFile(*calibration_path);
+        cfg->docking.criterion_su_px = static_cast<int>(std::lround(file.calibration.seu_px));
+        cfg->docking.criterion_distance_cm = file.calibration.criterion_distance_m * 100.0;
+      } catch (const config::ConfigError& e) {
+        std::fprintf(stderr, "mdock precision: %s\n", e.what());
+        exit_code = 2;
+        return;
+      }
     }
     const geometry::PrecisionReport r = geometry::AnalysePrecision(cfg->precision_inputs());
     const double dalpha_deg = r.dalpha_bound_rad * 180.0 / M_PI;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -125,6 +126,17 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
     options.max_time_s = o->max_time_s;
     options.undock = o->undock;
 
+    if (!o->out.empty()) {
+      // Made first, so that --video may point into it.
+      std::error_code ec;
+      std::filesystem::create_directories(o->out, ec);
+      if (ec) {
+        std::cerr << "mdock simulate: --out " << o->out << ": cannot create the directory: "
+                  << ec.message() << "\n";
+        exit_code = 2;
+        return;
+      }
+    }
     sim::VideoRecorder video;
     sim::FrameObserver observer;
     const sim::MotherParts parts = sim::BuildMotherParts(world->world);
@@ -144,9 +156,9 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
       observer = [&](const sim::FrameView& f) {
         trail.push_back({f.X_WK.x_m, f.X_WK.y_m});
         char caption[160];
-        std::snprintf(caption, sizeof caption, "t %.1f s  child %s  mother %s  %s", f.t_s,
+        std::snprintf(caption, sizeof caption, "t %.1f s | child %s | mother %s | %s", f.t_s,
                       control::ToString(f.child), control::ToString(f.mother),
-                      f.found ? "benchmark found" : "no benchmark");
+                      f.found ? "seen" : "not seen");
         style.caption = caption;
         sim::DrawTopDown(world->world, parts, f.X_WM, f.X_WK, trail, style, topdown);
         video.Write(f.camera_bgr, topdown);

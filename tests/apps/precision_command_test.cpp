@@ -58,5 +58,23 @@ TEST(PrecisionCommand, HelpWorks) {
   EXPECT_NE(r.out.find("--config"), std::string::npos);
 }
 
+TEST(PrecisionCommand, CalibrationFileSuppliesSeuAndDe) {
+  // The default world: seu measured by `mdock calibrate` (334 px at de = 22 cm) makes Ek
+  // smaller than Table 1's 203 px; h = 12 cm makes the dalpha bound larger.
+  const CliResult r = RunMdock("precision --json --config " MDOCK_SOURCE_DIR
+                               "/config/world.yaml --calibration " MDOCK_SOURCE_DIR
+                               "/config/calibration.yaml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["Ek"].get<double>(), 0.000655, 5e-6);
+  EXPECT_NEAR(j["dxe_cm"].get<double>(), 0.817, 5e-4);
+  EXPECT_GT(j["dalpha_deg"].get<double>(), 2.5);
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  const CliResult bad = RunMdock("precision --calibration /nonexistent.yaml");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(CountLines(bad.err), 1);
+  EXPECT_NE(bad.err.find("/nonexistent.yaml: cannot open the file"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace mdock::testing
