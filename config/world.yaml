@@ -102,3 +102,48 @@ profiles:
     link_loss: 0
     link_delay_min_ms: 0
     link_delay_max_ms: 0
+control:                      # the robots' tuning (README, "Task model and control laws")
+  child:
+    k_bearing_per_s: 2.0          # omega = k atan((u0 - uh) / kx): turn toward Ih
+    max_omega_radps: 1.0
+    bearing_slowdown_rad: 0.6     # v scaled by 1 - |bearing| / this: turn before advancing
+    k_advance_per_s: 0.5          # v = k (seu / su - 1) de: slow down as su grows
+    approach_min_speed_mps: 0.05
+    approach_max_speed_mps: 0.25
+    matching_min_speed_mps: 0.03
+    matching_max_speed_mps: 0.08
+    matching_centre_first_px: 15  # matching advances only with |uh - u0| below this
+    gate_band_m: 0.04             # wait inside the gate circle within this, reverse deeper
+    gate_dk_ratio: 0.5            # pass the gate only with |kh seu / su| < this * dk
+    lookahead_fraction: 0.3       # independent: aim at the axis this far ahead (of the way to E)
+    lookahead_min_m: 0.15
+    fov_margin_px: 40             # independent: keep Ih and half of H_GS this far inside the image
+    reposition_angle_rad: 0.35    # independent: farther off the axis, drive to the pre-dock point
+    predock_distance_m: 0.8
+    reposition_speed_mps: 0.2
+    c1_frames: 2
+    c2_frames: 2
+    c3_frames: 2
+    lost_frames_for_c4: 5
+    c4_move_on_m: 0.15            # move on this far after C4 before linking (experiment II)
+    c4_move_on_matching_m: 0.05   # ... backwards, near the station
+    link_turn_speed_radps: 0.6
+    matching_stuck_s: 10          # at the gate this long without eq. 7: back off and retry
+    backoff_distance_m: 0.5
+    max_retries: 3
+    directed_speed_mps: 0.10
+    directed_heading_gain_per_s: 2.0  # directed: hold the heading C3 was met at (encoders)
+    trim_time_constant_s: 2.0     # wheel-bias trim learned in matching, fed forward when directed
+    undock_distance_m: 0.4
+    timeouts: {linking_s: 40, approaching_s: 90, matching_s: 60, directed_s: 15,
+               backing_off_s: 10, repositioning_s: 40, undocking_s: 20}
+  mother:
+    k_align_radps: 1.5            # omega = -k kh seu / su (Remark 1), saturated
+    max_omega_radps: 0.3
+    min_omega_radps: 0.02
+    dead_band: 0.005              # |kh seu / su| below this: aligned, hold still
+    max_su_scale: 3.0
+    link_omega_radps: 0.15        # linking: slower than the child
+    feature_timeout_s: 0.3        # older features: stop turning
+    lift_delay_s: 0.5
+    timeouts: {linking_s: 60, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}

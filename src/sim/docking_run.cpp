@@ -74,7 +74,7 @@ struct MotherDrive {
 
 TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration& calibration,
                           control::DockingMode mode) {
-  TaskParams p;
+  TaskParams p{config.child, config.mother};
   const double tilt_rad = config.system.camera.tilt_deg * kDegToRad;
   p.child.mode = mode;
   p.child.camera = config.system.intrinsics();

@@ -143,6 +143,70 @@ std::vector<Box> DefaultClutter() {
   return out;
 }
 
+void ReadControl(config::FieldReader& r, const YAML::Node& n, const std::string& p,
+                 control::ChildTaskParams& c, control::MotherTaskParams& m) {
+  r.Subsection(n, p, "child", [&](const YAML::Node& x, const std::string& q) {
+    control::ChildGains& g = c.gains;
+    r.Read(x, q, "k_bearing_per_s", g.k_bearing_per_s);
+    r.Read(x, q, "max_omega_radps", g.max_omega_radps);
+    r.Read(x, q, "bearing_slowdown_rad", g.bearing_slowdown_rad);
+    r.Read(x, q, "k_advance_per_s", g.k_advance_per_s);
+    r.Read(x, q, "approach_min_speed_mps", g.approach_min_speed_mps);
+    r.Read(x, q, "approach_max_speed_mps", g.approach_max_speed_mps);
+    r.Read(x, q, "matching_min_speed_mps", g.matching_min_speed_mps);
+    r.Read(x, q, "matching_max_speed_mps", g.matching_max_speed_mps);
+    r.Read(x, q, "matching_centre_first_px", g.matching_centre_first_px);
+    r.Read(x, q, "gate_band_m", g.gate_band_m);
+    r.Read(x, q, "gate_dk_ratio", g.gate_dk_ratio);
+    r.Read(x, q, "lookahead_fraction", g.lookahead_fraction);
+    r.Read(x, q, "lookahead_min_m", g.lookahead_min_m);
+    r.Read(x, q, "fov_margin_px", g.fov_margin_px);
+    r.Read(x, q, "reposition_angle_rad", g.reposition_angle_rad);
+    r.Read(x, q, "predock_distance_m", g.predock_distance_m);
+    r.Read(x, q, "reposition_speed_mps", g.reposition_speed_mps);
+    r.Read(x, q, "c1_frames", c.c1_frames);
+    r.Read(x, q, "c2_frames", c.c2_frames);
+    r.Read(x, q, "c3_frames", c.c3_frames);
+    r.Read(x, q, "lost_frames_for_c4", c.lost_frames_for_c4);
+    r.Read(x, q, "c4_move_on_m", c.c4_move_on_m);
+    r.Read(x, q, "c4_move_on_matching_m", c.c4_move_on_matching_m);
+    r.Read(x, q, "link_turn_speed_radps", c.link_turn_speed_radps);
+    r.Read(x, q, "matching_stuck_s", c.matching_stuck_s);
+    r.Read(x, q, "backoff_distance_m", c.backoff_distance_m);
+    r.Read(x, q, "max_retries", c.max_retries);
+    r.Read(x, q, "directed_speed_mps", c.directed_speed_mps);
+    r.Read(x, q, "directed_heading_gain_per_s", c.directed_heading_gain_per_s);
+    r.Read(x, q, "trim_time_constant_s", c.trim_time_constant_s);
+    r.Read(x, q, "undock_distance_m", c.undock_distance_m);
+    r.Subsection(x, q, "timeouts", [&](const YAML::Node& t, const std::string& tq) {
+      r.Read(t, tq, "linking_s", c.timeouts.linking_s);
+      r.Read(t, tq, "approaching_s", c.timeouts.approaching_s);
+      r.Read(t, tq, "matching_s", c.timeouts.matching_s);
+      r.Read(t, tq, "directed_s", c.timeouts.directed_s);
+      r.Read(t, tq, "backing_off_s", c.timeouts.backing_off_s);
+      r.Read(t, tq, "repositioning_s", c.timeouts.repositioning_s);
+      r.Read(t, tq, "undocking_s", c.timeouts.undocking_s);
+    });
+  });
+  r.Subsection(n, p, "mother", [&](const YAML::Node& x, const std::string& q) {
+    r.Read(x, q, "k_align_radps", m.gains.k_align_radps);
+    r.Read(x, q, "max_omega_radps", m.gains.max_omega_radps);
+    r.Read(x, q, "min_omega_radps", m.gains.min_omega_radps);
+    r.Read(x, q, "dead_band", m.gains.dead_band);
+    r.Read(x, q, "max_su_scale", m.gains.max_su_scale);
+    r.Read(x, q, "link_omega_radps", m.link_omega_radps);
+    r.Read(x, q, "feature_timeout_s", m.feature_timeout_s);
+    r.Read(x, q, "lift_delay_s", m.lift_delay_s);
+    r.Subsection(x, q, "timeouts", [&](const YAML::Node& t, const std::string& tq) {
+      r.Read(t, tq, "linking_s", m.timeouts.linking_s);
+      r.Read(t, tq, "aligning_s", m.timeouts.aligning_s);
+      r.Read(t, tq, "directing_s", m.timeouts.directing_s);
+      r.Read(t, tq, "lifting_s", m.timeouts.lifting_s);
+      r.Read(t, tq, "lowering_s", m.timeouts.lowering_s);
+    });
+  });
+}
+
 }  // namespace
 
 WorldConfig WorldConfig::Defaults() {
@@ -216,6 +280,16 @@ std::vector<std::string> WorldConfig::Validate() const {
   }
   for (const auto& [name, profile] : profiles) {
     for (std::string& q : profile.Validate("profiles." + name)) p.push_back(std::move(q));
+  }
+
+  // The robots' tuning; the task machines' own checks name the fields.
+  for (std::string& q : child.Validate()) {
+    if (q.rfind("gains.", 0) == 0) q = q.substr(6);
+    p.push_back("control.child." + q);
+  }
+  for (std::string& q : mother.Validate()) {
+    if (q.rfind("gains.", 0) == 0) q = q.substr(6);
+    p.push_back("control.mother." + q);
   }
 
   // Consistency between the paper's parameters and the world they describe.
@@ -305,7 +379,9 @@ WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& so
       c.profiles[name] = profile;
     }
   });
-  r.Skip(root, "control");  // read by the control loader (see control_config)
+  r.Section(root, "control", [&](const YAML::Node& n, const std::string& p) {
+    ReadControl(r, n, p, c.child, c.mother);
+  });
   r.RejectUnknown(root, "");
   // The world takes be and bc from the paper's geometry section: one value each.
   c.world.station.entrance_width_m = c.system.geometry.entrance_width_cm / 100.0;

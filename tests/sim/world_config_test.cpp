@@ -38,6 +38,14 @@ TEST(WorldConfig, ShippedWorldFileEqualsTheDefaults) {
   EXPECT_EQ(file.profiles.at("realistic").latency_frames, 1);
   EXPECT_TRUE(d.Validate().empty());
   EXPECT_EQ(file.CalibrationPath(), std::string(MDOCK_SOURCE_DIR "/config/calibration.yaml"));
+  // The control section repeats the task machines' defaults.
+  EXPECT_DOUBLE_EQ(file.child.gains.k_bearing_per_s, d.child.gains.k_bearing_per_s);
+  EXPECT_DOUBLE_EQ(file.child.gains.gate_dk_ratio, d.child.gains.gate_dk_ratio);
+  EXPECT_DOUBLE_EQ(file.child.directed_heading_gain_per_s, d.child.directed_heading_gain_per_s);
+  EXPECT_EQ(file.child.max_retries, d.child.max_retries);
+  EXPECT_DOUBLE_EQ(file.child.timeouts.repositioning_s, d.child.timeouts.repositioning_s);
+  EXPECT_DOUBLE_EQ(file.mother.gains.k_align_radps, d.mother.gains.k_align_radps);
+  EXPECT_DOUBLE_EQ(file.mother.timeouts.aligning_s, d.mother.timeouts.aligning_s);
 }
 
 TEST(WorldConfig, TableOneGeometryIsRejectedAsInconsistent) {
@@ -98,6 +106,20 @@ TEST(WorldConfig, SyntaxErrorsAndWrongShapesNameTheirPlace) {
   EXPECT_NE(Problems("simulation: {physics_substeps: two}\n")
                 .find("simulation.physics_substeps: expected an integer"),
             std::string::npos);
+}
+
+TEST(WorldConfig, ControlSectionIsReadAndChecked) {
+  const WorldConfig c = ParseWorldConfig(
+      "control: {child: {k_bearing_per_s: 3.5, timeouts: {linking_s: 12}}, mother: {dead_band: 0.004}}\n",
+      "test.yaml", ".");
+  EXPECT_DOUBLE_EQ(c.child.gains.k_bearing_per_s, 3.5);
+  EXPECT_DOUBLE_EQ(c.child.timeouts.linking_s, 12.0);
+  EXPECT_DOUBLE_EQ(c.mother.gains.dead_band, 0.004);
+  const std::string p = Problems(
+      "control: {child: {k_bearing_per_s: -1, kbearing: 2}, mother: {feature_timeout_s: .nan}}\n");
+  EXPECT_NE(p.find("control.child.k_bearing_per_s: must be in"), std::string::npos) << p;
+  EXPECT_NE(p.find("control.child.kbearing: unknown key"), std::string::npos) << p;
+  EXPECT_NE(p.find("control.mother.feature_timeout_s: expected a finite number"), std::string::npos) << p;
 }
 
 TEST(WorldConfig, MissingFileIsNamed) {

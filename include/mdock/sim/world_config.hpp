@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "mdock/config/system_config.hpp"
+#include "mdock/control/child_task.hpp"
+#include "mdock/control/mother_task.hpp"
 #include "mdock/sim/noise_profile.hpp"
 #include "mdock/sim/world.hpp"
 
@@ -37,6 +39,11 @@ struct WorldConfig {
   SimulationConfig simulation;
   CalibrationSetup calibration;
   std::map<std::string, NoiseProfile> profiles;  // at least "realistic" and "ideal"
+  // The task machines' gains, speeds and timeouts (the `control` section). The camera,
+  // mount, tolerances, calibration and the station's geometry are filled in from the rest
+  // of the world by sim::MakeTaskParams; what is set here is the robots' tuning.
+  control::ChildTaskParams child;
+  control::MotherTaskParams mother;
   std::string source_dir;  // directory of the file it was loaded from ("" for defaults)
 
   // The defaults of config/world.yaml: a world in which Table 1's geometry is consistent.
