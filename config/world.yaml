@@ -135,7 +135,7 @@ control:                      # the robots' tuning (README, "Task model and cont
     directed_heading_gain_per_s: 2.0  # directed: hold the heading C3 was met at (encoders)
     trim_time_constant_s: 2.0     # wheel-bias trim learned in matching, fed forward when directed
     undock_distance_m: 0.4
-    timeouts: {linking_s: 40, approaching_s: 90, matching_s: 60, directed_s: 15,
+    timeouts: {linking_s: 60, approaching_s: 90, matching_s: 60, directed_s: 15,
                backing_off_s: 10, repositioning_s: 40, undocking_s: 20}
   mother:
     k_align_radps: 1.5            # omega = -k kh seu / su (Remark 1), saturated
@@ -146,4 +146,4 @@ control:                      # the robots' tuning (README, "Task model and cont
     link_omega_radps: 0.15        # linking: slower than the child
     feature_timeout_s: 0.3        # older features: stop turning
     lift_delay_s: 0.5
-    timeouts: {linking_s: 60, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}
+    timeouts: {linking_s: 75, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}

@@ -70,7 +70,7 @@ struct ChildInputs {
 };
 
 struct ChildTimeouts {
-  double linking_s = 40.0;
+  double linking_s = 60.0;  // longer than one turn of the linking mother (2 pi / 0.15 = 42 s)
   double approaching_s = 90.0;
   double matching_s = 60.0;
   double directed_s = 15.0;  // driving onto the platform and waiting for it to rise
