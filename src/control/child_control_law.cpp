@@ -61,6 +61,12 @@ bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f) {
   return std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, tol.seu_px)) < tol.dk;
 }
 
+double RangeToIhM(const geometry::CameraIntrinsics& camera, const geometry::CameraMount& mount,
+                  const Features& f) {
+  const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
+  return pose.valid ? std::hypot(pose.xe_m, pose.ye_m) : 0.0;
+}
+
 double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                const geometry::CameraMount& mount, const Features& f) {
   const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);

@@ -139,6 +139,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "timeouts.repositioning_s", timeouts.repositioning_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "gains.reposition_angle_rad", gains.reposition_angle_rad, 0.0, 3.2, Bound::kOpen);
   CheckRange(e, "gains.predock_distance_m", gains.predock_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "gains.reposition_range_m", gains.reposition_range_m, 0.0, 10.0);
   CheckRange(e, "gains.reposition_speed_mps", gains.reposition_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "gains.reposition_turn_radps", gains.reposition_turn_radps, 0.0, 20.0, Bound::kOpen);
   CheckRange(e, "gains.reposition_heading_gain_per_s", gains.reposition_heading_gain_per_s, 0.0,
@@ -335,6 +336,14 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
   }
   n.moving_on = false;
   n.c2_streak = C2WithinCriterionDistance(p, in.features) ? n.c2_streak + 1 : 0;
+  geometry::PoseEstimate off_axis_pose;
+  if (RangeToIhM(p.camera, p.mount, in.features) < p.gains.reposition_range_m &&
+      FarOffAxis(p, in.features, &off_axis_pose)) {
+    // Pursuing the axis from this close would take Ih out of view, or the child into a wall.
+    RepositionOrFail(p, step, off_axis_pose,
+                     "independent: close and far off the entry axis, repositioning");
+    return;
+  }
   if (n.c2_streak >= p.c2_frames) {
     geometry::PoseEstimate pose;
     if (FarOffAxis(p, in.features, &pose)) {

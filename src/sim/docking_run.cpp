@@ -268,6 +268,7 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
       row.model_vh_px = model.vh_px;
       row.model_kh = model.kh;
       row.model_su_px = model.su_px;
+      row.kh_corrected = measured.kh;
       record->features.push_back(row);
     }
 

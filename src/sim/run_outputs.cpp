@@ -111,7 +111,8 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
   {
     CsvFile f(base / "features.csv",
               "t_s,frame,found,uh_px,vh_px,kh,su_px,ng,fit_rms_px,true_alpha_rad,true_xe_m,"
-              "true_ye_m,model_in_view,model_uh_px,model_vh_px,model_kh,model_su_px");
+              "true_ye_m,model_in_view,model_uh_px,model_vh_px,model_kh,model_su_px,"
+              "kh_corrected");
     for (const FeatureRow& r : record.features) {
       f.out() << Num(r.t_s, 4) << ',' << r.frame << ',' << (r.found ? 1 : 0) << ','
               << Num(r.uh_px, 3) << ',' << Num(r.vh_px, 3) << ',' << Num(r.kh) << ','
@@ -119,7 +120,7 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
               << Num(r.true_alpha_rad) << ',' << Num(r.true_xe_m) << ',' << Num(r.true_ye_m) << ','
               << (r.model_in_view ? 1 : 0) << ',' << Num(r.model_uh_px, 3) << ','
               << Num(r.model_vh_px, 3) << ',' << Num(r.model_kh) << ',' << Num(r.model_su_px, 1)
-              << '\n';
+              << ',' << Num(r.kh_corrected) << '\n';
     }
     f.Close();
   }

@@ -56,6 +56,7 @@ struct ChildGains {
   // point predock_distance_m out on the axis, turn to face E, and find it again.
   double reposition_angle_rad = 0.35;
   double predock_distance_m = 0.8;
+  double reposition_range_m = 1.0;  // ... checked within this range of E, and at C2
   double reposition_speed_mps = 0.2;
   double reposition_turn_radps = 0.8;
   double reposition_heading_gain_per_s = 2.0;
@@ -107,6 +108,11 @@ bool AlignedForEntry(const geometry::EntryTolerances& tol, const Features& f);
 ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f);
+
+// The range from the camera's ground point to E, by the inverse model
+// (geometry::EstimatePose); 0 when the inversion is not valid.
+double RangeToIhM(const geometry::CameraIntrinsics& camera, const geometry::CameraMount& mount,
+                  const Features& f);
 
 // The distance to the mother's centre, E + V_E * mother_centre_behind_ih_m, from the nearest
 // of the camera's ground point and the child's two front corners, from the features by the

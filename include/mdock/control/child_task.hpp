@@ -101,7 +101,7 @@ struct ChildTaskParams {
   double c4_move_on_m = 0.15;           // after C4 in approaching, move on this far before linking
   double c4_move_on_matching_m = 0.05;  // ... in matching or near the station: back, less
   // Near the station: last seen within this of the gate circle (gains.gate_radius_m).
-  double near_station_margin_m = 0.15;
+  double near_station_margin_m = 0.35;
   double c4_move_on_speed_mps = 0.08;   // at least this fast, straight ahead
   double c4_move_on_max_s = 3.0;        // ... or for at most this long
   double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side

@@ -50,13 +50,16 @@ struct FeatureRow {
   double t_s;
   std::uint32_t frame;
   bool found;
-  double uh_px, vh_px, kh, su_px;
+  double uh_px, vh_px, kh, su_px;  // kh: the detector's raw slope (with the camera's roll)
   int ng;
   double fit_rms_px;
   // The truth ({R} of the nominal camera) and what the paper's model predicts from it.
   double true_alpha_rad, true_xe_m, true_ye_m;
   bool model_in_view;
   double model_uh_px, model_vh_px, model_kh, model_su_px;
+  // The kh the child acts on for this frame (control::FeaturesFromDetection): roll-corrected
+  // against the imaged vertical border when it was measured, else the raw kh; 0 when not found.
+  double kh_corrected;
 };
 
 struct StateRow {
