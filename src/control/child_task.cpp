@@ -115,7 +115,6 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "c4_move_on_max_s", c4_move_on_max_s, 0.0, 600.0);
   CheckRange(e, "link_turn_speed_radps", link_turn_speed_radps, 0.0, 100.0, Bound::kOpen);
   CheckRange(e, "matching_stuck_s", matching_stuck_s, 0.0, 3600.0, Bound::kOpen);
-  CheckRange(e, "independent_backoff_kh", independent_backoff_kh, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "independent_backoff_confirm_s", independent_backoff_confirm_s, 0.0, 3600.0);
   CheckRange(e, "backoff_distance_m", backoff_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "backoff_speed_mps", backoff_speed_mps, 0.0, 10.0, Bound::kOpen);
@@ -374,16 +373,18 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
   }
   const bool close = AtGate(p.gains, p.camera, p.mount, f);
   n.close_unaligned_s = close && !c3 ? n.close_unaligned_s + in.dt_s : 0.0;
+  // Independent: nobody else will align the entry, and waiting at the gate fixes nothing.
   const bool misaligned = p.mode == DockingMode::kIndependent && close &&
                           std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, p.tolerances.seu_px)) >=
-                              p.independent_backoff_kh;
+                              p.gains.gate_dk_ratio * p.tolerances.dk;
   n.misaligned_s = misaligned ? n.misaligned_s + in.dt_s : 0.0;
   if (Elapsed(n.close_unaligned_s, p.matching_stuck_s)) {
     BackOffOrFail(p, step, "retry: at the entrance but eq. 7 not met");
   } else if (misaligned && Elapsed(n.misaligned_s, p.independent_backoff_confirm_s)) {
-    geometry::PoseEstimate pose;
-    if (FarOffAxis(p, f, &pose)) {
-      RepositionOrFail(p, step, pose, "retry: far off the entry axis at the gate, repositioning");
+    const geometry::PoseEstimate pose =
+        geometry::EstimatePose(p.camera, p.mount, f.uh_px, f.vh_px, f.kh);
+    if (pose.valid) {
+      RepositionOrFail(p, step, pose, "retry: misaligned at the gate, repositioning");
     } else {
       BackOffOrFail(p, step, "retry: too misaligned to correct at the entrance");
     }

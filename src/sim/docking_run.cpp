@@ -162,13 +162,16 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
   const geometry::CameraIntrinsics intrinsics = config.system.intrinsics();
   const double tilt_rad = config.system.camera.tilt_deg * kDegToRad;
   const geometry::CameraMount mount = NominalMount(world, tilt_rad);
-  const TaskParams params = MakeTaskParams(config, calibration, options.mode);
+  const double max_time_s = options.max_time_s > 0 ? options.max_time_s : config.simulation.max_time_s;
+  TaskParams params = MakeTaskParams(config, calibration, options.mode);
+  // The run's limit is the child's whole-task timeout, so that it ends the task itself
+  // (failed, zero velocity) and tells the mother, rather than being cut off mid-motion.
+  params.child.timeouts.total_s = max_time_s;
   const TrialDraws draws = DrawTrial(profile, options.seed);
 
   const double dt_s = 1.0 / config.simulation.camera_rate_hz;
   const int substeps = config.simulation.physics_substeps;
   const double sub_dt_s = dt_s / substeps;
-  const double max_time_s = options.max_time_s > 0 ? options.max_time_s : config.simulation.max_time_s;
 
   DriveLimits child_limits;
   child_limits.max_speed_mps = world.child.max_speed_mps;
@@ -220,6 +223,7 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
   double t_s = 0.0;
   std::uint32_t frame = 0;
   bool finished = false;
+  bool ended = false;  // the task ended (failed); draining until both robots stand still
   bool undock_requested = false;
   while (!finished) {
     // Experiment II: moved by hand.
@@ -366,35 +370,46 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
                          measured.found});
     }
 
-    // Ends.
+    // Ends. Docked (or undocked) ends the run. A failure of either machine ends the task;
+    // the run goes on for up to kStopDrainS so that the other robot stops by its own logic
+    // (from the failed state it receives): every exit commands zero velocity.
+    constexpr double kStopDrainS = 2.0;
     const bool docked = child_task.state == control::ChildState::kDocked &&
                         mother_task.state == control::MotherState::kHolding;
     if (docked && options.undock && !undock_requested) {
       undock_requested = true;
       log_event(t_s, "world", "", "", "undock requested");
     }
-    if ((docked && !options.undock) || child_task.state == control::ChildState::kUndocked) {
-      summary.success = true;
-      summary.failure = "none";
-      finished = true;
-    } else if (child_task.state == control::ChildState::kFailed) {
-      summary.failure = control::ToString(child_task.failure);
-      summary.failure_detail = child_step.transition.cause;
-      finished = true;
-    } else if (mother_task.state == control::MotherState::kFailed) {
-      summary.failure = "timeout";
-      summary.failure_detail = std::string("mother: ") + mother_step.transition.cause;
-      finished = true;
-    } else if (t_s + dt_s > max_time_s + 1e-9) {
-      summary.failure = "timeout";
-      summary.failure_detail = "run exceeded " + std::to_string(max_time_s) + " s";
-      log_event(t_s, "world", "", "", summary.failure_detail);
-      finished = true;
+    if (!ended) {
+      if ((docked && !options.undock) || child_task.state == control::ChildState::kUndocked) {
+        summary.success = true;
+        summary.failure = "none";
+        summary.time_s = t_s;
+        finished = true;
+      } else if (child_task.state == control::ChildState::kFailed) {
+        summary.failure = control::ToString(child_task.failure);
+        summary.failure_detail = child_step.transition.cause;
+        ended = true;
+      } else if (mother_task.state == control::MotherState::kFailed) {
+        summary.failure = "timeout";
+        summary.failure_detail = std::string("mother: ") + mother_step.transition.cause;
+        ended = true;
+      } else if (t_s + dt_s > max_time_s + 1e-9) {
+        summary.failure = "timeout";
+        summary.failure_detail = "run exceeded " + std::to_string(max_time_s) + " s";
+        log_event(t_s, "world", "", "", summary.failure_detail);
+        ended = true;
+      }
+      if (ended) summary.time_s = t_s;
     }
-    if (finished) {
-      summary.time_s = t_s;
-      break;
+    if (ended && !finished) {
+      const bool both_stopped = control::IsTerminal(child_task.state) &&
+                                (mother_task.state == control::MotherState::kFailed ||
+                                 mother_task.state == control::MotherState::kIdle ||
+                                 mother_task.state == control::MotherState::kHolding);
+      finished = both_stopped || t_s - summary.time_s >= kStopDrainS - 1e-9;
     }
+    if (finished) break;
 
     // The wheels run this step's commands.
     const WheelErrors child_errors{
@@ -436,7 +451,13 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
 
     t_s = (frame + 1) * dt_s;
     ++frame;
+    // A contact ends the run at once (the judge stops both robots); the first failure is
+    // the one reported.
     if (contact != ContactPart::kNone) {
+      if (ended) {
+        finished = true;
+        continue;
+      }
       summary.failure = "collision";
       summary.failure_detail = std::string("the child touched the ") + ToString(contact);
       summary.time_s = t_s;

@@ -441,15 +441,30 @@ TEST(ChildTask, CoordinatedMatchingWaitsWhileMisaligned) {
   EXPECT_EQ(h.s.close_unaligned_s, 0.0);
 }
 
-TEST(ChildTask, IndependentBacksOffWhenTooMisalignedAtTheEntrance) {
+TEST(ChildTask, IndependentRepositionsWhenMisalignedAtTheGate) {
   Harness h(Params(DockingMode::kIndependent));
   h.ToMatching();
   const int steps = static_cast<int>(std::ceil(h.p.independent_backoff_confirm_s / kDt));
   h.Steps(Misaligned(h.p), steps - 1);
   EXPECT_EQ(h.s.state, ChildState::kMatching);
   h.Step(Misaligned(h.p));
-  EXPECT_EQ(h.s.state, ChildState::kBackingOff);
-  EXPECT_STREQ(h.LastCause(), "retry: too misaligned to correct at the entrance");
+  EXPECT_EQ(h.s.state, ChildState::kRepositioning);
+  EXPECT_STREQ(h.LastCause(), "retry: misaligned at the gate, repositioning");
+  EXPECT_EQ(h.s.retries, 1);
+  // The waypoint is the pre-dock point on the entry axis, seen from where the child is:
+  // ahead of it and beyond it (backwards along the axis), the heading there facing E.
+  const geometry::PoseEstimate pose = geometry::EstimatePose(
+      h.p.camera, h.p.mount, Misaligned(h.p).uh_px, Misaligned(h.p).vh_px, Misaligned(h.p).kh);
+  ASSERT_TRUE(pose.valid);
+  const OdometryPose goal = PreDockWaypoint(pose, h.p.gains.predock_distance_m);
+  EXPECT_DOUBLE_EQ(h.s.reposition_goal.x_m, goal.x_m);
+  EXPECT_LT(goal.x_m, 0.0);  // the pre-dock point lies behind a child at the gate
+  // It turns on the spot first, then drives, then turns to face E; all by odometry.
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_NE(h.last.command.omega_radps, 0.0);
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kLinking));
+  EXPECT_STREQ(h.LastCause(), "repositioned on the entry axis: finding the benchmark");
+  EXPECT_NEAR(h.s.odometry.x_m, 0.0, 1e-12);  // reset on entering linking
   // Coordinated mode waits for the mother instead.
   Harness c(Params());
   c.ToMatching();

@@ -106,12 +106,10 @@ struct ChildTaskParams {
   double c4_move_on_max_s = 3.0;        // ... or for at most this long
   double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side
 
-  // Retries: at the gate (gains.gate_range_m) and eq. 7 not met for
-  // matching_stuck_s -> back off. Independent mode also backs off when at the gate with
-  // |kh seu / su| >= independent_backoff_kh for independent_backoff_confirm_s (the offset from
-  // the entry axis can no longer be corrected without room).
+  // Retries: at the gate and eq. 7 not met for matching_stuck_s -> back off. Independent
+  // mode, at the gate with |kh seu / su| >= gains.gate_dk_ratio dk (it cannot pass) for
+  // independent_backoff_confirm_s, repositions to the pre-dock point on the entry axis.
   double matching_stuck_s = 10.0;
-  double independent_backoff_kh = 0.02;
   double independent_backoff_confirm_s = 1.0;
   double backoff_distance_m = 0.50;
   double backoff_speed_mps = 0.10;
