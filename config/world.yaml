@@ -121,6 +121,7 @@ control:                      # the robots' tuning (README, "Task model and cont
     reposition_angle_rad: 0.35    # independent: farther off the axis, drive to the pre-dock point
     predock_distance_m: 0.8
     reposition_range_m: 1.0       # ... checked within this range of E, and at C2
+    reposition_backoff_m: 0.25    # ... first straight back this far, then turn
     reposition_speed_mps: 0.2
     c1_frames: 2
     c2_frames: 2

@@ -139,6 +139,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "gains.reposition_angle_rad", gains.reposition_angle_rad, 0.0, 3.2, Bound::kOpen);
   CheckRange(e, "gains.predock_distance_m", gains.predock_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "gains.reposition_range_m", gains.reposition_range_m, 0.0, 10.0);
+  CheckRange(e, "gains.reposition_backoff_m", gains.reposition_backoff_m, 0.0, 10.0);
   CheckRange(e, "gains.reposition_speed_mps", gains.reposition_speed_mps, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "gains.reposition_turn_radps", gains.reposition_turn_radps, 0.0, 20.0, Bound::kOpen);
   CheckRange(e, "gains.reposition_heading_gain_per_s", gains.reposition_heading_gain_per_s, 0.0,
@@ -261,7 +262,7 @@ double BearingToGoalRad(const ChildTaskState& n) {
 }
 double RepositionHeadingErrorRad(const ChildTaskState& n) {
   const double target =
-      n.reposition_phase == 2 ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
+      n.reposition_phase == 3 ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
   return WrapRad(target - n.odometry.yaw_rad);
 }
 
@@ -273,14 +274,17 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
     Fail(step, FailureCause::kTimeout, "timeout: repositioning");
     return;
   }
-  if (n.reposition_phase == 0 && std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+  if (n.reposition_phase == 0 && Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
     n.reposition_phase = 1;
-  } else if (n.reposition_phase == 1) {
+  } else if (n.reposition_phase == 1 &&
+             std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+    n.reposition_phase = 2;
+  } else if (n.reposition_phase == 2) {
     const double dx = n.reposition_goal.x_m - n.odometry.x_m;
     const double dy = n.reposition_goal.y_m - n.odometry.y_m;
     const bool passed = dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
-    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = 2;
-  } else if (n.reposition_phase == 2 &&
+    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = 3;
+  } else if (n.reposition_phase == 3 &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
     if (usable) {
       Enter(step, ChildState::kApproaching, "repositioned on the entry axis: benchmark in view");
@@ -455,10 +459,14 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
     case ChildState::kRepositioning: {
+      if (n.reposition_phase == 0) {  // straight back first: turning near a wall sweeps into it
+        c.v_mps = -p.backoff_speed_mps;
+        return c;
+      }
       const double turn = p.gains.reposition_turn_radps;
       c.omega_radps = std::clamp(p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n),
                                  -turn, turn);
-      if (n.reposition_phase == 1) c.v_mps = p.gains.reposition_speed_mps;
+      if (n.reposition_phase == 2) c.v_mps = p.gains.reposition_speed_mps;
       return c;
     }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;

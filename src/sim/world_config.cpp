@@ -164,6 +164,7 @@ void ReadControl(config::FieldReader& r, const YAML::Node& n, const std::string&
     r.Read(x, q, "reposition_angle_rad", g.reposition_angle_rad);
     r.Read(x, q, "predock_distance_m", g.predock_distance_m);
     r.Read(x, q, "reposition_range_m", g.reposition_range_m);
+    r.Read(x, q, "reposition_backoff_m", g.reposition_backoff_m);
     r.Read(x, q, "reposition_speed_mps", g.reposition_speed_mps);
     r.Read(x, q, "c1_frames", c.c1_frames);
     r.Read(x, q, "c2_frames", c.c2_frames);

@@ -459,7 +459,12 @@ TEST(ChildTask, IndependentRepositionsWhenMisalignedAtTheGate) {
   const OdometryPose goal = PreDockWaypoint(pose, h.p.gains.predock_distance_m);
   EXPECT_DOUBLE_EQ(h.s.reposition_goal.x_m, goal.x_m);
   EXPECT_LT(goal.x_m, 0.0);  // the pre-dock point lies behind a child at the gate
-  // It turns on the spot first, then drives, then turns to face E; all by odometry.
+  // Straight back first (turning near a wall would sweep into it), then it turns on the
+  // spot, drives, and turns to face E; all by odometry.
+  EXPECT_DOUBLE_EQ(h.last.command.v_mps, -h.p.backoff_speed_mps);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  while (h.s.reposition_phase == 0) h.Step(Lost());
+  EXPECT_NEAR(-h.s.distance_in_state_m, h.p.gains.reposition_backoff_m, h.p.backoff_speed_mps * kDt);
   EXPECT_EQ(h.last.command.v_mps, 0.0);
   EXPECT_NE(h.last.command.omega_radps, 0.0);
   EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kLinking));

@@ -52,11 +52,13 @@ struct ChildGains {
   // Independent mode: keep Ih (and half of H_GS, su / 2) this far inside the image edge.
   double fov_margin_px = 40.0;
   // Independent mode, too far off the entry axis to reach it in view (seen from E, more
-  // than reposition_angle_rad from the axis): drive blind, by odometry, to the pre-dock
-  // point predock_distance_m out on the axis, turn to face E, and find it again.
+  // than reposition_angle_rad from the axis): back off straight, drive blind, by odometry,
+  // to the pre-dock point predock_distance_m out on the axis, turn to face E, and find it
+  // again.
   double reposition_angle_rad = 0.35;
   double predock_distance_m = 0.8;
   double reposition_range_m = 1.0;  // ... checked within this range of E, and at C2
+  double reposition_backoff_m = 0.25;  // first straight back this far, then turn
   double reposition_speed_mps = 0.2;
   double reposition_turn_radps = 0.8;
   double reposition_heading_gain_per_s = 2.0;

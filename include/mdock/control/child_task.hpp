@@ -164,8 +164,8 @@ struct ChildTaskState {
   FailureCause failure = FailureCause::kNone;
   ChildCommand last_command;  // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
-  // Repositioning: 0 turn toward the waypoint, 1 drive to it, 2 turn to face E; the
-  // waypoint in K at the moment the state was entered.
+  // Repositioning: 0 straight back, 1 turn toward the waypoint, 2 drive to it, 3 turn to
+  // face E; the waypoint in K at the moment the state was entered.
   int reposition_phase = 0;
   OdometryPose reposition_goal;
   OdometryPose odometry;  // integrated wheel odometry since entering the state, in K then
