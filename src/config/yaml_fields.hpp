@@ -66,18 +66,10 @@ class FieldReader {
     }
   }
 
-  // Calls body(section node, "name") if the section exists and is a mapping.
+  // Calls body(section node, "name") if the top-level section exists and is a mapping.
   void Section(const YAML::Node& parent, const std::string& name,
                const std::function<void(const YAML::Node&, const std::string&)>& body) {
-    Known("", name);
-    const YAML::Node node = parent[name];
-    if (!node || node.IsNull()) return;
-    if (!node.IsMap()) {
-      problems_.push_back(name + ": expected a mapping");
-      return;
-    }
-    body(node, name);
-    RejectUnknown(node, name);
+    Subsection(parent, "", name, body);
   }
 
   // Marks a key as known without reading it (another loader reads it).

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "mdock/util/range_check.hpp"
+#include "thresholds.hpp"
 
 namespace mdock::control {
 
@@ -168,12 +169,8 @@ bool C4FeaturesLost(const ChildTaskParams& p, int lost_frames) {
 
 namespace {
 
-// Elapsed times are sums of dt: a threshold of 1 s is reached after 10 steps of 0.1 s.
-constexpr double kTimeEpsS = 1e-9;
-bool Elapsed(double elapsed_s, double limit_s) { return elapsed_s >= limit_s - kTimeEpsS; }
-// Likewise for odometry sums.
-constexpr double kDistanceEpsM = 1e-9;
-bool Reached(double distance_m, double limit_m) { return distance_m >= limit_m - kDistanceEpsM; }
+using detail::Elapsed;
+using detail::Reached;
 
 void Enter(ChildStep& step, ChildState to, const char* cause) {
   ChildTaskState& n = step.next;

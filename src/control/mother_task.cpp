@@ -1,6 +1,7 @@
 #include "mdock/control/mother_task.hpp"
 
 #include "mdock/util/range_check.hpp"
+#include "thresholds.hpp"
 
 namespace mdock::control {
 
@@ -76,9 +77,7 @@ bool ChildDirected(ChildState s) { return s == ChildState::kDirected || s == Chi
 
 namespace {
 
-// Elapsed times are sums of dt: a threshold of 1 s is reached after 10 steps of 0.1 s.
-constexpr double kTimeEpsS = 1e-9;
-bool Elapsed(double elapsed_s, double limit_s) { return elapsed_s >= limit_s - kTimeEpsS; }
+using detail::Elapsed;
 
 void Enter(MotherStep& step, MotherState to, const char* cause) {
   step.transitioned = true;
