@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -83,23 +84,40 @@ TEST_F(DockingRunTest, IdealProfileDocksFromEveryStartOfTheGrid) {
   EXPECT_EQ(docked, runs);
 }
 
+// MDOCK_TRIALS (default 24) sets how many: `MDOCK_TRIALS=200 docking_run_test
+// --gtest_filter='*RealisticProfile*'` gives the README's figures.
 TEST_F(DockingRunTest, RealisticProfileDocksFromSeededRandomStarts) {
-  util::Random random(2026);
+  const char* env = std::getenv("MDOCK_TRIALS");
+  const int trials = env ? std::max(1, std::atoi(env)) : 24;
+  util::Random random(777);
   int runs = 0, docked = 0;
+  double time_sum_s = 0.0, max_dxe_cm = 0.0, max_dalpha_deg = 0.0;
   std::vector<std::string> failures;
-  for (int i = 0; i < 24; ++i) {
+  for (int i = 0; i < trials; ++i) {
     RunOptions o;
-    o.seed = 100 + i;
-    o.child_start_M = StartAroundMother(*config_, random.Uniform(0.5, 2.6), random.Uniform(-kPi, kPi),
-                                        random.Uniform(-kPi, kPi));
+    o.seed = 1000 + i;
+    const double distance_m = random.Uniform(0.5, 2.6);
+    const double bearing = random.Uniform(-kPi, kPi);
+    const double heading = random.Uniform(-kPi, kPi);
+    o.child_start_M = StartAroundMother(*config_, distance_m, bearing, heading);
     const RunSummary s = Run(o);
     ++runs;
     docked += s.success;
+    time_sum_s += s.time_s;
+    if (s.entered_directed) {
+      max_dxe_cm = std::max(max_dxe_cm, std::fabs(s.final_dxe_cm));
+      max_dalpha_deg = std::max(max_dalpha_deg, std::fabs(s.final_dalpha_deg));
+    }
     if (!s.success) failures.push_back(Describe(o, s));
   }
-  std::printf("realistic: %d/%d docked\n", docked, runs);
+  std::printf("realistic: %d/%d docked, mean time %.1f s, at C3 max |dxe| %.2f cm, max |dalpha| %.2f deg\n",
+              docked, runs, time_sum_s / runs, max_dxe_cm, max_dalpha_deg);
   for (const std::string& f : failures) std::printf("  %s\n", f.c_str());
   EXPECT_EQ(docked, runs);
+  // Eq. 12 and eq. 16 for this world (mdock precision --config config/world.yaml
+  // --calibration config/calibration.yaml): 0.817 cm and 2.556 deg.
+  EXPECT_LT(max_dxe_cm, 0.817);
+  EXPECT_LT(max_dalpha_deg, 2.556);
 }
 
 // ---------------------------------------------------------------------------------------
