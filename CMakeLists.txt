@@ -30,6 +30,7 @@ if(MDOCK_BUILD_TOOLS)
   add_subdirectory(src/synth)
   add_subdirectory(src/io)
   add_subdirectory(src/sim)
+  add_subdirectory(src/experiments)
   add_subdirectory(apps/mdock)
 endif()
 

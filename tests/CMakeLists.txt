@@ -19,6 +19,7 @@ if(MDOCK_BUILD_TOOLS)
   add_subdirectory(io)
   add_subdirectory(synth)
   add_subdirectory(sim)
+  add_subdirectory(experiments)
   add_subdirectory(apps)
 endif()
 

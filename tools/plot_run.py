@@ -207,6 +207,15 @@ def save(fig, path):
     plt.close(fig)
 
 
+def draw_mother(ax, parts, yaw_m, style):
+    """The mother's body and station walls (style), and her platform dotted, at yaw_m."""
+    for name in ("body", "left_wall", "right_wall"):
+        p = transform(parts[name], 0.0, 0.0, yaw_m)
+        ax.plot(p[:, 0], p[:, 1], **style)
+    p = transform(parts["platform"], 0.0, 0.0, yaw_m)
+    ax.plot(p[:, 0], p[:, 1], color=style["color"], ls=":", lw=0.8)
+
+
 def plot_trajectory(traj, world, summary, path):
     t = traj["t_s"]
     x, y = traj["child_x_m"], traj["child_y_m"]
@@ -218,11 +227,7 @@ def plot_trajectory(traj, world, summary, path):
                                  "mother at start"),
                                 (mother_yaw[-1], dict(color="k", ls="-", lw=1.3),
                                  "mother at end")):
-        for name in ("body", "left_wall", "right_wall"):
-            p = transform(parts[name], 0.0, 0.0, yaw_m)
-            ax.plot(p[:, 0], p[:, 1], **style)
-        p = transform(parts["platform"], 0.0, 0.0, yaw_m)
-        ax.plot(p[:, 0], p[:, 1], color=style["color"], ls=":", lw=0.8)
+        draw_mother(ax, parts, yaw_m, style)
     # The entry direction at the end: from the benchmark out through the entrance.
     rear_x = -world["body_length_m"] / 2.0
     entry = transform(np.array([[rear_x, 0.0], [rear_x - world["station_depth_m"] - 0.25, 0.0]]),
@@ -371,6 +376,33 @@ def plot_states(states, path):
     save(fig, path)
 
 
+def load_run(run_dir):
+    """Reads and checks one run directory; raises InputError naming the bad file.
+
+    Returns {"trajectory", "features", "states", "world", "image_width_px", "summary"}.
+    """
+    traj = read_csv(os.path.join(run_dir, "trajectory.csv"), TRAJECTORY_COLUMNS)
+    feat = read_csv(os.path.join(run_dir, "features.csv"), FEATURES_COLUMNS)
+    states = read_csv(os.path.join(run_dir, "states.csv"), STATES_COLUMNS,
+                      STATES_TEXT_COLUMNS)
+    world, image_width_px, summary = read_summary(run_dir)
+    for name, data in (("trajectory.csv", traj), ("features.csv", feat)):
+        for c, v in data.items():
+            if c != "t_s" and np.any(np.isinf(v)):
+                raise InputError("%s: column %s: infinite value"
+                                 % (os.path.join(run_dir, name), c))
+    return {"trajectory": traj, "features": feat, "states": states, "world": world,
+            "image_width_px": image_width_px, "summary": summary}
+
+
+def write_plots(run, out_dir):
+    """Writes trajectory.png, features.png and states.png of a load_run() into out_dir."""
+    plot_trajectory(run["trajectory"], run["world"], run["summary"],
+                    os.path.join(out_dir, "trajectory.png"))
+    plot_features(run["features"], run["image_width_px"], os.path.join(out_dir, "features.png"))
+    plot_states(run["states"], os.path.join(out_dir, "states.png"))
+
+
 def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         sys.stderr.write("usage: %s RUN_DIR\n" % PROG)
@@ -380,25 +412,14 @@ def main(argv):
         sys.stderr.write("%s: %s: not a directory\n" % (PROG, run_dir))
         return 1
     try:
-        traj = read_csv(os.path.join(run_dir, "trajectory.csv"), TRAJECTORY_COLUMNS)
-        feat = read_csv(os.path.join(run_dir, "features.csv"), FEATURES_COLUMNS)
-        states = read_csv(os.path.join(run_dir, "states.csv"), STATES_COLUMNS,
-                          STATES_TEXT_COLUMNS)
-        world, image_width_px, summary = read_summary(run_dir)
-        for name, data in (("trajectory.csv", traj), ("features.csv", feat)):
-            for c, v in data.items():
-                if c != "t_s" and np.any(np.isinf(v)):
-                    raise InputError("%s: column %s: infinite value"
-                                     % (os.path.join(run_dir, name), c))
+        run = load_run(run_dir)
     except InputError as e:
         sys.stderr.write("%s: %s\n" % (PROG, e))
         return 1
 
     # Matplotlib's own defaults, whatever a matplotlibrc says, so the output is the same.
     matplotlib.rcdefaults()
-    plot_trajectory(traj, world, summary, os.path.join(run_dir, "trajectory.png"))
-    plot_features(feat, image_width_px, os.path.join(run_dir, "features.png"))
-    plot_states(states, os.path.join(run_dir, "states.png"))
+    write_plots(run, run_dir)
     return 0
 
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   mdock::app::AddSynthCommand(app, exit_code);
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
+  mdock::app::AddExperimentCommand(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

@@ -1,0 +1,144 @@
+// The experiments in small: a few trials each, through the real binary.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+
+namespace mdock::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kWorld = " --config " MDOCK_SOURCE_DIR "/config/world.yaml --quiet";
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mdock_exp_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json Summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs) {
+  const fs::path one = TempDir("rep1"), two = TempDir("rep2");
+  const CliResult a = RunMdock("experiment repeatability --trials 2 --jobs 1 --seed 5 --out " + one.string() + kWorld);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const CliResult b = RunMdock("experiment repeatability --trials 2 --jobs 2 --seed 5 --out " + two.string() + kWorld);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(ReadAll((one / "trials.csv").string()), ReadAll((two / "trials.csv").string()));
+  EXPECT_EQ(ReadAll((one / "summary.json").string()), ReadAll((two / "summary.json").string()));
+  const nlohmann::json s = Summary(one);
+  EXPECT_EQ(s["experiment"], "repeatability");
+  ASSERT_EQ(s["grades"].size(), 8u);
+  double distance = 0.5;
+  for (const auto& g : s["grades"]) {
+    for (const char* k : {"distance_m", "trials", "successes", "rate", "wilson_low", "wilson_high", "mean_time_s"}) {
+      EXPECT_TRUE(g.contains(k)) << k;
+    }
+    EXPECT_NEAR(g["distance_m"].get<double>(), distance, 1e-9);
+    EXPECT_EQ(g["trials"], 2);
+    EXPECT_LE(g["wilson_low"].get<double>(), g["rate"].get<double>());
+    EXPECT_GE(g["wilson_high"].get<double>(), g["rate"].get<double>());
+    distance += 0.3;
+  }
+  // 16 trials, one row each, and the report and the plot.
+  EXPECT_EQ(CountLines(ReadAll((one / "trials.csv").string())), 17);
+  EXPECT_NE(ReadAll((one / "report.md").string()).find("| distance (m) |"), std::string::npos);
+  EXPECT_TRUE(fs::exists(one / "repeatability.png"));
+}
+
+TEST(ExperimentCommand, ShardsMergeIntoTheSameCsvAndSummary) {
+  const fs::path whole = TempDir("whole"), s0 = TempDir("s0"), s1 = TempDir("s1"), merged = TempDir("merged");
+  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --out " + whole.string() + kWorld).exit_code, 0);
+  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --shard 0/2 --out " + s0.string() + kWorld).exit_code, 0);
+  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --shard 1/2 --out " + s1.string() + kWorld).exit_code, 0);
+  EXPECT_EQ(CountLines(ReadAll((s0 / "trials.csv").string())), 4);
+  const CliResult m = RunMdock("experiment merge " + s0.string() + " " + s1.string() + " --out " +
+                               merged.string() + kWorld);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(ReadAll((whole / "trials.csv").string()), ReadAll((merged / "trials.csv").string()));
+  EXPECT_EQ(ReadAll((whole / "summary.json").string()), ReadAll((merged / "summary.json").string()));
+  const nlohmann::json s = Summary(whole);
+  for (const char* k : {"bounds", "dxe_cm", "dalpha_deg", "fraction_inside_dxe", "fraction_inside_dalpha",
+                        "fraction_inside_both", "fraction_eq8"}) {
+    EXPECT_TRUE(s.contains(k)) << k;
+  }
+  EXPECT_GT(s["bounds"]["dxe_cm"].get<double>(), 0.8);
+  // Merging a shard twice is refused.
+  const CliResult twice = RunMdock("experiment merge " + s0.string() + " " + s0.string() + " --out " +
+                                   TempDir("twice").string() + kWorld);
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("also in another shard"), std::string::npos) << twice.err;
+}
+
+TEST(ExperimentCommand, ComparisonHasLocationsWithBothModes) {
+  const fs::path dir = TempDir("cmp");
+  const CliResult r = RunMdock("experiment comparison --trials 1 --json --out " + dir.string() + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json s = nlohmann::json::parse(r.out);
+  ASSERT_EQ(s["locations"].size(), 10u);
+  for (const auto& l : s["locations"]) {
+    for (const char* k : {"location", "coordinated_mean_time_s", "independent_mean_time_s",
+                          "coordinated_successes", "independent_successes"}) {
+      EXPECT_TRUE(l.contains(k)) << k;
+    }
+  }
+  EXPECT_TRUE(fs::exists(dir / "comparison_times.png"));
+  EXPECT_TRUE(fs::exists(dir / "comparison_trajectories.png"));
+  EXPECT_TRUE(fs::exists(dir / "runs" / "0" / "trajectory.csv"));
+}
+
+TEST(ExperimentCommand, SingleRunExperimentsWriteTheirPlots) {
+  for (const char* name : {"trajectory", "interference"}) {
+    const fs::path dir = TempDir(name);
+    const CliResult r = RunMdock(std::string("experiment ") + name + " --out " + dir.string() + kWorld);
+    ASSERT_EQ(r.exit_code, 0) << name << r.err;
+    const nlohmann::json s = Summary(dir);
+    EXPECT_EQ(s["trials"], 1) << name;
+    EXPECT_EQ(s["successes"], 1) << name;
+    EXPECT_EQ(s["run"], "runs/0") << name;
+    for (const char* png : {"trajectory.png", "features.png", "states.png"}) {
+      EXPECT_TRUE(fs::exists(dir / png)) << name << " " << png;
+    }
+  }
+}
+
+TEST(ExperimentCommand, InterferenceMakesTheChildRelinkAndStillDock) {
+  const fs::path dir = TempDir("interference2");
+  ASSERT_EQ(RunMdock("experiment interference --out " + dir.string() + kWorld).exit_code, 0);
+  const std::string events = ReadAll((dir / "runs" / "0" / "events.csv").string());
+  EXPECT_NE(events.find("interference: child moved by hand"), std::string::npos) << events;
+  EXPECT_NE(events.find("approaching,linking,C4"), std::string::npos) << events;
+  EXPECT_NE(events.find("directed,docked"), std::string::npos) << events;
+  EXPECT_GE(Summary(dir)["trials"].get<int>(), 1);
+}
+
+TEST(ExperimentCommand, BadArgumentsAreOneLine) {
+  struct Case {
+    std::string args, expected;
+  };
+  const Case cases[] = {
+      {"experiment foo" + kWorld, "unknown experiment 'foo'"},
+      {"experiment repeatability --shard 2/2" + kWorld, "--shard: expected I/N"},
+      {"experiment repeatability --shard x" + kWorld, "--shard: expected I/N"},
+      {"experiment merge" + kWorld, "expected DIR... --out DIR"},
+      {"experiment merge /nonexistent --out " + TempDir("bad").string() + kWorld, "/nonexistent/summary.json: cannot open the file"},
+      {"experiment precision --profile foggy" + kWorld, "'foggy' is not a profile"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = RunMdock(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(CountLines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace mdock::testing
