@@ -22,7 +22,6 @@ timestamp or version, so the same inputs give the same bytes. A missing or malfo
 stops the script with one line on stderr naming the file, and exit status 1.
 """
 
-import csv
 import json
 import math
 import os
@@ -60,57 +59,23 @@ COLORS = {"coordinated": "tab:blue", "independent": "tab:orange"}
 
 
 def read_trials(path):
-    """trials.csv as {column: numpy array} (text columns as lists of str)."""
-    if not os.path.isfile(path):
-        raise InputError("%s: missing" % path)
-    try:
-        with open(path, newline="", encoding="utf-8") as f:
-            rows = list(csv.reader(f))
-    except (OSError, UnicodeDecodeError, csv.Error) as e:
-        raise InputError("%s: cannot read: %s" % (path, e))
-    if not rows or not any(field.strip() for field in rows[0]):
-        raise InputError("%s: empty (no header row)" % path)
-    header = [h.strip() for h in rows[0]]
-    missing = [c for c in TRIALS_COLUMNS if c not in header]
-    if missing:
-        raise InputError("%s: header lacks column(s) %s" % (path, ", ".join(missing)))
-    index = {c: header.index(c) for c in TRIALS_COLUMNS}
-    data = {c: [] for c in TRIALS_COLUMNS}
-    lines = []
-    line_no = 1
-    for row in rows[1:]:
-        line_no += 1
-        if not row or (len(row) == 1 and not row[0].strip()):
-            continue
-        if len(row) != len(header):
-            raise InputError("%s: line %d: %d fields, the header has %d"
-                             % (path, line_no, len(row), len(header)))
+    """trials.csv as {column: numpy array} (text columns as lists of str), plus "line"."""
+    def check_row(values, line_no):
         for c in TRIALS_COLUMNS:
-            field = row[index[c]].strip()
             if c in TRIALS_TEXT_COLUMNS:
-                data[c].append(field)
                 continue
-            try:
-                value = float(field)
-            except ValueError:
-                raise InputError("%s: line %d: column %s: not a number: '%s'"
-                                 % (path, line_no, c, field))
+            value = values[c]
             if math.isinf(value) or (math.isnan(value) and c not in TRIALS_NAN_COLUMNS):
                 raise InputError("%s: line %d: column %s: not finite: '%s'"
-                                 % (path, line_no, c, field))
+                                 % (path, line_no, c, value))
             if c in TRIALS_FLAG_COLUMNS and value not in (0.0, 1.0):
                 raise InputError("%s: line %d: column %s: must be 0 or 1: '%s'"
-                                 % (path, line_no, c, field))
-            data[c].append(value)
-        mode = data["mode"][-1]
-        if mode not in COLORS:
+                                 % (path, line_no, c, value))
+        if values["mode"] not in COLORS:
             raise InputError("%s: line %d: column mode: must be coordinated or independent: "
-                             "'%s'" % (path, line_no, mode))
-        lines.append(line_no)
-    if not lines:
-        raise InputError("%s: no data rows" % path)
-    out = {c: (data[c] if c in TRIALS_TEXT_COLUMNS else np.asarray(data[c], dtype=float))
-           for c in TRIALS_COLUMNS}
+                             "'%s'" % (path, line_no, values["mode"]))
+
+    out, lines = plot_run.read_table(path, TRIALS_COLUMNS, TRIALS_TEXT_COLUMNS, check_row)
     out["line"] = lines
     return out
 

@@ -69,11 +69,12 @@ class InputError(Exception):
     """A missing or malformed input file; str() is the one-line message."""
 
 
-def read_csv(path, columns, text_columns=()):
-    """Returns {column: numpy array} (text columns as lists of str) for the named columns.
+def read_table(path, columns, text_columns=(), check_row=None):
+    """Returns ({column: numpy array} (text columns as lists of str), [line numbers]).
 
     The header must hold every column (in any order; extra columns are ignored), every row
-    as many fields as the header, and every non-text field a number.
+    as many fields as the header, and every non-text field a number. check_row(values,
+    line_no), if given, may raise InputError for a row's values ({column: value}).
     """
     if not os.path.isfile(path):
         raise InputError("%s: missing" % path)
@@ -90,6 +91,7 @@ def read_csv(path, columns, text_columns=()):
         raise InputError("%s: header lacks column(s) %s" % (path, ", ".join(missing)))
     index = {c: header.index(c) for c in columns}
     data = {c: [] for c in columns}
+    lines = []
     line_no = 1
     for row in rows[1:]:
         line_no += 1
@@ -98,22 +100,33 @@ def read_csv(path, columns, text_columns=()):
         if len(row) != len(header):
             raise InputError("%s: line %d: %d fields, the header has %d"
                              % (path, line_no, len(row), len(header)))
+        values = {}
         for c in columns:
             field = row[index[c]].strip()
             if c in text_columns:
-                data[c].append(field)
+                values[c] = field
                 continue
             try:
-                value = float(field)
+                values[c] = float(field)
             except ValueError:
                 raise InputError("%s: line %d: column %s: not a number: '%s'"
                                  % (path, line_no, c, field))
-            data[c].append(value)
-    if not data[columns[0]]:
+        if check_row is not None:
+            check_row(values, line_no)
+        for c in columns:
+            data[c].append(values[c])
+        lines.append(line_no)
+    if not lines:
         raise InputError("%s: no data rows" % path)
     out = {}
     for c in columns:
         out[c] = data[c] if c in text_columns else np.asarray(data[c], dtype=float)
+    return out, lines
+
+
+def read_csv(path, columns, text_columns=()):
+    """A run's CSV (read_table), with t_s finite and never going back in time."""
+    out, _ = read_table(path, columns, text_columns)
     t = out["t_s"]
     if not np.all(np.isfinite(t)):
         raise InputError("%s: column t_s: not finite" % path)

@@ -16,11 +16,8 @@
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/experiments/trial_runner.hpp"
 #include "mdock/geometry/precision.hpp"
+#include "plot_script.hpp"
 #include "world_option.hpp"
-
-#ifndef MDOCK_SOURCE_DIR
-#define MDOCK_SOURCE_DIR "."
-#endif
 
 namespace mdock::app {
 
@@ -64,17 +61,6 @@ experiments::PrecisionBounds BoundsFor(const sim::WorldConfig& world,
   return {r.dxe_bound_cm, r.dalpha_bound_rad * 180.0 / M_PI, r.eq8_lhs_cm, r.eq8_rhs_cm};
 }
 
-std::string PlotScript() {
-  if (const char* env = std::getenv("MDOCK_EXPERIMENT_PLOT_SCRIPT")) return env;
-  return std::string(MDOCK_SOURCE_DIR) + "/tools/plot_experiment.py";
-}
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
@@ -87,10 +73,10 @@ int WriteOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
   WriteFile(fs::path(dir) / "trials.csv", experiments::FormatTrialCsv(rows));
   WriteFile(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
   WriteFile(fs::path(dir) / "report.md", experiments::FormatReport(summary, command_line));
-  const std::string plot = "/usr/bin/python3 " + Quote(PlotScript()) + " " + Quote(dir) + " >&2";
-  if (std::system(plot.c_str()) != 0) {
-    std::cerr << "mdock experiment: plotting failed (" << PlotScript() << "); the tables are in "
-              << dir << "\n";
+  const std::string script = PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
+  if (!RunPlotScript(script, dir)) {
+    std::cerr << "mdock experiment: plotting failed (" << script << "); the tables are in " << dir
+              << "\n";
     return 1;
   }
   return 0;

@@ -13,11 +13,8 @@
 #include "mdock/sim/run_outputs.hpp"
 #include "mdock/sim/topdown_view.hpp"
 #include "mdock/sim/video_recorder.hpp"
+#include "plot_script.hpp"
 #include "world_option.hpp"
-
-#ifndef MDOCK_SOURCE_DIR
-#define MDOCK_SOURCE_DIR "."
-#endif
 
 namespace mdock::app {
 
@@ -47,17 +44,6 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
   }
   pose = {v[0], v[1], v[2] * kPi / 180.0};
   return true;
-}
-
-std::string PlotScript() {
-  if (const char* env = std::getenv("MDOCK_PLOT_SCRIPT")) return env;
-  return std::string(MDOCK_SOURCE_DIR) + "/tools/plot_run.py";
-}
-
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
 }
 
 }  // namespace
@@ -186,11 +172,10 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
         exit_code = 1;
         return;
       }
-      const std::string command = "/usr/bin/python3 " + ShellQuote(PlotScript()) + " " +
-                                  ShellQuote(o->out) + " >&2";
-      if (std::system(command.c_str()) != 0) {
-        std::cerr << "mdock simulate: plotting failed (" << PlotScript()
-                  << "); the CSV files are in " << o->out << "\n";
+      const std::string script = PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT");
+      if (!RunPlotScript(script, o->out)) {
+        std::cerr << "mdock simulate: plotting failed (" << script << "); the CSV files are in "
+                  << o->out << "\n";
         exit_code = 1;
       }
     }
