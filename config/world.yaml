@@ -148,4 +148,5 @@ control:                      # the robots' tuning (README, "Task model and cont
     link_omega_radps: 0.15        # linking: slower than the child
     feature_timeout_s: 0.3        # older features: stop turning
     lift_delay_s: 0.5
+    relink_s: 15                  # child linking this long: link (turn) again
     timeouts: {linking_s: 75, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}

@@ -55,6 +55,7 @@ std::vector<std::string> MotherTaskParams::Validate() const {
   CheckRange(e, "feature_timeout_s", feature_timeout_s, 0.0, 60.0, Bound::kOpen);
   CheckRange(e, "lift_delay_s", lift_delay_s, 0.0, 60.0);
   CheckRange(e, "hold_su_ratio", hold_su_ratio, 0.0, 2.0);
+  CheckRange(e, "relink_s", relink_s, 0.0, 1e5);
   CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.aligning_s", timeouts.aligning_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.directing_s", timeouts.directing_s, 0.0, 1e5, Bound::kOpen);
@@ -131,6 +132,7 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
   }
   const ChildState child = n.last_message.child_state;
   n.on_platform_s = in.child_on_platform ? n.on_platform_s + in.dt_s : 0.0;
+  n.child_linking_s = n.have_message && child == ChildState::kLinking ? n.child_linking_s + in.dt_s : 0.0;
 
   const bool active = s.state == MotherState::kLinking || s.state == MotherState::kAligning ||
                       s.state == MotherState::kDirecting;
@@ -149,6 +151,11 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
         } else if (s.state == MotherState::kLinking &&
                    Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: linking");
+        } else if (s.state == MotherState::kAligning && p.mode == DockingMode::kCoordinated &&
+                   p.relink_s > 0.0 && Elapsed(n.child_linking_s, p.relink_s)) {
+          // The child has turned round more than once without finding the benchmark: from
+          // here her station faces away from it. Turn again, as when linking.
+          Enter(step, MotherState::kLinking, "child re-linking too long: turning again");
         } else if (s.state == MotherState::kAligning &&
                    Elapsed(n.time_in_state_s, p.timeouts.aligning_s)) {
           Fail(step, FailureCause::kTimeout, "timeout: aligning");

@@ -199,6 +199,7 @@ void ReadControl(config::FieldReader& r, const YAML::Node& n, const std::string&
     r.Read(x, q, "link_omega_radps", m.link_omega_radps);
     r.Read(x, q, "feature_timeout_s", m.feature_timeout_s);
     r.Read(x, q, "lift_delay_s", m.lift_delay_s);
+    r.Read(x, q, "relink_s", m.relink_s);
     r.Subsection(x, q, "timeouts", [&](const YAML::Node& t, const std::string& tq) {
       r.Read(t, tq, "linking_s", m.timeouts.linking_s);
       r.Read(t, tq, "aligning_s", m.timeouts.aligning_s);

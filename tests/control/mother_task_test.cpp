@@ -221,6 +221,29 @@ TEST(MotherTask, HoldsStillWhileTheChildRelinks) {
   EXPECT_GT(h.last.command.omega_radps, 0.0);
 }
 
+TEST(MotherTask, LinksAgainWhenTheChildRelinksTooLong) {
+  Harness h;
+  h.ToAligning();
+  const int steps = static_cast<int>(std::ceil(h.p.relink_s / kDt));
+  for (int i = 0; i < steps - 1; ++i) h.Send(ChildState::kLinking, Features{});
+  EXPECT_EQ(h.s.state, MotherState::kAligning);  // a short re-link: keeps in aligning
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  h.Send(ChildState::kLinking, Features{});
+  EXPECT_EQ(h.s.state, MotherState::kLinking);
+  EXPECT_STREQ(h.last.transition.cause, "child re-linking too long: turning again");
+  EXPECT_DOUBLE_EQ(h.last.command.omega_radps, h.p.link_omega_radps);
+  // And back to aligning on the next C1.
+  h.Send(ChildState::kApproaching, Seen(0.0));
+  EXPECT_EQ(h.s.state, MotherState::kAligning);
+  // Independent mode never turns, so never links again.
+  MotherTaskParams independent;
+  independent.mode = DockingMode::kIndependent;
+  Harness i(independent);
+  i.ToAligning();
+  for (int k = 0; k < 2 * steps; ++k) i.Send(ChildState::kLinking, Features{});
+  EXPECT_EQ(i.s.state, MotherState::kAligning);
+}
+
 TEST(MotherTask, DirectingLiftingHoldingLoweringIdle) {
   Harness h;
   h.ToAligning();

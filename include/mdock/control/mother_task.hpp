@@ -79,6 +79,10 @@ struct MotherTaskParams {
   // its front is near or between the station walls, which her turn would sweep into it.
   // 0 turns the hold off.
   double hold_su_ratio = 0.0;
+  // She stays aligning, still, while the child re-links (experiment II), but goes back to
+  // linking when it has been linking this long (more than a turn of the child): the
+  // benchmark may be out of its sight from there. 0 never.
+  double relink_s = 15.0;
   MotherTimeouts timeouts;
 
   std::vector<std::string> Validate() const;
@@ -93,7 +97,8 @@ struct MotherTaskState {
   FeatureMessage last_message;     // the last accepted message
   double message_age_s = 1e9;      // its age now
   double align_omega_radps = 0.0;  // computed from the last accepted message
-  double on_platform_s = 0.0;      // child on the platform continuously
+  double on_platform_s = 0.0;
+  double child_linking_s = 0.0;  // the child has reported linking continuously this long      // child on the platform continuously
   int accepted = 0;                // messages accepted
   int rejected = 0;                // duplicate or late messages ignored
   FailureCause failure = FailureCause::kNone;
