@@ -1,5 +1,8 @@
 // mdock calibrate: flist (Remark 2) and seu (eq. 7) measured in the simulated world.
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 
@@ -41,12 +44,25 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
         "the entry axis, looking at Ih (flist, Remark 2), and head-on at de (seu, eq. 7); ideal\n"
         "images, fast detector. A calibration measured with real images uses the same format.";
     const std::string text = config::FormatCalibrationFile(file, header);
+    int missing = 0;
+    std::string missing_angles;
+    for (const sim::CalibrationSample& s : samples) {
+      if (s.found) continue;
+      ++missing;
+      missing_angles += (missing_angles.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(s.angle_deg)));
+    }
+    if (missing > 0) {
+      std::cerr << "mdock calibrate: warning: the benchmark was not found at " << missing
+                << " angle(s) (" << missing_angles << " deg); flist has no entry there\n";
+    }
     if (!out_path->empty()) {
       std::ofstream out(*out_path);
       out << text;
+      out.close();
       if (!out) {
-        std::cerr << "mdock calibrate: " << *out_path << ": cannot be written\n";
-        exit_code = 1;
+        std::cerr << "mdock calibrate: --out " << *out_path << ": cannot be written: "
+                  << std::strerror(errno) << "\n";
+        exit_code = 2;
         return;
       }
     }

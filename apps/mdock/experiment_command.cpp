@@ -2,6 +2,7 @@
 // thread pool; shards and their merge.
 #include <unistd.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <set>
+#include <system_error>
 #include <sstream>
 #include <thread>
 
@@ -16,6 +18,7 @@
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/experiments/trial_runner.hpp"
 #include "mdock/geometry/precision.hpp"
+#include "option_checks.hpp"
 #include "plot_script.hpp"
 #include "world_option.hpp"
 
@@ -82,6 +85,15 @@ int WriteOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
   return 0;
 }
 
+// What a merge needs to rebuild the run's summary and command: the files and the trial
+// count it was planned with.
+void AddProvenance(nlohmann::ordered_json& summary, const ExperimentArgs& a, int planned_trials) {
+  summary["planned_trials"] = planned_trials;
+  summary["trials_option"] = a.trials;
+  summary["config"] = a.config;
+  summary["calibration"] = a.calibration;
+}
+
 std::string CommandLine(const ExperimentArgs& a) {
   std::string c = "mdock experiment " + a.name;
   if (!a.config.empty()) c += " --config " + a.config;
@@ -129,6 +141,14 @@ int RunExperiment(const ExperimentArgs& a) {
   plan.seed = a.seed;
   plan.profile = a.profile;
   const std::vector<experiments::TrialSpec> trials = experiments::PlanExperiment(*world, plan);
+  for (const experiments::TrialSpec& t : trials) {
+    const std::vector<std::string> problems = sim::CheckStartPose(*world, t.options.child_start_M);
+    if (!problems.empty()) {
+      std::cerr << "mdock experiment: trial " << t.index << " (group " << t.group + 1
+                << "): " << problems.front() << "; this world does not allow the experiment\n";
+      return 2;
+    }
+  }
 
   experiments::RunnerOptions runner;
   runner.jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -161,6 +181,7 @@ int RunExperiment(const ExperimentArgs& a) {
   }
   nlohmann::ordered_json summary = experiments::SummarizeExperiment(
       a.name, rows, BoundsFor(*world, *calibration), a.seed, a.profile, recorded);
+  AddProvenance(summary, a, static_cast<int>(trials.size()));
   if (shard_count > 1) summary["shard"] = a.shard;
   int code = 0;
   if (!a.out.empty()) {
@@ -209,11 +230,14 @@ int Merge(const ExperimentArgs& a) {
       }
       if (first.is_null()) {
         first = s;
-      } else if (s.value("experiment", "") != first.value("experiment", "") ||
-                 s.value("seed", 0ull) != first.value("seed", 0ull) ||
-                 s.value("profile", "") != first.value("profile", "")) {
-        throw std::runtime_error(summary_path + ": another experiment, seed or profile than " +
-                                 a.inputs.front());
+      } else {
+        for (const char* key : {"experiment", "seed", "profile", "planned_trials", "trials_option",
+                                "config", "calibration"}) {
+          if (s.value(key, nlohmann::json()) != first.value(key, nlohmann::json())) {
+            throw std::runtime_error(summary_path + ": another " + key + " than " +
+                                     a.inputs.front() + "'s");
+          }
+        }
       }
       for (const TrialRow& r : experiments::ReadTrialCsv((fs::path(dir) / "trials.csv").string())) {
         if (!seen.insert(r.index).second) {
@@ -224,10 +248,18 @@ int Merge(const ExperimentArgs& a) {
       }
       const fs::path runs = fs::path(dir) / "runs";
       if (fs::exists(runs)) {
+        fs::create_directories(fs::path(a.out) / "runs");
         for (const auto& entry : fs::directory_iterator(runs)) {
-          fs::copy(entry.path(), fs::path(a.out) / "runs" / entry.path().filename(),
+          const std::string run_name = entry.path().filename().string();
+          int index = -1;
+          const char* last = run_name.data() + run_name.size();
+          const auto [end, err] = std::from_chars(run_name.data(), last, index);
+          if (err != std::errc() || end != last || index < 0) {
+            throw std::runtime_error(entry.path().string() + ": not a trial's run directory");
+          }
+          fs::copy(entry.path(), fs::path(a.out) / "runs" / run_name,
                    fs::copy_options::recursive | fs::copy_options::overwrite_existing);
-          recorded.push_back(std::stoi(entry.path().filename().string()));
+          recorded.push_back(index);
         }
       }
     }
@@ -237,16 +269,32 @@ int Merge(const ExperimentArgs& a) {
   }
   std::sort(rows.begin(), rows.end(), [](const TrialRow& x, const TrialRow& y) { return x.index < y.index; });
   std::sort(recorded.begin(), recorded.end());
-  const auto world = LoadWorldOrReport(a.config, "experiment merge");
-  if (!world) return 2;
-  const auto calibration = LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment merge");
-  if (!calibration) return 2;
+  // Every planned trial exactly once: a missing shard must not pass for a whole run.
+  const int planned = first.value("planned_trials", -1);
+  if (planned != static_cast<int>(rows.size())) {
+    int missing = 0;
+    while (missing < static_cast<int>(rows.size()) && rows[missing].index == missing) ++missing;
+    std::cerr << "mdock experiment merge: " << rows.size() << " of " << planned
+              << " planned trials (trial " << missing << " is missing); merge every shard\n";
+    return 2;
+  }
+  // The world, calibration and trial count the shards ran with.
   ExperimentArgs as_run = a;
   as_run.name = first.value("experiment", "");
   as_run.seed = first.value("seed", 1ull);
   as_run.profile = first.value("profile", "realistic");
-  const nlohmann::ordered_json summary = experiments::SummarizeExperiment(
+  as_run.trials = first.value("trials_option", 0);
+  as_run.config = first.value("config", "");
+  as_run.calibration = first.value("calibration", "");
+  as_run.shard.clear();
+  const auto world = LoadWorldOrReport(as_run.config, "experiment merge");
+  if (!world) return 2;
+  const auto calibration =
+      LoadCalibrationOrReport(*world, as_run.config, as_run.calibration, "experiment merge");
+  if (!calibration) return 2;
+  nlohmann::ordered_json summary = experiments::SummarizeExperiment(
       as_run.name, rows, BoundsFor(*world, *calibration), as_run.seed, as_run.profile, recorded);
+  AddProvenance(summary, as_run, planned);
   int code = 0;
   try {
     code = WriteOutputs(a.out, rows, summary, CommandLine(as_run));
@@ -276,9 +324,9 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--config", a->config, "World file (default: the built-in config/world.yaml values)");
   cmd->add_option("--calibration", a->calibration, "Calibration file (default: the world file's)");
   cmd->add_option("--trials", a->trials, "Trials per grade / location and mode / in all (default: the paper's)")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteInRange(1, 100000));
   cmd->add_option("--jobs", a->jobs, "Threads (default: all cores); results do not depend on it")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteInRange(1, 1024));
   cmd->add_option("--seed", a->seed, "Seed of the experiment; each trial's derives from it and its index");
   cmd->add_option("--shard", a->shard, "I/N: run only the trials whose index % N == I");
   cmd->add_option("--profile", a->profile, "Noise profile (default realistic)");

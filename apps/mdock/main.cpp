@@ -1,6 +1,8 @@
 // mdock: coordinated docking of a marsupial robot team from embedded vision.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+
 #include "commands.hpp"
 #include "mdock/io/image_source.hpp"
 
@@ -15,6 +17,16 @@ int main(int argc, char** argv) {
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
   mdock::app::AddExperimentCommand(app, exit_code);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, and the exit code of every other bad input.
+    std::fprintf(stderr, "mdock: %s (see mdock --help)\n", e.what());
+    return 2;
+  }
   return exit_code;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@
 #include "mdock/sim/run_outputs.hpp"
 #include "mdock/sim/topdown_view.hpp"
 #include "mdock/sim/video_recorder.hpp"
+#include "option_checks.hpp"
 #include "plot_script.hpp"
 #include "world_option.hpp"
 
@@ -24,23 +26,27 @@ constexpr double kPi = 3.14159265358979323846;
 
 // "X,Y,YAW": metres, metres, degrees, in the mother's frame.
 bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
-  double v[3];
-  std::stringstream in(text);
-  std::string item;
-  int n = 0;
-  while (std::getline(in, item, ',')) {
-    if (n == 3) break;
-    char* end = nullptr;
-    v[n] = std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v[n])) {
-      error = "--child: '" + item + "' is not a finite number (expected X,Y,YAW in m, m, deg)";
-      return false;
-    }
-    ++n;
+  std::vector<std::string> items;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
-  if (n != 3 || std::getline(in, item, ',')) {
+  if (items.size() != 3) {
     error = "--child: expected X,Y,YAW (m, m, deg), got '" + text + "'";
     return false;
+  }
+  double v[3];
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    v[i] = std::strtod(items[i].c_str(), &end);
+    if (items[i].empty() || end != items[i].c_str() + items[i].size() || !std::isfinite(v[i]) ||
+        std::fabs(v[i]) > 1e6) {
+      error = "--child: '" + items[i] + "' is not a finite number (expected X,Y,YAW in m, m, deg)";
+      return false;
+    }
   }
   pose = {v[0], v[1], v[2] * kPi / 180.0};
   return true;
@@ -70,7 +76,7 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--seed", o->seed, "Seed of every random draw of the run");
   cmd->add_option("--profile", o->profile, "Noise profile from the world file: realistic or ideal");
   cmd->add_option("--max-time", o->max_time_s, "Give up after this many simulated seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(FiniteInRange(1e-3, 36000.0));
   cmd->add_option("--out", o->out, "Write trajectory/features/states/events CSV, summary.json and plots here");
   cmd->add_option("--video", o->video, "Write the camera view beside a top-down view (.mp4 or .avi)");
   cmd->add_flag("--json", o->json, "Print one JSON summary object");

@@ -1,12 +1,14 @@
 // The --config and --calibration options of the simulator's subcommands.
 #pragma once
 
+#include <cmath>
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "mdock/config/calibration_file.hpp"
 #include "mdock/sim/calibration_run.hpp"
+#include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
 
 namespace mdock::app {
@@ -32,7 +34,31 @@ inline std::optional<control::Calibration> LoadCalibrationOrReport(
   if (path.empty() && !world_path.empty()) path = world.CalibrationPath();
   try {
     if (path.empty()) return sim::CalibrateInSimulation(world).calibration;
-    return config::LoadCalibrationFile(path).calibration;
+    control::Calibration calibration = config::LoadCalibrationFile(path).calibration;
+    // The file must describe this world: flist and seu were recorded at its distances, and
+    // the task parameters derived from both must be usable.
+    std::vector<std::string> problems;
+    const double de_m = world.system.docking.criterion_distance_cm / 100.0;
+    if (std::abs(calibration.criterion_distance_m - de_m) > 1e-3) {
+      problems.push_back("calibration.criterion_distance_m: " +
+                         std::to_string(calibration.criterion_distance_m) +
+                         " is not the world's docking.criterion_distance_cm / 100 = " +
+                         std::to_string(de_m));
+    }
+    if (std::abs(calibration.matching_distance_m - world.calibration.matching_distance_m) > 1e-3) {
+      problems.push_back("calibration.matching_distance_m: " +
+                         std::to_string(calibration.matching_distance_m) +
+                         " is not the world's calibration.matching_distance_m = " +
+                         std::to_string(world.calibration.matching_distance_m));
+    }
+    if (problems.empty()) {
+      const sim::TaskParams params =
+          sim::MakeTaskParams(world, calibration, control::DockingMode::kCoordinated);
+      for (const std::string& q : params.child.Validate()) problems.push_back("child task: " + q);
+      for (const std::string& q : params.mother.Validate()) problems.push_back("mother task: " + q);
+    }
+    if (!problems.empty()) throw config::ConfigError(path, problems);
+    return calibration;
   } catch (const config::ConfigError& e) {
     std::cerr << "mdock " << command << ": " << e.what()
               << (calibration_path.empty() ? " (make it with `mdock calibrate --config " +

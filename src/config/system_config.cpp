@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -92,6 +93,8 @@ YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& sou
 }
 
 std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path, {"is a directory, not a file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, {"cannot open the file"});
   std::ostringstream text;

@@ -1,5 +1,6 @@
 #include "mdock/experiments/trial_table.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace mdock::experiments {
 
@@ -111,14 +113,23 @@ std::vector<TrialRow> ParseTrialCsv(const std::string& csv_text, const std::stri
       return v;
     };
     auto integer = [&](const std::string& text, const char* name) {
-      const double v = number(text, name);
-      if (v != std::floor(v)) throw std::runtime_error(where + name + ": not an integer, '" + text + "'");
-      return v;
+      long long v = 0;
+      const char* last = text.data() + text.size();
+      const auto [end, err] = std::from_chars(text.data(), last, v);
+      if (text.empty() || err != std::errc() || end != last || v < 0 || v > 2147483647LL) {
+        throw std::runtime_error(where + name + ": not an integer in [0, 2^31), '" + text + "'");
+      }
+      return static_cast<double>(v);
     };
     TrialRow r;
     r.index = static_cast<int>(integer(f[0], "index"));
-    r.seed = std::strtoull(f[1].c_str(), nullptr, 10);
-    integer(f[1], "seed");
+    {
+      const char* last = f[1].data() + f[1].size();
+      const auto [end, err] = std::from_chars(f[1].data(), last, r.seed);
+      if (f[1].empty() || err != std::errc() || end != last) {
+        throw std::runtime_error(where + "seed: not an unsigned 64-bit integer, '" + f[1] + "'");
+      }
+    }
     r.experiment = f[2];
     r.group = static_cast<int>(integer(f[3], "group"));
     r.group_value = number(f[4], "group_value");

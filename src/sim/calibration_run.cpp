@@ -79,7 +79,14 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
   const int n = static_cast<int>(std::floor(config.calibration.max_angle_deg / step + 1e-9));
   for (int i = -n; i <= n; ++i) {
     const CalibrationSample s = measure(c.matching_distance_m, i * step);
-    if (!s.found) continue;
+    if (!s.found) {
+      // Head-on is the entry C2 needs for an aligned approach (|kh| below every other).
+      if (i == 0) {
+        throw std::runtime_error("calibrate: the benchmark is not found head-on at the matching "
+                                 "distance (calibration.matching_distance_m)");
+      }
+      continue;
+    }
     c.flist.push_back({s.kh, s.su_px});
     file.angles_deg.push_back(s.angle_deg);
   }

@@ -166,6 +166,17 @@ void ReadControl(config::FieldReader& r, const YAML::Node& n, const std::string&
     r.Read(x, q, "reposition_range_m", g.reposition_range_m);
     r.Read(x, q, "reposition_backoff_m", g.reposition_backoff_m);
     r.Read(x, q, "reposition_speed_mps", g.reposition_speed_mps);
+    r.Read(x, q, "reposition_turn_radps", g.reposition_turn_radps);
+    r.Read(x, q, "reposition_heading_gain_per_s", g.reposition_heading_gain_per_s);
+    r.Read(x, q, "c4_move_on_speed_mps", c.c4_move_on_speed_mps);
+    r.Read(x, q, "c4_move_on_max_s", c.c4_move_on_max_s);
+    r.Read(x, q, "near_station_margin_m", c.near_station_margin_m);
+    r.Read(x, q, "independent_backoff_confirm_s", c.independent_backoff_confirm_s);
+    r.Read(x, q, "backoff_speed_mps", c.backoff_speed_mps);
+    r.Read(x, q, "undock_speed_mps", c.undock_speed_mps);
+    r.Read(x, q, "stall_window_s", c.stall_window_s);
+    r.Read(x, q, "stall_min_ratio", c.stall_min_ratio);
+    r.Read(x, q, "stall_min_speed_mps", c.stall_min_speed_mps);
     r.Read(x, q, "c1_frames", c.c1_frames);
     r.Read(x, q, "c2_frames", c.c2_frames);
     r.Read(x, q, "c3_frames", c.c3_frames);

@@ -120,6 +120,21 @@ TEST(ExperimentCommand, InterferenceMakesTheChildRelinkAndStillDock) {
   EXPECT_GE(Summary(dir)["trials"].get<int>(), 1);
 }
 
+TEST(ExperimentCommand, MergeCopiesTheRecordedRunsAndRefusesMissingShards) {
+  const fs::path t0 = TempDir("mt0"), tm = TempDir("mtm");
+  ASSERT_EQ(RunMdock("experiment trajectory --out " + t0.string() + kWorld).exit_code, 0);
+  const CliResult m = RunMdock("experiment merge " + t0.string() + " --out " + tm.string() + kWorld);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_TRUE(fs::exists(tm / "runs" / "0" / "trajectory.csv"));
+  EXPECT_EQ(ReadAll((t0 / "summary.json").string()), ReadAll((tm / "summary.json").string()));
+  const fs::path s0 = TempDir("ms0");
+  ASSERT_EQ(RunMdock("experiment precision --trials 4 --shard 0/2 --out " + s0.string() + kWorld).exit_code, 0);
+  const CliResult partial = RunMdock("experiment merge " + s0.string() + " --out " + TempDir("msm").string() + kWorld);
+  EXPECT_EQ(partial.exit_code, 2);
+  EXPECT_EQ(CountLines(partial.err), 1) << partial.err;
+  EXPECT_NE(partial.err.find("2 of 4 planned trials (trial 1 is missing)"), std::string::npos) << partial.err;
+}
+
 TEST(ExperimentCommand, BadArgumentsAreOneLine) {
   struct Case {
     std::string args, expected;
@@ -131,6 +146,8 @@ TEST(ExperimentCommand, BadArgumentsAreOneLine) {
       {"experiment merge" + kWorld, "expected DIR... --out DIR"},
       {"experiment merge /nonexistent --out " + TempDir("bad").string() + kWorld, "/nonexistent/summary.json: cannot open the file"},
       {"experiment precision --profile foggy" + kWorld, "'foggy' is not a profile"},
+      {"experiment precision --trials 0" + kWorld, "--trials: must be a number in [1, 100000]"},
+      {"experiment precision --jobs -1" + kWorld, "--jobs: must be a number in [1, 1024]"},
   };
   for (const Case& c : cases) {
     const CliResult r = RunMdock(c.args);

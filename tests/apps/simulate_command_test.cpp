@@ -84,6 +84,15 @@ TEST(SimulateCommand, BadInputIsOneLineAndNonZero) {
   std::ofstream(no_calibration) << "simulation: {calibration_file: missing.yaml}\n";
   const std::string bad_calibration = (dir / "badcal.yaml").string();
   std::ofstream(bad_calibration) << "calibration: {seu_px: -3, flist: [{kh: 0.1}]}\n";
+  // A calibration recorded at another criterion distance than the world's.
+  const std::string far_calibration = (dir / "far.yaml").string();
+  {
+    std::string text = ReadAll(MDOCK_SOURCE_DIR "/config/calibration.yaml");
+    const std::string key = "criterion_distance_m: ";
+    const std::size_t at = text.find(key);
+    text.replace(at + key.size(), text.find('\n', at) - at - key.size(), "0.40");
+    std::ofstream(far_calibration) << text;
+  }
   const Case cases[] = {
       {"simulate --child=0,0,0" + kWorld, "overlaps the mother"},
       {"simulate --child=-0.42,0,0" + kWorld, "overlaps the mother"},
@@ -96,6 +105,13 @@ TEST(SimulateCommand, BadInputIsOneLineAndNonZero) {
       {"simulate --config " + no_calibration, "missing.yaml: cannot open the file"},
       {"simulate --calibration " + bad_calibration + kWorld, "calibration.flist[0].su_px: missing"},
       {"simulate --video " + (dir / "x.gif").string() + kWorld, "x.gif"},
+      {"simulate --child=1,2,3,4" + kWorld, "expected X,Y,YAW"},
+      {"simulate --child=-1.6,0.6,160," + kWorld, "expected X,Y,YAW"},
+      {"simulate --config " + dir.string(), "is a directory, not a file"},
+      {"simulate --max-time nan" + kWorld, "--max-time: must be a number in"},
+      {"simulate --max-time 0" + kWorld, "--max-time: must be a number in"},
+      {"simulate --calibration " + far_calibration + kWorld,
+       "calibration.criterion_distance_m: 0.400000 is not the world's"},
   };
   for (const Case& c : cases) {
     const CliResult r = RunMdock(c.args);

@@ -97,8 +97,8 @@ struct MotherTaskState {
   FeatureMessage last_message;     // the last accepted message
   double message_age_s = 1e9;      // its age now
   double align_omega_radps = 0.0;  // computed from the last accepted message
-  double on_platform_s = 0.0;
-  double child_linking_s = 0.0;  // the child has reported linking continuously this long      // child on the platform continuously
+  double on_platform_s = 0.0;      // child on the platform continuously
+  double child_linking_s = 0.0;    // the child has reported linking continuously this long
   int accepted = 0;                // messages accepted
   int rejected = 0;                // duplicate or late messages ignored
   FailureCause failure = FailureCause::kNone;
