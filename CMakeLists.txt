@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(mdock VERSION 0.1.0 LANGUAGES CXX)
+project(mdock VERSION 0.1.0 LANGUAGES C CXX)  # C: idlc's generated DDS types
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +31,13 @@ if(MDOCK_BUILD_TOOLS)
   add_subdirectory(src/io)
   add_subdirectory(src/sim)
   add_subdirectory(src/experiments)
+  # The DDS transport (issue 5): tools/install-deps.sh installs Cyclone DDS.
+  find_package(CycloneDDS QUIET)
+  if(CycloneDDS_FOUND)
+    add_subdirectory(src/transport)
+  else()
+    message(WARNING "Cyclone DDS not found (cyclonedds-dev, cyclonedds-tools): the DDS transport is not built")
+  endif()
   add_subdirectory(apps/mdock)
 endif()
 

@@ -9,6 +9,7 @@ packages=(
   libboost-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev
   python3-matplotlib python3-numpy
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

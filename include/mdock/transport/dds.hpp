@@ -1,0 +1,91 @@
+// A thin C++ layer over Eclipse Cyclone DDS's C API, speaking ROS 2's wire conventions:
+// topics named "rt/<name>", types named pkg::msg::dds_::Name_ (from the IDL in idl/),
+// key-less, XCDR1, the domain from ROS_DOMAIN_ID, and ROS 2's QoS. The core and the
+// simulator do not depend on it.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace mdock::transport {
+
+// A DDS call failed; what() names the call and the topic.
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// ROS 2's QoS profiles for what mdock sends.
+enum class QosProfile {
+  kReliable10,    // commands, features, states: reliable, keep last 10, volatile
+  kBestEffort5,   // camera images: best effort, keep last 5 (ROS 2's sensor data)
+};
+
+// The domain of ROS_DOMAIN_ID (0 when unset); throws DdsError for a bad value.
+dds_domainid_t DomainFromEnvironment();
+
+// "rt/" + name: how ROS 2 names a topic on the wire.
+std::string RosTopicName(const std::string& ros_name);
+
+// Owns a DDS entity handle and deletes it (and its children) at the end.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  ~Entity();
+  Entity(Entity&& other) noexcept : handle_(other.handle_) { other.handle_ = 0; }
+  Entity& operator=(Entity&& other) noexcept;
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  dds_entity_t get() const { return handle_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+class Participant {
+ public:
+  explicit Participant(dds_domainid_t domain = DomainFromEnvironment());
+  dds_entity_t get() const { return participant_.get(); }
+
+ private:
+  Entity participant_;
+};
+
+// A topic and a writer of samples of one IDL type (desc: the generated descriptor).
+class Writer {
+ public:
+  Writer(const Participant& participant, const dds_topic_descriptor_t* desc,
+         const std::string& ros_name, QosProfile qos);
+  void Write(const void* sample) const;
+  std::uint32_t MatchedReaders() const;
+
+ private:
+  std::string topic_name_;
+  Entity topic_;
+  Entity writer_;
+};
+
+// A topic and a reader; Take moves at most one sample into *sample (true if it did).
+class Reader {
+ public:
+  Reader(const Participant& participant, const dds_topic_descriptor_t* desc,
+         const std::string& ros_name, QosProfile qos);
+  // The sample must be of the reader's type; strings and sequences in it are allocated by
+  // DDS: free them with dds_sample_free(sample, desc, DDS_FREE_CONTENTS) when done.
+  bool Take(void* sample) const;
+  // Waits up to timeout_ns for a sample to arrive; true if one is ready.
+  bool Wait(dds_duration_t timeout_ns) const;
+
+ private:
+  std::string topic_name_;
+  Entity topic_;
+  Entity reader_;
+  Entity waitset_;
+  Entity condition_;
+};
+
+}  // namespace mdock::transport

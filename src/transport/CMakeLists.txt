@@ -1,0 +1,17 @@
+# mdock::transport - the robots' messages over Eclipse Cyclone DDS, on ROS 2's wire
+# conventions (idl/ holds the IDL; idlc generates C). Its own library: neither the core
+# nor the simulator depends on it.
+idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENSIBILITY final
+  INCLUDES ${PROJECT_SOURCE_DIR}/idl
+  FILES
+    ${PROJECT_SOURCE_DIR}/idl/builtin_interfaces/msg/Time.idl
+    ${PROJECT_SOURCE_DIR}/idl/std_msgs/msg/Header.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Vector3.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Twist.idl
+    ${PROJECT_SOURCE_DIR}/idl/sensor_msgs/msg/Image.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/ImageFeatures.idl)
+add_library(mdock_transport dds.cpp)
+add_library(mdock::transport ALIAS mdock_transport)
+target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
+target_link_libraries(mdock_transport PUBLIC mdock_idl CycloneDDS::ddsc)
+target_compile_options(mdock_transport PRIVATE ${MDOCK_WARNINGS})

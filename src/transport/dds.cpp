@@ -1,0 +1,112 @@
+#include "mdock/transport/dds.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+
+namespace mdock::transport {
+
+namespace {
+
+dds_entity_t Check(dds_entity_t result, const std::string& what) {
+  if (result < 0) throw DdsError(what + ": " + dds_strretcode(result));
+  return result;
+}
+
+// ROS 2's profiles (rmw_qos_profile_default and rmw_qos_profile_sensor_data).
+dds_qos_t* MakeQos(QosProfile profile) {
+  dds_qos_t* qos = dds_create_qos();
+  if (profile == QosProfile::kReliable10) {
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
+  } else {
+    dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);
+  }
+  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+  // ROS 2 sends XCDR1.
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(qos, 1, &xcdr1);
+  return qos;
+}
+
+}  // namespace
+
+dds_domainid_t DomainFromEnvironment() {
+  const char* env = std::getenv("ROS_DOMAIN_ID");
+  if (!env || !*env) return 0;
+  char* end = nullptr;
+  errno = 0;
+  const long id = std::strtol(env, &end, 10);
+  if (errno || *end || id < 0 || id > 232) {
+    throw DdsError(std::string("ROS_DOMAIN_ID: must be an integer in [0, 232], got '") + env + "'");
+  }
+  return static_cast<dds_domainid_t>(id);
+}
+
+std::string RosTopicName(const std::string& ros_name) {
+  return "rt/" + (ros_name.rfind('/', 0) == 0 ? ros_name.substr(1) : ros_name);
+}
+
+Entity::~Entity() {
+  if (handle_ > 0) dds_delete(handle_);
+}
+
+Entity& Entity::operator=(Entity&& other) noexcept {
+  if (this != &other) {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = other.handle_;
+    other.handle_ = 0;
+  }
+  return *this;
+}
+
+Participant::Participant(dds_domainid_t domain)
+    : participant_(Check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant")) {}
+
+Writer::Writer(const Participant& participant, const dds_topic_descriptor_t* desc,
+               const std::string& ros_name, QosProfile qos_profile)
+    : topic_name_(RosTopicName(ros_name)) {
+  dds_qos_t* qos = MakeQos(qos_profile);
+  topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
+                        "dds_create_topic " + topic_name_));
+  writer_ = Entity(Check(dds_create_writer(participant.get(), topic_.get(), qos, nullptr),
+                         "dds_create_writer " + topic_name_));
+  dds_delete_qos(qos);
+}
+
+void Writer::Write(const void* sample) const {
+  Check(dds_write(writer_.get(), sample), "dds_write " + topic_name_);
+}
+
+std::uint32_t Writer::MatchedReaders() const {
+  dds_publication_matched_status_t status;
+  Check(dds_get_publication_matched_status(writer_.get(), &status), "matched status " + topic_name_);
+  return status.current_count;
+}
+
+Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* desc,
+               const std::string& ros_name, QosProfile qos_profile)
+    : topic_name_(RosTopicName(ros_name)) {
+  dds_qos_t* qos = MakeQos(qos_profile);
+  topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
+                        "dds_create_topic " + topic_name_));
+  reader_ = Entity(Check(dds_create_reader(participant.get(), topic_.get(), qos, nullptr),
+                         "dds_create_reader " + topic_name_));
+  dds_delete_qos(qos);
+  waitset_ = Entity(Check(dds_create_waitset(participant.get()), "dds_create_waitset"));
+  condition_ = Entity(Check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "readcondition"));
+  Check(dds_waitset_attach(waitset_.get(), condition_.get(), reader_.get()), "dds_waitset_attach");
+}
+
+bool Reader::Take(void* sample) const {
+  void* samples[1] = {sample};
+  dds_sample_info_t info;
+  const dds_return_t n = Check(dds_take(reader_.get(), samples, &info, 1, 1), "dds_take " + topic_name_);
+  return n > 0 && info.valid_data;
+}
+
+bool Reader::Wait(dds_duration_t timeout_ns) const {
+  return Check(dds_waitset_wait(waitset_.get(), nullptr, 0, timeout_ns), "dds_waitset_wait") > 0;
+}
+
+}  // namespace mdock::transport

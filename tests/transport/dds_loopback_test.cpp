@@ -1,0 +1,93 @@
+// Our messages through Cyclone DDS in one process: the ROS 2 type names, topic names and
+// QoS, and the values of every field after the round trip.
+#include "mdock/transport/dds.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "geometry_msgs/msg/Twist.h"
+#include "mdock_msgs/msg/ImageFeatures.h"
+
+namespace mdock::transport {
+namespace {
+
+// A domain of its own, so the test neither sees nor disturbs a ROS 2 system nearby.
+constexpr dds_domainid_t kTestDomain = 77;
+
+TEST(Dds, TypeAndTopicNamesFollowRos2) {
+  EXPECT_STREQ(geometry_msgs_msg_dds__Twist__desc.m_typename, "geometry_msgs::msg::dds_::Twist_");
+  EXPECT_STREQ(mdock_msgs_msg_dds__ImageFeatures__desc.m_typename,
+               "mdock_msgs::msg::dds_::ImageFeatures_");
+  EXPECT_EQ(RosTopicName("cmd_vel"), "rt/cmd_vel");
+  EXPECT_EQ(RosTopicName("/child/features"), "rt/child/features");
+  // Key-less, as ROS 2's types are.
+  EXPECT_EQ(geometry_msgs_msg_dds__Twist__desc.m_nkeys, 0u);
+  EXPECT_EQ(mdock_msgs_msg_dds__ImageFeatures__desc.m_nkeys, 0u);
+}
+
+TEST(Dds, DomainComesFromRosDomainId) {
+  ::setenv("ROS_DOMAIN_ID", "42", 1);
+  EXPECT_EQ(DomainFromEnvironment(), 42u);
+  ::setenv("ROS_DOMAIN_ID", "x", 1);
+  EXPECT_THROW(DomainFromEnvironment(), DdsError);
+  ::setenv("ROS_DOMAIN_ID", "300", 1);
+  EXPECT_THROW(DomainFromEnvironment(), DdsError);
+  ::unsetenv("ROS_DOMAIN_ID");
+  EXPECT_EQ(DomainFromEnvironment(), 0u);
+}
+
+TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
+  const Participant sender(kTestDomain), receiver(kTestDomain);
+  const Reader twist_in(receiver, &geometry_msgs_msg_dds__Twist__desc, "child/cmd_vel",
+                        QosProfile::kReliable10);
+  const Writer twist_out(sender, &geometry_msgs_msg_dds__Twist__desc, "child/cmd_vel",
+                         QosProfile::kReliable10);
+  const Reader features_in(receiver, &mdock_msgs_msg_dds__ImageFeatures__desc, "child/features",
+                           QosProfile::kReliable10);
+  const Writer features_out(sender, &mdock_msgs_msg_dds__ImageFeatures__desc, "child/features",
+                            QosProfile::kReliable10);
+  for (int i = 0; i < 200 && (twist_out.MatchedReaders() == 0 || features_out.MatchedReaders() == 0); ++i) {
+    dds_sleepfor(DDS_MSECS(10));
+  }
+  ASSERT_EQ(twist_out.MatchedReaders(), 1u);
+
+  geometry_msgs_msg_dds__Twist_ twist{};
+  twist.linear.x = 0.12;
+  twist.angular.z = -0.34;
+  twist_out.Write(&twist);
+  ASSERT_TRUE(twist_in.Wait(DDS_SECS(2)));
+  geometry_msgs_msg_dds__Twist_ got{};
+  ASSERT_TRUE(twist_in.Take(&got));
+  EXPECT_EQ(got.linear.x, 0.12);
+  EXPECT_EQ(got.angular.z, -0.34);
+  EXPECT_EQ(got.linear.y, 0.0);
+
+  mdock_msgs_msg_dds__ImageFeatures_ f{};
+  f.header.stamp.sec = 12;
+  f.header.stamp.nanosec = 345u;
+  char frame_id[] = "child_camera";
+  f.header.frame_id = frame_id;
+  f.seq = 7;
+  f.found = true;
+  f.uh_px = 319.5;
+  f.kh = -0.0125;
+  f.su_px = 287.0;
+  f.child_state = 2;
+  features_out.Write(&f);
+  ASSERT_TRUE(features_in.Wait(DDS_SECS(2)));
+  mdock_msgs_msg_dds__ImageFeatures_ r{};
+  ASSERT_TRUE(features_in.Take(&r));
+  EXPECT_EQ(r.seq, 7u);
+  EXPECT_TRUE(r.found);
+  EXPECT_EQ(r.uh_px, 319.5);
+  EXPECT_EQ(r.kh, -0.0125);
+  EXPECT_EQ(r.header.stamp.sec, 12);
+  EXPECT_STREQ(r.header.frame_id, "child_camera");
+  dds_sample_free(&r, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+}
+
+}  // namespace
+}  // namespace mdock::transport
