@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <stdlib.h>
 
 namespace mdock::transport {
 
@@ -30,6 +31,20 @@ dds_qos_t* MakeQos(QosProfile profile) {
 }
 
 }  // namespace
+
+const char* const kLoopbackConfig =
+    "<CycloneDDS><Domain id=\"any\"><General>"
+    "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
+    "<AllowMulticast>false</AllowMulticast></General>"
+    "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
+    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+
+bool UseLoopbackUnlessConfigured() {
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  if (uri && *uri) return false;
+  ::setenv("CYCLONEDDS_URI", kLoopbackConfig, 1);
+  return true;
+}
 
 dds_domainid_t DomainFromEnvironment() {
   const char* env = std::getenv("ROS_DOMAIN_ID");

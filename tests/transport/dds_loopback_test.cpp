@@ -39,7 +39,20 @@ TEST(Dds, DomainComesFromRosDomainId) {
   EXPECT_EQ(DomainFromEnvironment(), 0u);
 }
 
+TEST(Dds, LoopbackConfigUnlessTheUserGivesOne) {
+  ::setenv("CYCLONEDDS_URI", "file:///etc/mine.xml", 1);
+  EXPECT_FALSE(UseLoopbackUnlessConfigured());
+  EXPECT_STREQ(std::getenv("CYCLONEDDS_URI"), "file:///etc/mine.xml");
+  ::unsetenv("CYCLONEDDS_URI");
+  EXPECT_TRUE(UseLoopbackUnlessConfigured());
+  EXPECT_NE(std::string(std::getenv("CYCLONEDDS_URI")).find("<NetworkInterface name=\"lo\"/>"),
+            std::string::npos);
+}
+
 TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
+  // Over the loopback configuration, as the processes run by default.
+  ::unsetenv("CYCLONEDDS_URI");
+  UseLoopbackUnlessConfigured();
   const Participant sender(kTestDomain), receiver(kTestDomain);
   const Reader twist_in(receiver, &geometry_msgs_msg_dds__Twist__desc, "child/cmd_vel",
                         QosProfile::kReliable10);

@@ -24,6 +24,14 @@ enum class QosProfile {
   kBestEffort5,   // camera images: best effort, keep last 5 (ROS 2's sensor data)
 };
 
+// Cyclone's configuration when the user gives none: loopback only, no multicast, the peers
+// found by unicast on 127.0.0.1, so that nothing leaves this machine by default.
+extern const char* const kLoopbackConfig;
+
+// Sets CYCLONEDDS_URI to kLoopbackConfig unless the user has set it; call before the first
+// participant. Returns true if it set it.
+bool UseLoopbackUnlessConfigured();
+
 // The domain of ROS_DOMAIN_ID (0 when unset); throws DdsError for a bad value.
 dds_domainid_t DomainFromEnvironment();
 
