@@ -10,8 +10,8 @@ idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENS
     ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Twist.idl
     ${PROJECT_SOURCE_DIR}/idl/sensor_msgs/msg/Image.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/ImageFeatures.idl)
-add_library(mdock_transport dds.cpp)
+add_library(mdock_transport dds.cpp codec.cpp)
 add_library(mdock::transport ALIAS mdock_transport)
 target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(mdock_transport PUBLIC mdock_idl CycloneDDS::ddsc)
+target_link_libraries(mdock_transport PUBLIC mdock::core mdock_idl CycloneDDS::ddsc)
 target_compile_options(mdock_transport PRIVATE ${MDOCK_WARNINGS})
