@@ -14,6 +14,7 @@
 #include "mdock/sim/run_outputs.hpp"
 #include "mdock/sim/topdown_view.hpp"
 #include "mdock/sim/video_recorder.hpp"
+#include "mdock/util/angles.hpp"
 #include "option_checks.hpp"
 #include "plot_script.hpp"
 #include "world_option.hpp"
@@ -22,7 +23,7 @@ namespace mdock::app {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 
 // "X,Y,YAW": metres, metres, degrees, in the mother's frame.
 bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {

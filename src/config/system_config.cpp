@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "mdock/util/range_check.hpp"
+#include "mdock/util/angles.hpp"
 #include "system_sections.hpp"
 #include "yaml_fields.hpp"
 
@@ -15,7 +16,7 @@ namespace mdock::config {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDegToRad = util::kRadPerDeg;
 
 std::string JoinProblems(const std::string& source, const std::vector<std::string>& problems) {
   std::string line = source + ": ";

@@ -3,13 +3,14 @@
 #include <cmath>
 
 #include "mdock/util/random.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::experiments {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using util::kPi;
+constexpr double kDeg = util::kRadPerDeg;
 
 // Streams of the experiment's seed: each trial's start draws, and each trial's run.
 constexpr std::uint64_t kStartStream = 1u << 20;

@@ -1,4 +1,6 @@
 #include "mdock/experiments/trial_table.hpp"
+#include "mdock/util/angles.hpp"
+#include "mdock/util/fixed_format.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -14,14 +16,9 @@ namespace mdock::experiments {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 
-std::string Num(double v, int decimals) {
-  if (!std::isfinite(v)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string Num(double value, int decimals) { return util::FixedDecimals(value, decimals); }
 
 std::vector<std::string> SplitCsv(const std::string& line) {
   std::vector<std::string> out;

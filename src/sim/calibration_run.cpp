@@ -10,13 +10,14 @@
 #include "mdock/sim/camera_renderer.hpp"
 #include "mdock/vision/detector.hpp"
 #include "mdock/vision/image_view.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using util::kPi;
+constexpr double kDegToRad = util::kRadPerDeg;
 
 }  // namespace
 

@@ -14,13 +14,14 @@
 #include "mdock/util/random.hpp"
 #include "mdock/vision/detector.hpp"
 #include "mdock/vision/image_view.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using util::kPi;
+constexpr double kDegToRad = util::kRadPerDeg;
 
 // Independent random streams of one trial, so that e.g. a longer run does not change the
 // draws of the trial's constants.

@@ -1,4 +1,6 @@
 #include "mdock/sim/run_outputs.hpp"
+#include "mdock/util/angles.hpp"
+#include "mdock/util/fixed_format.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -10,19 +12,14 @@ namespace mdock::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using util::kPi;
 
 const char* ModeName(control::DockingMode mode) {
   return mode == control::DockingMode::kCoordinated ? "coordinated" : "independent";
 }
 
 // Fixed formatting, so that the same run gives the same bytes.
-std::string Num(double value, int decimals = 6) {
-  if (!std::isfinite(value)) return "nan";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  return buf;
-}
+std::string Num(double value, int decimals = 6) { return util::FixedDecimals(value, decimals); }
 
 class CsvFile {
  public:

@@ -1,4 +1,5 @@
 #include "mdock/sim/world.hpp"
+#include "mdock/util/angles.hpp"
 
 #include <cmath>
 
@@ -21,7 +22,7 @@ Point2 Transform(const Pose2& X_AB, const Point2& p_B) {
 }
 
 double WrapAngle(double angle_rad) {
-  constexpr double kPi = 3.14159265358979323846;
+  using util::kPi;
   double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

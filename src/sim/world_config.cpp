@@ -7,13 +7,14 @@
 #include "config/yaml_fields.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/util/range_check.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using util::kPi;
+constexpr double kDegToRad = util::kRadPerDeg;
 
 std::string Format(double value, int precision = 4) {
   std::ostringstream s;

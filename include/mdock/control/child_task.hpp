@@ -20,10 +20,11 @@
 #include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/geometry/docking_conditions.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::control {
 
-inline constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+using util::kRadPerDeg;
 
 enum class ChildState {
   kLinking,
