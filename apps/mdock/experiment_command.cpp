@@ -105,6 +105,28 @@ std::string CommandLine(const ExperimentArgs& a) {
   return c;
 }
 
+// The end of a run and of a merge: the files under --out (when given), then the summary
+// (--json) or the report on stdout.
+int Finish(const ExperimentArgs& a, const std::string& command_line,
+           const std::vector<TrialRow>& rows, const nlohmann::ordered_json& summary,
+           const char* command) {
+  int code = 0;
+  if (!a.out.empty()) {
+    try {
+      code = WriteOutputs(a.out, rows, summary, command_line);
+    } catch (const std::exception& e) {
+      std::cerr << command << ": " << e.what() << "\n";
+      return 1;
+    }
+  }
+  if (a.json) {
+    std::printf("%s\n", summary.dump().c_str());
+  } else {
+    std::printf("%s", experiments::FormatReport(summary, command_line).c_str());
+  }
+  return code;
+}
+
 int RunExperiment(const ExperimentArgs& a) {
   experiments::Experiment experiment;
   if (!experiments::ParseExperiment(a.name, &experiment)) {
@@ -183,21 +205,7 @@ int RunExperiment(const ExperimentArgs& a) {
       a.name, rows, BoundsFor(*world, *calibration), a.seed, a.profile, recorded);
   AddProvenance(summary, a, static_cast<int>(trials.size()));
   if (shard_count > 1) summary["shard"] = a.shard;
-  int code = 0;
-  if (!a.out.empty()) {
-    try {
-      code = WriteOutputs(a.out, rows, summary, CommandLine(a));
-    } catch (const std::exception& e) {
-      std::cerr << "mdock experiment: " << e.what() << "\n";
-      return 1;
-    }
-  }
-  if (a.json) {
-    std::printf("%s\n", summary.dump().c_str());
-  } else {
-    std::printf("%s", experiments::FormatReport(summary, CommandLine(a)).c_str());
-  }
-  return code;
+  return Finish(a, CommandLine(a), rows, summary, "mdock experiment");
 }
 
 int Merge(const ExperimentArgs& a) {
@@ -295,19 +303,7 @@ int Merge(const ExperimentArgs& a) {
   nlohmann::ordered_json summary = experiments::SummarizeExperiment(
       as_run.name, rows, BoundsFor(*world, *calibration), as_run.seed, as_run.profile, recorded);
   AddProvenance(summary, as_run, planned);
-  int code = 0;
-  try {
-    code = WriteOutputs(a.out, rows, summary, CommandLine(as_run));
-  } catch (const std::exception& e) {
-    std::cerr << "mdock experiment merge: " << e.what() << "\n";
-    return 1;
-  }
-  if (a.json) {
-    std::printf("%s\n", summary.dump().c_str());
-  } else {
-    std::printf("%s", experiments::FormatReport(summary, CommandLine(as_run)).c_str());
-  }
-  return code;
+  return Finish(a, CommandLine(as_run), rows, summary, "mdock experiment merge");
 }
 
 }  // namespace
