@@ -7,36 +7,14 @@ set -euo pipefail
 
 src_dir=${1:?usage: plot_experiment_test.sh PROJECT_SOURCE_DIR}
 script="$src_dir/tools/plot_experiment.py"
-py=/usr/bin/python3
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# tools/install-deps.sh installs python3-matplotlib, so its absence is a failure, not a skip.
-[ -x "$py" ] || fail "$py not found (tools/install-deps.sh installs python3-matplotlib)"
-"$py" -c 'import matplotlib, numpy' 2>/dev/null ||
-  fail "$py lacks matplotlib/numpy (tools/install-deps.sh installs python3-matplotlib)"
-
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$src_dir/tests/plot_test_lib.sh"
 
 HEADER=index,seed,experiment,group,group_value,mode,profile,start_x_m,start_y_m,start_yaw_deg,success,failure,time_s,child_path_m,mother_rotation_rad,entered_directed,final_dxe_cm,final_dalpha_deg,retries,c4_events,frames
 
-write_run() {  # write_run DIR MODE [JUMP]: a plausible 8-sample run (plot_run.py's formats)
+write_mode_run() {  # write_mode_run DIR MODE [JUMP]: write_run, the independent path for MODE independent
   local d=$1 mode=$2 jump=${3:-}
-  mkdir -p "$d"
-  if [ "$mode" = coordinated ]; then
-    cat >"$d/trajectory.csv" <<'EOF'
-t_s,child_x_m,child_y_m,child_yaw_rad,mother_yaw_rad,child_v_mps,child_omega_radps,mother_omega_radps,platform_raised
-0.0,-1.60,0.80,2.50,0.00,0.00,0.00,0.00,0
-0.5,-1.60,0.80,1.90,0.00,0.00,-1.20,0.00,0
-1.0,-1.58,0.78,0.90,0.05,0.10,-1.20,0.10,0
-1.5,-1.45,0.62,-0.20,0.15,0.25,-0.90,0.20,0
-2.0,-1.25,0.45,-0.35,0.30,0.25,-0.10,0.30,0
-3.0,-0.98,0.25,-0.30,0.40,0.20,0.05,0.10,0
-4.0,-0.82,0.15,-0.30,0.42,0.10,0.00,0.00,0
-5.0,-0.64,0.05,-0.30,0.42,0.00,0.00,0.00,1
-EOF
-  else
+  write_run "$d" "$mode"
+  if [ "$mode" != coordinated ]; then
     cat >"$d/trajectory.csv" <<'EOF'
 t_s,child_x_m,child_y_m,child_yaw_rad,mother_yaw_rad,child_v_mps,child_omega_radps,mother_omega_radps,platform_raised
 0.0,-1.60,0.80,2.50,0.00,0.00,0.00,0.00,0
@@ -53,34 +31,6 @@ EOF
     sed -i 's/^3.0,-0.98,0.25,-0.30,/3.0,-1.50,-0.60,2.80,/' "$d/trajectory.csv"
     grep -q '^3.0,-1.50,' "$d/trajectory.csv" || fail "write_run: jump not written"
   fi
-  cat >"$d/features.csv" <<'EOF'
-t_s,frame,found,uh_px,vh_px,kh,su_px,ng,fit_rms_px,true_alpha_rad,true_xe_m,true_ye_m,model_in_view,model_uh_px,model_vh_px,model_kh,model_su_px
-0.0,0,0,0,0,0,0,0,0,1.2,0.5,1.4,0,0,0,0,0
-0.5,1,0,0,0,0,0,0,0,1.3,0.4,1.3,0,0,0,0,0
-1.0,2,1,420.5,300.1,0.080,40,48,0.40,1.4,0.2,1.2,1,418.0,299.0,0.071,41.0
-1.5,3,1,350.2,280.4,0.050,52,64,0.35,1.5,0.1,1.0,1,352.0,281.0,0.045,53.0
-2.0,4,1,318.0,260.0,0.020,70,80,0.30,1.55,0.02,0.8,1,319.0,259.0,0.018,71.0
-3.0,5,1,322.1,230.5,-0.010,110,96,0.25,1.57,0.01,0.5,1,320.0,230.0,-0.008,112.0
-4.0,6,1,319.0,200.0,0.004,180,112,0.20,1.57,0.0,0.3,1,319.5,199.0,0.002,181.0
-5.0,7,0,0,0,0,0,0,0,1.57,0.0,0.1,0,0,0,0,0
-EOF
-  cat >"$d/states.csv" <<'EOF'
-t_s,child_state,mother_state,c_state,m_state
-0.0,linking,linking,1,1
-0.5,linking,linking,1,1
-1.0,approaching,aligning,2,2
-2.0,approaching,aligning,2,2
-3.0,matching,directing,3,3
-4.0,directed,directing,4,3
-4.5,docked,lifting,0,0
-5.0,docked,holding,0,0
-EOF
-  cat >"$d/summary.json" <<EOF
-{"success": true, "failure": "", "time_s": 5.0, "mode": "$mode",
- "world": {"body_length_m": 0.6, "body_width_m": 0.5, "station_depth_m": 0.26,
-           "entrance_width_m": 0.19, "wall_thickness_m": 0.02,
-           "child_length_m": 0.2, "child_width_m": 0.17}}
-EOF
 }
 
 write_trials() {  # write_trials DIR EXPERIMENT: a few trials, one never entering directed
@@ -116,8 +66,8 @@ EOF
 write_comparison() {
   local d=$1
   write_trials "$d" comparison
-  write_run "$d/runs/0" coordinated
-  write_run "$d/runs/3" independent
+  write_mode_run "$d/runs/0" coordinated
+  write_mode_run "$d/runs/3" independent
   {
     echo '{"experiment": "comparison", "trajectory_runs": {"coordinated": "runs/0", "independent": "runs/3"},'
     echo ' "locations": ['
@@ -146,11 +96,10 @@ write_single() {  # write_single DIR EXPERIMENT [JUMP]
   local d=$1 e=$2
   write_trials "$d" "$e"
   sed -i '3,$d' "$d/trials.csv"
-  write_run "$d/runs/0" coordinated "${3:-}"
+  write_mode_run "$d/runs/0" coordinated "${3:-}"
   echo "{\"experiment\": \"$e\", \"run\": \"runs/0\"}" >"$d/summary.json"
 }
 
-is_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
 
 # check_plots DIR PNG...: the script writes each PNG, valid, and the same bytes again.
 check_plots() {
@@ -198,75 +147,70 @@ check_plots "$tmp/comparison_no_runs" comparison_times.png
 [ ! -e "$tmp/comparison_no_runs/comparison_trajectories.png" ] ||
   fail "comparison_trajectories.png written without trajectory_runs"
 
-# expect_error NAME FILE_IN_MESSAGE: the script on $tmp/NAME must fail with one line on
-# stderr that names the file, and write no PNG.
-expect_error() {
-  local name=$1 file=$2 rc=0
-  "$py" "$script" "$tmp/$name" >"$tmp/$name.out" 2>"$tmp/$name.err" || rc=$?
-  [ "$rc" -ne 0 ] || fail "$name: exit status 0"
-  [ "$(wc -l <"$tmp/$name.err")" -eq 1 ] ||
-    fail "$name: expected one line on stderr, got: $(cat "$tmp/$name.err")"
-  grep -qF "$file" "$tmp/$name.err" || fail "$name: message does not name $file: $(cat "$tmp/$name.err")"
-  if ls "$tmp/$name"/*.png >/dev/null 2>&1; then fail "$name: a PNG was written"; fi
-  echo "ok $name: $(cat "$tmp/$name.err")"
+# report_error NAME FILE_IN_MESSAGE: the script on $tmp/NAME must fail with one line on
+# stderr that names the file (expect_error), and write no PNG.
+report_error() {
+  expect_error "$1" "$2"
+  if ls "$tmp/$1"/*.png >/dev/null 2>&1; then fail "$1: a PNG was written"; fi
+  echo "ok $1: $(cat "$tmp/$1.err")"
 }
 
 # 3. trials.csv without a column.
 write_precision "$tmp/missing_column"
 sed -i '1s/,final_dalpha_deg,/,final_dalpha,/' "$tmp/missing_column/trials.csv"
-expect_error missing_column "$tmp/missing_column/trials.csv"
+report_error missing_column "$tmp/missing_column/trials.csv"
 grep -qF final_dalpha_deg "$tmp/missing_column.err" || fail "missing_column: column not named"
 
 # 4. A non-number in trials.csv (and for another experiment type).
 write_repeatability "$tmp/not_a_number"
 sed -i '3s/,8.93,/,abc,/' "$tmp/not_a_number/trials.csv"
-expect_error not_a_number "$tmp/not_a_number/trials.csv"
+report_error not_a_number "$tmp/not_a_number/trials.csv"
 grep -qF "line 3" "$tmp/not_a_number.err" || fail "not_a_number: line number missing"
 
 # 5. A row with a field missing in trials.csv.
 write_comparison "$tmp/short_row"
 sed -i '4s/,900$//' "$tmp/short_row/trials.csv"
-expect_error short_row "$tmp/short_row/trials.csv"
+report_error short_row "$tmp/short_row/trials.csv"
 
 # 6. success neither 0 nor 1.
 write_single "$tmp/bad_flag" trajectory
 sed -i '2s/,35.0,1,none,/,35.0,2,none,/;2s/,170.0,1,none,/,170.0,2,none,/' "$tmp/bad_flag/trials.csv"
-expect_error bad_flag "$tmp/bad_flag/trials.csv"
+report_error bad_flag "$tmp/bad_flag/trials.csv"
 
 # 7. precision: a trial that entered directed without a final dxe.
 write_precision "$tmp/nan_entered"
 sed -i '2s/,1,0.12,-0.40,/,1,nan,-0.40,/' "$tmp/nan_entered/trials.csv"
-expect_error nan_entered "$tmp/nan_entered/trials.csv"
+report_error nan_entered "$tmp/nan_entered/trials.csv"
 
 # 8. Missing inputs.
 write_precision "$tmp/no_trials"
 rm "$tmp/no_trials/trials.csv"
-expect_error no_trials "$tmp/no_trials/trials.csv"
+report_error no_trials "$tmp/no_trials/trials.csv"
 write_precision "$tmp/no_summary"
 rm "$tmp/no_summary/summary.json"
-expect_error no_summary "$tmp/no_summary/summary.json"
+report_error no_summary "$tmp/no_summary/summary.json"
 
 # 9. Malformed summary.json: broken JSON, an unknown experiment, a bad grade, no bounds.
 write_precision "$tmp/bad_json"
 echo '{"experiment": "precis' >"$tmp/bad_json/summary.json"
-expect_error bad_json "$tmp/bad_json/summary.json"
+report_error bad_json "$tmp/bad_json/summary.json"
 write_precision "$tmp/unknown_experiment"
 echo '{"experiment": "experiment_iv"}' >"$tmp/unknown_experiment/summary.json"
-expect_error unknown_experiment "$tmp/unknown_experiment/summary.json"
+report_error unknown_experiment "$tmp/unknown_experiment/summary.json"
 write_repeatability "$tmp/bad_grade"
 sed -i '0,/"rate": 1.0/s/"rate": 1.0/"rate": "high"/' "$tmp/bad_grade/summary.json"
-expect_error bad_grade "$tmp/bad_grade/summary.json"
+report_error bad_grade "$tmp/bad_grade/summary.json"
 grep -qF "grades[0].rate" "$tmp/bad_grade.err" || fail "bad_grade: key not named"
 write_precision "$tmp/no_bounds"
 echo '{"experiment": "precision"}' >"$tmp/no_bounds/summary.json"
-expect_error no_bounds "$tmp/no_bounds/summary.json"
+report_error no_bounds "$tmp/no_bounds/summary.json"
 
 # 10. A run directory that is missing, or has a bad file.
 write_single "$tmp/no_run" trajectory
 rm -r "$tmp/no_run/runs/0"
-expect_error no_run "$tmp/no_run/runs/0"
+report_error no_run "$tmp/no_run/runs/0"
 write_comparison "$tmp/bad_run"
 sed -i '4s/^\([^,]*\),[^,]*,/\1,abc,/' "$tmp/bad_run/runs/3/trajectory.csv"
-expect_error bad_run "$tmp/bad_run/runs/3/trajectory.csv"
+report_error bad_run "$tmp/bad_run/runs/3/trajectory.csv"
 
 echo "plot_experiment_test: all checks passed"
