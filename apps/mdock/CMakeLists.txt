@@ -1,5 +1,5 @@
 add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_command.cpp
-  calibrate_command.cpp simulate_command.cpp experiment_command.cpp)
+  calibrate_command.cpp simulate_command.cpp experiment_command.cpp run_options.cpp)
 target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::synth mdock::sim mdock::experiments
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The plot script is found beside the sources (MDOCK_PLOT_SCRIPT overrides it).

@@ -10,6 +10,7 @@ add_library(mdock_sim
   diff_drive.cpp
   collision.cpp
   docking_run.cpp
+  docking_world.cpp
   calibration_run.cpp
   run_outputs.cpp
   topdown_view.cpp
