@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev
   python3-matplotlib python3-numpy
   cyclonedds-dev cyclonedds-tools
+  libfastrtps-dev fastddsgen nftables iproute2
 )
 
 missing=()

@@ -8,9 +8,18 @@ idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENS
     ${PROJECT_SOURCE_DIR}/idl/std_msgs/msg/Header.idl
     ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Vector3.idl
     ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Twist.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Point.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Quaternion.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/Pose.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/PoseWithCovariance.idl
+    ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/TwistWithCovariance.idl
+    ${PROJECT_SOURCE_DIR}/idl/nav_msgs/msg/Odometry.idl
     ${PROJECT_SOURCE_DIR}/idl/sensor_msgs/msg/Image.idl
-    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/ImageFeatures.idl)
-add_library(mdock_transport dds.cpp codec.cpp)
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/ImageFeatures.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/TaskState.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformCommand.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformState.idl)
+add_library(mdock_transport dds.cpp codec.cpp topics.cpp)
 add_library(mdock::transport ALIAS mdock_transport)
 target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(mdock_transport PUBLIC mdock::core mdock_idl CycloneDDS::ddsc)

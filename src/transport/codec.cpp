@@ -1,12 +1,23 @@
 #include "mdock/transport/codec.hpp"
 
 #include <cmath>
+#include <utility>
+
+#include "mdock/util/angles.hpp"
 
 namespace mdock::transport {
 
 namespace {
 
 char kCameraFrame[] = "child_camera";
+char kChildBaseFrame[] = "child_base_link";
+char kOdomFrame[] = "odom";
+char kMotherBaseFrame[] = "mother_base_link";
+char kStationFrame[] = "station";
+
+double WrapAngle(double a) {
+  return std::remainder(a, 2.0 * util::kPi);
+}
 
 }  // namespace
 
@@ -68,6 +79,134 @@ bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w, control
   m.child_state = static_cast<control::ChildState>(w.child_state);
   *out = m;
   return true;
+}
+
+mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s, control::DockingMode mode,
+                                                 const char* cause, std::uint32_t steps, std::uint32_t frames,
+                                                 std::uint32_t frames_found, double stamp_s) {
+  mdock_msgs_msg_dds__TaskState_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = kChildBaseFrame;
+  w.robot = static_cast<uint8_t>(Robot::kChild);
+  w.mode = static_cast<uint8_t>(mode);
+  w.state = static_cast<uint8_t>(s.state);
+  w.state_name = const_cast<char*>(control::ToString(s.state));
+  w.failure = static_cast<uint8_t>(s.failure);
+  w.cause = const_cast<char*>(cause ? cause : "");
+  w.steps = steps;
+  w.frames = frames;
+  w.frames_found = frames_found;
+  w.c4_events = static_cast<uint32_t>(s.c4_events);
+  w.retries = static_cast<uint32_t>(s.retries);
+  return w;
+}
+
+mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s, control::DockingMode mode,
+                                                  const char* cause, std::uint32_t steps, std::uint32_t taken,
+                                                  double stamp_s) {
+  mdock_msgs_msg_dds__TaskState_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = kMotherBaseFrame;
+  w.robot = static_cast<uint8_t>(Robot::kMother);
+  w.mode = static_cast<uint8_t>(mode);
+  w.state = static_cast<uint8_t>(s.state);
+  w.state_name = const_cast<char*>(control::ToString(s.state));
+  w.failure = static_cast<uint8_t>(s.failure);
+  w.cause = const_cast<char*>(cause ? cause : "");
+  w.steps = steps;
+  w.frames = taken;
+  w.frames_found = static_cast<uint32_t>(s.accepted);
+  w.rejected = static_cast<uint32_t>(s.rejected);
+  return w;
+}
+
+bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out) {
+  if (w.robot > static_cast<uint8_t>(Robot::kMother)) return false;
+  if (w.mode > static_cast<uint8_t>(control::DockingMode::kIndependent)) return false;
+  const uint8_t last_state = w.robot == static_cast<uint8_t>(Robot::kChild)
+                                 ? static_cast<uint8_t>(control::ChildState::kFailed)
+                                 : static_cast<uint8_t>(control::MotherState::kFailed);
+  if (w.state > last_state) return false;
+  if (w.failure > static_cast<uint8_t>(control::FailureCause::kChildFailed)) return false;
+  TaskReport r;
+  r.robot = static_cast<Robot>(w.robot);
+  r.mode = static_cast<control::DockingMode>(w.mode);
+  r.state = w.state;
+  r.failure = static_cast<control::FailureCause>(w.failure);
+  r.cause = w.cause ? w.cause : "";
+  r.steps = w.steps;
+  r.frames = w.frames;
+  r.frames_found = w.frames_found;
+  r.rejected = w.rejected;
+  r.c4_events = w.c4_events;
+  r.retries = w.retries;
+  r.stamp_s = SecondsFromTime(w.header.stamp);
+  *out = std::move(r);
+  return true;
+}
+
+mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r, double stamp_s) {
+  mdock_msgs_msg_dds__PlatformState_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = kStationFrame;
+  w.position = r.position;
+  w.raised = r.raised;
+  w.lowered = r.lowered;
+  w.child_on_platform = r.child_on_platform;
+  w.undock_request = r.undock_request;
+  return w;
+}
+
+PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w) {
+  return {w.position, w.raised, w.lowered, w.child_on_platform, w.undock_request};
+}
+
+mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c, double stamp_s) {
+  mdock_msgs_msg_dds__PlatformCommand_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = kStationFrame;
+  w.command = static_cast<uint8_t>(c);
+  return w;
+}
+
+bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w, control::PlatformCommand* out) {
+  if (w.command > static_cast<uint8_t>(control::PlatformCommand::kLower)) return false;
+  *out = static_cast<control::PlatformCommand>(w.command);
+  return true;
+}
+
+nav_msgs_msg_dds__Odometry_ WireFromOdometry(const PlanarOdometry& o, double stamp_s) {
+  nav_msgs_msg_dds__Odometry_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = kOdomFrame;
+  w.child_frame_id = kChildBaseFrame;
+  w.pose.pose.position.x = o.x_m;
+  w.pose.pose.position.y = o.y_m;
+  w.pose.pose.orientation.z = std::sin(o.yaw_rad / 2.0);
+  w.pose.pose.orientation.w = std::cos(o.yaw_rad / 2.0);
+  w.twist.twist.linear.x = o.v_mps;
+  w.twist.twist.angular.z = o.omega_radps;
+  return w;
+}
+
+PlanarOdometry OdometryFromWire(const nav_msgs_msg_dds__Odometry_& w) {
+  const auto& q = w.pose.pose.orientation;
+  PlanarOdometry o;
+  o.x_m = w.pose.pose.position.x;
+  o.y_m = w.pose.pose.position.y;
+  // Yaw of a general quaternion (a planar robot's has x = y = 0).
+  o.yaw_rad = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  o.v_mps = w.twist.twist.linear.x;
+  o.omega_radps = w.twist.twist.angular.z;
+  return o;
+}
+
+void OdometryIncrement(const PlanarOdometry& from, const PlanarOdometry& to, double* distance_m,
+                       double* yaw_rad) {
+  const double turn = WrapAngle(to.yaw_rad - from.yaw_rad);
+  const double mean_heading = from.yaw_rad + turn / 2.0;
+  *distance_m = (to.x_m - from.x_m) * std::cos(mean_heading) + (to.y_m - from.y_m) * std::sin(mean_heading);
+  *yaw_rad = turn;
 }
 
 }  // namespace mdock::transport

@@ -99,6 +99,10 @@ std::uint32_t Writer::MatchedReaders() const {
   return status.current_count;
 }
 
+bool Writer::WaitForAcks(dds_duration_t timeout_ns) const {
+  return dds_wait_for_acks(writer_.get(), timeout_ns) == DDS_RETCODE_OK;
+}
+
 Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* desc,
                const std::string& ros_name, QosProfile qos_profile)
     : topic_name_(RosTopicName(ros_name)) {
@@ -114,10 +118,28 @@ Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* des
 }
 
 bool Reader::Take(void* sample) const {
+  dds_time_t unused;
+  return Take(sample, &unused);
+}
+
+bool Reader::Take(void* sample, dds_time_t* source_timestamp_ns) const {
   void* samples[1] = {sample};
   dds_sample_info_t info;
-  const dds_return_t n = Check(dds_take(reader_.get(), samples, &info, 1, 1), "dds_take " + topic_name_);
-  return n > 0 && info.valid_data;
+  // Skips the sample-less notices (a writer gone), which carry no data.
+  for (;;) {
+    const dds_return_t n = Check(dds_take(reader_.get(), samples, &info, 1, 1), "dds_take " + topic_name_);
+    if (n <= 0) return false;
+    if (info.valid_data) {
+      *source_timestamp_ns = info.source_timestamp;
+      return true;
+    }
+  }
+}
+
+std::uint32_t Reader::MatchedWriters() const {
+  dds_subscription_matched_status_t status;
+  Check(dds_get_subscription_matched_status(reader_.get(), &status), "matched status " + topic_name_);
+  return status.current_count;
 }
 
 bool Reader::Wait(dds_duration_t timeout_ns) const {

@@ -70,6 +70,10 @@ class Writer {
          const std::string& ros_name, QosProfile qos);
   void Write(const void* sample) const;
   std::uint32_t MatchedReaders() const;
+  // Waits until every matched reliable reader has acknowledged what was written (at most
+  // timeout_ns); true if they all did. Used before shutting down, so the last zero-velocity
+  // command is not lost with the process.
+  bool WaitForAcks(dds_duration_t timeout_ns) const;
 
  private:
   std::string topic_name_;
@@ -85,6 +89,10 @@ class Reader {
   // The sample must be of the reader's type; strings and sequences in it are allocated by
   // DDS: free them with dds_sample_free(sample, desc, DDS_FREE_CONTENTS) when done.
   bool Take(void* sample) const;
+  // As Take, and *source_timestamp_ns is when the writer wrote it (its clock, ns since the
+  // epoch), for one-way latency.
+  bool Take(void* sample, dds_time_t* source_timestamp_ns) const;
+  std::uint32_t MatchedWriters() const;
   // Waits up to timeout_ns for a sample to arrive; true if one is ready.
   bool Wait(dds_duration_t timeout_ns) const;
 
@@ -94,6 +102,25 @@ class Reader {
   Entity reader_;
   Entity waitset_;
   Entity condition_;
+};
+
+// A sample of an IDL type that owns what DDS allocates in it (strings, sequences): reused
+// across takes, so that a steady stream allocates only when a sample outgrows the last,
+// and freed at the end.
+template <class T>
+class Sample {
+ public:
+  explicit Sample(const dds_topic_descriptor_t* desc) : desc_(desc), value_{} {}
+  ~Sample() { dds_sample_free(&value_, desc_, DDS_FREE_CONTENTS); }
+  Sample(const Sample&) = delete;
+  Sample& operator=(const Sample&) = delete;
+  T* get() { return &value_; }
+  const T& operator*() const { return value_; }
+  const T* operator->() const { return &value_; }
+
+ private:
+  const dds_topic_descriptor_t* desc_;
+  T value_;
 };
 
 }  // namespace mdock::transport
