@@ -2,6 +2,12 @@ add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_c
   calibrate_command.cpp simulate_command.cpp experiment_command.cpp run_options.cpp)
 target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::synth mdock::sim mdock::experiments
   CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The three DDS processes, where Cyclone DDS was found.
+if(TARGET mdock_transport)
+  target_sources(mdock PRIVATE world_command.cpp child_command.cpp mother_command.cpp)
+  target_link_libraries(mdock PRIVATE mdock::transport)
+  target_compile_definitions(mdock PRIVATE MDOCK_HAVE_DDS=1)
+endif()
 # The plot script is found beside the sources (MDOCK_PLOT_SCRIPT overrides it).
 target_compile_definitions(mdock PRIVATE MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mdock PRIVATE ${MDOCK_WARNINGS})

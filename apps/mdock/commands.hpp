@@ -11,5 +11,11 @@ void AddSynthCommand(CLI::App& app, int& exit_code);
 void AddCalibrateCommand(CLI::App& app, int& exit_code);
 void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddExperimentCommand(CLI::App& app, int& exit_code);
+#ifdef MDOCK_HAVE_DDS
+// The three processes over DDS.
+void AddWorldCommand(CLI::App& app, int& exit_code);
+void AddChildCommand(CLI::App& app, int& exit_code);
+void AddMotherCommand(CLI::App& app, int& exit_code);
+#endif
 
 }  // namespace mdock::app

@@ -17,6 +17,11 @@ int main(int argc, char** argv) {
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
   mdock::app::AddExperimentCommand(app, exit_code);
+#ifdef MDOCK_HAVE_DDS
+  mdock::app::AddWorldCommand(app, exit_code);
+  mdock::app::AddChildCommand(app, exit_code);
+  mdock::app::AddMotherCommand(app, exit_code);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,188 @@
+// mdock mother: the mother robot as its own process. She takes the child's features as
+// they arrive, runs her task machine at the camera rate, and sends her turn rate to her
+// base and her command to the platform. She stops turning when the features are older
+// than the feature timeout, and commands zero when she stops (SIGINT/SIGTERM).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mdock/transport/codec.hpp"
+#include "mdock/transport/topics.hpp"
+#include "node_runtime.hpp"
+#include "option_checks.hpp"
+#include "run_options.hpp"
+#include "world_option.hpp"
+
+namespace mdock::app {
+
+namespace {
+
+namespace tp = transport;
+
+double Quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - (q > 0 ? 1 : 0));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[k];
+}
+
+}  // namespace
+
+void AddMotherCommand(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand("mother", "Run the mother robot as her own process over DDS (until SIGINT/SIGTERM)");
+  struct Options {
+    std::string config, calibration, mode = "coordinated", ns;
+    double feature_timeout_s = 0.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--config", o->config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--calibration", o->calibration,
+                  "Calibration file (default: the world file's simulation.calibration_file)");
+  AddModeOption(cmd, o->mode);
+  cmd->add_option("--namespace", o->ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  cmd->add_option("--feature-timeout", o->feature_timeout_s,
+                  "Stop turning when the latest features are older than this many seconds (default: "
+                  "the world file's control.mother.feature_timeout_s)")
+      ->check(FiniteInRange(0.01, 10.0));
+  cmd->add_flag("--json", o->json, "On exit, print one JSON object of the mother's counts and the "
+                                   "features' one-way latency");
+  cmd->callback([o, &exit_code] {
+    const auto world = LoadWorldOrReport(o->config, "mother");
+    if (!world) {
+      exit_code = 2;
+      return;
+    }
+    const auto calibration = LoadCalibrationOrReport(*world, o->config, o->calibration, "mother");
+    if (!calibration) {
+      exit_code = 2;
+      return;
+    }
+    const control::DockingMode mode = ParseMode(o->mode);
+    control::MotherTaskParams params = sim::MakeTaskParams(*world, *calibration, mode).mother;
+    if (o->feature_timeout_s > 0) params.feature_timeout_s = o->feature_timeout_s;
+    tp::UseLoopbackUnlessConfigured();
+    InstallStopSignals();
+    try {
+      const tp::Participant participant;
+      const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kMotherCmdVel, o->ns);
+      const tp::Writer platform_out = tp::MakeWriter(participant, tp::topics::kPlatformCommand, o->ns);
+      const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kMotherTaskState, o->ns);
+      const tp::Reader features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, o->ns);
+      const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->ns);
+
+      control::MotherTaskState task;
+      const char* last_cause = "";
+      control::FeatureMessage latest;
+      bool have_latest = false;
+      tp::PlatformReading platform;
+      std::uint32_t steps = 0, taken = 0, malformed = 0;
+      std::vector<double> latency_ms;
+      latency_ms.reserve(1 << 16);
+      bool stale_logged = false;
+      const double period_s = 1.0 / world->simulation.camera_rate_hz;
+      double next_step_s = SteadySeconds();
+      double last_step_s = next_step_s;
+      mdock_msgs_msg_dds__ImageFeatures_ wire{};
+      mdock_msgs_msg_dds__PlatformState_ platform_msg{};
+      bool new_message = false;
+
+      while (!StopRequested()) {
+        // Features are taken the moment they arrive (their latency is measured here); the
+        // machine steps at the camera rate.
+        const double wait_s = next_step_s - SteadySeconds();
+        if (wait_s > 0) features_in.Wait(static_cast<dds_duration_t>(wait_s * 1e9));
+        dds_time_t source_ns = 0;
+        while (features_in.Take(&wire, &source_ns)) {
+          const double arrival_s = WallSeconds();
+          control::FeatureMessage m;
+          if (!tp::FeatureMessageFromWire(wire, &m)) {
+            ++malformed;
+            continue;
+          }
+          ++taken;
+          if (latency_ms.size() < latency_ms.capacity()) {
+            latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
+          }
+          latest = m;
+          have_latest = true;
+          new_message = true;
+        }
+        while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
+        const double now = SteadySeconds();
+        if (now < next_step_s) continue;
+        next_step_s = std::max(next_step_s + period_s, now);  // no burst after a stall
+
+        control::MotherInputs in;
+        in.new_message = new_message;
+        in.message = latest;
+        in.message_age_s = have_latest ? WallSeconds() - latest.capture_time_s : 1e9;
+        in.dt_s = std::clamp(now - last_step_s, 1e-3, 1.0);
+        in.child_on_platform = platform.child_on_platform;
+        in.platform_raised = platform.raised;
+        in.platform_lowered = platform.lowered;
+        in.undock_request = platform.undock_request;
+        last_step_s = now;
+        new_message = false;
+        const control::MotherStep step = control::StepMother(params, task, in);
+        task = step.next;
+        ++steps;
+        if (step.transitioned) {
+          last_cause = step.transition.cause;
+          std::fprintf(stderr, "mdock mother: %s -> %s (%s)\n", control::ToString(step.transition.from),
+                       control::ToString(step.transition.to), step.transition.cause);
+        }
+        // The watchdog, whatever the machine says: no fresh features, no turning.
+        const bool fresh = have_latest && in.message_age_s <= params.feature_timeout_s;
+        const double omega = fresh ? step.command.omega_radps : 0.0;
+        if (!fresh && have_latest && step.command.omega_radps != 0.0 && !stale_logged) {
+          std::fprintf(stderr, "mdock mother: features %.2f s old: not turning\n", in.message_age_s);
+          stale_logged = true;
+        }
+        if (fresh) stale_logged = false;
+        const geometry_msgs_msg_dds__Twist_ twist = tp::TwistFromMotherOmega(omega);
+        cmd_vel.Write(&twist);
+        const mdock_msgs_msg_dds__PlatformCommand_ platform_cmd =
+            tp::WireFromPlatformCommand(step.command.platform, WallSeconds());
+        platform_out.Write(&platform_cmd);
+        const mdock_msgs_msg_dds__TaskState_ state =
+            tp::WireFromMotherTask(task, mode, last_cause, steps, taken, WallSeconds());
+        state_out.Write(&state);
+      }
+      const geometry_msgs_msg_dds__Twist_ zero = tp::TwistFromMotherOmega(0.0);
+      cmd_vel.Write(&zero);
+      const mdock_msgs_msg_dds__PlatformCommand_ hold =
+          tp::WireFromPlatformCommand(control::PlatformCommand::kHold, WallSeconds());
+      platform_out.Write(&hold);
+      cmd_vel.WaitForAcks(DDS_MSECS(200));
+      dds_sample_free(&wire, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+      dds_sample_free(&platform_msg, &mdock_msgs_msg_dds__PlatformState__desc, DDS_FREE_CONTENTS);
+      if (o->json) {
+        const nlohmann::json j = {{"robot", "mother"},
+                                  {"state", control::ToString(task.state)},
+                                  {"messages_taken", taken},
+                                  {"accepted", task.accepted},
+                                  {"rejected", task.rejected},
+                                  {"malformed", malformed},
+                                  {"latency_ms",
+                                   {{"count", latency_ms.size()},
+                                    {"median", Quantile(latency_ms, 0.5)},
+                                    {"p99", Quantile(latency_ms, 0.99)},
+                                    {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())}}}};
+        std::printf("%s\n", j.dump().c_str());
+      }
+      std::fprintf(stderr, "mdock mother: stopped in %s, zero velocity sent\n", control::ToString(task.state));
+    } catch (const std::exception& e) {
+      std::cerr << "mdock mother: " << e.what() << "\n";
+      exit_code = 1;
+    }
+  });
+}
+
+}  // namespace mdock::app

@@ -1,0 +1,325 @@
+// mdock world: the simulated world as its own process. It renders the child's camera and
+// publishes it with the child's odometry and the platform's state, moves the robots by
+// the velocity commands it receives from `mdock child` and `mdock mother`, and judges the
+// docking as `mdock simulate` does (sim::DockingWorld); then prints the summary and exits.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "mdock/sim/docking_world.hpp"
+#include "mdock/sim/run_outputs.hpp"
+#include "mdock/transport/codec.hpp"
+#include "mdock/transport/topics.hpp"
+#include "mdock/util/angles.hpp"
+#include "node_runtime.hpp"
+#include "option_checks.hpp"
+#include "run_options.hpp"
+#include "sensor_msgs/msg/Image.h"
+
+namespace mdock::app {
+
+namespace {
+
+namespace tp = transport;
+
+char kBgr8[] = "bgr8";
+char kCameraFrame[] = "child_camera";
+
+// The latest of one robot's messages and when it arrived (steady clock).
+template <class T>
+struct Latest {
+  std::optional<T> value;
+  double received_s = -1e9;
+};
+
+struct WorldInputs {
+  Latest<control::ChildCommand> child_cmd;
+  Latest<double> mother_omega;
+  Latest<control::PlatformCommand> platform;
+  Latest<tp::TaskReport> child_state, mother_state;
+  std::uint64_t bad_messages = 0;
+};
+
+class WorldIo {
+ public:
+  WorldIo(const tp::Participant& p, const std::string& ns)
+      : image_(tp::MakeWriter(p, tp::topics::kCameraImage, ns)),
+        odometry_(tp::MakeWriter(p, tp::topics::kChildOdometry, ns)),
+        platform_state_(tp::MakeWriter(p, tp::topics::kPlatformState, ns)),
+        child_cmd_(tp::MakeReader(p, tp::topics::kChildCmdVel, ns)),
+        mother_cmd_(tp::MakeReader(p, tp::topics::kMotherCmdVel, ns)),
+        platform_cmd_(tp::MakeReader(p, tp::topics::kPlatformCommand, ns)),
+        child_state_(tp::MakeReader(p, tp::topics::kChildTaskState, ns)),
+        mother_state_(tp::MakeReader(p, tp::topics::kMotherTaskState, ns)) {}
+
+  // Takes everything that has arrived.
+  void Drain(WorldInputs& in) {
+    const double now = SteadySeconds();
+    geometry_msgs_msg_dds__Twist_ twist{};
+    while (child_cmd_.Take(&twist)) in.child_cmd = {tp::ChildCommandFromTwist(twist), now};
+    while (mother_cmd_.Take(&twist)) in.mother_omega = {twist.angular.z, now};
+    mdock_msgs_msg_dds__PlatformCommand_ platform{};
+    while (platform_cmd_.Take(&platform)) {
+      control::PlatformCommand c;
+      if (tp::PlatformCommandFromWire(platform, &c)) {
+        in.platform = {c, now};
+      } else {
+        ++in.bad_messages;
+      }
+    }
+    DrainState(child_state_, tp::Robot::kChild, now, in.child_state, in);
+    DrainState(mother_state_, tp::Robot::kMother, now, in.mother_state, in);
+  }
+
+  void Publish(const cv::Mat& bgr, const tp::PlanarOdometry& odometry, const tp::PlatformReading& platform,
+               double stamp_s) {
+    sensor_msgs_msg_dds__Image_ image{};
+    image.header.stamp = tp::TimeFromSeconds(stamp_s);
+    image.header.frame_id = kCameraFrame;
+    image.height = static_cast<uint32_t>(bgr.rows);
+    image.width = static_cast<uint32_t>(bgr.cols);
+    image.encoding = kBgr8;
+    image.step = static_cast<uint32_t>(bgr.step[0]);
+    // Lent, not copied: DDS serialises it during the write.
+    image.data._buffer = bgr.data;
+    image.data._length = image.data._maximum = static_cast<uint32_t>(bgr.step[0] * bgr.rows);
+    image.data._release = false;
+    image_.Write(&image);
+    image_bytes += image.data._length;
+    ++images;
+    const nav_msgs_msg_dds__Odometry_ odom = tp::WireFromOdometry(odometry, stamp_s);
+    odometry_.Write(&odom);
+    const mdock_msgs_msg_dds__PlatformState_ state = tp::WireFromPlatformReading(platform, stamp_s);
+    platform_state_.Write(&state);
+  }
+
+  bool WaitForCommands(double timeout_s) const {
+    return child_cmd_.Wait(static_cast<dds_duration_t>(std::max(0.0, timeout_s) * 1e9));
+  }
+
+  std::uint64_t images = 0, image_bytes = 0;
+
+ private:
+  static void DrainState(const tp::Reader& reader, tp::Robot robot, double now, Latest<tp::TaskReport>& slot,
+                         WorldInputs& in) {
+    tp::Sample<mdock_msgs_msg_dds__TaskState_> sample(&mdock_msgs_msg_dds__TaskState__desc);
+    while (reader.Take(sample.get())) {
+      tp::TaskReport report;
+      if (tp::TaskReportFromWire(*sample, &report) && report.robot == robot) {
+        slot = {report, now};
+      } else {
+        ++in.bad_messages;
+      }
+    }
+  }
+
+  tp::Writer image_, odometry_, platform_state_;
+  tp::Reader child_cmd_, mother_cmd_, platform_cmd_, child_state_, mother_state_;
+};
+
+}  // namespace
+
+void AddWorldCommand(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "world", "Run the simulated world as its own process over DDS (with `mdock child` and `mdock mother`)");
+  struct Options {
+    RunCommandOptions run;
+    std::string ns;
+    double wait_s = 30.0;
+    double command_timeout_s = 0.5;
+  };
+  auto o = std::make_shared<Options>();
+  AddRunOptions(cmd, o->run);
+  cmd->add_option("--namespace", o->ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  cmd->add_option("--wait", o->wait_s, "Seconds to wait for the child and the mother to appear")
+      ->check(FiniteInRange(0.1, 3600.0));
+  cmd->add_option("--command-timeout", o->command_timeout_s,
+                  "A robot's velocity command older than this many seconds is replaced by zero (its "
+                  "motor driver's watchdog)")
+      ->check(FiniteInRange(0.01, 10.0));
+  cmd->callback([o, &exit_code] {
+    auto prepared = PrepareRun(o->run, "world");
+    if (!prepared) {
+      exit_code = 2;
+      return;
+    }
+    const sim::WorldConfig& config = prepared->world;
+    const sim::RunOptions& options = prepared->options;
+    tp::UseLoopbackUnlessConfigured();
+    InstallStopSignals();
+    try {
+      const tp::Participant participant;
+      WorldIo io(participant, o->ns);
+      sim::DockingWorld world(config, options);
+      WorldInputs in;
+
+      // The robots announce themselves with their task state; the world waits for both,
+      // publishing the platform meanwhile, and checks they are ready for this docking.
+      const double wait_until = SteadySeconds() + o->wait_s;
+      tp::PlanarOdometry odometry;
+      while (!(in.child_state.value && in.mother_state.value)) {
+        if (StopRequested()) {
+          std::cerr << "mdock world: interrupted while waiting for the robots\n";
+          exit_code = 1;
+          return;
+        }
+        if (SteadySeconds() > wait_until) {
+          std::cerr << "mdock world: no " << (in.child_state.value ? "mother" : "child")
+                    << " after " << o->wait_s << " s (no task state on rt/"
+                    << tp::TopicName(in.child_state.value ? tp::topics::kMotherTaskState
+                                                          : tp::topics::kChildTaskState,
+                                     o->ns)
+                    << "; start `mdock child` and `mdock mother` on the same ROS_DOMAIN_ID)\n";
+          exit_code = 1;
+          return;
+        }
+        io.WaitForCommands(0.05);
+        io.Drain(in);
+      }
+      const char* mode_name = control::ToString(options.mode);
+      for (const auto* report : {&*in.child_state.value, &*in.mother_state.value}) {
+        const char* robot = report->robot == tp::Robot::kChild ? "child" : "mother";
+        if (report->mode != options.mode) {
+          std::cerr << "mdock world: --mode " << mode_name << ", but mdock " << robot << " runs "
+                    << control::ToString(report->mode) << " (give both the same --mode)\n";
+          exit_code = 2;
+          return;
+        }
+        if (report->state != 0) {
+          std::cerr << "mdock world: mdock " << robot << " is in "
+                    << (report->robot == tp::Robot::kChild ? control::ToString(report->child_state())
+                                                           : control::ToString(report->mother_state()))
+                    << ", not linking: restart it for a new docking\n";
+          exit_code = 2;
+          return;
+        }
+      }
+
+      const double start_s = SteadySeconds();
+      const double wall_start_s = start_s;
+      control::ChildState last_child_state = control::ChildState::kLinking;
+      std::uint64_t late_steps = 0, stale_child_steps = 0, stale_mother_steps = 0;
+      bool interrupted = false;
+      for (;;) {
+        if (StopRequested()) {
+          interrupted = true;
+          break;
+        }
+        world.ApplyInterferences();
+        const cv::Mat& image = world.RenderCamera();
+        const sim::RobotSensors sensors = world.Sensors();
+        // The encoders' pose, integrated as the child's base driver would.
+        const double mean_yaw = odometry.yaw_rad + sensors.odometry_yaw_rad / 2.0;
+        odometry.x_m += sensors.odometry_distance_m * std::cos(mean_yaw);
+        odometry.y_m += sensors.odometry_distance_m * std::sin(mean_yaw);
+        odometry.yaw_rad = std::remainder(odometry.yaw_rad + sensors.odometry_yaw_rad, 2.0 * util::kPi);
+        odometry.v_mps = sensors.odometry_distance_m / world.dt_s();
+        odometry.omega_radps = sensors.odometry_yaw_rad / world.dt_s();
+        const tp::PlatformReading platform{sensors.platform_position, sensors.platform_raised,
+                                           sensors.platform_lowered, sensors.on_platform,
+                                           world.undock_requested()};
+        io.Publish(image, odometry, platform, WallSeconds());
+
+        // The robots' answers arrive during the step; the world moves at its end.
+        const double step_end_s = start_s + (world.frame() + 1) * world.dt_s();
+        if (SteadySeconds() > step_end_s) ++late_steps;
+        do {
+          io.WaitForCommands(std::min(0.005, step_end_s - SteadySeconds()));
+          io.Drain(in);
+        } while (SteadySeconds() < step_end_s && !StopRequested());
+
+        const double now = SteadySeconds();
+        control::ChildCommand child_cmd;
+        if (in.child_cmd.value && now - in.child_cmd.received_s <= o->command_timeout_s) {
+          child_cmd = *in.child_cmd.value;
+        } else {
+          ++stale_child_steps;
+        }
+        double mother_omega = 0.0;
+        if (in.mother_omega.value && now - in.mother_omega.received_s <= o->command_timeout_s) {
+          mother_omega = *in.mother_omega.value;
+        } else {
+          ++stale_mother_steps;
+        }
+        const control::PlatformCommand platform_cmd =
+            in.platform.value ? *in.platform.value : control::PlatformCommand::kHold;
+
+        const tp::TaskReport& child = *in.child_state.value;
+        const tp::TaskReport& mother = *in.mother_state.value;
+        // Eq. 8's truth when the world learns of the entry (up to a step after the child's
+        // decision: the report's transit).
+        if (child.child_state() == control::ChildState::kDirected &&
+            last_child_state != control::ChildState::kDirected) {
+          world.RecordDirectedEntry();
+        }
+        last_child_state = child.child_state();
+        sim::RobotReports reports;
+        reports.child = child.child_state();
+        reports.child_failure = child.failure;
+        reports.child_cause = child.cause;
+        reports.mother = mother.mother_state();
+        reports.mother_cause = mother.cause;
+        world.summary().frames = static_cast<int>(io.images);
+        world.summary().frames_found = static_cast<int>(child.frames_found);
+        if (world.Judge(reports)) break;
+        if (world.Advance(child_cmd, mother_omega, platform_cmd)) break;
+      }
+      // The robots' final counts.
+      const double drain_until = SteadySeconds() + 0.2;
+      while (SteadySeconds() < drain_until) {
+        io.WaitForCommands(0.02);
+        io.Drain(in);
+      }
+      sim::RunSummary& summary = world.summary();
+      const double wall_s = SteadySeconds() - wall_start_s;
+      summary.wall_time_s = wall_s;
+      const tp::TaskReport& child = *in.child_state.value;
+      const tp::TaskReport& mother = *in.mother_state.value;
+      summary.c4_events = static_cast<int>(child.c4_events);
+      summary.retries = static_cast<int>(child.retries);
+      // The features link as the robots count it: sent by the child, taken by the mother.
+      summary.link.sent = child.frames;
+      summary.link.delivered = std::min<std::uint64_t>(mother.frames, child.frames);
+      summary.link.lost = summary.link.sent - summary.link.delivered;
+      if (interrupted) {
+        summary.success = false;
+        summary.failure = "interrupted";
+        summary.failure_detail = "mdock world stopped by a signal";
+        summary.time_s = world.time_s();
+      }
+      nlohmann::json j = sim::SummaryJson(config, options, summary);
+      j["realtime_factor"] = wall_s > 0 ? world.time_s() / wall_s : 0.0;
+      j["transport"] = {{"images_published", io.images},
+                        {"image_bytes", io.image_bytes},
+                        {"image_bytes_per_s", wall_s > 0 ? static_cast<double>(io.image_bytes) / wall_s : 0.0},
+                        {"late_steps", late_steps},
+                        {"stale_child_command_steps", stale_child_steps},
+                        {"stale_mother_command_steps", stale_mother_steps},
+                        {"mother_rejected_messages", mother.rejected},
+                        {"bad_messages", in.bad_messages}};
+      if (o->run.json) {
+        std::printf("%s\n", j.dump().c_str());
+      } else {
+        PrintRunSummary(o->run, options, summary);
+        std::printf("  transport         %llu images (%.1f MB/s), %llu late steps\n",
+                    static_cast<unsigned long long>(io.images), wall_s > 0 ? static_cast<double>(io.image_bytes) / wall_s / 1e6 : 0.0,
+                    static_cast<unsigned long long>(late_steps));
+      }
+      std::fflush(stdout);
+      // As `mdock simulate`: 3 when the docking failed.
+      if (interrupted) exit_code = 1;
+      else if (!summary.success) exit_code = 3;
+    } catch (const std::exception& e) {
+      std::cerr << "mdock world: " << e.what() << "\n";
+      exit_code = 1;
+    }
+  });
+}
+
+}  // namespace mdock::app
