@@ -1,14 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# mdock_add_test(NAME SOURCES... [LIBS libs...]): one gtest binary per unit.
+# mdock_add_test(NAME [SERIAL] SOURCES... [LIBS libs...]): one gtest binary per unit.
+# SERIAL: its tests run alone (real-time processes that a loaded CPU would slow).
 function(mdock_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MDOCK_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(serial "")
+  if(ARG_SERIAL)
+    set(serial RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${serial})
 endfunction()
 
 add_subdirectory(vision)

@@ -1,0 +1,225 @@
+// The docking as three processes over DDS on loopback (mdock world, child, mother): it
+// docks where `mdock simulate` does and every process exits cleanly; the watchdogs stop
+// the robots when their inputs die; the world refuses robots that are not ready.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "geometry_msgs/msg/Twist.h"
+#include "mdock/sim/docking_run.hpp"
+#include "mdock/sim/world_config.hpp"
+#include "mdock/sim/calibration_run.hpp"
+#include "mdock/transport/dds.hpp"
+#include "mdock/transport/topics.hpp"
+#include "process_runner.hpp"
+
+namespace mdock::testing {
+namespace {
+
+namespace tp = transport;
+
+const std::string kConfig = std::string(MDOCK_SOURCE_DIR) + "/config/world.yaml";
+const std::string kStart = "--child=-1.6,0.6,160";
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string LogStem(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("mdock_dds_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// The first JSON object on a line of text.
+nlohmann::json FirstJsonLine(const std::string& text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!line.empty() && line.front() == '{') return nlohmann::json::parse(line);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return nlohmann::json();
+}
+
+// The processes' default: loopback only (the test's own participant must match it).
+dds_domainid_t LoopbackDomain(int domain) {
+  tp::UseLoopbackUnlessConfigured();
+  return static_cast<dds_domainid_t>(domain);
+}
+
+// Records a Twist topic as (steady time, linear.x, angular.z).
+struct TwistSample {
+  double t_s, v, omega;
+};
+class TwistRecorder {
+ public:
+  TwistRecorder(int domain, const tp::TopicSpec& topic)
+      : participant_(LoopbackDomain(domain)), reader_(tp::MakeReader(participant_, topic, "")) {}
+  // Takes what has arrived; waits up to timeout_s for the first.
+  void Poll(double timeout_s) {
+    reader_.Wait(static_cast<dds_duration_t>(timeout_s * 1e9));
+    geometry_msgs_msg_dds__Twist_ t{};
+    while (reader_.Take(&t)) samples.push_back({Now(), t.linear.x, t.angular.z});
+  }
+  std::vector<TwistSample> samples;
+
+ private:
+  tp::Participant participant_;
+  tp::Reader reader_;
+};
+
+TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanly) {
+  // The same start in one process first.
+  const sim::WorldConfig world = sim::LoadWorldConfig(kConfig);
+  sim::RunOptions options;
+  options.child_start_M = {-1.6, 0.6, 160.0 * M_PI / 180.0};
+  const control::Calibration calibration = sim::CalibrateInSimulation(world).calibration;
+  ASSERT_TRUE(sim::RunDocking(world, calibration, options).success);
+
+  constexpr int kDomain = 91;
+  MdockProcess child({"child", "--config", kConfig, "--json"}, kDomain, LogStem("dock_child"));
+  MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("dock_mother"));
+  MdockProcess run({"world", "--config", kConfig, kStart, "--seed", "1", "--json"}, kDomain, LogStem("dock_world"));
+  ASSERT_TRUE(child.started() && mother.started() && run.started());
+  const std::optional<int> world_exit = run.Wait(120.0);
+  ASSERT_TRUE(world_exit.has_value()) << "mdock world did not finish in 120 s";
+  EXPECT_EQ(*world_exit, 0) << run.err();
+  const nlohmann::json summary = FirstJsonLine(run.out());
+  ASSERT_TRUE(summary.is_object()) << run.out() << run.err();
+  EXPECT_TRUE(summary["success"].get<bool>()) << summary.dump();
+  EXPECT_EQ(summary["failure"], "none");
+  // The same object as `mdock simulate --json`, plus the transport's counts.
+  for (const char* key : {"time_s", "child_path_m", "mother_rotation_rad", "final_dxe_cm", "frames",
+                          "frames_found", "link", "mode", "seed", "start", "trial", "world"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  EXPECT_GT(summary["frames_found"].get<int>(), 50);
+  EXPECT_GT(summary["transport"]["images_published"].get<int>(), 100);
+  // Eq. 8's bounds at the entry, as the in-process runs have them (0.817 cm, 2.556 deg).
+  EXPECT_LT(std::abs(summary["final_dxe_cm"].get<double>()), 0.817);
+  EXPECT_LT(std::abs(summary["final_dalpha_deg"].get<double>()), 2.556);
+
+  child.Signal(SIGINT);
+  mother.Signal(SIGTERM);
+  const std::optional<int> child_exit = child.Wait(5.0), mother_exit = mother.Wait(5.0);
+  ASSERT_TRUE(child_exit.has_value() && mother_exit.has_value()) << "a robot ignored its signal";
+  EXPECT_EQ(*child_exit, 0) << child.err();
+  EXPECT_EQ(*mother_exit, 0) << mother.err();
+  const nlohmann::json child_stats = FirstJsonLine(child.out());
+  const nlohmann::json mother_stats = FirstJsonLine(mother.out());
+  ASSERT_TRUE(child_stats.is_object() && mother_stats.is_object()) << child.out() << mother.out();
+  EXPECT_EQ(child_stats["state"], "docked");
+  EXPECT_EQ(mother_stats["state"], "holding");
+  // Reliable on loopback: every features message the child sent was taken, none twice.
+  EXPECT_EQ(mother_stats["messages_taken"], child_stats["features_sent"]);
+  EXPECT_EQ(mother_stats["rejected"], 0);
+  EXPECT_GT(mother_stats["latency_ms"]["count"].get<int>(), 100);
+}
+
+TEST(DdsProcesses, MotherStopsTurningWhenTheChildDies) {
+  constexpr int kDomain = 92;
+  TwistRecorder mother_cmd(kDomain, tp::topics::kMotherCmdVel);
+  MdockProcess child({"child", "--config", kConfig}, kDomain, LogStem("wd_child"));
+  MdockProcess mother({"mother", "--config", kConfig, "--feature-timeout", "0.3"}, kDomain, LogStem("wd_mother"));
+  MdockProcess run({"world", "--config", kConfig, kStart, "--json"}, kDomain, LogStem("wd_world"));
+  // Wait until she has been turning (aligning) for half a second.
+  double turning_since = -1;
+  const double give_up = Now() + 60.0;
+  while (Now() < give_up) {
+    mother_cmd.Poll(0.05);
+    if (mother_cmd.samples.empty()) continue;
+    const bool turning = std::abs(mother_cmd.samples.back().omega) > 0.01;
+    if (!turning) turning_since = -1;
+    if (turning && turning_since < 0) turning_since = Now();
+    if (turning_since > 0 && Now() - turning_since > 0.5) break;
+  }
+  ASSERT_GT(turning_since, 0) << "the mother never turned: " << mother.err();
+  child.Signal(SIGKILL);
+  const double killed_at = Now();
+  const std::size_t first = mother_cmd.samples.size();
+  while (Now() < killed_at + 1.5) mother_cmd.Poll(0.02);
+  // Zero within the feature timeout plus 200 ms, and zero from then on.
+  double zero_at = -1;
+  for (std::size_t i = first; i < mother_cmd.samples.size(); ++i) {
+    const TwistSample& s = mother_cmd.samples[i];
+    if (zero_at < 0 && s.omega == 0.0) zero_at = s.t_s;
+    if (zero_at >= 0) EXPECT_EQ(s.omega, 0.0) << "turning again " << s.t_s - killed_at << " s after the kill";
+  }
+  ASSERT_GE(zero_at, 0) << "the mother kept turning";
+  EXPECT_LE(zero_at - killed_at, 0.3 + 0.2);
+  EXPECT_EQ(*child.Wait(1.0), 128 + SIGKILL);
+  mother.Signal(SIGTERM);
+  run.Signal(SIGTERM);
+  EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0));
+}
+
+TEST(DdsProcesses, ChildStopsWhenItsFramesStopAndOnSigterm) {
+  constexpr int kDomain = 93;
+  TwistRecorder child_cmd(kDomain, tp::topics::kChildCmdVel);
+  MdockProcess child({"child", "--config", kConfig, "--input-timeout", "0.2"}, kDomain, LogStem("stale_child"));
+  MdockProcess mother({"mother", "--config", kConfig}, kDomain, LogStem("stale_mother"));
+  MdockProcess run({"world", "--config", kConfig, kStart}, kDomain, LogStem("stale_world"));
+  const double give_up = Now() + 60.0;
+  while (Now() < give_up) {
+    child_cmd.Poll(0.05);
+    if (!child_cmd.samples.empty() && std::abs(child_cmd.samples.back().v) > 0.01) break;
+  }
+  ASSERT_FALSE(child_cmd.samples.empty());
+  ASSERT_GT(std::abs(child_cmd.samples.back().v), 0.01) << "the child never drove: " << child.err();
+  // The camera (the world) dies.
+  run.Signal(SIGKILL);
+  const double killed_at = Now();
+  const std::size_t first = child_cmd.samples.size();
+  while (Now() < killed_at + 1.0) child_cmd.Poll(0.02);
+  double zero_at = -1;
+  for (std::size_t i = first; i < child_cmd.samples.size() && zero_at < 0; ++i) {
+    if (child_cmd.samples[i].v == 0.0 && child_cmd.samples[i].omega == 0.0) zero_at = child_cmd.samples[i].t_s;
+  }
+  ASSERT_GE(zero_at, 0) << "no zero command after the frames stopped";
+  EXPECT_LE(zero_at - killed_at, 0.2 + 0.2);
+  EXPECT_EQ(child_cmd.samples.back().v, 0.0);
+  child.Signal(SIGTERM);
+  EXPECT_EQ(child.Wait(5.0), std::optional<int>(0));
+  child_cmd.Poll(0.2);
+  EXPECT_EQ(child_cmd.samples.back().v, 0.0);
+  EXPECT_NE(child.err().find("zero velocity"), std::string::npos) << child.err();
+  mother.Signal(SIGINT);
+  EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0));
+}
+
+TEST(DdsProcesses, WorldRefusesMissingOrMismatchedRobots) {
+  constexpr int kDomain = 94;
+  {
+    MdockProcess alone({"world", "--config", kConfig, "--wait", "1"}, kDomain, LogStem("alone_world"));
+    EXPECT_EQ(alone.Wait(20.0), std::optional<int>(1));
+    EXPECT_NE(alone.err().find("no child after 1 s"), std::string::npos) << alone.err();
+  }
+  MdockProcess child({"child", "--config", kConfig, "--mode", "independent"}, kDomain, LogStem("mode_child"));
+  MdockProcess mother({"mother", "--config", kConfig}, kDomain, LogStem("mode_mother"));
+  MdockProcess run({"world", "--config", kConfig, "--wait", "20"}, kDomain, LogStem("mode_world"));
+  EXPECT_EQ(run.Wait(30.0), std::optional<int>(2));
+  EXPECT_NE(run.err().find("--mode coordinated, but mdock child runs independent"), std::string::npos) << run.err();
+  child.Signal(SIGINT);
+  mother.Signal(SIGINT);
+  EXPECT_EQ(child.Wait(5.0), std::optional<int>(0));
+  EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0));
+}
+
+TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
+  const CliResult r = RunMdock("child --config " + kConfig + " --camera /nonexistent/video.mp4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--camera /nonexistent/video.mp4: cannot open"), std::string::npos) << r.err;
+  EXPECT_EQ(CountLines(r.err), 1) << r.err;
+}
+
+}  // namespace
+}  // namespace mdock::testing

@@ -1,0 +1,90 @@
+// Starts the mdock binary as a background process (its own ROS_DOMAIN_ID, stdout and
+// stderr to files), signals it, and reaps it with a deadline; killed if still running at
+// the end, so a failing test never leaves processes behind.
+#pragma once
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli_runner.hpp"
+
+extern char** environ;
+
+namespace mdock::testing {
+
+class MdockProcess {
+ public:
+  // args: the subcommand and its options, one per element.
+  MdockProcess(const std::vector<std::string>& args, int domain_id, const std::string& log_stem) {
+    out_path_ = log_stem + ".out";
+    err_path_ = log_stem + ".err";
+    std::vector<std::string> env_strings;
+    for (char** e = environ; *e; ++e) {
+      const std::string entry(*e);
+      if (entry.rfind("ROS_DOMAIN_ID=", 0) != 0) env_strings.push_back(entry);
+    }
+    env_strings.push_back("ROS_DOMAIN_ID=" + std::to_string(domain_id));
+    std::vector<char*> env;
+    for (auto& s : env_strings) env.push_back(s.data());
+    env.push_back(nullptr);
+    std::vector<std::string> argv_strings{MDOCK_EXE};
+    argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : argv_strings) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 1, out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&pid_, MDOCK_EXE, &actions, nullptr, argv.data(), env.data()) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  ~MdockProcess() {
+    if (pid_ > 0 && !exit_code_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, nullptr, 0);
+    }
+  }
+  MdockProcess(const MdockProcess&) = delete;
+  MdockProcess& operator=(const MdockProcess&) = delete;
+
+  bool started() const { return pid_ > 0; }
+  void Signal(int signal) const {
+    if (pid_ > 0 && !exit_code_) ::kill(pid_, signal);
+  }
+  // The exit code (128 + signal if killed), or nothing if it is still running after timeout_s.
+  std::optional<int> Wait(double timeout_s) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (!exit_code_) {
+      int status = 0;
+      const pid_t r = ::waitpid(pid_, &status, WNOHANG);
+      if (r == pid_) {
+        exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        break;
+      }
+      if (std::chrono::steady_clock::now() > until) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return exit_code_;
+  }
+  std::string out() const { return ReadAll(out_path_); }
+  std::string err() const { return ReadAll(err_path_); }
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+  std::string out_path_, err_path_;
+};
+
+}  // namespace mdock::testing
