@@ -299,7 +299,8 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
                                   {"frames_found", frames_found},
                                   {"frames_rejected", frames_rejected},
                                   {"features_sent", seq},
-                                  {"detect_ms_median", Median(detect_ms)}};
+                                  {"detect_ms_median", Median(detect_ms)},
+                                  {"features_writer", features_out.Statistics()}};
         std::printf("%s\n", j.dump().c_str());
       }
       std::fprintf(stderr, "mdock child: stopped in %s, zero velocity sent\n", control::ToString(task.state));

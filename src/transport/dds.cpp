@@ -1,5 +1,7 @@
 #include "mdock/transport/dds.hpp"
 
+#include <dds/ddsc/dds_statistics.h>
+
 #include <cerrno>
 #include <cstdlib>
 #include <stdlib.h>
@@ -101,6 +103,19 @@ std::uint32_t Writer::MatchedReaders() const {
 
 bool Writer::WaitForAcks(dds_duration_t timeout_ns) const {
   return dds_wait_for_acks(writer_.get(), timeout_ns) == DDS_RETCODE_OK;
+}
+
+std::map<std::string, std::uint64_t> Writer::Statistics() const {
+  std::map<std::string, std::uint64_t> out;
+  dds_statistics* stats = dds_create_statistics(writer_.get());
+  if (!stats) return out;
+  dds_refresh_statistics(stats);
+  for (size_t i = 0; i < stats->count; ++i) {
+    const dds_stat_keyvalue& kv = stats->kv[i];
+    out[kv.name] = kv.kind == DDS_STAT_KIND_UINT32 ? kv.u.u32 : kv.u.u64;
+  }
+  dds_delete_statistics(stats);
+  return out;
 }
 
 Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* desc,

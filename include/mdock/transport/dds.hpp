@@ -7,6 +7,7 @@
 #include <dds/dds.h>
 
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -74,6 +75,9 @@ class Writer {
   // timeout_ns); true if they all did. Used before shutting down, so the last zero-velocity
   // command is not lost with the process.
   bool WaitForAcks(dds_duration_t timeout_ns) const;
+  // Cyclone's counters of this writer (e.g. "rexmit_count": samples sent again because a
+  // reader missed them), by name.
+  std::map<std::string, std::uint64_t> Statistics() const;
 
  private:
   std::string topic_name_;
