@@ -13,3 +13,8 @@ if(TARGET mdock_transport)
   target_compile_definitions(dds_processes_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
   add_dependencies(dds_processes_test mdock)
 endif()
+if(TARGET mdock_transport)
+  add_test(NAME apps.netns_lossy_link_docking
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss_test.sh $<TARGET_FILE:mdock> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(apps.netns_lossy_link_docking PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+endif()
