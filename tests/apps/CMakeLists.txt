@@ -9,7 +9,7 @@ endforeach()
 # The three DDS processes; alone (RUN_SERIAL), since they run in real time.
 if(TARGET mdock_transport)
   mdock_add_test(dds_processes_test SERIAL SOURCES dds_processes_test.cpp process_runner.hpp cli_runner.hpp
-    LIBS mdock::transport mdock::sim nlohmann_json::nlohmann_json)
+    LIBS mdock::transport mdock::sim nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_videoio)
   target_compile_definitions(dds_processes_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
   add_dependencies(dds_processes_test mdock)
 endif()

@@ -11,7 +11,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
 #include "geometry_msgs/msg/Twist.h"
+#include "mdock/sim/camera_pose.hpp"
+#include "mdock/sim/camera_renderer.hpp"
+#include "mdock_msgs/msg/ImageFeatures.h"
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
 #include "mdock/sim/calibration_run.hpp"
@@ -212,6 +218,83 @@ TEST(DdsProcesses, WorldRefusesMissingOrMismatchedRobots) {
   mother.Signal(SIGINT);
   EXPECT_EQ(child.Wait(5.0), std::optional<int>(0));
   EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0));
+}
+
+// A video as a camera would record it: the child 0.6 m in front of the station, facing it.
+std::string WriteCameraVideo(const std::string& path, const cv::Size& size) {
+  const sim::WorldConfig world = sim::LoadWorldConfig(kConfig);
+  sim::CameraRenderer renderer(world.world, world.system.intrinsics());
+  const sim::Pose2 X_WK = sim::StartAroundMother(world, 0.6, M_PI, 0.0);
+  const Eigen::Isometry3d X_WC =
+      sim::ChildCameraPose(world.world.child, world.system.camera.tilt_deg * M_PI / 180.0, X_WK);
+  cv::VideoWriter video(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 15.0, size);
+  EXPECT_TRUE(video.isOpened()) << path;
+  cv::Mat bgr, resized;
+  for (int i = 0; i < 30; ++i) {
+    renderer.Render(X_WC, sim::Pose2{}, sim::Photometry{}, static_cast<std::uint64_t>(i), bgr);
+    if (bgr.size() != size) {
+      cv::resize(bgr, resized, size);
+      video.write(resized);
+    } else {
+      video.write(bgr);
+    }
+  }
+  return path;
+}
+
+TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
+  constexpr int kDomain = 95;
+  const std::string video = WriteCameraVideo(LogStem("camera") + ".avi", {640, 480});
+  const tp::Participant participant(LoopbackDomain(kDomain));
+  const tp::Reader features = tp::MakeReader(participant, tp::topics::kChildFeatures, "");
+  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, kDomain, LogStem("camera_child"));
+  int received = 0, found = 0;
+  std::uint32_t last_seq = 0;
+  const double give_up = Now() + 20.0;
+  mdock_msgs_msg_dds__ImageFeatures_ m{};
+  while (Now() < give_up && child.err().find("no more frames") == std::string::npos) {
+    features.Wait(DDS_MSECS(50));
+    while (features.Take(&m)) {
+      ++received;
+      if (m.found) ++found;
+      // The first may come after a few sent before the subscription matched (volatile).
+      if (last_seq != 0) EXPECT_EQ(m.seq, last_seq + 1) << "features lost or out of order";
+      last_seq = m.seq;
+      // Head-on at 0.6 m: Ih near the image's centre column, H_GS level.
+      if (m.found) {
+        EXPECT_NEAR(m.uh_px, 319.5, 20.0);
+        EXPECT_NEAR(m.kh, 0.0, 0.02);
+      }
+    }
+  }
+  dds_sample_free(&m, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+  EXPECT_NE(child.err().find("--camera " + video + ": no more frames"), std::string::npos) << child.err();
+  // Every frame after the match, and the benchmark in every one.
+  EXPECT_GE(received, 20);
+  EXPECT_EQ(found, received);
+  child.Signal(SIGINT);
+  ASSERT_EQ(child.Wait(5.0), std::optional<int>(0)) << child.err();
+  const nlohmann::json stats = FirstJsonLine(child.out());
+  EXPECT_EQ(stats["frames"].get<int>(), 30);
+  EXPECT_EQ(stats["state"], "approaching") << "C1 holds on a visible benchmark";
+}
+
+TEST(DdsProcesses, ChildRejectsCameraFramesOfTheWrongSize) {
+  const std::string video = WriteCameraVideo(LogStem("small") + ".avi", {320, 240});
+  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, 96, LogStem("small_child"));
+  const double give_up = Now() + 20.0;
+  while (Now() < give_up && child.err().find("no more frames") == std::string::npos) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  child.Signal(SIGTERM);
+  ASSERT_EQ(child.Wait(5.0), std::optional<int>(0)) << child.err();
+  const std::string err = child.err();
+  EXPECT_NE(err.find("frame rejected: frame is 320x240, the configuration's camera 640x480"), std::string::npos) << err;
+  // Said once, not once per frame.
+  EXPECT_EQ(err.find("frame rejected"), err.rfind("frame rejected")) << err;
+  const nlohmann::json stats = FirstJsonLine(child.out());
+  EXPECT_EQ(stats["frames"].get<int>(), 0);
+  EXPECT_EQ(stats["frames_rejected"].get<int>(), 30);
 }
 
 TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
