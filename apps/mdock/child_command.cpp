@@ -146,7 +146,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       control::ChildTaskState task;
       const char* last_cause = "";
       std::uint32_t steps = 0, frames = 0, frames_found = 0, seq = 0;
-      std::uint64_t frames_rejected = 0;
+      std::uint64_t frames_rejected = 0, frames_late = 0;
       std::string last_reject;
       std::optional<tp::PlanarOdometry> odometry, odometry_used;
       tp::PlatformReading platform;
@@ -232,6 +232,11 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
         while (odometry_in.Take(odom.get())) odometry = tp::OdometryFromWire(*odom);
         while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
 
+        // A frame no newer than the last one acted on (late, or sent twice) is not acted on.
+        if (frame && last_stamp_s > 0 && frame->stamp_s <= last_stamp_s) {
+          ++frames_late;
+          frame.reset();
+        }
         if (frame) {
           const vision::Detection detection =
               have_previous ? detector.DetectTracked(frame->view, previous) : detector.Detect(frame->view);
@@ -298,6 +303,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
                                   {"frames", frames},
                                   {"frames_found", frames_found},
                                   {"frames_rejected", frames_rejected},
+                                  {"frames_late", frames_late},
                                   {"features_sent", seq},
                                   {"detect_ms_median", Median(detect_ms)},
                                   {"features_writer", features_out.Statistics()}};

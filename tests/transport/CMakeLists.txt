@@ -26,3 +26,7 @@ else()
     COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: the Fast DDS wire cross-check needs ${missing}, not found at configure time; see tools/install-deps.sh")
   set_tests_properties(FastDdsCrossCheck.Skipped PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
+
+# The ROS 2 package's message definitions match the IDL on the wire.
+add_test(NAME transport.ros2_msgs_match_idl
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ros2_msgs_match_idl_test.py ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,14 @@
+# mdock's messages as a ROS 2 package: copy this directory into a colcon workspace and
+# `colcon build --packages-select mdock_msgs`; then `ros2 topic echo /child/features` works.
+cmake_minimum_required(VERSION 3.8)
+project(mdock_msgs)
+find_package(ament_cmake REQUIRED)
+find_package(rosidl_default_generators REQUIRED)
+find_package(std_msgs REQUIRED)
+rosidl_generate_interfaces(${PROJECT_NAME}
+  "msg/ImageFeatures.msg"
+  "msg/TaskState.msg"
+  "msg/PlatformCommand.msg"
+  "msg/PlatformState.msg"
+  DEPENDENCIES std_msgs)
+ament_package()

@@ -1,0 +1,9 @@
+# The image features the child sends the mother each frame (section 2 of the paper).
+std_msgs/Header header   # stamp: when the frame was captured
+uint32 seq               # one per frame; duplicates and late ones are dropped
+bool found
+float64 uh_px
+float64 vh_px
+float64 kh               # roll-corrected
+float64 su_px
+uint8 child_state        # linking 0, approaching 1, matching 2, directed 3, backing_off 4, repositioning 5, docked 6, undocking 7, undocked 8, failed 9

@@ -1,0 +1,7 @@
+# The lifting platform's sensors, read by both robots.
+std_msgs/Header header
+float64 position         # 0 lowered .. 1 raised
+bool raised
+bool lowered
+bool child_on_platform   # the child rests wholly on it (and stands still)
+bool undock_request      # the operator asks to undock (held while docked)
