@@ -55,5 +55,108 @@ TEST(Codec, FeatureMessageRoundTripAndBadState) {
   EXPECT_EQ(untouched.seq, 9u);
 }
 
+TEST(Codec, TaskStatesRoundTripAndUnknownValuesAreRefused) {
+  control::ChildTaskState child;
+  child.state = control::ChildState::kDirected;
+  child.c4_events = 2;
+  child.retries = 1;
+  const mdock_msgs_msg_dds__TaskState_ w = WireFromChildTask(
+      child, control::DockingMode::kIndependent, "C3: entry condition (eq. 7) holds", 120, 118, 90, 12.5);
+  EXPECT_STREQ(w.state_name, "directed");
+  TaskReport r;
+  ASSERT_TRUE(TaskReportFromWire(w, &r));
+  EXPECT_EQ(r.robot, Robot::kChild);
+  EXPECT_EQ(r.mode, control::DockingMode::kIndependent);
+  EXPECT_EQ(r.child_state(), control::ChildState::kDirected);
+  EXPECT_EQ(r.cause, "C3: entry condition (eq. 7) holds");
+  EXPECT_EQ(r.steps, 120u);
+  EXPECT_EQ(r.frames, 118u);
+  EXPECT_EQ(r.frames_found, 90u);
+  EXPECT_EQ(r.c4_events, 2u);
+  EXPECT_EQ(r.retries, 1u);
+  EXPECT_DOUBLE_EQ(r.stamp_s, 12.5);
+
+  control::MotherTaskState mother;
+  mother.state = control::MotherState::kHolding;
+  mother.accepted = 280;
+  mother.rejected = 3;
+  const mdock_msgs_msg_dds__TaskState_ m = WireFromMotherTask(mother, control::DockingMode::kCoordinated, nullptr, 300, 283, 1.0);
+  ASSERT_TRUE(TaskReportFromWire(m, &r));
+  EXPECT_EQ(r.robot, Robot::kMother);
+  EXPECT_EQ(r.mother_state(), control::MotherState::kHolding);
+  EXPECT_EQ(r.cause, "");
+  EXPECT_EQ(r.frames, 283u);
+  EXPECT_EQ(r.frames_found, 280u);
+  EXPECT_EQ(r.rejected, 3u);
+
+  // A mother state beyond failed, a child state beyond failed, a robot, mode or failure we
+  // do not know: refused, the report untouched.
+  TaskReport untouched;
+  untouched.steps = 7;
+  for (int field = 0; field < 5; ++field) {
+    mdock_msgs_msg_dds__TaskState_ bad = field == 0 ? m : w;
+    if (field == 0) bad.state = static_cast<uint8_t>(control::MotherState::kFailed) + 1;
+    if (field == 1) bad.state = static_cast<uint8_t>(control::ChildState::kFailed) + 1;
+    if (field == 2) bad.robot = 2;
+    if (field == 3) bad.mode = 2;
+    if (field == 4) bad.failure = 7;
+    EXPECT_FALSE(TaskReportFromWire(bad, &untouched)) << field;
+    EXPECT_EQ(untouched.steps, 7u);
+  }
+}
+
+TEST(Codec, PlatformStateAndCommand) {
+  const PlatformReading r{0.5, false, false, true, true};
+  const PlatformReading back = PlatformReadingFromWire(WireFromPlatformReading(r, 2.0));
+  EXPECT_EQ(back.position, 0.5);
+  EXPECT_FALSE(back.raised);
+  EXPECT_FALSE(back.lowered);
+  EXPECT_TRUE(back.child_on_platform);
+  EXPECT_TRUE(back.undock_request);
+  for (auto c : {control::PlatformCommand::kHold, control::PlatformCommand::kRaise, control::PlatformCommand::kLower}) {
+    control::PlatformCommand got = control::PlatformCommand::kHold;
+    ASSERT_TRUE(PlatformCommandFromWire(WireFromPlatformCommand(c, 0.0), &got));
+    EXPECT_EQ(got, c);
+  }
+  mdock_msgs_msg_dds__PlatformCommand_ bad = WireFromPlatformCommand(control::PlatformCommand::kLower, 0.0);
+  bad.command = 3;
+  control::PlatformCommand got = control::PlatformCommand::kRaise;
+  EXPECT_FALSE(PlatformCommandFromWire(bad, &got));
+  EXPECT_EQ(got, control::PlatformCommand::kRaise);
+}
+
+TEST(Codec, OdometryPoseAndIncrements) {
+  const PlanarOdometry o{1.25, -0.5, 2.8, 0.1, -0.2};
+  const nav_msgs_msg_dds__Odometry_ w = WireFromOdometry(o, 3.0);
+  EXPECT_STREQ(w.header.frame_id, "odom");
+  EXPECT_STREQ(w.child_frame_id, "child_base_link");
+  // A unit quaternion about z.
+  const auto& q = w.pose.pose.orientation;
+  EXPECT_NEAR(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w, 1.0, 1e-15);
+  const PlanarOdometry back = OdometryFromWire(w);
+  EXPECT_DOUBLE_EQ(back.x_m, 1.25);
+  EXPECT_NEAR(back.yaw_rad, 2.8, 1e-12);
+  EXPECT_EQ(back.omega_radps, -0.2);
+
+  // Driving 0.05 m forward while turning 0.1 rad, across the +-pi wrap: the increments
+  // are what the encoders measured.
+  PlanarOdometry from{0.0, 0.0, 3.1};
+  const double distance = 0.05, turn = 0.1;
+  PlanarOdometry to = from;
+  const double mean = from.yaw_rad + turn / 2.0;
+  to.x_m += distance * std::cos(mean);
+  to.y_m += distance * std::sin(mean);
+  to.yaw_rad = std::remainder(from.yaw_rad + turn, 2.0 * M_PI);
+  ASSERT_LT(to.yaw_rad, 0.0);  // wrapped
+  double d = 0, y = 0;
+  OdometryIncrement(OdometryFromWire(WireFromOdometry(from, 0)), OdometryFromWire(WireFromOdometry(to, 0)), &d, &y);
+  EXPECT_NEAR(d, distance, 1e-12);
+  EXPECT_NEAR(y, turn, 1e-12);
+  // Reversing gives a negative distance.
+  OdometryIncrement(to, from, &d, &y);
+  EXPECT_NEAR(d, -distance, 1e-12);
+  EXPECT_NEAR(y, -turn, 1e-12);
+}
+
 }  // namespace
 }  // namespace mdock::transport
