@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The docking across two network namespaces with 10 % of the packets arriving at the
-# mother dropped (tools/netns_docking.sh): it still docks, every process exits cleanly,
+# mother dropped (tools/dds_docking.sh): it still docks, every process exits cleanly,
 # and the link's statistics show the loss (nftables' drop counter, Cyclone's retransmits).
 # Skipped (exit 77) where namespaces cannot be made.
 set -euo pipefail
@@ -9,10 +9,10 @@ source_dir=$2
 out=$(mktemp /tmp/mdock_netns_test.XXXXXX)
 trap 'rm -f "$out"' EXIT
 rc=0
-bash "$source_dir/tools/netns_docking.sh" --mdock "$mdock" --config "$source_dir/config/world.yaml" \
+bash "$source_dir/tools/dds_docking.sh" --link netns --mdock "$mdock" --config "$source_dir/config/world.yaml" \
   --loss 10 --runs 1 --out "$out" || rc=$?
 [ "$rc" -eq 77 ] && exit 77
-[ "$rc" -eq 0 ] || { echo "FAIL: netns_docking.sh exited $rc"; exit 1; }
+[ "$rc" -eq 0 ] || { echo "FAIL: dds_docking.sh exited $rc"; exit 1; }
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys
 r = json.loads(open(sys.argv[1]).readline())

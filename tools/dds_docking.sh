@@ -1,20 +1,25 @@
 #!/usr/bin/env bash
-# Dockings across a real (virtual) network link: two network namespaces joined by a veth
-# pair, the child (and the world, which stands in for its camera and wheels) in one, the
-# mother in the other, and LOSS % of the UDP packets arriving at the mother dropped by an
-# nftables rule. Each run starts `mdock child`, `mdock mother` and `mdock world`, then
-# prints one JSON line: the world's summary, the robots' counts, and the link's (nftables
-# counters: packets and bytes each way, packets dropped).
+# Dockings as three processes over DDS (`mdock child`, `mdock mother`, `mdock world`),
+# one JSON line per run: the world's summary, the robots' counts (the mother's has the
+# features' one-way latency) and the link's.
 #
-#   tools/netns_docking.sh [--mdock BIN] [--loss PCT] [--runs N] [--seed S] [--child X,Y,YAW]
-#                          [--config FILE] [--out FILE]
+#   --link loopback  all three on this machine's loopback (the default configuration).
+#   --link netns     across a real (virtual) network link: two network namespaces joined
+#                    by a veth pair, the child (and the world, which stands in for its
+#                    camera and wheels) in one, the mother in the other, and LOSS % of the
+#                    UDP packets arriving at the mother dropped by an nftables rule; the
+#                    link's nftables counters (packets and bytes each way, drops) reported.
 #
-# Needs root (CAP_NET_ADMIN), iproute2 and nftables. Exits 77 with a message on stderr
-# when namespaces cannot be made here (as ctest's SKIP_RETURN_CODE).
+#   tools/dds_docking.sh [--link loopback|netns] [--mdock BIN] [--loss PCT] [--runs N]
+#                        [--seed S] [--child X,Y,YAW] [--config FILE] [--out FILE]
+#
+# netns needs root (CAP_NET_ADMIN), iproute2 and nftables; it exits 77 with a message on
+# stderr when namespaces cannot be made here (as ctest's SKIP_RETURN_CODE).
 set -euo pipefail
 
 mdock=build/apps/mdock/mdock
-loss=10
+link=netns
+loss=0
 runs=1
 seed=1
 child_pose=-1.6,0.6,160
@@ -22,6 +27,7 @@ config=config/world.yaml
 out=/dev/stdout
 while [ $# -gt 0 ]; do
   case "$1" in
+    --link) link=$2; shift 2 ;;
     --mdock) mdock=$2; shift 2 ;;
     --loss) loss=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
@@ -29,42 +35,55 @@ while [ $# -gt 0 ]; do
     --child) child_pose=$2; shift 2 ;;
     --config) config=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    *) echo "netns_docking.sh: unknown argument '$1'" >&2; exit 2 ;;
+    *) echo "dds_docking.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-case "$loss" in ''|*[!0-9]*) echo "netns_docking.sh: --loss must be an integer percentage, got '$loss'" >&2; exit 2 ;; esac
-[ "$loss" -le 100 ] || { echo "netns_docking.sh: --loss must be at most 100, got $loss" >&2; exit 2; }
-case "$runs" in ''|*[!0-9]*|0) echo "netns_docking.sh: --runs must be a positive integer, got '$runs'" >&2; exit 2 ;; esac
-[ -x "$mdock" ] || { echo "netns_docking.sh: --mdock $mdock: not an executable" >&2; exit 2; }
-[ -r "$config" ] || { echo "netns_docking.sh: --config $config: cannot read" >&2; exit 2; }
+case "$loss" in ''|*[!0-9]*) echo "dds_docking.sh: --loss must be an integer percentage, got '$loss'" >&2; exit 2 ;; esac
+[ "$loss" -le 100 ] || { echo "dds_docking.sh: --loss must be at most 100, got $loss" >&2; exit 2; }
+case "$runs" in ''|*[!0-9]*|0) echo "dds_docking.sh: --runs must be a positive integer, got '$runs'" >&2; exit 2 ;; esac
+[ -x "$mdock" ] || { echo "dds_docking.sh: --mdock $mdock: not an executable" >&2; exit 2; }
+[ -r "$config" ] || { echo "dds_docking.sh: --config $config: cannot read" >&2; exit 2; }
+case "$link" in loopback|netns) ;; *) echo "dds_docking.sh: --link must be loopback or netns, got '$link'" >&2; exit 2 ;; esac
+[ "$link" = netns ] || [ "$loss" -eq 0 ] || { echo "dds_docking.sh: --loss needs --link netns" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
 config=$(readlink -f "$config")
+work=$(mktemp -d /tmp/mdock_dds.XXXXXX)
+pids=()
+ns_child=""
+ns_mother=""
+cleanup() {
+  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
+  [ -n "$ns_child" ] && ip netns del "$ns_child" 2>/dev/null
+  [ -n "$ns_mother" ] && ip netns del "$ns_mother" 2>/dev/null
+  rm -rf "$work"
+}
+trap cleanup EXIT
 
-skip() { echo "netns_docking.sh: SKIPPED: $*" >&2; exit 77; }
+# in_child / in_mother CMD...: run where that robot lives.
+in_child() { "$@"; }
+in_mother() { "$@"; }
+counters() { echo null; }
+reset_counters() { :; }
+
+if [ "$link" = netns ]; then
+
+skip() { echo "dds_docking.sh: SKIPPED: $*" >&2; exit 77; }
 [ "$(id -u)" -eq 0 ] || skip "network namespaces need root (CAP_NET_ADMIN); run as root to test the lossy link"
 command -v ip >/dev/null || skip "ip (iproute2) is not installed"
 command -v nft >/dev/null || skip "nft (nftables) is not installed"
 
 tag=$$
-ns_child=mdock_c_$tag
-ns_mother=mdock_m_$tag
+ns_child_name=mdock_c_$tag
+ns_mother_name=mdock_m_$tag
 veth_child=mdc$tag
 veth_mother=mdm$tag
 net=10.$((200 + tag % 50)).$(((tag / 50) % 250)).
 ip_child=${net}1
 ip_mother=${net}2
-work=$(mktemp -d /tmp/mdock_netns.XXXXXX)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  ip netns del "$ns_child" 2>/dev/null || true
-  ip netns del "$ns_mother" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
-
-ip netns add "$ns_child" 2>/dev/null || skip "cannot create a network namespace here (ip netns add failed)"
-ip netns add "$ns_mother" 2>/dev/null || skip "cannot create a second network namespace"
+ip netns add "$ns_child_name" 2>/dev/null || skip "cannot create a network namespace here (ip netns add failed)"
+ns_child=$ns_child_name
+ip netns add "$ns_mother_name" 2>/dev/null || skip "cannot create a second network namespace"
+ns_mother=$ns_mother_name
 ip link add "$veth_child" type veth peer name "$veth_mother" 2>/dev/null || skip "cannot create a veth pair"
 ip link set "$veth_child" netns "$ns_child"
 ip link set "$veth_mother" netns "$ns_mother"
@@ -103,6 +122,9 @@ cat >"$work/cyclone.xml" <<EOF
 EOF
 sed "s/$veth_child/$veth_mother/" "$work/cyclone.xml" >"$work/cyclone_mother.xml"
 
+in_child() { env CYCLONEDDS_URI="file://$work/cyclone.xml" ip netns exec "$ns_child" "$@"; }
+in_mother() { env CYCLONEDDS_URI="file://$work/cyclone_mother.xml" ip netns exec "$ns_mother" "$@"; }
+reset_counters() { ip netns exec "$ns_mother" nft reset counters table inet mdock >/dev/null; }
 counters() {
   ip netns exec "$ns_mother" nft -j list counters table inet mdock |
     /usr/bin/python3 -c '
@@ -110,20 +132,18 @@ import json, sys
 c = {o["counter"]["name"]: o["counter"] for o in json.load(sys.stdin)["nftables"] if "counter" in o}
 print(json.dumps({k: {"packets": v["packets"], "bytes": v["bytes"]} for k, v in c.items()}))'
 }
+fi
 
 for ((run = 0; run < runs; run++)); do
   run_seed=$((seed + run))
-  ip netns exec "$ns_mother" nft reset counters table inet mdock >/dev/null
-  env CYCLONEDDS_URI="file://$work/cyclone.xml" ip netns exec "$ns_child" \
-    "$mdock" child --config "$config" --json >"$work/child.out" 2>"$work/child.err" &
+  reset_counters
+  in_child "$mdock" child --config "$config" --json >"$work/child.out" 2>"$work/child.err" &
   child_pid=$!
-  env CYCLONEDDS_URI="file://$work/cyclone_mother.xml" ip netns exec "$ns_mother" \
-    "$mdock" mother --config "$config" --json >"$work/mother.out" 2>"$work/mother.err" &
+  in_mother "$mdock" mother --config "$config" --json >"$work/mother.out" 2>"$work/mother.err" &
   mother_pid=$!
   pids=("$child_pid" "$mother_pid")
   world_rc=0
-  env CYCLONEDDS_URI="file://$work/cyclone.xml" ip netns exec "$ns_child" timeout 300 \
-    "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
+  in_child timeout 300 "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
     >"$work/world.out" 2>"$work/world.err" || world_rc=$?
   link=$(counters)
   kill -INT "$child_pid" "$mother_pid" 2>/dev/null || true
@@ -132,11 +152,11 @@ for ((run = 0; run < runs; run++)); do
   wait "$mother_pid" || mother_rc=$?
   pids=()
   if [ ! -s "$work/world.out" ]; then
-    echo "netns_docking.sh: run $run: mdock world printed no summary (exit $world_rc): $(tail -n 3 "$work/world.err")" >&2
+    echo "dds_docking.sh: run $run: mdock world printed no summary (exit $world_rc): $(tail -n 3 "$work/world.err")" >&2
     exit 1
   fi
   WORLD="$work/world.out" CHILD="$work/child.out" MOTHER="$work/mother.out" LINK="$link" \
-  LOSS="$loss" RUN="$run" RCS="$world_rc $child_rc $mother_rc" /usr/bin/python3 -c '
+  LOSS="$loss" RUN="$run" LINK_KIND="$link" RCS="$world_rc $child_rc $mother_rc" /usr/bin/python3 -c '
 import json, os
 world = json.loads(open(os.environ["WORLD"]).readline())
 def robot(path):
@@ -145,7 +165,8 @@ def robot(path):
     except Exception:
         return None
 rcs = [int(x) for x in os.environ["RCS"].split()]
-print(json.dumps({"run": int(os.environ["RUN"]), "loss_percent": int(os.environ["LOSS"]),
+print(json.dumps({"run": int(os.environ["RUN"]), "link_kind": os.environ["LINK_KIND"],
+                  "loss_percent": int(os.environ["LOSS"]),
                   "exit_codes": {"world": rcs[0], "child": rcs[1], "mother": rcs[2]},
                   "world": world, "child": robot(os.environ["CHILD"]),
                   "mother": robot(os.environ["MOTHER"]), "link": json.loads(os.environ["LINK"])}))
