@@ -21,6 +21,7 @@
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
 #include "mdock/sim/calibration_run.hpp"
+#include "mdock/transport/codec.hpp"
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/topics.hpp"
 #include "process_runner.hpp"
@@ -295,6 +296,34 @@ TEST(DdsProcesses, ChildRejectsCameraFramesOfTheWrongSize) {
   const nlohmann::json stats = FirstJsonLine(child.out());
   EXPECT_EQ(stats["frames"].get<int>(), 0);
   EXPECT_EQ(stats["frames_rejected"].get<int>(), 30);
+}
+
+TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
+  constexpr int kDomain = 97;
+  const tp::Participant participant(LoopbackDomain(kDomain));
+  const tp::Writer features = tp::MakeWriter(participant, tp::topics::kChildFeatures, "");
+  MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("seq_mother"));
+  const double give_up = Now() + 10.0;
+  while (features.MatchedReaders() == 0 && Now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(features.MatchedReaders(), 1u);
+  // 1, 2, 2 (duplicate), 1 (late), 3, 3 (duplicate), 4; each a step apart (15 Hz).
+  for (std::uint32_t seq : {1u, 2u, 2u, 1u, 3u, 3u, 4u}) {
+    control::FeatureMessage m;
+    m.seq = seq;
+    m.capture_time_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    m.child_state = control::ChildState::kLinking;
+    const mdock_msgs_msg_dds__ImageFeatures_ wire = tp::WireFromFeatureMessage(m);
+    features.Write(&wire);
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  }
+  features.WaitForAcks(DDS_SECS(1));
+  mother.Signal(SIGINT);
+  ASSERT_EQ(mother.Wait(5.0), std::optional<int>(0)) << mother.err();
+  const nlohmann::json stats = FirstJsonLine(mother.out());
+  EXPECT_EQ(stats["messages_taken"], 7);
+  EXPECT_EQ(stats["accepted"], 4);
+  EXPECT_EQ(stats["rejected"], 3);
 }
 
 TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
