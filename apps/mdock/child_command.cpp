@@ -25,7 +25,6 @@
 #include "option_checks.hpp"
 #include "run_options.hpp"
 #include "sensor_msgs/msg/Image.h"
-#include "world_option.hpp"
 
 namespace mdock::app {
 
@@ -85,37 +84,27 @@ double Median(std::vector<double> v) {
 void AddChildCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("child", "Run the child robot as its own process over DDS (until SIGINT/SIGTERM)");
   struct Options {
-    std::string config, calibration, mode = "coordinated", ns, camera;
+    RobotCommandOptions robot;
+    std::string camera;
     double input_timeout_s = 0.2;
-    bool json = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("--config", o->config, "World file (default: the built-in config/world.yaml values)");
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (default: the world file's simulation.calibration_file)");
-  AddModeOption(cmd, o->mode);
-  cmd->add_option("--namespace", o->ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  AddRobotOptions(cmd, o->robot, "On exit, print one JSON object of the child's counts");
   cmd->add_option("--camera", o->camera,
                   "Take frames from this V4L2 device (0, /dev/video0) or video file instead of the "
                   "image topic");
   cmd->add_option("--input-timeout", o->input_timeout_s,
                   "With no frame for this many seconds, command zero velocity")
       ->check(FiniteInRange(0.01, 10.0));
-  cmd->add_flag("--json", o->json, "On exit, print one JSON object of the child's counts");
   cmd->callback([o, &exit_code] {
-    const auto world = LoadWorldOrReport(o->config, "child");
-    if (!world) {
+    auto prepared = PrepareRobot(o->robot, "child");
+    if (!prepared) {
       exit_code = 2;
       return;
     }
-    const auto calibration = LoadCalibrationOrReport(*world, o->config, o->calibration, "child");
-    if (!calibration) {
-      exit_code = 2;
-      return;
-    }
-    const control::DockingMode mode = ParseMode(o->mode);
-    sim::TaskParams params = sim::MakeTaskParams(*world, *calibration, mode);
-    params.child.timeouts.total_s = world->simulation.max_time_s;
+    const sim::WorldConfig* world = &prepared->world;
+    const control::DockingMode mode = prepared->mode;
+    const sim::TaskParams& params = prepared->params;
     const geometry::CameraIntrinsics intrinsics = world->system.intrinsics();
     const double tilt_rad = world->system.camera.tilt_deg * util::kRadPerDeg;
     CameraSource camera;
@@ -131,13 +120,13 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
     InstallStopSignals();
     try {
       const tp::Participant participant;
-      const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kChildCmdVel, o->ns);
-      const tp::Writer features_out = tp::MakeWriter(participant, tp::topics::kChildFeatures, o->ns);
-      const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kChildTaskState, o->ns);
+      const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kChildCmdVel, o->robot.ns);
+      const tp::Writer features_out = tp::MakeWriter(participant, tp::topics::kChildFeatures, o->robot.ns);
+      const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kChildTaskState, o->robot.ns);
       std::optional<tp::Reader> image_in;
-      if (o->camera.empty()) image_in.emplace(tp::MakeReader(participant, tp::topics::kCameraImage, o->ns));
-      const tp::Reader odometry_in = tp::MakeReader(participant, tp::topics::kChildOdometry, o->ns);
-      const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->ns);
+      if (o->camera.empty()) image_in.emplace(tp::MakeReader(participant, tp::topics::kCameraImage, o->robot.ns));
+      const tp::Reader odometry_in = tp::MakeReader(participant, tp::topics::kChildOdometry, o->robot.ns);
+      const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->robot.ns);
 
       vision::Detector detector(world->system.detector, vision::DetectorImpl::kFast);
       detector.Reserve(intrinsics.width_px, intrinsics.height_px);
@@ -213,7 +202,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
               frame = Frame{view, tp::SecondsFromTime(m.header.stamp)};
             }
             if (!reject.empty() && reject != last_reject) {
-              std::cerr << "mdock child: image on rt/" << tp::TopicName(tp::topics::kCameraImage, o->ns)
+              std::cerr << "mdock child: image on rt/" << tp::TopicName(tp::topics::kCameraImage, o->robot.ns)
                         << " rejected: " << reject << "\n";
             }
             if (!reject.empty()) ++frames_rejected;
@@ -296,7 +285,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       publish_state(WallSeconds());
       cmd_vel.WaitForAcks(DDS_MSECS(200));
       state_out.WaitForAcks(DDS_MSECS(100));
-      if (o->json) {
+      if (o->robot.json) {
         const nlohmann::json j = {{"robot", "child"},
                                   {"state", control::ToString(task.state)},
                                   {"failure", control::ToString(task.failure)},

@@ -17,7 +17,6 @@
 #include "node_runtime.hpp"
 #include "option_checks.hpp"
 #include "run_options.hpp"
-#include "world_option.hpp"
 
 namespace mdock::app {
 
@@ -37,45 +36,35 @@ double Quantile(std::vector<double> v, double q) {
 void AddMotherCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("mother", "Run the mother robot as her own process over DDS (until SIGINT/SIGTERM)");
   struct Options {
-    std::string config, calibration, mode = "coordinated", ns;
+    RobotCommandOptions robot;
     double feature_timeout_s = 0.0;
-    bool json = false;
   };
   auto o = std::make_shared<Options>();
-  cmd->add_option("--config", o->config, "World file (default: the built-in config/world.yaml values)");
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (default: the world file's simulation.calibration_file)");
-  AddModeOption(cmd, o->mode);
-  cmd->add_option("--namespace", o->ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  AddRobotOptions(cmd, o->robot,
+                  "On exit, print one JSON object of the mother's counts and the features' one-way latency");
   cmd->add_option("--feature-timeout", o->feature_timeout_s,
                   "Stop turning when the latest features are older than this many seconds (default: "
                   "the world file's control.mother.feature_timeout_s)")
       ->check(FiniteInRange(0.01, 10.0));
-  cmd->add_flag("--json", o->json, "On exit, print one JSON object of the mother's counts and the "
-                                   "features' one-way latency");
   cmd->callback([o, &exit_code] {
-    const auto world = LoadWorldOrReport(o->config, "mother");
-    if (!world) {
+    auto prepared = PrepareRobot(o->robot, "mother");
+    if (!prepared) {
       exit_code = 2;
       return;
     }
-    const auto calibration = LoadCalibrationOrReport(*world, o->config, o->calibration, "mother");
-    if (!calibration) {
-      exit_code = 2;
-      return;
-    }
-    const control::DockingMode mode = ParseMode(o->mode);
-    control::MotherTaskParams params = sim::MakeTaskParams(*world, *calibration, mode).mother;
+    const sim::WorldConfig* world = &prepared->world;
+    const control::DockingMode mode = prepared->mode;
+    control::MotherTaskParams params = prepared->params.mother;
     if (o->feature_timeout_s > 0) params.feature_timeout_s = o->feature_timeout_s;
     tp::UseLoopbackUnlessConfigured();
     InstallStopSignals();
     try {
       const tp::Participant participant;
-      const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kMotherCmdVel, o->ns);
-      const tp::Writer platform_out = tp::MakeWriter(participant, tp::topics::kPlatformCommand, o->ns);
-      const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kMotherTaskState, o->ns);
-      const tp::Reader features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, o->ns);
-      const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->ns);
+      const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kMotherCmdVel, o->robot.ns);
+      const tp::Writer platform_out = tp::MakeWriter(participant, tp::topics::kPlatformCommand, o->robot.ns);
+      const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kMotherTaskState, o->robot.ns);
+      const tp::Reader features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, o->robot.ns);
+      const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->robot.ns);
 
       control::MotherTaskState task;
       const char* last_cause = "";
@@ -163,7 +152,7 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
       cmd_vel.WaitForAcks(DDS_MSECS(200));
       dds_sample_free(&wire, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
       dds_sample_free(&platform_msg, &mdock_msgs_msg_dds__PlatformState__desc, DDS_FREE_CONTENTS);
-      if (o->json) {
+      if (o->robot.json) {
         const nlohmann::json j = {{"robot", "mother"},
                                   {"state", control::ToString(task.state)},
                                   {"messages_taken", taken},

@@ -95,6 +95,26 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
   return run;
 }
 
+void AddRobotOptions(CLI::App* cmd, RobotCommandOptions& o, const char* json_help) {
+  cmd->add_option("--config", o.config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--calibration", o.calibration,
+                  "Calibration file (default: the world file's simulation.calibration_file)");
+  AddModeOption(cmd, o.mode);
+  cmd->add_option("--namespace", o.ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  cmd->add_flag("--json", o.json, json_help);
+}
+
+std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const char* command) {
+  auto world = LoadWorldOrReport(o.config, command);
+  if (!world) return std::nullopt;
+  const auto calibration = LoadCalibrationOrReport(*world, o.config, o.calibration, command);
+  if (!calibration) return std::nullopt;
+  const control::DockingMode mode = ParseMode(o.mode);
+  sim::TaskParams params = sim::MakeTaskParams(*world, *calibration, mode);
+  params.child.timeouts.total_s = world->simulation.max_time_s;
+  return PreparedRobot{std::move(*world), mode, std::move(params)};
+}
+
 void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,
                      const sim::RunSummary& summary) {
   std::printf("%s docking from (%.2f m, %.2f m, %.0f deg), seed %llu, %s profile\n", o.mode.c_str(),

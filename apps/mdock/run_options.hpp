@@ -35,6 +35,22 @@ struct PreparedRun {
 // option and returns nothing if any is wrong.
 std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* command);
 
+// The options of the robots' processes (`mdock child`, `mdock mother`).
+struct RobotCommandOptions {
+  std::string config, calibration, mode = "coordinated", ns;
+  bool json = false;
+};
+// --config, --calibration, --mode, --namespace, --json (json_help: what it prints).
+void AddRobotOptions(CLI::App* cmd, RobotCommandOptions& o, const char* json_help);
+
+struct PreparedRobot {
+  sim::WorldConfig world;
+  control::DockingMode mode;
+  sim::TaskParams params;  // the child's whole-task timeout is simulation.max_time_s
+};
+// Loads the world and the calibration; prints one line and returns nothing if either is bad.
+std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const char* command);
+
 // The human-readable summary `mdock simulate` prints (and `mdock world` without --json).
 void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,
                      const sim::RunSummary& summary);

@@ -81,19 +81,34 @@ bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w, control
   return true;
 }
 
+namespace {
+
+// What both robots' task states carry.
+mdock_msgs_msg_dds__TaskState_ TaskStateWire(Robot robot, char* frame, control::DockingMode mode,
+                                             std::uint8_t state, const char* state_name,
+                                             control::FailureCause failure, const char* cause,
+                                             std::uint32_t steps, double stamp_s) {
+  mdock_msgs_msg_dds__TaskState_ w{};
+  w.header.stamp = TimeFromSeconds(stamp_s);
+  w.header.frame_id = frame;
+  w.robot = static_cast<uint8_t>(robot);
+  w.mode = static_cast<uint8_t>(mode);
+  w.state = state;
+  w.state_name = const_cast<char*>(state_name);
+  w.failure = static_cast<uint8_t>(failure);
+  w.cause = const_cast<char*>(cause ? cause : "");
+  w.steps = steps;
+  return w;
+}
+
+}  // namespace
+
 mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s, control::DockingMode mode,
                                                  const char* cause, std::uint32_t steps, std::uint32_t frames,
                                                  std::uint32_t frames_found, double stamp_s) {
-  mdock_msgs_msg_dds__TaskState_ w{};
-  w.header.stamp = TimeFromSeconds(stamp_s);
-  w.header.frame_id = kChildBaseFrame;
-  w.robot = static_cast<uint8_t>(Robot::kChild);
-  w.mode = static_cast<uint8_t>(mode);
-  w.state = static_cast<uint8_t>(s.state);
-  w.state_name = const_cast<char*>(control::ToString(s.state));
-  w.failure = static_cast<uint8_t>(s.failure);
-  w.cause = const_cast<char*>(cause ? cause : "");
-  w.steps = steps;
+  mdock_msgs_msg_dds__TaskState_ w =
+      TaskStateWire(Robot::kChild, kChildBaseFrame, mode, static_cast<uint8_t>(s.state),
+                    control::ToString(s.state), s.failure, cause, steps, stamp_s);
   w.frames = frames;
   w.frames_found = frames_found;
   w.c4_events = static_cast<uint32_t>(s.c4_events);
@@ -104,16 +119,9 @@ mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& 
 mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s, control::DockingMode mode,
                                                   const char* cause, std::uint32_t steps, std::uint32_t taken,
                                                   double stamp_s) {
-  mdock_msgs_msg_dds__TaskState_ w{};
-  w.header.stamp = TimeFromSeconds(stamp_s);
-  w.header.frame_id = kMotherBaseFrame;
-  w.robot = static_cast<uint8_t>(Robot::kMother);
-  w.mode = static_cast<uint8_t>(mode);
-  w.state = static_cast<uint8_t>(s.state);
-  w.state_name = const_cast<char*>(control::ToString(s.state));
-  w.failure = static_cast<uint8_t>(s.failure);
-  w.cause = const_cast<char*>(cause ? cause : "");
-  w.steps = steps;
+  mdock_msgs_msg_dds__TaskState_ w =
+      TaskStateWire(Robot::kMother, kMotherBaseFrame, mode, static_cast<uint8_t>(s.state),
+                    control::ToString(s.state), s.failure, cause, steps, stamp_s);
   w.frames = taken;
   w.frames_found = static_cast<uint32_t>(s.accepted);
   w.rejected = static_cast<uint32_t>(s.rejected);
