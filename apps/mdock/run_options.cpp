@@ -121,7 +121,8 @@ void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,
               options.child_start_M.x_m, options.child_start_M.y_m,
               options.child_start_M.yaw_rad * 180.0 / kPi, static_cast<unsigned long long>(options.seed),
               o.profile.c_str());
-  std::printf("  result            %s%s%s\n", summary.success ? "docked" : "FAILED: ",
+  std::printf("  result            %s%s%s\n",
+              summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
               summary.success ? "" : summary.failure.c_str(),
               summary.failure_detail.empty() ? "" : (" (" + summary.failure_detail + ")").c_str());
   std::printf("  time              %.2f s (%d frames, benchmark found in %d)\n", summary.time_s,

@@ -133,6 +133,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
     std::string ns;
     double wait_s = 30.0;
     double command_timeout_s = 0.5;
+    bool undock = false;
   };
   auto o = std::make_shared<Options>();
   AddRunOptions(cmd, o->run);
@@ -143,12 +144,15 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
                   "A robot's velocity command older than this many seconds is replaced by zero (its "
                   "motor driver's watchdog)")
       ->check(FiniteInRange(0.01, 10.0));
+  cmd->add_flag("--undock", o->undock,
+                "After docking, ask to undock (platform state's undock_request): lower and reverse out");
   cmd->callback([o, &exit_code] {
     auto prepared = PrepareRun(o->run, "world");
     if (!prepared) {
       exit_code = 2;
       return;
     }
+    prepared->options.undock = o->undock;
     const sim::WorldConfig& config = prepared->world;
     const sim::RunOptions& options = prepared->options;
     tp::UseLoopbackUnlessConfigured();
