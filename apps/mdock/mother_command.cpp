@@ -108,6 +108,18 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
         if (now < next_step_s) continue;
         next_step_s = std::max(next_step_s + period_s, now);  // no burst after a stall
 
+        // Her docking begins with the child's first message: until then she stands still
+        // in linking (her timeouts do not run), however long she waits for a child.
+        if (!have_latest) {
+          const geometry_msgs_msg_dds__Twist_ still = tp::TwistFromMotherOmega(0.0);
+          cmd_vel.Write(&still);
+          const mdock_msgs_msg_dds__TaskState_ waiting =
+              tp::WireFromMotherTask(task, mode, "waiting for the child's features", steps, taken, WallSeconds());
+          state_out.Write(&waiting);
+          last_step_s = now;
+          continue;
+        }
+
         control::MotherInputs in;
         in.new_message = new_message;
         in.message = latest;

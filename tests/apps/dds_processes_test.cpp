@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -18,6 +19,7 @@
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/camera_renderer.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
+#include "mdock_msgs/msg/TaskState.h"
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
 #include "mdock/sim/calibration_run.hpp"
@@ -324,6 +326,49 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
   EXPECT_EQ(stats["messages_taken"], 7);
   EXPECT_EQ(stats["accepted"], 4);
   EXPECT_EQ(stats["rejected"], 3);
+}
+
+TEST(DdsProcesses, MotherWaitsForTheChildWithoutRunningHerTimeouts) {
+  // A linking timeout of 0.5 s: were her machine running before the child appears, she
+  // would fail within a second.
+  const std::string config = LogStem("short_linking") + ".yaml";
+  {
+    std::ifstream in(kConfig);
+    std::ofstream out(config);
+    std::string line;
+    while (std::getline(in, line)) {
+      const std::size_t at = line.find("timeouts: {linking_s: 75,");
+      if (at != std::string::npos) line.replace(at, 25, "timeouts: {linking_s: 0.5,");
+      out << line << "\n";
+    }
+  }
+  constexpr int kDomain = 98;
+  const tp::Participant participant(LoopbackDomain(kDomain));
+  const tp::Reader states = tp::MakeReader(participant, tp::topics::kMotherTaskState, "");
+  const tp::Reader cmd = tp::MakeReader(participant, tp::topics::kMotherCmdVel, "");
+  MdockProcess mother({"mother", "--config", config, "--calibration",
+                       std::string(MDOCK_SOURCE_DIR) + "/config/calibration.yaml"},
+                      kDomain, LogStem("waiting_mother"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  tp::Sample<mdock_msgs_msg_dds__TaskState_> state(&mdock_msgs_msg_dds__TaskState__desc);
+  int reports = 0;
+  std::string last_state;
+  while (states.Take(state.get())) {
+    ++reports;
+    last_state = state->state_name;
+    EXPECT_EQ(state->steps, 0u);
+  }
+  EXPECT_GT(reports, 5) << mother.err();
+  EXPECT_EQ(last_state, "linking");
+  geometry_msgs_msg_dds__Twist_ t{};
+  int twists = 0;
+  while (cmd.Take(&t)) {
+    ++twists;
+    EXPECT_EQ(t.angular.z, 0.0);
+  }
+  EXPECT_GT(twists, 5);
+  mother.Signal(SIGTERM);
+  EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0)) << mother.err();
 }
 
 TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
