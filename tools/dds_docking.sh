@@ -59,9 +59,10 @@ cleanup() {
 }
 trap cleanup EXIT
 
-# in_child / in_mother CMD...: run where that robot lives.
-in_child() { "$@"; }
-in_mother() { "$@"; }
+# in_child / in_mother CMD...: become CMD, run where that robot lives (called in a
+# subshell or in the background, so that signals reach CMD itself).
+in_child() { exec "$@"; }
+in_mother() { exec "$@"; }
 counters() { echo null; }
 reset_counters() { :; }
 
@@ -122,8 +123,8 @@ cat >"$work/cyclone.xml" <<EOF
 EOF
 sed "s/$veth_child/$veth_mother/" "$work/cyclone.xml" >"$work/cyclone_mother.xml"
 
-in_child() { env CYCLONEDDS_URI="file://$work/cyclone.xml" ip netns exec "$ns_child" "$@"; }
-in_mother() { env CYCLONEDDS_URI="file://$work/cyclone_mother.xml" ip netns exec "$ns_mother" "$@"; }
+in_child() { exec env CYCLONEDDS_URI="file://$work/cyclone.xml" ip netns exec "$ns_child" "$@"; }
+in_mother() { exec env CYCLONEDDS_URI="file://$work/cyclone_mother.xml" ip netns exec "$ns_mother" "$@"; }
 reset_counters() { ip netns exec "$ns_mother" nft reset counters table inet mdock >/dev/null; }
 counters() {
   ip netns exec "$ns_mother" nft -j list counters table inet mdock |
@@ -134,6 +135,19 @@ print(json.dumps({k: {"packets": v["packets"], "bytes": v["bytes"]} for k, v in 
 }
 fi
 
+# wait_exit PID: its exit code; killed (137) if it ignores SIGINT for 10 s.
+wait_exit() {
+  for ((i = 0; i < 100; i++)); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$1" 2>/dev/null; then
+    echo "dds_docking.sh: process $1 ignored SIGINT for 10 s: killed" >&2
+    kill -KILL "$1" 2>/dev/null || true
+  fi
+  wait "$1"
+}
+
 for ((run = 0; run < runs; run++)); do
   run_seed=$((seed + run))
   reset_counters
@@ -143,19 +157,19 @@ for ((run = 0; run < runs; run++)); do
   mother_pid=$!
   pids=("$child_pid" "$mother_pid")
   world_rc=0
-  in_child timeout 300 "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
-    >"$work/world.out" 2>"$work/world.err" || world_rc=$?
-  link=$(counters)
+  (in_child timeout 300 "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
+    ) >"$work/world.out" 2>"$work/world.err" || world_rc=$?
+  link_counters=$(counters)
   kill -INT "$child_pid" "$mother_pid" 2>/dev/null || true
   child_rc=0; mother_rc=0
-  wait "$child_pid" || child_rc=$?
-  wait "$mother_pid" || mother_rc=$?
+  wait_exit "$child_pid" || child_rc=$?
+  wait_exit "$mother_pid" || mother_rc=$?
   pids=()
   if [ ! -s "$work/world.out" ]; then
     echo "dds_docking.sh: run $run: mdock world printed no summary (exit $world_rc): $(tail -n 3 "$work/world.err")" >&2
     exit 1
   fi
-  WORLD="$work/world.out" CHILD="$work/child.out" MOTHER="$work/mother.out" LINK="$link" \
+  WORLD="$work/world.out" CHILD="$work/child.out" MOTHER="$work/mother.out" LINK="$link_counters" \
   LOSS="$loss" RUN="$run" LINK_KIND="$link" RCS="$world_rc $child_rc $mother_rc" /usr/bin/python3 -c '
 import json, os
 world = json.loads(open(os.environ["WORLD"]).readline())
