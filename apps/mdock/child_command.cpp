@@ -97,6 +97,9 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
                   "With no frame for this many seconds, command zero velocity")
       ->check(FiniteInRange(0.01, 10.0));
   cmd->callback([o, &exit_code] {
+    // First of all: a signal during the set-up must not be lost (a background job of a
+    // script starts with SIGINT ignored).
+    InstallStopSignals();
     auto prepared = PrepareRobot(o->robot, "child");
     if (!prepared) {
       exit_code = 2;
@@ -117,7 +120,6 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       }
     }
     tp::UseLoopbackUnlessConfigured();
-    InstallStopSignals();
     try {
       const tp::Participant participant;
       const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kChildCmdVel, o->robot.ns);
@@ -256,8 +258,8 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
             std::fprintf(stderr, "mdock child: %s -> %s (%s)\n", control::ToString(step.transition.from),
                          control::ToString(step.transition.to), step.transition.cause);
           }
-          const geometry_msgs_msg_dds__Twist_ twist = tp::TwistFromChildCommand(step.command);
-          cmd_vel.Write(&twist);
+          // The features first: the link to the mother is the one the docking waits on, and
+          // the base's command wakes another process that would compete for the CPU.
           control::FeatureMessage message;
           message.seq = ++seq;
           message.capture_time_s = frame->stamp_s;
@@ -265,6 +267,8 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
           message.child_state = task.state;
           const mdock_msgs_msg_dds__ImageFeatures_ wire = tp::WireFromFeatureMessage(message);
           features_out.Write(&wire);
+          const geometry_msgs_msg_dds__Twist_ twist = tp::TwistFromChildCommand(step.command);
+          cmd_vel.Write(&twist);
           publish_state(WallSeconds());
           last_frame_s = SteadySeconds();
           zero_sent = false;

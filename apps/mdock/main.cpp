@@ -2,11 +2,23 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <cstring>
 
 #include "commands.hpp"
+#ifdef MDOCK_HAVE_DDS
+#include "node_runtime.hpp"
+#endif
 #include "mdock/io/image_source.hpp"
 
 int main(int argc, char** argv) {
+#ifdef MDOCK_HAVE_DDS
+  // The processes that run until a signal catch it from the first instruction on: one
+  // sent while they load their configuration must not be lost.
+  if (argc > 1 && (std::strcmp(argv[1], "world") == 0 || std::strcmp(argv[1], "child") == 0 ||
+                   std::strcmp(argv[1], "mother") == 0)) {
+    mdock::app::InstallStopSignals();
+  }
+#endif
   mdock::io::ConfigureOpenCvDecoding();
   CLI::App app{"mdock: coordinated docking of a marsupial robot team from embedded vision"};
   app.require_subcommand(1);

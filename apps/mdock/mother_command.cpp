@@ -4,6 +4,7 @@
 // than the feature timeout, and commands zero when she stops (SIGINT/SIGTERM).
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -31,6 +32,45 @@ double Quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
+std::size_t CountOver(const std::vector<double>& v, double limit) {
+  return static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
+}
+
+// What the receive thread hands the mother's loop: the newest features message and the
+// counts, under a lock.
+struct FeatureInbox {
+  std::mutex mutex;
+  control::FeatureMessage latest;
+  bool fresh = false;  // arrived since the loop last looked
+  std::uint32_t taken = 0, malformed = 0;
+  std::vector<double> latency_ms;  // write to take, one per message (the first 65536)
+
+  FeatureInbox() { latency_ms.reserve(1 << 16); }
+
+  static void OnData(const tp::Reader& reader, void* context) {
+    auto* inbox = static_cast<FeatureInbox*>(context);
+    mdock_msgs_msg_dds__ImageFeatures_ wire{};
+    dds_time_t source_ns = 0;
+    while (reader.Take(&wire, &source_ns)) {
+      const double arrival_s = WallSeconds();
+      control::FeatureMessage m;
+      const bool ok = tp::FeatureMessageFromWire(wire, &m);
+      const std::lock_guard<std::mutex> lock(inbox->mutex);
+      if (!ok) {
+        ++inbox->malformed;
+        continue;
+      }
+      ++inbox->taken;
+      if (inbox->latency_ms.size() < inbox->latency_ms.capacity()) {
+        inbox->latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
+      }
+      inbox->latest = m;
+      inbox->fresh = true;
+    }
+    dds_sample_free(&wire, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+  }
+};
+
 }  // namespace
 
 void AddMotherCommand(CLI::App& app, int& exit_code) {
@@ -47,6 +87,9 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
                   "the world file's control.mother.feature_timeout_s)")
       ->check(FiniteInRange(0.01, 10.0));
   cmd->callback([o, &exit_code] {
+    // First of all: a signal during the set-up must not be lost (a background job of a
+    // script starts with SIGINT ignored).
+    InstallStopSignals();
     auto prepared = PrepareRobot(o->robot, "mother");
     if (!prepared) {
       exit_code = 2;
@@ -57,56 +100,49 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
     control::MotherTaskParams params = prepared->params.mother;
     if (o->feature_timeout_s > 0) params.feature_timeout_s = o->feature_timeout_s;
     tp::UseLoopbackUnlessConfigured();
-    InstallStopSignals();
     try {
       const tp::Participant participant;
       const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kMotherCmdVel, o->robot.ns);
       const tp::Writer platform_out = tp::MakeWriter(participant, tp::topics::kPlatformCommand, o->robot.ns);
       const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kMotherTaskState, o->robot.ns);
-      const tp::Reader features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, o->robot.ns);
+      // The inbox outlives the reader whose receive thread fills it.
+      FeatureInbox inbox;
+      tp::Reader features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, o->robot.ns);
       const tp::Reader platform_in = tp::MakeReader(participant, tp::topics::kPlatformState, o->robot.ns);
+
+      // The features are taken on DDS's receive thread the moment they arrive (their
+      // one-way latency is measured there); her machine steps at the camera rate.
+      features_in.SetDataAvailable(&FeatureInbox::OnData, &inbox);
 
       control::MotherTaskState task;
       const char* last_cause = "";
       control::FeatureMessage latest;
       bool have_latest = false;
       tp::PlatformReading platform;
-      std::uint32_t steps = 0, taken = 0, malformed = 0;
-      std::vector<double> latency_ms;
-      latency_ms.reserve(1 << 16);
+      std::uint32_t steps = 0, taken = 0;
       bool stale_logged = false;
       const double period_s = 1.0 / world->simulation.camera_rate_hz;
       double next_step_s = SteadySeconds();
       double last_step_s = next_step_s;
-      mdock_msgs_msg_dds__ImageFeatures_ wire{};
       mdock_msgs_msg_dds__PlatformState_ platform_msg{};
-      bool new_message = false;
 
       while (!StopRequested()) {
-        // Features are taken the moment they arrive (their latency is measured here); the
-        // machine steps at the camera rate.
-        const double wait_s = next_step_s - SteadySeconds();
-        if (wait_s > 0) features_in.Wait(static_cast<dds_duration_t>(wait_s * 1e9));
-        dds_time_t source_ns = 0;
-        while (features_in.Take(&wire, &source_ns)) {
-          const double arrival_s = WallSeconds();
-          control::FeatureMessage m;
-          if (!tp::FeatureMessageFromWire(wire, &m)) {
-            ++malformed;
-            continue;
-          }
-          ++taken;
-          if (latency_ms.size() < latency_ms.capacity()) {
-            latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
-          }
-          latest = m;
-          have_latest = true;
-          new_message = true;
-        }
-        while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
+        SleepSeconds(std::min(0.02, next_step_s - SteadySeconds()));
         const double now = SteadySeconds();
         if (now < next_step_s) continue;
         next_step_s = std::max(next_step_s + period_s, now);  // no burst after a stall
+        bool new_message = false;
+        {
+          const std::lock_guard<std::mutex> lock(inbox.mutex);
+          if (inbox.fresh) {
+            latest = inbox.latest;
+            have_latest = true;
+            new_message = true;
+            inbox.fresh = false;
+          }
+          taken = inbox.taken;
+        }
+        while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
 
         // Her docking begins with the child's first message: until then she stands still
         // in linking (her timeouts do not run), however long she waits for a child.
@@ -130,7 +166,6 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
         in.platform_lowered = platform.lowered;
         in.undock_request = platform.undock_request;
         last_step_s = now;
-        new_message = false;
         const control::MotherStep step = control::StepMother(params, task, in);
         task = step.next;
         ++steps;
@@ -162,7 +197,10 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
           tp::WireFromPlatformCommand(control::PlatformCommand::kHold, WallSeconds());
       platform_out.Write(&hold);
       cmd_vel.WaitForAcks(DDS_MSECS(200));
-      dds_sample_free(&wire, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+      features_in.SetDataAvailable(nullptr, nullptr);
+      const std::lock_guard<std::mutex> lock(inbox.mutex);
+      const std::vector<double>& latency_ms = inbox.latency_ms;
+      const std::uint32_t malformed = inbox.malformed;
       dds_sample_free(&platform_msg, &mdock_msgs_msg_dds__PlatformState__desc, DDS_FREE_CONTENTS);
       if (o->robot.json) {
         const nlohmann::json j = {{"robot", "mother"},
@@ -175,7 +213,11 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
                                    {{"count", latency_ms.size()},
                                     {"median", Quantile(latency_ms, 0.5)},
                                     {"p99", Quantile(latency_ms, 0.99)},
-                                    {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())}}}};
+                                    {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())},
+                                    {"over_0_5", CountOver(latency_ms, 0.5)},
+                                    {"over_1", CountOver(latency_ms, 1.0)},
+                                    {"over_2", CountOver(latency_ms, 2.0)},
+                                    {"over_5", CountOver(latency_ms, 5.0)}}}};
         std::printf("%s\n", j.dump().c_str());
       }
       std::fprintf(stderr, "mdock mother: stopped in %s, zero velocity sent\n", control::ToString(task.state));

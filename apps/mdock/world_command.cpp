@@ -147,6 +147,9 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--undock", o->undock,
                 "After docking, ask to undock (platform state's undock_request): lower and reverse out");
   cmd->callback([o, &exit_code] {
+    // First of all: a signal during the set-up must not be lost (a background job of a
+    // script starts with SIGINT ignored).
+    InstallStopSignals();
     auto prepared = PrepareRun(o->run, "world");
     if (!prepared) {
       exit_code = 2;
@@ -156,7 +159,6 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
     const sim::WorldConfig& config = prepared->world;
     const sim::RunOptions& options = prepared->options;
     tp::UseLoopbackUnlessConfigured();
-    InstallStopSignals();
     try {
       const tp::Participant participant;
       WorldIo io(participant, o->ns);
@@ -274,8 +276,9 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         if (world.Judge(reports)) break;
         if (world.Advance(child_cmd, mother_omega, platform_cmd)) break;
       }
-      // The robots' final counts.
-      const double drain_until = SteadySeconds() + 0.2;
+      // The robots' final counts: long enough for a retransmission on a lossy link (Cyclone
+      // answers a lost sample after its NACK delay, about 0.2 s).
+      const double drain_until = SteadySeconds() + 0.5;
       while (SteadySeconds() < drain_until) {
         io.WaitForCommands(0.02);
         io.Drain(in);

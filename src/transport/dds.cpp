@@ -151,6 +151,23 @@ bool Reader::Take(void* sample, dds_time_t* source_timestamp_ns) const {
   }
 }
 
+void Reader::SetDataAvailable(DataAvailable on_data, void* context) {
+  // Off first: dds_set_listener returns once a callback in progress has finished, so the
+  // old context is no longer used when this returns.
+  Check(dds_set_listener(reader_.get(), nullptr), "dds_set_listener " + topic_name_);
+  on_data_ = on_data;
+  on_data_context_ = context;
+  if (!on_data) return;
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
+    const Reader* reader = static_cast<const Reader*>(arg);
+    if (reader->on_data_) reader->on_data_(*reader, reader->on_data_context_);
+  });
+  const dds_return_t rc = dds_set_listener(reader_.get(), listener);
+  dds_delete_listener(listener);
+  Check(rc, "dds_set_listener " + topic_name_);
+}
+
 std::uint32_t Reader::MatchedWriters() const {
   dds_subscription_matched_status_t status;
   Check(dds_get_subscription_matched_status(reader_.get(), &status), "matched status " + topic_name_);

@@ -97,6 +97,11 @@ class Reader {
   // epoch), for one-way latency.
   bool Take(void* sample, dds_time_t* source_timestamp_ns) const;
   std::uint32_t MatchedWriters() const;
+  // Calls on_data(*this, context) on DDS's receive thread as soon as samples arrive, to
+  // take them there: the sample's arrival is then one thread wake-up sooner than through
+  // Wait. The Reader must stay where it is (not moved) while the callback is set.
+  using DataAvailable = void (*)(const Reader& reader, void* context);
+  void SetDataAvailable(DataAvailable on_data, void* context);
   // Waits up to timeout_ns for a sample to arrive; true if one is ready.
   bool Wait(dds_duration_t timeout_ns) const;
 
@@ -106,6 +111,8 @@ class Reader {
   Entity reader_;
   Entity waitset_;
   Entity condition_;
+  DataAvailable on_data_ = nullptr;
+  void* on_data_context_ = nullptr;
 };
 
 // A sample of an IDL type that owns what DDS allocates in it (strings, sequences): reused
