@@ -10,7 +10,7 @@
 #                    UDP packets arriving at the mother dropped by an nftables rule; the
 #                    link's nftables counters (packets and bytes each way, drops) reported.
 #
-#   tools/dds_docking.sh [--link loopback|netns] [--mdock BIN] [--loss PCT] [--runs N]
+#   tools/dds_docking.sh [--link loopback|netns (loopback)] [--mdock BIN] [--loss PCT (0)] [--runs N]
 #                        [--seed S] [--child X,Y,YAW] [--config FILE] [--out FILE]
 #
 # netns needs root (CAP_NET_ADMIN), iproute2 and nftables; it exits 77 with a message on
@@ -18,7 +18,7 @@
 set -euo pipefail
 
 mdock=build/apps/mdock/mdock
-link=netns
+link=loopback
 loss=0
 runs=1
 seed=1
@@ -51,10 +51,12 @@ work=$(mktemp -d /tmp/mdock_dds.XXXXXX)
 pids=()
 ns_child=""
 ns_mother=""
+root_veth=""
 cleanup() {
   for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null || true; done
-  [ -n "$ns_child" ] && ip netns del "$ns_child" 2>/dev/null
-  [ -n "$ns_mother" ] && ip netns del "$ns_mother" 2>/dev/null
+  if [ -n "$root_veth" ]; then ip link del "$root_veth" 2>/dev/null || true; fi
+  if [ -n "$ns_child" ]; then ip netns del "$ns_child" 2>/dev/null || true; fi
+  if [ -n "$ns_mother" ]; then ip netns del "$ns_mother" 2>/dev/null || true; fi
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -86,7 +88,9 @@ ns_child=$ns_child_name
 ip netns add "$ns_mother_name" 2>/dev/null || skip "cannot create a second network namespace"
 ns_mother=$ns_mother_name
 ip link add "$veth_child" type veth peer name "$veth_mother" 2>/dev/null || skip "cannot create a veth pair"
+root_veth=$veth_child  # deleted by the cleanup while it is still in this namespace
 ip link set "$veth_child" netns "$ns_child"
+root_veth=""  # goes with its namespace now
 ip link set "$veth_mother" netns "$ns_mother"
 ip -n "$ns_child" addr add "$ip_child/24" dev "$veth_child"
 ip -n "$ns_mother" addr add "$ip_mother/24" dev "$veth_mother"
@@ -135,14 +139,14 @@ print(json.dumps({k: {"packets": v["packets"], "bytes": v["bytes"]} for k, v in 
 }
 fi
 
-# wait_exit PID: its exit code; killed (137) if it ignores SIGINT for 10 s.
+# wait_exit PID SECONDS: its exit code; killed (137) if still running after SECONDS.
 wait_exit() {
-  for ((i = 0; i < 100; i++)); do
+  for ((i = 0; i < $2 * 10; i++)); do
     kill -0 "$1" 2>/dev/null || break
     sleep 0.1
   done
   if kill -0 "$1" 2>/dev/null; then
-    echo "dds_docking.sh: process $1 ignored SIGINT for 10 s: killed" >&2
+    echo "dds_docking.sh: process $1 still running after $2 s: killed" >&2
     kill -KILL "$1" 2>/dev/null || true
   fi
   wait "$1"
@@ -156,14 +160,17 @@ for ((run = 0; run < runs; run++)); do
   in_mother "$mdock" mother --config "$config" --json >"$work/mother.out" 2>"$work/mother.err" &
   mother_pid=$!
   pids=("$child_pid" "$mother_pid")
+  in_child "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
+    >"$work/world.out" 2>"$work/world.err" &
+  world_pid=$!
+  pids=("$child_pid" "$mother_pid" "$world_pid")
   world_rc=0
-  (in_child timeout 300 "$mdock" world --config "$config" "--child=$child_pose" --seed "$run_seed" --json \
-    ) >"$work/world.out" 2>"$work/world.err" || world_rc=$?
+  wait_exit "$world_pid" 300 || world_rc=$?
   link_counters=$(counters)
   kill -INT "$child_pid" "$mother_pid" 2>/dev/null || true
   child_rc=0; mother_rc=0
-  wait_exit "$child_pid" || child_rc=$?
-  wait_exit "$mother_pid" || mother_rc=$?
+  wait_exit "$child_pid" 10 || child_rc=$?
+  wait_exit "$mother_pid" 10 || mother_rc=$?
   pids=()
   if [ ! -s "$work/world.out" ]; then
     echo "dds_docking.sh: run $run: mdock world printed no summary (exit $world_rc): $(tail -n 3 "$work/world.err")" >&2

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Summarises the JSON lines of tools/dds_docking.sh: per file, the success rate, clean
 exits, the docking time, the features' one-way latency (each run reports its median and
-p99: their median over the runs, and the largest p99), and for netns runs the bytes per
+p99: their median over the runs, the largest p99, and pooled over all runs' messages the
+share slower than 1 ms), and for netns runs the bytes per
 second each way on the mother's link (all UDP: data, acknowledgements, discovery) against
 the camera images' rate.
 
@@ -42,6 +43,9 @@ def summarise(path):
         "latency_ms_median_of_medians": statistics.median(l["median"] for l in lat) if lat else None,
         "latency_ms_p99_median": statistics.median(l["p99"] for l in lat) if lat else None,
         "latency_ms_p99_max": max(l["p99"] for l in lat) if lat else None,
+        # Pooled over every run's messages: the share slower than 1 ms (p99 <= 1 ms iff <= 1 %).
+        "latency_over_1ms_percent": (100.0 * sum(l["over_1"] for l in lat) / max(sum(l["count"] for l in lat), 1)
+                                     if lat and all("over_1" in l for l in lat) else None),
         "image_bytes_per_s": image_rate,
     }
     links = [r for r in runs if r.get("link")]
@@ -62,13 +66,14 @@ def main():
         sys.exit(__doc__)
     rows = [summarise(p) for p in sys.argv[1:]]
     fmt = lambda v, spec: "-" if v is None else format(v, spec)
-    print("| link | loss | docked | clean exits | time (median) | latency median | p99 (median / max) | to mother | from mother | images |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    print("| link | loss | docked | clean exits | time (median) | latency median | p99 (median / max) | > 1 ms (pooled) | to mother | from mother | images |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        print("| %s | %d %% | %d / %d | %d / %d | %s s | %s ms | %s / %s ms | %s | %s | %s |" % (
+        print("| %s | %d %% | %d / %d | %d / %d | %s s | %s ms | %s / %s ms | %s %% | %s | %s | %s |" % (
             r["link"], r["loss_percent"], r["docked"], r["runs"], r["clean_exits"], r["runs"],
             fmt(r["time_s_median"], ".2f"), fmt(r["latency_ms_median_of_medians"], ".3f"),
             fmt(r["latency_ms_p99_median"], ".2f"), fmt(r["latency_ms_p99_max"], ".2f"),
+            fmt(r["latency_over_1ms_percent"], ".2f"),
             fmt(r.get("to_mother_bytes_per_s"), ".0f") + (" B/s" if "to_mother_bytes_per_s" in r else ""),
             fmt(r.get("from_mother_bytes_per_s"), ".0f") + (" B/s" if "from_mother_bytes_per_s" in r else ""),
             "%.1f MB/s" % (r["image_bytes_per_s"] / 1e6)))

@@ -4,12 +4,15 @@
 // the mother. It runs until SIGINT or SIGTERM, and commands zero velocity when its frames
 // stop coming and when it stops.
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -39,12 +42,22 @@ struct Frame {
 };
 
 // Frames from OpenCV's VideoCapture: a V4L2 device (a number or /dev/videoN) or a video
-// file, paced at its frame rate.
+// file, paced at its frame rate. Read on a thread of its own, so that a stalled device
+// never stalls the child's loop (and its watchdog): the loop takes the newest frame.
 class CameraSource {
  public:
+  ~CameraSource() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+
   bool Open(const std::string& spec, double fallback_rate_hz, std::string& error) {
     const bool is_index = !spec.empty() && std::all_of(spec.begin(), spec.end(), ::isdigit);
     const bool is_device = is_index || spec.rfind("/dev/", 0) == 0;
+    if (is_index && (spec.size() > 4 || std::stoi(spec) > 1023)) {
+      error = "--camera " + spec + ": a device number must be in [0, 1023]";
+      return false;
+    }
     if (is_index ? !capture_.open(std::stoi(spec), cv::CAP_V4L2) : !capture_.open(spec)) {
       error = "--camera " + spec + ": cannot open (not a V4L2 device or a video file OpenCV can read)";
       return false;
@@ -53,24 +66,54 @@ class CameraSource {
     const double fps = capture_.get(cv::CAP_PROP_FPS);
     period_s_ = is_device ? 0.0 : 1.0 / (fps > 0 && fps < 1000 ? fps : fallback_rate_hz);
     spec_ = spec;
+    thread_ = std::thread([this] { Run(); });
     return true;
   }
-  // False at the end of a file or when the device fails.
-  bool Read(cv::Mat& bgr) {
-    if (period_s_ > 0) {
-      if (next_s_ == 0) next_s_ = SteadySeconds();
-      SleepSeconds(next_s_ - SteadySeconds());
-      next_s_ += period_s_;
-    }
-    return capture_.read(bgr) && !bgr.empty();
+
+  // The newest frame since the last call, swapped into bgr, and when it was captured (wall
+  // clock); false if none has come.
+  bool TakeNewest(cv::Mat& bgr, double* stamp_s) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!fresh_) return false;
+    std::swap(bgr, newest_);
+    *stamp_s = newest_stamp_s_;
+    fresh_ = false;
+    return true;
   }
+  // The file ended or the device failed.
+  bool ended() const { return ended_; }
   const std::string& spec() const { return spec_; }
 
  private:
+  void Run() {
+    double next_s = SteadySeconds();
+    cv::Mat reading;
+    while (!stop_) {
+      if (period_s_ > 0) {
+        SleepSeconds(next_s - SteadySeconds());
+        next_s += period_s_;
+      }
+      if (!capture_.read(reading) || reading.empty()) {
+        ended_ = true;
+        return;
+      }
+      const double stamp_s = WallSeconds();
+      const std::lock_guard<std::mutex> lock(mutex_);
+      std::swap(reading, newest_);  // the buffers rotate: no allocation once they are sized
+      newest_stamp_s_ = stamp_s;
+      fresh_ = true;
+    }
+  }
+
   cv::VideoCapture capture_;
   std::string spec_;
   double period_s_ = 0.0;
-  double next_s_ = 0.0;
+  std::thread thread_;
+  std::atomic<bool> stop_{false}, ended_{false};
+  std::mutex mutex_;
+  cv::Mat newest_;
+  double newest_stamp_s_ = 0.0;
+  bool fresh_ = false;
 };
 
 double Median(std::vector<double> v) {
@@ -119,10 +162,15 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
         return;
       }
     }
+    if (!CheckDomainOrReport("child")) {
+      exit_code = 2;
+      return;
+    }
     tp::UseLoopbackUnlessConfigured();
     try {
       const tp::Participant participant;
       const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kChildCmdVel, o->robot.ns);
+      const ZeroOnExit zero_on_exit(cmd_vel);
       const tp::Writer features_out = tp::MakeWriter(participant, tp::topics::kChildFeatures, o->robot.ns);
       const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kChildTaskState, o->robot.ns);
       std::optional<tp::Reader> image_in;
@@ -149,12 +197,13 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       std::vector<double> detect_ms;
       tp::Sample<sensor_msgs_msg_dds__Image_> image(&sensor_msgs_msg_dds__Image__desc);
       tp::Sample<nav_msgs_msg_dds__Odometry_> odom(&nav_msgs_msg_dds__Odometry__desc);
-      mdock_msgs_msg_dds__PlatformState_ platform_msg{};
+      tp::Sample<mdock_msgs_msg_dds__PlatformState_> platform_msg(&mdock_msgs_msg_dds__PlatformState__desc);
       cv::Mat camera_frame;
 
       auto publish_state = [&](double stamp_s) {
-        const mdock_msgs_msg_dds__TaskState_ w =
+        mdock_msgs_msg_dds__TaskState_ w =
             tp::WireFromChildTask(task, mode, last_cause, steps, seq, frames_found, stamp_s);
+        w.peers = features_out.MatchedReaders();
         state_out.Write(&w);
         last_report_s = SteadySeconds();
       };
@@ -166,18 +215,18 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       while (!StopRequested()) {
         std::optional<Frame> frame;
         if (!o->camera.empty()) {
-          if (!camera_ended) {
-            if (camera.Read(camera_frame)) {
-              frame = Frame{vision::ImageView::Packed(camera_frame.data, camera_frame.cols, camera_frame.rows,
-                                                      vision::PixelFormat::kBgr888),
-                            WallSeconds()};
-              frame->view.stride_bytes = static_cast<std::ptrdiff_t>(camera_frame.step[0]);
-            } else {
+          double stamp_s = 0.0;
+          if (camera.TakeNewest(camera_frame, &stamp_s)) {
+            frame = Frame{vision::ImageView::Packed(camera_frame.data, camera_frame.cols, camera_frame.rows,
+                                                    vision::PixelFormat::kBgr888),
+                          stamp_s};
+            frame->view.stride_bytes = static_cast<std::ptrdiff_t>(camera_frame.step[0]);
+          } else {
+            if (camera.ended() && !camera_ended) {
               camera_ended = true;
               std::cerr << "mdock child: --camera " << camera.spec() << ": no more frames\n";
             }
-          } else {
-            SleepSeconds(0.02);
+            SleepSeconds(0.005);
           }
         } else if (image_in->Wait(DDS_MSECS(20))) {
           // The newest frame only: older ones would steer by the past.
@@ -221,10 +270,12 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
           frame.reset();
         }
         while (odometry_in.Take(odom.get())) odometry = tp::OdometryFromWire(*odom);
-        while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
+        while (platform_in.Take(platform_msg.get())) platform = tp::PlatformReadingFromWire(*platform_msg);
 
-        // A frame no newer than the last one acted on (late, or sent twice) is not acted on.
-        if (frame && last_stamp_s > 0 && frame->stamp_s <= last_stamp_s) {
+        // A frame no newer than the last one acted on (late, or sent twice), or older than
+        // the input timeout (a backlog), is not acted on.
+        if (frame && ((last_stamp_s > 0 && frame->stamp_s <= last_stamp_s) ||
+                      WallSeconds() - frame->stamp_s > o->input_timeout_s)) {
           ++frames_late;
           frame.reset();
         }
@@ -285,9 +336,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
           if (now - last_report_s > 0.1) publish_state(WallSeconds());
         }
       }
-      publish_zero();
       publish_state(WallSeconds());
-      cmd_vel.WaitForAcks(DDS_MSECS(200));
       state_out.WaitForAcks(DDS_MSECS(100));
       if (o->robot.json) {
         const nlohmann::json j = {{"robot", "child"},
@@ -302,7 +351,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
                                   {"features_writer", features_out.Statistics()}};
         std::printf("%s\n", j.dump().c_str());
       }
-      std::fprintf(stderr, "mdock child: stopped in %s, zero velocity sent\n", control::ToString(task.state));
+      std::fprintf(stderr, "mdock child: stopped in %s; zero velocity\n", control::ToString(task.state));
     } catch (const std::exception& e) {
       std::cerr << "mdock child: " << e.what() << "\n";
       exit_code = 1;

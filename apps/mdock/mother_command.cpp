@@ -42,7 +42,8 @@ struct FeatureInbox {
   std::mutex mutex;
   control::FeatureMessage latest;
   bool fresh = false;  // arrived since the loop last looked
-  std::uint32_t taken = 0, malformed = 0;
+  double latest_arrival_steady_s = 0.0;  // when it arrived, on this computer's steady clock
+  std::uint32_t taken = 0, malformed = 0, take_errors = 0;
   std::vector<double> latency_ms;  // write to take, one per message (the first 65536)
 
   FeatureInbox() { latency_ms.reserve(1 << 16); }
@@ -51,23 +52,35 @@ struct FeatureInbox {
     auto* inbox = static_cast<FeatureInbox*>(context);
     mdock_msgs_msg_dds__ImageFeatures_ wire{};
     dds_time_t source_ns = 0;
-    while (reader.Take(&wire, &source_ns)) {
-      const double arrival_s = WallSeconds();
-      control::FeatureMessage m;
-      const bool ok = tp::FeatureMessageFromWire(wire, &m);
+    try {
+      while (reader.Take(&wire, &source_ns)) {
+        inbox->Accept(wire, source_ns);
+      }
+    } catch (const std::exception&) {
+      // On DDS's thread nothing may escape; the message is lost, and counted.
       const std::lock_guard<std::mutex> lock(inbox->mutex);
-      if (!ok) {
-        ++inbox->malformed;
-        continue;
-      }
-      ++inbox->taken;
-      if (inbox->latency_ms.size() < inbox->latency_ms.capacity()) {
-        inbox->latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
-      }
-      inbox->latest = m;
-      inbox->fresh = true;
+      ++inbox->take_errors;
     }
     dds_sample_free(&wire, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
+  }
+
+  void Accept(const mdock_msgs_msg_dds__ImageFeatures_& wire, dds_time_t source_ns) {
+    const double arrival_s = WallSeconds();
+    const double arrival_steady_s = SteadySeconds();
+    control::FeatureMessage m;
+    const bool ok = tp::FeatureMessageFromWire(wire, &m);
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!ok) {
+      ++malformed;
+      return;
+    }
+    ++taken;
+    if (latency_ms.size() < latency_ms.capacity()) {
+      latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
+    }
+    latest = m;
+    latest_arrival_steady_s = arrival_steady_s;
+    fresh = true;
   }
 };
 
@@ -99,10 +112,15 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
     const control::DockingMode mode = prepared->mode;
     control::MotherTaskParams params = prepared->params.mother;
     if (o->feature_timeout_s > 0) params.feature_timeout_s = o->feature_timeout_s;
+    if (!CheckDomainOrReport("mother")) {
+      exit_code = 2;
+      return;
+    }
     tp::UseLoopbackUnlessConfigured();
     try {
       const tp::Participant participant;
       const tp::Writer cmd_vel = tp::MakeWriter(participant, tp::topics::kMotherCmdVel, o->robot.ns);
+      const ZeroOnExit zero_on_exit(cmd_vel);
       const tp::Writer platform_out = tp::MakeWriter(participant, tp::topics::kPlatformCommand, o->robot.ns);
       const tp::Writer state_out = tp::MakeWriter(participant, tp::topics::kMotherTaskState, o->robot.ns);
       // The inbox outlives the reader whose receive thread fills it.
@@ -113,6 +131,8 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
       // The features are taken on DDS's receive thread the moment they arrive (their
       // one-way latency is measured there); her machine steps at the camera rate.
       features_in.SetDataAvailable(&FeatureInbox::OnData, &inbox);
+      // What arrived before the callback was set would wait for the next message.
+      FeatureInbox::OnData(features_in, &inbox);
 
       control::MotherTaskState task;
       const char* last_cause = "";
@@ -124,7 +144,8 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
       const double period_s = 1.0 / world->simulation.camera_rate_hz;
       double next_step_s = SteadySeconds();
       double last_step_s = next_step_s;
-      mdock_msgs_msg_dds__PlatformState_ platform_msg{};
+      tp::Sample<mdock_msgs_msg_dds__PlatformState_> platform_msg(&mdock_msgs_msg_dds__PlatformState__desc);
+      double latest_arrival_steady_s = 0.0;
 
       while (!StopRequested()) {
         SleepSeconds(std::min(0.02, next_step_s - SteadySeconds()));
@@ -136,21 +157,23 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
           const std::lock_guard<std::mutex> lock(inbox.mutex);
           if (inbox.fresh) {
             latest = inbox.latest;
+            latest_arrival_steady_s = inbox.latest_arrival_steady_s;
             have_latest = true;
             new_message = true;
             inbox.fresh = false;
           }
           taken = inbox.taken;
         }
-        while (platform_in.Take(&platform_msg)) platform = tp::PlatformReadingFromWire(platform_msg);
+        while (platform_in.Take(platform_msg.get())) platform = tp::PlatformReadingFromWire(*platform_msg);
 
         // Her docking begins with the child's first message: until then she stands still
         // in linking (her timeouts do not run), however long she waits for a child.
         if (!have_latest) {
           const geometry_msgs_msg_dds__Twist_ still = tp::TwistFromMotherOmega(0.0);
           cmd_vel.Write(&still);
-          const mdock_msgs_msg_dds__TaskState_ waiting =
+          mdock_msgs_msg_dds__TaskState_ waiting =
               tp::WireFromMotherTask(task, mode, "waiting for the child's features", steps, taken, WallSeconds());
+          waiting.peers = features_in.MatchedWriters();
           state_out.Write(&waiting);
           last_step_s = now;
           continue;
@@ -174,8 +197,11 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
           std::fprintf(stderr, "mdock mother: %s -> %s (%s)\n", control::ToString(step.transition.from),
                        control::ToString(step.transition.to), step.transition.cause);
         }
-        // The watchdog, whatever the machine says: no fresh features, no turning.
-        const bool fresh = have_latest && in.message_age_s <= params.feature_timeout_s;
+        // The watchdog, whatever the machine says: no fresh features, no turning. Fresh by
+        // the capture stamp and by when it arrived here, so that a child whose clock runs
+        // ahead of hers (a negative age) cannot keep her turning after it has gone silent.
+        const bool fresh = have_latest && in.message_age_s <= params.feature_timeout_s &&
+                           now - latest_arrival_steady_s <= params.feature_timeout_s;
         const double omega = fresh ? step.command.omega_radps : 0.0;
         if (!fresh && have_latest && step.command.omega_radps != 0.0 && !stale_logged) {
           std::fprintf(stderr, "mdock mother: features %.2f s old: not turning\n", in.message_age_s);
@@ -187,21 +213,21 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
         const mdock_msgs_msg_dds__PlatformCommand_ platform_cmd =
             tp::WireFromPlatformCommand(step.command.platform, WallSeconds());
         platform_out.Write(&platform_cmd);
-        const mdock_msgs_msg_dds__TaskState_ state =
+        mdock_msgs_msg_dds__TaskState_ state =
             tp::WireFromMotherTask(task, mode, last_cause, steps, taken, WallSeconds());
+        state.peers = features_in.MatchedWriters();
         state_out.Write(&state);
       }
-      const geometry_msgs_msg_dds__Twist_ zero = tp::TwistFromMotherOmega(0.0);
-      cmd_vel.Write(&zero);
+      // Zero velocity (zero_on_exit, at the end of this scope) and the platform held.
       const mdock_msgs_msg_dds__PlatformCommand_ hold =
           tp::WireFromPlatformCommand(control::PlatformCommand::kHold, WallSeconds());
       platform_out.Write(&hold);
-      cmd_vel.WaitForAcks(DDS_MSECS(200));
+      platform_out.WaitForAcks(DDS_MSECS(200));
       features_in.SetDataAvailable(nullptr, nullptr);
       const std::lock_guard<std::mutex> lock(inbox.mutex);
       const std::vector<double>& latency_ms = inbox.latency_ms;
       const std::uint32_t malformed = inbox.malformed;
-      dds_sample_free(&platform_msg, &mdock_msgs_msg_dds__PlatformState__desc, DDS_FREE_CONTENTS);
+      taken = inbox.taken;
       if (o->robot.json) {
         const nlohmann::json j = {{"robot", "mother"},
                                   {"state", control::ToString(task.state)},
@@ -209,6 +235,7 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
                                   {"accepted", task.accepted},
                                   {"rejected", task.rejected},
                                   {"malformed", malformed},
+                                  {"take_errors", inbox.take_errors},
                                   {"latency_ms",
                                    {{"count", latency_ms.size()},
                                     {"median", Quantile(latency_ms, 0.5)},
@@ -220,7 +247,7 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
                                     {"over_5", CountOver(latency_ms, 5.0)}}}};
         std::printf("%s\n", j.dump().c_str());
       }
-      std::fprintf(stderr, "mdock mother: stopped in %s, zero velocity sent\n", control::ToString(task.state));
+      std::fprintf(stderr, "mdock mother: stopped in %s; zero velocity\n", control::ToString(task.state));
     } catch (const std::exception& e) {
       std::cerr << "mdock mother: " << e.what() << "\n";
       exit_code = 1;

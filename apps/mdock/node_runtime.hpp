@@ -4,7 +4,12 @@
 
 #include <csignal>
 #include <chrono>
+#include <cstdio>
+#include <exception>
 #include <thread>
+
+#include "geometry_msgs/msg/Twist.h"
+#include "mdock/transport/dds.hpp"
 
 namespace mdock::app {
 
@@ -34,5 +39,38 @@ inline double SteadySeconds() {
 inline void SleepSeconds(double s) {
   if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
+
+// The domain of ROS_DOMAIN_ID, checked before anything starts: a bad one is a bad option
+// (one line, exit 2), not a run-time failure.
+inline bool CheckDomainOrReport(const char* command) {
+  try {
+    transport::DomainFromEnvironment();
+    return true;
+  } catch (const transport::DdsError& e) {
+    std::fprintf(stderr, "mdock %s: %s\n", command, e.what());
+    return false;
+  }
+}
+
+// Publishes a zero Twist when it goes out of scope, however the loop ends (an exception
+// included), and waits up to 200 ms for it to be acknowledged: every exit commands zero.
+class ZeroOnExit {
+ public:
+  explicit ZeroOnExit(const transport::Writer& cmd_vel) : cmd_vel_(cmd_vel) {}
+  ~ZeroOnExit() {
+    try {
+      const geometry_msgs_msg_dds__Twist_ zero{};
+      cmd_vel_.Write(&zero);
+      cmd_vel_.WaitForAcks(DDS_MSECS(200));
+    } catch (const std::exception&) {
+      // Nothing more can be done here; the base's own watchdog stops the wheels.
+    }
+  }
+  ZeroOnExit(const ZeroOnExit&) = delete;
+  ZeroOnExit& operator=(const ZeroOnExit&) = delete;
+
+ private:
+  const transport::Writer& cmd_vel_;
+};
 
 }  // namespace mdock::app

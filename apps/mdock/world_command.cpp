@@ -64,10 +64,9 @@ class WorldIo {
     geometry_msgs_msg_dds__Twist_ twist{};
     while (child_cmd_.Take(&twist)) in.child_cmd = {tp::ChildCommandFromTwist(twist), now};
     while (mother_cmd_.Take(&twist)) in.mother_omega = {twist.angular.z, now};
-    mdock_msgs_msg_dds__PlatformCommand_ platform{};
-    while (platform_cmd_.Take(&platform)) {
+    while (platform_cmd_.Take(platform_sample_.get())) {
       control::PlatformCommand c;
-      if (tp::PlatformCommandFromWire(platform, &c)) {
+      if (tp::PlatformCommandFromWire(*platform_sample_, &c)) {
         in.platform = {c, now};
       } else {
         ++in.bad_messages;
@@ -77,8 +76,14 @@ class WorldIo {
     DrainState(mother_state_, tp::Robot::kMother, now, in.mother_state, in);
   }
 
+  // The sensors first, the image last: the child acts when the image arrives, and must
+  // find this step's odometry and platform state already there.
   void Publish(const cv::Mat& bgr, const tp::PlanarOdometry& odometry, const tp::PlatformReading& platform,
                double stamp_s) {
+    const nav_msgs_msg_dds__Odometry_ odom = tp::WireFromOdometry(odometry, stamp_s);
+    odometry_.Write(&odom);
+    const mdock_msgs_msg_dds__PlatformState_ state = tp::WireFromPlatformReading(platform, stamp_s);
+    platform_state_.Write(&state);
     sensor_msgs_msg_dds__Image_ image{};
     image.header.stamp = tp::TimeFromSeconds(stamp_s);
     image.header.frame_id = kCameraFrame;
@@ -93,10 +98,6 @@ class WorldIo {
     image_.Write(&image);
     image_bytes += image.data._length;
     ++images;
-    const nav_msgs_msg_dds__Odometry_ odom = tp::WireFromOdometry(odometry, stamp_s);
-    odometry_.Write(&odom);
-    const mdock_msgs_msg_dds__PlatformState_ state = tp::WireFromPlatformReading(platform, stamp_s);
-    platform_state_.Write(&state);
   }
 
   bool WaitForCommands(double timeout_s) const {
@@ -119,6 +120,7 @@ class WorldIo {
     }
   }
 
+  tp::Sample<mdock_msgs_msg_dds__PlatformCommand_> platform_sample_{&mdock_msgs_msg_dds__PlatformCommand__desc};
   tp::Writer image_, odometry_, platform_state_;
   tp::Reader child_cmd_, mother_cmd_, platform_cmd_, child_state_, mother_state_;
 };
@@ -158,6 +160,10 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
     prepared->options.undock = o->undock;
     const sim::WorldConfig& config = prepared->world;
     const sim::RunOptions& options = prepared->options;
+    if (!CheckDomainOrReport("world")) {
+      exit_code = 2;
+      return;
+    }
     tp::UseLoopbackUnlessConfigured();
     try {
       const tp::Participant participant;
@@ -169,19 +175,31 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
       // publishing the platform meanwhile, and checks they are ready for this docking.
       const double wait_until = SteadySeconds() + o->wait_s;
       tp::PlanarOdometry odometry;
-      while (!(in.child_state.value && in.mother_state.value)) {
+      // Ready: both announced, and each sees the other on the features link (volatile: what
+      // the child sends before the mother's reader has matched is lost).
+      auto ready = [&] {
+        return in.child_state.value && in.mother_state.value && in.child_state.value->peers > 0 &&
+               in.mother_state.value->peers > 0;
+      };
+      while (!ready()) {
         if (StopRequested()) {
           std::cerr << "mdock world: interrupted while waiting for the robots\n";
           exit_code = 1;
           return;
         }
         if (SteadySeconds() > wait_until) {
-          std::cerr << "mdock world: no " << (in.child_state.value ? "mother" : "child")
-                    << " after " << o->wait_s << " s (no task state on rt/"
-                    << tp::TopicName(in.child_state.value ? tp::topics::kMotherTaskState
-                                                          : tp::topics::kChildTaskState,
-                                     o->ns)
-                    << "; start `mdock child` and `mdock mother` on the same ROS_DOMAIN_ID)\n";
+          if (in.child_state.value && in.mother_state.value) {
+            std::cerr << "mdock world: the child and the mother do not see each other on rt/"
+                      << tp::TopicName(tp::topics::kChildFeatures, o->ns) << " after " << o->wait_s
+                      << " s (same --namespace? a network between them?)\n";
+          } else {
+            std::cerr << "mdock world: no " << (in.child_state.value ? "mother" : "child") << " after "
+                      << o->wait_s << " s (no task state on rt/"
+                      << tp::TopicName(in.child_state.value ? tp::topics::kMotherTaskState
+                                                            : tp::topics::kChildTaskState,
+                                       o->ns)
+                      << "; start `mdock child` and `mdock mother` on the same ROS_DOMAIN_ID)\n";
+          }
           exit_code = 1;
           return;
         }
@@ -288,6 +306,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
       summary.wall_time_s = wall_s;
       const tp::TaskReport& child = *in.child_state.value;
       const tp::TaskReport& mother = *in.mother_state.value;
+      summary.frames_found = static_cast<int>(child.frames_found);
       summary.c4_events = static_cast<int>(child.c4_events);
       summary.retries = static_cast<int>(child.retries);
       // The features link as the robots count it: sent by the child, taken by the mother.

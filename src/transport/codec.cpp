@@ -148,6 +148,7 @@ bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out
   r.rejected = w.rejected;
   r.c4_events = w.c4_events;
   r.retries = w.retries;
+  r.peers = w.peers;
   r.stamp_s = SecondsFromTime(w.header.stamp);
   *out = std::move(r);
   return true;

@@ -308,7 +308,8 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
   const double give_up = Now() + 10.0;
   while (features.MatchedReaders() == 0 && Now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(features.MatchedReaders(), 1u);
-  // 1, 2, 2 (duplicate), 1 (late), 3, 3 (duplicate), 4; each a step apart (15 Hz).
+  // 1, 2, 2 (duplicate), 1 (late), 3, 3 (duplicate), 4; each more than four steps apart
+  // (15 Hz), so that she steps on each one alone.
   for (std::uint32_t seq : {1u, 2u, 2u, 1u, 3u, 3u, 4u}) {
     control::FeatureMessage m;
     m.seq = seq;
@@ -317,7 +318,7 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
     m.child_state = control::ChildState::kLinking;
     const mdock_msgs_msg_dds__ImageFeatures_ wire = tp::WireFromFeatureMessage(m);
     features.Write(&wire);
-    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
   features.WaitForAcks(DDS_SECS(1));
   mother.Signal(SIGINT);
@@ -336,11 +337,16 @@ TEST(DdsProcesses, MotherWaitsForTheChildWithoutRunningHerTimeouts) {
     std::ifstream in(kConfig);
     std::ofstream out(config);
     std::string line;
+    int replaced = 0;
     while (std::getline(in, line)) {
       const std::size_t at = line.find("timeouts: {linking_s: 75,");
-      if (at != std::string::npos) line.replace(at, 25, "timeouts: {linking_s: 0.5,");
+      if (at != std::string::npos) {
+        line.replace(at, 25, "timeouts: {linking_s: 0.5,");
+        ++replaced;
+      }
       out << line << "\n";
     }
+    ASSERT_EQ(replaced, 1) << "config/world.yaml no longer spells the mother's linking timeout so";
   }
   constexpr int kDomain = 98;
   const tp::Participant participant(LoopbackDomain(kDomain));

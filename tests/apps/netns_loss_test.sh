@@ -16,6 +16,10 @@ bash "$source_dir/tools/dds_docking.sh" --link netns --mdock "$mdock" --config "
 /usr/bin/python3 - "$out" <<'PY'
 import json, sys
 r = json.loads(open(sys.argv[1]).readline())
+missing = [k for k in ("world", "child", "mother", "link") if not r.get(k)]
+if missing:
+    print("FAIL: no %s report (see the processes' stderr)" % ", ".join(missing))
+    sys.exit(1)
 w, link = r["world"], r["link"]
 problems = []
 if r["exit_codes"] != {"world": 0, "child": 0, "mother": 0}:

@@ -42,6 +42,7 @@ struct TaskReport {
   control::FailureCause failure = control::FailureCause::kNone;
   std::string cause;
   std::uint32_t steps = 0, frames = 0, frames_found = 0, rejected = 0, c4_events = 0, retries = 0;
+  std::uint32_t peers = 0;  // the features link's other end is there when >= 1
   double stamp_s = 0.0;
   control::ChildState child_state() const { return static_cast<control::ChildState>(state); }
   control::MotherState mother_state() const { return static_cast<control::MotherState>(state); }

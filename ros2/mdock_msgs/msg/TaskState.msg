@@ -12,3 +12,4 @@ uint32 frames_found      # child: with the benchmark found; mother: messages acc
 uint32 rejected          # mother: duplicate or late messages not acted on
 uint32 c4_events         # child
 uint32 retries           # child
+uint32 peers             # the features link's other end: child, readers matched; mother, writers matched
