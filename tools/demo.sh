@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # make demo: one coordinated docking from a start facing away from the mother (the paper's
 # experiment I), with its summary, plots and video under out/demo/; then the vision alone
-# on the bundled example frames, and the precision analysis.
+# on the bundled example frames, and the precision analysis; then the same docking as three
+# processes over DDS, when mdock was built with Cyclone DDS.
 set -euo pipefail
 build_dir=${1:-build}
 out=out/demo
@@ -16,3 +17,21 @@ echo "== mdock features data/examples (overlays in $out/features/)"
 echo
 echo "== mdock precision (the default world and its calibration)"
 "$mdock" precision --config config/world.yaml --calibration config/calibration.yaml
+if "$mdock" world --help >/dev/null 2>&1; then
+  echo
+  echo "== the same docking as three processes over DDS (mdock child, mdock mother, mdock world; loopback, real time)"
+  # A domain of its own, so that the demo neither sees nor disturbs a ROS 2 system nearby.
+  export ROS_DOMAIN_ID=${MDOCK_DEMO_DOMAIN:-71}
+  "$mdock" child --config config/world.yaml 2>"$out/child.log" &
+  child_pid=$!
+  "$mdock" mother --config config/world.yaml 2>"$out/mother.log" &
+  mother_pid=$!
+  trap 'kill -INT $child_pid $mother_pid 2>/dev/null || true' EXIT
+  world_rc=0
+  "$mdock" world --config config/world.yaml --child=-1.6,0.6,160 --seed 1 || world_rc=$?
+  kill -INT "$child_pid" "$mother_pid"
+  wait "$child_pid" "$mother_pid"
+  trap - EXIT
+  echo "  (the robots' logs: $out/child.log, $out/mother.log)"
+  exit "$world_rc"
+fi
