@@ -16,6 +16,7 @@ void AddExperimentCommand(CLI::App& app, int& exit_code);
 void AddWorldCommand(CLI::App& app, int& exit_code);
 void AddChildCommand(CLI::App& app, int& exit_code);
 void AddMotherCommand(CLI::App& app, int& exit_code);
+void AddTopicsCommand(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace mdock::app

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   mdock::app::AddWorldCommand(app, exit_code);
   mdock::app::AddChildCommand(app, exit_code);
   mdock::app::AddMotherCommand(app, exit_code);
+  mdock::app::AddTopicsCommand(app, exit_code);
 #endif
   try {
     app.parse(argc, argv);

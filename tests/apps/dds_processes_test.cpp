@@ -377,6 +377,30 @@ TEST(DdsProcesses, MotherWaitsForTheChildWithoutRunningHerTimeouts) {
   EXPECT_EQ(mother.Wait(5.0), std::optional<int>(0)) << mother.err();
 }
 
+TEST(DdsProcesses, TopicsAreListedAndDocumented) {
+  const CliResult r = RunMdock("topics --json --namespace robots/a");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string readme = ReadAll(std::string(MDOCK_SOURCE_DIR) + "/README.md");
+  int topics = 0;
+  std::size_t start = 0;
+  while (start < r.out.size()) {
+    const std::size_t end = r.out.find('\n', start);
+    const nlohmann::json t = nlohmann::json::parse(r.out.substr(start, end - start));
+    start = end + 1;
+    ++topics;
+    const std::string name = t["ros_name"].get<std::string>().substr(std::string("/robots/a/").size());
+    EXPECT_EQ(t["topic"], "rt/robots/a/" + name);
+    // The README's topic table has a row for it, with its ROS 2 type.
+    const std::size_t row = readme.find("| `" + name + "` | `");
+    ASSERT_NE(row, std::string::npos) << name << " is not in the README's topic table";
+    std::string type = t["type"].get<std::string>();  // pkg::msg::dds_::Name_ -> pkg/msg/Name
+    type = type.substr(0, type.find("::")) + "/msg/" +
+           type.substr(type.rfind("::") + 2, type.size() - type.rfind("::") - 3);
+    EXPECT_EQ(readme.compare(row + name.size() + 8, type.size(), type), 0) << name << ": " << type;
+  }
+  EXPECT_EQ(topics, 9);
+}
+
 TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
   const CliResult r = RunMdock("child --config " + kConfig + " --camera /nonexistent/video.mp4");
   EXPECT_EQ(r.exit_code, 2);
