@@ -3,6 +3,8 @@
 // the velocity commands it receives from `mdock child` and `mdock mother`, and judges the
 // docking as `mdock simulate` does (sim::DockingWorld); then prints the summary and exits.
 #include <algorithm>
+#include <deque>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/sim/run_outputs.hpp"
 #include "mdock/transport/codec.hpp"
@@ -20,6 +23,8 @@
 #include "node_runtime.hpp"
 #include "option_checks.hpp"
 #include "run_options.hpp"
+#include "mdock_msgs/msg/ImageFeatures.h"
+#include "plot_script.hpp"
 #include "sensor_msgs/msg/Image.h"
 
 namespace mdock::app {
@@ -46,17 +51,108 @@ struct WorldInputs {
   std::uint64_t bad_messages = 0;
 };
 
+// With --out: the run's records as `simulate --out` writes them. The features rows come
+// from the child's features messages, matched to the frame they were measured on by its
+// capture stamp; the child sends only the roll-corrected kh, so features.csv's kh is that
+// one too, and ng and fit_rms_px are not known here (0).
+class WorldRecorder {
+ public:
+  explicit WorldRecorder(const sim::WorldConfig& config)
+      : intrinsics_(config.system.intrinsics()),
+        mount_(sim::NominalMount(config.world, config.system.camera.tilt_deg * util::kRadPerDeg)),
+        benchmark_width_m_(config.world.benchmark.width_m) {}
+
+  void OnFrame(std::uint32_t frame, double t_s, double stamp_s, const geometry::BenchmarkPose& truth) {
+    sim::FeatureRow row{};
+    row.t_s = t_s;
+    row.frame = frame;
+    row.true_alpha_rad = truth.alpha_rad;
+    row.true_xe_m = truth.xe_m;
+    row.true_ye_m = truth.ye_m;
+    const geometry::PredictedFeatures model =
+        geometry::PredictFeatures(intrinsics_, mount_, truth, benchmark_width_m_);
+    row.model_in_view = model.in_view;
+    row.model_uh_px = model.uh_px;
+    row.model_vh_px = model.vh_px;
+    row.model_kh = model.kh;
+    row.model_su_px = model.su_px;
+    const builtin_interfaces_msg_dds__Time_ stamp = tp::TimeFromSeconds(stamp_s);
+    pending_.push_back({stamp.sec, stamp.nanosec, row});
+    if (pending_.size() > 64) pending_.pop_front();  // never measured (lost, or skipped)
+  }
+
+  void OnFeatures(const mdock_msgs_msg_dds__ImageFeatures_& m) {
+    for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+      if (it->sec != m.header.stamp.sec || it->nanosec != m.header.stamp.nanosec) continue;
+      sim::FeatureRow row = it->row;
+      row.found = m.found;
+      row.uh_px = m.uh_px;
+      row.vh_px = m.vh_px;
+      row.kh = m.kh;
+      row.kh_corrected = m.kh;
+      row.su_px = m.su_px;
+      record.features.push_back(row);
+      pending_.erase(pending_.begin(), it + 1);
+      return;
+    }
+  }
+
+  void OnStep(double t_s, const sim::DockingWorld& world, const control::ChildCommand& child_cmd,
+              double mother_omega_radps, bool platform_raised, const tp::TaskReport& child,
+              const tp::TaskReport& mother) {
+    sim::TrajectoryRow row{};
+    row.t_s = t_s;
+    row.X_WK = world.X_WK();
+    row.mother_yaw_rad = world.X_WM().yaw_rad;
+    row.child_v_mps = child_cmd.v_mps;
+    row.child_omega_radps = child_cmd.omega_radps;
+    row.mother_omega_radps = mother_omega_radps;
+    row.platform_raised = platform_raised;
+    record.trajectory.push_back(row);
+    record.states.push_back({t_s, child.child_state(), mother.mother_state()});
+    if (have_last_ && child.state != last_child_) {
+      record.events.push_back({t_s, "child", control::ToString(static_cast<control::ChildState>(last_child_)),
+                               control::ToString(child.child_state()), child.cause});
+    }
+    if (have_last_ && mother.state != last_mother_) {
+      record.events.push_back({t_s, "mother", control::ToString(static_cast<control::MotherState>(last_mother_)),
+                               control::ToString(mother.mother_state()), mother.cause});
+    }
+    last_child_ = child.state;
+    last_mother_ = mother.state;
+    have_last_ = true;
+  }
+
+  sim::RunRecord record;
+
+ private:
+  struct Pending {
+    std::int32_t sec;
+    std::uint32_t nanosec;
+    sim::FeatureRow row;
+  };
+  geometry::CameraIntrinsics intrinsics_;
+  geometry::CameraMount mount_;
+  double benchmark_width_m_;
+  std::deque<Pending> pending_;
+  bool have_last_ = false;
+  std::uint8_t last_child_ = 0, last_mother_ = 0;
+};
+
 class WorldIo {
  public:
-  WorldIo(const tp::Participant& p, const std::string& ns)
-      : image_(tp::MakeWriter(p, tp::topics::kCameraImage, ns)),
+  WorldIo(const tp::Participant& p, const std::string& ns, WorldRecorder* recorder)
+      : recorder_(recorder),
+        image_(tp::MakeWriter(p, tp::topics::kCameraImage, ns)),
         odometry_(tp::MakeWriter(p, tp::topics::kChildOdometry, ns)),
         platform_state_(tp::MakeWriter(p, tp::topics::kPlatformState, ns)),
         child_cmd_(tp::MakeReader(p, tp::topics::kChildCmdVel, ns)),
         mother_cmd_(tp::MakeReader(p, tp::topics::kMotherCmdVel, ns)),
         platform_cmd_(tp::MakeReader(p, tp::topics::kPlatformCommand, ns)),
         child_state_(tp::MakeReader(p, tp::topics::kChildTaskState, ns)),
-        mother_state_(tp::MakeReader(p, tp::topics::kMotherTaskState, ns)) {}
+        mother_state_(tp::MakeReader(p, tp::topics::kMotherTaskState, ns)) {
+    if (recorder_) features_.emplace(tp::MakeReader(p, tp::topics::kChildFeatures, ns));
+  }
 
   // Takes everything that has arrived.
   void Drain(WorldInputs& in) {
@@ -71,6 +167,9 @@ class WorldIo {
       } else {
         ++in.bad_messages;
       }
+    }
+    if (features_) {
+      while (features_->Take(features_sample_.get())) recorder_->OnFeatures(*features_sample_);
     }
     DrainState(child_state_, tp::Robot::kChild, now, in.child_state, in);
     DrainState(mother_state_, tp::Robot::kMother, now, in.mother_state, in);
@@ -120,6 +219,9 @@ class WorldIo {
     }
   }
 
+  WorldRecorder* recorder_;
+  std::optional<tp::Reader> features_;
+  tp::Sample<mdock_msgs_msg_dds__ImageFeatures_> features_sample_{&mdock_msgs_msg_dds__ImageFeatures__desc};
   tp::Sample<mdock_msgs_msg_dds__PlatformCommand_> platform_sample_{&mdock_msgs_msg_dds__PlatformCommand__desc};
   tp::Writer image_, odometry_, platform_state_;
   tp::Reader child_cmd_, mother_cmd_, platform_cmd_, child_state_, mother_state_;
@@ -136,6 +238,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
     double wait_s = 30.0;
     double command_timeout_s = 0.5;
     bool undock = false;
+    std::string out;
   };
   auto o = std::make_shared<Options>();
   AddRunOptions(cmd, o->run);
@@ -146,6 +249,8 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
                   "A robot's velocity command older than this many seconds is replaced by zero (its "
                   "motor driver's watchdog)")
       ->check(FiniteInRange(0.01, 10.0));
+  cmd->add_option("--out", o->out,
+                  "Write trajectory/features/states/events CSV, summary.json and plots here (as simulate)");
   cmd->add_flag("--undock", o->undock,
                 "After docking, ask to undock (platform state's undock_request): lower and reverse out");
   cmd->callback([o, &exit_code] {
@@ -164,11 +269,22 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
       exit_code = 2;
       return;
     }
+    if (!o->out.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(o->out, ec);
+      if (ec) {
+        std::cerr << "mdock world: --out " << o->out << ": cannot create the directory: " << ec.message() << "\n";
+        exit_code = 2;
+        return;
+      }
+    }
     tp::UseLoopbackUnlessConfigured();
     try {
       const tp::Participant participant;
-      WorldIo io(participant, o->ns);
-      sim::DockingWorld world(config, options);
+      std::optional<WorldRecorder> recorder;
+      if (!o->out.empty()) recorder.emplace(config);
+      WorldIo io(participant, o->ns, recorder ? &*recorder : nullptr);
+      sim::DockingWorld world(config, options, recorder ? &recorder->record.events : nullptr);
       WorldInputs in;
 
       // The robots announce themselves with their task state; the world waits for both,
@@ -248,7 +364,9 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         const tp::PlatformReading platform{sensors.platform_position, sensors.platform_raised,
                                            sensors.platform_lowered, sensors.on_platform,
                                            world.undock_requested()};
-        io.Publish(image, odometry, platform, WallSeconds());
+        const double stamp_s = WallSeconds();
+        if (recorder) recorder->OnFrame(world.frame(), world.time_s(), stamp_s, world.TrueBenchmarkPose());
+        io.Publish(image, odometry, platform, stamp_s);
 
         // The robots' answers arrive during the step; the world moves at its end.
         const double step_end_s = start_s + (world.frame() + 1) * world.dt_s();
@@ -291,6 +409,9 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         reports.mother_cause = mother.cause;
         world.summary().frames = static_cast<int>(io.images);
         world.summary().frames_found = static_cast<int>(child.frames_found);
+        if (recorder) {
+          recorder->OnStep(world.time_s(), world, child_cmd, mother_omega, sensors.platform_raised, child, mother);
+        }
         if (world.Judge(reports)) break;
         if (world.Advance(child_cmd, mother_omega, platform_cmd)) break;
       }
@@ -329,17 +450,28 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
                         {"stale_mother_command_steps", stale_mother_steps},
                         {"mother_rejected_messages", mother.rejected},
                         {"bad_messages", in.bad_messages}};
+      bool outputs_ok = true;
+      if (recorder) {
+        // The robots' measurements that arrived during the final drain are in too.
+        sim::WriteRunOutputs(o->out, config, options, summary, recorder->record);
+        const std::string script = PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT");
+        if (!RunPlotScript(script, o->out)) {
+          std::cerr << "mdock world: plotting failed (" << script << "); the CSV files are in " << o->out << "\n";
+          outputs_ok = false;
+        }
+      }
       if (o->run.json) {
         std::printf("%s\n", j.dump().c_str());
       } else {
         PrintRunSummary(o->run, options, summary);
+        if (recorder) std::printf("  outputs           %s\n", o->out.c_str());
         std::printf("  transport         %llu images (%.1f MB/s), %llu late steps\n",
                     static_cast<unsigned long long>(io.images), wall_s > 0 ? static_cast<double>(io.image_bytes) / wall_s / 1e6 : 0.0,
                     static_cast<unsigned long long>(late_steps));
       }
       std::fflush(stdout);
       // As `mdock simulate`: 3 when the docking failed.
-      if (interrupted) exit_code = 1;
+      if (interrupted || !outputs_ok) exit_code = 1;
       else if (!summary.success) exit_code = 3;
     } catch (const std::exception& e) {
       std::cerr << "mdock world: " << e.what() << "\n";

@@ -97,7 +97,10 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanly) {
   constexpr int kDomain = 91;
   MdockProcess child({"child", "--config", kConfig, "--json"}, kDomain, LogStem("dock_child"));
   MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("dock_mother"));
-  MdockProcess run({"world", "--config", kConfig, kStart, "--seed", "1", "--json"}, kDomain, LogStem("dock_world"));
+  const std::string out_dir = LogStem("dock_out");
+  std::filesystem::remove_all(out_dir);
+  MdockProcess run({"world", "--config", kConfig, kStart, "--seed", "1", "--json", "--out", out_dir}, kDomain,
+                   LogStem("dock_world"));
   ASSERT_TRUE(child.started() && mother.started() && run.started());
   const std::optional<int> world_exit = run.Wait(120.0);
   ASSERT_TRUE(world_exit.has_value()) << "mdock world did not finish in 120 s";
@@ -116,6 +119,20 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanly) {
   // Eq. 8's bounds at the entry, as the in-process runs have them (0.817 cm, 2.556 deg).
   EXPECT_LT(std::abs(summary["final_dxe_cm"].get<double>()), 0.817);
   EXPECT_LT(std::abs(summary["final_dalpha_deg"].get<double>()), 2.556);
+
+  // --out: the records and plots of `simulate --out`, the features rows from the child's
+  // messages matched to their frames.
+  for (const char* file : {"trajectory.csv", "features.csv", "states.csv", "events.csv", "summary.json",
+                           "trajectory.png", "features.png", "states.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(out_dir + "/" + file)) << file;
+  }
+  const int frames = summary["frames"].get<int>();
+  EXPECT_EQ(CountLines(ReadAll(out_dir + "/trajectory.csv")), frames + 1);
+  const std::string features_csv = ReadAll(out_dir + "/features.csv");
+  EXPECT_GE(CountLines(features_csv), frames - 5) << "features not matched to their frames";
+  const std::string events = ReadAll(out_dir + "/events.csv");
+  EXPECT_NE(events.find(",child,matching,directed,C3"), std::string::npos) << events;
+  EXPECT_NE(events.find(",mother,lifting,holding,"), std::string::npos) << events;
 
   child.Signal(SIGINT);
   mother.Signal(SIGTERM);
