@@ -14,3 +14,9 @@ target_link_libraries(mdock_bench PRIVATE
   mdock::core mdock::synth mdock::sim benchmark::benchmark PkgConfig::APRILTAG
   opencv_core opencv_imgproc)
 target_compile_options(mdock_bench PRIVATE ${MDOCK_WARNINGS})
+# The features' latency through DDS, where Cyclone DDS was found.
+if(TARGET mdock_transport)
+  target_sources(mdock_bench PRIVATE transport_bench.cpp)
+  target_link_libraries(mdock_bench PRIVATE mdock::transport)
+  target_compile_definitions(mdock_bench PRIVATE MDOCK_BENCH_DDS=1)
+endif()

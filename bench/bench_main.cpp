@@ -392,8 +392,17 @@ std::string LoadNote(double before) {
 }  // namespace
 }  // namespace mdock::bench
 
+#ifdef MDOCK_BENCH_DDS
+namespace mdock::bench {
+int RunFeaturesEcho();  // transport_bench.cpp: the far end of BM_FeaturesEchoLatency
+}
+#endif
+
 int main(int argc, char** argv) {
   using namespace mdock::bench;
+#ifdef MDOCK_BENCH_DDS
+  if (argc == 2 && std::string(argv[1]) == "--mdock_features_echo") return RunFeaturesEcho();
+#endif
   bool strict = false;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {

@@ -200,6 +200,21 @@ int PrintSummary(std::ostream& out, const CollectingReporter& results, const Sum
   // Simulated time over the loop's CPU time of whole dockings (render + detect + control).
   target("whole docking (realistic), x real time",
          results.Value("BM_WholeDocking/realistic", "x_realtime"), 50.0, false, "not run");
+  // The features' one-way latency between two processes on loopback (half a round trip),
+  // against a raw UDP datagram's in the same run.
+  const double dds_p99 = results.Value("BM_FeaturesEchoLatency", "one_way_us_p99");
+  const double udp_p99 = results.Value("BM_UdpEchoLatency", "one_way_us_p99");
+  if (dds_p99 >= 0) {
+    const bool pass = dds_p99 <= 1000.0;
+    if (!pass) ++missed;
+    out << "  " << Pad("features one-way p99 (DDS, 2 processes)", 40)
+        << Pad(Us(dds_p99) + " us", 10) << Pad("<= 1000 us", 10) << (pass ? "PASS" : "MISS");
+    if (udp_p99 > 0) out << "  (" << X(Ratio(dds_p99, udp_p99)) << " raw UDP's " << Us(udp_p99) << " us)";
+    out << "\n";
+  } else {
+    out << "  " << Pad("features one-way p99 (DDS, 2 processes)", 40) << Pad("n/a", 10)
+        << Pad("<= 1000 us", 10) << "n/a (not run)\n";
+  }
   return missed;
 }
 
