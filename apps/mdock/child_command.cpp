@@ -185,6 +185,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       control::ChildTaskState task;
       const char* last_cause = "";
       std::uint32_t steps = 0, frames = 0, frames_found = 0, seq = 0;
+      std::uint32_t docking_id = 0, seq_base = 0;  // the docking under way; seq at its start
       std::uint64_t frames_rejected = 0, frames_late = 0;
       std::string last_reject;
       std::optional<tp::PlanarOdometry> odometry, odometry_used;
@@ -202,8 +203,9 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
 
       auto publish_state = [&](double stamp_s) {
         mdock_msgs_msg_dds__TaskState_ w =
-            tp::WireFromChildTask(task, mode, last_cause, steps, seq, frames_found, stamp_s);
+            tp::WireFromChildTask(task, mode, last_cause, steps, seq - seq_base, frames_found, stamp_s);
         w.peers = features_out.MatchedReaders();
+        w.docking_id = docking_id;
         state_out.Write(&w);
         last_report_s = SteadySeconds();
       };
@@ -271,6 +273,22 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
         }
         while (odometry_in.Take(odom.get())) odometry = tp::OdometryFromWire(*odom);
         while (platform_in.Take(platform_msg.get())) platform = tp::PlatformReadingFromWire(*platform_msg);
+        // A new docking (a new world): start afresh, whatever state the last one left.
+        if (platform.docking_id != 0 && platform.docking_id != docking_id) {
+          if (steps > 0) {
+            std::fprintf(stderr, "mdock child: docking %u: starting afresh (was %s)\n", platform.docking_id,
+                         control::ToString(task.state));
+          }
+          docking_id = platform.docking_id;
+          task = control::ChildTaskState{};
+          last_cause = "";
+          have_previous = false;
+          odometry_used.reset();
+          last_stamp_s = 0.0;
+          steps = frames = frames_found = 0;
+          seq_base = seq;
+          publish_state(WallSeconds());
+        }
 
         // A frame no newer than the last one acted on (late, or sent twice), or older than
         // the input timeout (a backlog), is not acted on.

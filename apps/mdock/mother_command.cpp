@@ -140,6 +140,7 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
       bool have_latest = false;
       tp::PlatformReading platform;
       std::uint32_t steps = 0, taken = 0;
+      std::uint32_t docking_id = 0, taken_base = 0;  // the docking under way; taken at its start
       bool stale_logged = false;
       const double period_s = 1.0 / world->simulation.camera_rate_hz;
       double next_step_s = SteadySeconds();
@@ -165,6 +166,21 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
           taken = inbox.taken;
         }
         while (platform_in.Take(platform_msg.get())) platform = tp::PlatformReadingFromWire(*platform_msg);
+        // A new docking (a new world): start afresh, whatever state the last one left.
+        if (platform.docking_id != 0 && platform.docking_id != docking_id) {
+          if (steps > 0) {
+            std::fprintf(stderr, "mdock mother: docking %u: starting afresh (was %s)\n", platform.docking_id,
+                         control::ToString(task.state));
+          }
+          docking_id = platform.docking_id;
+          task = control::MotherTaskState{};
+          last_cause = "";
+          have_latest = false;
+          new_message = false;
+          steps = 0;
+          taken_base = taken;
+          stale_logged = false;
+        }
 
         // Her docking begins with the child's first message: until then she stands still
         // in linking (her timeouts do not run), however long she waits for a child.
@@ -172,8 +188,10 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
           const geometry_msgs_msg_dds__Twist_ still = tp::TwistFromMotherOmega(0.0);
           cmd_vel.Write(&still);
           mdock_msgs_msg_dds__TaskState_ waiting =
-              tp::WireFromMotherTask(task, mode, "waiting for the child's features", steps, taken, WallSeconds());
+              tp::WireFromMotherTask(task, mode, "waiting for the child's features", steps, taken - taken_base,
+                                     WallSeconds());
           waiting.peers = features_in.MatchedWriters();
+          waiting.docking_id = docking_id;
           state_out.Write(&waiting);
           last_step_s = now;
           continue;
@@ -214,8 +232,9 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
             tp::WireFromPlatformCommand(step.command.platform, WallSeconds());
         platform_out.Write(&platform_cmd);
         mdock_msgs_msg_dds__TaskState_ state =
-            tp::WireFromMotherTask(task, mode, last_cause, steps, taken, WallSeconds());
+            tp::WireFromMotherTask(task, mode, last_cause, steps, taken - taken_base, WallSeconds());
         state.peers = features_in.MatchedWriters();
+        state.docking_id = docking_id;
         state_out.Write(&state);
       }
       // Zero velocity (zero_on_exit, at the end of this scope) and the platform held.

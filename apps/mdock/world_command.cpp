@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <deque>
 #include <filesystem>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -199,6 +200,12 @@ class WorldIo {
     ++images;
   }
 
+  // The platform's state alone: while waiting for the robots, it carries the docking id.
+  void PublishPlatform(const tp::PlatformReading& platform, double stamp_s) {
+    const mdock_msgs_msg_dds__PlatformState_ state = tp::WireFromPlatformReading(platform, stamp_s);
+    platform_state_.Write(&state);
+  }
+
   bool WaitForCommands(double timeout_s) const {
     return child_cmd_.Wait(static_cast<dds_duration_t>(std::max(0.0, timeout_s) * 1e9));
   }
@@ -287,16 +294,22 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
       sim::DockingWorld world(config, options, recorder ? &recorder->record.events : nullptr);
       WorldInputs in;
 
-      // The robots announce themselves with their task state; the world waits for both,
-      // publishing the platform meanwhile, and checks they are ready for this docking.
+      // The robots announce themselves with their task state. The world publishes the
+      // platform meanwhile, with this docking's id: on a new id the robots start afresh, so
+      // that long-running robots serve one world after another.
+      const std::uint32_t docking_id = static_cast<std::uint32_t>(
+          std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) | 1u;
       const double wait_until = SteadySeconds() + o->wait_s;
       tp::PlanarOdometry odometry;
-      // Ready: both announced, and each sees the other on the features link (volatile: what
-      // the child sends before the mother's reader has matched is lost).
+      // Ready: both on this docking, and each sees the other on the features link
+      // (volatile: what the child sends before the mother's reader has matched is lost).
       auto ready = [&] {
         return in.child_state.value && in.mother_state.value && in.child_state.value->peers > 0 &&
-               in.mother_state.value->peers > 0;
+               in.mother_state.value->peers > 0 && in.child_state.value->docking_id == docking_id &&
+               in.mother_state.value->docking_id == docking_id;
       };
+      tp::PlatformReading waiting_platform;
+      waiting_platform.docking_id = docking_id;
       while (!ready()) {
         if (StopRequested()) {
           std::cerr << "mdock world: interrupted while waiting for the robots\n";
@@ -304,7 +317,12 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
           return;
         }
         if (SteadySeconds() > wait_until) {
-          if (in.child_state.value && in.mother_state.value) {
+          if (in.child_state.value && in.mother_state.value &&
+              (in.child_state.value->docking_id != docking_id || in.mother_state.value->docking_id != docking_id)) {
+            std::cerr << "mdock world: the " << (in.child_state.value->docking_id != docking_id ? "child" : "mother")
+                      << " did not take up this docking (no platform state from the world on rt/"
+                      << tp::TopicName(tp::topics::kPlatformState, o->ns) << "?) after " << o->wait_s << " s\n";
+          } else if (in.child_state.value && in.mother_state.value) {
             std::cerr << "mdock world: the child and the mother do not see each other on rt/"
                       << tp::TopicName(tp::topics::kChildFeatures, o->ns) << " after " << o->wait_s
                       << " s (same --namespace? a network between them?)\n";
@@ -319,6 +337,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
           exit_code = 1;
           return;
         }
+        io.PublishPlatform(waiting_platform, WallSeconds());
         io.WaitForCommands(0.05);
         io.Drain(in);
       }
@@ -335,7 +354,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
           std::cerr << "mdock world: mdock " << robot << " is in "
                     << (report->robot == tp::Robot::kChild ? control::ToString(report->child_state())
                                                            : control::ToString(report->mother_state()))
-                    << ", not linking: restart it for a new docking\n";
+                    << ", not linking, on a new docking\n";
           exit_code = 2;
           return;
         }
@@ -363,7 +382,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         odometry.omega_radps = sensors.odometry_yaw_rad / world.dt_s();
         const tp::PlatformReading platform{sensors.platform_position, sensors.platform_raised,
                                            sensors.platform_lowered, sensors.on_platform,
-                                           world.undock_requested()};
+                                           world.undock_requested(), docking_id};
         const double stamp_s = WallSeconds();
         if (recorder) recorder->OnFrame(world.frame(), world.time_s(), stamp_s, world.TrueBenchmarkPose());
         io.Publish(image, odometry, platform, stamp_s);
@@ -442,7 +461,8 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
       }
       nlohmann::json j = sim::SummaryJson(config, options, summary);
       j["realtime_factor"] = wall_s > 0 ? world.time_s() / wall_s : 0.0;
-      j["transport"] = {{"images_published", io.images},
+      j["transport"] = {{"docking_id", docking_id},
+                        {"images_published", io.images},
                         {"image_bytes", io.image_bytes},
                         {"image_bytes_per_s", wall_s > 0 ? static_cast<double>(io.image_bytes) / wall_s : 0.0},
                         {"late_steps", late_steps},

@@ -149,6 +149,7 @@ bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out
   r.c4_events = w.c4_events;
   r.retries = w.retries;
   r.peers = w.peers;
+  r.docking_id = w.docking_id;
   r.stamp_s = SecondsFromTime(w.header.stamp);
   *out = std::move(r);
   return true;
@@ -163,11 +164,12 @@ mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading
   w.lowered = r.lowered;
   w.child_on_platform = r.child_on_platform;
   w.undock_request = r.undock_request;
+  w.docking_id = r.docking_id;
   return w;
 }
 
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w) {
-  return {w.position, w.raised, w.lowered, w.child_on_platform, w.undock_request};
+  return {w.position, w.raised, w.lowered, w.child_on_platform, w.undock_request, w.docking_id};
 }
 
 mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c, double stamp_s) {

@@ -86,7 +86,7 @@ class TwistRecorder {
   tp::Reader reader_;
 };
 
-TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanly) {
+TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgain) {
   // The same start in one process first.
   const sim::WorldConfig world = sim::LoadWorldConfig(kConfig);
   sim::RunOptions options;
@@ -133,6 +133,20 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanly) {
   const std::string events = ReadAll(out_dir + "/events.csv");
   EXPECT_NE(events.find(",child,matching,directed,C3"), std::string::npos) << events;
   EXPECT_NE(events.find(",mother,lifting,holding,"), std::string::npos) << events;
+
+  // A second world for the same robots: they start afresh on its docking (left docked and
+  // holding by the first) and dock again.
+  MdockProcess again({"world", "--config", kConfig, kStart, "--seed", "2", "--json"}, kDomain, LogStem("dock_world2"));
+  ASSERT_EQ(again.Wait(120.0), std::optional<int>(0)) << again.err();
+  const nlohmann::json second = FirstJsonLine(again.out());
+  ASSERT_TRUE(second.is_object()) << again.out();
+  EXPECT_TRUE(second["success"].get<bool>()) << second.dump();
+  EXPECT_NE(second["transport"]["docking_id"], summary["transport"]["docking_id"]);
+  // The link's counts are this docking's alone.
+  EXPECT_EQ(second["link"]["sent"], second["link"]["delivered"]);
+  EXPECT_LE(second["link"]["sent"].get<int>(), second["frames"].get<int>() + 1);
+  EXPECT_NE(child.err().find("starting afresh (was docked)"), std::string::npos) << child.err();
+  EXPECT_NE(mother.err().find("starting afresh (was holding)"), std::string::npos) << mother.err();
 
   child.Signal(SIGINT);
   mother.Signal(SIGTERM);

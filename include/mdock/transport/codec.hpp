@@ -43,6 +43,7 @@ struct TaskReport {
   std::string cause;
   std::uint32_t steps = 0, frames = 0, frames_found = 0, rejected = 0, c4_events = 0, retries = 0;
   std::uint32_t peers = 0;  // the features link's other end is there when >= 1
+  std::uint32_t docking_id = 0;
   double stamp_s = 0.0;
   control::ChildState child_state() const { return static_cast<control::ChildState>(state); }
   control::MotherState mother_state() const { return static_cast<control::MotherState>(state); }
@@ -63,6 +64,7 @@ struct PlatformReading {
   bool lowered = true;
   bool child_on_platform = false;
   bool undock_request = false;
+  std::uint32_t docking_id = 0;  // the docking under way; 0 none
 };
 mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r, double stamp_s);
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w);

@@ -5,3 +5,4 @@ bool raised
 bool lowered
 bool child_on_platform   # the child rests wholly on it (and stands still)
 bool undock_request      # the operator asks to undock (held while docked)
+uint32 docking_id        # the docking under way (the robots start afresh on a new one); 0 none

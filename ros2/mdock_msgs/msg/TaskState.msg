@@ -12,4 +12,5 @@ uint32 frames_found      # child: with the benchmark found; mother: messages acc
 uint32 rejected          # mother: duplicate or late messages not acted on
 uint32 c4_events         # child
 uint32 retries           # child
+uint32 docking_id        # the docking this robot works on (PlatformState's)
 uint32 peers             # the features link's other end: child, readers matched; mother, writers matched
