@@ -25,6 +25,7 @@
 
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/dds.hpp"
+#include "mdock/util/quantile.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
 
 extern char** environ;
@@ -32,18 +33,11 @@ extern char** environ;
 namespace mdock::bench {
 namespace {
 
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
 void ReportOneWay(benchmark::State& state, const std::vector<double>& round_trip_us) {
   std::vector<double> one_way(round_trip_us.size());
   std::transform(round_trip_us.begin(), round_trip_us.end(), one_way.begin(), [](double x) { return x / 2.0; });
-  state.counters["one_way_us_median"] = Quantile(one_way, 0.5);
-  state.counters["one_way_us_p99"] = Quantile(one_way, 0.99);
+  state.counters["one_way_us_median"] = util::Quantile(one_way, 0.5);
+  state.counters["one_way_us_p99"] = util::Quantile(one_way, 0.99);
 }
 
 double Micros(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {

@@ -23,6 +23,7 @@
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/topics.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/util/quantile.hpp"
 #include "mdock/vision/detector.hpp"
 #include "node_runtime.hpp"
 #include "option_checks.hpp"
@@ -116,11 +117,6 @@ class CameraSource {
   bool fresh_ = false;
 };
 
-double Median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 
@@ -365,7 +361,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
                                   {"frames_rejected", frames_rejected},
                                   {"frames_late", frames_late},
                                   {"features_sent", seq},
-                                  {"detect_ms_median", Median(detect_ms)},
+                                  {"detect_ms_median", util::Quantile(detect_ms, 0.5)},
                                   {"features_writer", features_out.Statistics()}};
         std::printf("%s\n", j.dump().c_str());
       }

@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/topics.hpp"
+#include "mdock/util/quantile.hpp"
 #include "node_runtime.hpp"
 #include "option_checks.hpp"
 #include "run_options.hpp"
@@ -24,13 +25,6 @@ namespace mdock::app {
 namespace {
 
 namespace tp = transport;
-
-double Quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - (q > 0 ? 1 : 0));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[k];
-}
 
 std::size_t CountOver(const std::vector<double>& v, double limit) {
   return static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
@@ -257,8 +251,8 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
                                   {"take_errors", inbox.take_errors},
                                   {"latency_ms",
                                    {{"count", latency_ms.size()},
-                                    {"median", Quantile(latency_ms, 0.5)},
-                                    {"p99", Quantile(latency_ms, 0.99)},
+                                    {"median", util::Quantile(latency_ms, 0.5)},
+                                    {"p99", util::Quantile(latency_ms, 0.99)},
                                     {"max", latency_ms.empty() ? 0.0 : *std::max_element(latency_ms.begin(), latency_ms.end())},
                                     {"over_0_5", CountOver(latency_ms, 0.5)},
                                     {"over_1", CountOver(latency_ms, 1.0)},

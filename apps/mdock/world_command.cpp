@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "mdock/control/child_control_law.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/sim/run_outputs.hpp"
@@ -182,8 +183,7 @@ class WorldIo {
                double stamp_s) {
     const nav_msgs_msg_dds__Odometry_ odom = tp::WireFromOdometry(odometry, stamp_s);
     odometry_.Write(&odom);
-    const mdock_msgs_msg_dds__PlatformState_ state = tp::WireFromPlatformReading(platform, stamp_s);
-    platform_state_.Write(&state);
+    PublishPlatform(platform, stamp_s);
     sensor_msgs_msg_dds__Image_ image{};
     image.header.stamp = tp::TimeFromSeconds(stamp_s);
     image.header.frame_id = kCameraFrame;
@@ -362,7 +362,6 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
 
       const double start_s = SteadySeconds();
       const double wall_start_s = start_s;
-      control::ChildState last_child_state = control::ChildState::kLinking;
       std::uint64_t late_steps = 0, stale_child_steps = 0, stale_mother_steps = 0;
       bool interrupted = false;
       for (;;) {
@@ -373,11 +372,13 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         world.ApplyInterferences();
         const cv::Mat& image = world.RenderCamera();
         const sim::RobotSensors sensors = world.Sensors();
-        // The encoders' pose, integrated as the child's base driver would.
-        const double mean_yaw = odometry.yaw_rad + sensors.odometry_yaw_rad / 2.0;
-        odometry.x_m += sensors.odometry_distance_m * std::cos(mean_yaw);
-        odometry.y_m += sensors.odometry_distance_m * std::sin(mean_yaw);
-        odometry.yaw_rad = std::remainder(odometry.yaw_rad + sensors.odometry_yaw_rad, 2.0 * util::kPi);
+        // The encoders' pose, integrated as the child's base driver would (and as the child's
+        // own task machine integrates odometry).
+        const control::OdometryPose pose = control::IntegrateOdometry(
+            {odometry.x_m, odometry.y_m, odometry.yaw_rad}, sensors.odometry_distance_m, sensors.odometry_yaw_rad);
+        odometry.x_m = pose.x_m;
+        odometry.y_m = pose.y_m;
+        odometry.yaw_rad = std::remainder(pose.yaw_rad, 2.0 * util::kPi);
         odometry.v_mps = sensors.odometry_distance_m / world.dt_s();
         odometry.omega_radps = sensors.odometry_yaw_rad / world.dt_s();
         const tp::PlatformReading platform{sensors.platform_position, sensors.platform_raised,
@@ -414,12 +415,8 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
         const tp::TaskReport& child = *in.child_state.value;
         const tp::TaskReport& mother = *in.mother_state.value;
         // Eq. 8's truth when the world learns of the entry (up to a step after the child's
-        // decision: the report's transit).
-        if (child.child_state() == control::ChildState::kDirected &&
-            last_child_state != control::ChildState::kDirected) {
-          world.RecordDirectedEntry();
-        }
-        last_child_state = child.child_state();
+        // decision: the report's transit); recorded the first time only.
+        if (child.child_state() == control::ChildState::kDirected) world.RecordDirectedEntry();
         sim::RobotReports reports;
         reports.child = child.child_state();
         reports.child_failure = child.failure;

@@ -3,14 +3,10 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
-#include <limits>
-#include <stdexcept>
 
 #include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/sim/camera_pose.hpp"
-#include "mdock/sim/camera_renderer.hpp"
 #include "mdock/sim/collision.hpp"
-#include "mdock/sim/diff_drive.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/util/random.hpp"
 #include "mdock/vision/detector.hpp"
@@ -109,7 +105,7 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
                       const FrameObserver& observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   DockingWorld world(config, options, record ? &record->events : nullptr);
-  const NoiseProfile& profile = config.profiles.at(options.profile);
+  const NoiseProfile& profile = world.profile();
   const WorldSpec& world_spec = config.world;
   const geometry::CameraIntrinsics intrinsics = config.system.intrinsics();
   const double tilt_rad = config.system.camera.tilt_deg * kDegToRad;

@@ -142,11 +142,8 @@ TEST(Codec, OdometryPoseAndIncrements) {
   // are what the encoders measured.
   PlanarOdometry from{0.0, 0.0, 3.1};
   const double distance = 0.05, turn = 0.1;
-  PlanarOdometry to = from;
-  const double mean = from.yaw_rad + turn / 2.0;
-  to.x_m += distance * std::cos(mean);
-  to.y_m += distance * std::sin(mean);
-  to.yaw_rad = std::remainder(from.yaw_rad + turn, 2.0 * M_PI);
+  const control::OdometryPose moved = control::IntegrateOdometry({from.x_m, from.y_m, from.yaw_rad}, distance, turn);
+  PlanarOdometry to{moved.x_m, moved.y_m, std::remainder(moved.yaw_rad, 2.0 * M_PI)};
   ASSERT_LT(to.yaw_rad, 0.0);  // wrapped
   double d = 0, y = 0;
   OdometryIncrement(OdometryFromWire(WireFromOdometry(from, 0)), OdometryFromWire(WireFromOdometry(to, 0)), &d, &y);

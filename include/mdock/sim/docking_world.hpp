@@ -57,6 +57,7 @@ class DockingWorld {
   const Pose2& X_WK() const { return child_.X_WB; }
   Pose2 X_WM() const { return {0.0, 0.0, mother_.yaw_rad}; }
   bool undock_requested() const { return undock_requested_; }
+  const NoiseProfile& profile() const { return profile_; }
 
   // Experiment II: puts the child where an interference due by now puts it.
   void ApplyInterferences();

@@ -1,0 +1,1 @@
+mdock_add_test(quantile_test SOURCES quantile_test.cpp LIBS mdock::core)
