@@ -20,6 +20,7 @@ set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 
 # Core: plain C++17, no dependencies, nothing allocated per frame.
 add_subdirectory(src)
+add_subdirectory(src/robot)
 
 if(MDOCK_BUILD_TOOLS)
   find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)

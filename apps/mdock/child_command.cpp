@@ -146,7 +146,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
     }
     const sim::WorldConfig* world = &prepared->world;
     const control::DockingMode mode = prepared->mode;
-    const sim::TaskParams& params = prepared->params;
+    const TaskParams& params = prepared->params;
     const geometry::CameraIntrinsics intrinsics = world->system.intrinsics();
     const double tilt_rad = world->system.camera.tilt_deg * util::kRadPerDeg;
     CameraSource camera;

@@ -110,9 +110,11 @@ std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const ch
   const auto calibration = LoadCalibrationOrReport(*world, o.config, o.calibration, command);
   if (!calibration) return std::nullopt;
   const control::DockingMode mode = ParseMode(o.mode);
-  sim::TaskParams params = sim::MakeTaskParams(*world, *calibration, mode);
-  params.child.timeouts.total_s = world->simulation.max_time_s;
-  return PreparedRobot{std::move(*world), mode, std::move(params)};
+  const robot::RobotConfig robot = world->robot();
+  PreparedRobot prepared{std::move(*world), mode, {}};
+  prepared.params.child = robot::ChildTaskParamsFor(robot, *calibration, mode);
+  prepared.params.mother = robot::MotherTaskParamsFor(robot, *calibration, mode);
+  return prepared;
 }
 
 void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,

@@ -43,10 +43,14 @@ struct RobotCommandOptions {
 // --config, --calibration, --mode, --namespace, --json (json_help: what it prints).
 void AddRobotOptions(CLI::App* cmd, RobotCommandOptions& o, const char* json_help);
 
+struct TaskParams {
+  control::ChildTaskParams child;
+  control::MotherTaskParams mother;
+};
 struct PreparedRobot {
   sim::WorldConfig world;
   control::DockingMode mode;
-  sim::TaskParams params;  // the child's whole-task timeout is simulation.max_time_s
+  TaskParams params;  // the child's whole-task timeout is simulation.max_time_s
 };
 // Loads the world and the calibration; prints one line and returns nothing if either is bad.
 std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const char* command);

@@ -61,7 +61,7 @@ class WorldRecorder {
  public:
   explicit WorldRecorder(const sim::WorldConfig& config)
       : intrinsics_(config.system.intrinsics()),
-        mount_(sim::NominalMount(config.world, config.system.camera.tilt_deg * util::kRadPerDeg)),
+        mount_(config.robot().mount()),
         benchmark_width_m_(config.world.benchmark.width_m) {}
 
   void OnFrame(std::uint32_t frame, double t_s, double stamp_s, const geometry::BenchmarkPose& truth) {
@@ -378,7 +378,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
             {odometry.x_m, odometry.y_m, odometry.yaw_rad}, sensors.odometry_distance_m, sensors.odometry_yaw_rad);
         odometry.x_m = pose.x_m;
         odometry.y_m = pose.y_m;
-        odometry.yaw_rad = std::remainder(pose.yaw_rad, 2.0 * util::kPi);
+        odometry.yaw_rad = util::WrapToPi(pose.yaw_rad);
         odometry.v_mps = sensors.odometry_distance_m / world.dt_s();
         odometry.omega_radps = sensors.odometry_yaw_rad / world.dt_s();
         const tp::PlatformReading platform{sensors.platform_position, sensors.platform_raised,

@@ -52,10 +52,13 @@ inline std::optional<control::Calibration> LoadCalibrationOrReport(
                          std::to_string(world.calibration.matching_distance_m));
     }
     if (problems.empty()) {
-      const sim::TaskParams params =
-          sim::MakeTaskParams(world, calibration, control::DockingMode::kCoordinated);
-      for (const std::string& q : params.child.Validate()) problems.push_back("child task: " + q);
-      for (const std::string& q : params.mother.Validate()) problems.push_back("mother task: " + q);
+      const robot::RobotConfig robot = world.robot();
+      const control::ChildTaskParams child =
+          robot::ChildTaskParamsFor(robot, calibration, control::DockingMode::kCoordinated);
+      const control::MotherTaskParams mother =
+          robot::MotherTaskParamsFor(robot, calibration, control::DockingMode::kCoordinated);
+      for (const std::string& q : child.Validate()) problems.push_back("child task: " + q);
+      for (const std::string& q : mother.Validate()) problems.push_back("mother task: " + q);
     }
     if (!problems.empty()) throw config::ConfigError(path, problems);
     return calibration;

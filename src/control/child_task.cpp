@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mdock/util/angles.hpp"
 #include "mdock/util/range_check.hpp"
 #include "thresholds.hpp"
 
@@ -252,15 +253,13 @@ void RepositionOrFail(const ChildTaskParams& p, ChildStep& step, const geometry:
   step.next.odometry = OdometryPose{};
 }
 
-// Angle errors of the repositioning phases, wrapped into (-pi, pi].
-double WrapRad(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 double BearingToGoalRad(const ChildTaskState& n) {
   return std::atan2(n.reposition_goal.y_m - n.odometry.y_m, n.reposition_goal.x_m - n.odometry.x_m);
 }
 double RepositionHeadingErrorRad(const ChildTaskState& n) {
   const double target =
       n.reposition_phase == 3 ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
-  return WrapRad(target - n.odometry.yaw_rad);
+  return util::WrapToPi(target - n.odometry.yaw_rad);
 }
 
 void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {

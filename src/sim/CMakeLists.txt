@@ -11,6 +11,7 @@ add_library(mdock_sim
   collision.cpp
   docking_run.cpp
   docking_world.cpp
+  run_recorder.cpp
   calibration_run.cpp
   run_outputs.cpp
   topdown_view.cpp
@@ -23,7 +24,7 @@ add_library(mdock::sim ALIAS mdock_sim)
 target_include_directories(mdock_sim PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(mdock_sim PUBLIC mdock::core mdock::config opencv_core opencv_imgproc
+target_link_libraries(mdock_sim PUBLIC mdock::core mdock::robot mdock::config opencv_core opencv_imgproc
   opencv_videoio nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 target_include_directories(mdock_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 target_link_libraries(mdock_sim PUBLIC Eigen3::Eigen)

@@ -1,4 +1,5 @@
 #include "mdock/sim/diff_drive.hpp"
+#include "mdock/util/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,7 @@ Pose2 IntegrateArc(const Pose2& X_WB, double v_mps, double omega_radps, double d
     left = radius * (1.0 - std::cos(dyaw));
   }
   return {X_WB.x_m + c * forward - s * left, X_WB.y_m + s * forward + c * left,
-          WrapAngle(X_WB.yaw_rad + dyaw)};
+          util::WrapToPi(X_WB.yaw_rad + dyaw)};
 }
 
 DriveState StepDrive(const DriveLimits& limits, const DriveState& state, double v_cmd_mps,

@@ -132,7 +132,7 @@ void DockingWorld::RecordDirectedEntry() {
   summary_.final_dalpha_deg = (truth.alpha_rad - kPi / 2.0) / kDegToRad;
   const Pose2 X_MK = Compose(Inverse(X_WM()), child_.X_WB);
   summary_.entry_axis_offset_cm = (X_MK.y_m - parts_.ih_y_m) * 100.0;
-  summary_.entry_heading_error_deg = WrapAngle(X_MK.yaw_rad) / kDegToRad;
+  summary_.entry_heading_error_deg = util::WrapToPi(X_MK.yaw_rad) / kDegToRad;
 }
 
 bool DockingWorld::Judge(const RobotReports& reports) {
@@ -202,7 +202,7 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
     LimitCommand(mother_limits_, 0.0, mother_.omega_radps, sub_dt_s, unused_v, w);
     mother_.omega_radps = w;
     mother_.omega_actual_radps = w * (1.0 + (mother_error_left + mother_error_right) / 2.0);
-    mother_.yaw_rad = WrapAngle(mother_.yaw_rad + mother_.omega_actual_radps * sub_dt_s);
+    mother_.yaw_rad = util::WrapToPi(mother_.yaw_rad + mother_.omega_actual_radps * sub_dt_s);
     summary_.mother_rotation_rad += std::abs(mother_.omega_actual_radps) * sub_dt_s;
     contact = collision_.FirstContact(child_.X_WB, X_WM());
   }

@@ -8,12 +8,12 @@ namespace mdock::sim {
 Pose2 Compose(const Pose2& X_AB, const Pose2& X_BC) {
   const double c = std::cos(X_AB.yaw_rad), s = std::sin(X_AB.yaw_rad);
   return {X_AB.x_m + c * X_BC.x_m - s * X_BC.y_m, X_AB.y_m + s * X_BC.x_m + c * X_BC.y_m,
-          WrapAngle(X_AB.yaw_rad + X_BC.yaw_rad)};
+          util::WrapToPi(X_AB.yaw_rad + X_BC.yaw_rad)};
 }
 
 Pose2 Inverse(const Pose2& X_AB) {
   const double c = std::cos(X_AB.yaw_rad), s = std::sin(X_AB.yaw_rad);
-  return {-c * X_AB.x_m - s * X_AB.y_m, s * X_AB.x_m - c * X_AB.y_m, WrapAngle(-X_AB.yaw_rad)};
+  return {-c * X_AB.x_m - s * X_AB.y_m, s * X_AB.x_m - c * X_AB.y_m, util::WrapToPi(-X_AB.yaw_rad)};
 }
 
 Point2 Transform(const Pose2& X_AB, const Point2& p_B) {
@@ -21,20 +21,30 @@ Point2 Transform(const Pose2& X_AB, const Point2& p_B) {
   return {X_AB.x_m + c * p_B.x_m - s * p_B.y_m, X_AB.y_m + s * p_B.x_m + c * p_B.y_m};
 }
 
-double WrapAngle(double angle_rad) {
-  using util::kPi;
-  double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
-  if (a <= 0.0) a += 2.0 * kPi;
-  return a - kPi;
+robot::TeamGeometry TeamGeometryOf(const WorldSpec& world) {
+  robot::TeamGeometry t;
+  t.mother_body_length_m = world.mother.body_length_m;
+  t.station_depth_m = world.station.depth_m;
+  t.station_entrance_width_m = world.station.entrance_width_m;
+  t.station_wall_thickness_m = world.station.wall_thickness_m;
+  t.benchmark_width_m = world.benchmark.width_m;
+  t.benchmark_standoff_m = world.benchmark.standoff_m;
+  t.hgs_height_m = world.benchmark.hgs_height_m;
+  t.child_length_m = world.child.length_m;
+  t.child_width_m = world.child.width_m;
+  t.child_camera_forward_m = world.child.camera_forward_m;
+  t.child_camera_height_m = world.child.camera_height_m;
+  return t;
 }
 
 MotherParts BuildMotherParts(const WorldSpec& world) {
   const MotherSpec& m = world.mother;
   const StationSpec& st = world.station;
   const BenchmarkSpec& b = world.benchmark;
+  const robot::StationLayout layout = robot::LayOutStation(TeamGeometryOf(world));
   MotherParts parts;
-  parts.rear_x_m = -m.body_length_m / 2.0;
-  parts.entrance_x_m = parts.rear_x_m - st.depth_m;
+  parts.rear_x_m = layout.rear_x_m;
+  parts.entrance_x_m = layout.entrance_x_m;
 
   parts.body.X_PB = {0.0, 0.0, 0.0};
   parts.body.length_m = m.body_length_m;
@@ -62,7 +72,7 @@ MotherParts BuildMotherParts(const WorldSpec& world) {
   parts.platform.z_max_m = st.platform_thickness_m;
   parts.platform.colour = st.platform_colour;
 
-  parts.ih_x_m = parts.rear_x_m - b.standoff_m;
+  parts.ih_x_m = layout.ih_x_m;
   parts.ih_y_m = 0.0;
   parts.ih_z_m = b.hgs_height_m;
   return parts;

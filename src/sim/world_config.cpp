@@ -352,6 +352,22 @@ std::vector<std::string> WorldConfig::Validate() const {
   return p;
 }
 
+robot::RobotConfig WorldConfig::robot() const {
+  robot::RobotConfig r;
+  r.camera = system.intrinsics();
+  r.tilt_rad = system.camera.tilt_deg * kDegToRad;
+  r.tolerance_u_px = system.docking.tolerance_u_px;
+  r.tolerance_k = system.docking.tolerance_k;
+  r.criterion_distance_m = system.docking.criterion_distance_cm / 100.0;
+  r.detector = system.detector;
+  r.team = TeamGeometryOf(world);
+  r.camera_rate_hz = simulation.camera_rate_hz;
+  r.max_task_time_s = simulation.max_time_s;
+  r.child = child;
+  r.mother = mother;
+  return r;
+}
+
 std::string WorldConfig::CalibrationPath() const {
   const std::string& f = simulation.calibration_file;
   if (f.empty() || f.front() == '/' || source_dir.empty()) return f;

@@ -15,10 +15,6 @@ char kOdomFrame[] = "odom";
 char kMotherBaseFrame[] = "mother_base_link";
 char kStationFrame[] = "station";
 
-double WrapAngle(double a) {
-  return std::remainder(a, 2.0 * util::kPi);
-}
-
 }  // namespace
 
 builtin_interfaces_msg_dds__Time_ TimeFromSeconds(double t_s) {
@@ -214,7 +210,7 @@ PlanarOdometry OdometryFromWire(const nav_msgs_msg_dds__Odometry_& w) {
 
 void OdometryIncrement(const PlanarOdometry& from, const PlanarOdometry& to, double* distance_m,
                        double* yaw_rad) {
-  const double turn = WrapAngle(to.yaw_rad - from.yaw_rad);
+  const double turn = util::WrapToPi(to.yaw_rad - from.yaw_rad);
   const double mean_heading = from.yaw_rad + turn / 2.0;
   *distance_m = (to.x_m - from.x_m) * std::cos(mean_heading) + (to.y_m - from.y_m) * std::sin(mean_heading);
   *yaw_rad = turn;

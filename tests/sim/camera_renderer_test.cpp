@@ -4,6 +4,7 @@
 //
 // MDOCK_RENDER_DUMP=dir writes the views of the scenario tests there as PNG.
 #include "mdock/sim/camera_renderer.hpp"
+#include "mdock/util/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -232,7 +233,7 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
     for (double bearing_deg : {-60.0, -45.0, -30.0, -15.0, 0.0, 10.0, 25.0, 40.0, 55.0, 60.0}) {
       for (double offset_deg : {-18.0, -9.0, 0.0, 6.0, 14.0, 21.0}) {
         ++index;
-        const Pose2 X_WM{0.0, 0.0, WrapAngle(0.37 * index)};
+        const Pose2 X_WM{0.0, 0.0, util::WrapToPi(0.37 * index)};
         const Pose2 X_WK = ChildFacingIh(world, parts, X_WM, distance, bearing_deg * kDeg, offset_deg * kDeg);
         const Eigen::Isometry3d X_WC = ChildCameraPose(world.child, kTilt, X_WK);
         const geometry::BenchmarkPose pose = TrueBenchmarkPose(world, parts, X_WK, X_WM);

@@ -121,14 +121,6 @@ struct FrameView {
 };
 using FrameObserver = std::function<void(const FrameView&)>;
 
-// The child's and the mother's task parameters for this world, calibration and mode.
-struct TaskParams {
-  control::ChildTaskParams child;
-  control::MotherTaskParams mother;
-};
-TaskParams MakeTaskParams(const WorldConfig& config, const control::Calibration& calibration,
-                          control::DockingMode mode);
-
 // Problems with a start pose (inside or touching the mother, outside the room), one
 // message each; empty when the start is possible.
 std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& child_start_M);
@@ -141,7 +133,14 @@ std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& 
 Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bearing_rad,
                         double heading_rad);
 
-// Runs one docking. record and observer may be null. Deterministic: the same inputs give
+class DockingWorld;
+// What the simulated robots are configured with: the world's robot configuration, with the
+// run's time limit as the child's whole-task limit and the profile's pipeline latency.
+robot::RobotConfig SimulatedRobotConfig(const WorldConfig& config, const DockingWorld& world);
+
+// Runs one docking: the world (DockingWorld) and the robots (robot::ChildRobot and
+// robot::MotherRobot, the same code as their processes run) in one loop, the features over
+// the simulated lossy link. record and observer may be null. Deterministic: the same inputs give
 // the same summary (except wall_time_s) and records, bit for bit.
 RunSummary RunDocking(const WorldConfig& config, const control::Calibration& calibration,
                       const RunOptions& options, RunRecord* record = nullptr,

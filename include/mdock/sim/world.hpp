@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "mdock/robot/team_geometry.hpp"
+
 namespace mdock::sim {
 
 struct Pose2 {
@@ -35,8 +37,6 @@ Pose2 Compose(const Pose2& X_AB, const Pose2& X_BC);
 Pose2 Inverse(const Pose2& X_AB);
 // p_A = X_AB * p_B.
 Point2 Transform(const Pose2& X_AB, const Point2& p_B);
-// The angle wrapped into (-pi, pi].
-double WrapAngle(double angle_rad);
 
 struct Rgb {
   std::uint8_t r = 0;
@@ -131,6 +131,9 @@ struct MotherParts {
 };
 
 MotherParts BuildMotherParts(const WorldSpec& world);
+
+// The bodies as the robots' own laws know them (robot::TeamGeometry).
+robot::TeamGeometry TeamGeometryOf(const WorldSpec& world);
 
 // The footprint corners of a box in its parent frame, counter-clockwise.
 std::vector<Point2> FootprintCorners(const Box& box);

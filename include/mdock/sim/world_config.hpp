@@ -10,6 +10,7 @@
 #include "mdock/config/system_config.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/mother_task.hpp"
+#include "mdock/robot/robot_config.hpp"
 #include "mdock/sim/noise_profile.hpp"
 #include "mdock/sim/world.hpp"
 
@@ -41,7 +42,8 @@ struct WorldConfig {
   std::map<std::string, NoiseProfile> profiles;  // at least "realistic" and "ideal"
   // The task machines' gains, speeds and timeouts (the `control` section). The camera,
   // mount, tolerances, calibration and the station's geometry are filled in from the rest
-  // of the world by sim::MakeTaskParams; what is set here is the robots' tuning.
+  // of the world by robot::ChildTaskParamsFor / MotherTaskParamsFor; what is set here is
+  // the robots' tuning.
   control::ChildTaskParams child;
   control::MotherTaskParams mother;
   std::string source_dir;  // directory of the file it was loaded from ("" for defaults)
@@ -50,6 +52,10 @@ struct WorldConfig {
   static WorldConfig Defaults();
 
   std::vector<std::string> Validate() const;
+
+  // What the robots' computers are configured with, in SI units: the camera, eq. 7, the
+  // detector, the bodies of world.*, the tuning, simulation.camera_rate_hz and max_time_s.
+  robot::RobotConfig robot() const;
 
   // The calibration file's path, resolved against source_dir.
   std::string CalibrationPath() const;

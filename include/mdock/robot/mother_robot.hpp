@@ -1,0 +1,80 @@
+// The mother robot: everything her own computer runs, as one step function: her task
+// machine of section 3.3 with its control law, and the features-freshness rule. No I/O, no
+// clock of her own (time comes in), nothing allocated per step; the simulator, the DDS
+// process and a board call the same Step.
+//
+// Freshness: her machine turns to align only by features younger than feature_timeout_s
+// by their capture stamp; and once the child has spoken, she does not turn at all when no
+// message has arrived for feature_timeout_s on her own monotonic clock (the link or the
+// child is dead; a child whose clock runs ahead cannot keep her turning).
+//
+// Her docking begins when it is requested (the simulator's world starts both robots at
+// once) or, without a request, with the child's first features message; until then she
+// stands still and her timeouts do not run. A new docking id on the platform starts her
+// afresh.
+#pragma once
+
+#include <cstdint>
+
+#include "mdock/control/calibration.hpp"
+#include "mdock/control/mother_task.hpp"
+#include "mdock/robot/messages.hpp"
+#include "mdock/robot/robot_config.hpp"
+
+namespace mdock::robot {
+
+struct MotherInputs {
+  // The last features message to arrive since the previous step (the machine itself
+  // refuses a duplicate or late one by its sequence number).
+  bool message_arrived = false;
+  control::FeatureMessage message;
+  double message_arrival_steady_s = 0.0;  // when it arrived, on her monotonic clock
+  double stamp_clock_s = 0.0;  // now, on the clock of the capture stamps (to age them)
+  double steady_s = 0.0;       // now, on her monotonic clock
+  double dt_s = 0.0;           // since her last step
+  PlatformReading platform;
+  bool docking_requested = false;  // begin now, without waiting for the child's first message
+};
+
+struct MotherOutputs {
+  bool waiting = false;       // her docking has not begun: she stands still
+  double omega_radps = 0.0;   // her turn, after the freshness rule
+  control::PlatformCommand platform = control::PlatformCommand::kHold;
+  bool stale = false;         // the machine would turn, but the link has been silent
+  double message_age_s = 0.0; // of the last message to arrive, by its capture stamp
+  bool transitioned = false;
+  control::MotherTransition transition;
+  bool restarted = false;     // a new docking id: started afresh
+  control::MotherState restarted_from = control::MotherState::kLinking;
+  std::uint32_t restarted_after_steps = 0;
+};
+
+class MotherRobot {
+ public:
+  // Throws std::invalid_argument naming every bad parameter.
+  MotherRobot(const RobotConfig& config, const control::Calibration& calibration,
+              control::DockingMode mode);
+
+  MotherOutputs Step(const MotherInputs& in);
+
+  const control::MotherTaskParams& params() const { return params_; }
+  const control::MotherTaskState& task() const { return task_; }
+  control::DockingMode mode() const { return params_.mode; }
+  bool begun() const { return begun_; }
+  std::uint32_t steps() const { return steps_; }
+  std::uint32_t docking_id() const { return docking_id_; }
+  const char* last_cause() const { return last_cause_; }
+
+ private:
+  control::MotherTaskParams params_;
+  control::MotherTaskState task_;
+  bool begun_ = false;
+  bool heard_ = false;  // a message has arrived in this docking: the freshness rule is armed
+  control::FeatureMessage latest_;
+  double latest_arrival_steady_s_ = 0.0;
+  std::uint32_t docking_id_ = 0;
+  std::uint32_t steps_ = 0;
+  const char* last_cause_ = "";
+};
+
+}  // namespace mdock::robot

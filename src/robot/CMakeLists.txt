@@ -1,0 +1,15 @@
+# mdock::robot - what runs on each robot's own computer: the child (detector, features,
+# task machine, watchdogs) and the mother (task machine, freshness), one Step each.
+# Plain C++17 on mdock::core: no OpenCV, Boost, Eigen or simulator.
+add_library(mdock_robot
+  team_geometry.cpp
+  robot_config.cpp
+  child_robot.cpp
+  mother_robot.cpp
+)
+add_library(mdock::robot ALIAS mdock_robot)
+set_target_properties(mdock_robot PROPERTIES EXPORT_NAME robot)
+target_link_libraries(mdock_robot PUBLIC mdock::core)
+target_compile_options(mdock_robot PRIVATE ${MDOCK_WARNINGS})
+install(TARGETS mdock_robot EXPORT mdockTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

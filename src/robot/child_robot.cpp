@@ -1,0 +1,147 @@
+#include "mdock/robot/child_robot.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace mdock::robot {
+
+namespace {
+
+std::string JoinProblems(const std::vector<std::string>& problems) {
+  std::string text;
+  for (const std::string& p : problems) text += (text.empty() ? "" : "; ") + p;
+  return text;
+}
+
+// Checked before anything is built from it: a bad configuration is an exception, once.
+const RobotConfig& Checked(const RobotConfig& config, const control::ChildTaskParams& params) {
+  std::vector<std::string> problems = config.Validate();
+  for (const std::string& p : params.Validate()) problems.push_back("child task: " + p);
+  if (!problems.empty()) throw std::invalid_argument("child robot: " + JoinProblems(problems));
+  return config;
+}
+
+}  // namespace
+
+const char* ToString(FrameUse use) {
+  switch (use) {
+    case FrameUse::kNone: return "none";
+    case FrameUse::kActed: return "acted";
+    case FrameUse::kWrongSize: return "wrong_size";
+    case FrameUse::kLate: return "late";
+  }
+  return "unknown";
+}
+
+double FrameInterval(bool have_last, double last_stamp_s, double stamp_s, double nominal_s) {
+  return have_last ? std::clamp(stamp_s - last_stamp_s, 1e-3, 1.0) : nominal_s;
+}
+
+ChildRobot::ChildRobot(const RobotConfig& config, const control::Calibration& calibration,
+                       control::DockingMode mode)
+    : params_(ChildTaskParamsFor(config, calibration, mode)),
+      tilt_rad_(Checked(config, params_).tilt_rad),
+      input_timeout_s_(config.input_timeout_s),
+      nominal_period_s_(1.0 / config.camera_rate_hz),
+      latency_frames_(config.pipeline_latency_frames),
+      detector_(config.detector, vision::DetectorImpl::kFast) {
+  detector_.Reserve(config.camera.width_px, config.camera.height_px);
+}
+
+void ChildRobot::StartAfresh(std::uint32_t docking_id) {
+  docking_id_ = docking_id;
+  task_ = control::ChildTaskState{};
+  tracking_ = false;
+  pipeline_size_ = pipeline_head_ = 0;
+  have_stamp_ = false;
+  last_cause_ = "";
+  counts_.steps = counts_.frames_found = 0;
+}
+
+FrameUse ChildRobot::Admit(const ChildInputs& in) const {
+  const vision::ImageView& f = *in.frame;
+  if (f.width_px != params_.camera.width_px || f.height_px != params_.camera.height_px) {
+    return FrameUse::kWrongSize;
+  }
+  // Late (sent twice, or overtaken) or a backlog: steering by it would steer by the past.
+  if ((have_stamp_ && in.frame_stamp_s <= last_stamp_s_) ||
+      in.stamp_clock_s - in.frame_stamp_s > input_timeout_s_) {
+    return FrameUse::kLate;
+  }
+  return FrameUse::kActed;
+}
+
+ChildOutputs ChildRobot::Step(const ChildInputs& in) {
+  ChildOutputs out;
+  if (in.platform.docking_id != 0 && in.platform.docking_id != docking_id_) {
+    out.restarted = true;
+    out.restarted_from = task_.state;
+    out.restarted_after_steps = counts_.steps;
+    StartAfresh(in.platform.docking_id);
+  }
+  if (!have_steady_) {  // the input timeout runs from the first step
+    have_steady_ = true;
+    last_frame_steady_s_ = in.steady_s;
+  }
+  out.frame = in.frame ? Admit(in) : FrameUse::kNone;
+  if (out.frame == FrameUse::kWrongSize) ++counts_.frames_wrong_size;
+  if (out.frame == FrameUse::kLate) ++counts_.frames_late;
+  if (out.frame != FrameUse::kActed) {
+    // The watchdog: no frames, no motion.
+    out.since_frame_s = in.steady_s - last_frame_steady_s_;
+    out.watchdog = out.since_frame_s > input_timeout_s_;
+    out.command_new = out.watchdog;
+    return out;
+  }
+
+  out.detection = tracking_ ? detector_.DetectTracked(*in.frame, previous_) : detector_.Detect(*in.frame);
+  previous_ = out.detection;
+  tracking_ = out.detection.found();
+  detect_ms_.Add(out.detection.time_us / 1000.0);
+  out.measured = control::FeaturesFromDetection(out.detection, params_.camera, tilt_rad_);
+  ++counts_.steps;
+  if (out.measured.found) ++counts_.frames_found;
+
+  // The latency pipeline: the task machine acts on the frame latency_frames back (not found
+  // until it fills).
+  const int depth = latency_frames_ + 1;
+  pipeline_[(pipeline_head_ + pipeline_size_) % depth] = {in.frame_stamp_s, out.measured};
+  ++pipeline_size_;
+  Captured acting{in.frame_stamp_s, control::Features{}};
+  if (pipeline_size_ > latency_frames_) {
+    acting = pipeline_[pipeline_head_];
+    pipeline_head_ = (pipeline_head_ + 1) % depth;
+    --pipeline_size_;
+  }
+
+  control::ChildInputs task_in;
+  task_in.features = acting.features;
+  task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s
+                                : FrameInterval(have_stamp_, last_stamp_s_, in.frame_stamp_s, nominal_period_s_);
+  task_in.odometry_distance_m = in.odometry.distance_m;
+  task_in.odometry_yaw_rad = in.odometry.yaw_rad;
+  task_in.on_platform = in.platform.child_on_platform;
+  task_in.platform_raised = in.platform.raised;
+  task_in.platform_lowered = in.platform.lowered;
+  task_in.undock_request = in.platform.undock_request;
+  have_stamp_ = true;
+  last_stamp_s_ = in.frame_stamp_s;
+  last_frame_steady_s_ = in.steady_s;
+
+  const control::ChildStep step = control::StepChild(params_, task_, task_in);
+  task_ = step.next;
+  out.transitioned = step.transitioned;
+  out.transition = step.transition;
+  if (step.transitioned) last_cause_ = step.transition.cause;
+  out.command_new = true;
+  out.command = step.command;
+  out.message.seq = ++seq_;
+  out.message.capture_time_s = acting.stamp_s;
+  out.message.features = acting.features;
+  out.message.child_state = task_.state;
+  counts_.features_sent = seq_;
+  return out;
+}
+
+}  // namespace mdock::robot

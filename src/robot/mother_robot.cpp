@@ -1,0 +1,76 @@
+#include "mdock/robot/mother_robot.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace mdock::robot {
+
+namespace {
+
+control::MotherTaskParams CheckedParams(const RobotConfig& config, const control::Calibration& calibration,
+                                        control::DockingMode mode) {
+  control::MotherTaskParams params = MotherTaskParamsFor(config, calibration, mode);
+  std::string problems;
+  for (const std::string& p : params.Validate()) problems += (problems.empty() ? "" : "; ") + ("mother task: " + p);
+  if (!problems.empty()) throw std::invalid_argument("mother robot: " + problems);
+  return params;
+}
+
+}  // namespace
+
+MotherRobot::MotherRobot(const RobotConfig& config, const control::Calibration& calibration,
+                         control::DockingMode mode)
+    : params_(CheckedParams(config, calibration, mode)) {}
+
+MotherOutputs MotherRobot::Step(const MotherInputs& in) {
+  MotherOutputs out;
+  bool arrived = in.message_arrived;
+  if (in.platform.docking_id != 0 && in.platform.docking_id != docking_id_) {
+    out.restarted = true;
+    out.restarted_from = task_.state;
+    out.restarted_after_steps = steps_;
+    docking_id_ = in.platform.docking_id;
+    task_ = control::MotherTaskState{};
+    begun_ = heard_ = false;
+    steps_ = 0;
+    last_cause_ = "";
+    arrived = false;  // it may be the last docking's
+  }
+  if (arrived) {
+    latest_ = in.message;
+    latest_arrival_steady_s_ = in.message_arrival_steady_s;
+    heard_ = true;
+  }
+  if (!begun_ && !in.docking_requested && !arrived) {
+    out.waiting = true;
+    return out;
+  }
+  begun_ = true;
+
+  control::MotherInputs m;
+  m.new_message = arrived;
+  m.message = latest_;
+  m.message_age_s = heard_ ? in.stamp_clock_s - latest_.capture_time_s : 1e9;
+  m.dt_s = in.dt_s;
+  m.child_on_platform = in.platform.child_on_platform;
+  m.platform_raised = in.platform.raised;
+  m.platform_lowered = in.platform.lowered;
+  m.undock_request = in.platform.undock_request;
+  const control::MotherStep step = control::StepMother(params_, task_, m);
+  task_ = step.next;
+  ++steps_;
+  out.transitioned = step.transitioned;
+  out.transition = step.transition;
+  if (step.transitioned) last_cause_ = step.transition.cause;
+  out.message_age_s = m.message_age_s;
+  out.platform = step.command.platform;
+  out.omega_radps = step.command.omega_radps;
+  // The link's watchdog, whatever the machine says: silent too long, no turning.
+  if (heard_ && in.steady_s - latest_arrival_steady_s_ > params_.feature_timeout_s) {
+    out.stale = out.omega_radps != 0.0;
+    out.omega_radps = 0.0;
+  }
+  return out;
+}
+
+}  // namespace mdock::robot

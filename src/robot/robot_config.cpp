@@ -1,0 +1,83 @@
+#include "mdock/robot/robot_config.hpp"
+
+#include <cmath>
+
+#include "mdock/geometry/benchmark_projection.hpp"
+#include "mdock/util/angles.hpp"
+#include "mdock/util/range_check.hpp"
+
+namespace mdock::robot {
+
+std::vector<std::string> RobotConfig::Validate() const {
+  using util::Bound;
+  using util::CheckRange;
+  std::vector<std::string> e;
+  CheckRange(e, "tilt_rad", tilt_rad, 0.0, util::kPi / 2.0, Bound::kOpen, Bound::kOpen);
+  CheckRange(e, "tolerance_u_px", tolerance_u_px, 0.0, 1e4, Bound::kOpen);
+  CheckRange(e, "tolerance_k", tolerance_k, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "criterion_distance_m", criterion_distance_m, 0.0, 100.0, Bound::kOpen);
+  CheckRange(e, "camera_rate_hz", camera_rate_hz, 1.0, 200.0);
+  CheckRange(e, "max_task_time_s", max_task_time_s, 0.0, 1e6);
+  CheckRange(e, "input_timeout_s", input_timeout_s, 0.0, 60.0, Bound::kOpen);
+  CheckRange(e, "pipeline_latency_frames", pipeline_latency_frames, 0, 8);
+  CheckRange(e, "margins.gate_margin_m", margins.gate_margin_m, 0.0, 1.0);
+  CheckRange(e, "margins.mother_hold_inside_gate_m", margins.mother_hold_inside_gate_m, 0.0, 1.0);
+  CheckRange(e, "margins.directed_stop_margin_m", margins.directed_stop_margin_m, 0.0, 1.0);
+  if (!(BenchmarkHeightAboveCameraM(team) > 0.0)) {
+    e.push_back("team.hgs_height_m: H_GS must be above the camera (h > 0)");
+  }
+  for (const std::string& p : detector.Validate()) e.push_back("detector." + p);
+  return e;
+}
+
+double GateRadiusM(const RobotConfig& config) {
+  const TeamGeometry& t = config.team;
+  const StationLayout station = LayOutStation(t);
+  return std::hypot(station.entrance_x_m, t.station_entrance_width_m / 2.0 + t.station_wall_thickness_m) +
+         config.margins.gate_margin_m;
+}
+
+control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
+                                            const control::Calibration& calibration,
+                                            control::DockingMode mode) {
+  control::ChildTaskParams p = config.child;
+  const TeamGeometry& t = config.team;
+  p.mode = mode;
+  p.camera = config.camera;
+  p.mount = config.mount();
+  p.tolerances = {config.tolerance_u_px, config.tolerance_k, calibration.seu_px};
+  p.calibration = calibration;
+  // Directed: from the camera at de from Ih, drive until the camera is this far from it:
+  // the child's front then stops short of the plate with the whole child on the platform.
+  const double front_to_camera_m = t.child_length_m / 2.0 - t.child_camera_forward_m;
+  const double stop_distance_m = front_to_camera_m + t.benchmark_standoff_m + config.margins.directed_stop_margin_m;
+  p.directed_distance_m = calibration.criterion_distance_m - stop_distance_m;
+  const StationLayout station = LayOutStation(t);
+  p.gains.mother_centre_behind_ih_m = -station.ih_x_m;
+  p.gains.child_front_half_width_m = t.child_width_m / 2.0;
+  p.gains.gate_radius_m = GateRadiusM(config);
+  p.timeouts.total_s = config.max_task_time_s;
+  return p;
+}
+
+control::MotherTaskParams MotherTaskParamsFor(const RobotConfig& config,
+                                              const control::Calibration& calibration,
+                                              control::DockingMode mode) {
+  control::MotherTaskParams p = config.mother;
+  const StationLayout station = LayOutStation(config.team);
+  const geometry::CameraMount mount = config.mount();
+  // su of a head-on view at a range from Ih, by the model (eqs. 1-4).
+  auto su_at = [&](double range_m) {
+    return geometry::PredictFeatures(config.camera, mount, {0.0, range_m, util::kPi / 2.0},
+                                     config.team.benchmark_width_m)
+        .su_px;
+  };
+  const double gate_range_m = GateRadiusM(config) + station.ih_x_m;
+  p.hold_su_ratio = su_at(gate_range_m - config.margins.mother_hold_inside_gate_m) /
+                    su_at(calibration.criterion_distance_m);
+  p.mode = mode;
+  p.seu_px = calibration.seu_px;
+  return p;
+}
+
+}  // namespace mdock::robot
