@@ -4,6 +4,7 @@
 add_library(mdock_robot
   team_geometry.cpp
   robot_config.cpp
+  child_perception.cpp
   child_robot.cpp
   mother_robot.cpp
 )

@@ -41,18 +41,15 @@ double FrameInterval(bool have_last, double last_stamp_s, double stamp_s, double
 ChildRobot::ChildRobot(const RobotConfig& config, const control::Calibration& calibration,
                        control::DockingMode mode)
     : params_(ChildTaskParamsFor(config, calibration, mode)),
-      tilt_rad_(Checked(config, params_).tilt_rad),
-      input_timeout_s_(config.input_timeout_s),
+      input_timeout_s_(Checked(config, params_).input_timeout_s),
       nominal_period_s_(1.0 / config.camera_rate_hz),
       latency_frames_(config.pipeline_latency_frames),
-      detector_(config.detector, vision::DetectorImpl::kFast) {
-  detector_.Reserve(config.camera.width_px, config.camera.height_px);
-}
+      perception_(config.detector, config.camera, config.tilt_rad) {}
 
 void ChildRobot::StartAfresh(std::uint32_t docking_id) {
   docking_id_ = docking_id;
   task_ = control::ChildTaskState{};
-  tracking_ = false;
+  perception_.Reset();
   pipeline_size_ = pipeline_head_ = 0;
   have_stamp_ = false;
   last_cause_ = "";
@@ -95,11 +92,10 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
     return out;
   }
 
-  out.detection = tracking_ ? detector_.DetectTracked(*in.frame, previous_) : detector_.Detect(*in.frame);
-  previous_ = out.detection;
-  tracking_ = out.detection.found();
+  const Measurement measured = perception_.Track(*in.frame);
+  out.detection = measured.detection;
+  out.measured = measured.features;
   detect_ms_.Add(out.detection.time_us / 1000.0);
-  out.measured = control::FeaturesFromDetection(out.detection, params_.camera, tilt_rad_);
   ++counts_.steps;
   if (out.measured.found) ++counts_.frames_found;
 

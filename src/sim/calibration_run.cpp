@@ -8,7 +8,7 @@
 #include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/camera_renderer.hpp"
-#include "mdock/vision/detector.hpp"
+#include "mdock/robot/child_perception.hpp"
 #include "mdock/vision/image_view.hpp"
 #include "mdock/util/angles.hpp"
 
@@ -38,15 +38,16 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
   const double tilt_rad = config.system.camera.tilt_deg * kDegToRad;
   const geometry::CameraMount mount = NominalMount(config.world, tilt_rad);
   CameraRenderer renderer(config.world, intrinsics);
-  vision::Detector detector(config.system.detector, vision::DetectorImpl::kFast);
+  // What the child itself measures, put at each pose.
+  robot::ChildPerception perception(config.system.detector, intrinsics, tilt_rad);
   cv::Mat image;
   const Photometry ideal;
 
   auto measure = [&](double distance_m, double angle_deg) {
     const Pose2 X_WK = CalibrationPose(config, distance_m, angle_deg);
     renderer.Render(ChildCameraPose(config.world.child, tilt_rad, X_WK), Pose2{}, ideal, 0, image);
-    const vision::Detection d = detector.Detect(vision::ImageView::Packed(
-        image.data, image.cols, image.rows, vision::PixelFormat::kBgr888));
+    const vision::Detection d = perception.Measure(vision::ImageView::Packed(
+        image.data, image.cols, image.rows, vision::PixelFormat::kBgr888)).detection;
     const geometry::PredictedFeatures model = geometry::PredictFeatures(
         intrinsics, mount, TrueBenchmarkPose(config.world, parts, X_WK, Pose2{}),
         config.world.benchmark.width_m);
@@ -55,7 +56,7 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
     s.distance_m = distance_m;
     s.found = d.status == vision::DetectStatus::kFound;
     s.uh_px = d.uh_px;
-    s.kh = d.kh;
+    s.kh = d.kh;  // flist holds the raw kh, as the paper records it (no roll here: ideal)
     s.su_px = d.su_px;
     s.model_kh = model.kh;
     s.model_su_px = model.su_px;

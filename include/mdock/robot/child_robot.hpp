@@ -18,11 +18,11 @@
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/features.hpp"
+#include "mdock/robot/child_perception.hpp"
 #include "mdock/robot/messages.hpp"
 #include "mdock/robot/robot_config.hpp"
 #include "mdock/util/bounded_window.hpp"
 #include "mdock/vision/detection.hpp"
-#include "mdock/vision/detector.hpp"
 #include "mdock/vision/image_view.hpp"
 
 namespace mdock::robot {
@@ -101,7 +101,8 @@ class ChildRobot {
   const char* last_cause() const { return last_cause_; }
   // Median (or any quantile) of the last kDetectionTimeWindow detections' wall time, ms.
   double DetectionTimeMs(double quantile) const { return detect_ms_.Quantile(quantile); }
-  const vision::Detector& detector() const { return detector_; }
+  std::size_t detection_times() const { return detect_ms_.size(); }  // at most kDetectionTimeWindow
+  const ChildPerception& perception() const { return perception_; }
 
  private:
   struct Captured {
@@ -112,15 +113,12 @@ class ChildRobot {
   FrameUse Admit(const ChildInputs& in) const;
 
   control::ChildTaskParams params_;
-  double tilt_rad_;
   double input_timeout_s_;
   double nominal_period_s_;
   int latency_frames_;
-  vision::Detector detector_;
+  ChildPerception perception_;
 
   control::ChildTaskState task_;
-  vision::Detection previous_;
-  bool tracking_ = false;
   std::array<Captured, kMaxPipelineLatencyFrames + 1> pipeline_{};
   int pipeline_size_ = 0;
   int pipeline_head_ = 0;

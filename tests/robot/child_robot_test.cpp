@@ -1,0 +1,220 @@
+#include "mdock/robot/child_robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "frames.hpp"
+
+// Counts the heap allocations made while counting is on: the robot's Step must make none.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace mdock::testing {
+namespace {
+
+constexpr double kPeriod = 1.0 / 15.0;
+
+struct Fixture {
+  sim::WorldConfig world = sim::WorldConfig::Defaults();
+  robot::RobotConfig config = world.robot();
+  control::Calibration calibration = sim::CalibrateInSimulation(world).calibration;
+  cv::Mat head_on = RenderChildView(world, 0.6, 0.0);
+  cv::Mat away = RenderChildView(world, 0.6, 0.0, true);
+};
+
+// A frame at step k of a camera running at 15 Hz, acted on at once.
+robot::ChildInputs FrameAt(const vision::ImageView& view, int k) {
+  robot::ChildInputs in;
+  in.frame = &view;
+  in.frame_stamp_s = in.stamp_clock_s = in.steady_s = 100.0 + k * kPeriod;
+  return in;
+}
+
+TEST(ChildRobot, ActsOnEachFrameAndSendsItsFeatures) {
+  Fixture f;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  const robot::ChildOutputs first = child.Step(FrameAt(view, 0));
+  EXPECT_EQ(first.frame, robot::FrameUse::kActed);
+  EXPECT_TRUE(first.command_new);
+  EXPECT_TRUE(first.measured.found);
+  EXPECT_EQ(first.message.seq, 1u);
+  EXPECT_EQ(first.message.capture_time_s, 100.0);
+  EXPECT_TRUE(first.message.features.found);
+  EXPECT_EQ(first.message.features.uh_px, first.measured.uh_px);
+  EXPECT_EQ(first.message.child_state, control::ChildState::kLinking);  // C1 needs 2 frames
+  const robot::ChildOutputs second = child.Step(FrameAt(view, 1));
+  EXPECT_TRUE(second.transitioned);
+  EXPECT_STREQ(second.transition.cause, "C1: benchmark captured");
+  EXPECT_EQ(second.message.child_state, control::ChildState::kApproaching);
+  EXPECT_EQ(second.message.seq, 2u);
+  EXPECT_STREQ(child.last_cause(), "C1: benchmark captured");
+  // Approaching: it turns toward Ih and drives toward it.
+  EXPECT_GT(second.command.v_mps, 0.0);
+  EXPECT_EQ(child.counts().steps, 2u);
+  EXPECT_EQ(child.counts().frames_found, 2u);
+  EXPECT_GT(child.DetectionTimeMs(0.5), 0.0);
+}
+
+TEST(ChildRobot, TheWatchdogCommandsZeroWhenFramesStop) {
+  Fixture f;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  child.Step(FrameAt(view, 0));
+  const robot::ChildOutputs driving = child.Step(FrameAt(view, 1));
+  ASSERT_GT(driving.command.v_mps, 0.0);
+  robot::ChildInputs none;
+  none.steady_s = 100.0 + kPeriod + 0.15;  // within the 0.2 s input timeout: keep the last
+  robot::ChildOutputs out = child.Step(none);
+  EXPECT_EQ(out.frame, robot::FrameUse::kNone);
+  EXPECT_FALSE(out.command_new);
+  EXPECT_FALSE(out.watchdog);
+  none.steady_s = 100.0 + kPeriod + 0.25;  // beyond it: zero
+  out = child.Step(none);
+  EXPECT_TRUE(out.watchdog);
+  EXPECT_TRUE(out.command_new);
+  EXPECT_EQ(out.command.v_mps, 0.0);
+  EXPECT_EQ(out.command.omega_radps, 0.0);
+  EXPECT_NEAR(out.since_frame_s, 0.25, 1e-9);
+  EXPECT_EQ(child.task().state, control::ChildState::kApproaching);  // the machine held
+  // The input timeout runs from the first step even before any frame.
+  robot::ChildRobot idle(f.config, f.calibration, control::DockingMode::kCoordinated);
+  none.steady_s = 5.0;
+  EXPECT_FALSE(idle.Step(none).watchdog);
+  none.steady_s = 5.3;
+  EXPECT_TRUE(idle.Step(none).watchdog);
+}
+
+TEST(ChildRobot, LateBackloggedAndWrongSizedFramesAreNotActedOn) {
+  Fixture f;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  child.Step(FrameAt(view, 3));
+  robot::ChildInputs again = FrameAt(view, 3);  // sent twice
+  EXPECT_EQ(child.Step(again).frame, robot::FrameUse::kLate);
+  robot::ChildInputs older = FrameAt(view, 2);
+  older.stamp_clock_s = older.steady_s = 100.0 + 4 * kPeriod;
+  EXPECT_EQ(child.Step(older).frame, robot::FrameUse::kLate);
+  robot::ChildInputs backlog = FrameAt(view, 5);
+  backlog.stamp_clock_s += 0.5;  // arrived half a second after its capture
+  EXPECT_EQ(child.Step(backlog).frame, robot::FrameUse::kLate);
+  cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  const vision::ImageView small_view = ViewOf(small);
+  EXPECT_EQ(child.Step(FrameAt(small_view, 6)).frame, robot::FrameUse::kWrongSize);
+  EXPECT_EQ(child.counts().frames_late, 3u);
+  EXPECT_EQ(child.counts().frames_wrong_size, 1u);
+  EXPECT_EQ(child.counts().steps, 1u);
+  EXPECT_EQ(child.Step(FrameAt(view, 7)).message.seq, 2u);
+}
+
+TEST(ChildRobot, ThePipelineLatencyActsOnTheFrameBefore) {
+  Fixture f;
+  f.config.pipeline_latency_frames = 1;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView seen = ViewOf(f.head_on), empty = ViewOf(f.away);
+  const robot::ChildOutputs a = child.Step(FrameAt(seen, 0));
+  EXPECT_TRUE(a.measured.found);
+  EXPECT_FALSE(a.message.features.found);  // the pipeline is filling
+  EXPECT_EQ(a.message.capture_time_s, 100.0);
+  const robot::ChildOutputs b = child.Step(FrameAt(empty, 1));
+  EXPECT_FALSE(b.measured.found);
+  EXPECT_TRUE(b.message.features.found);  // frame 0's
+  EXPECT_EQ(b.message.capture_time_s, 100.0);
+  EXPECT_EQ(b.message.features.uh_px, a.measured.uh_px);
+  EXPECT_EQ(child.Step(FrameAt(seen, 2)).message.capture_time_s, 100.0 + kPeriod);
+}
+
+TEST(ChildRobot, ANewDockingStartsAfresh) {
+  Fixture f;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  robot::ChildInputs in = FrameAt(view, 0);
+  in.platform.docking_id = 7;
+  EXPECT_TRUE(child.Step(in).restarted);  // the first id taken up
+  in = FrameAt(view, 1);
+  in.platform.docking_id = 7;
+  child.Step(in);
+  ASSERT_EQ(child.task().state, control::ChildState::kApproaching);
+  in = FrameAt(view, 2);
+  in.platform.docking_id = 9;
+  const robot::ChildOutputs out = child.Step(in);
+  EXPECT_TRUE(out.restarted);
+  EXPECT_EQ(out.restarted_from, control::ChildState::kApproaching);
+  EXPECT_EQ(out.restarted_after_steps, 2u);
+  EXPECT_EQ(child.docking_id(), 9u);
+  EXPECT_EQ(child.counts().steps, 1u);
+  EXPECT_EQ(out.message.child_state, control::ChildState::kLinking);  // C1 counts again
+  EXPECT_EQ(out.message.seq, 3u);  // the sequence runs on across dockings
+}
+
+TEST(ChildRobot, TimeBetweenFramesComesFromTheirStampsUnlessGiven) {
+  EXPECT_EQ(robot::FrameInterval(false, 0.0, 5.0, 0.1), 0.1);
+  EXPECT_NEAR(robot::FrameInterval(true, 5.0, 5.05, 0.1), 0.05, 1e-12);
+  EXPECT_EQ(robot::FrameInterval(true, 5.0, 65.0, 0.1), 1.0);   // a stalled camera
+  EXPECT_EQ(robot::FrameInterval(true, 5.0, 5.0, 0.1), 1e-3);
+  Fixture f;
+  robot::ChildRobot a(f.config, f.calibration, control::DockingMode::kCoordinated);
+  robot::ChildRobot b(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.away);
+  for (int k = 0; k < 3; ++k) {
+    robot::ChildInputs by_stamp = FrameAt(view, 2 * k);  // 7.5 frames a second
+    robot::ChildInputs given = by_stamp;
+    given.dt_s = k == 0 ? kPeriod : 2 * kPeriod;  // the first: the camera's nominal period
+    a.Step(by_stamp);
+    b.Step(given);
+  }
+  // Linking turns on the spot for the time it was given: the same either way.
+  EXPECT_NEAR(a.task().time_in_state_s, b.task().time_in_state_s, 1e-12);
+  EXPECT_NEAR(a.task().time_in_state_s, 1.0 / 15.0 + 2 * 2 * kPeriod, 1e-12);
+}
+
+TEST(ChildRobot, StepAllocatesNothingAndKeepsABoundedWindowOfTimes) {
+  Fixture f;
+  f.config.pipeline_latency_frames = 2;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView seen = ViewOf(f.head_on), empty = ViewOf(f.away);
+  for (int k = 0; k < 4; ++k) child.Step(FrameAt(k % 2 ? seen : empty, k));  // sizes the buffers
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 4; k < 1200; ++k) {
+    robot::ChildInputs in = FrameAt(k % 3 ? seen : empty, k);
+    in.odometry = {0.001, 0.0005};
+    child.Step(in);
+    robot::ChildInputs none;
+    none.steady_s = in.steady_s + 0.01;
+    child.Step(none);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(child.counts().steps, 1200u);
+  EXPECT_GT(child.DetectionTimeMs(0.5), 0.0);
+  EXPECT_EQ(child.detection_times(), robot::kDetectionTimeWindow);
+}
+
+TEST(ChildRobot, RefusesABadConfigurationNamingTheField) {
+  Fixture f;
+  f.config.input_timeout_s = -1.0;
+  f.config.child.c1_frames = 0;
+  try {
+    robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+    FAIL() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("input_timeout_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("c1_frames"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mdock::testing
