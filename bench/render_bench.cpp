@@ -21,12 +21,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTilt = 15.0 * kPi / 180.0;
 
-sim::Box ClutterBox(double x, double y, double yaw, double size, double height, sim::Rgb colour) {
-  sim::Box b;
-  b.X_PB = {x, y, yaw};
+sim::ClutterBox ClutterBox(double x, double y, double yaw, double size, double height, sim::Rgb colour) {
+  sim::ClutterBox b;
+  b.x_m = x;
+  b.y_m = y;
+  b.yaw_deg = yaw * 180.0 / kPi;
   b.length_m = b.width_m = size;
-  b.z_max_m = height;
-  b.colour = colour;
+  b.height_m = height;
+  b.colour = {colour.r, colour.g, colour.b};
   return b;
 }
 

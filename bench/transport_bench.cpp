@@ -25,6 +25,7 @@
 
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/dds.hpp"
+#include "mdock/transport/dds_types.hpp"
 #include "mdock/util/quantile.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
 
@@ -85,11 +86,11 @@ BENCHMARK(BM_UdpEchoLatency)->Unit(benchmark::kMicrosecond)->Iterations(3000);
 
 // The echo side: writes back every features message it takes, from DDS's receive thread.
 struct Echo {
-  const transport::Writer* back = nullptr;
-  static void OnData(const transport::Reader& reader, void* context) {
+  const transport::Writer<transport::wire::ImageFeatures>* back = nullptr;
+  static void OnData(const transport::Reader<transport::wire::ImageFeatures>& reader, void* context) {
     auto* echo = static_cast<Echo*>(context);
     mdock_msgs_msg_dds__ImageFeatures_ m{};
-    while (reader.Take(&m)) echo->back->Write(&m);
+    while (reader.Take(&m)) echo->back->Write(m);
     dds_sample_free(&m, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
   }
 };
@@ -124,8 +125,8 @@ void BM_FeaturesEchoLatency(benchmark::State& state) {
   std::vector<double> rtt;
   {
     const transport::Participant child(kBenchDomain);
-    const transport::Writer out(child, &mdock_msgs_msg_dds__ImageFeatures__desc, "bench/features", kQos);
-    const transport::Reader back_in(child, &mdock_msgs_msg_dds__ImageFeatures__desc, "bench/echo", kQos);
+    const transport::Writer<transport::wire::ImageFeatures> out(child, "bench/features", kQos);
+    const transport::Reader<transport::wire::ImageFeatures> back_in(child, "bench/echo", kQos);
     for (int i = 0; i < 1000 && (out.MatchedReaders() == 0 || back_in.MatchedWriters() == 0); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -140,7 +141,7 @@ void BM_FeaturesEchoLatency(benchmark::State& state) {
         ++message.seq;
         const mdock_msgs_msg_dds__ImageFeatures_ wire = transport::WireFromFeatureMessage(message);
         const auto t0 = std::chrono::steady_clock::now();
-        out.Write(&wire);
+        out.Write(wire);
         while (!back_in.Take(&got)) back_in.Wait(DDS_SECS(1));
         rtt.push_back(Micros(t0, std::chrono::steady_clock::now()));
       }
@@ -159,8 +160,8 @@ BENCHMARK(BM_FeaturesEchoLatency)->Unit(benchmark::kMicrosecond)->Iterations(300
 int RunFeaturesEcho() {
   transport::UseLoopbackUnlessConfigured();
   const transport::Participant mother(kBenchDomain);
-  transport::Reader in(mother, &mdock_msgs_msg_dds__ImageFeatures__desc, "bench/features", kQos);
-  const transport::Writer back(mother, &mdock_msgs_msg_dds__ImageFeatures__desc, "bench/echo", kQos);
+  transport::Reader<transport::wire::ImageFeatures> in(mother, "bench/features", kQos);
+  const transport::Writer<transport::wire::ImageFeatures> back(mother, "bench/echo", kQos);
   Echo echo{&back};
   in.SetDataAvailable(&Echo::OnData, &echo);
   // Until the benchmark closes our stdin (at most two minutes).

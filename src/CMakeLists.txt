@@ -2,7 +2,6 @@
 add_library(mdock_core
   vision/image_view.cpp
   vision/colour_rule.cpp
-  vision/detector_params.cpp
   vision/detector.cpp
   vision/mask_classify.cpp
   geometry/camera.cpp

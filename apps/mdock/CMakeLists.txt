@@ -1,14 +1,13 @@
 add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_command.cpp
-  calibrate_command.cpp simulate_command.cpp experiment_command.cpp run_options.cpp)
+  calibrate_command.cpp simulate_command.cpp experiment_command.cpp run_options.cpp config_command.cpp)
+target_include_directories(mdock PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
 target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::synth mdock::sim mdock::experiments
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The three DDS processes, where Cyclone DDS was found.
 if(TARGET mdock_transport)
   target_sources(mdock PRIVATE world_command.cpp child_command.cpp mother_command.cpp topics_command.cpp)
-  target_link_libraries(mdock PRIVATE mdock::transport)
+  target_link_libraries(mdock PRIVATE mdock::transport mdock::world_node)
   target_compile_definitions(mdock PRIVATE MDOCK_HAVE_DDS=1)
 endif()
-# The plot script is found beside the sources (MDOCK_PLOT_SCRIPT overrides it).
-target_compile_definitions(mdock PRIVATE MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(mdock PRIVATE ${MDOCK_WARNINGS})
 install(TARGETS mdock RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,6 +11,7 @@ void AddSynthCommand(CLI::App& app, int& exit_code);
 void AddCalibrateCommand(CLI::App& app, int& exit_code);
 void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddExperimentCommand(CLI::App& app, int& exit_code);
+void AddConfigCommand(CLI::App& app, int& exit_code);
 #ifdef MDOCK_HAVE_DDS
 // The three processes over DDS.
 void AddWorldCommand(CLI::App& app, int& exit_code);

@@ -19,7 +19,7 @@
 #include "mdock/experiments/trial_runner.hpp"
 #include "mdock/geometry/precision.hpp"
 #include "option_checks.hpp"
-#include "plot_script.hpp"
+#include "mdock/sim/plot_script.hpp"
 #include "world_option.hpp"
 
 namespace mdock::app {
@@ -76,8 +76,8 @@ int WriteOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
   WriteFile(fs::path(dir) / "trials.csv", experiments::FormatTrialCsv(rows));
   WriteFile(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
   WriteFile(fs::path(dir) / "report.md", experiments::FormatReport(summary, command_line));
-  const std::string script = PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
-  if (!RunPlotScript(script, dir)) {
+  const std::string script = sim::PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
+  if (!sim::RunPlotScript(script, dir)) {
     std::cerr << "mdock experiment: plotting failed (" << script << "); the tables are in " << dir
               << "\n";
     return 1;

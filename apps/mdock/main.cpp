@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #ifdef MDOCK_HAVE_DDS
-#include "node_runtime.hpp"
+#include "mdock/transport/node_runtime.hpp"
 #endif
 #include "mdock/io/image_source.hpp"
 
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   // sent while they load their configuration must not be lost.
   if (argc > 1 && (std::strcmp(argv[1], "world") == 0 || std::strcmp(argv[1], "child") == 0 ||
                    std::strcmp(argv[1], "mother") == 0)) {
-    mdock::app::InstallStopSignals();
+    mdock::transport::InstallStopSignals();
   }
 #endif
   mdock::io::ConfigureOpenCvDecoding();
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
   mdock::app::AddExperimentCommand(app, exit_code);
+  mdock::app::AddConfigCommand(app, exit_code);
 #ifdef MDOCK_HAVE_DDS
   mdock::app::AddWorldCommand(app, exit_code);
   mdock::app::AddChildCommand(app, exit_code);

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "mdock/util/angles.hpp"
+#include "mdock/sim/run_outputs.hpp"
 #include "option_checks.hpp"
+#include "mode_option.hpp"
 #include "world_option.hpp"
 
 namespace mdock::app {
@@ -46,11 +48,6 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
 
 }  // namespace
 
-void AddModeOption(CLI::App* cmd, std::string& mode) {
-  cmd->add_option("--mode", mode, "coordinated (the mother turns) or independent (she stays still)")
-      ->check(CLI::IsMember({"coordinated", "independent"}));
-}
-
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
   cmd->add_option("--config", o.config, "World file (default: the built-in config/world.yaml values)");
   AddModeOption(cmd, o.mode);
@@ -63,10 +60,6 @@ void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
   cmd->add_option("--max-time", o.max_time_s, "Give up after this many simulated seconds")
       ->check(FiniteInRange(1e-3, 36000.0));
   cmd->add_flag("--json", o.json, "Print one JSON summary object");
-}
-
-control::DockingMode ParseMode(const std::string& mode) {
-  return mode == "independent" ? control::DockingMode::kIndependent : control::DockingMode::kCoordinated;
 }
 
 std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* command) {
@@ -95,52 +88,27 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
   return run;
 }
 
-void AddRobotOptions(CLI::App* cmd, RobotCommandOptions& o, const char* json_help) {
-  cmd->add_option("--config", o.config, "World file (default: the built-in config/world.yaml values)");
-  cmd->add_option("--calibration", o.calibration,
-                  "Calibration file (default: the world file's simulation.calibration_file)");
-  AddModeOption(cmd, o.mode);
-  cmd->add_option("--namespace", o.ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
-  cmd->add_flag("--json", o.json, json_help);
-}
-
-std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const char* command) {
-  auto world = LoadWorldOrReport(o.config, command);
-  if (!world) return std::nullopt;
-  const auto calibration = LoadCalibrationOrReport(*world, o.config, o.calibration, command);
-  if (!calibration) return std::nullopt;
-  const control::DockingMode mode = ParseMode(o.mode);
-  const robot::RobotConfig robot = world->robot();
-  PreparedRobot prepared{std::move(*world), mode, {}};
-  prepared.params.child = robot::ChildTaskParamsFor(robot, *calibration, mode);
-  prepared.params.mother = robot::MotherTaskParamsFor(robot, *calibration, mode);
-  return prepared;
-}
-
-void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,
-                     const sim::RunSummary& summary) {
-  std::printf("%s docking from (%.2f m, %.2f m, %.0f deg), seed %llu, %s profile\n", o.mode.c_str(),
-              options.child_start_M.x_m, options.child_start_M.y_m,
-              options.child_start_M.yaw_rad * 180.0 / kPi, static_cast<unsigned long long>(options.seed),
-              o.profile.c_str());
-  std::printf("  result            %s%s%s\n",
-              summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
-              summary.success ? "" : summary.failure.c_str(),
-              summary.failure_detail.empty() ? "" : (" (" + summary.failure_detail + ")").c_str());
-  std::printf("  time              %.2f s (%d frames, benchmark found in %d)\n", summary.time_s,
-              summary.frames, summary.frames_found);
-  std::printf("  child path        %.2f m\n", summary.child_path_m);
-  std::printf("  mother rotation   %.1f deg\n", summary.mother_rotation_rad * 180.0 / kPi);
-  if (summary.entered_directed) {
-    std::printf("  entering directed dxe %.2f cm, dalpha %.2f deg (axis offset %.2f cm, heading %.2f deg)\n",
-                summary.final_dxe_cm, summary.final_dalpha_deg, summary.entry_axis_offset_cm,
-                summary.entry_heading_error_deg);
+int ReportRun(const RunCommandOptions& o, const PreparedRun& run, const sim::RunSummary& summary,
+              const sim::RunRecord& record, const std::string& out_dir, const nlohmann::json& extra,
+              const char* command) {
+  int code = 0;
+  if (!out_dir.empty()) {
+    const std::string problem = sim::WriteRunOutputsAndPlots(out_dir, run.world, run.options, summary, record);
+    if (!problem.empty()) {
+      std::fprintf(stderr, "mdock %s: %s\n", command, problem.c_str());
+      code = 1;
+    }
   }
-  std::printf("  C4 events %d, retries %d; link: %llu sent, %llu lost\n", summary.c4_events,
-              summary.retries, static_cast<unsigned long long>(summary.link.sent),
-              static_cast<unsigned long long>(summary.link.lost));
-  std::printf("  speed             %.0fx real time\n",
-              summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0);
+  if (o.json) {
+    nlohmann::json j = sim::SummaryJson(run.world, run.options, summary);
+    j.update(extra);
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%s", sim::FormatRunSummary(run.options, summary).c_str());
+    if (!out_dir.empty()) std::printf("  outputs           %s\n", out_dir.c_str());
+  }
+  if (code == 0 && !summary.success) code = 3;
+  return code;
 }
 
 }  // namespace mdock::app

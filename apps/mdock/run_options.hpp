@@ -1,5 +1,5 @@
 // The options of one docking run, shared by `mdock simulate` and `mdock world` (start,
-// mode, seed, profile, time limit, JSON), their checks, and the run's text summary.
+// mode, seed, profile, time limit, JSON) and their checks.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
@@ -22,10 +24,6 @@ struct RunCommandOptions {
 
 // --config, --mode, --child, --seed, --profile, --max-time, --json.
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o);
-// --mode alone (the robots' processes).
-void AddModeOption(CLI::App* cmd, std::string& mode);
-
-control::DockingMode ParseMode(const std::string& mode);
 
 struct PreparedRun {
   sim::WorldConfig world;
@@ -35,28 +33,11 @@ struct PreparedRun {
 // option and returns nothing if any is wrong.
 std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* command);
 
-// The options of the robots' processes (`mdock child`, `mdock mother`).
-struct RobotCommandOptions {
-  std::string config, calibration, mode = "coordinated", ns;
-  bool json = false;
-};
-// --config, --calibration, --mode, --namespace, --json (json_help: what it prints).
-void AddRobotOptions(CLI::App* cmd, RobotCommandOptions& o, const char* json_help);
-
-struct TaskParams {
-  control::ChildTaskParams child;
-  control::MotherTaskParams mother;
-};
-struct PreparedRobot {
-  sim::WorldConfig world;
-  control::DockingMode mode;
-  TaskParams params;  // the child's whole-task timeout is simulation.max_time_s
-};
-// Loads the world and the calibration; prints one line and returns nothing if either is bad.
-std::optional<PreparedRobot> PrepareRobot(const RobotCommandOptions& o, const char* command);
-
-// The human-readable summary `mdock simulate` prints (and `mdock world` without --json).
-void PrintRunSummary(const RunCommandOptions& o, const sim::RunOptions& options,
-                     const sim::RunSummary& summary);
+// The run's summary: one JSON object (with extra's keys) or the text, and the outputs
+// under out_dir when given. The exit code: 0 docked, 3 not docked, 1 when the outputs
+// could not be written.
+int ReportRun(const RunCommandOptions& o, const PreparedRun& run, const sim::RunSummary& summary,
+              const sim::RunRecord& record, const std::string& out_dir, const nlohmann::json& extra,
+              const char* command);
 
 }  // namespace mdock::app

@@ -30,10 +30,10 @@ void AddTopicsCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json, "One JSON object per topic (JSON Lines)");
   cmd->callback([o, &exit_code] {
     int count = 0;
-    const transport::TopicSpec* const* all = transport::AllTopics(&count);
+    const transport::TopicInfo* const* all = transport::AllTopics(&count);
     if (!o->json) std::printf("%-34s %-40s %-34s %-7s %s\n", "topic (on the wire)", "type", "QoS (XCDR1)", "from", "to");
     for (int i = 0; i < count; ++i) {
-      const transport::TopicSpec& t = *all[i];
+      const transport::TopicInfo& t = *all[i];
       const std::string wire = transport::RosTopicName(transport::TopicName(t, o->ns));
       if (o->json) {
         const nlohmann::json j = {{"topic", wire},

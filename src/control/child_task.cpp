@@ -84,70 +84,14 @@ std::vector<std::string> ChildTaskParams::Validate() const {
                 std::to_string(tolerances.seu_px));
   }
 
-  CheckRange(e, "gains.k_bearing_per_s", gains.k_bearing_per_s, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "gains.max_omega_radps", gains.max_omega_radps, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "gains.bearing_slowdown_rad", gains.bearing_slowdown_rad, 0.0, 3.2, Bound::kOpen);
-  CheckRange(e, "gains.k_advance_per_s", gains.k_advance_per_s, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "gains.approach_min_speed_mps", gains.approach_min_speed_mps, 0.0,
-             gains.approach_max_speed_mps);
-  CheckRange(e, "gains.approach_max_speed_mps", gains.approach_max_speed_mps, 0.0, 10.0,
-             Bound::kOpen);
-  CheckRange(e, "gains.matching_min_speed_mps", gains.matching_min_speed_mps, 0.0,
-             gains.matching_max_speed_mps);
-  CheckRange(e, "gains.matching_max_speed_mps", gains.matching_max_speed_mps, 0.0, 10.0,
-             Bound::kOpen);
-  CheckRange(e, "gains.matching_centre_first_px", gains.matching_centre_first_px, 0.0, 1e4,
-             Bound::kOpen);
+  // What follows from the rest of the configuration.
   CheckRange(e, "gains.gate_radius_m", gains.gate_radius_m, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "gains.gate_band_m", gains.gate_band_m, 0.0, gains.gate_radius_m);
-  CheckRange(e, "gains.gate_dk_ratio", gains.gate_dk_ratio, 0.0, 1.0, Bound::kOpen);
   CheckRange(e, "gains.child_front_half_width_m", gains.child_front_half_width_m, 0.0, 5.0);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
-  CheckRange(e, "gains.lookahead_fraction", gains.lookahead_fraction, 0.0, 1.0);
-  CheckRange(e, "gains.lookahead_min_m", gains.lookahead_min_m, 0.0, 100.0);
-  CheckRange(e, "gains.fov_margin_px", gains.fov_margin_px, 0.0, 1e4);
-
-  CheckRange(e, "c1_frames", c1_frames, 1, 1000);
-  CheckRange(e, "c2_frames", c2_frames, 1, 1000);
-  CheckRange(e, "c3_frames", c3_frames, 1, 1000);
-  CheckRange(e, "lost_frames_for_c4", lost_frames_for_c4, 1, 1000);
-  CheckRange(e, "c4_move_on_m", c4_move_on_m, 0.0, 10.0);
-  CheckRange(e, "c4_move_on_matching_m", c4_move_on_matching_m, 0.0, 10.0);
-  CheckRange(e, "c4_move_on_speed_mps", c4_move_on_speed_mps, 0.0, 10.0);
-  CheckRange(e, "c4_move_on_max_s", c4_move_on_max_s, 0.0, 600.0);
-  CheckRange(e, "link_turn_speed_radps", link_turn_speed_radps, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "matching_stuck_s", matching_stuck_s, 0.0, 3600.0, Bound::kOpen);
-  CheckRange(e, "independent_backoff_confirm_s", independent_backoff_confirm_s, 0.0, 3600.0);
-  CheckRange(e, "backoff_distance_m", backoff_distance_m, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "backoff_speed_mps", backoff_speed_mps, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "max_retries", max_retries, 0, 1000);
-  CheckRange(e, "directed_speed_mps", directed_speed_mps, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "trim_time_constant_s", trim_time_constant_s, 0.0, 600.0);
-  CheckRange(e, "near_station_margin_m", near_station_margin_m, 0.0, 10.0);
-  CheckRange(e, "directed_heading_gain_per_s", directed_heading_gain_per_s, 0.0, 100.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "undock_speed_mps", undock_speed_mps, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "undock_distance_m", undock_distance_m, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "stall_window_s", stall_window_s, 0.0, 600.0);
-  CheckRange(e, "stall_min_ratio", stall_min_ratio, 0.0, 1.0);
-  CheckRange(e, "stall_min_speed_mps", stall_min_speed_mps, 0.0, 10.0, Bound::kOpen);
-
-  CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.approaching_s", timeouts.approaching_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.matching_s", timeouts.matching_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.directed_s", timeouts.directed_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.backing_off_s", timeouts.backing_off_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.repositioning_s", timeouts.repositioning_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "gains.reposition_angle_rad", gains.reposition_angle_rad, 0.0, 3.2, Bound::kOpen);
-  CheckRange(e, "gains.predock_distance_m", gains.predock_distance_m, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "gains.reposition_range_m", gains.reposition_range_m, 0.0, 10.0);
-  CheckRange(e, "gains.reposition_backoff_m", gains.reposition_backoff_m, 0.0, 10.0);
-  CheckRange(e, "gains.reposition_speed_mps", gains.reposition_speed_mps, 0.0, 10.0, Bound::kOpen);
-  CheckRange(e, "gains.reposition_turn_radps", gains.reposition_turn_radps, 0.0, 20.0, Bound::kOpen);
-  CheckRange(e, "gains.reposition_heading_gain_per_s", gains.reposition_heading_gain_per_s, 0.0,
-             100.0, Bound::kOpen);
-  CheckRange(e, "timeouts.undocking_s", timeouts.undocking_s, 0.0, 1e5, Bound::kOpen);
   CheckRange(e, "timeouts.total_s", timeouts.total_s, 0.0, 1e6);
+  // The tuning.
+  for (std::string& p : util::ValidateFields(*this)) e.push_back(std::move(p));
   return e;
 }
 

@@ -45,22 +45,11 @@ std::vector<std::string> MotherTaskParams::Validate() const {
     e.push_back("mode: must be coordinated or independent, got " +
                 std::to_string(static_cast<int>(mode)));
   }
-  CheckRange(e, "gains.k_align_radps", gains.k_align_radps, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "gains.max_omega_radps", gains.max_omega_radps, 0.0, 100.0, Bound::kOpen);
-  CheckRange(e, "gains.min_omega_radps", gains.min_omega_radps, 0.0, gains.max_omega_radps);
-  CheckRange(e, "gains.dead_band", gains.dead_band, 0.0, 10.0);
-  CheckRange(e, "gains.max_su_scale", gains.max_su_scale, 0.0, 1000.0, Bound::kOpen);
+  // What follows from the calibration and the bodies.
   CheckRange(e, "seu_px", seu_px, 0.0, 1e6, Bound::kOpen);
-  CheckRange(e, "link_omega_radps", link_omega_radps, 0.0, 100.0);
-  CheckRange(e, "feature_timeout_s", feature_timeout_s, 0.0, 60.0, Bound::kOpen);
-  CheckRange(e, "lift_delay_s", lift_delay_s, 0.0, 60.0);
   CheckRange(e, "hold_su_ratio", hold_su_ratio, 0.0, 2.0);
-  CheckRange(e, "relink_s", relink_s, 0.0, 1e5);
-  CheckRange(e, "timeouts.linking_s", timeouts.linking_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.aligning_s", timeouts.aligning_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.directing_s", timeouts.directing_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.lifting_s", timeouts.lifting_s, 0.0, 1e5, Bound::kOpen);
-  CheckRange(e, "timeouts.lowering_s", timeouts.lowering_s, 0.0, 1e5, Bound::kOpen);
+  // The tuning.
+  for (std::string& p : util::ValidateFields(*this)) e.push_back(std::move(p));
   return e;
 }
 

@@ -34,7 +34,7 @@ const char* ToString(FrameUse use) {
   return "unknown";
 }
 
-double FrameInterval(bool have_last, double last_stamp_s, double stamp_s, double nominal_s) {
+double StepInterval(bool have_last, double last_stamp_s, double stamp_s, double nominal_s) {
   return have_last ? std::clamp(stamp_s - last_stamp_s, 1e-3, 1.0) : nominal_s;
 }
 
@@ -114,7 +114,7 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
   control::ChildInputs task_in;
   task_in.features = acting.features;
   task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s
-                                : FrameInterval(have_stamp_, last_stamp_s_, in.frame_stamp_s, nominal_period_s_);
+                                : StepInterval(have_stamp_, last_stamp_s_, in.frame_stamp_s, nominal_period_s_);
   task_in.odometry_distance_m = in.odometry.distance_m;
   task_in.odometry_yaw_rad = in.odometry.yaw_rad;
   task_in.on_platform = in.platform.child_on_platform;

@@ -12,6 +12,8 @@ add_library(mdock_sim
   docking_run.cpp
   docking_world.cpp
   run_recorder.cpp
+  plot_script.cpp
+  run_video.cpp
   calibration_run.cpp
   run_outputs.cpp
   topdown_view.cpp
@@ -22,10 +24,11 @@ add_library(mdock_sim
 )
 add_library(mdock::sim ALIAS mdock_sim)
 target_include_directories(mdock_sim PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(mdock_sim PUBLIC mdock::core mdock::robot mdock::config opencv_core opencv_imgproc
-  opencv_videoio nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
+  opencv_videoio nlohmann_json::nlohmann_json)
 target_include_directories(mdock_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
 target_link_libraries(mdock_sim PUBLIC Eigen3::Eigen)
 target_compile_options(mdock_sim PRIVATE ${MDOCK_WARNINGS})
+# The plot scripts are found beside the sources (MDOCK_PLOT_SCRIPT overrides them).
+set_source_files_properties(plot_script.cpp PROPERTIES COMPILE_DEFINITIONS MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -100,4 +100,18 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
   return file;
 }
 
+control::Calibration CalibrationForWorld(const WorldConfig& config, const std::string& world_path,
+                                         const std::string& calibration_path) {
+  std::string path = calibration_path;
+  if (path.empty() && !world_path.empty()) path = config.CalibrationPath();
+  if (path.empty()) return CalibrateInSimulation(config).calibration;
+  const control::Calibration calibration = config::LoadRobotCalibration(config.robot(), path);
+  if (std::abs(calibration.matching_distance_m - config.calibration.matching_distance_m) > 1e-3) {
+    throw config::ConfigError(path, {"calibration.matching_distance_m: " + std::to_string(calibration.matching_distance_m) +
+                                     " is not the world's calibration.matching_distance_m = " +
+                                     std::to_string(config.calibration.matching_distance_m)});
+  }
+  return calibration;
+}
+
 }  // namespace mdock::sim

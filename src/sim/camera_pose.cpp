@@ -38,7 +38,7 @@ Eigen::Isometry3d ChildCameraPose(const ChildSpec& child, double tilt_rad, const
 geometry::CameraMount NominalMount(const WorldSpec& world, double tilt_rad) {
   geometry::CameraMount mount;
   mount.tilt_rad = tilt_rad;
-  mount.benchmark_height_m = robot::BenchmarkHeightAboveCameraM(TeamGeometryOf(world));
+  mount.benchmark_height_m = robot::BenchmarkHeightAboveCameraM(config::TeamGeometryOf(world));
   return mount;
 }
 

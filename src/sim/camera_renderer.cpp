@@ -187,7 +187,7 @@ struct CameraRenderer::Impl {
     solids.push_back(BoxSolid(parts.platform, Frame::kMother));
     solids.push_back(BoxSolid(parts.left_wall, Frame::kMother));
     solids.push_back(BoxSolid(parts.right_wall, Frame::kMother));
-    for (const Box& box : world.room.clutter) solids.push_back(BoxSolid(box, Frame::kWorld));
+    for (const Box& box : world.room.ClutterBoxes()) solids.push_back(BoxSolid(box, Frame::kWorld));
     const Rgb& w = world.room.wall_colour;
     background = {static_cast<std::uint8_t>(w.r * 0.6), static_cast<std::uint8_t>(w.g * 0.6),
                   static_cast<std::uint8_t>(w.b * 0.6)};

@@ -48,7 +48,7 @@ const char* ToString(ContactPart part) {
 }
 
 CollisionModel::CollisionModel(const WorldSpec& world, const MotherParts& parts)
-    : parts_(parts), clutter_W_(world.room.clutter), room_half_size_m_(world.room.half_size_m) {
+    : parts_(parts), clutter_W_(world.room.ClutterBoxes()), room_half_size_m_(world.room.half_size_m) {
   child_.length_m = world.child.length_m;
   child_.width_m = world.child.width_m;
 }

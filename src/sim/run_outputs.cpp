@@ -1,8 +1,11 @@
 #include "mdock/sim/run_outputs.hpp"
+#include "mdock/sim/plot_script.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/util/fixed_format.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,8 +17,14 @@ namespace {
 
 using util::kPi;
 
-const char* ModeName(control::DockingMode mode) {
-  return mode == control::DockingMode::kCoordinated ? "coordinated" : "independent";
+// printf onto a string.
+__attribute__((format(printf, 2, 3))) void Appendf(std::string& out, const char* format, ...) {
+  char line[512];
+  va_list args;
+  va_start(args, format);
+  const int n = std::vsnprintf(line, sizeof line, format, args);
+  va_end(args);
+  out.append(line, static_cast<std::size_t>(std::clamp(n, 0, static_cast<int>(sizeof line) - 1)));
 }
 
 // Fixed formatting, so that the same run gives the same bytes.
@@ -61,7 +70,7 @@ nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
   j["retries"] = s.retries;
   j["frames"] = s.frames;
   j["frames_found"] = s.frames_found;
-  j["mode"] = ModeName(options.mode);
+  j["mode"] = control::ToString(options.mode);
   j["profile"] = options.profile;
   j["seed"] = options.seed;
   j["start"] = {{"x_m", options.child_start_M.x_m},
@@ -148,6 +157,45 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
   nlohmann::json j = SummaryJson(config, options, summary);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(summary_path.string() + ": write failed");
+}
+
+std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config, const RunOptions& options,
+                                    const RunSummary& summary, const RunRecord& record) {
+  try {
+    WriteRunOutputs(dir, config, options, summary, record);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  const std::string script = PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT");
+  if (!RunPlotScript(script, dir)) return "plotting failed (" + script + "); the CSV files are in " + dir;
+  return "";
+}
+
+std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary) {
+  std::string out;
+  Appendf(out, "%s docking from (%.2f m, %.2f m, %.0f deg), seed %llu, %s profile\n",
+                    control::ToString(options.mode), options.child_start_M.x_m, options.child_start_M.y_m,
+                    options.child_start_M.yaw_rad * 180.0 / kPi, static_cast<unsigned long long>(options.seed),
+                    options.profile.c_str());
+  const std::string detail = summary.failure_detail.empty() ? "" : " (" + summary.failure_detail + ")";
+  Appendf(out, "  result            %s%s%s\n",
+                    summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
+                    summary.success ? "" : summary.failure.c_str(), detail.c_str());
+  Appendf(out, "  time              %.2f s (%d frames, benchmark found in %d)\n", summary.time_s,
+                    summary.frames, summary.frames_found);
+  Appendf(out, "  child path        %.2f m\n", summary.child_path_m);
+  Appendf(out, "  mother rotation   %.1f deg\n", summary.mother_rotation_rad * 180.0 / kPi);
+  if (summary.entered_directed) {
+    Appendf(out, "  entering directed dxe %.2f cm, dalpha %.2f deg (axis offset %.2f cm, heading %.2f deg)\n",
+                      summary.final_dxe_cm, summary.final_dalpha_deg, summary.entry_axis_offset_cm,
+                      summary.entry_heading_error_deg);
+  }
+  Appendf(out, "  C4 events %d, retries %d; link: %llu sent, %llu lost\n", summary.c4_events,
+                    summary.retries, static_cast<unsigned long long>(summary.link.sent),
+                    static_cast<unsigned long long>(summary.link.lost));
+  Appendf(out, "  speed             %.0fx real time\n",
+                    summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0);
+  return out;
 }
 
 }  // namespace mdock::sim

@@ -203,7 +203,7 @@ void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& 
   cv::polylines(bgr, std::vector<std::vector<cv::Point>>{paint.Fixed(room)}, true,
                 style.room_wall_bgr, 3, cv::LINE_AA, kShiftBits);
 
-  for (const Box& box : world.room.clutter) {
+  for (const Box& box : world.room.ClutterBoxes()) {
     paint.Polygon(FootprintCorners(box), ToBgr(box.colour), Darker(ToBgr(box.colour)));
   }
 

@@ -21,27 +21,11 @@ Point2 Transform(const Pose2& X_AB, const Point2& p_B) {
   return {X_AB.x_m + c * p_B.x_m - s * p_B.y_m, X_AB.y_m + s * p_B.x_m + c * p_B.y_m};
 }
 
-robot::TeamGeometry TeamGeometryOf(const WorldSpec& world) {
-  robot::TeamGeometry t;
-  t.mother_body_length_m = world.mother.body_length_m;
-  t.station_depth_m = world.station.depth_m;
-  t.station_entrance_width_m = world.station.entrance_width_m;
-  t.station_wall_thickness_m = world.station.wall_thickness_m;
-  t.benchmark_width_m = world.benchmark.width_m;
-  t.benchmark_standoff_m = world.benchmark.standoff_m;
-  t.hgs_height_m = world.benchmark.hgs_height_m;
-  t.child_length_m = world.child.length_m;
-  t.child_width_m = world.child.width_m;
-  t.child_camera_forward_m = world.child.camera_forward_m;
-  t.child_camera_height_m = world.child.camera_height_m;
-  return t;
-}
-
 MotherParts BuildMotherParts(const WorldSpec& world) {
   const MotherSpec& m = world.mother;
   const StationSpec& st = world.station;
   const BenchmarkSpec& b = world.benchmark;
-  const robot::StationLayout layout = robot::LayOutStation(TeamGeometryOf(world));
+  const robot::StationLayout layout = robot::LayOutStation(config::TeamGeometryOf(world));
   MotherParts parts;
   parts.rear_x_m = layout.rear_x_m;
   parts.entrance_x_m = layout.entrance_x_m;
@@ -85,6 +69,25 @@ std::vector<Point2> FootprintCorners(const Box& box) {
   out.reserve(4);
   for (const Point2& p : local) out.push_back(Transform(box.X_PB, p));
   return out;
+}
+
+Box ClutterBox::ToBox() const {
+  Box b;
+  b.X_PB = {x_m, y_m, yaw_deg * util::kRadPerDeg};
+  b.length_m = length_m;
+  b.width_m = width_m;
+  b.z_min_m = bottom_m;
+  b.z_max_m = height_m;
+  b.colour = {static_cast<std::uint8_t>(colour[0]), static_cast<std::uint8_t>(colour[1]),
+              static_cast<std::uint8_t>(colour[2])};
+  return b;
+}
+
+std::vector<Box> RoomSpec::ClutterBoxes() const {
+  std::vector<Box> boxes;
+  boxes.reserve(clutter.size());
+  for (const ClutterBox& c : clutter) boxes.push_back(c.ToBox());
+  return boxes;
 }
 
 Pose2 CameraGroundInChild(const ChildSpec& child) { return {child.camera_forward_m, 0.0, 0.0}; }

@@ -80,8 +80,10 @@ Entity& Entity::operator=(Entity&& other) noexcept {
 Participant::Participant(dds_domainid_t domain)
     : participant_(Check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant")) {}
 
-Writer::Writer(const Participant& participant, const dds_topic_descriptor_t* desc,
-               const std::string& ros_name, QosProfile qos_profile)
+namespace detail {
+
+WriterBase::WriterBase(const Participant& participant, const dds_topic_descriptor_t* desc,
+                       const std::string& ros_name, QosProfile qos_profile)
     : topic_name_(RosTopicName(ros_name)) {
   dds_qos_t* qos = MakeQos(qos_profile);
   topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
@@ -91,21 +93,21 @@ Writer::Writer(const Participant& participant, const dds_topic_descriptor_t* des
   dds_delete_qos(qos);
 }
 
-void Writer::Write(const void* sample) const {
+void WriterBase::WriteSample(const void* sample) const {
   Check(dds_write(writer_.get(), sample), "dds_write " + topic_name_);
 }
 
-std::uint32_t Writer::MatchedReaders() const {
+std::uint32_t WriterBase::MatchedReaders() const {
   dds_publication_matched_status_t status;
   Check(dds_get_publication_matched_status(writer_.get(), &status), "matched status " + topic_name_);
   return status.current_count;
 }
 
-bool Writer::WaitForAcks(dds_duration_t timeout_ns) const {
+bool WriterBase::WaitForAcks(dds_duration_t timeout_ns) const {
   return dds_wait_for_acks(writer_.get(), timeout_ns) == DDS_RETCODE_OK;
 }
 
-std::map<std::string, std::uint64_t> Writer::Statistics() const {
+std::map<std::string, std::uint64_t> WriterBase::Statistics() const {
   std::map<std::string, std::uint64_t> out;
   dds_statistics* stats = dds_create_statistics(writer_.get());
   if (!stats) return out;
@@ -118,8 +120,8 @@ std::map<std::string, std::uint64_t> Writer::Statistics() const {
   return out;
 }
 
-Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* desc,
-               const std::string& ros_name, QosProfile qos_profile)
+ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descriptor_t* desc,
+                       const std::string& ros_name, QosProfile qos_profile)
     : topic_name_(RosTopicName(ros_name)) {
   dds_qos_t* qos = MakeQos(qos_profile);
   topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
@@ -132,12 +134,7 @@ Reader::Reader(const Participant& participant, const dds_topic_descriptor_t* des
   Check(dds_waitset_attach(waitset_.get(), condition_.get(), reader_.get()), "dds_waitset_attach");
 }
 
-bool Reader::Take(void* sample) const {
-  dds_time_t unused;
-  return Take(sample, &unused);
-}
-
-bool Reader::Take(void* sample, dds_time_t* source_timestamp_ns) const {
+bool ReaderBase::TakeSample(void* sample, dds_time_t* source_timestamp_ns) const {
   void* samples[1] = {sample};
   dds_sample_info_t info;
   // Skips the sample-less notices (a writer gone), which carry no data.
@@ -151,7 +148,7 @@ bool Reader::Take(void* sample, dds_time_t* source_timestamp_ns) const {
   }
 }
 
-void Reader::SetDataAvailable(DataAvailable on_data, void* context) {
+void ReaderBase::SetListener(void (*on_data)(void* context), void* context) {
   // Off first: dds_set_listener returns once a callback in progress has finished, so the
   // old context is no longer used when this returns.
   Check(dds_set_listener(reader_.get(), nullptr), "dds_set_listener " + topic_name_);
@@ -160,22 +157,24 @@ void Reader::SetDataAvailable(DataAvailable on_data, void* context) {
   if (!on_data) return;
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* arg) {
-    const Reader* reader = static_cast<const Reader*>(arg);
-    if (reader->on_data_) reader->on_data_(*reader, reader->on_data_context_);
+    const ReaderBase* reader = static_cast<const ReaderBase*>(arg);
+    if (reader->on_data_) reader->on_data_(reader->on_data_context_);
   });
   const dds_return_t rc = dds_set_listener(reader_.get(), listener);
   dds_delete_listener(listener);
   Check(rc, "dds_set_listener " + topic_name_);
 }
 
-std::uint32_t Reader::MatchedWriters() const {
+std::uint32_t ReaderBase::MatchedWriters() const {
   dds_subscription_matched_status_t status;
   Check(dds_get_subscription_matched_status(reader_.get(), &status), "matched status " + topic_name_);
   return status.current_count;
 }
 
-bool Reader::Wait(dds_duration_t timeout_ns) const {
+bool ReaderBase::Wait(dds_duration_t timeout_ns) const {
   return Check(dds_waitset_wait(waitset_.get(), nullptr, 0, timeout_ns), "dds_waitset_wait") > 0;
 }
+
+}  // namespace detail
 
 }  // namespace mdock::transport

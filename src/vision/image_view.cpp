@@ -1,5 +1,7 @@
 #include "mdock/vision/image_view.hpp"
 
+#include <initializer_list>
+
 namespace mdock::vision {
 
 const char* ToString(PixelFormat format) {
@@ -10,6 +12,20 @@ const char* ToString(PixelFormat format) {
     case PixelFormat::kYuyv: return "yuyv";
   }
   return "unknown";
+}
+
+bool PixelFormatFromString(const char* name, PixelFormat* format) {
+  for (PixelFormat f : {PixelFormat::kRgb888, PixelFormat::kBgr888, PixelFormat::kRgb565, PixelFormat::kYuyv}) {
+    const char* known = ToString(f);
+    const char* a = name;
+    const char* b = known;
+    while (*a && *a == *b) ++a, ++b;
+    if (*a == 0 && *b == 0) {
+      *format = f;
+      return true;
+    }
+  }
+  return false;
 }
 
 int BytesPerPixel(PixelFormat format) {

@@ -71,7 +71,7 @@ struct TwistSample {
 };
 class TwistRecorder {
  public:
-  TwistRecorder(int domain, const tp::TopicSpec& topic)
+  TwistRecorder(int domain, const tp::Topic<tp::wire::Twist>& topic)
       : participant_(LoopbackDomain(domain)), reader_(tp::MakeReader(participant_, topic, "")) {}
   // Takes what has arrived; waits up to timeout_s for the first.
   void Poll(double timeout_s) {
@@ -83,7 +83,7 @@ class TwistRecorder {
 
  private:
   tp::Participant participant_;
-  tp::Reader reader_;
+  tp::Reader<tp::wire::Twist> reader_;
 };
 
 TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgain) {
@@ -280,7 +280,7 @@ TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
   constexpr int kDomain = 95;
   const std::string video = WriteCameraVideo(LogStem("camera") + ".avi", {640, 480});
   const tp::Participant participant(LoopbackDomain(kDomain));
-  const tp::Reader features = tp::MakeReader(participant, tp::topics::kChildFeatures, "");
+  const auto features = tp::MakeReader(participant, tp::topics::kChildFeatures, "");
   MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, kDomain, LogStem("camera_child"));
   int received = 0, found = 0;
   std::uint32_t last_seq = 0;
@@ -334,7 +334,7 @@ TEST(DdsProcesses, ChildRejectsCameraFramesOfTheWrongSize) {
 TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
   constexpr int kDomain = 97;
   const tp::Participant participant(LoopbackDomain(kDomain));
-  const tp::Writer features = tp::MakeWriter(participant, tp::topics::kChildFeatures, "");
+  const auto features = tp::MakeWriter(participant, tp::topics::kChildFeatures, "");
   MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("seq_mother"));
   const double give_up = Now() + 10.0;
   while (features.MatchedReaders() == 0 && Now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -348,7 +348,7 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     m.child_state = control::ChildState::kLinking;
     const mdock_msgs_msg_dds__ImageFeatures_ wire = tp::WireFromFeatureMessage(m);
-    features.Write(&wire);
+    features.Write(wire);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }
   features.WaitForAcks(DDS_SECS(1));
@@ -381,13 +381,13 @@ TEST(DdsProcesses, MotherWaitsForTheChildWithoutRunningHerTimeouts) {
   }
   constexpr int kDomain = 98;
   const tp::Participant participant(LoopbackDomain(kDomain));
-  const tp::Reader states = tp::MakeReader(participant, tp::topics::kMotherTaskState, "");
-  const tp::Reader cmd = tp::MakeReader(participant, tp::topics::kMotherCmdVel, "");
+  const auto states = tp::MakeReader(participant, tp::topics::kMotherTaskState, "");
+  const auto cmd = tp::MakeReader(participant, tp::topics::kMotherCmdVel, "");
   MdockProcess mother({"mother", "--config", config, "--calibration",
                        std::string(MDOCK_SOURCE_DIR) + "/config/calibration.yaml"},
                       kDomain, LogStem("waiting_mother"));
   std::this_thread::sleep_for(std::chrono::milliseconds(2000));
-  tp::Sample<mdock_msgs_msg_dds__TaskState_> state(&mdock_msgs_msg_dds__TaskState__desc);
+  tp::Sample<mdock_msgs_msg_dds__TaskState_> state;
   int reports = 0;
   std::string last_state;
   while (states.Take(state.get())) {

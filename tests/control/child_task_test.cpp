@@ -143,7 +143,7 @@ TEST(ChildTask, ValidateNamesEachBadField) {
   p.calibration.flist[0].su_px = NAN;
   const std::vector<std::string> e = p.Validate();
   for (const char* field :
-       {"gains.k_bearing_per_s:", "backoff_distance_m:", "c1_frames:", "timeouts.linking_s:",
+       {"k_bearing_per_s:", "backoff_distance_m:", "c1_frames:", "timeouts.linking_s:",
         "mount.tilt_rad:", "camera.kx_px:", "tolerances.seu_px:", "calibration.flist[0].su_px:"}) {
     bool found = false;
     for (const std::string& s : e) found = found || s.rfind(field, 0) == 0;

@@ -112,8 +112,8 @@ TEST(MotherTask, ValidateNamesEachBadField) {
   p.timeouts.lifting_s = INFINITY;
   p.gains.min_omega_radps = 1.0;  // above max_omega_radps
   const std::vector<std::string> e = p.Validate();
-  for (const char* field : {"gains.k_align_radps:", "feature_timeout_s:", "seu_px:",
-                            "timeouts.lifting_s:", "gains.min_omega_radps:"}) {
+  for (const char* field : {"k_align_radps:", "feature_timeout_s:", "seu_px:",
+                            "timeouts.lifting_s:", "min_omega_radps:"}) {
     bool found = false;
     for (const std::string& s : e) found = found || s.rfind(field, 0) == 0;
     EXPECT_TRUE(found) << field;

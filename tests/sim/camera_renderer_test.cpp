@@ -37,32 +37,33 @@ geometry::CameraIntrinsics Intrinsics() {
   return geometry::IntrinsicsFromDiagonalFov(640, 480, 61.0 * kDeg);
 }
 
-Box MakeBox(double x, double y, double yaw, double length, double width, double height, Rgb colour) {
-  Box b;
-  b.X_PB = {x, y, yaw};
+ClutterBox MakeBox(double x, double y, double yaw, double length, double width, double height, Rgb colour) {
+  ClutterBox b;
+  b.x_m = x;
+  b.y_m = y;
+  b.yaw_deg = yaw / util::kRadPerDeg;
   b.length_m = length;
   b.width_m = width;
-  b.z_min_m = 0.0;
-  b.z_max_m = height;
-  b.colour = colour;
+  b.height_m = height;
+  b.colour = {colour.r, colour.g, colour.b};
   return b;
 }
 
 // Red and green boxes (and a few muted ones) along the room's walls, 2-3 m from the
 // mother; a red box beside a green one, and a green box standing on a red one, so that
 // red/green borders appear in the image.
-std::vector<Box> DefaultClutter() {
+std::vector<ClutterBox> DefaultClutter() {
   const Rgb red{190, 35, 30}, green{35, 160, 45}, brown{120, 85, 60}, blue{50, 70, 150};
-  std::vector<Box> c;
+  std::vector<ClutterBox> c;
   c.push_back(MakeBox(2.6, 1.2, 0.3, 0.4, 0.3, 0.35, red));
   c.push_back(MakeBox(2.6, 1.6, 0.3, 0.3, 0.3, 0.25, green));
   c.push_back(MakeBox(-1.0, 2.7, -0.2, 0.5, 0.4, 0.3, green));
   c.push_back(MakeBox(-2.4, -1.6, 0.8, 0.35, 0.35, 0.5, red));
   c.push_back(MakeBox(1.2, -2.7, 0.0, 0.6, 0.3, 0.2, brown));
   c.push_back(MakeBox(-2.8, 1.2, 0.1, 0.3, 0.6, 0.4, blue));
-  Box base = MakeBox(0.8, 2.8, 0.0, 0.4, 0.4, 0.18, red);
-  Box top = MakeBox(0.8, 2.8, 0.0, 0.4, 0.4, 0.36, green);
-  top.z_min_m = 0.18;
+  ClutterBox base = MakeBox(0.8, 2.8, 0.0, 0.4, 0.4, 0.18, red);
+  ClutterBox top = MakeBox(0.8, 2.8, 0.0, 0.4, 0.4, 0.36, green);
+  top.bottom_m = 0.18;
   c.push_back(base);
   c.push_back(top);
   return c;
@@ -137,7 +138,7 @@ int VisibleCheckerPoints(const WorldSpec& world, const MotherParts& parts, const
     for (const Box* b : {&parts.body, &parts.left_wall, &parts.right_wall, &parts.platform}) {
       hidden = hidden || SegmentHitsBox(camera_W, p, *b, X_WM);
     }
-    for (const Box& b : world.room.clutter) hidden = hidden || SegmentHitsBox(camera_W, p, b, Pose2{});
+    for (const Box& b : world.room.ClutterBoxes()) hidden = hidden || SegmentHitsBox(camera_W, p, b, Pose2{});
     visible += hidden ? 0 : 1;
   }
   return visible;
@@ -467,7 +468,7 @@ TEST(CameraRenderer, NoFalsePositivesAmongRedAndGreenClutter) {
   cv::Mat bgr;
   std::uint64_t rng = 5;
   int views = 0, with_colour = 0;
-  for (const Box& target : world.room.clutter) {
+  for (const Box& target : world.room.ClutterBoxes()) {
     for (double distance : {0.5, 1.0, 1.8}) {
       for (double side_deg : {-30.0, 0.0, 30.0}) {
         // Facing the box from the room's centre side, the mother behind the child.

@@ -508,11 +508,11 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
   // line from the child to the entrance: the controllers do not avoid obstacles.
   {
     WorldConfig world = *config_;
-    Box box;
-    box.X_PB = {parts.entrance_x_m - 0.8, 0.0, 0.0};
+    ClutterBox box;
+    box.x_m = parts.entrance_x_m - 0.8;
     box.length_m = 0.12;
     box.width_m = 0.50;
-    box.z_max_m = 0.05;
+    box.height_m = 0.05;
     box.colour = {128, 128, 128};
     world.world.room.clutter.push_back(box);
     RunOptions o;

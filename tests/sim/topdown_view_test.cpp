@@ -1,4 +1,5 @@
 #include "mdock/sim/topdown_view.hpp"
+#include "mdock/util/angles.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -29,11 +30,13 @@ int ColourDistance(const cv::Vec3b& a, const cv::Vec3b& b) {
 class TopDownViewTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    Box crate;
-    crate.X_PB = {1.5, 1.0, 0.4};
+    ClutterBox crate;
+    crate.x_m = 1.5;
+    crate.y_m = 1.0;
+    crate.yaw_deg = 0.4 / util::kRadPerDeg;
     crate.length_m = 0.4;
     crate.width_m = 0.3;
-    crate.z_max_m = 0.3;
+    crate.height_m = 0.3;
     crate.colour = {30, 60, 200};
     world_.room.clutter.push_back(crate);
     parts_ = BuildMotherParts(world_);
@@ -76,7 +79,7 @@ TEST_F(TopDownViewTest, FixedScaleDrawsEachPartInItsColour) {
 
   EXPECT_EQ(PixelAt(bgr, map, {0.0, 0.0}), Bgr(world_.mother.body_colour));
   EXPECT_EQ(PixelAt(bgr, map, {X_WK_.x_m, X_WK_.y_m}), Bgr(world_.child.colour));
-  EXPECT_EQ(PixelAt(bgr, map, {1.5, 1.0}), Bgr(world_.room.clutter[0].colour));
+  EXPECT_EQ(PixelAt(bgr, map, {1.5, 1.0}), Bgr(world_.room.ClutterBoxes()[0].colour));
   // The platform, in the middle of the station (behind the body along -x of M).
   const Point2 platform_W = Transform(X_WM_, {parts_.platform.X_PB.x_m, 0.0});
   EXPECT_EQ(PixelAt(bgr, map, platform_W), Bgr(world_.station.platform_colour));

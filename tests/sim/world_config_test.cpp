@@ -28,8 +28,9 @@ TEST(WorldConfig, ShippedWorldFileEqualsTheDefaults) {
   EXPECT_DOUBLE_EQ(file.world.child.width_m, 0.17);
   ASSERT_EQ(file.world.room.clutter.size(), d.world.room.clutter.size());
   for (std::size_t i = 0; i < d.world.room.clutter.size(); ++i) {
-    EXPECT_DOUBLE_EQ(file.world.room.clutter[i].X_PB.x_m, d.world.room.clutter[i].X_PB.x_m);
-    EXPECT_EQ(file.world.room.clutter[i].colour.r, d.world.room.clutter[i].colour.r);
+    EXPECT_DOUBLE_EQ(file.world.room.clutter[i].x_m, d.world.room.clutter[i].x_m);
+    EXPECT_DOUBLE_EQ(file.world.room.clutter[i].yaw_deg, d.world.room.clutter[i].yaw_deg);
+    EXPECT_EQ(file.world.room.clutter[i].colour, d.world.room.clutter[i].colour);
   }
   EXPECT_DOUBLE_EQ(file.simulation.camera_rate_hz, d.simulation.camera_rate_hz);
   EXPECT_DOUBLE_EQ(file.calibration.matching_distance_m, d.calibration.matching_distance_m);
@@ -78,7 +79,7 @@ TEST(WorldConfig, EveryBadFieldInOneLine) {
   EXPECT_NE(p.find("test.yaml: "), std::string::npos) << p;
   EXPECT_NE(p.find("world.child.lenght_m: unknown key"), std::string::npos) << p;
   EXPECT_NE(p.find("world.child.max_speed_mps: expected a finite number"), std::string::npos) << p;
-  EXPECT_NE(p.find("world.room.clutter[0].colour: each channel must be in [0, 255]"), std::string::npos) << p;
+  EXPECT_NE(p.find("world.room.clutter[0].colour[0]: must be in [0, 255], got 300"), std::string::npos) << p;
   EXPECT_NE(p.find("profiles.realistic.link_loss: must be in [0, 1)"), std::string::npos) << p;
   EXPECT_NE(p.find("docking.criterion_su_px: in a world file seu is measured"), std::string::npos) << p;
 }

@@ -1,6 +1,7 @@
 // Our messages through Cyclone DDS in one process: the ROS 2 type names, topic names and
 // QoS, and the values of every field after the round trip.
 #include "mdock/transport/dds.hpp"
+#include "mdock/transport/dds_types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -54,14 +55,10 @@ TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
   ::unsetenv("CYCLONEDDS_URI");
   UseLoopbackUnlessConfigured();
   const Participant sender(kTestDomain), receiver(kTestDomain);
-  const Reader twist_in(receiver, &geometry_msgs_msg_dds__Twist__desc, "child/cmd_vel",
-                        QosProfile::kReliable10);
-  const Writer twist_out(sender, &geometry_msgs_msg_dds__Twist__desc, "child/cmd_vel",
-                         QosProfile::kReliable10);
-  const Reader features_in(receiver, &mdock_msgs_msg_dds__ImageFeatures__desc, "child/features",
-                           QosProfile::kReliable10);
-  const Writer features_out(sender, &mdock_msgs_msg_dds__ImageFeatures__desc, "child/features",
-                            QosProfile::kReliable10);
+  const Reader<wire::Twist> twist_in(receiver, "child/cmd_vel", QosProfile::kReliable10);
+  const Writer<wire::Twist> twist_out(sender, "child/cmd_vel", QosProfile::kReliable10);
+  const Reader<wire::ImageFeatures> features_in(receiver, "child/features", QosProfile::kReliable10);
+  const Writer<wire::ImageFeatures> features_out(sender, "child/features", QosProfile::kReliable10);
   for (int i = 0; i < 200 && (twist_out.MatchedReaders() == 0 || features_out.MatchedReaders() == 0); ++i) {
     dds_sleepfor(DDS_MSECS(10));
   }
@@ -70,7 +67,7 @@ TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
   geometry_msgs_msg_dds__Twist_ twist{};
   twist.linear.x = 0.12;
   twist.angular.z = -0.34;
-  twist_out.Write(&twist);
+  twist_out.Write(twist);
   ASSERT_TRUE(twist_in.Wait(DDS_SECS(2)));
   geometry_msgs_msg_dds__Twist_ got{};
   ASSERT_TRUE(twist_in.Take(&got));
@@ -89,7 +86,7 @@ TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
   f.kh = -0.0125;
   f.su_px = 287.0;
   f.child_state = 2;
-  features_out.Write(&f);
+  features_out.Write(f);
   ASSERT_TRUE(features_in.Wait(DDS_SECS(2)));
   mdock_msgs_msg_dds__ImageFeatures_ r{};
   ASSERT_TRUE(features_in.Take(&r));

@@ -23,6 +23,7 @@
 #include "geometry_msgs/msg/Twist.h"
 #include "mdock/control/child_task.hpp"
 #include "mdock/transport/dds.hpp"
+#include "mdock/transport/dds_types.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
 
 extern char** environ;
@@ -215,11 +216,11 @@ TEST(FastDdsCrossCheck, TwistAndFeaturesBothWaysBitForBit) {
   ASSERT_EQ(spawn_error, "");
 
   const Participant participant(kTestDomain);
-  const Writer twist_out(participant, &geometry_msgs_msg_dds__Twist__desc, prefix + "/cmd_vel",
+  const Writer<wire::Twist> twist_out(participant, prefix + "/cmd_vel",
                          QosProfile::kReliable10);
-  const Writer features_out(participant, &mdock_msgs_msg_dds__ImageFeatures__desc,
+  const Writer<wire::ImageFeatures> features_out(participant,
                             prefix + "/features", QosProfile::kReliable10);
-  const Reader reply_in(participant, &geometry_msgs_msg_dds__Twist__desc,
+  const Reader<wire::Twist> reply_in(participant,
                         prefix + "/reply_cmd_vel", QosProfile::kReliable10);
 
   // Write once both sides have matched (volatile: a sample before that may be lost); close
@@ -234,8 +235,8 @@ TEST(FastDdsCrossCheck, TwistAndFeaturesBothWaysBitForBit) {
     if (!sent && FindLine(lines, "MATCHED") && twist_out.MatchedReaders() > 0 &&
         features_out.MatchedReaders() > 0) {
       matched_after_s = std::chrono::duration<double>(Clock::now() - start).count();
-      twist_out.Write(&twist);
-      features_out.Write(&features);
+      twist_out.Write(twist);
+      features_out.Write(features);
       sent = true;
     }
     if (!got_reply) got_reply = reply_in.Take(&reply);

@@ -6,9 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "mdock/config/config_error.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/geometry/docking_conditions.hpp"
 #include "mdock/geometry/precision.hpp"
+#include "mdock/util/fields.hpp"
 #include "mdock/vision/detector_params.hpp"
 
 namespace mdock::config {
@@ -19,12 +21,31 @@ struct CameraConfig {
   double tilt_deg = 15.0;             // theta, upward obliquity
   double fov_diagonal_deg = 61.0;     // theta_f, across the image diagonal
   double optical_deviation_deg = 1.5; // d_delta
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::Bound;
+    using util::In;
+    a.Field("width_px", width_px, In(16, 16384));
+    a.Field("height_px", height_px, In(16, 16384));
+    a.Field("tilt_deg", tilt_deg, In(0, 90, Bound::kOpen, Bound::kOpen));
+    a.Field("fov_diagonal_deg", fov_diagonal_deg, In(1, 179));
+    a.Field("optical_deviation_deg", optical_deviation_deg, In(0, 45));
+  }
 };
 
 struct GeometryConfig {
   double benchmark_height_cm = 23.0;  // h, H_GS above the camera
   double entrance_width_cm = 19.0;    // be
   double child_width_cm = 17.0;       // bc
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    const util::Range positive = util::In(0, 1000, util::Bound::kOpen);
+    a.Field("benchmark_height_cm", benchmark_height_cm, positive);
+    a.Field("entrance_width_cm", entrance_width_cm, positive);
+    a.Field("child_width_cm", child_width_cm, positive);
+  }
 };
 
 struct DockingConfig {
@@ -32,6 +53,21 @@ struct DockingConfig {
   double tolerance_k = 0.02;          // dk of eq. 7
   double criterion_distance_cm = 22.0;  // de
   int criterion_su_px = 203;          // seu
+
+  // du, dk and de: what a world file has (seu there is measured, by the calibration).
+  template <class Archive>
+  void SerializeTolerances(Archive& a) {
+    using util::Bound;
+    using util::In;
+    a.Field("tolerance_u_px", tolerance_u_px, In(0, 10000, Bound::kOpen));
+    a.Field("tolerance_k", tolerance_k, In(0, 100, Bound::kOpen));
+    a.Field("criterion_distance_cm", criterion_distance_cm, In(0, 10000, Bound::kOpen));
+  }
+  template <class Archive>
+  void Serialize(Archive& a) {
+    SerializeTolerances(a);
+    a.Field("criterion_su_px", criterion_su_px, util::In(2, 16384));
+  }
 };
 
 struct SystemConfig {
@@ -40,23 +76,20 @@ struct SystemConfig {
   DockingConfig docking;
   vision::DetectorParams detector;
 
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Section("camera", camera);
+    a.Section("geometry", geometry);
+    a.Section("docking", docking);
+    a.Section("detector", detector);
+  }
+
   // Every problem, one message each, naming the field as in the YAML file.
-  std::vector<std::string> Validate() const;
+  std::vector<std::string> Validate() const { return util::ValidateFields(*this); }
 
   geometry::CameraIntrinsics intrinsics() const;
   geometry::EntryTolerances entry_tolerances() const;
   geometry::PrecisionInputs precision_inputs() const;
-};
-
-// Thrown for a file that cannot be read or parsed, or whose values are invalid; what()
-// is one line naming the file and every bad field.
-class ConfigError : public std::runtime_error {
- public:
-  ConfigError(const std::string& source, const std::vector<std::string>& problems);
-  const std::vector<std::string>& problems() const { return problems_; }
-
- private:
-  std::vector<std::string> problems_;
 };
 
 // Missing keys keep their defaults; unknown keys are errors (they are usually typos).

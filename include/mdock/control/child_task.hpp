@@ -21,6 +21,7 @@
 #include "mdock/geometry/camera.hpp"
 #include "mdock/geometry/docking_conditions.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/util/fields.hpp"
 
 namespace mdock::control {
 
@@ -135,7 +136,73 @@ struct ChildTaskParams {
 
   ChildTimeouts timeouts;
 
-  // One line per bad field ("gains.k_bearing_per_s: must be in ..."); empty when usable.
+  // The tuning, as the YAML's control.child has it (the gains flattened into it): names
+  // and ranges. The camera, mount, tolerances, calibration, gate, directed distance and
+  // total timeout follow from the rest of the configuration (robot::ChildTaskParamsFor).
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::Bound;
+    using util::In;
+    constexpr Bound kOpen = Bound::kOpen;
+    ChildGains& g = gains;
+    a.Field("k_bearing_per_s", g.k_bearing_per_s, In(0.0, 100.0, kOpen));
+    a.Field("max_omega_radps", g.max_omega_radps, In(0.0, 100.0, kOpen));
+    a.Field("bearing_slowdown_rad", g.bearing_slowdown_rad, In(0.0, 3.2, kOpen));
+    a.Field("k_advance_per_s", g.k_advance_per_s, In(0.0, 100.0, kOpen));
+    a.Field("approach_min_speed_mps", g.approach_min_speed_mps, In(0.0, g.approach_max_speed_mps));
+    a.Field("approach_max_speed_mps", g.approach_max_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("matching_min_speed_mps", g.matching_min_speed_mps, In(0.0, g.matching_max_speed_mps));
+    a.Field("matching_max_speed_mps", g.matching_max_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("matching_centre_first_px", g.matching_centre_first_px, In(0.0, 1e4, kOpen));
+    a.Field("gate_band_m", g.gate_band_m, In(0.0, g.gate_radius_m));
+    a.Field("gate_dk_ratio", g.gate_dk_ratio, In(0.0, 1.0, kOpen));
+    a.Field("lookahead_fraction", g.lookahead_fraction, In(0.0, 1.0));
+    a.Field("lookahead_min_m", g.lookahead_min_m, In(0.0, 100.0));
+    a.Field("fov_margin_px", g.fov_margin_px, In(0.0, 1e4));
+    a.Field("reposition_angle_rad", g.reposition_angle_rad, In(0.0, 3.2, kOpen));
+    a.Field("predock_distance_m", g.predock_distance_m, In(0.0, 10.0, kOpen));
+    a.Field("reposition_range_m", g.reposition_range_m, In(0.0, 10.0));
+    a.Field("reposition_backoff_m", g.reposition_backoff_m, In(0.0, 10.0));
+    a.Field("reposition_speed_mps", g.reposition_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("reposition_turn_radps", g.reposition_turn_radps, In(0.0, 20.0, kOpen));
+    a.Field("reposition_heading_gain_per_s", g.reposition_heading_gain_per_s, In(0.0, 100.0, kOpen));
+    a.Field("c4_move_on_speed_mps", c4_move_on_speed_mps, In(0.0, 10.0));
+    a.Field("c4_move_on_max_s", c4_move_on_max_s, In(0.0, 600.0));
+    a.Field("near_station_margin_m", near_station_margin_m, In(0.0, 10.0));
+    a.Field("independent_backoff_confirm_s", independent_backoff_confirm_s, In(0.0, 3600.0));
+    a.Field("backoff_speed_mps", backoff_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("undock_speed_mps", undock_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("stall_window_s", stall_window_s, In(0.0, 600.0));
+    a.Field("stall_min_ratio", stall_min_ratio, In(0.0, 1.0));
+    a.Field("stall_min_speed_mps", stall_min_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("c1_frames", c1_frames, In(1, 1000));
+    a.Field("c2_frames", c2_frames, In(1, 1000));
+    a.Field("c3_frames", c3_frames, In(1, 1000));
+    a.Field("lost_frames_for_c4", lost_frames_for_c4, In(1, 1000));
+    a.Field("c4_move_on_m", c4_move_on_m, In(0.0, 10.0));
+    a.Field("c4_move_on_matching_m", c4_move_on_matching_m, In(0.0, 10.0));
+    a.Field("link_turn_speed_radps", link_turn_speed_radps, In(0.0, 100.0, kOpen));
+    a.Field("matching_stuck_s", matching_stuck_s, In(0.0, 3600.0, kOpen));
+    a.Field("backoff_distance_m", backoff_distance_m, In(0.0, 10.0, kOpen));
+    a.Field("max_retries", max_retries, In(0, 1000));
+    a.Field("directed_speed_mps", directed_speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("directed_heading_gain_per_s", directed_heading_gain_per_s, In(0.0, 100.0));
+    a.Field("trim_time_constant_s", trim_time_constant_s, In(0.0, 600.0));
+    a.Field("undock_distance_m", undock_distance_m, In(0.0, 10.0, kOpen));
+    a.Section("timeouts", [this](auto& t) {
+      const util::Range positive = In(0.0, 1e5, kOpen);
+      t.Field("linking_s", timeouts.linking_s, positive);
+      t.Field("approaching_s", timeouts.approaching_s, positive);
+      t.Field("matching_s", timeouts.matching_s, positive);
+      t.Field("directed_s", timeouts.directed_s, positive);
+      t.Field("backing_off_s", timeouts.backing_off_s, positive);
+      t.Field("repositioning_s", timeouts.repositioning_s, positive);
+      t.Field("undocking_s", timeouts.undocking_s, positive);
+    });
+  }
+
+  // One line per bad field ("k_bearing_per_s: must be in ...", "camera.kx_px: ..."), the
+  // tuning named as in the YAML; empty when usable.
   std::vector<std::string> Validate() const;
 };
 

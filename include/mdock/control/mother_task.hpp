@@ -16,6 +16,7 @@
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/features.hpp"
 #include "mdock/control/mother_control_law.hpp"
+#include "mdock/util/fields.hpp"
 
 namespace mdock::control {
 
@@ -85,6 +86,34 @@ struct MotherTaskParams {
   double relink_s = 15.0;
   MotherTimeouts timeouts;
 
+  // The tuning, as the YAML's control.mother has it (the gains flattened into it). seu and
+  // where she holds still follow from the calibration and the bodies
+  // (robot::MotherTaskParamsFor).
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::Bound;
+    using util::In;
+    constexpr Bound kOpen = Bound::kOpen;
+    a.Field("k_align_radps", gains.k_align_radps, In(0.0, 100.0, kOpen));
+    a.Field("max_omega_radps", gains.max_omega_radps, In(0.0, 100.0, kOpen));
+    a.Field("min_omega_radps", gains.min_omega_radps, In(0.0, gains.max_omega_radps));
+    a.Field("dead_band", gains.dead_band, In(0.0, 10.0));
+    a.Field("max_su_scale", gains.max_su_scale, In(0.0, 1000.0, kOpen));
+    a.Field("link_omega_radps", link_omega_radps, In(0.0, 100.0));
+    a.Field("feature_timeout_s", feature_timeout_s, In(0.0, 60.0, kOpen));
+    a.Field("lift_delay_s", lift_delay_s, In(0.0, 60.0));
+    a.Field("relink_s", relink_s, In(0.0, 1e5));
+    a.Section("timeouts", [this](auto& t) {
+      const util::Range positive = In(0.0, 1e5, kOpen);
+      t.Field("linking_s", timeouts.linking_s, positive);
+      t.Field("aligning_s", timeouts.aligning_s, positive);
+      t.Field("directing_s", timeouts.directing_s, positive);
+      t.Field("lifting_s", timeouts.lifting_s, positive);
+      t.Field("lowering_s", timeouts.lowering_s, positive);
+    });
+  }
+
+  // One line per bad field, the tuning named as in the YAML; empty when usable.
   std::vector<std::string> Validate() const;
 };
 

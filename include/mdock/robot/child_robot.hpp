@@ -33,7 +33,7 @@ struct ChildInputs {
   double frame_stamp_s = 0.0;  // when it was captured, on the stamp clock
   double stamp_clock_s = 0.0;  // now, on the stamp clock (to tell a backlog)
   double steady_s = 0.0;       // now, on a monotonic clock (the watchdog)
-  // Time since the last frame acted on; negative: from the frames' stamps (FrameInterval).
+  // Time since the last frame acted on; negative: from the frames' stamps (StepInterval).
   // The simulator passes its exact step.
   double dt_s = -1.0;
   WheelOdometry odometry;      // the encoders since the last frame acted on
@@ -133,8 +133,9 @@ class ChildRobot {
   util::BoundedWindow<kDetectionTimeWindow> detect_ms_;
 };
 
-// The time between two frames by their stamps, clamped to [1 ms, 1 s] (a stalled camera
-// must not make one step integrate a minute); nominal_s for the first frame.
-double FrameInterval(bool have_last, double last_stamp_s, double stamp_s, double nominal_s);
+// The time between two steps (two frames by their stamps, or two ticks of a loop), clamped
+// to [1 ms, 1 s] (a stalled camera must not make one step integrate a minute); nominal_s
+// for the first.
+double StepInterval(bool have_last, double last_stamp_s, double stamp_s, double nominal_s);
 
 }  // namespace mdock::robot

@@ -29,4 +29,11 @@ Pose2 CalibrationPose(const WorldConfig& config, double distance_m, double angle
 config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
                                               std::vector<CalibrationSample>* samples = nullptr);
 
+// The calibration a run in this world uses: the file given, else the world file's
+// calibration_file; with neither (the built-in world), measured now, as `mdock calibrate`
+// would. A file must describe this world (its distances) and suit both task machines.
+// Throws config::ConfigError naming the file, or std::runtime_error.
+control::Calibration CalibrationForWorld(const WorldConfig& config, const std::string& world_path,
+                                         const std::string& calibration_path);
+
 }  // namespace mdock::sim

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "mdock/util/fields.hpp"
+
 namespace mdock::sim {
 
 struct NoiseProfile {
@@ -28,7 +30,27 @@ struct NoiseProfile {
   double link_delay_min_ms = 0.0;     // delay uniform in [min, max]
   double link_delay_max_ms = 50.0;
 
-  std::vector<std::string> Validate(const std::string& prefix) const;
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::Bound;
+    using util::In;
+    a.Field("pixel_noise_sigma", pixel_noise_sigma, In(0.0, 64.0));
+    a.Field("gain_min", gain_min, In(0.0, 4.0, Bound::kOpen, Bound::kClosed));
+    a.Field("gain_max", gain_max, In(gain_min, 4.0));
+    a.Field("colour_cast", colour_cast, In(0.0, 1.0, Bound::kClosed, Bound::kOpen));
+    a.Field("blur_max_px", blur_max_px, In(0.0, 10.0));
+    a.Field("latency_frames", latency_frames, In(0.0, 30.0));
+    a.Field("mount_angle_error_deg", mount_angle_error_deg, In(0.0, 10.0));
+    a.Field("mount_offset_error_mm", mount_offset_error_mm, In(0.0, 50.0));
+    a.Field("wheel_speed_noise", wheel_speed_noise, In(0.0, 0.5));
+    a.Field("wheel_speed_bias", wheel_speed_bias, In(0.0, 0.5));
+    a.Field("link_loss", link_loss, In(0.0, 1.0, Bound::kClosed, Bound::kOpen));
+    a.Field("link_delay_min_ms", link_delay_min_ms, In(0.0, 10000.0));
+    a.Field("link_delay_max_ms", link_delay_max_ms, In(link_delay_min_ms, 10000.0));
+  }
+
+  // Every problem, named under prefix ("profiles.realistic").
+  std::vector<std::string> Validate(const std::string& prefix) const { return util::ValidateFields(*this, prefix); }
 };
 
 // Every error off.

@@ -14,10 +14,13 @@
 // K translated to the camera and turned by -90 degrees.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
+#include "mdock/config/team_spec.hpp"
 #include "mdock/robot/team_geometry.hpp"
+#include "mdock/util/fields.hpp"
 
 namespace mdock::sim {
 
@@ -38,11 +41,11 @@ Pose2 Inverse(const Pose2& X_AB);
 // p_A = X_AB * p_B.
 Point2 Transform(const Pose2& X_AB, const Point2& p_B);
 
-struct Rgb {
-  std::uint8_t r = 0;
-  std::uint8_t g = 0;
-  std::uint8_t b = 0;
-};
+using config::BenchmarkSpec;
+using config::ChildSpec;
+using config::MotherSpec;
+using config::Rgb;
+using config::StationSpec;
 
 // An upright cuboid standing on (or floating above) the floor, placed in a parent frame P.
 struct Box {
@@ -54,50 +57,26 @@ struct Box {
   Rgb colour;
 };
 
-struct MotherSpec {
-  double body_length_m = 0.60;  // along x
-  double body_width_m = 0.50;   // along y
-  double body_height_m = 0.35;
-  Rgb body_colour{70, 80, 95};
-  double max_angular_speed_radps = 0.6;
-  double max_angular_accel_radps2 = 2.0;
-};
+// A box of furniture as the world file gives it (world.room.clutter), in W.
+struct ClutterBox {
+  double x_m = 0.0, y_m = 0.0, yaw_deg = 0.0;
+  double length_m = 0.0, width_m = 0.0, height_m = 0.0;  // none: the file must give them
+  double bottom_m = 0.0;                                  // above the floor (one box on another)
+  std::array<int, 3> colour{0, 0, 0};                     // r, g, b
 
-struct StationSpec {
-  double entrance_width_m = 0.19;  // be: between the inner faces of the two walls
-  double depth_m = 0.26;           // length of the walls and of the platform, along the entry axis
-  double wall_thickness_m = 0.02;
-  double wall_height_m = 0.12;
-  double platform_thickness_m = 0.012;
-  Rgb wall_colour{150, 150, 140};
-  Rgb platform_colour{90, 90, 90};
-};
-
-// The red/green checker on its plate, hung at the back of the platform (on the mother's
-// rear face), facing -x of M along the entry axis, centred on it.
-struct BenchmarkSpec {
-  double width_m = 0.12;        // length of H_GS: the checker's full width
-  double height_m = 0.10;       // the checker's full height; H_GS at its middle
-  double hgs_height_m = 0.20;   // height of H_GS above the floor
-  double plate_margin_m = 0.02; // white plate around the checker
-  double standoff_m = 0.005;    // gap between the plate and the mother's rear face
-  Rgb red{200, 30, 30};
-  Rgb green{30, 170, 50};
-  Rgb plate{225, 225, 220};
-};
-
-struct ChildSpec {
-  double length_m = 0.20;
-  double width_m = 0.17;        // bc
-  double height_m = 0.10;
-  double wheel_base_m = 0.15;   // distance between the two wheels
-  double camera_forward_m = 0.095;  // camera ahead of the footprint's centre
-  double camera_height_m = 0.08;    // optical centre above the floor
-  double max_speed_mps = 0.30;
-  double max_accel_mps2 = 0.6;
-  double max_angular_speed_radps = 1.5;
-  double max_angular_accel_radps2 = 4.0;
-  Rgb colour{200, 170, 40};
+  template <class Archive>
+  void Serialize(Archive& a) {
+    const util::Range size = util::In(0.0, 10.0, util::Bound::kOpen);
+    a.Field("x_m", x_m);
+    a.Field("y_m", y_m);
+    a.Field("yaw_deg", yaw_deg);
+    a.Field("length_m", length_m, size);
+    a.Field("width_m", width_m, size);
+    a.Field("height_m", height_m, size);
+    a.Field("bottom_m", bottom_m, util::In(0.0, height_m, util::Bound::kClosed, util::Bound::kOpen));
+    a.Field("colour", colour, util::In(0, 255));
+  }
+  Box ToBox() const;
 };
 
 struct RoomSpec {
@@ -105,14 +84,21 @@ struct RoomSpec {
   double wall_height_m = 1.2;
   Rgb floor_colour{120, 110, 100};
   Rgb wall_colour{185, 185, 175};
-  std::vector<Box> clutter;     // in W; red and green objects included
+  std::vector<ClutterBox> clutter;  // red and green objects included
+
+  // min_half_size_m: the mother must fit, with room to spare.
+  template <class Archive>
+  void Serialize(Archive& a, double min_half_size_m) {
+    a.Field("half_size_m", half_size_m, util::In(min_half_size_m, 100.0));
+    a.Field("wall_height_m", wall_height_m, util::In(0.0, 10.0, util::Bound::kOpen));
+    a.List("clutter", clutter);
+  }
+  // The clutter as boxes standing on the floor, in W.
+  std::vector<Box> ClutterBoxes() const;
 };
 
-struct WorldSpec {
-  MotherSpec mother;
-  StationSpec station;
-  BenchmarkSpec benchmark;
-  ChildSpec child;
+// The bodies (config::TeamSpec: mother, station, benchmark, child) and the room.
+struct WorldSpec : config::TeamSpec {
   RoomSpec room;
 };
 
@@ -131,9 +117,6 @@ struct MotherParts {
 };
 
 MotherParts BuildMotherParts(const WorldSpec& world);
-
-// The bodies as the robots' own laws know them (robot::TeamGeometry).
-robot::TeamGeometry TeamGeometryOf(const WorldSpec& world);
 
 // The footprint corners of a box in its parent frame, counter-clockwise.
 std::vector<Point2> FootprintCorners(const Box& box);

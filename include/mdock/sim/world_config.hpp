@@ -1,5 +1,6 @@
-// The simulator's configuration: the docking system (camera, geometry, eq. 7, detector),
-// the world, the timing, the noise profiles and the calibration set-up, from one YAML file
+// The simulator's configuration: the team's (config::TeamConfig's sections: the camera, the
+// paper's geometry and eq. 7, the detector, the bodies, the simulation rate, the robots'
+// tuning), the room, the noise profiles and the calibration set-up, from one YAML file
 // (config/world.yaml), validated once with every bad field reported in one message.
 #pragma once
 
@@ -7,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "mdock/config/simulation_config.hpp"
 #include "mdock/config/system_config.hpp"
+#include "mdock/config/team_config.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/mother_task.hpp"
 #include "mdock/robot/robot_config.hpp"
@@ -16,13 +19,7 @@
 
 namespace mdock::sim {
 
-struct SimulationConfig {
-  double camera_rate_hz = 15.0;  // one control step per camera frame
-  int physics_substeps = 4;      // kinematics and contact checks per control step
-  double max_time_s = 180.0;     // a run that has not ended by then fails with "timeout"
-  double platform_lift_time_s = 1.5;  // the platform's travel, up or down
-  std::string calibration_file = "calibration.yaml";  // relative to the world file
-};
+using config::SimulationConfig;
 
 // How `mdock calibrate` records flist and seu (Remark 2, eq. 7): the child placed with its
 // camera at matching_distance_m from Ih, looking at it, at angles from the entry axis of
@@ -32,6 +29,14 @@ struct CalibrationSetup {
   double matching_distance_m = 0.45;
   double max_angle_deg = 60.0;
   double angle_step_deg = 5.0;
+
+  // de_m: flist is recorded no nearer than the criterion distance.
+  template <class Archive>
+  void Serialize(Archive& a, double de_m) {
+    a.Field("matching_distance_m", matching_distance_m, util::In(de_m, 5.0));
+    a.Field("max_angle_deg", max_angle_deg, util::In(0.0, 85.0));
+    a.Field("angle_step_deg", angle_step_deg, util::In(0.1, 90.0));
+  }
 };
 
 struct WorldConfig {
@@ -51,10 +56,25 @@ struct WorldConfig {
   // The defaults of config/world.yaml: a world in which Table 1's geometry is consistent.
   static WorldConfig Defaults();
 
+  // The one description of the file: the team's sections, with the room, the calibration
+  // set-up and the profiles.
+  template <class Archive>
+  void Serialize(Archive& a) {
+    const double reach_m = config::MotherReachM(world);
+    const double de_m = system.docking.criterion_distance_cm / 100.0;
+    config::SerializeWorldFile(
+        a, system, world, simulation, child, mother,
+        [&](auto& w) { w.Section("room", [&](auto& r) { world.room.Serialize(r, reach_m + 0.5); }); },
+        [&](auto& top) {
+          top.Section("calibration", [&](auto& c) { calibration.Serialize(c, de_m); });
+          top.Map("profiles", profiles,
+                  [](const std::string& name) { return name == "ideal" ? IdealProfile() : RealisticProfile(); });
+        });
+  }
+
   std::vector<std::string> Validate() const;
 
-  // What the robots' computers are configured with, in SI units: the camera, eq. 7, the
-  // detector, the bodies of world.*, the tuning, simulation.camera_rate_hz and max_time_s.
+  // What the robots' computers are configured with, in SI units (config::MakeRobotConfig).
   robot::RobotConfig robot() const;
 
   // The calibration file's path, resolved against source_dir.
@@ -64,5 +84,9 @@ struct WorldConfig {
 WorldConfig LoadWorldConfig(const std::string& path);
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name,
                              const std::string& source_dir);
+
+// The effective configuration as a world file (defaults included, the calibration file's
+// path resolved) that loads back to the same values.
+std::string DumpWorldConfig(const WorldConfig& config);
 
 }  // namespace mdock::sim

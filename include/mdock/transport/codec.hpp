@@ -12,6 +12,7 @@
 #include "nav_msgs/msg/Odometry.h"
 #include "mdock/control/child_control_law.hpp"
 #include "mdock/control/mother_task.hpp"
+#include "mdock/robot/messages.hpp"
 
 namespace mdock::transport {
 
@@ -58,14 +59,7 @@ mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState
 bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out);
 
 // The lifting platform's sensors.
-struct PlatformReading {
-  double position = 0.0;  // 0 lowered .. 1 raised
-  bool raised = false;
-  bool lowered = true;
-  bool child_on_platform = false;
-  bool undock_request = false;
-  std::uint32_t docking_id = 0;  // the docking under way; 0 none
-};
+using robot::PlatformReading;
 mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r, double stamp_s);
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w);
 

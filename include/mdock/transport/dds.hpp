@@ -1,7 +1,10 @@
 // A thin C++ layer over Eclipse Cyclone DDS's C API, speaking ROS 2's wire conventions:
 // topics named "rt/<name>", types named pkg::msg::dds_::Name_ (from the IDL in idl/),
-// key-less, XCDR1, the domain from ROS_DOMAIN_ID, and ROS 2's QoS. The core and the
-// simulator do not depend on it.
+// key-less, XCDR1, the domain from ROS_DOMAIN_ID, and ROS 2's QoS. Writers and readers are
+// typed by the IDL's C struct (Writer<T>, Reader<T>); DdsType<T> (dds_types.hpp) names its
+// descriptor. The core, the robots and the simulator do not depend on it.
+//
+// Errors: a DDS call that fails throws DdsError naming the call and the topic.
 #pragma once
 
 #include <dds/dds.h>
@@ -21,9 +24,13 @@ class DdsError : public std::runtime_error {
 
 // ROS 2's QoS profiles for what mdock sends.
 enum class QosProfile {
-  kReliable10,    // commands, features, states: reliable, keep last 10, volatile
-  kBestEffort5,   // camera images: best effort, keep last 5 (ROS 2's sensor data)
+  kReliable10,   // commands, features, states: reliable, keep last 10, volatile
+  kBestEffort5,  // camera images: best effort, keep last 5 (ROS 2's sensor data)
 };
+
+// The IDL descriptor of a sample type T: specialised for every type (dds_types.hpp).
+template <class T>
+struct DdsType;
 
 // Cyclone's configuration when the user gives none: loopback only, no multicast, the peers
 // found by unicast on 127.0.0.1, so that nothing leaves this machine by default.
@@ -64,12 +71,14 @@ class Participant {
   Entity participant_;
 };
 
-// A topic and a writer of samples of one IDL type (desc: the generated descriptor).
-class Writer {
+namespace detail {
+
+// The untyped halves of Writer<T> and Reader<T>: a topic of one IDL type and its writer or
+// reader.
+class WriterBase {
  public:
-  Writer(const Participant& participant, const dds_topic_descriptor_t* desc,
-         const std::string& ros_name, QosProfile qos);
-  void Write(const void* sample) const;
+  WriterBase(const Participant& participant, const dds_topic_descriptor_t* desc,
+             const std::string& ros_name, QosProfile qos);
   std::uint32_t MatchedReaders() const;
   // Waits until every matched reliable reader has acknowledged what was written (at most
   // timeout_ns); true if they all did. Used before shutting down, so the last zero-velocity
@@ -78,6 +87,10 @@ class Writer {
   // Cyclone's counters of this writer (e.g. "rexmit_count": samples sent again because a
   // reader missed them), by name.
   std::map<std::string, std::uint64_t> Statistics() const;
+  const std::string& topic_name() const { return topic_name_; }
+
+ protected:
+  void WriteSample(const void* sample) const;
 
  private:
   std::string topic_name_;
@@ -85,25 +98,19 @@ class Writer {
   Entity writer_;
 };
 
-// A topic and a reader; Take moves at most one sample into *sample (true if it did).
-class Reader {
+class ReaderBase {
  public:
-  Reader(const Participant& participant, const dds_topic_descriptor_t* desc,
-         const std::string& ros_name, QosProfile qos);
-  // The sample must be of the reader's type; strings and sequences in it are allocated by
-  // DDS: free them with dds_sample_free(sample, desc, DDS_FREE_CONTENTS) when done.
-  bool Take(void* sample) const;
-  // As Take, and *source_timestamp_ns is when the writer wrote it (its clock, ns since the
-  // epoch), for one-way latency.
-  bool Take(void* sample, dds_time_t* source_timestamp_ns) const;
+  ReaderBase(const Participant& participant, const dds_topic_descriptor_t* desc,
+             const std::string& ros_name, QosProfile qos);
   std::uint32_t MatchedWriters() const;
-  // Calls on_data(*this, context) on DDS's receive thread as soon as samples arrive, to
-  // take them there: the sample's arrival is then one thread wake-up sooner than through
-  // Wait. The Reader must stay where it is (not moved) while the callback is set.
-  using DataAvailable = void (*)(const Reader& reader, void* context);
-  void SetDataAvailable(DataAvailable on_data, void* context);
   // Waits up to timeout_ns for a sample to arrive; true if one is ready.
   bool Wait(dds_duration_t timeout_ns) const;
+  const std::string& topic_name() const { return topic_name_; }
+
+ protected:
+  bool TakeSample(void* sample, dds_time_t* source_timestamp_ns) const;
+  // Calls on_data(context) on DDS's receive thread as soon as samples arrive (null: off).
+  void SetListener(void (*on_data)(void* context), void* context);
 
  private:
   std::string topic_name_;
@@ -111,18 +118,62 @@ class Reader {
   Entity reader_;
   Entity waitset_;
   Entity condition_;
-  DataAvailable on_data_ = nullptr;
+  void (*on_data_)(void*) = nullptr;
   void* on_data_context_ = nullptr;
 };
 
-// A sample of an IDL type that owns what DDS allocates in it (strings, sequences): reused
-// across takes, so that a steady stream allocates only when a sample outgrows the last,
-// and freed at the end.
+}  // namespace detail
+
+// A topic and a writer of samples of the IDL type T.
+template <class T>
+class Writer : public detail::WriterBase {
+ public:
+  Writer(const Participant& participant, const std::string& ros_name, QosProfile qos)
+      : WriterBase(participant, DdsType<T>::descriptor(), ros_name, qos) {}
+  void Write(const T& sample) const { WriteSample(&sample); }
+};
+
+// A topic and a reader of samples of the IDL type T.
+template <class T>
+class Reader : public detail::ReaderBase {
+ public:
+  Reader(const Participant& participant, const std::string& ros_name, QosProfile qos)
+      : ReaderBase(participant, DdsType<T>::descriptor(), ros_name, qos) {}
+  // Moves at most one sample into *sample (true if it did); *source_timestamp_ns, when
+  // given, is when the writer wrote it (its clock, ns since the epoch), for one-way
+  // latency. Strings and sequences in it are allocated by DDS: take into a Sample<T>, or
+  // free them with dds_sample_free(sample, desc, DDS_FREE_CONTENTS).
+  bool Take(T* sample, dds_time_t* source_timestamp_ns = nullptr) const {
+    dds_time_t unused;
+    return TakeSample(sample, source_timestamp_ns ? source_timestamp_ns : &unused);
+  }
+  // Calls on_data(*this, context) on DDS's receive thread as soon as samples arrive, to
+  // take them there: the sample's arrival is then one thread wake-up sooner than through
+  // Wait. The Reader must stay where it is (not moved) while the callback is set.
+  using DataAvailable = void (*)(const Reader& reader, void* context);
+  void SetDataAvailable(DataAvailable on_data, void* context) {
+    typed_on_data_ = on_data;
+    typed_context_ = context;
+    SetListener(on_data ? &Reader::Trampoline : nullptr, this);
+  }
+
+ private:
+  static void Trampoline(void* self) {
+    const auto* r = static_cast<const Reader*>(self);
+    if (r->typed_on_data_) r->typed_on_data_(*r, r->typed_context_);
+  }
+  DataAvailable typed_on_data_ = nullptr;
+  void* typed_context_ = nullptr;
+};
+
+// A sample of the IDL type T that owns what DDS allocates in it (strings, sequences):
+// reused across takes, so that a steady stream allocates only when a sample outgrows the
+// last, and freed at the end.
 template <class T>
 class Sample {
  public:
-  explicit Sample(const dds_topic_descriptor_t* desc) : desc_(desc), value_{} {}
-  ~Sample() { dds_sample_free(&value_, desc_, DDS_FREE_CONTENTS); }
+  Sample() : value_{} {}
+  ~Sample() { dds_sample_free(&value_, DdsType<T>::descriptor(), DDS_FREE_CONTENTS); }
   Sample(const Sample&) = delete;
   Sample& operator=(const Sample&) = delete;
   T* get() { return &value_; }
@@ -130,7 +181,6 @@ class Sample {
   const T* operator->() const { return &value_; }
 
  private:
-  const dds_topic_descriptor_t* desc_;
   T value_;
 };
 

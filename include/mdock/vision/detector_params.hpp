@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "mdock/util/fields.hpp"
 #include "mdock/vision/colour_rule.hpp"
 
 namespace mdock::vision {
@@ -40,8 +41,28 @@ struct DetectorParams {
   double tracking_window_scale = 1.5;
   int tracking_min_half_size_px = 48;
 
+  // The one description of the fields (util/fields.hpp): names, ranges.
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::In;
+    a.Field("check_offset_px", check_offset_px, In(1, 64));
+    a.Field("min_group_size", min_group_size, In(1, 1 << 20));
+    a.Field("group_radius_px", group_radius_px, In(1, 256));
+    a.Field("border_offset_px", border_offset_px, In(1, 32));
+    a.Field("border_search_rows", border_search_rows, In(0, 64));
+    a.Field("border_max_gap_px", border_max_gap_px, In(0, 64));
+    a.Field("min_border_points_per_side", min_border_points_per_side, In(1, 4096));
+    a.Field("max_fit_rms_px", max_fit_rms_px, In(0.0, 1000.0));
+    a.Field("dominance_ratio", dominance_ratio, In(1.0, 4.0));
+    a.Field("min_intensity", min_intensity, In(0, 255));
+    a.Field("max_candidates", max_candidates, In(1, 1 << 22));
+    a.Field("max_groups", max_groups, In(1, 1 << 16));
+    a.Field("tracking_window_scale", tracking_window_scale, In(0.5, 100.0));
+    a.Field("tracking_min_half_size_px", tracking_min_half_size_px, In(8, 16384));
+  }
+
   // Every problem, one message each, naming the field; empty when valid.
-  std::vector<std::string> Validate() const;
+  std::vector<std::string> Validate() const { return util::ValidateFields(*this); }
   ColourRule colour_rule() const { return ColourRule::FromRatio(dominance_ratio, min_intensity); }
 };
 

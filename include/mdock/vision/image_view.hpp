@@ -14,6 +14,8 @@ enum class PixelFormat : std::uint8_t {
 };
 
 const char* ToString(PixelFormat format);
+// The format ToString names ("rgb888", "bgr888", "rgb565", "yuyv"); false for another name.
+bool PixelFormatFromString(const char* name, PixelFormat* format);
 
 // Bytes per pixel, or per two pixels over two for YUYV (i.e. 2).
 int BytesPerPixel(PixelFormat format);

@@ -1,0 +1,37 @@
+// The mother robot as a DDS process: the child's features are taken on DDS's receive
+// thread the moment they arrive (their one-way latency is measured there), and
+// robot::MotherRobot::Step runs at the camera rate; her turn goes to mother/cmd_vel, her
+// platform command to mother/platform/command, her task state to the world. She runs until
+// SIGINT or SIGTERM, and on every exit commands zero and holds the platform.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mdock/control/calibration.hpp"
+#include "mdock/control/mother_task.hpp"
+#include "mdock/robot/robot_config.hpp"
+
+namespace mdock::transport {
+
+struct MotherNodeOptions {
+  std::string ns;
+  std::string log_name = "mdock mother";
+};
+
+struct MotherNodeReport {
+  control::MotherState state = control::MotherState::kLinking;
+  std::uint32_t messages_taken = 0;  // features messages taken from DDS (lifetime)
+  int accepted = 0, rejected = 0;    // by her machine, this docking (duplicate or late)
+  std::uint32_t malformed = 0, take_errors = 0;
+  std::vector<double> latency_ms;    // write to take, per message (the first 65536)
+};
+
+// Runs until a stop signal (transport::InstallStopSignals first). Returns 0, or 1 after a
+// DDS error (logged in one line). Throws std::invalid_argument for a configuration the
+// robot refuses, before anything starts.
+int RunMotherNode(const robot::RobotConfig& config, const control::Calibration& calibration,
+                  control::DockingMode mode, const MotherNodeOptions& options, MotherNodeReport* report);
+
+}  // namespace mdock::transport

@@ -1,0 +1,42 @@
+// What the DDS processes (child, mother, world) share: stop on SIGINT/SIGTERM, the clocks
+// their stamps and ages use, paced loops, and zero velocity on every exit.
+#pragma once
+
+#include <csignal>
+
+#include "mdock/transport/dds.hpp"
+#include "mdock/transport/dds_types.hpp"
+
+namespace mdock::transport {
+
+// SIGINT and SIGTERM ask the loop to stop; the process then commands zero and exits 0.
+// Install it first of all: a signal during the set-up must not be lost (a background job
+// of a script starts with SIGINT ignored).
+void InstallStopSignals();
+bool StopRequested();
+
+// Seconds since the epoch on the system clock: ROS 2's time, the stamps of every message
+// (robots on different computers need their clocks synchronised, e.g. by chrony).
+double WallSeconds();
+// Seconds on the monotonic clock: for pacing and ages measured on one computer.
+double SteadySeconds();
+void SleepSeconds(double s);
+
+// The domain of ROS_DOMAIN_ID, checked before anything starts; an empty string when it is
+// good, else the one-line problem.
+std::string CheckDomain();
+
+// Publishes a zero Twist when it goes out of scope, however the loop ends (an exception
+// included), and waits up to 200 ms for it to be acknowledged: every exit commands zero.
+class ZeroOnExit {
+ public:
+  explicit ZeroOnExit(const Writer<wire::Twist>& cmd_vel) : cmd_vel_(cmd_vel) {}
+  ~ZeroOnExit();
+  ZeroOnExit(const ZeroOnExit&) = delete;
+  ZeroOnExit& operator=(const ZeroOnExit&) = delete;
+
+ private:
+  const Writer<wire::Twist>& cmd_vel_;
+};
+
+}  // namespace mdock::transport

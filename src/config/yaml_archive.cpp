@@ -1,0 +1,121 @@
+#include "mdock/config/yaml_archive.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace mdock::config {
+
+namespace {
+
+std::string JoinProblems(const std::string& source, const std::vector<std::string>& problems) {
+  std::string line = source + ": ";
+  for (std::size_t i = 0; i < problems.size(); ++i) line += (i ? "; " : "") + problems[i];
+  return line;
+}
+
+// A key given twice in one mapping: yaml-cpp keeps both and reads the first, so the second
+// would be silently ignored.
+void FindRepeatedKeys(const YAML::Node& node, const std::string& path, std::vector<std::string>& problems) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) FindRepeatedKeys(node[i], path + "[" + std::to_string(i) + "]", problems);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const std::string key = kv.first.Scalar();
+    const std::string name = util::JoinField(path, key);
+    const int line = kv.first.Mark().line + 1;
+    const auto [it, inserted] = first_line.emplace(key, line);
+    if (!inserted) {
+      problems.push_back(name + ": repeated at line " + std::to_string(line) + " (first at line " +
+                         std::to_string(it->second) + ")");
+      continue;
+    }
+    FindRepeatedKeys(kv.second, name, problems);
+  }
+}
+
+}  // namespace
+
+ConfigError::ConfigError(const std::string& source, const std::vector<std::string>& problems)
+    : std::runtime_error(JoinProblems(source, problems)), problems_(problems) {}
+
+YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& source_name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& ex) {
+    throw ConfigError(source_name, {"YAML syntax error at line " + std::to_string(ex.mark.line + 1) + ": " + ex.msg});
+  }
+  if (!root.IsNull() && !root.IsMap()) throw ConfigError(source_name, {"top level: expected a mapping of sections"});
+  std::vector<std::string> repeated;
+  FindRepeatedKeys(root, "", repeated);
+  if (!repeated.empty()) throw ConfigError(source_name, repeated);
+  return root;
+}
+
+std::string ReadTextFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path, {"is a directory, not a file"});
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, {"cannot open the file"});
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void YamlReader::ParseScalar(const std::string& text, const std::string& path, bool& value) {
+  if (!YAML::convert<bool>::decode(YAML::Node(text), value)) {
+    problems_.push_back(path + ": expected true or false, got '" + text + "'");
+  }
+}
+
+void YamlReader::ParseScalar(const std::string& text, const std::string& path, int& value) {
+  long long parsed = 0;
+  std::size_t used = 0;
+  try {
+    parsed = std::stoll(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) {
+    problems_.push_back(path + ": expected an integer, got '" + text + "'");
+  } else if (parsed < std::numeric_limits<int>::min() || parsed > std::numeric_limits<int>::max()) {
+    problems_.push_back(path + ": integer out of range, got '" + text + "'");
+  } else {
+    value = static_cast<int>(parsed);
+  }
+}
+
+void YamlReader::ParseScalar(const std::string& text, const std::string& path, double& value) {
+  double parsed = 0;
+  std::size_t used = 0;
+  try {
+    parsed = std::stod(text, &used);
+  } catch (...) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(parsed)) {
+    problems_.push_back(path + ": expected a finite number, got '" + text + "'");
+  } else {
+    value = parsed;
+  }
+}
+
+void YamlReader::ParseScalar(const std::string& text, const std::string&, std::string& value) { value = text; }
+
+std::string YamlWriter::FormatDouble(double value, int digits) {
+  char buffer[64];
+  if (digits > 0) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    return buffer;
+  }
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace mdock::config

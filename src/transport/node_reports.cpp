@@ -1,0 +1,50 @@
+#include "mdock/transport/node_reports.hpp"
+
+#include <algorithm>
+
+#include "mdock/util/quantile.hpp"
+
+namespace mdock::transport {
+
+namespace {
+
+std::size_t CountOver(const std::vector<double>& v, double limit) {
+  return static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
+}
+
+}  // namespace
+
+nlohmann::json ChildReportJson(const ChildNodeReport& r) {
+  return {{"robot", "child"},
+          {"state", control::ToString(r.state)},
+          {"failure", control::ToString(r.failure)},
+          {"frames", r.counts.steps},
+          {"frames_found", r.counts.frames_found},
+          {"frames_rejected", r.images_rejected + r.counts.frames_wrong_size},
+          {"frames_late", r.counts.frames_late},
+          {"features_sent", r.counts.features_sent},
+          {"detect_ms_median", r.detect_ms_median},
+          {"features_writer", r.features_writer}};
+}
+
+nlohmann::json MotherReportJson(const MotherNodeReport& r) {
+  const std::vector<double>& latency = r.latency_ms;
+  return {{"robot", "mother"},
+          {"state", control::ToString(r.state)},
+          {"messages_taken", r.messages_taken},
+          {"accepted", r.accepted},
+          {"rejected", r.rejected},
+          {"malformed", r.malformed},
+          {"take_errors", r.take_errors},
+          {"latency_ms",
+           {{"count", latency.size()},
+            {"median", util::Quantile(latency, 0.5)},
+            {"p99", util::Quantile(latency, 0.99)},
+            {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())},
+            {"over_0_5", CountOver(latency, 0.5)},
+            {"over_1", CountOver(latency, 1.0)},
+            {"over_2", CountOver(latency, 2.0)},
+            {"over_5", CountOver(latency, 5.0)}}}};
+}
+
+}  // namespace mdock::transport
