@@ -9,7 +9,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(MDOCK_BUILD_TOOLS "Build the OpenCV-based libraries and the mdock tool" ON)
+option(MDOCK_BUILD_TOOLS "Build the OpenCV-based libraries (simulator, experiments) and the mdock tool" ON)
+option(MDOCK_BUILD_ROBOT "Build the robots' own programs mdock-child and mdock-mother (no OpenCV, Boost, Eigen)" ON)
 option(MDOCK_BUILD_TESTS "Build the tests" ON)
 option(MDOCK_BUILD_BENCH "Build the benchmarks" ON)
 
@@ -18,29 +19,40 @@ include(CMakePackageConfigHelpers)
 
 set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
-# Core: plain C++17, no dependencies, nothing allocated per frame.
+# What a robot's computer links: the core (plain C++17, no dependencies, nothing
+# allocated per frame), the robots, their camera input, their configuration (yaml-cpp) and
+# their transport (Cyclone DDS).
 add_subdirectory(src)
 add_subdirectory(src/robot)
-
-if(MDOCK_BUILD_TOOLS)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+add_subdirectory(src/camera)
+if(MDOCK_BUILD_TOOLS OR MDOCK_BUILD_ROBOT)
   find_package(yaml-cpp REQUIRED)
   find_package(CLI11 REQUIRED)
   find_package(nlohmann_json 3 REQUIRED)
   add_subdirectory(src/config)
   # The DDS transport (issue 5): tools/install-deps.sh installs Cyclone DDS.
   find_package(CycloneDDS QUIET)
+  if(CycloneDDS_FOUND)
+    add_subdirectory(src/transport)
+  else()
+    message(WARNING "Cyclone DDS not found (cyclonedds-dev, cyclonedds-tools): the DDS transport is not built")
+  endif()
+endif()
+
+# What the simulator, the experiments and the full tool add (OpenCV, Boost.Geometry, Eigen).
+if(MDOCK_BUILD_TOOLS)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
   add_subdirectory(src/synth)
   add_subdirectory(src/io)
   add_subdirectory(src/sim)
   add_subdirectory(src/experiments)
-  if(CycloneDDS_FOUND)
-    add_subdirectory(src/transport)
+  if(TARGET mdock_transport)
     add_subdirectory(src/world_node)
-  else()
-    message(WARNING "Cyclone DDS not found (cyclonedds-dev, cyclonedds-tools): the DDS transport is not built")
   endif()
   add_subdirectory(apps/mdock)
+endif()
+if(MDOCK_BUILD_ROBOT AND TARGET mdock_transport)
+  add_subdirectory(apps/robot)
 endif()
 
 if(MDOCK_BUILD_TESTS)

@@ -35,7 +35,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
     p.frame_format = FormatOf(o->frames);
     if (!o->camera.empty()) {
       p.open_camera = [spec = o->camera](const robot::RobotConfig& robot, std::string* error) {
-        return std::unique_ptr<transport::FrameSource>(io::VideoCaptureSource::Open(spec, robot.camera_rate_hz, error));
+        return std::unique_ptr<camera::FrameSource>(io::VideoCaptureSource::Open(spec, robot.camera_rate_hz, error));
       };
     }
     exit_code = transport::RunChildProcess(p);

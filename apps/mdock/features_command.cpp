@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <functional>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,9 @@
 #include "mdock/io/cv_image_view.hpp"
 #include "mdock/io/image_source.hpp"
 #include "mdock/io/overlay.hpp"
+#include "mdock/camera/raw_frame_file.hpp"
+#include "mdock/control/features.hpp"
+#include "mdock/util/angles.hpp"
 #include "mdock/vision/detector.hpp"
 
 namespace mdock::app {
@@ -20,6 +24,7 @@ namespace {
 
 struct FeaturesOptions {
   std::vector<std::string> paths;
+  std::string frames_path, frame_format = "yuyv";  // a file of raw frames
   std::string config_path;
   std::string overlay_dir;
   std::string impl = "fast";
@@ -27,7 +32,8 @@ struct FeaturesOptions {
   bool track = false;
 };
 
-nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d) {
+// features: what the child acts on (kh corrected for the camera's roll).
+nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d, const control::Features& features) {
   nlohmann::ordered_json j;
   j["file"] = f.file;
   j["frame"] = f.frame;
@@ -37,11 +43,13 @@ nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d)
     j["vh"] = d.vh_px;
     j["kh"] = d.kh;
     j["su"] = d.su_px;
+    j["kh_corrected"] = features.kh;
   } else {
     j["uh"] = nullptr;
     j["vh"] = nullptr;
     j["kh"] = nullptr;
     j["su"] = nullptr;
+    j["kh_corrected"] = nullptr;
   }
   j["ng"] = d.ng;
   j["status"] = vision::ToString(d.status);
@@ -62,66 +70,116 @@ std::string OverlayName(const io::FrameRef& f, bool is_video) {
   return stem + suffix;
 }
 
+// One frame: detect, print, and draw its overlay; false when the overlay cannot be written.
+class FrameProcessor {
+ public:
+  FrameProcessor(const FeaturesOptions& opt, const config::SystemConfig& cfg)
+      : opt_(opt),
+        cfg_(cfg),
+        camera_(cfg.intrinsics()),
+        tilt_rad_(cfg.camera.tilt_deg * util::kRadPerDeg),
+        detector_(cfg.detector, opt.impl == "reference" ? vision::DetectorImpl::kReference : vision::DetectorImpl::kFast) {
+    if (!opt.json) {
+      std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh", "kh", "su", "NG",
+                  "status");
+    }
+  }
+
+  bool Process(const io::FrameRef& f, const vision::ImageView& view) {
+    if (f.file != previous_file_) previous_ = vision::Detection{};  // a new sequence
+    previous_file_ = f.file;
+    const vision::Detection d = opt_.track ? detector_.DetectTracked(view, previous_) : detector_.Detect(view);
+    previous_ = d;
+    if (opt_.json) {
+      std::printf("%s\n", ToJson(f, d, control::FeaturesFromDetection(d, camera_, tilt_rad_)).dump().c_str());
+    } else if (d.found()) {
+      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %5d %4d  %s\n", f.file.c_str(), f.frame, "yes", d.uh_px, d.vh_px,
+                  d.kh, d.su_px, d.ng, vision::ToString(d.status));
+    } else {
+      std::printf("%-32s %5d %5s %8s %8s %9s %5s %4d  %s\n", f.file.c_str(), f.frame, "no", "-", "-", "-", "-", d.ng,
+                  vision::ToString(d.status));
+    }
+    std::fflush(stdout);
+    return opt_.overlay_dir.empty() || WriteOverlay(f, f.bgr.empty() ? io::BgrMatOfView(view) : f.bgr, d);
+  }
+
+ private:
+  bool WriteOverlay(const io::FrameRef& f, const cv::Mat& bgr, const vision::Detection& d) {
+    const cv::Mat overlay = io::DrawDetectionOverlay(bgr, d, detector_.chosen_group(), detector_.border_points(),
+                                                     cfg_.detector.check_offset_px);
+    const bool sequence = io::IsVideoPath(f.file) || !opt_.frames_path.empty();
+    const std::string out = (std::filesystem::path(opt_.overlay_dir) / OverlayName(f, sequence)).string();
+    bool written = false;
+    try {
+      written = cv::imwrite(out, overlay);
+    } catch (const cv::Exception&) {
+    }
+    if (!written) std::cerr << "mdock features: " << out << ": cannot write the overlay\n";
+    return written;
+  }
+
+  const FeaturesOptions& opt_;
+  const config::SystemConfig& cfg_;
+  geometry::CameraIntrinsics camera_;
+  double tilt_rad_;
+  vision::Detector detector_;
+  vision::Detection previous_;
+  std::string previous_file_;
+};
+
+// A file of raw frames of the configuration's camera size; false when it cannot be read.
+bool ForEachRawFrame(const FeaturesOptions& opt, const config::SystemConfig& cfg,
+                     const std::function<bool(const io::FrameRef&, const vision::ImageView&)>& on_frame) {
+  vision::PixelFormat format = vision::PixelFormat::kYuyv;
+  vision::PixelFormatFromString(opt.frame_format.c_str(), &format);
+  try {
+    camera::RawFrameReader reader(opt.frames_path, {cfg.camera.width_px, cfg.camera.height_px, format});
+    std::vector<std::uint8_t> bytes;
+    vision::ImageView view;
+    bool ok = true;
+    io::FrameRef ref;
+    ref.file = opt.frames_path;
+    for (; reader.Next(bytes, &view); ++ref.frame) ok = on_frame(ref, view) && ok;
+    return ok;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "mdock features: --frames " << e.what() << "\n";
+    return false;
+  }
+}
+
 int Run(const FeaturesOptions& opt) {
   const auto cfg = LoadConfigOrReport(opt.config_path, "features");
   if (!cfg) return 2;
+  if (opt.paths.empty() == opt.frames_path.empty()) {
+    std::cerr << "mdock features: give PATH... or --frames FILE\n";
+    return 2;
+  }
   if (!opt.overlay_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(opt.overlay_dir, ec);
     if (ec) {
-      std::cerr << "mdock features: " << opt.overlay_dir << ": cannot create the overlay directory ("
-                << ec.message() << ")\n";
+      std::cerr << "mdock features: " << opt.overlay_dir << ": cannot create the overlay directory (" << ec.message()
+                << ")\n";
       return 2;
     }
   }
-  vision::Detector detector(cfg->detector, opt.impl == "reference" ? vision::DetectorImpl::kReference
-                                                                   : vision::DetectorImpl::kFast);
-  if (!opt.json) {
-    std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh",
-                "kh", "su", "NG", "status");
+  FrameProcessor processor(opt, *cfg);
+  if (!opt.frames_path.empty()) {
+    return ForEachRawFrame(opt, *cfg, [&](const io::FrameRef& f, const vision::ImageView& view) {
+             return processor.Process(f, view);
+           })
+               ? 0
+               : 1;
   }
-  vision::Detection previous;
-  std::string previous_file;
-  bool overlay_ok = true;
+  bool overlays_ok = true;
   const bool ok = io::ForEachFrame(opt.paths, [&](const io::FrameRef& f) {
     if (!f.error.empty()) {
       std::cerr << "mdock features: " << f.error << "\n";
       return;
     }
-    if (f.file != previous_file) previous = vision::Detection{};  // a new sequence
-    previous_file = f.file;
-    const vision::ImageView view = io::ViewOfBgrMat(f.bgr);
-    const vision::Detection d =
-        opt.track ? detector.DetectTracked(view, previous) : detector.Detect(view);
-    previous = d;
-    if (opt.json) {
-      std::printf("%s\n", ToJson(f, d).dump().c_str());
-    } else if (d.found()) {
-      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %5d %4d  %s\n", f.file.c_str(), f.frame, "yes",
-                  d.uh_px, d.vh_px, d.kh, d.su_px, d.ng, vision::ToString(d.status));
-    } else {
-      std::printf("%-32s %5d %5s %8s %8s %9s %5s %4d  %s\n", f.file.c_str(), f.frame, "no", "-",
-                  "-", "-", "-", d.ng, vision::ToString(d.status));
-    }
-    if (!opt.overlay_dir.empty()) {
-      const cv::Mat overlay = io::DrawDetectionOverlay(f.bgr, d, detector.chosen_group(),
-                                                       detector.border_points(),
-                                                       cfg->detector.check_offset_px);
-      const std::string out = (std::filesystem::path(opt.overlay_dir) /
-                               OverlayName(f, io::IsVideoPath(f.file))).string();
-      bool written = false;
-      try {
-        written = cv::imwrite(out, overlay);
-      } catch (const cv::Exception&) {
-      }
-      if (!written) {
-        std::cerr << "mdock features: " << out << ": cannot write the overlay\n";
-        overlay_ok = false;
-      }
-    }
-    std::fflush(stdout);
+    overlays_ok = processor.Process(f, io::ViewOfBgrMat(f.bgr)) && overlays_ok;
   });
-  return ok && overlay_ok ? 0 : 1;
+  return ok && overlays_ok ? 0 : 1;
 }
 
 }  // namespace
@@ -130,9 +188,12 @@ void AddFeaturesCommand(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<FeaturesOptions>();
   auto* cmd = app.add_subcommand(
       "features", "Extract the benchmark's image features (uh, kh, su) from images or video");
-  cmd->add_option("PATH", opt->paths,
-                  "Image files (PNG, JPEG, BMP, PPM), directories of them, or video files")
-      ->required();
+  cmd->add_option("PATH", opt->paths, "Image files (PNG, JPEG, BMP, PPM), directories of them, or video files");
+  cmd->add_option("--frames", opt->frames_path,
+                  "Or a file of raw frames of the configuration's camera size, one after another (as mdock-child --frames "
+                  "plays them)");
+  cmd->add_option("--frame-format", opt->frame_format, "Pixel format of --frames: yuyv, rgb565, rgb888, bgr888")
+      ->check(CLI::IsMember({"yuyv", "rgb565", "rgb888", "bgr888"}));
   cmd->add_flag("--json", opt->json, "One JSON object per image or frame (JSON Lines)");
   cmd->add_option("--overlay", opt->overlay_dir,
                   "Write each frame with the chosen group, border points and fitted line drawn");

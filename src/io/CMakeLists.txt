@@ -5,8 +5,6 @@ target_link_libraries(mdock_io PUBLIC mdock::core opencv_core opencv_imgproc ope
   opencv_videoio)
 target_include_directories(mdock_io PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_compile_options(mdock_io PRIVATE ${MDOCK_WARNINGS})
-# The child's camera through VideoCapture, where the DDS processes are built.
-if(CycloneDDS_FOUND)
-  target_sources(mdock_io PRIVATE video_capture_source.cpp)
-  target_link_libraries(mdock_io PUBLIC mdock::transport)
-endif()
+# The child's camera through VideoCapture (a camera::FrameSource).
+target_sources(mdock_io PRIVATE video_capture_source.cpp)
+target_link_libraries(mdock_io PUBLIC mdock::camera)

@@ -19,11 +19,9 @@ idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENS
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/TaskState.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformCommand.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformState.idl)
-add_library(mdock_transport dds.cpp codec.cpp topics.cpp node_runtime.cpp frame_source.cpp raw_frame_file.cpp
-  v4l2_camera.cpp child_node.cpp mother_node.cpp node_reports.cpp robot_process.cpp)
+add_library(mdock_transport dds.cpp codec.cpp topics.cpp node_runtime.cpp child_node.cpp mother_node.cpp node_reports.cpp robot_process.cpp)
 add_library(mdock::transport ALIAS mdock_transport)
 target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-find_package(Threads REQUIRED)
-target_link_libraries(mdock_transport PUBLIC mdock::core mdock::robot mdock::config mdock_idl CycloneDDS::ddsc
-  nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(mdock_transport PUBLIC mdock::core mdock::robot mdock::config mdock::camera mdock_idl
+  CycloneDDS::ddsc nlohmann_json::nlohmann_json)
 target_compile_options(mdock_transport PRIVATE ${MDOCK_WARNINGS})

@@ -7,8 +7,8 @@
 #include "mdock/transport/mother_node.hpp"
 #include "mdock/transport/node_reports.hpp"
 #include "mdock/transport/node_runtime.hpp"
-#include "mdock/transport/raw_frame_file.hpp"
-#include "mdock/transport/v4l2_camera.hpp"
+#include "mdock/camera/raw_frame_file.hpp"
+#include "mdock/camera/v4l2_camera.hpp"
 
 namespace mdock::transport {
 
@@ -43,23 +43,22 @@ std::optional<Loaded> Load(const RobotProcessOptions& o) {
   return Loaded{files.robot, *files.calibration};
 }
 
-std::unique_ptr<FrameSource> OpenCamera(const ChildProcessOptions& o, const robot::RobotConfig& robot) {
-  const robot::RobotConfig& r = robot;
+std::unique_ptr<camera::FrameSource> OpenCamera(const ChildProcessOptions& o, const robot::RobotConfig& r) {
   try {
     if (!o.frames_path.empty()) {
-      return std::make_unique<RawFrameFile>(
-          o.frames_path, RawFrameFormat{r.camera.width_px, r.camera.height_px, o.frame_format}, r.camera_rate_hz);
+      return std::make_unique<camera::RawFrameFile>(
+          o.frames_path, camera::RawFrameFormat{r.camera.width_px, r.camera.height_px, o.frame_format}, r.camera_rate_hz);
     }
     if (!o.v4l2_device.empty()) {
-      return std::make_unique<V4l2Camera>(
-          o.v4l2_device, V4l2Format{r.camera.width_px, r.camera.height_px, o.frame_format, r.camera_rate_hz});
+      return std::make_unique<camera::V4l2Camera>(
+          o.v4l2_device, camera::V4l2Format{r.camera.width_px, r.camera.height_px, o.frame_format, r.camera_rate_hz});
     }
   } catch (const std::exception& e) {
     throw std::invalid_argument(std::string(o.frames_path.empty() ? "--camera " : "--frames ") + e.what());
   }
   if (!o.open_camera) return nullptr;
   std::string error;
-  std::unique_ptr<FrameSource> camera = o.open_camera(robot, &error);
+  std::unique_ptr<camera::FrameSource> camera = o.open_camera(r, &error);
   if (!camera) throw std::invalid_argument(error);
   return camera;
 }
@@ -71,7 +70,7 @@ int RunChildProcess(const ChildProcessOptions& o) {
   std::optional<Loaded> loaded = Load(o.robot);
   if (!loaded) return 2;
   if (o.input_timeout_s > 0) loaded->robot.input_timeout_s = o.input_timeout_s;
-  std::unique_ptr<FrameSource> camera;
+  std::unique_ptr<camera::FrameSource> camera;
   try {
     camera = OpenCamera(o, loaded->robot);
   } catch (const std::invalid_argument& e) {

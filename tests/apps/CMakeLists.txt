@@ -14,6 +14,13 @@ if(TARGET mdock_transport)
   target_compile_definitions(dds_processes_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
   add_dependencies(dds_processes_test mdock)
 endif()
+# The robot-only build and its child against `mdock features` on the same raw frames.
+if(TARGET mdock_transport)
+  mdock_add_test(robot_preset_test SERIAL SOURCES robot_preset_test.cpp process_runner.hpp cli_runner.hpp
+    LIBS mdock::transport mdock::sim mdock::synth nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+  target_compile_definitions(robot_preset_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
+  add_dependencies(robot_preset_test mdock)
+endif()
 if(TARGET mdock_transport)
   add_test(NAME apps.netns_lossy_link_docking
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss_test.sh $<TARGET_FILE:mdock> ${PROJECT_SOURCE_DIR})

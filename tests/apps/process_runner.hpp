@@ -25,7 +25,11 @@ namespace mdock::testing {
 class MdockProcess {
  public:
   // args: the subcommand and its options, one per element.
-  MdockProcess(const std::vector<std::string>& args, int domain_id, const std::string& log_stem) {
+  MdockProcess(const std::vector<std::string>& args, int domain_id, const std::string& log_stem)
+      : MdockProcess(MDOCK_EXE, args, domain_id, log_stem) {}
+  // Another program (mdock-child of the robot-only build).
+  MdockProcess(const std::string& exe, const std::vector<std::string>& args, int domain_id,
+               const std::string& log_stem) {
     out_path_ = log_stem + ".out";
     err_path_ = log_stem + ".err";
     std::vector<std::string> env_strings;
@@ -37,7 +41,7 @@ class MdockProcess {
     std::vector<char*> env;
     for (auto& s : env_strings) env.push_back(s.data());
     env.push_back(nullptr);
-    std::vector<std::string> argv_strings{MDOCK_EXE};
+    std::vector<std::string> argv_strings{exe};
     argv_strings.insert(argv_strings.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (auto& s : argv_strings) argv.push_back(s.data());
@@ -47,7 +51,7 @@ class MdockProcess {
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, 1, out_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, err_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&pid_, MDOCK_EXE, &actions, nullptr, argv.data(), env.data()) != 0) pid_ = -1;
+    if (posix_spawn(&pid_, exe.c_str(), &actions, nullptr, argv.data(), env.data()) != 0) pid_ = -1;
     posix_spawn_file_actions_destroy(&actions);
   }
   ~MdockProcess() {

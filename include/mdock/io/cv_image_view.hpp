@@ -20,4 +20,18 @@ inline vision::ImageView ViewOfBgrMat(const cv::Mat& bgr) {
   return view;
 }
 
+// Any view's pixels decoded into a BGR cv::Mat (vision::DecodePixel, the detector's own
+// reading of each format), for overlays of raw frames.
+inline cv::Mat BgrMatOfView(const vision::ImageView& view) {
+  cv::Mat bgr(view.height_px, view.width_px, CV_8UC3);
+  for (int v = 0; v < view.height_px; ++v) {
+    auto* row = bgr.ptr<cv::Vec3b>(v);
+    for (int u = 0; u < view.width_px; ++u) {
+      const vision::Rgb c = vision::DecodePixel(view, u, v);
+      row[u] = cv::Vec3b(c.b, c.g, c.r);
+    }
+  }
+  return bgr;
+}
+
 }  // namespace mdock::io

@@ -7,11 +7,11 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "mdock/transport/frame_source.hpp"
+#include "mdock/camera/frame_source.hpp"
 
 namespace mdock::io {
 
-class VideoCaptureSource : public transport::ThreadedFrameSource {
+class VideoCaptureSource : public camera::ThreadedFrameSource {
  public:
   // Null, and *error one line naming the option, when it cannot be opened.
   static std::unique_ptr<VideoCaptureSource> Open(const std::string& spec, double fallback_rate_hz,

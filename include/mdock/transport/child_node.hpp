@@ -12,14 +12,14 @@
 #include "mdock/control/child_task.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/robot_config.hpp"
-#include "mdock/transport/frame_source.hpp"
+#include "mdock/camera/frame_source.hpp"
 
 namespace mdock::transport {
 
 struct ChildNodeOptions {
   std::string ns;                      // prefix of every topic (a ROS 2 namespace)
   std::string log_name = "mdock child";  // how its lines on stderr begin
-  FrameSource* camera = nullptr;       // null: the world's child/camera/image_raw
+  camera::FrameSource* camera = nullptr;       // null: the world's child/camera/image_raw
 };
 
 // What it reports on exit.

@@ -14,7 +14,7 @@
 
 #include "mdock/config/team_config.hpp"
 #include "mdock/control/calibration.hpp"
-#include "mdock/transport/frame_source.hpp"
+#include "mdock/camera/frame_source.hpp"
 #include "mdock/vision/image_view.hpp"
 
 namespace mdock::transport {
@@ -31,7 +31,7 @@ struct RobotProcessOptions {
 
 // A camera of the caller's, opened once the configuration (its size and rate) is known;
 // null and *error set when it cannot be.
-using CameraOpener = std::function<std::unique_ptr<FrameSource>(const robot::RobotConfig&, std::string* error)>;
+using CameraOpener = std::function<std::unique_ptr<camera::FrameSource>(const robot::RobotConfig&, std::string* error)>;
 
 struct ChildProcessOptions {
   RobotProcessOptions robot;

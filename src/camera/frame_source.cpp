@@ -1,10 +1,23 @@
-#include "mdock/transport/frame_source.hpp"
+#include "mdock/camera/frame_source.hpp"
 
 #include <utility>
 
-#include "mdock/transport/node_runtime.hpp"
+#include <chrono>
+#include <thread>
 
-namespace mdock::transport {
+namespace mdock::camera {
+
+namespace {
+
+double SteadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+// Capture stamps are the system clock's, as every stamp of the robots' messages.
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
 
 ThreadedFrameSource::~ThreadedFrameSource() { Stop(); }
 
@@ -22,7 +35,8 @@ void ThreadedFrameSource::Run() {
   double next_s = SteadySeconds();
   while (!stop_) {
     if (period_s_ > 0) {
-      SleepSeconds(next_s - SteadySeconds());
+      const double wait_s = next_s - SteadySeconds();
+      if (wait_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(wait_s));
       next_s += period_s_;
     }
     std::string reason;
@@ -54,4 +68,4 @@ std::string ThreadedFrameSource::end_reason() const {
   return end_reason_;
 }
 
-}  // namespace mdock::transport
+}  // namespace mdock::camera

@@ -14,7 +14,7 @@
 
 #include "mdock/vision/image_view.hpp"
 
-namespace mdock::transport {
+namespace mdock::camera {
 
 class FrameSource {
  public:
@@ -69,4 +69,4 @@ class ThreadedFrameSource : public FrameSource {
   std::string end_reason_;
 };
 
-}  // namespace mdock::transport
+}  // namespace mdock::camera

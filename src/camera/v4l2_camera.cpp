@@ -1,4 +1,4 @@
-#include "mdock/transport/v4l2_camera.hpp"
+#include "mdock/camera/v4l2_camera.hpp"
 
 #include <fcntl.h>
 #include <linux/videodev2.h>
@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace mdock::transport {
+namespace mdock::camera {
 
 namespace {
 
@@ -156,4 +156,4 @@ bool V4l2Camera::Capture(Frame& frame, std::string& end_reason) {
   }
 }
 
-}  // namespace mdock::transport
+}  // namespace mdock::camera

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "mdock/transport/frame_source.hpp"
+#include "mdock/camera/frame_source.hpp"
 #include "mdock/vision/image_view.hpp"
 
-namespace mdock::transport {
+namespace mdock::camera {
 
 struct V4l2Format {
   int width_px = 640;
@@ -41,4 +41,4 @@ class V4l2Camera : public ThreadedFrameSource {
   bool streaming_ = false;
 };
 
-}  // namespace mdock::transport
+}  // namespace mdock::camera
