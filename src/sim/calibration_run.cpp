@@ -1,6 +1,7 @@
 #include "mdock/sim/calibration_run.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include <opencv2/core.hpp>
@@ -98,6 +99,54 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
   }
   control::PrepareLookup(c);
   return file;
+}
+
+std::string CalibrationHeader(const std::string& config_path) {
+  return "Written by `mdock calibrate" + (config_path.empty() ? "" : " --config " + config_path) +
+         "`: the child's camera put at calibration.matching_distance_m from Ih at each angle from\n"
+         "the entry axis, looking at Ih (flist, Remark 2), and head-on at de (seu, eq. 7); ideal\n"
+         "images, fast detector. A calibration measured with real images uses the same format.";
+}
+
+std::string MissingAngles(const std::vector<CalibrationSample>& samples) {
+  std::string angles;
+  for (const CalibrationSample& s : samples) {
+    if (!s.found) angles += (angles.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(s.angle_deg)));
+  }
+  return angles;
+}
+
+nlohmann::ordered_json CalibrationJson(const config::CalibrationFile& file,
+                                       const std::vector<CalibrationSample>& samples) {
+  nlohmann::ordered_json j;
+  j["seu_px"] = file.calibration.seu_px;
+  j["criterion_distance_m"] = file.calibration.criterion_distance_m;
+  j["matching_distance_m"] = file.calibration.matching_distance_m;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const CalibrationSample& s : samples) {
+    list.push_back({{"angle_deg", s.angle_deg}, {"distance_m", s.distance_m}, {"found", s.found}, {"kh", s.kh},
+                    {"su_px", s.su_px}, {"model_kh", s.model_kh}, {"model_su_px", s.model_su_px}});
+  }
+  j["samples"] = list;
+  return j;
+}
+
+std::string FormatCalibrationTable(const config::CalibrationFile& file, const std::vector<CalibrationSample>& samples,
+                                   const std::string& out_path) {
+  char line[256];
+  std::snprintf(line, sizeof line, "calibration: seu = %.1f px at de = %.3f m; flist of %zu entries at %.3f m -> %s\n",
+                file.calibration.seu_px, file.calibration.criterion_distance_m, file.calibration.flist.size(),
+                file.calibration.matching_distance_m, out_path.c_str());
+  std::string out = line;
+  std::snprintf(line, sizeof line, "  %9s %8s %10s %10s %9s %9s\n", "angle_deg", "found", "kh", "model_kh", "su_px",
+                "model_su");
+  out += line;
+  for (const CalibrationSample& s : samples) {
+    std::snprintf(line, sizeof line, "  %9.1f %8s %10.5f %10.5f %9.1f %9.1f\n", s.angle_deg, s.found ? "yes" : "NO",
+                  s.kh, s.model_kh, s.su_px, s.model_su_px);
+    out += line;
+  }
+  return out;
 }
 
 control::Calibration CalibrationForWorld(const WorldConfig& config, const std::string& world_path,

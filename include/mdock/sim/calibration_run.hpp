@@ -3,7 +3,10 @@
 // angles around the benchmark, the features extracted from the rendered images.
 #pragma once
 
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "mdock/config/calibration_file.hpp"
 #include "mdock/sim/world_config.hpp"
@@ -28,6 +31,18 @@ Pose2 CalibrationPose(const WorldConfig& config, double distance_m, double angle
 // angle of the matching distance.
 config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
                                               std::vector<CalibrationSample>* samples = nullptr);
+
+// The calibration file's header comment: how it was measured (config_path: the world file
+// given, "" for the built-in one).
+std::string CalibrationHeader(const std::string& config_path);
+// The angles (deg) at which the benchmark was not found, ", "-separated; "" when none.
+std::string MissingAngles(const std::vector<CalibrationSample>& samples);
+// `mdock calibrate --json`: seu, de, the matching distance and every sample beside the model.
+nlohmann::ordered_json CalibrationJson(const config::CalibrationFile& file,
+                                       const std::vector<CalibrationSample>& samples);
+// The table `mdock calibrate --out FILE` prints.
+std::string FormatCalibrationTable(const config::CalibrationFile& file, const std::vector<CalibrationSample>& samples,
+                                   const std::string& out_path);
 
 // The calibration a run in this world uses: the file given, else the world file's
 // calibration_file; with neither (the built-in world), measured now, as `mdock calibrate`
