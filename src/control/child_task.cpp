@@ -39,6 +39,16 @@ bool IsTerminal(ChildState s) {
   return s == ChildState::kDocked || s == ChildState::kUndocked || s == ChildState::kFailed;
 }
 
+const char* ToString(RepositionPhase p) {
+  switch (p) {
+    case RepositionPhase::kBackOff: return "back_off";
+    case RepositionPhase::kTurnToGoal: return "turn_to_goal";
+    case RepositionPhase::kDriveToGoal: return "drive_to_goal";
+    case RepositionPhase::kFaceBenchmark: return "face_benchmark";
+  }
+  return "unknown";
+}
+
 const char* ToString(FailureCause c) {
   switch (c) {
     case FailureCause::kNone: return "none";
@@ -192,7 +202,7 @@ void RepositionOrFail(const ChildTaskParams& p, ChildStep& step, const geometry:
   }
   ++step.next.retries;
   Enter(step, ChildState::kRepositioning, cause);
-  step.next.reposition_phase = 0;
+  step.next.reposition_phase = RepositionPhase::kBackOff;
   step.next.reposition_goal = PreDockWaypoint(pose, p.gains.predock_distance_m);
   step.next.odometry = OdometryPose{};
 }
@@ -202,7 +212,7 @@ double BearingToGoalRad(const ChildTaskState& n) {
 }
 double RepositionHeadingErrorRad(const ChildTaskState& n) {
   const double target =
-      n.reposition_phase == 3 ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
+      n.reposition_phase == RepositionPhase::kFaceBenchmark ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
   return util::WrapToPi(target - n.odometry.yaw_rad);
 }
 
@@ -214,17 +224,17 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
     Fail(step, FailureCause::kTimeout, "timeout: repositioning");
     return;
   }
-  if (n.reposition_phase == 0 && Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
-    n.reposition_phase = 1;
-  } else if (n.reposition_phase == 1 &&
+  if (n.reposition_phase == RepositionPhase::kBackOff && Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
+    n.reposition_phase = RepositionPhase::kTurnToGoal;
+  } else if (n.reposition_phase == RepositionPhase::kTurnToGoal &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
-    n.reposition_phase = 2;
-  } else if (n.reposition_phase == 2) {
+    n.reposition_phase = RepositionPhase::kDriveToGoal;
+  } else if (n.reposition_phase == RepositionPhase::kDriveToGoal) {
     const double dx = n.reposition_goal.x_m - n.odometry.x_m;
     const double dy = n.reposition_goal.y_m - n.odometry.y_m;
     const bool passed = dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
-    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = 3;
-  } else if (n.reposition_phase == 3 &&
+    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = RepositionPhase::kFaceBenchmark;
+  } else if (n.reposition_phase == RepositionPhase::kFaceBenchmark &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
     if (usable) {
       Enter(step, ChildState::kApproaching, "repositioned on the entry axis: benchmark in view");
@@ -399,14 +409,14 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
     case ChildState::kRepositioning: {
-      if (n.reposition_phase == 0) {  // straight back first: turning near a wall sweeps into it
+      if (n.reposition_phase == RepositionPhase::kBackOff) {
         c.v_mps = -p.backoff_speed_mps;
         return c;
       }
       const double turn = p.gains.reposition_turn_radps;
       c.omega_radps = std::clamp(p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n),
                                  -turn, turn);
-      if (n.reposition_phase == 2) c.v_mps = p.gains.reposition_speed_mps;
+      if (n.reposition_phase == RepositionPhase::kDriveToGoal) c.v_mps = p.gains.reposition_speed_mps;
       return c;
     }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;

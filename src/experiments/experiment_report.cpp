@@ -31,7 +31,7 @@ struct Tally {
       time_sum_s += r.time_s;
       path_sum_m += r.child_path_m;
     } else {
-      ++failures[r.failure];
+      ++failures[sim::ToString(r.failure)];
     }
   }
   double MeanTime() const { return successes ? time_sum_s / successes : NAN; }

@@ -70,7 +70,7 @@ std::string FormatTrialCsv(const std::vector<TrialRow>& rows) {
     out += std::to_string(r.index) + ',' + std::to_string(r.seed) + ',' + r.experiment + ',' +
            std::to_string(r.group) + ',' + Num(r.group_value, 3) + ',' + r.mode + ',' + r.profile +
            ',' + Num(r.start_x_m, 4) + ',' + Num(r.start_y_m, 4) + ',' + Num(r.start_yaw_deg, 3) +
-           ',' + (r.success ? "1" : "0") + ',' + r.failure + ',' + Num(r.time_s, 4) + ',' +
+           ',' + (r.success ? "1" : "0") + ',' + sim::ToString(r.failure) + ',' + Num(r.time_s, 4) + ',' +
            Num(r.child_path_m, 4) + ',' + Num(r.mother_rotation_rad, 4) + ',' +
            (r.entered_directed ? "1" : "0") + ',' + Num(r.final_dxe_cm, 4) + ',' +
            Num(r.final_dalpha_deg, 4) + ',' + std::to_string(r.retries) + ',' +
@@ -136,7 +136,9 @@ std::vector<TrialRow> ParseTrialCsv(const std::string& csv_text, const std::stri
     r.start_y_m = number(f[8], "start_y_m");
     r.start_yaw_deg = number(f[9], "start_yaw_deg");
     r.success = integer(f[10], "success") != 0;
-    r.failure = f[11];
+    if (!sim::RunFailureFromString(f[11], &r.failure)) {
+      throw std::runtime_error(where + "failure: not a failure cause, '" + f[11] + "'");
+    }
     r.time_s = number(f[12], "time_s");
     r.child_path_m = number(f[13], "child_path_m");
     r.mother_rotation_rad = number(f[14], "mother_rotation_rad");

@@ -28,6 +28,43 @@ constexpr std::uint64_t kLinkStream = 4;
 
 }  // namespace
 
+const char* ToString(RunFailure f) {
+  switch (f) {
+    case RunFailure::kNone: return "none";
+    case RunFailure::kNotFound: return "not_found";
+    case RunFailure::kLost: return "lost";
+    case RunFailure::kTimeout: return "timeout";
+    case RunFailure::kCollision: return "collision";
+    case RunFailure::kMisaligned: return "misaligned";
+    case RunFailure::kChildFailed: return "child_failed";
+    case RunFailure::kInterrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
+bool RunFailureFromString(const std::string& name, RunFailure* f) {
+  for (int i = 0; i <= static_cast<int>(RunFailure::kInterrupted); ++i) {
+    if (name == ToString(static_cast<RunFailure>(i))) {
+      *f = static_cast<RunFailure>(i);
+      return true;
+    }
+  }
+  return false;
+}
+
+RunFailure RunFailureOf(control::FailureCause cause) {
+  switch (cause) {
+    case control::FailureCause::kNone: return RunFailure::kNone;
+    case control::FailureCause::kNotFound: return RunFailure::kNotFound;
+    case control::FailureCause::kLost: return RunFailure::kLost;
+    case control::FailureCause::kTimeout: return RunFailure::kTimeout;
+    case control::FailureCause::kCollision: return RunFailure::kCollision;
+    case control::FailureCause::kMisaligned: return RunFailure::kMisaligned;
+    case control::FailureCause::kChildFailed: return RunFailure::kChildFailed;
+  }
+  return RunFailure::kNone;
+}
+
 Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bearing_rad,
                         double heading_rad) {
   const CollisionModel collision(config.world, BuildMotherParts(config.world));

@@ -147,19 +147,19 @@ bool DockingWorld::Judge(const RobotReports& reports) {
   if (!ended_) {
     if ((docked && !options_.undock) || reports.child == control::ChildState::kUndocked) {
       summary_.success = true;
-      summary_.failure = "none";
+      summary_.failure = RunFailure::kNone;
       summary_.time_s = t_s_;
       finished_ = true;
     } else if (reports.child == control::ChildState::kFailed) {
-      summary_.failure = control::ToString(reports.child_failure);
+      summary_.failure = RunFailureOf(reports.child_failure);
       summary_.failure_detail = reports.child_cause;
       ended_ = true;
     } else if (reports.mother == control::MotherState::kFailed) {
-      summary_.failure = "timeout";
+      summary_.failure = RunFailure::kTimeout;
       summary_.failure_detail = "mother: " + reports.mother_cause;
       ended_ = true;
     } else if (t_s_ + dt_s_ > max_time_s_ + 1e-9) {
-      summary_.failure = "timeout";
+      summary_.failure = RunFailure::kTimeout;
       summary_.failure_detail = "run exceeded " + std::to_string(max_time_s_) + " s";
       LogEvent(summary_.failure_detail);
       ended_ = true;
@@ -221,7 +221,7 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
   if (contact != ContactPart::kNone) {
     finished_ = true;
     if (!ended_) {
-      summary_.failure = "collision";
+      summary_.failure = RunFailure::kCollision;
       summary_.failure_detail = std::string("the child touched the ") + ToString(contact);
       summary_.time_s = t_s_;
       LogEvent(summary_.failure_detail);

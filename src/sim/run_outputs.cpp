@@ -53,7 +53,7 @@ nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
                            const RunSummary& s) {
   nlohmann::json j;
   j["success"] = s.success;
-  j["failure"] = s.failure;
+  j["failure"] = ToString(s.failure);
   j["failure_detail"] = s.failure_detail;
   j["time_s"] = s.time_s;
   j["child_path_m"] = s.child_path_m;
@@ -180,7 +180,7 @@ std::string FormatRunSummary(const RunOptions& options, const RunSummary& summar
   const std::string detail = summary.failure_detail.empty() ? "" : " (" + summary.failure_detail + ")";
   Appendf(out, "  result            %s%s%s\n",
                     summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
-                    summary.success ? "" : summary.failure.c_str(), detail.c_str());
+                    summary.success ? "" : ToString(summary.failure), detail.c_str());
   Appendf(out, "  time              %.2f s (%d frames, benchmark found in %d)\n", summary.time_s,
                     summary.frames, summary.frames_found);
   Appendf(out, "  child path        %.2f m\n", summary.child_path_m);

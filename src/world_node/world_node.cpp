@@ -380,7 +380,7 @@ class WorldNode {
     summary.link.lost = summary.link.sent - summary.link.delivered;
     if (interrupted) {
       summary.success = false;
-      summary.failure = "interrupted";
+      summary.failure = sim::RunFailure::kInterrupted;
       summary.failure_detail = "mdock world stopped by a signal";
       summary.time_s = world_.time_s();
     }

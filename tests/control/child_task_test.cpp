@@ -463,7 +463,7 @@ TEST(ChildTask, IndependentRepositionsWhenMisalignedAtTheGate) {
   // spot, drives, and turns to face E; all by odometry.
   EXPECT_DOUBLE_EQ(h.last.command.v_mps, -h.p.backoff_speed_mps);
   EXPECT_EQ(h.last.command.omega_radps, 0.0);
-  while (h.s.reposition_phase == 0) h.Step(Lost());
+  while (h.s.reposition_phase == RepositionPhase::kBackOff) h.Step(Lost());
   EXPECT_NEAR(-h.s.distance_in_state_m, h.p.gains.reposition_backoff_m, h.p.backoff_speed_mps * kDt);
   EXPECT_EQ(h.last.command.v_mps, 0.0);
   EXPECT_NE(h.last.command.omega_radps, 0.0);

@@ -40,7 +40,7 @@ class DockingRunTest : public ::testing::Test {
     std::snprintf(buf, sizeof buf, "%s start (%.2f, %.2f, %.0f deg) seed %llu: %s %s %s t=%.1f s",
                   control::ToString(o.mode), o.child_start_M.x_m, o.child_start_M.y_m,
                   o.child_start_M.yaw_rad / kDeg, static_cast<unsigned long long>(o.seed),
-                  s.success ? "docked" : "FAILED", s.failure.c_str(), s.failure_detail.c_str(),
+                  s.success ? "docked" : "FAILED", ToString(s.failure), s.failure_detail.c_str(),
                   s.time_s);
     return buf;
   }
@@ -303,8 +303,8 @@ TEST_F(DockingRunTest, SameSeedGivesBitIdenticalRecords) {
   std::printf("seed 31 twice: %zu trajectory, %zu feature, %zu state, %zu event rows, %s t=%.3f s; "
               "seed 32: %s t=%.3f s, gain %.4f vs %.4f\n",
               first.trajectory.size(), first.features.size(), first.states.size(),
-              first.events.size(), s1.success ? "docked" : s1.failure.c_str(), s1.time_s,
-              s3.success ? "docked" : s3.failure.c_str(), s3.time_s, s1.gain, s3.gain);
+              first.events.size(), s1.success ? "docked" : ToString(s1.failure), s1.time_s,
+              s3.success ? "docked" : ToString(s3.failure), s3.time_s, s1.gain, s3.gain);
   ASSERT_GT(first.trajectory.size(), 10u);
   ASSERT_GT(first.events.size(), 2u);
   EXPECT_EQ(FirstDifference(first, second), "");
@@ -500,7 +500,7 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
     const RunSummary s = Run(o, &r);
     std::printf("not_found: %s, %d/%d frames found\n", Describe(o, s).c_str(), s.frames_found, s.frames);
     EXPECT_FALSE(s.success);
-    EXPECT_EQ(s.failure, "not_found");
+    EXPECT_EQ(s.failure, RunFailure::kNotFound);
     EXPECT_EQ(s.frames_found, 0);
     expect_stopped("not_found", r, true);
   }
@@ -523,7 +523,7 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
     const RunSummary s = RunDocking(world, *calibration_, o, &r);
     std::printf("collision: %s\n", Describe(o, s).c_str());
     EXPECT_FALSE(s.success);
-    EXPECT_EQ(s.failure, "collision");
+    EXPECT_EQ(s.failure, RunFailure::kCollision);
     EXPECT_NE(s.failure_detail.find("clutter"), std::string::npos) << s.failure_detail;
     expect_stopped("collision", r, false);
   }
@@ -537,7 +537,7 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
     const RunSummary s = Run(o, &r);
     std::printf("timeout: %s\n", Describe(o, s).c_str());
     EXPECT_FALSE(s.success);
-    EXPECT_EQ(s.failure, "timeout");
+    EXPECT_EQ(s.failure, RunFailure::kTimeout);
     EXPECT_LE(s.time_s, 3.0 + 1e-9);
     expect_stopped("timeout", r, false);
   }

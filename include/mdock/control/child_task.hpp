@@ -11,6 +11,7 @@
 // Failed, docked and undocked always command exactly zero velocity.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -206,6 +207,15 @@ struct ChildTaskParams {
   std::vector<std::string> Validate() const;
 };
 
+// Independent mode's repositioning to the pre-dock point, by odometry.
+enum class RepositionPhase : std::uint8_t {
+  kBackOff,        // straight back first: turning near a wall sweeps into it
+  kTurnToGoal,     // on the spot toward the waypoint
+  kDriveToGoal,    // straight to it, heading held
+  kFaceBenchmark,  // on the spot to face E
+};
+const char* ToString(RepositionPhase p);
+
 struct ChildTaskState {
   ChildState state = ChildState::kLinking;
   double time_in_state_s = 0.0;
@@ -232,9 +242,8 @@ struct ChildTaskState {
   FailureCause failure = FailureCause::kNone;
   ChildCommand last_command;  // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
-  // Repositioning: 0 straight back, 1 turn toward the waypoint, 2 drive to it, 3 turn to
-  // face E; the waypoint in K at the moment the state was entered.
-  int reposition_phase = 0;
+  // Repositioning: its phase, and the waypoint in K at the moment the state was entered.
+  RepositionPhase reposition_phase = RepositionPhase::kBackOff;
   OdometryPose reposition_goal;
   OdometryPose odometry;  // integrated wheel odometry since entering the state, in K then
 };

@@ -20,7 +20,7 @@ struct TrialRow {
   std::string profile;
   double start_x_m = 0.0, start_y_m = 0.0, start_yaw_deg = 0.0;
   bool success = false;
-  std::string failure;
+  sim::RunFailure failure = sim::RunFailure::kNone;
   double time_s = 0.0;
   double child_path_m = 0.0;
   double mother_rotation_rad = 0.0;

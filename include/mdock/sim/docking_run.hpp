@@ -81,9 +81,27 @@ struct RunRecord {
   std::vector<EventRow> events;
 };
 
+// How a run ended: the child's own failure (control::FailureCause), a contact the world
+// saw, the time limit, or a stop signal.
+enum class RunFailure : std::uint8_t {
+  kNone,
+  kNotFound,
+  kLost,
+  kTimeout,
+  kCollision,
+  kMisaligned,
+  kChildFailed,
+  kInterrupted,
+};
+// "none", "not_found", "lost", "timeout", "collision", "misaligned", "child_failed", "interrupted".
+const char* ToString(RunFailure f);
+// False for a name ToString does not give.
+bool RunFailureFromString(const std::string& name, RunFailure* f);
+RunFailure RunFailureOf(control::FailureCause cause);
+
 struct RunSummary {
   bool success = false;
-  std::string failure = "none";    // control::FailureCause names, or "collision"
+  RunFailure failure = RunFailure::kNone;
   std::string failure_detail;      // e.g. the part hit, or the phase that timed out
   double time_s = 0.0;             // until docked (or undocked), or the failure
   double child_path_m = 0.0;
