@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test demo bench clean format format-check tidy
 
 all: build
 
@@ -27,3 +27,16 @@ bench: build
 
 clean:
 	@rm -rf $(BUILD_DIR) out
+
+# The project's formatting (.clang-format); CI runs format-check.
+SOURCES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')
+format: deps
+	@clang-format -i $(SOURCES)
+
+format-check: deps
+	@clang-format --dry-run --Werror $(SOURCES) && echo "format-check: $(words $(SOURCES)) files formatted as .clang-format says"
+
+# clang-tidy with .clang-tidy's checks over the core, the robots and their configuration
+# and transport (what a robot's computer runs).
+tidy: configure
+	@run-clang-tidy -quiet -p $(BUILD_DIR) '$(CURDIR)/src/(vision|geometry|control|robot|camera|config|transport)/' >/dev/null && echo "tidy: clean"

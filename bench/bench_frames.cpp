@@ -40,19 +40,31 @@ struct FrameRecipe {
 };
 
 const FrameRecipe kRecipes[] = {
-    // bench  decoy               width  cu   cv   roll   yaw    pitch  gain cast r/g/b      blur noise jpeg bg dis
-    {true, Decoy::kNone,             20, 200, 150,  0.10,  0.20,  0.00, 1.00, 1.00, 1.00, 1.00, 0.0, 2.0, 0,  0, 0},
-    {true, Decoy::kNone,             30, 450, 320, -0.20, -0.30,  0.20, 0.80, 1.00, 1.00, 1.00, 0.6, 3.0, 0,  1, 1},
-    {true, Decoy::kNone,             45, 300, 260,  0.25,  0.40, -0.20, 1.20, 1.10, 0.95, 1.00, 0.8, 4.0, 90, 2, 2},
-    {true, Decoy::kNone,             65, 380, 200, -0.10,  0.00,  0.30, 0.70, 1.00, 1.00, 1.00, 1.0, 5.0, 0,  3, 2},
-    {true, Decoy::kNone,             90, 250, 300,  0.30, -0.50,  0.10, 1.00, 0.95, 1.05, 1.00, 0.5, 2.0, 85, 0, 3},
-    {true, Decoy::kNone,            125, 400, 250,  0.00,  0.30, -0.30, 1.30, 1.00, 1.00, 1.00, 1.2, 6.0, 0,  1, 1},
-    {true, Decoy::kNone,            170, 320, 240, -0.30,  0.50,  0.20, 0.90, 1.05, 1.00, 0.90, 0.7, 3.0, 80, 2, 2},
-    {true, Decoy::kNone,            230, 330, 230,  0.15, -0.20, -0.10, 1.10, 1.00, 1.00, 1.00, 1.0, 4.0, 0,  3, 1},
-    {true, Decoy::kNone,            300, 320, 240, -0.05,  0.10,  0.15, 1.00, 1.00, 1.00, 1.00, 0.6, 2.0, 90, 0, 0},
-    {false, Decoy::kNone,           100, 320, 240,  0.00,  0.00,  0.00, 1.00, 1.00, 1.00, 1.00, 0.8, 3.0, 0,  1, 3},
-    {false, Decoy::kSwappedChecker, 120, 300, 220,  0.10,  0.20,  0.00, 1.00, 1.00, 1.00, 1.00, 0.6, 3.0, 85, 2, 1},
-    {false, Decoy::kHalvesLeftRight,150, 340, 260, -0.10,  0.00,  0.20, 0.90, 1.00, 1.00, 1.00, 0.8, 3.0, 0,  3, 1},
+    // bench  decoy               width  cu   cv   roll   yaw    pitch  gain cast r/g/b      blur
+    // noise jpeg bg dis
+    {true, Decoy::kNone, 20, 200, 150, 0.10, 0.20, 0.00, 1.00, 1.00, 1.00, 1.00, 0.0, 2.0, 0, 0, 0},
+    {true, Decoy::kNone, 30, 450, 320, -0.20, -0.30, 0.20, 0.80, 1.00, 1.00, 1.00, 0.6, 3.0, 0, 1,
+     1},
+    {true, Decoy::kNone, 45, 300, 260, 0.25, 0.40, -0.20, 1.20, 1.10, 0.95, 1.00, 0.8, 4.0, 90, 2,
+     2},
+    {true, Decoy::kNone, 65, 380, 200, -0.10, 0.00, 0.30, 0.70, 1.00, 1.00, 1.00, 1.0, 5.0, 0, 3,
+     2},
+    {true, Decoy::kNone, 90, 250, 300, 0.30, -0.50, 0.10, 1.00, 0.95, 1.05, 1.00, 0.5, 2.0, 85, 0,
+     3},
+    {true, Decoy::kNone, 125, 400, 250, 0.00, 0.30, -0.30, 1.30, 1.00, 1.00, 1.00, 1.2, 6.0, 0, 1,
+     1},
+    {true, Decoy::kNone, 170, 320, 240, -0.30, 0.50, 0.20, 0.90, 1.05, 1.00, 0.90, 0.7, 3.0, 80, 2,
+     2},
+    {true, Decoy::kNone, 230, 330, 230, 0.15, -0.20, -0.10, 1.10, 1.00, 1.00, 1.00, 1.0, 4.0, 0, 3,
+     1},
+    {true, Decoy::kNone, 300, 320, 240, -0.05, 0.10, 0.15, 1.00, 1.00, 1.00, 1.00, 0.6, 2.0, 90, 0,
+     0},
+    {false, Decoy::kNone, 100, 320, 240, 0.00, 0.00, 0.00, 1.00, 1.00, 1.00, 1.00, 0.8, 3.0, 0, 1,
+     3},
+    {false, Decoy::kSwappedChecker, 120, 300, 220, 0.10, 0.20, 0.00, 1.00, 1.00, 1.00, 1.00, 0.6,
+     3.0, 85, 2, 1},
+    {false, Decoy::kHalvesLeftRight, 150, 340, 260, -0.10, 0.00, 0.20, 0.90, 1.00, 1.00, 1.00, 0.8,
+     3.0, 0, 3, 1},
 };
 
 SceneSpec SpecOf(const FrameRecipe& r, std::uint64_t seed) {
@@ -86,10 +98,10 @@ cv::Mat Continuous(const cv::Mat& m) { return m.isContinuous() ? m : m.clone(); 
 void DrawTag(apriltag_family_t* family, int id, const SceneSpec& spec, cv::Mat& grey,
              TagFrame& out) {
   image_u8_t* code = apriltag_to_image(family, static_cast<uint32_t>(id));
-  const int cells = code->width;                     // 10 for 36h11: 8 black-ring cells + white
+  const int cells = code->width;  // 10 for 36h11: 8 black-ring cells + white
   const int black = static_cast<int>(family->width_at_border);  // 8
-  const int own_margin = (cells - black) / 2;        // white cells the family draws itself
-  const int extra = 1;                               // one more white cell, a printed margin
+  const int own_margin = (cells - black) / 2;  // white cells the family draws itself
+  const int extra = 1;                         // one more white cell, a printed margin
   const int canvas_cells = cells + 2 * extra;
   const int cell_px = 16;
   const int lo = static_cast<int>(std::lround(spec.gain * 25.0));
@@ -157,8 +169,8 @@ std::vector<BenchFrame> BuildBenchmarkFrames() {
     }
     b.spec = f.spec;
     b.truth = f.truth;
-    b.view = vision::ImageView::Packed(b.bgr.data, b.bgr.cols, b.bgr.rows,
-                                       vision::PixelFormat::kBgr888);
+    b.view =
+        vision::ImageView::Packed(b.bgr.data, b.bgr.cols, b.bgr.rows, vision::PixelFormat::kBgr888);
     frames.push_back(std::move(b));
   }
   return frames;
@@ -321,7 +333,7 @@ __attribute__((target("avx2"))) std::uint64_t OrReduceAvx2(const std::uint8_t* d
 }
 
 __attribute__((target("avx512f"))) std::uint64_t OrReduceAvx512(const std::uint8_t* data,
-                                                               std::size_t bytes) {
+                                                                std::size_t bytes) {
   __m512i a0 = _mm512_setzero_si512(), a1 = a0, a2 = a0, a3 = a0;
   std::size_t i = 0;
   for (; i + 256 <= bytes; i += 256) {

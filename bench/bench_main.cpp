@@ -33,7 +33,6 @@ using vision::DetectorImpl;
 using vision::DetectorParams;
 using vision::SimdLevel;
 
-
 double Median(std::vector<double>& v) {
   std::sort(v.begin(), v.end());
   const std::size_t n = v.size();
@@ -94,8 +93,7 @@ void TimedLoop(benchmark::State& state, std::size_t frames, std::size_t bytes, b
   state.counters["bytes/s"] = benchmark::Counter(static_cast<double>(bytes) / median);
   double x_floor = 1.0;
   if (paired) {
-    x_floor = per_frame /
-              (Median(floor_seconds) / static_cast<double>(BenchmarkFrames().size()));
+    x_floor = per_frame / (Median(floor_seconds) / static_cast<double>(BenchmarkFrames().size()));
   }
   state.counters["x_floor"] = benchmark::Counter(x_floor);
 }
@@ -151,7 +149,8 @@ bool DetectorSanity() {
         }
       }
     }
-    if (agree) std::fprintf(stderr, "[sanity] fast detector agrees with reference at every SIMD level\n");
+    if (agree)
+      std::fprintf(stderr, "[sanity] fast detector agrees with reference at every SIMD level\n");
     if (found == 0) std::fprintf(stderr, "[sanity] FAILED: the detector found no benchmark\n");
     return agree && found > 0;
   }();
@@ -168,8 +167,8 @@ bool OpenCvSanity() {
       if (!f.truth.present) continue;
       ++positives;
       const HsvCrossing c = baseline.Find(f.bgr);
-      const double err = c.found ? std::hypot(c.point.x - f.truth.uh_px, c.point.y - f.truth.vh_px)
-                                 : -1;
+      const double err =
+          c.found ? std::hypot(c.point.x - f.truth.uh_px, c.point.y - f.truth.vh_px) : -1;
       if (!c.found || err > 3.0) {
         all = false;
         std::fprintf(stderr,

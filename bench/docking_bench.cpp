@@ -31,7 +31,9 @@ void BM_WholeDocking(benchmark::State& state, const char* profile) {
   state.counters["sim_s"] = simulated_s / runs;
   state.counters["docked"] = static_cast<double>(docked) / runs;
 }
-BENCHMARK_CAPTURE(BM_WholeDocking, realistic, "realistic")->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK_CAPTURE(BM_WholeDocking, realistic, "realistic")
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 BENCHMARK_CAPTURE(BM_WholeDocking, ideal, "ideal")->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace

@@ -21,7 +21,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTilt = 15.0 * kPi / 180.0;
 
-sim::ClutterBox ClutterBox(double x, double y, double yaw, double size, double height, sim::Rgb colour) {
+sim::ClutterBox ClutterBox(double x, double y, double yaw, double size, double height,
+                           sim::Rgb colour) {
   sim::ClutterBox b;
   b.x_m = x;
   b.y_m = y;
@@ -35,9 +36,10 @@ sim::ClutterBox ClutterBox(double x, double y, double yaw, double size, double h
 sim::WorldSpec BenchWorld() {
   sim::WorldSpec w;
   const sim::Rgb red{190, 35, 30}, green{35, 160, 45}, brown{120, 85, 60};
-  w.room.clutter = {ClutterBox(-2.8, 0.9, 0.3, 0.4, 0.35, red), ClutterBox(-2.6, -1.4, 0.0, 0.3, 0.25, green),
-                    ClutterBox(-1.0, 2.7, -0.2, 0.5, 0.3, brown), ClutterBox(2.4, -1.6, 0.8, 0.35, 0.5, red),
-                    ClutterBox(1.5, 2.6, 0.1, 0.5, 0.4, green)};
+  w.room.clutter = {
+      ClutterBox(-2.8, 0.9, 0.3, 0.4, 0.35, red), ClutterBox(-2.6, -1.4, 0.0, 0.3, 0.25, green),
+      ClutterBox(-1.0, 2.7, -0.2, 0.5, 0.3, brown), ClutterBox(2.4, -1.6, 0.8, 0.35, 0.5, red),
+      ClutterBox(1.5, 2.6, 0.1, 0.5, 0.4, green)};
   return w;
 }
 
@@ -88,7 +90,8 @@ void BM_Render(benchmark::State& state) {
     benchmark::DoNotOptimize(bgr.data);
     benchmark::ClobberMemory();
   }
-  if (detect) state.counters["found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  if (detect)
+    state.counters["found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
 }
 
 void RenderArgs(benchmark::internal::Benchmark* b) {

@@ -136,9 +136,9 @@ int PrintSummary(std::ostream& out, const CollectingReporter& results, const Sum
   out << "warm: the frame set (" << Fmt("%.1f", ctx.frames * ctx.frame_bytes / (1 << 20))
       << " MiB) cycles through the caches; cold: every frame flushed from all cache levels "
       << "(clflush) before each iteration. LLC: " << ctx.llc << ".\n";
-  out << "memory floor (one " << ctx.floor_isa << " read of every byte): warm "
-      << Us(floor_warm) << " us (" << GBps(ctx.frame_bytes, floor_warm) << "), cold "
-      << Us(floor_cold) << " us (" << GBps(ctx.frame_bytes, floor_cold) << ")\n";
+  out << "memory floor (one " << ctx.floor_isa << " read of every byte): warm " << Us(floor_warm)
+      << " us (" << GBps(ctx.frame_bytes, floor_warm) << "), cold " << Us(floor_cold) << " us ("
+      << GBps(ctx.frame_bytes, floor_cold) << ")\n";
   out << "x floor: time over a floor pass timed within the same iterations, in the same "
       << "cache state (robust to load drifting during the run).\n";
   if (!ctx.load_note.empty()) out << ctx.load_note << "\n";
@@ -209,7 +209,8 @@ int PrintSummary(std::ostream& out, const CollectingReporter& results, const Sum
     if (!pass) ++missed;
     out << "  " << Pad("features one-way p99 (DDS, 2 processes)", 40)
         << Pad(Us(dds_p99) + " us", 10) << Pad("<= 1000 us", 10) << (pass ? "PASS" : "MISS");
-    if (udp_p99 > 0) out << "  (" << X(Ratio(dds_p99, udp_p99)) << " raw UDP's " << Us(udp_p99) << " us)";
+    if (udp_p99 > 0)
+      out << "  (" << X(Ratio(dds_p99, udp_p99)) << " raw UDP's " << Us(udp_p99) << " us)";
     out << "\n";
   } else {
     out << "  " << Pad("features one-way p99 (DDS, 2 processes)", 40) << Pad("n/a", 10)

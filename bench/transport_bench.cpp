@@ -36,7 +36,8 @@ namespace {
 
 void ReportOneWay(benchmark::State& state, const std::vector<double>& round_trip_us) {
   std::vector<double> one_way(round_trip_us.size());
-  std::transform(round_trip_us.begin(), round_trip_us.end(), one_way.begin(), [](double x) { return x / 2.0; });
+  std::transform(round_trip_us.begin(), round_trip_us.end(), one_way.begin(),
+                 [](double x) { return x / 2.0; });
   state.counters["one_way_us_median"] = util::Quantile(one_way, 0.5);
   state.counters["one_way_us_p99"] = util::Quantile(one_way, 0.99);
 }
@@ -65,7 +66,8 @@ void BM_UdpEchoLatency(benchmark::State& state) {
     for (;;) {
       const ssize_t n = ::recv(b, buf, sizeof buf, 0);
       if (n <= 1) return;  // a 1-byte datagram ends the echo
-      ::sendto(b, buf, static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&addr_a), sizeof addr_a);
+      ::sendto(b, buf, static_cast<std::size_t>(n), 0, reinterpret_cast<sockaddr*>(&addr_a),
+               sizeof addr_a);
     }
   });
   char buf[kDatagramBytes] = {1};
@@ -87,7 +89,8 @@ BENCHMARK(BM_UdpEchoLatency)->Unit(benchmark::kMicrosecond)->Iterations(3000);
 // The echo side: writes back every features message it takes, from DDS's receive thread.
 struct Echo {
   const transport::Writer<transport::wire::ImageFeatures>* back = nullptr;
-  static void OnData(const transport::Reader<transport::wire::ImageFeatures>& reader, void* context) {
+  static void OnData(const transport::Reader<transport::wire::ImageFeatures>& reader,
+                     void* context) {
     auto* echo = static_cast<Echo*>(context);
     mdock_msgs_msg_dds__ImageFeatures_ m{};
     while (reader.Take(&m)) echo->back->Write(m);

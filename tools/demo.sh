@@ -19,12 +19,17 @@ echo "== mdock precision (the default world and its calibration)"
 "$mdock" precision --config config/world.yaml --calibration config/calibration.yaml
 if "$mdock" world --help >/dev/null 2>&1; then
   echo
-  echo "== the same docking as three processes over DDS (mdock child, mdock mother, mdock world; loopback, real time)"
+  # The robots as their own computers would run them: the robot-only programs (no OpenCV,
+  # no simulator), the same as `mdock child` and `mdock mother`.
+  robot_bin="$build_dir/apps/robot"
+  child=("$robot_bin/mdock-child") mother=("$robot_bin/mdock-mother")
+  [ -x "${child[0]}" ] || { child=("$mdock" child); mother=("$mdock" mother); }
+  echo "== the same docking as three processes over DDS (${child[*]##*/}, ${mother[*]##*/}, mdock world; loopback, real time)"
   # A domain of its own, so that the demo neither sees nor disturbs a ROS 2 system nearby.
   export ROS_DOMAIN_ID=${MDOCK_DEMO_DOMAIN:-71}
-  "$mdock" child --config config/world.yaml 2>"$out/child.log" &
+  "${child[@]}" --config config/world.yaml 2>"$out/child.log" &
   child_pid=$!
-  "$mdock" mother --config config/world.yaml 2>"$out/mother.log" &
+  "${mother[@]}" --config config/world.yaml 2>"$out/mother.log" &
   mother_pid=$!
   trap 'kill -INT $child_pid $mother_pid 2>/dev/null || true' EXIT
   world_rc=0

@@ -11,6 +11,7 @@ packages=(
   python3-matplotlib python3-numpy
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev fastddsgen nftables iproute2
+  clang-format clang-tidy
 )
 
 missing=()

@@ -15,7 +15,8 @@ inline void AddModeOption(CLI::App* cmd, std::string& mode) {
 }
 
 inline control::DockingMode ParseMode(const std::string& mode) {
-  return mode == "independent" ? control::DockingMode::kIndependent : control::DockingMode::kCoordinated;
+  return mode == "independent" ? control::DockingMode::kIndependent
+                               : control::DockingMode::kCoordinated;
 }
 
 }  // namespace mdock::app

@@ -22,11 +22,13 @@ struct RobotOptions {
 
 // --config, --calibration, --mode, --namespace, --json (json_help: what it prints).
 inline void AddRobotOptions(CLI::App* cmd, RobotOptions& o, const char* json_help) {
-  cmd->add_option("--config", o.config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--config", o.config,
+                  "World file (default: the built-in config/world.yaml values)");
   cmd->add_option("--calibration", o.calibration,
                   "Calibration file (default: the world file's simulation.calibration_file)");
   AddModeOption(cmd, o.mode);
-  cmd->add_option("--namespace", o.ns, "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
+  cmd->add_option("--namespace", o.ns,
+                  "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
   cmd->add_flag("--json", o.json, json_help);
 }
 
@@ -37,9 +39,11 @@ struct RawFramesOptions {
 };
 inline void AddRawFramesOptions(CLI::App* cmd, RawFramesOptions& o) {
   cmd->add_option("--frames", o.path,
-                  "Take frames from this file of raw frames, one after another, of the configuration's camera size "
+                  "Take frames from this file of raw frames, one after another, of the "
+                  "configuration's camera size "
                   "(as ffmpeg -f rawvideo writes), played at its frame rate");
-  cmd->add_option("--frame-format", o.format, "Pixel format of --frames (or of a V4L2 camera): yuyv, rgb565, rgb888, bgr888")
+  cmd->add_option("--frame-format", o.format,
+                  "Pixel format of --frames (or of a V4L2 camera): yuyv, rgb565, rgb888, bgr888")
       ->check(CLI::IsMember({"yuyv", "rgb565", "rgb888", "bgr888"}));
 }
 // The process's options from the parsed ones.
@@ -62,7 +66,8 @@ inline void AddInputTimeoutOption(CLI::App* cmd, double& seconds) {
 }
 inline void AddFeatureTimeoutOption(CLI::App* cmd, double& seconds) {
   cmd->add_option("--feature-timeout", seconds,
-                  "Stop turning when no features have arrived for this many seconds (default: the world file's "
+                  "Stop turning when no features have arrived for this many seconds (default: the "
+                  "world file's "
                   "control.mother.feature_timeout_s)")
       ->check(FiniteInRange(0.01, 10.0));
 }

@@ -39,14 +39,16 @@ int Calibrate(const CalibrateOptions& o) {
     out << text;
     out.close();
     if (!out) {
-      std::cerr << "mdock calibrate: --out " << o.out << ": cannot be written: " << std::strerror(errno) << "\n";
+      std::cerr << "mdock calibrate: --out " << o.out
+                << ": cannot be written: " << std::strerror(errno) << "\n";
       return 2;
     }
   }
   if (o.json) {
     std::printf("%s\n", sim::CalibrationJson(file, samples).dump().c_str());
   } else {
-    std::printf("%s", o.out.empty() ? text.c_str() : sim::FormatCalibrationTable(file, samples, o.out).c_str());
+    std::printf("%s", o.out.empty() ? text.c_str()
+                                    : sim::FormatCalibrationTable(file, samples, o.out).c_str());
   }
   return 0;
 }
@@ -57,7 +59,8 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "calibrate", "Measure flist and seu in the simulated world, as the paper pre-measures them");
   auto o = std::make_shared<CalibrateOptions>();
-  cmd->add_option("--config", o->config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--config", o->config,
+                  "World file (default: the built-in config/world.yaml values)");
   cmd->add_option("--out", o->out, "Write the calibration YAML here (default: print it)");
   cmd->add_flag("--json", o->json, "Print the samples as one JSON object instead of a table");
   cmd->callback([o, &exit_code] { exit_code = Calibrate(*o); });

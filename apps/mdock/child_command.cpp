@@ -9,7 +9,8 @@
 namespace mdock::app {
 
 void AddChildCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("child", "Run the child robot as its own process over DDS (until SIGINT/SIGTERM)");
+  auto* cmd = app.add_subcommand(
+      "child", "Run the child robot as its own process over DDS (until SIGINT/SIGTERM)");
   struct Options {
     RobotOptions robot;
     std::string camera;
@@ -18,9 +19,10 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
   };
   auto o = std::make_shared<Options>();
   AddRobotOptions(cmd, o->robot, "On exit, print one JSON object of the child's counts");
-  cmd->add_option("--camera", o->camera,
-                  "Take frames from this V4L2 device (0, /dev/video0) or video file (OpenCV's VideoCapture) "
-                  "instead of the image topic");
+  cmd->add_option(
+      "--camera", o->camera,
+      "Take frames from this V4L2 device (0, /dev/video0) or video file (OpenCV's VideoCapture) "
+      "instead of the image topic");
   AddRawFramesOptions(cmd, o->frames);
   AddInputTimeoutOption(cmd, o->input_timeout_s);
   cmd->callback([o, &exit_code] {
@@ -28,14 +30,16 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
     p.robot = RobotProcessOf(o->robot, "mdock child");
     // Given no files, the built-in world's calibration, measured as `mdock calibrate` would.
     p.robot.fallback_calibration = [](const config::TeamConfig&) {
-      return std::optional<control::Calibration>(sim::CalibrateInSimulation(sim::WorldConfig::Defaults()).calibration);
+      return std::optional<control::Calibration>(
+          sim::CalibrateInSimulation(sim::WorldConfig::Defaults()).calibration);
     };
     p.input_timeout_s = o->input_timeout_s;
     p.frames_path = o->frames.path;
     p.frame_format = FormatOf(o->frames);
     if (!o->camera.empty()) {
       p.open_camera = [spec = o->camera](const robot::RobotConfig& robot, std::string* error) {
-        return std::unique_ptr<camera::FrameSource>(io::VideoCaptureSource::Open(spec, robot.camera_rate_hz, error));
+        return std::unique_ptr<camera::FrameSource>(
+            io::VideoCaptureSource::Open(spec, robot.camera_rate_hz, error));
       };
     }
     exit_code = transport::RunChildProcess(p);

@@ -11,10 +11,12 @@ namespace mdock::app {
 void AddConfigCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("config", "Show the configuration");
   cmd->require_subcommand(1);
-  auto* dump = cmd->add_subcommand(
-      "dump", "Print the effective configuration, defaults included, as a world file that loads back to the same values");
+  auto* dump = cmd->add_subcommand("dump",
+                                   "Print the effective configuration, defaults included, as a "
+                                   "world file that loads back to the same values");
   auto path = std::make_shared<std::string>();
-  dump->add_option("--config", *path, "World file (default: the built-in config/world.yaml values)");
+  dump->add_option("--config", *path,
+                   "World file (default: the built-in config/world.yaml values)");
   dump->callback([path, &exit_code] {
     const auto world = LoadWorldOrReport(*path, "config dump");
     if (!world) {

@@ -53,17 +53,19 @@ std::string CommandLine(const ExperimentArgs& a) {
 bool MakeOutDir(const std::string& out, const char* command) {
   std::error_code ec;
   if (out.empty() || std::filesystem::create_directories(out, ec) || !ec) return true;
-  std::cerr << command << ": --out " << out << ": cannot create the directory: " << ec.message() << "\n";
+  std::cerr << command << ": --out " << out << ": cannot create the directory: " << ec.message()
+            << "\n";
   return false;
 }
 
 // The end of a run and of a merge: the files under --out (when given), then the summary
 // (--json) or the report on stdout.
-int Finish(const ExperimentArgs& a, const std::vector<TrialRow>& rows, const nlohmann::ordered_json& summary,
-           const char* command) {
+int Finish(const ExperimentArgs& a, const std::vector<TrialRow>& rows,
+           const nlohmann::ordered_json& summary, const char* command) {
   int code = 0;
   if (!a.out.empty()) {
-    const std::string problem = experiments::WriteExperimentOutputs(a.out, rows, summary, CommandLine(a));
+    const std::string problem =
+        experiments::WriteExperimentOutputs(a.out, rows, summary, CommandLine(a));
     if (!problem.empty()) {
       std::cerr << command << ": " << problem << "\n";
       code = 1;
@@ -79,10 +81,13 @@ int Finish(const ExperimentArgs& a, const std::vector<TrialRow>& rows, const nlo
 
 // The trials of this shard on a thread pool, with a progress line on a terminal.
 std::vector<TrialRow> RunShard(const ExperimentArgs& a, const sim::WorldConfig& world,
-                               const control::Calibration& calibration, experiments::Experiment experiment,
-                               const std::vector<experiments::TrialSpec>& trials, int shard_index, int shard_count) {
+                               const control::Calibration& calibration,
+                               experiments::Experiment experiment,
+                               const std::vector<experiments::TrialSpec>& trials, int shard_index,
+                               int shard_count) {
   experiments::RunnerOptions runner;
-  runner.jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  runner.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   runner.shard_index = shard_index;
   runner.shard_count = shard_count;
   runner.records_dir = a.out;
@@ -90,12 +95,13 @@ std::vector<TrialRow> RunShard(const ExperimentArgs& a, const sim::WorldConfig& 
   if (show_progress) {
     runner.on_progress = [&](const experiments::RunProgress& p) {
       const double left_s = p.done ? p.elapsed_s * (p.total - p.done) / p.done : 0.0;
-      std::fprintf(stderr, "\r%s: %d/%d trials, %d docked, %.0f s, about %.0f s left   ", a.name.c_str(), p.done,
-                   p.total, p.successes, p.elapsed_s, left_s);
+      std::fprintf(stderr, "\r%s: %d/%d trials, %d docked, %.0f s, about %.0f s left   ",
+                   a.name.c_str(), p.done, p.total, p.successes, p.elapsed_s, left_s);
       std::fflush(stderr);
     };
   }
-  std::vector<TrialRow> rows = experiments::RunTrials(world, calibration, experiment, trials, runner);
+  std::vector<TrialRow> rows =
+      experiments::RunTrials(world, calibration, experiment, trials, runner);
   if (show_progress) std::fprintf(stderr, "\n");
   // Summarised as written, so that a merge of shards, which reads the CSV back, gives the
   // same summary bit for bit.
@@ -111,7 +117,8 @@ int RunExperiment(const ExperimentArgs& a) {
     return 2;
   }
   if (!experiments::ParseShard(a.shard, &shard_index, &shard_count)) {
-    std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << a.shard << "'\n";
+    std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << a.shard
+              << "'\n";
     return 2;
   }
   const auto world = LoadWorldOrReport(a.config, "experiment");
@@ -120,15 +127,16 @@ int RunExperiment(const ExperimentArgs& a) {
               << (a.config.empty() ? "the built-in world" : a.config) << "\n";
     return 2;
   }
-  const auto calibration = world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
+  const auto calibration =
+      world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
   if (!calibration || !MakeOutDir(a.out, "mdock experiment")) return 2;
   const std::vector<experiments::TrialSpec> trials =
       experiments::PlanExperiment(*world, {experiment, a.trials, a.seed, a.profile});
   for (const experiments::TrialSpec& t : trials) {
     const std::vector<std::string> problems = sim::CheckStartPose(*world, t.options.child_start_M);
     if (!problems.empty()) {
-      std::cerr << "mdock experiment: trial " << t.index << " (group " << t.group + 1 << "): " << problems.front()
-                << "; this world does not allow the experiment\n";
+      std::cerr << "mdock experiment: trial " << t.index << " (group " << t.group + 1
+                << "): " << problems.front() << "; this world does not allow the experiment\n";
       return 2;
     }
   }
@@ -182,11 +190,12 @@ int Merge(const ExperimentArgs& a) {
   as_run.shard.clear();
   const auto world = LoadWorldOrReport(as_run.config, "experiment merge");
   const auto calibration =
-      world ? LoadCalibrationOrReport(*world, as_run.config, as_run.calibration, "experiment merge") : std::nullopt;
+      world ? LoadCalibrationOrReport(*world, as_run.config, as_run.calibration, "experiment merge")
+            : std::nullopt;
   if (!calibration) return 2;
   nlohmann::ordered_json summary = experiments::SummarizeExperiment(
-      as_run.name, shards.rows, experiments::BoundsFor(*world, *calibration), as_run.seed, as_run.profile,
-      shards.recorded);
+      as_run.name, shards.rows, experiments::BoundsFor(*world, *calibration), as_run.seed,
+      as_run.profile, shards.recorded);
   AddProvenance(summary, as_run, planned);
   return Finish(as_run, shards.rows, summary, "mdock experiment merge");
 }
@@ -199,16 +208,20 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
       "Run one of the paper's experiments (trajectory, interference, comparison, repeatability, "
       "precision), or merge shards: experiment merge DIR... --out DIR");
   auto a = std::make_shared<ExperimentArgs>();
-  cmd->add_option("name", a->name, "trajectory | interference | comparison | repeatability | precision | merge")
+  cmd->add_option("name", a->name,
+                  "trajectory | interference | comparison | repeatability | precision | merge")
       ->required();
   cmd->add_option("inputs", a->inputs, "merge: the shard output directories");
-  cmd->add_option("--config", a->config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--config", a->config,
+                  "World file (default: the built-in config/world.yaml values)");
   cmd->add_option("--calibration", a->calibration, "Calibration file (default: the world file's)");
-  cmd->add_option("--trials", a->trials, "Trials per grade / location and mode / in all (default: the paper's)")
+  cmd->add_option("--trials", a->trials,
+                  "Trials per grade / location and mode / in all (default: the paper's)")
       ->check(FiniteInRange(1, 100000));
   cmd->add_option("--jobs", a->jobs, "Threads (default: all cores); results do not depend on it")
       ->check(FiniteInRange(1, 1024));
-  cmd->add_option("--seed", a->seed, "Seed of the experiment; each trial's derives from it and its index");
+  cmd->add_option("--seed", a->seed,
+                  "Seed of the experiment; each trial's derives from it and its index");
   cmd->add_option("--shard", a->shard, "I/N: run only the trials whose index % N == I");
   cmd->add_option("--profile", a->profile, "Noise profile (default realistic)");
   cmd->add_option("--out", a->out, "Write trials.csv, summary.json, report.md and plots here");

@@ -1,8 +1,8 @@
 // mdock features: the image features (uh, kh, su) of every image or video frame given.
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <functional>
+#include <iostream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -10,11 +10,11 @@
 
 #include "commands.hpp"
 #include "config_option.hpp"
+#include "mdock/camera/raw_frame_file.hpp"
+#include "mdock/control/features.hpp"
 #include "mdock/io/cv_image_view.hpp"
 #include "mdock/io/image_source.hpp"
 #include "mdock/io/overlay.hpp"
-#include "mdock/camera/raw_frame_file.hpp"
-#include "mdock/control/features.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/vision/detector.hpp"
 
@@ -33,7 +33,8 @@ struct FeaturesOptions {
 };
 
 // features: what the child acts on (kh corrected for the camera's roll).
-nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d, const control::Features& features) {
+nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d,
+                              const control::Features& features) {
   nlohmann::ordered_json j;
   j["file"] = f.file;
   j["frame"] = f.frame;
@@ -78,37 +79,43 @@ class FrameProcessor {
         cfg_(cfg),
         camera_(cfg.intrinsics()),
         tilt_rad_(cfg.camera.tilt_deg * util::kRadPerDeg),
-        detector_(cfg.detector, opt.impl == "reference" ? vision::DetectorImpl::kReference : vision::DetectorImpl::kFast) {
+        detector_(cfg.detector, opt.impl == "reference" ? vision::DetectorImpl::kReference
+                                                        : vision::DetectorImpl::kFast) {
     if (!opt.json) {
-      std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh", "kh", "su", "NG",
-                  "status");
+      std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh",
+                  "kh", "su", "NG", "status");
     }
   }
 
   bool Process(const io::FrameRef& f, const vision::ImageView& view) {
     if (f.file != previous_file_) previous_ = vision::Detection{};  // a new sequence
     previous_file_ = f.file;
-    const vision::Detection d = opt_.track ? detector_.DetectTracked(view, previous_) : detector_.Detect(view);
+    const vision::Detection d =
+        opt_.track ? detector_.DetectTracked(view, previous_) : detector_.Detect(view);
     previous_ = d;
     if (opt_.json) {
-      std::printf("%s\n", ToJson(f, d, control::FeaturesFromDetection(d, camera_, tilt_rad_)).dump().c_str());
+      std::printf(
+          "%s\n",
+          ToJson(f, d, control::FeaturesFromDetection(d, camera_, tilt_rad_)).dump().c_str());
     } else if (d.found()) {
-      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %5d %4d  %s\n", f.file.c_str(), f.frame, "yes", d.uh_px, d.vh_px,
-                  d.kh, d.su_px, d.ng, vision::ToString(d.status));
+      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %5d %4d  %s\n", f.file.c_str(), f.frame, "yes",
+                  d.uh_px, d.vh_px, d.kh, d.su_px, d.ng, vision::ToString(d.status));
     } else {
-      std::printf("%-32s %5d %5s %8s %8s %9s %5s %4d  %s\n", f.file.c_str(), f.frame, "no", "-", "-", "-", "-", d.ng,
-                  vision::ToString(d.status));
+      std::printf("%-32s %5d %5s %8s %8s %9s %5s %4d  %s\n", f.file.c_str(), f.frame, "no", "-",
+                  "-", "-", "-", d.ng, vision::ToString(d.status));
     }
     std::fflush(stdout);
-    return opt_.overlay_dir.empty() || WriteOverlay(f, f.bgr.empty() ? io::BgrMatOfView(view) : f.bgr, d);
+    return opt_.overlay_dir.empty() ||
+           WriteOverlay(f, f.bgr.empty() ? io::BgrMatOfView(view) : f.bgr, d);
   }
 
  private:
   bool WriteOverlay(const io::FrameRef& f, const cv::Mat& bgr, const vision::Detection& d) {
-    const cv::Mat overlay = io::DrawDetectionOverlay(bgr, d, detector_.chosen_group(), detector_.border_points(),
-                                                     cfg_.detector.check_offset_px);
+    const cv::Mat overlay = io::DrawDetectionOverlay(
+        bgr, d, detector_.chosen_group(), detector_.border_points(), cfg_.detector.check_offset_px);
     const bool sequence = io::IsVideoPath(f.file) || !opt_.frames_path.empty();
-    const std::string out = (std::filesystem::path(opt_.overlay_dir) / OverlayName(f, sequence)).string();
+    const std::string out =
+        (std::filesystem::path(opt_.overlay_dir) / OverlayName(f, sequence)).string();
     bool written = false;
     try {
       written = cv::imwrite(out, overlay);
@@ -128,12 +135,14 @@ class FrameProcessor {
 };
 
 // A file of raw frames of the configuration's camera size; false when it cannot be read.
-bool ForEachRawFrame(const FeaturesOptions& opt, const config::SystemConfig& cfg,
-                     const std::function<bool(const io::FrameRef&, const vision::ImageView&)>& on_frame) {
+bool ForEachRawFrame(
+    const FeaturesOptions& opt, const config::SystemConfig& cfg,
+    const std::function<bool(const io::FrameRef&, const vision::ImageView&)>& on_frame) {
   vision::PixelFormat format = vision::PixelFormat::kYuyv;
   vision::PixelFormatFromString(opt.frame_format.c_str(), &format);
   try {
-    camera::RawFrameReader reader(opt.frames_path, {cfg.camera.width_px, cfg.camera.height_px, format});
+    camera::RawFrameReader reader(opt.frames_path,
+                                  {cfg.camera.width_px, cfg.camera.height_px, format});
     std::vector<std::uint8_t> bytes;
     vision::ImageView view;
     bool ok = true;
@@ -158,16 +167,17 @@ int Run(const FeaturesOptions& opt) {
     std::error_code ec;
     std::filesystem::create_directories(opt.overlay_dir, ec);
     if (ec) {
-      std::cerr << "mdock features: " << opt.overlay_dir << ": cannot create the overlay directory (" << ec.message()
-                << ")\n";
+      std::cerr << "mdock features: " << opt.overlay_dir
+                << ": cannot create the overlay directory (" << ec.message() << ")\n";
       return 2;
     }
   }
   FrameProcessor processor(opt, *cfg);
   if (!opt.frames_path.empty()) {
-    return ForEachRawFrame(opt, *cfg, [&](const io::FrameRef& f, const vision::ImageView& view) {
-             return processor.Process(f, view);
-           })
+    return ForEachRawFrame(opt, *cfg,
+                           [&](const io::FrameRef& f, const vision::ImageView& view) {
+                             return processor.Process(f, view);
+                           })
                ? 0
                : 1;
   }
@@ -188,16 +198,20 @@ void AddFeaturesCommand(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<FeaturesOptions>();
   auto* cmd = app.add_subcommand(
       "features", "Extract the benchmark's image features (uh, kh, su) from images or video");
-  cmd->add_option("PATH", opt->paths, "Image files (PNG, JPEG, BMP, PPM), directories of them, or video files");
+  cmd->add_option("PATH", opt->paths,
+                  "Image files (PNG, JPEG, BMP, PPM), directories of them, or video files");
   cmd->add_option("--frames", opt->frames_path,
-                  "Or a file of raw frames of the configuration's camera size, one after another (as mdock-child --frames "
+                  "Or a file of raw frames of the configuration's camera size, one after another "
+                  "(as mdock-child --frames "
                   "plays them)");
-  cmd->add_option("--frame-format", opt->frame_format, "Pixel format of --frames: yuyv, rgb565, rgb888, bgr888")
+  cmd->add_option("--frame-format", opt->frame_format,
+                  "Pixel format of --frames: yuyv, rgb565, rgb888, bgr888")
       ->check(CLI::IsMember({"yuyv", "rgb565", "rgb888", "bgr888"}));
   cmd->add_flag("--json", opt->json, "One JSON object per image or frame (JSON Lines)");
   cmd->add_option("--overlay", opt->overlay_dir,
                   "Write each frame with the chosen group, border points and fitted line drawn");
-  cmd->add_option("--config", opt->config_path, "YAML configuration (default: Table 1 of the paper)");
+  cmd->add_option("--config", opt->config_path,
+                  "YAML configuration (default: Table 1 of the paper)");
   cmd->add_flag("--track", opt->track,
                 "Search a window around the previous frame's detection first");
   cmd->add_option("--impl", opt->impl, "Detector implementation")

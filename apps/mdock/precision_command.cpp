@@ -34,12 +34,14 @@ void PrintJson(const geometry::PrecisionReport& r) {
 }
 
 void PrintText(const geometry::PrecisionReport& r, const std::string& config_path) {
-  std::printf("precision analysis (section 3.4)%s\n", config_path.empty() ? ", Table 1" : (", " + config_path).c_str());
+  std::printf("precision analysis (section 3.4)%s\n",
+              config_path.empty() ? ", Table 1" : (", " + config_path).c_str());
   std::printf("  eq. 9   Duf          = %.4f px^2\n", r.duf_px2);
   std::printf("  eq. 10  Eu          <= %.4f px\n", r.eu_px);
   std::printf("  eq. 13  Dvi          = %.4f px^2\n", r.dvi_px2);
   std::printf("  eq. 14  Ek          ~= %.6f\n", r.ek);
-  std::printf("  eq. 11  |d_eps|     <= %.3f deg\n", r.heading_offset_bound_rad * 180.0 / util::kPi);
+  std::printf("  eq. 11  |d_eps|     <= %.3f deg\n",
+              r.heading_offset_bound_rad * 180.0 / util::kPi);
   std::printf("  eq. 12  |dxe|        < %.3f cm\n", r.dxe_bound_cm);
   std::printf("  eq. 16  |dalpha|     < %.3f deg   (the paper prints 0.96 deg; see README)\n",
               r.dalpha_bound_rad * 180.0 / util::kPi);
@@ -73,10 +75,12 @@ int Precision(const PrecisionOptions& o) {
 }  // namespace
 
 void AddPrecisionCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("precision", "Bounds on the docking offsets from the precision analysis (eqs. 9-16, 8)");
+  auto* cmd = app.add_subcommand(
+      "precision", "Bounds on the docking offsets from the precision analysis (eqs. 9-16, 8)");
   auto o = std::make_shared<PrecisionOptions>();
   cmd->add_option("--config", o->config, "YAML configuration (default: Table 1 of the paper)");
-  cmd->add_option("--calibration", o->calibration, "Take seu and de from this calibration file (mdock calibrate)");
+  cmd->add_option("--calibration", o->calibration,
+                  "Take seu and de from this calibration file (mdock calibrate)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &exit_code] { exit_code = Precision(*o); });
 }

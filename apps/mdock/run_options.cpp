@@ -6,10 +6,10 @@
 #include <iostream>
 #include <vector>
 
-#include "mdock/util/angles.hpp"
 #include "mdock/sim/run_outputs.hpp"
-#include "option_checks.hpp"
+#include "mdock/util/angles.hpp"
 #include "mode_option.hpp"
+#include "option_checks.hpp"
 #include "world_option.hpp"
 
 namespace mdock::app {
@@ -24,7 +24,8 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
   std::size_t start = 0;
   for (;;) {
     const std::size_t comma = text.find(',', start);
-    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    items.push_back(
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -49,7 +50,8 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
 }  // namespace
 
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
-  cmd->add_option("--config", o.config, "World file (default: the built-in config/world.yaml values)");
+  cmd->add_option("--config", o.config,
+                  "World file (default: the built-in config/world.yaml values)");
   AddModeOption(cmd, o.mode);
   cmd->add_option("--child", o.child,
                   "Child start X,Y,YAW in the mother's frame (m, m, deg; +x her forward, +y her "
@@ -76,9 +78,11 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
     std::cerr << "mdock " << command << ": " << error << "\n";
     return std::nullopt;
   }
-  const std::vector<std::string> start_problems = sim::CheckStartPose(run.world, run.options.child_start_M);
+  const std::vector<std::string> start_problems =
+      sim::CheckStartPose(run.world, run.options.child_start_M);
   if (!start_problems.empty()) {
-    std::cerr << "mdock " << command << ": --child " << o.child << ": " << start_problems.front() << "\n";
+    std::cerr << "mdock " << command << ": --child " << o.child << ": " << start_problems.front()
+              << "\n";
     return std::nullopt;
   }
   run.options.mode = ParseMode(o.mode);
@@ -93,7 +97,8 @@ int ReportRun(const RunCommandOptions& o, const PreparedRun& run, const sim::Run
               const char* command) {
   int code = 0;
   if (!out_dir.empty()) {
-    const std::string problem = sim::WriteRunOutputsAndPlots(out_dir, run.world, run.options, summary, record);
+    const std::string problem =
+        sim::WriteRunOutputsAndPlots(out_dir, run.world, run.options, summary, record);
     if (!problem.empty()) {
       std::fprintf(stderr, "mdock %s: %s\n", command, problem.c_str());
       code = 1;

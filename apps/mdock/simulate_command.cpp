@@ -21,16 +21,22 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
   AddRunOptions(cmd, o->run);
   cmd->add_option("--calibration", o->calibration,
                   "Calibration file (default: the world file's simulation.calibration_file)");
-  cmd->add_option("--out", o->out, "Write trajectory/features/states/events CSV, summary.json and plots here");
-  cmd->add_option("--video", o->video, "Write the camera view beside a top-down view (.mp4 or .avi)");
+  cmd->add_option("--out", o->out,
+                  "Write trajectory/features/states/events CSV, summary.json and plots here");
+  cmd->add_option("--video", o->video,
+                  "Write the camera view beside a top-down view (.mp4 or .avi)");
   cmd->add_flag("--undock", o->undock, "After docking, lower the platform and reverse out");
   cmd->callback([o, &exit_code] {
     auto run = PrepareRun(o->run, "simulate");
-    const auto calibration = run ? LoadCalibrationOrReport(run->world, o->run.config, o->calibration, "simulate")
-                                 : std::nullopt;
+    const auto calibration =
+        run ? LoadCalibrationOrReport(run->world, o->run.config, o->calibration, "simulate")
+            : std::nullopt;
     std::error_code ec;
-    if (!run || !calibration || (!o->out.empty() && !std::filesystem::create_directories(o->out, ec) && ec)) {
-      if (ec) std::cerr << "mdock simulate: --out " << o->out << ": cannot create the directory: " << ec.message() << "\n";
+    if (!run || !calibration ||
+        (!o->out.empty() && !std::filesystem::create_directories(o->out, ec) && ec)) {
+      if (ec)
+        std::cerr << "mdock simulate: --out " << o->out
+                  << ": cannot create the directory: " << ec.message() << "\n";
       exit_code = 2;
       return;
     }
@@ -44,17 +50,20 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
     sim::RunRecord record;
     sim::RunSummary summary;
     try {
-      summary = sim::RunDocking(run->world, *calibration, run->options, o->out.empty() ? nullptr : &record,
-                                o->video.empty() ? sim::FrameObserver() : [&](const sim::FrameView& f) { video.Observe(f); });
+      summary = sim::RunDocking(
+          run->world, *calibration, run->options, o->out.empty() ? nullptr : &record,
+          o->video.empty() ? sim::FrameObserver()
+                           : [&](const sim::FrameView& f) { video.Observe(f); });
     } catch (const std::exception& e) {
       std::cerr << "mdock simulate: " << e.what() << "\n";
       exit_code = 1;
       return;
     }
     video.Close();
-    exit_code = ReportRun(o->run, *run, summary, record, o->out,
-                          {{"realtime_factor", summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0}},
-                          "simulate");
+    exit_code = ReportRun(
+        o->run, *run, summary, record, o->out,
+        {{"realtime_factor", summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0}},
+        "simulate");
     if (!o->video.empty() && !o->run.json) {
       std::printf("  video             %s (%d frames)\n", o->video.c_str(), video.frames_written());
     }

@@ -26,7 +26,8 @@ int Run(const SynthOptions& opt) {
   std::error_code ec;
   std::filesystem::create_directories(opt.out_dir, ec);
   if (ec) {
-    std::cerr << "mdock synth: " << opt.out_dir << ": cannot create the directory (" << ec.message() << ")\n";
+    std::cerr << "mdock synth: " << opt.out_dir << ": cannot create the directory (" << ec.message()
+              << ")\n";
     return 2;
   }
   synth::CorpusOptions corpus;
@@ -69,15 +70,17 @@ int Run(const SynthOptions& opt) {
 
 void AddSynthCommand(CLI::App& app, int& exit_code) {
   auto opt = std::make_shared<SynthOptions>();
-  auto* cmd = app.add_subcommand(
-      "synth", "Write synthetic benchmark frames with ground truth (truth.csv)");
+  auto* cmd =
+      app.add_subcommand("synth", "Write synthetic benchmark frames with ground truth (truth.csv)");
   cmd->add_option("--out", opt->out_dir, "Output directory")->required();
-  cmd->add_option("--positives", opt->positives, "Frames with the benchmark")->check(CLI::Range(0, 100000));
+  cmd->add_option("--positives", opt->positives, "Frames with the benchmark")
+      ->check(CLI::Range(0, 100000));
   cmd->add_option("--negatives", opt->negatives, "Frames without it")->check(CLI::Range(0, 100000));
   cmd->add_option("--decoys", opt->decoys, "Frames with a red/green pattern that is not it")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", opt->seed, "Seed of the corpus");
-  cmd->add_option("--format", opt->format, "Image format")->check(CLI::IsMember({"png", "jpg", "bmp", "ppm"}));
+  cmd->add_option("--format", opt->format, "Image format")
+      ->check(CLI::IsMember({"png", "jpg", "bmp", "ppm"}));
   cmd->callback([opt, &exit_code] { exit_code = Run(*opt); });
 }
 

@@ -20,7 +20,8 @@ const char* QosName(transport::QosProfile qos) {
 }  // namespace
 
 void AddTopicsCommand(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("topics", "List the DDS topics of mdock world/child/mother (wire names, types, QoS)");
+  auto* cmd = app.add_subcommand(
+      "topics", "List the DDS topics of mdock world/child/mother (wire names, types, QoS)");
   struct Options {
     std::string ns;
     bool json = false;
@@ -31,7 +32,9 @@ void AddTopicsCommand(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     int count = 0;
     const transport::TopicInfo* const* all = transport::AllTopics(&count);
-    if (!o->json) std::printf("%-34s %-40s %-34s %-7s %s\n", "topic (on the wire)", "type", "QoS (XCDR1)", "from", "to");
+    if (!o->json)
+      std::printf("%-34s %-40s %-34s %-7s %s\n", "topic (on the wire)", "type", "QoS (XCDR1)",
+                  "from", "to");
     for (int i = 0; i < count; ++i) {
       const transport::TopicInfo& t = *all[i];
       const std::string wire = transport::RosTopicName(transport::TopicName(t, o->ns));
@@ -44,7 +47,8 @@ void AddTopicsCommand(CLI::App& app, int& exit_code) {
                                   {"to", t.to}};
         std::printf("%s\n", j.dump().c_str());
       } else {
-        std::printf("%-34s %-40s %-34s %-7s %s\n", wire.c_str(), t.type->m_typename, QosName(t.qos), t.from, t.to);
+        std::printf("%-34s %-40s %-34s %-7s %s\n", wire.c_str(), t.type->m_typename, QosName(t.qos),
+                    t.from, t.to);
       }
     }
     exit_code = 0;

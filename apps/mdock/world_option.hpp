@@ -11,7 +11,8 @@
 namespace mdock::app {
 
 // The built-in defaults are config/world.yaml's values.
-inline std::optional<sim::WorldConfig> LoadWorldOrReport(const std::string& path, const char* command) {
+inline std::optional<sim::WorldConfig> LoadWorldOrReport(const std::string& path,
+                                                         const char* command) {
   if (path.empty()) return sim::WorldConfig::Defaults();
   try {
     return sim::LoadWorldConfig(path);
@@ -22,17 +23,17 @@ inline std::optional<sim::WorldConfig> LoadWorldOrReport(const std::string& path
 }
 
 // sim::CalibrationForWorld, or one line on stderr (with how to make the missing file).
-inline std::optional<control::Calibration> LoadCalibrationOrReport(const sim::WorldConfig& world,
-                                                                    const std::string& world_path,
-                                                                    const std::string& calibration_path,
-                                                                    const char* command) {
+inline std::optional<control::Calibration> LoadCalibrationOrReport(
+    const sim::WorldConfig& world, const std::string& world_path,
+    const std::string& calibration_path, const char* command) {
   try {
     return sim::CalibrationForWorld(world, world_path, calibration_path);
   } catch (const config::ConfigError& e) {
     std::cerr << "mdock " << command << ": " << e.what()
-              << (calibration_path.empty() ? " (make it with `mdock calibrate --config " + world_path + " --out " +
-                                                 world.CalibrationPath() + "`)"
-                                           : std::string())
+              << (calibration_path.empty()
+                      ? " (make it with `mdock calibrate --config " + world_path + " --out " +
+                            world.CalibrationPath() + "`)"
+                      : std::string())
               << "\n";
   } catch (const std::exception& e) {
     std::cerr << "mdock " << command << ": " << e.what() << "\n";

@@ -11,7 +11,8 @@ int main(int argc, char** argv) {
   std::string device;
   double input_timeout_s = 0.0;
   mdock::app::AddRobotOptions(&app, robot, "On exit, print one JSON object of the child's counts");
-  app.add_option("--camera", device, "Read this V4L2 camera (e.g. /dev/video0) in --frame-format, mmap streaming");
+  app.add_option("--camera", device,
+                 "Read this V4L2 camera (e.g. /dev/video0) in --frame-format, mmap streaming");
   mdock::app::AddRawFramesOptions(&app, frames);
   mdock::app::AddInputTimeoutOption(&app, input_timeout_s);
   return mdock::app::RobotMain(app, argc, argv, [&] {

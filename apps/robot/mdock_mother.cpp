@@ -7,8 +7,9 @@ int main(int argc, char** argv) {
   CLI::App app{"mdock-mother: the mother robot over DDS (until SIGINT/SIGTERM)", "mdock-mother"};
   mdock::app::RobotOptions robot;
   double feature_timeout_s = 0.0;
-  mdock::app::AddRobotOptions(&app, robot,
-                              "On exit, print one JSON object of the mother's counts and the features' latency");
+  mdock::app::AddRobotOptions(
+      &app, robot,
+      "On exit, print one JSON object of the mother's counts and the features' latency");
   mdock::app::AddFeatureTimeoutOption(&app, feature_timeout_s);
   return mdock::app::RobotMain(app, argc, argv, [&] {
     mdock::transport::MotherProcessOptions p;

@@ -17,7 +17,8 @@ inline int RobotMain(CLI::App& app, int argc, char** argv, const std::function<i
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s (see %s --help)\n", app.get_name().c_str(), e.what(), app.get_name().c_str());
+    std::fprintf(stderr, "%s: %s (see %s --help)\n", app.get_name().c_str(), e.what(),
+                 app.get_name().c_str());
     return 2;
   }
   return run();

@@ -73,9 +73,12 @@ CalibrationFile ParseCalibrationFile(const std::string& yaml_text, const std::st
   return out;
 }
 
-CalibrationFile LoadCalibrationFile(const std::string& path) { return ParseCalibrationFile(ReadTextFile(path), path); }
+CalibrationFile LoadCalibrationFile(const std::string& path) {
+  return ParseCalibrationFile(ReadTextFile(path), path);
+}
 
-std::string FormatCalibrationFile(const CalibrationFile& calibration, const std::string& header_comment) {
+std::string FormatCalibrationFile(const CalibrationFile& calibration,
+                                  const std::string& header_comment) {
   File file;
   const control::Calibration& c = calibration.calibration;
   file.calibration.source = calibration.source;

@@ -16,14 +16,16 @@ struct SystemFile {
   template <class Archive>
   void Serialize(Archive& a) {
     config.Serialize(a);
-    for (const char* section : {"world", "simulation", "profiles", "control", "calibration"}) a.Skip(section);
+    for (const char* section : {"world", "simulation", "profiles", "control", "calibration"})
+      a.Skip(section);
   }
 };
 
 }  // namespace
 
 geometry::CameraIntrinsics SystemConfig::intrinsics() const {
-  return geometry::IntrinsicsFromDiagonalFov(camera.width_px, camera.height_px, camera.fov_diagonal_deg * kDegToRad);
+  return geometry::IntrinsicsFromDiagonalFov(camera.width_px, camera.height_px,
+                                             camera.fov_diagonal_deg * kDegToRad);
 }
 
 geometry::EntryTolerances SystemConfig::entry_tolerances() const {
@@ -64,6 +66,8 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
   return c;
 }
 
-SystemConfig LoadSystemConfig(const std::string& path) { return ParseSystemConfig(ReadTextFile(path), path); }
+SystemConfig LoadSystemConfig(const std::string& path) {
+  return ParseSystemConfig(ReadTextFile(path), path);
+}
 
 }  // namespace mdock::config

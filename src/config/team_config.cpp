@@ -23,7 +23,8 @@ std::string Format(double value, int precision = 4) {
 }  // namespace
 
 double MotherReachM(const TeamSpec& team) {
-  return std::hypot(team.mother.body_length_m / 2.0 + team.station.depth_m, team.mother.body_width_m / 2.0);
+  return std::hypot(team.mother.body_length_m / 2.0 + team.station.depth_m,
+                    team.mother.body_width_m / 2.0);
 }
 
 robot::TeamGeometry TeamGeometryOf(const TeamSpec& team) {
@@ -45,7 +46,8 @@ robot::TeamGeometry TeamGeometryOf(const TeamSpec& team) {
 void CheckWorldFileKeys(const YAML::Node& root, std::vector<std::string>& problems) {
   if (root["docking"] && root["docking"].IsMap() && root["docking"]["criterion_su_px"]) {
     problems.push_back(
-        "docking.criterion_su_px: in a world file seu is measured by `mdock calibrate` and read from the "
+        "docking.criterion_su_px: in a world file seu is measured by `mdock calibrate` and read "
+        "from the "
         "calibration file");
   }
 }
@@ -60,7 +62,8 @@ TeamConfig TeamConfig::Defaults() {
   // Table 1, except h: H_GS 0.20 m above the floor and the camera at 0.08 m give
   // h = 12 cm, which keeps H_GS in view down to the criterion distance de = 22 cm
   // (Table 1's h = 23 cm does not: see README, "The default world").
-  c.system.geometry.benchmark_height_cm = (c.world.benchmark.hgs_height_m - c.world.child.camera_height_m) * 100.0;
+  c.system.geometry.benchmark_height_cm =
+      (c.world.benchmark.hgs_height_m - c.world.child.camera_height_m) * 100.0;
   ApplyPaperWidths(c.system, c.world);
   return c;
 }
@@ -70,20 +73,24 @@ std::vector<std::string> CheckTeamConsistency(const SystemConfig& system, const 
   const double h_world_cm = (w.benchmark.hgs_height_m - w.child.camera_height_m) * 100.0;
   if (std::abs(system.geometry.benchmark_height_cm - h_world_cm) > 0.05) {
     p.push_back("geometry.benchmark_height_cm: " + Format(system.geometry.benchmark_height_cm) +
-                " disagrees with world.benchmark.hgs_height_m - world.child.camera_height_m = " + Format(h_world_cm) +
-                " cm");
+                " disagrees with world.benchmark.hgs_height_m - world.child.camera_height_m = " +
+                Format(h_world_cm) + " cm");
   }
-  if (h_world_cm <= 0.0) p.push_back("world.benchmark.hgs_height_m: H_GS must be above the camera (h > 0)");
+  if (h_world_cm <= 0.0)
+    p.push_back("world.benchmark.hgs_height_m: H_GS must be above the camera (h > 0)");
   if (w.child.width_m >= w.station.entrance_width_m) {
     p.push_back("geometry.child_width_cm: the child (" + Format(w.child.width_m * 100.0) +
-                " cm) does not fit the entrance (" + Format(w.station.entrance_width_m * 100.0) + " cm)");
+                " cm) does not fit the entrance (" + Format(w.station.entrance_width_m * 100.0) +
+                " cm)");
   }
   if (w.child.length_m > w.station.depth_m) {
     p.push_back("world.child.length_m: the child (" + Format(w.child.length_m) +
-                " m) is longer than the platform (world.station.depth_m " + Format(w.station.depth_m) + " m)");
+                " m) is longer than the platform (world.station.depth_m " +
+                Format(w.station.depth_m) + " m)");
   }
   if (w.benchmark.width_m + 2.0 * w.benchmark.plate_margin_m > w.station.entrance_width_m) {
-    p.push_back("world.benchmark.width_m: the plate (" + Format(w.benchmark.width_m + 2.0 * w.benchmark.plate_margin_m) +
+    p.push_back("world.benchmark.width_m: the plate (" +
+                Format(w.benchmark.width_m + 2.0 * w.benchmark.plate_margin_m) +
                 " m wide) does not fit between the station walls");
   }
   // H_GS must be in the camera's view at the criterion distance, or eq. 7 can never hold
@@ -98,8 +105,8 @@ std::vector<std::string> CheckTeamConsistency(const SystemConfig& system, const 
     const double de_cm = system.docking.criterion_distance_cm;
     const double elevation_rad = std::atan2(h_world_cm, de_cm);
     if (elevation_rad > max_elevation_rad) {
-      p.push_back("docking.criterion_distance_cm: at " + Format(de_cm) + " cm, H_GS (h = " + Format(h_world_cm) +
-                  " cm) is outside the camera's view; it is in view from " +
+      p.push_back("docking.criterion_distance_cm: at " + Format(de_cm) + " cm, H_GS (h = " +
+                  Format(h_world_cm) + " cm) is outside the camera's view; it is in view from " +
                   Format(h_world_cm / std::tan(max_elevation_rad), 3) + " cm");
     }
   }
@@ -112,7 +119,9 @@ std::vector<std::string> TeamConfig::Validate() const {
   return p;
 }
 
-std::string TeamConfig::CalibrationPath() const { return ResolvePath(source_dir, simulation.calibration_file); }
+std::string TeamConfig::CalibrationPath() const {
+  return ResolvePath(source_dir, simulation.calibration_file);
+}
 
 std::string ResolvePath(const std::string& dir, const std::string& file) {
   if (file.empty() || file.front() == '/' || dir.empty()) return file;
@@ -120,7 +129,8 @@ std::string ResolvePath(const std::string& dir, const std::string& file) {
 }
 
 robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& team,
-                                   const SimulationConfig& simulation, const control::ChildTaskParams& child,
+                                   const SimulationConfig& simulation,
+                                   const control::ChildTaskParams& child,
                                    const control::MotherTaskParams& mother) {
   robot::RobotConfig r;
   r.camera = system.intrinsics();
@@ -158,8 +168,10 @@ RobotFiles LoadRobotFiles(const std::string& config_path, const std::string& cal
   files.team = config_path.empty() ? TeamConfig::Defaults() : LoadTeamConfig(config_path);
   files.robot = MakeRobotConfig(files.team);
   files.calibration_path = calibration_path;
-  if (files.calibration_path.empty() && !config_path.empty()) files.calibration_path = files.team.CalibrationPath();
-  if (!files.calibration_path.empty()) files.calibration = LoadRobotCalibration(files.robot, files.calibration_path);
+  if (files.calibration_path.empty() && !config_path.empty())
+    files.calibration_path = files.team.CalibrationPath();
+  if (!files.calibration_path.empty())
+    files.calibration = LoadRobotCalibration(files.robot, files.calibration_path);
   return files;
 }
 
@@ -172,13 +184,15 @@ TeamConfig LoadTeamConfig(const std::string& path) {
   return ParseTeamConfig(ReadTextFile(path), path, DirectoryOf(path));
 }
 
-control::Calibration LoadRobotCalibration(const robot::RobotConfig& robot, const std::string& path) {
+control::Calibration LoadRobotCalibration(const robot::RobotConfig& robot,
+                                          const std::string& path) {
   control::Calibration calibration = LoadCalibrationFile(path).calibration;
   std::vector<std::string> problems;
   if (std::abs(calibration.criterion_distance_m - robot.criterion_distance_m) > 1e-3) {
-    problems.push_back("calibration.criterion_distance_m: " + std::to_string(calibration.criterion_distance_m) +
-                       " is not the world's docking.criterion_distance_cm / 100 = " +
-                       std::to_string(robot.criterion_distance_m));
+    problems.push_back(
+        "calibration.criterion_distance_m: " + std::to_string(calibration.criterion_distance_m) +
+        " is not the world's docking.criterion_distance_cm / 100 = " +
+        std::to_string(robot.criterion_distance_m));
   }
   if (problems.empty()) {
     const control::ChildTaskParams child =

@@ -18,9 +18,11 @@ std::string JoinProblems(const std::string& source, const std::vector<std::strin
 
 // A key given twice in one mapping: yaml-cpp keeps both and reads the first, so the second
 // would be silently ignored.
-void FindRepeatedKeys(const YAML::Node& node, const std::string& path, std::vector<std::string>& problems) {
+void FindRepeatedKeys(const YAML::Node& node, const std::string& path,
+                      std::vector<std::string>& problems) {
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) FindRepeatedKeys(node[i], path + "[" + std::to_string(i) + "]", problems);
+    for (std::size_t i = 0; i < node.size(); ++i)
+      FindRepeatedKeys(node[i], path + "[" + std::to_string(i) + "]", problems);
     return;
   }
   if (!node.IsMap()) return;
@@ -49,9 +51,11 @@ YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& sou
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& ex) {
-    throw ConfigError(source_name, {"YAML syntax error at line " + std::to_string(ex.mark.line + 1) + ": " + ex.msg});
+    throw ConfigError(source_name, {"YAML syntax error at line " +
+                                    std::to_string(ex.mark.line + 1) + ": " + ex.msg});
   }
-  if (!root.IsNull() && !root.IsMap()) throw ConfigError(source_name, {"top level: expected a mapping of sections"});
+  if (!root.IsNull() && !root.IsMap())
+    throw ConfigError(source_name, {"top level: expected a mapping of sections"});
   std::vector<std::string> repeated;
   FindRepeatedKeys(root, "", repeated);
   if (!repeated.empty()) throw ConfigError(source_name, repeated);
@@ -60,7 +64,8 @@ YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& sou
 
 std::string ReadTextFile(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path, {"is a directory, not a file"});
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError(path, {"is a directory, not a file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, {"cannot open the file"});
   std::ostringstream text;
@@ -106,7 +111,9 @@ void YamlReader::ParseScalar(const std::string& text, const std::string& path, d
   }
 }
 
-void YamlReader::ParseScalar(const std::string& text, const std::string&, std::string& value) { value = text; }
+void YamlReader::ParseScalar(const std::string& text, const std::string&, std::string& value) {
+  value = text;
+}
 
 std::string YamlWriter::FormatDouble(double value, int digits) {
   char buffer[64];

@@ -1,11 +1,9 @@
 #include "mdock/control/child_control_law.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 
 namespace mdock::control {
-
 
 OdometryPose IntegrateOdometry(const OdometryPose& pose, double distance_m, double yaw_rad) {
   const double mid = pose.yaw_rad + 0.5 * yaw_rad;

@@ -211,8 +211,9 @@ double BearingToGoalRad(const ChildTaskState& n) {
   return std::atan2(n.reposition_goal.y_m - n.odometry.y_m, n.reposition_goal.x_m - n.odometry.x_m);
 }
 double RepositionHeadingErrorRad(const ChildTaskState& n) {
-  const double target =
-      n.reposition_phase == RepositionPhase::kFaceBenchmark ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
+  const double target = n.reposition_phase == RepositionPhase::kFaceBenchmark
+                            ? n.reposition_goal.yaw_rad
+                            : BearingToGoalRad(n);
   return util::WrapToPi(target - n.odometry.yaw_rad);
 }
 
@@ -224,7 +225,8 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
     Fail(step, FailureCause::kTimeout, "timeout: repositioning");
     return;
   }
-  if (n.reposition_phase == RepositionPhase::kBackOff && Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
+  if (n.reposition_phase == RepositionPhase::kBackOff &&
+      Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
     n.reposition_phase = RepositionPhase::kTurnToGoal;
   } else if (n.reposition_phase == RepositionPhase::kTurnToGoal &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
@@ -232,8 +234,10 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
   } else if (n.reposition_phase == RepositionPhase::kDriveToGoal) {
     const double dx = n.reposition_goal.x_m - n.odometry.x_m;
     const double dy = n.reposition_goal.y_m - n.odometry.y_m;
-    const bool passed = dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
-    if (std::hypot(dx, dy) < kArrivedM || passed) n.reposition_phase = RepositionPhase::kFaceBenchmark;
+    const bool passed =
+        dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
+    if (std::hypot(dx, dy) < kArrivedM || passed)
+      n.reposition_phase = RepositionPhase::kFaceBenchmark;
   } else if (n.reposition_phase == RepositionPhase::kFaceBenchmark &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
     if (usable) {
@@ -403,8 +407,8 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
         // Blind once the benchmark leaves the view: hold the heading C3 was met at, by the
         // wheel encoders, with the bias learned in matching fed forward.
         c.v_mps = p.directed_speed_mps;
-        c.omega_radps = n.curvature_trim_per_m * c.v_mps -
-                        p.directed_heading_gain_per_s * n.odometry.yaw_rad;
+        c.omega_radps =
+            n.curvature_trim_per_m * c.v_mps - p.directed_heading_gain_per_s * n.odometry.yaw_rad;
       }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
@@ -414,9 +418,10 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
         return c;
       }
       const double turn = p.gains.reposition_turn_radps;
-      c.omega_radps = std::clamp(p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n),
-                                 -turn, turn);
-      if (n.reposition_phase == RepositionPhase::kDriveToGoal) c.v_mps = p.gains.reposition_speed_mps;
+      c.omega_radps = std::clamp(
+          p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n), -turn, turn);
+      if (n.reposition_phase == RepositionPhase::kDriveToGoal)
+        c.v_mps = p.gains.reposition_speed_mps;
       return c;
     }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;

@@ -14,10 +14,10 @@ Features FeaturesFromDetection(const vision::Detection& d, const geometry::Camer
   f.uh_px = d.uh_px;
   f.vh_px = d.vh_px;
   f.su_px = d.su_px;
-  f.kh = d.kv_measured ? geometry::RollCorrectedSlope(
-                             d.kh, geometry::RollFromVerticalSlope(camera, tilt_rad, d.uh_px,
-                                                                   d.vh_px, d.kv))
-                       : d.kh;
+  f.kh = d.kv_measured
+             ? geometry::RollCorrectedSlope(
+                   d.kh, geometry::RollFromVerticalSlope(camera, tilt_rad, d.uh_px, d.vh_px, d.kv))
+             : d.kh;
   return f;
 }
 

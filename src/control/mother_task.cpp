@@ -121,7 +121,8 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
   }
   const ChildState child = n.last_message.child_state;
   n.on_platform_s = in.child_on_platform ? n.on_platform_s + in.dt_s : 0.0;
-  n.child_linking_s = n.have_message && child == ChildState::kLinking ? n.child_linking_s + in.dt_s : 0.0;
+  n.child_linking_s =
+      n.have_message && child == ChildState::kLinking ? n.child_linking_s + in.dt_s : 0.0;
 
   const bool active = s.state == MotherState::kLinking || s.state == MotherState::kAligning ||
                       s.state == MotherState::kDirecting;

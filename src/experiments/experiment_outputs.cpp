@@ -75,14 +75,16 @@ bool ParseShard(const std::string& text, int* index, int* count) {
   int i = -1, n = 0;
   char slash = 0;
   std::istringstream in(text);
-  if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n < 1 || i < 0 || i >= n) return false;
+  if (!(in >> i >> slash >> n) || slash != '/' || !in.eof() || n < 1 || i < 0 || i >= n)
+    return false;
   *index = i;
   *count = n;
   return true;
 }
 
 std::string WriteExperimentOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
-                                   const nlohmann::ordered_json& summary, const std::string& command_line) {
+                                   const nlohmann::ordered_json& summary,
+                                   const std::string& command_line) {
   try {
     WriteFile(fs::path(dir) / "trials.csv", FormatTrialCsv(rows));
     WriteFile(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
@@ -90,8 +92,10 @@ std::string WriteExperimentOutputs(const std::string& dir, const std::vector<Tri
   } catch (const std::exception& e) {
     return e.what();
   }
-  const std::string script = sim::PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
-  if (!sim::RunPlotScript(script, dir)) return "plotting failed (" + script + "); the tables are in " + dir;
+  const std::string script =
+      sim::PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
+  if (!sim::RunPlotScript(script, dir))
+    return "plotting failed (" + script + "); the tables are in " + dir;
   return "";
 }
 
@@ -103,23 +107,25 @@ ShardSet ReadShards(const std::vector<std::string>& dirs, const std::string& out
     if (set.first_summary.is_null()) {
       set.first_summary = s;
     } else {
-      for (const char* key :
-           {"experiment", "seed", "profile", "planned_trials", "trials_option", "config", "calibration"}) {
+      for (const char* key : {"experiment", "seed", "profile", "planned_trials", "trials_option",
+                              "config", "calibration"}) {
         if (s.value(key, nlohmann::json()) != set.first_summary.value(key, nlohmann::json())) {
-          throw std::runtime_error((fs::path(dir) / "summary.json").string() + ": another " + key + " than " +
-                                   dirs.front() + "'s");
+          throw std::runtime_error((fs::path(dir) / "summary.json").string() + ": another " + key +
+                                   " than " + dirs.front() + "'s");
         }
       }
     }
     for (const TrialRow& r : ReadTrialCsv((fs::path(dir) / "trials.csv").string())) {
       if (!seen.insert(r.index).second) {
-        throw std::runtime_error(dir + "/trials.csv: trial " + std::to_string(r.index) + " is also in another shard");
+        throw std::runtime_error(dir + "/trials.csv: trial " + std::to_string(r.index) +
+                                 " is also in another shard");
       }
       set.rows.push_back(r);
     }
     for (int index : CopyRuns(dir, out_dir)) set.recorded.push_back(index);
   }
-  std::sort(set.rows.begin(), set.rows.end(), [](const TrialRow& x, const TrialRow& y) { return x.index < y.index; });
+  std::sort(set.rows.begin(), set.rows.end(),
+            [](const TrialRow& x, const TrialRow& y) { return x.index < y.index; });
   std::sort(set.recorded.begin(), set.recorded.end());
   return set;
 }
@@ -128,8 +134,8 @@ std::string CheckComplete(const std::vector<TrialRow>& rows, int planned_trials)
   if (planned_trials == static_cast<int>(rows.size())) return "";
   int missing = 0;
   while (missing < static_cast<int>(rows.size()) && rows[missing].index == missing) ++missing;
-  return std::to_string(rows.size()) + " of " + std::to_string(planned_trials) + " planned trials (trial " +
-         std::to_string(missing) + " is missing); merge every shard";
+  return std::to_string(rows.size()) + " of " + std::to_string(planned_trials) +
+         " planned trials (trial " + std::to_string(missing) + " is missing); merge every shard";
 }
 
 }  // namespace mdock::experiments

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "mdock/util/random.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/util/random.hpp"
 
 namespace mdock::experiments {
 
@@ -81,7 +81,8 @@ std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const Plan
     return &out.back();
   };
   auto random_for = [&](int index) {
-    return util::Random(util::MixSeed(options.seed, kStartStream + static_cast<std::uint64_t>(index)));
+    return util::Random(
+        util::MixSeed(options.seed, kStartStream + static_cast<std::uint64_t>(index)));
   };
   switch (options.experiment) {
     case Experiment::kTrajectory:
@@ -106,8 +107,9 @@ std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const Plan
           for (int k = 0; k < n; ++k) {
             // The child faces the mother, as placed by hand.
             const double b = bearings[loc] * kDeg;
-            TrialSpec* t = add(static_cast<int>(loc), static_cast<double>(loc + 1),
-                               sim::StartAroundMother(config, kComparisonDistanceM, b, b + kPi), mode);
+            TrialSpec* t =
+                add(static_cast<int>(loc), static_cast<double>(loc + 1),
+                    sim::StartAroundMother(config, kComparisonDistanceM, b, b + kPi), mode);
             t->record = loc == 0 && k == 0;
           }
         }
@@ -121,7 +123,8 @@ std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const Plan
           util::Random r = random_for(static_cast<int>(out.size()));
           const double bearing = r.Uniform(-kPi, kPi);
           const double heading = r.Uniform(-kPi, kPi);
-          add(static_cast<int>(g), grades[g], sim::StartAroundMother(config, grades[g], bearing, heading),
+          add(static_cast<int>(g), grades[g],
+              sim::StartAroundMother(config, grades[g], bearing, heading),
               control::DockingMode::kCoordinated);
         }
       }

@@ -130,15 +130,16 @@ nlohmann::ordered_json SummarizeExperiment(const std::string& experiment,
     for (const auto& [loc, pair] : locations) {
       const double tc = pair.first.MeanTime(), ti = pair.second.MeanTime();
       if (std::isfinite(tc) && (!std::isfinite(ti) || tc < ti)) ++faster;
-      list.push_back({{"location", loc + 1},
-                      {"bearing_deg", loc < static_cast<int>(bearings.size()) ? bearings[loc] : NAN},
-                      {"trials", pair.first.trials},
-                      {"coordinated_successes", pair.first.successes},
-                      {"independent_successes", pair.second.successes},
-                      {"coordinated_mean_time_s", NumberOrNull(tc)},
-                      {"independent_mean_time_s", NumberOrNull(ti)},
-                      {"coordinated_mean_path_m", NumberOrNull(pair.first.MeanPath())},
-                      {"independent_mean_path_m", NumberOrNull(pair.second.MeanPath())}});
+      list.push_back(
+          {{"location", loc + 1},
+           {"bearing_deg", loc < static_cast<int>(bearings.size()) ? bearings[loc] : NAN},
+           {"trials", pair.first.trials},
+           {"coordinated_successes", pair.first.successes},
+           {"independent_successes", pair.second.successes},
+           {"coordinated_mean_time_s", NumberOrNull(tc)},
+           {"independent_mean_time_s", NumberOrNull(ti)},
+           {"coordinated_mean_path_m", NumberOrNull(pair.first.MeanPath())},
+           {"independent_mean_path_m", NumberOrNull(pair.second.MeanPath())}});
     }
     j["locations"] = list;
     j["coordinated_faster_locations"] = faster;
@@ -164,7 +165,8 @@ nlohmann::ordered_json SummarizeExperiment(const std::string& experiment,
       // Eq. 8 with the measured offsets: be cos|dalpha| / 2 > |dxe| + bc / 2.
       const double half_be = bounds.eq8_lhs_cm / std::cos(bounds.dalpha_deg * M_PI / 180.0);
       const double half_bc = bounds.eq8_rhs_cm - bounds.dxe_cm;
-      eq8 += half_be * std::cos(r.final_dalpha_deg * M_PI / 180.0) > std::fabs(r.final_dxe_cm) + half_bc;
+      eq8 += half_be * std::cos(r.final_dalpha_deg * M_PI / 180.0) >
+             std::fabs(r.final_dxe_cm) + half_bc;
     }
     const double n = static_cast<double>(std::max<std::size_t>(1, dxe.size()));
     j["bounds"] = {{"dxe_cm", bounds.dxe_cm},
@@ -188,14 +190,18 @@ std::string FormatReport(const nlohmann::ordered_json& s, const std::string& com
   std::string out = "# mdock experiment " + experiment + "\n\n";
   out += "```\n" + command_line + "\n```\n\n";
   out += "Profile `" + s["profile"].get<std::string>() + "`, seed " +
-         std::to_string(s["seed"].get<std::uint64_t>()) + "; every trial's seed is derived from it " +
-         "and the trial's index (trials.csv lists them). " + std::to_string(s["successes"].get<int>()) +
-         " of " + std::to_string(s["trials"].get<int>()) + " trials docked";
-  if (!s["mean_time_s"].is_null()) out += ", in " + Fmt("%.1f", s["mean_time_s"].get<double>()) + " s on average";
+         std::to_string(s["seed"].get<std::uint64_t>()) +
+         "; every trial's seed is derived from it " +
+         "and the trial's index (trials.csv lists them). " +
+         std::to_string(s["successes"].get<int>()) + " of " +
+         std::to_string(s["trials"].get<int>()) + " trials docked";
+  if (!s["mean_time_s"].is_null())
+    out += ", in " + Fmt("%.1f", s["mean_time_s"].get<double>()) + " s on average";
   out += ".";
   if (!s["failures"].empty()) {
     out += " Failures:";
-    for (const auto& [cause, count] : s["failures"].items()) out += " " + cause + " " + std::to_string(count.get<int>());
+    for (const auto& [cause, count] : s["failures"].items())
+      out += " " + cause + " " + std::to_string(count.get<int>());
     out += ".";
   }
   out += "\n\n";
@@ -212,41 +218,53 @@ std::string FormatReport(const nlohmann::ordered_json& s, const std::string& com
         failures += (failures.empty() ? "" : ", ") + cause + " " + std::to_string(count.get<int>());
       }
       out += "| " + Fmt("%.1f", g["distance_m"].get<double>()) + " | " +
-             std::to_string(g["trials"].get<int>()) + " | " + std::to_string(g["successes"].get<int>()) +
-             " | " + Fmt("%.1f %%", 100.0 * g["rate"].get<double>()) + " | " +
+             std::to_string(g["trials"].get<int>()) + " | " +
+             std::to_string(g["successes"].get<int>()) + " | " +
+             Fmt("%.1f %%", 100.0 * g["rate"].get<double>()) + " | " +
              Fmt("%.1f", 100.0 * g["wilson_low"].get<double>()) + "-" +
              Fmt("%.1f %%", 100.0 * g["wilson_high"].get<double>()) + " | " +
              cell(g["mean_time_s"], "%.1f") + " | " + (failures.empty() ? "-" : failures) + " |\n";
     }
     out += "\nThe paper's lowest grade: 26/30 = 86.7 %.\n\n![repeatability](repeatability.png)\n";
   } else if (experiment == "comparison") {
-    out += "Coordinated against independent docking from 10 departure locations (Fig. 17); "
-           "locations 5 and 6 lie nearest the entry axis. Times and paths are means over the "
-           "docked trials.\n\n";
-    out += "| location | bearing (deg) | coordinated docked | independent docked | coordinated time (s) | independent time (s) | coordinated path (m) | independent path (m) |\n";
+    out +=
+        "Coordinated against independent docking from 10 departure locations (Fig. 17); "
+        "locations 5 and 6 lie nearest the entry axis. Times and paths are means over the "
+        "docked trials.\n\n";
+    out +=
+        "| location | bearing (deg) | coordinated docked | independent docked | coordinated time "
+        "(s) | independent time (s) | coordinated path (m) | independent path (m) |\n";
     out += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const auto& l : s["locations"]) {
-      out += "| " + std::to_string(l["location"].get<int>()) + " | " + cell(l["bearing_deg"], "%.0f") +
-             " | " + std::to_string(l["coordinated_successes"].get<int>()) + "/" +
+      out += "| " + std::to_string(l["location"].get<int>()) + " | " +
+             cell(l["bearing_deg"], "%.0f") + " | " +
+             std::to_string(l["coordinated_successes"].get<int>()) + "/" +
              std::to_string(l["trials"].get<int>()) + " | " +
              std::to_string(l["independent_successes"].get<int>()) + "/" +
-             std::to_string(l["trials"].get<int>()) + " | " + cell(l["coordinated_mean_time_s"], "%.1f") +
-             " | " + cell(l["independent_mean_time_s"], "%.1f") + " | " +
+             std::to_string(l["trials"].get<int>()) + " | " +
+             cell(l["coordinated_mean_time_s"], "%.1f") + " | " +
+             cell(l["independent_mean_time_s"], "%.1f") + " | " +
              cell(l["coordinated_mean_path_m"], "%.2f") + " | " +
              cell(l["independent_mean_path_m"], "%.2f") + " |\n";
     }
-    out += "\nCoordinated is faster at " + std::to_string(s["coordinated_faster_locations"].get<int>()) +
-           " of " + std::to_string(s["locations"].size()) + " locations.\n\n" +
+    out += "\nCoordinated is faster at " +
+           std::to_string(s["coordinated_faster_locations"].get<int>()) + " of " +
+           std::to_string(s["locations"].size()) + " locations.\n\n" +
            "![times](comparison_times.png)\n\n![trajectories](comparison_trajectories.png)\n";
   } else if (experiment == "precision") {
     const auto& b = s["bounds"];
-    out += "The offsets when the child enters the directed state, against section 3.4's bounds "
-           "for this world (|dxe| < " + Fmt("%.3f cm", b["dxe_cm"].get<double>()) + ", eq. 12; |dalpha| < " +
-           Fmt("%.3f deg", b["dalpha_deg"].get<double>()) + ", eq. 16):\n\n";
-    out += "| | n | mean | std | max abs | p95 abs | inside the bound |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+    out +=
+        "The offsets when the child enters the directed state, against section 3.4's bounds "
+        "for this world (|dxe| < " +
+        Fmt("%.3f cm", b["dxe_cm"].get<double>()) + ", eq. 12; |dalpha| < " +
+        Fmt("%.3f deg", b["dalpha_deg"].get<double>()) + ", eq. 16):\n\n";
+    out +=
+        "| | n | mean | std | max abs | p95 abs | inside the bound |\n| --- | --- | --- | --- | "
+        "--- | --- | --- |\n";
     for (const char* key : {"dxe_cm", "dalpha_deg"}) {
       const auto& d = s[key];
-      const double inside = s[std::string(key) == "dxe_cm" ? "fraction_inside_dxe" : "fraction_inside_dalpha"];
+      const double inside =
+          s[std::string(key) == "dxe_cm" ? "fraction_inside_dxe" : "fraction_inside_dalpha"];
       out += std::string("| ") + key + " | " + std::to_string(d["n"].get<int>()) + " | " +
              cell(d.value("mean", nlohmann::ordered_json()), "%.3f") + " | " +
              cell(d.value("std", nlohmann::ordered_json()), "%.3f") + " | " +
@@ -256,7 +274,8 @@ std::string FormatReport(const nlohmann::ordered_json& s, const std::string& com
     }
     out += "\nBoth inside: " + Fmt("%.1f %%", 100.0 * s["fraction_inside_both"].get<double>()) +
            "; eq. 8 holds with the measured offsets in " +
-           Fmt("%.1f %%", 100.0 * s["fraction_eq8"].get<double>()) + " of the entries.\n\n![precision](precision.png)\n";
+           Fmt("%.1f %%", 100.0 * s["fraction_eq8"].get<double>()) +
+           " of the entries.\n\n![precision](precision.png)\n";
   } else {
     out += "The run's records are in `" + s.value("run", std::string("-")) + "/`.\n\n" +
            "![trajectory](trajectory.png)\n\n![features](features.png)\n\n![states](states.png)\n";

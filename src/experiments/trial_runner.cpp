@@ -13,7 +13,8 @@ namespace mdock::experiments {
 
 std::vector<TrialRow> RunTrials(const sim::WorldConfig& config,
                                 const control::Calibration& calibration, Experiment experiment,
-                                const std::vector<TrialSpec>& trials, const RunnerOptions& options) {
+                                const std::vector<TrialSpec>& trials,
+                                const RunnerOptions& options) {
   std::vector<const TrialSpec*> mine;
   for (const TrialSpec& t : trials) {
     if (t.index % options.shard_count == options.shard_index) mine.push_back(&t);

@@ -70,8 +70,8 @@ std::string FormatTrialCsv(const std::vector<TrialRow>& rows) {
     out += std::to_string(r.index) + ',' + std::to_string(r.seed) + ',' + r.experiment + ',' +
            std::to_string(r.group) + ',' + Num(r.group_value, 3) + ',' + r.mode + ',' + r.profile +
            ',' + Num(r.start_x_m, 4) + ',' + Num(r.start_y_m, 4) + ',' + Num(r.start_yaw_deg, 3) +
-           ',' + (r.success ? "1" : "0") + ',' + sim::ToString(r.failure) + ',' + Num(r.time_s, 4) + ',' +
-           Num(r.child_path_m, 4) + ',' + Num(r.mother_rotation_rad, 4) + ',' +
+           ',' + (r.success ? "1" : "0") + ',' + sim::ToString(r.failure) + ',' + Num(r.time_s, 4) +
+           ',' + Num(r.child_path_m, 4) + ',' + Num(r.mother_rotation_rad, 4) + ',' +
            (r.entered_directed ? "1" : "0") + ',' + Num(r.final_dxe_cm, 4) + ',' +
            Num(r.final_dalpha_deg, 4) + ',' + std::to_string(r.retries) + ',' +
            std::to_string(r.c4_events) + ',' + std::to_string(r.frames) + '\n';
@@ -100,7 +100,8 @@ std::vector<TrialRow> ParseTrialCsv(const std::string& csv_text, const std::stri
     if (line.empty()) continue;
     const std::vector<std::string> f = SplitCsv(line);
     const std::string where = path + ": line " + std::to_string(line_no) + ": ";
-    if (f.size() != 21) throw std::runtime_error(where + "expected 21 fields, got " + std::to_string(f.size()));
+    if (f.size() != 21)
+      throw std::runtime_error(where + "expected 21 fields, got " + std::to_string(f.size()));
     auto number = [&](const std::string& text, const char* name) {
       char* end = nullptr;
       const double v = std::strtod(text.c_str(), &end);

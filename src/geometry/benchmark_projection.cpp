@@ -53,8 +53,8 @@ PredictedFeatures PredictFeatures(const CameraIntrinsics& camera, const CameraMo
   const double half_dy = 0.5 * hgs_length_m * std::cos(pose.alpha_rad);
   const double d_a = pose.ye_m + half_dy;
   const double d_b = pose.ye_m - half_dy;
-  const double cz_min = std::min(PointOfHgsInCameraYZ(d_a, mount).cz,
-                                 PointOfHgsInCameraYZ(d_b, mount).cz);
+  const double cz_min =
+      std::min(PointOfHgsInCameraYZ(d_a, mount).cz, PointOfHgsInCameraYZ(d_b, mount).cz);
   f.in_front = BenchmarkFacesCamera(pose) && cz_min > 0.0;
   if (!f.in_front) return f;
   const ImagePointPx ih = ProjectPointAlongHgs(camera, mount, pose, 0.0);

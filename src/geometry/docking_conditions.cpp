@@ -11,8 +11,8 @@ bool EntryConditionHolds(double uh_px, double kh, double su_px, int image_width_
   return std::fabs(kh) < tol.dk && std::fabs(uh_px - centre_u) < tol.du_px && su_px >= tol.seu_px;
 }
 
-SuccessMargin DockingSuccessMargin(double entrance_width_cm, double child_width_cm,
-                                   double dxe_cm, double dalpha_rad) {
+SuccessMargin DockingSuccessMargin(double entrance_width_cm, double child_width_cm, double dxe_cm,
+                                   double dalpha_rad) {
   return SuccessMargin{entrance_width_cm * std::cos(std::fabs(dalpha_rad)) / 2.0,
                        std::fabs(dxe_cm) + child_width_cm / 2.0};
 }

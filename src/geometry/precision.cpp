@@ -38,8 +38,8 @@ double LateralOffsetBound(double criterion_distance, double heading_offset_bound
   return criterion_distance * std::tan(heading_offset_bound_rad);
 }
 
-double EntryAngleOffsetBoundRad(double criterion_distance, double benchmark_height,
-                                double tilt_rad, double ek, double dk, double dxe_bound) {
+double EntryAngleOffsetBoundRad(double criterion_distance, double benchmark_height, double tilt_rad,
+                                double ek, double dk, double dxe_bound) {
   const double slope_bound = 3.0 * ek + dk;
   const double h_sec = benchmark_height / std::cos(tilt_rad);
   return std::atan((criterion_distance + benchmark_height * std::tan(tilt_rad)) /

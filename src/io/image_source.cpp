@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -28,7 +28,9 @@ std::string Lower(std::string s) {
   return s;
 }
 
-std::string Extension(const std::string& path) { return Lower(fs::path(path).extension().string()); }
+std::string Extension(const std::string& path) {
+  return Lower(fs::path(path).extension().string());
+}
 
 std::uint32_t Be32(const std::vector<std::uint8_t>& b, std::size_t i) {
   return (std::uint32_t{b[i]} << 24) | (std::uint32_t{b[i + 1]} << 16) |
@@ -39,14 +41,15 @@ std::uint32_t Be16(const std::vector<std::uint8_t>& b, std::size_t i) {
 }
 std::int64_t Le32(const std::vector<std::uint8_t>& b, std::size_t i) {
   return static_cast<std::int32_t>(std::uint32_t{b[i]} | (std::uint32_t{b[i + 1]} << 8) |
-                                   (std::uint32_t{b[i + 2]} << 16) | (std::uint32_t{b[i + 3]} << 24));
+                                   (std::uint32_t{b[i + 2]} << 16) |
+                                   (std::uint32_t{b[i + 3]} << 24));
 }
 
 struct Header {
   std::string kind;  // png, jpeg, bmp, pnm; empty if unrecognised
   long long width = 0, height = 0;
   bool size_known = false;  // width and height were read from the header
-  std::string problem;  // truncation or a bad header
+  std::string problem;      // truncation or a bad header
 };
 
 std::string CheckPngChunks(const std::vector<std::uint8_t>& b);
@@ -90,7 +93,8 @@ std::string CheckPngChunks(const std::vector<std::uint8_t>& b) {
   std::size_t i = 8;
   while (i + 12 <= b.size()) {
     const std::size_t length = Be32(b, i);
-    const std::string type(b.begin() + static_cast<std::ptrdiff_t>(i + 4), b.begin() + static_cast<std::ptrdiff_t>(i + 8));
+    const std::string type(b.begin() + static_cast<std::ptrdiff_t>(i + 4),
+                           b.begin() + static_cast<std::ptrdiff_t>(i + 8));
     if (length > b.size() - i - 12) return "truncated PNG (chunk " + type + " runs past the end)";
     if (Crc32(&b[i + 4], length + 4) != Be32(b, i + 8 + length)) {
       return "corrupt PNG (CRC mismatch in chunk " + type + ")";
@@ -115,8 +119,8 @@ Header ParseJpeg(const std::vector<std::uint8_t>& b) {
       ++i;
       continue;
     }
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
-                     marker != 0xCC;
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {
       h.height = Be16(b, i + 5);
       h.width = Be16(b, i + 7);
@@ -131,8 +135,8 @@ Header ParseJpeg(const std::vector<std::uint8_t>& b) {
   }
   // A complete JPEG ends with EOI (FF D9); allow a little padding after it.
   std::size_t end = b.size();
-  while (end > 2 && b.size() - end < 64 && (b[end - 1] == 0x00 || b[end - 1] == 0xFF ||
-                                            b[end - 1] == '\n' || b[end - 1] == '\r')) {
+  while (end > 2 && b.size() - end < 64 &&
+         (b[end - 1] == 0x00 || b[end - 1] == 0xFF || b[end - 1] == '\n' || b[end - 1] == '\r')) {
     if (b[end - 2] == 0xFF && b[end - 1] == 0xD9) break;
     --end;
   }
@@ -153,14 +157,16 @@ Header ParseBmp(const std::vector<std::uint8_t>& b) {
   h.width = std::llabs(Le32(b, 18));
   h.height = std::llabs(Le32(b, 22));
   h.size_known = true;
-  if (declared > static_cast<std::int64_t>(b.size())) h.problem = "truncated BMP (file shorter than its header says)";
+  if (declared > static_cast<std::int64_t>(b.size()))
+    h.problem = "truncated BMP (file shorter than its header says)";
   return h;
 }
 
 Header ParsePnm(const std::vector<std::uint8_t>& b) {
   Header h;
   h.kind = "pnm";
-  std::string text(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(b.size(), 512)));
+  std::string text(b.begin(),
+                   b.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(b.size(), 512)));
   // Drop comments, then read magic, width, height, maxval.
   std::string cleaned;
   bool comment = false;
@@ -181,7 +187,8 @@ Header ParsePnm(const std::vector<std::uint8_t>& b) {
   if (magic == "P6" || magic == "P5") {
     const long long channels = magic == "P6" ? 3 : 1;
     const long long bytes = h.width * h.height * channels * (maxval > 255 ? 2 : 1);
-    if (static_cast<long long>(b.size()) < bytes) h.problem = "truncated PPM/PGM (pixel data short)";
+    if (static_cast<long long>(b.size()) < bytes)
+      h.problem = "truncated PPM/PGM (pixel data short)";
   }
   return h;
 }
@@ -259,7 +266,8 @@ LoadedImage LoadImageFile(const std::string& path) {
     out.error = path + ": cannot open the file";
     return out;
   }
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
   if (bytes.empty()) {
     out.error = path + ": empty file";
     return out;
@@ -280,7 +288,8 @@ LoadedImage LoadImageFile(const std::string& path) {
                 std::to_string(h.height) + ")";
     return out;
   }
-  if (h.width > kMaxFrameSidePx || h.height > kMaxFrameSidePx || h.width * h.height > kMaxFramePixels) {
+  if (h.width > kMaxFrameSidePx || h.height > kMaxFrameSidePx ||
+      h.width * h.height > kMaxFramePixels) {
     out.error = path + ": image too large (" + std::to_string(h.width) + "x" +
                 std::to_string(h.height) + "; at most " + std::to_string(kMaxFrameSidePx) +
                 " px a side and " + std::to_string(kMaxFramePixels) + " px)";
@@ -332,7 +341,8 @@ void EmitVideo(const std::string& path, const std::function<void(const FrameRef&
     }
     if (!got || frame.empty()) break;
     if (frame.type() != CV_8UC3) {
-      on_frame(FrameRef{path, index, {}, path + ": frame " + std::to_string(index) + " is not 8-bit colour"});
+      on_frame(FrameRef{
+          path, index, {}, path + ": frame " + std::to_string(index) + " is not 8-bit colour"});
       ok = false;
     } else {
       on_frame(FrameRef{path, index, frame, ""});

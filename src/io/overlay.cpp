@@ -45,8 +45,8 @@ cv::Mat DrawDetectionOverlay(const cv::Mat& bgr, const vision::Detection& d,
   }
   cv::putText(out, text, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 3,
               cv::LINE_AA);
-  cv::putText(out, text, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6,
-              cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::putText(out, text, cv::Point(8, 22), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255),
+              1, cv::LINE_AA);
   return out;
 }
 

@@ -6,7 +6,8 @@
 
 namespace mdock::io {
 
-std::unique_ptr<VideoCaptureSource> VideoCaptureSource::Open(const std::string& spec, double fallback_rate_hz,
+std::unique_ptr<VideoCaptureSource> VideoCaptureSource::Open(const std::string& spec,
+                                                             double fallback_rate_hz,
                                                              std::string* error) {
   const bool is_index = !spec.empty() && std::all_of(spec.begin(), spec.end(), ::isdigit);
   const bool is_device = is_index || spec.rfind("/dev/", 0) == 0;
@@ -15,8 +16,10 @@ std::unique_ptr<VideoCaptureSource> VideoCaptureSource::Open(const std::string& 
     return nullptr;
   }
   std::unique_ptr<VideoCaptureSource> source(new VideoCaptureSource(spec));
-  if (is_index ? !source->capture_.open(std::stoi(spec), cv::CAP_V4L2) : !source->capture_.open(spec)) {
-    *error = "--camera " + spec + ": cannot open (not a V4L2 device or a video file OpenCV can read)";
+  if (is_index ? !source->capture_.open(std::stoi(spec), cv::CAP_V4L2)
+               : !source->capture_.open(spec)) {
+    *error =
+        "--camera " + spec + ": cannot open (not a V4L2 device or a video file OpenCV can read)";
     return nullptr;
   }
   // A file plays at its own rate (as the camera recorded it); a device paces itself.
@@ -35,9 +38,11 @@ bool VideoCaptureSource::Capture(Frame& frame, std::string& end_reason) {
   const std::size_t row_bytes = reading_.cols * reading_.elemSize();
   frame.bytes.resize(row_bytes * static_cast<std::size_t>(reading_.rows));
   for (int v = 0; v < reading_.rows; ++v) {
-    std::memcpy(frame.bytes.data() + row_bytes * static_cast<std::size_t>(v), reading_.ptr(v), row_bytes);
+    std::memcpy(frame.bytes.data() + row_bytes * static_cast<std::size_t>(v), reading_.ptr(v),
+                row_bytes);
   }
-  frame.view = vision::ImageView::Packed(frame.bytes.data(), reading_.cols, reading_.rows, vision::PixelFormat::kBgr888);
+  frame.view = vision::ImageView::Packed(frame.bytes.data(), reading_.cols, reading_.rows,
+                                         vision::PixelFormat::kBgr888);
   return true;
 }
 

@@ -17,7 +17,8 @@ Measurement ChildPerception::Measure(const vision::ImageView& frame) {
 }
 
 Measurement ChildPerception::Track(const vision::ImageView& frame) {
-  const vision::Detection d = tracking_ ? detector_.DetectTracked(frame, previous_) : detector_.Detect(frame);
+  const vision::Detection d =
+      tracking_ ? detector_.DetectTracked(frame, previous_) : detector_.Detect(frame);
   previous_ = d;
   tracking_ = d.found();
   return Features(d);

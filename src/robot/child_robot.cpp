@@ -114,7 +114,8 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
   control::ChildInputs task_in;
   task_in.features = acting.features;
   task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s
-                                : StepInterval(have_stamp_, last_stamp_s_, in.frame_stamp_s, nominal_period_s_);
+                                : StepInterval(have_stamp_, last_stamp_s_, in.frame_stamp_s,
+                                               nominal_period_s_);
   task_in.odometry_distance_m = in.odometry.distance_m;
   task_in.odometry_yaw_rad = in.odometry.yaw_rad;
   task_in.on_platform = in.platform.child_on_platform;

@@ -7,11 +7,13 @@ namespace mdock::robot {
 
 namespace {
 
-control::MotherTaskParams CheckedParams(const RobotConfig& config, const control::Calibration& calibration,
+control::MotherTaskParams CheckedParams(const RobotConfig& config,
+                                        const control::Calibration& calibration,
                                         control::DockingMode mode) {
   control::MotherTaskParams params = MotherTaskParamsFor(config, calibration, mode);
   std::string problems;
-  for (const std::string& p : params.Validate()) problems += (problems.empty() ? "" : "; ") + ("mother task: " + p);
+  for (const std::string& p : params.Validate())
+    problems += (problems.empty() ? "" : "; ") + ("mother task: " + p);
   if (!problems.empty()) throw std::invalid_argument("mother robot: " + problems);
   return params;
 }

@@ -33,7 +33,8 @@ std::vector<std::string> RobotConfig::Validate() const {
 double GateRadiusM(const RobotConfig& config) {
   const TeamGeometry& t = config.team;
   const StationLayout station = LayOutStation(t);
-  return std::hypot(station.entrance_x_m, t.station_entrance_width_m / 2.0 + t.station_wall_thickness_m) +
+  return std::hypot(station.entrance_x_m,
+                    t.station_entrance_width_m / 2.0 + t.station_wall_thickness_m) +
          config.margins.gate_margin_m;
 }
 
@@ -50,7 +51,8 @@ control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
   // Directed: from the camera at de from Ih, drive until the camera is this far from it:
   // the child's front then stops short of the plate with the whole child on the platform.
   const double front_to_camera_m = t.child_length_m / 2.0 - t.child_camera_forward_m;
-  const double stop_distance_m = front_to_camera_m + t.benchmark_standoff_m + config.margins.directed_stop_margin_m;
+  const double stop_distance_m =
+      front_to_camera_m + t.benchmark_standoff_m + config.margins.directed_stop_margin_m;
   p.directed_distance_m = calibration.criterion_distance_m - stop_distance_m;
   const StationLayout station = LayOutStation(t);
   p.gains.mother_centre_behind_ih_m = -station.ih_x_m;

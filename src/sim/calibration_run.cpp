@@ -7,11 +7,11 @@
 #include <opencv2/core.hpp>
 
 #include "mdock/geometry/benchmark_projection.hpp"
+#include "mdock/robot/child_perception.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/camera_renderer.hpp"
-#include "mdock/robot/child_perception.hpp"
-#include "mdock/vision/image_view.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/vision/image_view.hpp"
 
 namespace mdock::sim {
 
@@ -26,7 +26,8 @@ Pose2 CalibrationPose(const WorldConfig& config, double distance_m, double angle
   const MotherParts parts = BuildMotherParts(config.world);
   // The entry axis leaves the station along -x of M; positive angles swing to +y.
   const double a = angle_deg * kDegToRad;
-  const Point2 camera{parts.ih_x_m - distance_m * std::cos(a), parts.ih_y_m + distance_m * std::sin(a)};
+  const Point2 camera{parts.ih_x_m - distance_m * std::cos(a),
+                      parts.ih_y_m + distance_m * std::sin(a)};
   const double yaw = std::atan2(parts.ih_y_m - camera.y_m, parts.ih_x_m - camera.x_m);
   const double f = config.world.child.camera_forward_m;
   return {camera.x_m - f * std::cos(yaw), camera.y_m - f * std::sin(yaw), yaw};
@@ -47,8 +48,11 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
   auto measure = [&](double distance_m, double angle_deg) {
     const Pose2 X_WK = CalibrationPose(config, distance_m, angle_deg);
     renderer.Render(ChildCameraPose(config.world.child, tilt_rad, X_WK), Pose2{}, ideal, 0, image);
-    const vision::Detection d = perception.Measure(vision::ImageView::Packed(
-        image.data, image.cols, image.rows, vision::PixelFormat::kBgr888)).detection;
+    const vision::Detection d =
+        perception
+            .Measure(vision::ImageView::Packed(image.data, image.cols, image.rows,
+                                               vision::PixelFormat::kBgr888))
+            .detection;
     const geometry::PredictedFeatures model = geometry::PredictFeatures(
         intrinsics, mount, TrueBenchmarkPose(config.world, parts, X_WK, Pose2{}),
         config.world.benchmark.width_m);
@@ -73,8 +77,9 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
 
   const CalibrationSample head_on = measure(c.criterion_distance_m, 0.0);
   if (!head_on.found) {
-    throw std::runtime_error("calibrate: the benchmark is not found head-on at the criterion "
-                             "distance (docking.criterion_distance_cm); no seu");
+    throw std::runtime_error(
+        "calibrate: the benchmark is not found head-on at the criterion "
+        "distance (docking.criterion_distance_cm); no seu");
   }
   c.seu_px = head_on.su_px;
 
@@ -85,8 +90,9 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
     if (!s.found) {
       // Head-on is the entry C2 needs for an aligned approach (|kh| below every other).
       if (i == 0) {
-        throw std::runtime_error("calibrate: the benchmark is not found head-on at the matching "
-                                 "distance (calibration.matching_distance_m)");
+        throw std::runtime_error(
+            "calibrate: the benchmark is not found head-on at the matching "
+            "distance (calibration.matching_distance_m)");
       }
       continue;
     }
@@ -94,8 +100,9 @@ config::CalibrationFile CalibrateInSimulation(const WorldConfig& config,
     file.angles_deg.push_back(s.angle_deg);
   }
   if (c.flist.empty()) {
-    throw std::runtime_error("calibrate: the benchmark is found at no angle at the matching "
-                             "distance (calibration.matching_distance_m)");
+    throw std::runtime_error(
+        "calibrate: the benchmark is found at no angle at the matching "
+        "distance (calibration.matching_distance_m)");
   }
   control::PrepareLookup(c);
   return file;
@@ -111,7 +118,9 @@ std::string CalibrationHeader(const std::string& config_path) {
 std::string MissingAngles(const std::vector<CalibrationSample>& samples) {
   std::string angles;
   for (const CalibrationSample& s : samples) {
-    if (!s.found) angles += (angles.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(s.angle_deg)));
+    if (!s.found)
+      angles +=
+          (angles.empty() ? "" : ", ") + std::to_string(static_cast<int>(std::lround(s.angle_deg)));
   }
   return angles;
 }
@@ -124,26 +133,34 @@ nlohmann::ordered_json CalibrationJson(const config::CalibrationFile& file,
   j["matching_distance_m"] = file.calibration.matching_distance_m;
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const CalibrationSample& s : samples) {
-    list.push_back({{"angle_deg", s.angle_deg}, {"distance_m", s.distance_m}, {"found", s.found}, {"kh", s.kh},
-                    {"su_px", s.su_px}, {"model_kh", s.model_kh}, {"model_su_px", s.model_su_px}});
+    list.push_back({{"angle_deg", s.angle_deg},
+                    {"distance_m", s.distance_m},
+                    {"found", s.found},
+                    {"kh", s.kh},
+                    {"su_px", s.su_px},
+                    {"model_kh", s.model_kh},
+                    {"model_su_px", s.model_su_px}});
   }
   j["samples"] = list;
   return j;
 }
 
-std::string FormatCalibrationTable(const config::CalibrationFile& file, const std::vector<CalibrationSample>& samples,
+std::string FormatCalibrationTable(const config::CalibrationFile& file,
+                                   const std::vector<CalibrationSample>& samples,
                                    const std::string& out_path) {
   char line[256];
-  std::snprintf(line, sizeof line, "calibration: seu = %.1f px at de = %.3f m; flist of %zu entries at %.3f m -> %s\n",
-                file.calibration.seu_px, file.calibration.criterion_distance_m, file.calibration.flist.size(),
-                file.calibration.matching_distance_m, out_path.c_str());
+  std::snprintf(line, sizeof line,
+                "calibration: seu = %.1f px at de = %.3f m; flist of %zu entries at %.3f m -> %s\n",
+                file.calibration.seu_px, file.calibration.criterion_distance_m,
+                file.calibration.flist.size(), file.calibration.matching_distance_m,
+                out_path.c_str());
   std::string out = line;
-  std::snprintf(line, sizeof line, "  %9s %8s %10s %10s %9s %9s\n", "angle_deg", "found", "kh", "model_kh", "su_px",
-                "model_su");
+  std::snprintf(line, sizeof line, "  %9s %8s %10s %10s %9s %9s\n", "angle_deg", "found", "kh",
+                "model_kh", "su_px", "model_su");
   out += line;
   for (const CalibrationSample& s : samples) {
-    std::snprintf(line, sizeof line, "  %9.1f %8s %10.5f %10.5f %9.1f %9.1f\n", s.angle_deg, s.found ? "yes" : "NO",
-                  s.kh, s.model_kh, s.su_px, s.model_su_px);
+    std::snprintf(line, sizeof line, "  %9.1f %8s %10.5f %10.5f %9.1f %9.1f\n", s.angle_deg,
+                  s.found ? "yes" : "NO", s.kh, s.model_kh, s.su_px, s.model_su_px);
     out += line;
   }
   return out;
@@ -156,7 +173,8 @@ control::Calibration CalibrationForWorld(const WorldConfig& config, const std::s
   if (path.empty()) return CalibrateInSimulation(config).calibration;
   const control::Calibration calibration = config::LoadRobotCalibration(config.robot(), path);
   if (std::abs(calibration.matching_distance_m - config.calibration.matching_distance_m) > 1e-3) {
-    throw config::ConfigError(path, {"calibration.matching_distance_m: " + std::to_string(calibration.matching_distance_m) +
+    throw config::ConfigError(path, {"calibration.matching_distance_m: " +
+                                     std::to_string(calibration.matching_distance_m) +
                                      " is not the world's calibration.matching_distance_m = " +
                                      std::to_string(config.calibration.matching_distance_m)});
   }

@@ -19,7 +19,8 @@ Eigen::Isometry3d ChildCameraPose(const ChildSpec& child, double tilt_rad, const
   const double elevation = tilt_rad + error.pitch_rad;
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const Eigen::Vector3d right(std::sin(yaw), -std::cos(yaw), 0.0);
-  const Eigen::Vector3d z_c = std::cos(elevation) * heading + std::sin(elevation) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d z_c =
+      std::cos(elevation) * heading + std::sin(elevation) * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d x_c0 = right;
   const Eigen::Vector3d y_c0 = z_c.cross(x_c0);  // down in the image
   const double c = std::cos(error.roll_rad), s = std::sin(error.roll_rad);
@@ -58,8 +59,8 @@ geometry::BenchmarkPose TrueBenchmarkPose(const WorldSpec& world, const MotherPa
   pose.xe_m = dx * right_x + dy * right_y;
   pose.ye_m = dx * heading_x + dy * heading_y;
   const double entry_x = std::cos(X_WM.yaw_rad), entry_y = std::sin(X_WM.yaw_rad);  // +x of M
-  pose.alpha_rad = std::atan2(entry_x * heading_x + entry_y * heading_y,
-                              entry_x * right_x + entry_y * right_y);
+  pose.alpha_rad =
+      std::atan2(entry_x * heading_x + entry_y * heading_y, entry_x * right_x + entry_y * right_y);
   return pose;
 }
 

@@ -69,7 +69,7 @@ struct Polygon {
   ColourBgr colour;
 };
 
-struct SolidFrame {  // per-frame state of one solid
+struct SolidFrame {             // per-frame state of one solid
   std::vector<Vector3d> world;  // its vertices in W
   std::vector<Plane> planes;    // in W
   int first_polygon = 0, polygon_count = 0;
@@ -95,7 +95,8 @@ Solid BoxSolid(const Box& box, Frame frame) {
   }
   s.faces.push_back({{4, 5, 6, 7}, Vector3d::UnitZ(), box.colour});
   s.faces.push_back({{3, 2, 1, 0}, -Vector3d::UnitZ(), box.colour});
-  for (const Face& f : s.faces) s.planes.push_back({f.normal, f.normal.dot(s.vertices[f.index[0]])});
+  for (const Face& f : s.faces)
+    s.planes.push_back({f.normal, f.normal.dot(s.vertices[f.index[0]])});
   return s;
 }
 
@@ -160,7 +161,7 @@ struct CameraRenderer::Impl {
   Solid room;
   std::vector<Solid> solids;  // the mother's parts (plate at kPlate), then the clutter
   static constexpr int kPlate = 1;
-  Rgb background;             // above the walls
+  Rgb background;  // above the walls
 
   // Per-frame scratch, sized once.
   std::vector<SolidFrame> frames;
@@ -173,8 +174,8 @@ struct CameraRenderer::Impl {
   std::vector<std::uint8_t> done;
   detail::CoverageRaster raster;
   cv::Mat blur_scratch;
-  std::vector<float> noise_unit;           // standard normals
-  std::vector<std::int8_t> noise_scaled;   // times noise_sigma, rounded, clamped to +-127
+  std::vector<float> noise_unit;          // standard normals
+  std::vector<std::int8_t> noise_scaled;  // times noise_sigma, rounded, clamped to +-127
   double noise_scaled_sigma = -1.0;
   cv::Rect plate_rect;
 
@@ -215,7 +216,8 @@ struct CameraRenderer::Impl {
     blur_scratch.create(camera.height_px, camera.width_px, CV_8UC3);
 
     // The noise tile: SplitMix64 and Box-Muller, so it is the same on every platform.
-    const std::size_t tile_bytes = std::max(kNoiseTileBytes, std::size_t{12} * static_cast<std::size_t>(camera.width_px));
+    const std::size_t tile_bytes =
+        std::max(kNoiseTileBytes, std::size_t{12} * static_cast<std::size_t>(camera.width_px));
     noise_unit.resize(tile_bytes);
     noise_scaled.resize(tile_bytes);
     std::uint64_t state = 0x6D646F636B2D6E73ull;  // "mdock-ns"
@@ -227,14 +229,16 @@ struct CameraRenderer::Impl {
       const double u2 = static_cast<double>(state >> 11) / 9007199254740992.0;
       const double r = std::sqrt(-2.0 * std::log(u1));
       noise_unit[i] = static_cast<float>(r * std::cos(kTwoPi * u2));
-      if (i + 1 < noise_unit.size()) noise_unit[i + 1] = static_cast<float>(r * std::sin(kTwoPi * u2));
+      if (i + 1 < noise_unit.size())
+        noise_unit[i + 1] = static_cast<float>(r * std::sin(kTwoPi * u2));
     }
   }
 
   ColourBgr Colour(const Rgb& c, const Vector3d& normal_W, const Photometry& ph) const {
     const double k = Shade(normal_W) * ph.gain;
     auto channel = [](double v) { return static_cast<float>(std::clamp(v, 0.0, 255.0)); };
-    return {channel(c.b * k * ph.cast_b), channel(c.g * k * ph.cast_g), channel(c.r * k * ph.cast_r)};
+    return {channel(c.b * k * ph.cast_b), channel(c.g * k * ph.cast_g),
+            channel(c.r * k * ph.cast_r)};
   }
 
   // Clips the face (vertices in C) to z_C >= near, projects it and stores the polygon.
@@ -329,7 +333,8 @@ struct CameraRenderer::Impl {
       for (int i : visible) {
         if (done[i]) continue;
         if (fallback < 0 || frames[i].distance_m > frames[fallback].distance_m) fallback = i;
-        if (indegree[i] == 0 && (pick < 0 || frames[i].distance_m > frames[pick].distance_m)) pick = i;
+        if (indegree[i] == 0 && (pick < 0 || frames[i].distance_m > frames[pick].distance_m))
+          pick = i;
       }
       if (pick < 0) pick = fallback;  // a cycle: farthest first
       done[pick] = 1;
@@ -350,7 +355,8 @@ struct CameraRenderer::Impl {
     hull_in.clear();
     float b = 0, g = 0, r = 0;
     for (int p = f.first_polygon; p < f.first_polygon + f.polygon_count; ++p) {
-      for (int k = polygons[p].first; k < polygons[p].first + polygons[p].count; ++k) hull_in.push_back(vertices2[k]);
+      for (int k = polygons[p].first; k < polygons[p].first + polygons[p].count; ++k)
+        hull_in.push_back(vertices2[k]);
       b += polygons[p].colour.b, g += polygons[p].colour.g, r += polygons[p].colour.r;
     }
     const float n = static_cast<float>(f.polygon_count);
@@ -384,7 +390,8 @@ struct CameraRenderer::Impl {
   void AddNoise(double sigma, std::uint64_t frame_seed, cv::Mat& bgr) {
     if (sigma != noise_scaled_sigma) {
       for (std::size_t i = 0; i < noise_unit.size(); ++i) {
-        noise_scaled[i] = static_cast<std::int8_t>(std::clamp(std::lround(noise_unit[i] * sigma), -127L, 127L));
+        noise_scaled[i] =
+            static_cast<std::int8_t>(std::clamp(std::lround(noise_unit[i] * sigma), -127L, 127L));
       }
       noise_scaled_sigma = sigma;
     }
@@ -393,7 +400,8 @@ struct CameraRenderer::Impl {
     const std::uint64_t frame_key = SplitMix64(frame_seed);
     for (int v = 0; v < bgr.rows; ++v) {
       std::uint8_t* p = bgr.ptr<std::uint8_t>(v);
-      const std::int8_t* n = noise_scaled.data() + SplitMix64(frame_key + static_cast<std::uint64_t>(v)) % span;
+      const std::int8_t* n =
+          noise_scaled.data() + SplitMix64(frame_key + static_cast<std::uint64_t>(v)) % span;
       for (int i = 0; i < row_bytes; ++i) {  // saturating; vectorizes
         const int value = p[i] + n[i];
         p[i] = static_cast<std::uint8_t>(value < 0 ? 0 : (value > 255 ? 255 : value));
@@ -426,7 +434,8 @@ struct CameraRenderer::Impl {
       const bool in_mother = s.frame == Frame::kMother;
       const Eigen::Isometry3d X_WF = in_mother ? X_WM3 : Eigen::Isometry3d::Identity();
       f.first_polygon = static_cast<int>(polygons.size());
-      f.polygon_count = AddSolid(s, X_WF, in_mother ? X_CM : X_CW, in_mother ? camera_M : camera_W, ph);
+      f.polygon_count =
+          AddSolid(s, X_WF, in_mother ? X_CM : X_CW, in_mother ? camera_M : camera_W, ph);
       if (f.polygon_count == 0) continue;
       if (static_cast<int>(i) != kPlate) AddSilhouette(f);  // the plate's faces nest, one plane
       Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -458,9 +467,11 @@ struct CameraRenderer::Impl {
       // The underlay matters only over another object (over the room a face edge would
       // blend grey wall into itself); it is skipped elsewhere, as it costs a fill.
       bool over_another = false;
-      for (std::size_t j = 0; j < k && !over_another; ++j) over_another = Overlap(frames[order[j]], frames[i]);
+      for (std::size_t j = 0; j < k && !over_another; ++j)
+        over_another = Overlap(frames[order[j]], frames[i]);
       if (over_another && frames[i].silhouette.count >= 3) Fill(frames[i].silhouette, bgr);
-      for (int p = frames[i].first_polygon; p < frames[i].first_polygon + frames[i].polygon_count; ++p) {
+      for (int p = frames[i].first_polygon; p < frames[i].first_polygon + frames[i].polygon_count;
+           ++p) {
         Fill(polygons[p], bgr);
       }
     }
@@ -476,11 +487,14 @@ struct CameraRenderer::Impl {
         u0 = std::min(u0, vertices2[k].u_px), u1 = std::max(u1, vertices2[k].u_px);
         v0 = std::min(v0, vertices2[k].v_px), v1 = std::max(v1, vertices2[k].v_px);
       }
-      u0 = std::clamp(u0, -1.0, camera.width_px + 1.0), u1 = std::clamp(u1, -1.0, camera.width_px + 1.0);
-      v0 = std::clamp(v0, -1.0, camera.height_px + 1.0), v1 = std::clamp(v1, -1.0, camera.height_px + 1.0);
+      u0 = std::clamp(u0, -1.0, camera.width_px + 1.0),
+      u1 = std::clamp(u1, -1.0, camera.width_px + 1.0);
+      v0 = std::clamp(v0, -1.0, camera.height_px + 1.0),
+      v1 = std::clamp(v1, -1.0, camera.height_px + 1.0);
       const int x0 = static_cast<int>(std::floor(u0)), y0 = static_cast<int>(std::floor(v0));
       plate_rect = cv::Rect(x0, y0, static_cast<int>(std::ceil(u1)) + 1 - x0,
-                            static_cast<int>(std::ceil(v1)) + 1 - y0) & image;
+                            static_cast<int>(std::ceil(v1)) + 1 - y0) &
+                   image;
     }
 
     // Blur where it changes what the detector measures: the benchmark plate, with 3 sigma
@@ -489,8 +503,10 @@ struct CameraRenderer::Impl {
     // false positives.
     if (ph.blur_sigma_px > 0.0 && !plate_rect.empty()) {
       const int margin = static_cast<int>(std::ceil(3.0 * ph.blur_sigma_px)) + 1;
-      const cv::Rect region = cv::Rect(plate_rect.x - margin, plate_rect.y - margin,
-                                       plate_rect.width + 2 * margin, plate_rect.height + 2 * margin) & image;
+      const cv::Rect region =
+          cv::Rect(plate_rect.x - margin, plate_rect.y - margin, plate_rect.width + 2 * margin,
+                   plate_rect.height + 2 * margin) &
+          image;
       cv::Mat dst = blur_scratch(region);  // a view of a buffer of the image's size: no allocation
       cv::GaussianBlur(bgr(region), dst, cv::Size(0, 0), ph.blur_sigma_px, ph.blur_sigma_px,
                        cv::BORDER_REPLICATE);

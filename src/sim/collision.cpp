@@ -48,7 +48,9 @@ const char* ToString(ContactPart part) {
 }
 
 CollisionModel::CollisionModel(const WorldSpec& world, const MotherParts& parts)
-    : parts_(parts), clutter_W_(world.room.ClutterBoxes()), room_half_size_m_(world.room.half_size_m) {
+    : parts_(parts),
+      clutter_W_(world.room.ClutterBoxes()),
+      room_half_size_m_(world.room.half_size_m) {
   child_.length_m = world.child.length_m;
   child_.width_m = world.child.width_m;
 }
@@ -68,8 +70,10 @@ ContactPart CollisionModel::FirstContact(const Pose2& X_WK, const Pose2& X_WM) c
   }
   const BgPolygon child = PolygonOf(corners);
   if (bg::intersects(child, FootprintInWorld(parts_.body, X_WM))) return ContactPart::kBody;
-  if (bg::intersects(child, FootprintInWorld(parts_.left_wall, X_WM))) return ContactPart::kLeftWall;
-  if (bg::intersects(child, FootprintInWorld(parts_.right_wall, X_WM))) return ContactPart::kRightWall;
+  if (bg::intersects(child, FootprintInWorld(parts_.left_wall, X_WM)))
+    return ContactPart::kLeftWall;
+  if (bg::intersects(child, FootprintInWorld(parts_.right_wall, X_WM)))
+    return ContactPart::kRightWall;
   for (const Box& box : clutter_W_) {
     if (bg::intersects(child, FootprintInWorld(box, Pose2{}))) return ContactPart::kClutter;
   }

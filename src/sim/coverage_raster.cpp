@@ -66,7 +66,8 @@ void CoverageRaster::FillConvex(const Vertex2* vertices, int count, const Colour
 
   // Shift by half a pixel so that pixel i covers [i, i + 1], then clip to the image.
   clip_a_.clear();
-  for (int k = 0; k < count; ++k) clip_a_.push_back({vertices[k].u_px + 0.5, vertices[k].v_px + 0.5});
+  for (int k = 0; k < count; ++k)
+    clip_a_.push_back({vertices[k].u_px + 0.5, vertices[k].v_px + 0.5});
   const double w = width, h = height;
   ClipHalfPlane(clip_a_, clip_b_, [](const Vertex2& p) { return p.u_px; });
   ClipHalfPlane(clip_b_, clip_a_, [w](const Vertex2& p) { return w - p.u_px; });
@@ -164,7 +165,7 @@ void CoverageRaster::FillConvex(const Vertex2* vertices, int count, const Colour
       }
     };
     const int first = lb, last = std::max(le, re);  // pixels [first, last) may be touched
-    const int inner_begin = le, inner_end = rb;      // both chains' integrals are constant here
+    const int inner_begin = le, inner_end = rb;     // both chains' integrals are constant here
     if (inner_begin >= inner_end) {
       for (int i = first; i < last; ++i) edge_pixel(i);
       continue;
@@ -175,7 +176,8 @@ void CoverageRaster::FillConvex(const Vertex2* vertices, int count, const Colour
         for (int i = 0; i < width; ++i) std::memcpy(&solid_row_[3 * i], solid, 3);
         solid_row_ready = true;
       }
-      std::memcpy(row_ptr + 3 * inner_begin, solid_row_.data(), 3 * static_cast<std::size_t>(inner_end - inner_begin));
+      std::memcpy(row_ptr + 3 * inner_begin, solid_row_.data(),
+                  3 * static_cast<std::size_t>(inner_end - inner_begin));
     } else {
       for (int i = inner_begin; i < inner_end; ++i) Blend(row_ptr + 3 * i, colour, strip_f);
     }

@@ -5,16 +5,16 @@
 #include <optional>
 
 #include "mdock/geometry/benchmark_projection.hpp"
-#include "mdock/sim/camera_pose.hpp"
-#include "mdock/sim/collision.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
+#include "mdock/sim/camera_pose.hpp"
+#include "mdock/sim/collision.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/sim/run_recorder.hpp"
+#include "mdock/util/angles.hpp"
 #include "mdock/util/random.hpp"
 #include "mdock/vision/detector.hpp"
 #include "mdock/vision/image_view.hpp"
-#include "mdock/util/angles.hpp"
 
 namespace mdock::sim {
 
@@ -88,9 +88,9 @@ std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& 
   const MotherParts parts = BuildMotherParts(config.world);
   const CollisionModel collision(config.world, parts);
   if (collision.OverlapsMother(child_start_M, Pose2{})) {
-    problems.push_back("child start: the child's footprint at (" + std::to_string(child_start_M.x_m) +
-                       ", " + std::to_string(child_start_M.y_m) +
-                       ") m overlaps the mother or her station");
+    problems.push_back(
+        "child start: the child's footprint at (" + std::to_string(child_start_M.x_m) + ", " +
+        std::to_string(child_start_M.y_m) + ") m overlaps the mother or her station");
   }
   const ContactPart contact = collision.FirstContact(child_start_M, Pose2{});
   if (contact == ContactPart::kRoomWall) {
@@ -128,8 +128,7 @@ robot::RobotConfig SimulatedRobotConfig(const WorldConfig& config, const Docking
 }
 
 RunSummary RunDocking(const WorldConfig& config, const control::Calibration& calibration,
-                      const RunOptions& options, RunRecord* record,
-                      const FrameObserver& observer) {
+                      const RunOptions& options, RunRecord* record, const FrameObserver& observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   DockingWorld world(config, options, record ? &record->events : nullptr);
   const NoiseProfile& profile = world.profile();
@@ -150,8 +149,8 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
     const double t_s = world.time_s();
     const std::uint32_t frame = world.frame();
     const cv::Mat& image = world.RenderCamera();
-    const vision::ImageView view = vision::ImageView::Packed(
-        image.data, image.cols, image.rows, vision::PixelFormat::kBgr888);
+    const vision::ImageView view =
+        vision::ImageView::Packed(image.data, image.cols, image.rows, vision::PixelFormat::kBgr888);
     const RobotSensors sensors = world.Sensors();
     const robot::PlatformReading platform = PlatformOf(sensors, world.undock_requested());
 
@@ -165,7 +164,9 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
     const robot::ChildOutputs child_out = child.Step(child_in);
     ++summary.frames;
     if (child_out.measured.found) ++summary.frames_found;
-    if (recorder) recorder->Features(t_s, frame, world.TrueBenchmarkPose(), child_out.detection, child_out.measured);
+    if (recorder)
+      recorder->Features(t_s, frame, world.TrueBenchmarkPose(), child_out.detection,
+                         child_out.measured);
     if (child_out.transitioned) {
       if (recorder) recorder->Transition(t_s, "child", child_out.transition);
       if (child_out.transition.to == control::ChildState::kDirected) world.RecordDirectedEntry();
@@ -185,7 +186,8 @@ RunSummary RunDocking(const WorldConfig& config, const control::Calibration& cal
     mother_in.platform = platform;
     mother_in.docking_requested = true;  // the world starts both robots at t = 0
     const robot::MotherOutputs mother_out = mother.Step(mother_in);
-    if (mother_out.transitioned && recorder) recorder->Transition(t_s, "mother", mother_out.transition);
+    if (mother_out.transitioned && recorder)
+      recorder->Transition(t_s, "mother", mother_out.transition);
 
     if (recorder) {
       recorder->Step(t_s, world, child_out.command, mother_out.omega_radps, sensors.platform_raised,

@@ -102,9 +102,10 @@ void DockingWorld::ApplyInterferences() {
 }
 
 const cv::Mat& DockingWorld::RenderCamera() {
-  const Eigen::Isometry3d X_WC = ChildCameraPose(config_.world.child, tilt_rad_, child_.X_WB, draws_.mount);
-  renderer_.Render(X_WC, X_WM(), draws_.photometry, util::MixSeed(options_.seed, kPixelNoise + frame_),
-                   image_);
+  const Eigen::Isometry3d X_WC =
+      ChildCameraPose(config_.world.child, tilt_rad_, child_.X_WB, draws_.mount);
+  renderer_.Render(X_WC, X_WM(), draws_.photometry,
+                   util::MixSeed(options_.seed, kPixelNoise + frame_), image_);
   return image_;
 }
 
@@ -116,7 +117,8 @@ RobotSensors DockingWorld::Sensors() const {
   RobotSensors s;
   s.odometry_distance_m = odometry_distance_m_;
   s.odometry_yaw_rad = odometry_yaw_rad_;
-  s.on_platform = collision_.OnPlatform(child_.X_WB, X_WM()) && std::abs(child_.v_actual_mps) < 1e-3;
+  s.on_platform =
+      collision_.OnPlatform(child_.X_WB, X_WM()) && std::abs(child_.v_actual_mps) < 1e-3;
   s.platform_raised = platform_position_ >= 1.0;
   s.platform_lowered = platform_position_ <= 0.0;
   s.platform_position = platform_position_;
@@ -167,10 +169,10 @@ bool DockingWorld::Judge(const RobotReports& reports) {
     if (ended_) summary_.time_s = t_s_;
   }
   if (ended_ && !finished_) {
-    const bool both_stopped = control::IsTerminal(reports.child) &&
-                              (reports.mother == control::MotherState::kFailed ||
-                               reports.mother == control::MotherState::kIdle ||
-                               reports.mother == control::MotherState::kHolding);
+    const bool both_stopped =
+        control::IsTerminal(reports.child) && (reports.mother == control::MotherState::kFailed ||
+                                               reports.mother == control::MotherState::kIdle ||
+                                               reports.mother == control::MotherState::kHolding);
     finished_ = both_stopped || t_s_ - summary_.time_s >= kStopDrainS - 1e-9;
   }
   return finished_;
@@ -192,7 +194,8 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
   odometry_yaw_rad_ = 0.0;
   ContactPart contact = ContactPart::kNone;
   for (int s = 0; s < substeps && contact == ContactPart::kNone; ++s) {
-    child_ = StepDrive(child_limits_, child_, child.v_mps, child.omega_radps, child_errors, sub_dt_s);
+    child_ =
+        StepDrive(child_limits_, child_, child.v_mps, child.omega_radps, child_errors, sub_dt_s);
     odometry_distance_m_ += child_.v_actual_mps * sub_dt_s;
     odometry_yaw_rad_ += child_.omega_actual_radps * sub_dt_s;
     summary_.child_path_m += std::abs(child_.v_actual_mps) * sub_dt_s;

@@ -24,7 +24,8 @@ std::string PlotScriptPath(const char* name, const char* env_override) {
 }
 
 bool RunPlotScript(const std::string& script, const std::string& dir) {
-  const std::string command = "/usr/bin/python3 " + ShellQuote(script) + " " + ShellQuote(dir) + " >&2";
+  const std::string command =
+      "/usr/bin/python3 " + ShellQuote(script) + " " + ShellQuote(dir) + " >&2";
   return std::system(command.c_str()) == 0;
 }
 

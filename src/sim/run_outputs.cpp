@@ -60,7 +60,8 @@ nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
   j["mother_rotation_rad"] = s.mother_rotation_rad;
   j["entered_directed"] = s.entered_directed;
   j["final_dxe_cm"] = s.entered_directed ? nlohmann::json(s.final_dxe_cm) : nlohmann::json();
-  j["final_dalpha_deg"] = s.entered_directed ? nlohmann::json(s.final_dalpha_deg) : nlohmann::json();
+  j["final_dalpha_deg"] =
+      s.entered_directed ? nlohmann::json(s.final_dalpha_deg) : nlohmann::json();
   j["entry_time_s"] = s.entered_directed ? nlohmann::json(s.entry_time_s) : nlohmann::json();
   j["entry_axis_offset_cm"] =
       s.entered_directed ? nlohmann::json(s.entry_axis_offset_cm) : nlohmann::json();
@@ -159,42 +160,47 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
   if (!out) throw std::runtime_error(summary_path.string() + ": write failed");
 }
 
-std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config, const RunOptions& options,
-                                    const RunSummary& summary, const RunRecord& record) {
+std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
+                                    const RunOptions& options, const RunSummary& summary,
+                                    const RunRecord& record) {
   try {
     WriteRunOutputs(dir, config, options, summary, record);
   } catch (const std::exception& e) {
     return e.what();
   }
   const std::string script = PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT");
-  if (!RunPlotScript(script, dir)) return "plotting failed (" + script + "); the CSV files are in " + dir;
+  if (!RunPlotScript(script, dir))
+    return "plotting failed (" + script + "); the CSV files are in " + dir;
   return "";
 }
 
 std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary) {
   std::string out;
   Appendf(out, "%s docking from (%.2f m, %.2f m, %.0f deg), seed %llu, %s profile\n",
-                    control::ToString(options.mode), options.child_start_M.x_m, options.child_start_M.y_m,
-                    options.child_start_M.yaw_rad * 180.0 / kPi, static_cast<unsigned long long>(options.seed),
-                    options.profile.c_str());
-  const std::string detail = summary.failure_detail.empty() ? "" : " (" + summary.failure_detail + ")";
+          control::ToString(options.mode), options.child_start_M.x_m, options.child_start_M.y_m,
+          options.child_start_M.yaw_rad * 180.0 / kPi,
+          static_cast<unsigned long long>(options.seed), options.profile.c_str());
+  const std::string detail =
+      summary.failure_detail.empty() ? "" : " (" + summary.failure_detail + ")";
   Appendf(out, "  result            %s%s%s\n",
-                    summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
-                    summary.success ? "" : ToString(summary.failure), detail.c_str());
+          summary.success ? (options.undock ? "docked and undocked" : "docked") : "FAILED: ",
+          summary.success ? "" : ToString(summary.failure), detail.c_str());
   Appendf(out, "  time              %.2f s (%d frames, benchmark found in %d)\n", summary.time_s,
-                    summary.frames, summary.frames_found);
+          summary.frames, summary.frames_found);
   Appendf(out, "  child path        %.2f m\n", summary.child_path_m);
   Appendf(out, "  mother rotation   %.1f deg\n", summary.mother_rotation_rad * 180.0 / kPi);
   if (summary.entered_directed) {
-    Appendf(out, "  entering directed dxe %.2f cm, dalpha %.2f deg (axis offset %.2f cm, heading %.2f deg)\n",
-                      summary.final_dxe_cm, summary.final_dalpha_deg, summary.entry_axis_offset_cm,
-                      summary.entry_heading_error_deg);
+    Appendf(out,
+            "  entering directed dxe %.2f cm, dalpha %.2f deg (axis offset %.2f cm, heading %.2f "
+            "deg)\n",
+            summary.final_dxe_cm, summary.final_dalpha_deg, summary.entry_axis_offset_cm,
+            summary.entry_heading_error_deg);
   }
   Appendf(out, "  C4 events %d, retries %d; link: %llu sent, %llu lost\n", summary.c4_events,
-                    summary.retries, static_cast<unsigned long long>(summary.link.sent),
-                    static_cast<unsigned long long>(summary.link.lost));
+          summary.retries, static_cast<unsigned long long>(summary.link.sent),
+          static_cast<unsigned long long>(summary.link.lost));
   Appendf(out, "  speed             %.0fx real time\n",
-                    summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0);
+          summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0);
   return out;
 }
 

@@ -11,8 +11,10 @@ RunRecorder::RunRecorder(const WorldConfig& config, RunRecord& record)
       benchmark_width_m_(config.world.benchmark.width_m),
       record_(record) {}
 
-FeatureRow RunRecorder::TruthRow(double t_s, std::uint32_t frame, const geometry::BenchmarkPose& truth) const {
-  const geometry::PredictedFeatures model = geometry::PredictFeatures(intrinsics_, mount_, truth, benchmark_width_m_);
+FeatureRow RunRecorder::TruthRow(double t_s, std::uint32_t frame,
+                                 const geometry::BenchmarkPose& truth) const {
+  const geometry::PredictedFeatures model =
+      geometry::PredictFeatures(intrinsics_, mount_, truth, benchmark_width_m_);
   FeatureRow row{};
   row.t_s = t_s;
   row.frame = frame;
@@ -51,7 +53,8 @@ void RunRecorder::Features(FeatureRow row, const control::Features& sent) {
   record_.features.push_back(row);
 }
 
-void RunRecorder::Transition(double t_s, const char* robot, const char* from, const char* to, const char* cause) {
+void RunRecorder::Transition(double t_s, const char* robot, const char* from, const char* to,
+                             const char* cause) {
   record_.events.push_back({t_s, robot, from, to, cause});
 }
 
@@ -63,8 +66,9 @@ void RunRecorder::Transition(double t_s, const char* robot, const control::Mothe
   Transition(t_s, robot, control::ToString(t.from), control::ToString(t.to), t.cause);
 }
 
-void RunRecorder::Step(double t_s, const DockingWorld& world, const control::ChildCommand& child_command,
-                       double mother_omega_radps, bool platform_raised, control::ChildState child,
+void RunRecorder::Step(double t_s, const DockingWorld& world,
+                       const control::ChildCommand& child_command, double mother_omega_radps,
+                       bool platform_raised, control::ChildState child,
                        control::MotherState mother) {
   record_.states.push_back({t_s, child, mother});
   TrajectoryRow row{};

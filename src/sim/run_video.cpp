@@ -5,7 +5,8 @@
 
 namespace mdock::sim {
 
-RunVideo::RunVideo(const WorldConfig& config) : config_(config), parts_(BuildMotherParts(config.world)) {
+RunVideo::RunVideo(const WorldConfig& config)
+    : config_(config), parts_(BuildMotherParts(config.world)) {
   const geometry::CameraIntrinsics intrinsics = config.system.intrinsics();
   style_.camera_half_fov_rad = std::atan((intrinsics.width_px - 1) / 2.0 / intrinsics.kx_px);
 }
@@ -20,8 +21,9 @@ bool RunVideo::Open(const std::string& path) {
 void RunVideo::Observe(const FrameView& f) {
   trail_.push_back({f.X_WK.x_m, f.X_WK.y_m});
   char caption[160];
-  std::snprintf(caption, sizeof caption, "t %.1f s | child %s | mother %s | %s", f.t_s, control::ToString(f.child),
-                control::ToString(f.mother), f.found ? "seen" : "not seen");
+  std::snprintf(caption, sizeof caption, "t %.1f s | child %s | mother %s | %s", f.t_s,
+                control::ToString(f.child), control::ToString(f.mother),
+                f.found ? "seen" : "not seen");
   style_.caption = caption;
   DrawTopDown(config_.world, parts_, f.X_WM, f.X_WK, trail_, style_, topdown_);
   video_.Write(f.camera_bgr, topdown_);

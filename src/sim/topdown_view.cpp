@@ -57,12 +57,11 @@ class Painter {
   }
 
   void Line(const Point2& a_W, const Point2& b_W, const cv::Scalar& colour, int thickness_px) {
-    cv::line(bgr_, ToFixed(map_.ToPixel(a_W)), ToFixed(map_.ToPixel(b_W)), colour,
-             thickness_px, cv::LINE_AA, kShiftBits);
+    cv::line(bgr_, ToFixed(map_.ToPixel(a_W)), ToFixed(map_.ToPixel(b_W)), colour, thickness_px,
+             cv::LINE_AA, kShiftBits);
   }
 
-  void Polyline(const std::vector<Point2>& points_W, const cv::Scalar& colour,
-                int thickness_px) {
+  void Polyline(const std::vector<Point2>& points_W, const cv::Scalar& colour, int thickness_px) {
     if (points_W.size() < 2) return;
     const std::vector<std::vector<cv::Point>> polys{Fixed(points_W)};
     cv::polylines(bgr_, polys, false, colour, thickness_px, cv::LINE_AA, kShiftBits);
@@ -81,13 +80,13 @@ void DrawGrid(const TopDownMapping& map, const TopDownStyle& style, cv::Mat& bgr
   const double s = style.grid_spacing_m;
   for (double x = std::floor((map.centre_W.x_m - half_w_m) / s) * s;
        x <= map.centre_W.x_m + half_w_m; x += s) {
-    paint.Line({x, map.centre_W.y_m - half_h_m}, {x, map.centre_W.y_m + half_h_m},
-               style.grid_bgr, 1);
+    paint.Line({x, map.centre_W.y_m - half_h_m}, {x, map.centre_W.y_m + half_h_m}, style.grid_bgr,
+               1);
   }
   for (double y = std::floor((map.centre_W.y_m - half_h_m) / s) * s;
        y <= map.centre_W.y_m + half_h_m; y += s) {
-    paint.Line({map.centre_W.x_m - half_w_m, y}, {map.centre_W.x_m + half_w_m, y},
-               style.grid_bgr, 1);
+    paint.Line({map.centre_W.x_m - half_w_m, y}, {map.centre_W.x_m + half_w_m, y}, style.grid_bgr,
+               1);
   }
 }
 
@@ -101,8 +100,8 @@ void DrawFovWedge(const ChildSpec& child, const Pose2& X_WK, const TopDownMappin
   constexpr int kArcSteps = 16;
   for (int i = 0; i <= kArcSteps; ++i) {
     const double a = -style.camera_half_fov_rad + 2.0 * style.camera_half_fov_rad * i / kArcSteps;
-    wedge.push_back(Transform(X_WCam, {style.fov_range_m * std::cos(a),
-                                       style.fov_range_m * std::sin(a)}));
+    wedge.push_back(
+        Transform(X_WCam, {style.fov_range_m * std::cos(a), style.fov_range_m * std::sin(a)}));
   }
   Painter paint(bgr, map);
   cv::Mat filled = bgr.clone();
@@ -119,8 +118,8 @@ int CaptionStripPx(const TopDownStyle& style, int width_px) {
   return style.caption.empty() ? 0 : static_cast<int>(std::lround(40.0 * TextScale(width_px)));
 }
 
-void DrawText(const std::string& text, cv::Point origin_px, double scale,
-              const cv::Scalar& colour, cv::Mat& bgr) {
+void DrawText(const std::string& text, cv::Point origin_px, double scale, const cv::Scalar& colour,
+              cv::Mat& bgr) {
   cv::putText(bgr, text, origin_px, cv::FONT_HERSHEY_SIMPLEX, scale, colour, 1, cv::LINE_AA);
 }
 
@@ -189,8 +188,7 @@ TopDownMapping ComputeTopDownMapping(const WorldSpec& world, const MotherParts& 
 void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& X_WM,
                  const Pose2& X_WK, const std::vector<Point2>& child_trail_W,
                  const TopDownStyle& style, cv::Mat& bgr) {
-  const TopDownMapping map =
-      ComputeTopDownMapping(world, parts, X_WM, X_WK, child_trail_W, style);
+  const TopDownMapping map = ComputeTopDownMapping(world, parts, X_WM, X_WK, child_trail_W, style);
   bgr.create(map.height_px, map.width_px, CV_8UC3);
   bgr.setTo(style.background_bgr);
   Painter paint(bgr, map);
@@ -223,8 +221,8 @@ void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& 
     const Point2 ih_W = Transform(X_WM, {parts.ih_x_m, parts.ih_y_m});
     const Point2 left_W = Transform(X_WM, {parts.ih_x_m, parts.ih_y_m + half_m});
     const Point2 right_W = Transform(X_WM, {parts.ih_x_m, parts.ih_y_m - half_m});
-    const int thickness_px = std::clamp(
-        static_cast<int>(std::lround(0.015 / map.metres_per_pixel)), 2, 6);
+    const int thickness_px =
+        std::clamp(static_cast<int>(std::lround(0.015 / map.metres_per_pixel)), 2, 6);
     paint.Line(ih_W, left_W, ToBgr(world.benchmark.red), thickness_px);
     paint.Line(ih_W, right_W, ToBgr(world.benchmark.green), thickness_px);
   }

@@ -23,9 +23,7 @@ struct Encoder {
   int api;  // cv::VideoCaptureAPIs
 };
 
-int FourCc(const char* code) {
-  return cv::VideoWriter::fourcc(code[0], code[1], code[2], code[3]);
-}
+int FourCc(const char* code) { return cv::VideoWriter::fourcc(code[0], code[1], code[2], code[3]); }
 
 std::string LowerExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
@@ -66,8 +64,8 @@ cv::Mat ResizeTo(const cv::Mat& image, cv::Size size_px) {
 }
 
 int ScaledWidth(cv::Size image_px, int height_px) {
-  return std::max(1, static_cast<int>(std::lround(static_cast<double>(image_px.width) *
-                                                  height_px / image_px.height)));
+  return std::max(1, static_cast<int>(std::lround(static_cast<double>(image_px.width) * height_px /
+                                                  image_px.height)));
 }
 
 }  // namespace
@@ -82,8 +80,8 @@ cv::Size SideBySideFrameSize(cv::Size camera_px, cv::Size topdown_px, int captio
   return {width, height};
 }
 
-cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
-                          cv::Size frame_px, int caption_strip_px, const std::string& caption) {
+cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr, cv::Size frame_px,
+                          int caption_strip_px, const std::string& caption) {
   cv::Mat frame(frame_px, CV_8UC3, cv::Scalar(0, 0, 0));
   const int strip_px = std::clamp(caption_strip_px, 0, frame_px.height - 1);
   const int content_h = frame_px.height - strip_px;
@@ -98,8 +96,8 @@ cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
     const double k = static_cast<double>(frame_px.width) / (left_w + right_w);
     height_px = std::max(1, static_cast<int>(std::floor(height_px * k)));
     left_w = left.empty() ? 0 : std::min(ScaledWidth(left.size(), height_px), frame_px.width);
-    right_w = right.empty() ? 0 : std::min(ScaledWidth(right.size(), height_px),
-                                           frame_px.width - left_w);
+    right_w =
+        right.empty() ? 0 : std::min(ScaledWidth(right.size(), height_px), frame_px.width - left_w);
   }
   const int x0 = (frame_px.width - left_w - right_w) / 2;
   const int y0 = (content_h - height_px) / 2;
@@ -116,8 +114,7 @@ cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
     if (!caption.empty()) {
       const double scale = std::clamp(strip_px / 40.0, 0.35, 1.0);
       int baseline = 0;
-      const cv::Size text =
-          cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
+      const cv::Size text = cv::getTextSize(caption, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline);
       cv::putText(frame, caption, {8, content_h + (strip_px + text.height) / 2},
                   cv::FONT_HERSHEY_SIMPLEX, scale, cv::Scalar(240, 240, 240), 1, cv::LINE_AA);
     }
@@ -183,8 +180,8 @@ bool VideoRecorder::Open(const std::string& path, double fps, cv::Size frame_px,
     tried += (tried.empty() ? "" : ", ") + std::string(e.fourcc);
   }
   fs::remove(path, ec);
-  return fail("no video encoder available for " + ext + " in this OpenCV build (tried " +
-              tried + ")");
+  return fail("no video encoder available for " + ext + " in this OpenCV build (tried " + tried +
+              ")");
 }
 
 bool VideoRecorder::Write(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
@@ -197,8 +194,7 @@ bool VideoRecorder::Write(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
     error_ = path_ + ": frame " + std::to_string(frames_written_) + ": both images are empty";
     return false;
   }
-  writer_.write(
-      ComposeSideBySide(camera_bgr, topdown_bgr, frame_px_, caption_strip_px_, caption));
+  writer_.write(ComposeSideBySide(camera_bgr, topdown_bgr, frame_px_, caption_strip_px_, caption));
   ++frames_written_;
   return true;
 }

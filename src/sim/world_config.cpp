@@ -18,18 +18,19 @@ std::vector<ClutterBox> DefaultClutter() {
     Rgb c;
   };
   const Item items[] = {
-      {-3.6, 1.5, 10, 0.5, 0.4, 0.45, {185, 35, 35}},  // red box
-      {-3.5, -1.8, -20, 0.4, 0.4, 0.6, {40, 150, 60}},  // green box
-      {-2.2, 3.65, 0, 0.9, 0.4, 0.7, {120, 85, 55}},  // brown cabinet
-      {1.0, 3.6, 30, 0.35, 0.35, 0.35, {200, 40, 40}},  // red crate
-      {3.3, 3.3, 0, 0.6, 0.6, 0.8, {60, 60, 160}},  // blue shelf
-      {3.6, -0.5, 0, 0.4, 0.8, 0.5, {45, 160, 70}},  // green bin
+      {-3.6, 1.5, 10, 0.5, 0.4, 0.45, {185, 35, 35}},     // red box
+      {-3.5, -1.8, -20, 0.4, 0.4, 0.6, {40, 150, 60}},    // green box
+      {-2.2, 3.65, 0, 0.9, 0.4, 0.7, {120, 85, 55}},      // brown cabinet
+      {1.0, 3.6, 30, 0.35, 0.35, 0.35, {200, 40, 40}},    // red crate
+      {3.3, 3.3, 0, 0.6, 0.6, 0.8, {60, 60, 160}},        // blue shelf
+      {3.6, -0.5, 0, 0.4, 0.8, 0.5, {45, 160, 70}},       // green bin
       {1.6, -3.65, -15, 0.7, 0.4, 0.4, {170, 160, 150}},  // grey box
-      {-1.2, -3.6, 5, 0.5, 0.5, 0.3, {190, 60, 40}},  // orange-red box
-      {-3.5, -3.5, 0, 0.5, 0.5, 1.0, {50, 140, 50}},  // green plant stand
+      {-1.2, -3.6, 5, 0.5, 0.5, 0.3, {190, 60, 40}},      // orange-red box
+      {-3.5, -3.5, 0, 0.5, 0.5, 1.0, {50, 140, 50}},      // green plant stand
   };
   std::vector<ClutterBox> out;
-  for (const Item& it : items) out.push_back({it.x, it.y, it.yaw_deg, it.l, it.w, it.h, 0.0, {it.c.r, it.c.g, it.c.b}});
+  for (const Item& it : items)
+    out.push_back({it.x, it.y, it.yaw_deg, it.l, it.w, it.h, 0.0, {it.c.r, it.c.g, it.c.b}});
   return out;
 }
 
@@ -91,7 +92,8 @@ std::string DumpWorldConfig(const WorldConfig& config) {
   // Where the file said, wherever the dump is put.
   const std::string calibration = config.CalibrationPath();
   if (!config.source_dir.empty() && !calibration.empty()) {
-    effective.simulation.calibration_file = std::filesystem::absolute(calibration).lexically_normal().string();
+    effective.simulation.calibration_file =
+        std::filesystem::absolute(calibration).lexically_normal().string();
   }
   return config::WriteYaml(effective);
 }

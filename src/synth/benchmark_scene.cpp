@@ -86,9 +86,10 @@ GroundTruth ComputeGroundTruth(const SceneSpec& spec) {
   // Border directions at Ih (the derivative of the homography there).
   const cv::Point2d dh = ProjectPlatePoint(h, 1e-4, 0) - ProjectPlatePoint(h, -1e-4, 0);
   const cv::Point2d dv = ProjectPlatePoint(h, 0, 1e-4) - ProjectPlatePoint(h, 0, -1e-4);
-  g.max_border_tilt_rad = std::max(std::fabs(std::atan2(dh.y, dh.x)), std::fabs(std::atan2(dv.x, dv.y)));
-  g.min_half_border_px = std::min({std::fabs(c.x - l.x), std::fabs(r.x - c.x),
-                                   std::fabs(c.y - t.y), std::fabs(b.y - c.y)});
+  g.max_border_tilt_rad =
+      std::max(std::fabs(std::atan2(dh.y, dh.x)), std::fabs(std::atan2(dv.x, dv.y)));
+  g.min_half_border_px = std::min(
+      {std::fabs(c.x - l.x), std::fabs(r.x - c.x), std::fabs(c.y - t.y), std::fabs(b.y - c.y)});
   double margin = 1e300;
   for (int i = 0; i < 4; ++i) {
     const double x = (i & 1) ? kPlateHalfSize : -kPlateHalfSize;
@@ -100,8 +101,8 @@ GroundTruth ComputeGroundTruth(const SceneSpec& spec) {
     }
     const cv::Point2d p(q[0] / q[2], q[1] / q[2]);
     // Pixel-index coordinates: the frame spans [-0.5, W - 0.5] x [-0.5, H - 0.5].
-    margin = std::min({margin, p.x + 0.5, spec.width_px - 0.5 - p.x, p.y + 0.5,
-                       spec.height_px - 0.5 - p.y});
+    margin = std::min(
+        {margin, p.x + 0.5, spec.width_px - 0.5 - p.x, p.y + 0.5, spec.height_px - 0.5 - p.y});
   }
   g.plate_margin_px = margin;
   return g;
@@ -114,12 +115,12 @@ std::string Describe(const SceneSpec& s) {
                 "%dx%d bench=%d decoy=%s centre=(%.2f,%.2f) width=%.1f roll=%.1f yaw=%.1f "
                 "pitch=%.1f gain=%.2f cast=(%.2f,%.2f,%.2f) blur=%.2f noise=%.2f jpeg=%d bg=%s "
                 "distractors=%d seed=%llu",
-                s.width_px, s.height_px, s.with_benchmark ? 1 : 0, ToString(s.decoy),
-                s.centre_u_px, s.centre_v_px, s.checker_width_px, s.roll_rad * kDeg,
-                s.yaw_rad * kDeg, s.pitch_rad * kDeg, s.gain, s.cast_r, s.cast_g, s.cast_b,
-                s.blur_sigma_px, s.noise_sigma, s.jpeg_quality,
-                ToString(static_cast<Background>(((s.background % kNumBackgrounds) +
-                                                  kNumBackgrounds) % kNumBackgrounds)),
+                s.width_px, s.height_px, s.with_benchmark ? 1 : 0, ToString(s.decoy), s.centre_u_px,
+                s.centre_v_px, s.checker_width_px, s.roll_rad * kDeg, s.yaw_rad * kDeg,
+                s.pitch_rad * kDeg, s.gain, s.cast_r, s.cast_g, s.cast_b, s.blur_sigma_px,
+                s.noise_sigma, s.jpeg_quality,
+                ToString(static_cast<Background>(
+                    ((s.background % kNumBackgrounds) + kNumBackgrounds) % kNumBackgrounds)),
                 s.num_distractors, static_cast<unsigned long long>(s.seed));
   return buf;
 }
@@ -174,25 +175,21 @@ cv::Scalar ShadeJitter(Random& rng, const cv::Scalar& c, double amount) {
 }
 
 // Printed reds and greens of varied shades (not pure), for the benchmark and distractors.
-cv::Scalar BenchmarkRed(Random& rng) {
-  return RandomBgr(rng, 185, 215, 25, 45, 30, 50);
-}
-cv::Scalar BenchmarkGreen(Random& rng) {
-  return RandomBgr(rng, 30, 50, 155, 185, 50, 70);
-}
+cv::Scalar BenchmarkRed(Random& rng) { return RandomBgr(rng, 185, 215, 25, 45, 30, 50); }
+cv::Scalar BenchmarkGreen(Random& rng) { return RandomBgr(rng, 30, 50, 155, 185, 50, 70); }
 cv::Scalar DistractorRed(Random& rng) {
   switch (rng.Int(0, 3)) {
     case 0: return BenchmarkRed(rng);
-    case 1: return RandomBgr(rng, 120, 160, 15, 35, 20, 40);   // maroon
-    case 2: return RandomBgr(rng, 210, 240, 60, 90, 40, 70);   // scarlet
+    case 1: return RandomBgr(rng, 120, 160, 15, 35, 20, 40);    // maroon
+    case 2: return RandomBgr(rng, 210, 240, 60, 90, 40, 70);    // scarlet
     default: return RandomBgr(rng, 200, 235, 90, 120, 20, 50);  // orange
   }
 }
 cv::Scalar DistractorGreen(Random& rng) {
   switch (rng.Int(0, 3)) {
     case 0: return BenchmarkGreen(rng);
-    case 1: return RandomBgr(rng, 20, 40, 100, 130, 30, 50);   // dark
-    case 2: return RandomBgr(rng, 90, 120, 190, 220, 40, 70);  // lime
+    case 1: return RandomBgr(rng, 20, 40, 100, 130, 30, 50);    // dark
+    case 2: return RandomBgr(rng, 90, 120, 190, 220, 40, 70);   // lime
     default: return RandomBgr(rng, 30, 60, 160, 190, 90, 115);  // teal
   }
 }
@@ -226,7 +223,8 @@ cv::Mat FillGradient(cv::Size size, const cv::Scalar& a, const cv::Scalar& b, do
   for (int v = 0; v < size.height; ++v) {
     auto* row = img.ptr<cv::Vec3f>(v);
     for (int u = 0; u < size.width; ++u) {
-      const double s = ((u - 0.5 * size.width) * dx + (v - 0.5 * size.height) * dy) / (2 * half) + 0.5;
+      const double s =
+          ((u - 0.5 * size.width) * dx + (v - 0.5 * size.height) * dy) / (2 * half) + 0.5;
       for (int c = 0; c < 3; ++c) row[u][c] = static_cast<float>(a[c] + (b[c] - a[c]) * s);
     }
   }
@@ -242,10 +240,12 @@ void DrawFloor(cv::Mat& img, cv::Rect area, Random& rng, cv::RNG& cvrng) {
     int v = -rng.Int(0, 30);
     while (v < area.height) {
       const int h = rng.Int(18, 55);
-      const cv::Rect band(0, std::max(v, 0), area.width, std::min(v + h, area.height) - std::max(v, 0));
+      const cv::Rect band(0, std::max(v, 0), area.width,
+                          std::min(v + h, area.height) - std::max(v, 0));
       if (band.height > 0) roi(band).setTo(ShadeJitter(rng, base, 14));
       if (v + h < area.height) {
-        cv::line(roi, cv::Point(0, v + h), cv::Point(area.width, v + h), base * 0.6, 1, cv::LINE_AA);
+        cv::line(roi, cv::Point(0, v + h), cv::Point(area.width, v + h), base * 0.6, 1,
+                 cv::LINE_AA);
       }
       v += h;
     }
@@ -322,20 +322,16 @@ void DrawClutter(cv::Mat& img, Random& rng, cv::RNG& cvrng) {
         cv::rectangle(img, cv::Rect(p.x, p.y, s, rng.Int(6, s * 2)), c, cv::FILLED, cv::LINE_AA);
         break;
       case 1: cv::circle(img, p, s / 2, c, cv::FILLED, cv::LINE_AA); break;
-      case 2:
-      {
+      case 2: {
         const int minor = rng.Int(3, s);
         const double angle = rng.Uniform(0, 180);
         cv::ellipse(img, p, cv::Size(s / 2 + 1, minor), angle, 0, 360, c, cv::FILLED, cv::LINE_AA);
-      }
-        break;
-      case 3:
-      {
+      } break;
+      case 3: {
         const cv::Point q = p + RandomPoint(rng, -2 * s, 2 * s, -2 * s, 2 * s);
         const int thickness = rng.Int(1, 6);
         cv::line(img, p, q, c, thickness, cv::LINE_AA);
-      }
-        break;
+      } break;
       default: {
         const cv::Point q = p + RandomPoint(rng, -s, s, -s, s);
         const cv::Point t = p + RandomPoint(rng, -s, s, -s, s);
@@ -367,7 +363,8 @@ cv::Mat RenderBackground(const SceneSpec& spec) {
       // A soft shadow on the floor.
       cv::Mat shade(img.size(), CV_32FC1, cv::Scalar(0));
       const cv::Point centre = RandomPoint(rng, 0, spec.width_px, horizon, spec.height_px);
-      const cv::Point axes = RandomPoint(rng, 40, spec.width_px / 2 + 41, 15, spec.height_px / 5 + 16);
+      const cv::Point axes =
+          RandomPoint(rng, 40, spec.width_px / 2 + 41, 15, spec.height_px / 5 + 16);
       cv::ellipse(shade, centre, cv::Size(axes.x, axes.y), 0, 0, 360, cv::Scalar(1), cv::FILLED);
       cv::GaussianBlur(shade, shade, cv::Size(0, 0), 12);
       AddField(img, shade, -rng.Uniform(15, 45));
@@ -403,8 +400,10 @@ void FillPolygon(cv::Mat& img, const std::vector<cv::Point2d>& pts, const cv::Sc
 
 std::vector<cv::Point2d> Square(cv::Point2d c, double half, double angle) {
   const double ca = std::cos(angle) * half, sa = std::sin(angle) * half;
-  return {{c.x - ca + sa, c.y - sa - ca}, {c.x + ca + sa, c.y + sa - ca},
-          {c.x + ca - sa, c.y + sa + ca}, {c.x - ca - sa, c.y - sa + ca}};
+  return {{c.x - ca + sa, c.y - sa - ca},
+          {c.x + ca + sa, c.y + sa - ca},
+          {c.x + ca - sa, c.y + sa + ca},
+          {c.x - ca - sa, c.y - sa + ca}};
 }
 
 std::vector<cv::Point2d> Rect(cv::Point2d c, double half_w, double half_h, double angle) {
@@ -432,7 +431,9 @@ void DrawDistractor(cv::Mat& img, int kind, cv::Point2d c, double r, Random& rng
   switch (kind) {
     case 0: {  // disc
       constexpr int kShift = 4;
-      cv::circle(img, cv::Point(static_cast<int>(std::lround(c.x * 16)), static_cast<int>(std::lround(c.y * 16))),
+      cv::circle(img,
+                 cv::Point(static_cast<int>(std::lround(c.x * 16)),
+                           static_cast<int>(std::lround(c.y * 16))),
                  static_cast<int>(std::lround(r * 16)), one, cv::FILLED, cv::LINE_AA, kShift);
       break;
     }
@@ -459,7 +460,8 @@ void DrawDistractor(cv::Mat& img, int kind, cv::Point2d c, double r, Random& rng
       const double half = r * 0.5;
       const bool vertical = rng.Chance(0.5);
       const double ca = std::cos(angle), sa = std::sin(angle);
-      const cv::Point2d d = vertical ? cv::Point2d(-sa * half, ca * half) : cv::Point2d(ca * half, sa * half);
+      const cv::Point2d d =
+          vertical ? cv::Point2d(-sa * half, ca * half) : cv::Point2d(ca * half, sa * half);
       const bool red_first = rng.Chance(0.5);
       FillPolygon(img, Square(c - d, half, angle), red_first ? red : green);
       FillPolygon(img, Square(c + d, half, angle), red_first ? green : red);
@@ -481,10 +483,12 @@ void DrawDistractor(cv::Mat& img, int kind, cv::Point2d c, double r, Random& rng
     }
     default: {  // a disc half red, half green (split left/right or top/bottom)
       constexpr int kShift = 4;
-      const cv::Point centre(static_cast<int>(std::lround(c.x * 16)), static_cast<int>(std::lround(c.y * 16)));
+      const cv::Point centre(static_cast<int>(std::lround(c.x * 16)),
+                             static_cast<int>(std::lround(c.y * 16)));
       const int rr = static_cast<int>(std::lround(r * 16));
       const double start = rng.Chance(0.5) ? 90 : 0;
-      cv::ellipse(img, centre, cv::Size(rr, rr), 0, start, start + 180, red, cv::FILLED, cv::LINE_AA, kShift);
+      cv::ellipse(img, centre, cv::Size(rr, rr), 0, start, start + 180, red, cv::FILLED,
+                  cv::LINE_AA, kShift);
       cv::ellipse(img, centre, cv::Size(rr, rr), 0, start + 180, start + 360, green, cv::FILLED,
                   cv::LINE_AA, kShift);
       break;
@@ -529,8 +533,10 @@ int PatternAt(Decoy decoy, double x, double y) {
     case Decoy::kSwappedChecker: return (left == top) ? 2 : 1;
     case Decoy::kHalvesLeftRight: return left ? 1 : 2;
     case Decoy::kHalvesTopBottom: return top ? 1 : 2;
-    case Decoy::kStripesVertical: return (static_cast<int>(std::floor(2 * (x + 1))) % 2 == 0) ? 1 : 2;
-    case Decoy::kStripesHorizontal: return (static_cast<int>(std::floor(2 * (y + 1))) % 2 == 0) ? 1 : 2;
+    case Decoy::kStripesVertical:
+      return (static_cast<int>(std::floor(2 * (x + 1))) % 2 == 0) ? 1 : 2;
+    case Decoy::kStripesHorizontal:
+      return (static_cast<int>(std::floor(2 * (y + 1))) % 2 == 0) ? 1 : 2;
   }
   return 0;
 }
@@ -552,7 +558,8 @@ void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_t
     v_lo = std::min(v_lo, corners[i].y);
     v_hi = std::max(v_hi, corners[i].y);
   }
-  for (int i = 0; i < 4; ++i) max_edge = std::max(max_edge, cv::norm(corners[i] - corners[(i + 1) % 4]));
+  for (int i = 0; i < 4; ++i)
+    max_edge = std::max(max_edge, cv::norm(corners[i] - corners[(i + 1) % 4]));
   const int u0 = std::max(0, static_cast<int>(std::floor(u_lo)) - 1);
   const int v0 = std::max(0, static_cast<int>(std::floor(v_lo)) - 1);
   const int u1 = std::min(frame.cols, static_cast<int>(std::ceil(u_hi)) + 2);
@@ -600,8 +607,8 @@ void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_t
   const int s = std::clamp(static_cast<int>(1600 / std::max(roi_w, roi_h)), 4, 8);
   // Image pixel (u, v) covers sub-pixels s (u - u0) .. s (u - u0) + s - 1, whose mean
   // centre is s (u - u0) + (s - 1) / 2.
-  const cv::Matx33d image_to_canvas(s, 0, -s * u0 + 0.5 * (s - 1), 0, s, -s * v0 + 0.5 * (s - 1),
-                                    0, 0, 1);
+  const cv::Matx33d image_to_canvas(s, 0, -s * u0 + 0.5 * (s - 1), 0, s, -s * v0 + 0.5 * (s - 1), 0,
+                                    0, 1);
   const cv::Matx33d texel_to_canvas = image_to_canvas * plate_to_image * plate_to_texel.inv();
 
   const cv::Rect roi(u0, v0, roi_w, roi_h);
@@ -646,7 +653,8 @@ cv::Mat Degrade(const cv::Mat& frame, const SceneSpec& spec) {
   img.convertTo(out, CV_8UC3);  // rounds and saturates
   if (spec.jpeg_quality > 0) {
     std::vector<std::uint8_t> bytes;
-    cv::imencode(".jpg", out, bytes, {cv::IMWRITE_JPEG_QUALITY, std::clamp(spec.jpeg_quality, 1, 100)});
+    cv::imencode(".jpg", out, bytes,
+                 {cv::IMWRITE_JPEG_QUALITY, std::clamp(spec.jpeg_quality, 1, 100)});
     out = cv::imdecode(bytes, cv::IMREAD_COLOR);
   }
   return out;
@@ -663,8 +671,9 @@ SyntheticFrame RenderScene(const SceneSpec& spec) {
   if (plate) {
     double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
     for (int i = 0; i < 4; ++i) {
-      const cv::Point2d p = ProjectPlatePoint(f.truth.plate_to_image, (i & 1) ? kPlateHalfSize : -kPlateHalfSize,
-                                              (i & 2) ? kPlateHalfSize : -kPlateHalfSize);
+      const cv::Point2d p =
+          ProjectPlatePoint(f.truth.plate_to_image, (i & 1) ? kPlateHalfSize : -kPlateHalfSize,
+                            (i & 2) ? kPlateHalfSize : -kPlateHalfSize);
       u_lo = std::min(u_lo, p.x);
       u_hi = std::max(u_hi, p.x);
       v_lo = std::min(v_lo, p.y);

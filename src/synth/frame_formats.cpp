@@ -58,7 +58,9 @@ std::vector<std::uint8_t> ToYuyv(const cv::Mat& bgr) {
   if (bgr.cols % 2 != 0) throw std::invalid_argument("YUYV needs an even width");
   std::vector<std::uint8_t> out(static_cast<std::size_t>(bgr.cols) * bgr.rows * 2);
   std::uint8_t* d = out.data();
-  auto luma = [](double r, double g, double b) { return 16.0 + (65.738 * r + 129.057 * g + 25.064 * b) / 256.0; };
+  auto luma = [](double r, double g, double b) {
+    return 16.0 + (65.738 * r + 129.057 * g + 25.064 * b) / 256.0;
+  };
   for (int v = 0; v < bgr.rows; ++v) {
     const auto* row = bgr.ptr<cv::Vec3b>(v);
     for (int u = 0; u < bgr.cols; u += 2) {

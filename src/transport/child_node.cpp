@@ -16,10 +16,11 @@ namespace {
 // An image on the topic as a view of its pixels; the reason when it cannot be one.
 std::string ViewOfImage(const wire::Image& m, vision::ImageView* view) {
   const std::string encoding = m.encoding ? m.encoding : "";
-  if (encoding != "bgr8" && encoding != "rgb8") return "encoding '" + encoding + "' (expected bgr8 or rgb8)";
+  if (encoding != "bgr8" && encoding != "rgb8")
+    return "encoding '" + encoding + "' (expected bgr8 or rgb8)";
   if (m.step < m.width * 3 || static_cast<std::uint64_t>(m.step) * m.height != m.data._length) {
-    return "step " + std::to_string(m.step) + " x height " + std::to_string(m.height) + " does not match the " +
-           std::to_string(m.data._length) + " data bytes";
+    return "step " + std::to_string(m.step) + " x height " + std::to_string(m.height) +
+           " does not match the " + std::to_string(m.data._length) + " data bytes";
   }
   view->data = m.data._buffer;
   view->width_px = static_cast<int>(m.width);
@@ -31,8 +32,8 @@ std::string ViewOfImage(const wire::Image& m, vision::ImageView* view) {
 
 class ChildNode {
  public:
-  ChildNode(const robot::RobotConfig& config, const control::Calibration& calibration, control::DockingMode mode,
-            const ChildNodeOptions& options)
+  ChildNode(const robot::RobotConfig& config, const control::Calibration& calibration,
+            control::DockingMode mode, const ChildNodeOptions& options)
       : robot_(config, calibration, mode),
         options_(options),
         log_(options.log_name.c_str()),
@@ -41,7 +42,8 @@ class ChildNode {
         state_(MakeWriter(participant_, topics::kChildTaskState, options.ns)),
         odometry_in_(MakeReader(participant_, topics::kChildOdometry, options.ns)),
         platform_in_(MakeReader(participant_, topics::kPlatformState, options.ns)) {
-    if (!options.camera) image_in_.emplace(MakeReader(participant_, topics::kCameraImage, options.ns));
+    if (!options.camera)
+      image_in_.emplace(MakeReader(participant_, topics::kCameraImage, options.ns));
   }
 
   void Run(ChildNodeReport* report) {
@@ -50,7 +52,8 @@ class ChildNode {
     PublishState();
     state_.WaitForAcks(DDS_MSECS(100));
     Report(report);
-    std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_, control::ToString(robot_.task().state));
+    std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_,
+                 control::ToString(robot_.task().state));
   }
 
  private:
@@ -66,7 +69,8 @@ class ChildNode {
     DrainSensors();
     in.stamp_clock_s = WallSeconds();
     in.steady_s = SteadySeconds();
-    if (odometry_ && odometry_used_) OdometryIncrement(*odometry_used_, *odometry_, &in.odometry.distance_m, &in.odometry.yaw_rad);
+    if (odometry_ && odometry_used_)
+      OdometryIncrement(*odometry_used_, *odometry_, &in.odometry.distance_m, &in.odometry.yaw_rad);
     in.platform = platform_;
     const robot::ChildOutputs out = robot_.Step(in);
     if (out.frame == robot::FrameUse::kActed) odometry_used_ = odometry_;
@@ -96,29 +100,31 @@ class ChildNode {
       return true;
     }
     ++images_rejected_;
-    LogRejectOnce("image on rt/" + TopicName(topics::kCameraImage, options_.ns) + " rejected: " + reject);
+    LogRejectOnce("image on rt/" + TopicName(topics::kCameraImage, options_.ns) +
+                  " rejected: " + reject);
     return false;
   }
 
   void DrainSensors() {
     while (odometry_in_.Take(odom_.get())) odometry_ = OdometryFromWire(*odom_);
-    while (platform_in_.Take(platform_msg_.get())) platform_ = PlatformReadingFromWire(*platform_msg_);
+    while (platform_in_.Take(platform_msg_.get()))
+      platform_ = PlatformReadingFromWire(*platform_msg_);
   }
 
   void Handle(const robot::ChildOutputs& out, const vision::ImageView& view) {
     if (out.restarted) {
       if (out.restarted_after_steps > 0) {
-        std::fprintf(stderr, "%s: docking %u: starting afresh (was %s)\n", log_, robot_.docking_id(),
-                     control::ToString(out.restarted_from));
+        std::fprintf(stderr, "%s: docking %u: starting afresh (was %s)\n", log_,
+                     robot_.docking_id(), control::ToString(out.restarted_from));
       }
       odometry_used_.reset();
       PublishState();
     }
     if (out.frame == robot::FrameUse::kWrongSize) {
       const auto& camera = robot_.params().camera;
-      LogRejectOnce("frame rejected: frame is " + std::to_string(view.width_px) + "x" + std::to_string(view.height_px) +
-                    ", the configuration's camera " + std::to_string(camera.width_px) + "x" +
-                    std::to_string(camera.height_px));
+      LogRejectOnce("frame rejected: frame is " + std::to_string(view.width_px) + "x" +
+                    std::to_string(view.height_px) + ", the configuration's camera " +
+                    std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px));
     }
     if (out.transitioned) {
       std::fprintf(stderr, "%s: %s -> %s (%s)\n", log_, control::ToString(out.transition.from),
@@ -145,8 +151,9 @@ class ChildNode {
   }
 
   void PublishState() {
-    wire::TaskState w = WireFromChildTask(robot_.task(), robot_.mode(), robot_.last_cause(), robot_.counts().steps,
-                                          robot_.counts().steps, robot_.counts().frames_found, WallSeconds());
+    wire::TaskState w =
+        WireFromChildTask(robot_.task(), robot_.mode(), robot_.last_cause(), robot_.counts().steps,
+                          robot_.counts().steps, robot_.counts().frames_found, WallSeconds());
     w.peers = features_.MatchedReaders();
     w.docking_id = robot_.docking_id();
     state_.Write(w);
@@ -193,7 +200,8 @@ class ChildNode {
 }  // namespace
 
 int RunChildNode(const robot::RobotConfig& config, const control::Calibration& calibration,
-                 control::DockingMode mode, const ChildNodeOptions& options, ChildNodeReport* report) {
+                 control::DockingMode mode, const ChildNodeOptions& options,
+                 ChildNodeReport* report) {
   UseLoopbackUnlessConfigured();
   std::optional<ChildNode> node;
   try {

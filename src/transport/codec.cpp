@@ -66,7 +66,8 @@ mdock_msgs_msg_dds__ImageFeatures_ WireFromFeatureMessage(const control::Feature
   return w;
 }
 
-bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w, control::FeatureMessage* out) {
+bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
+                            control::FeatureMessage* out) {
   if (w.child_state > static_cast<uint8_t>(control::ChildState::kFailed)) return false;
   control::FeatureMessage m;
   m.seq = w.seq;
@@ -99,8 +100,9 @@ mdock_msgs_msg_dds__TaskState_ TaskStateWire(Robot robot, char* frame, control::
 
 }  // namespace
 
-mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s, control::DockingMode mode,
-                                                 const char* cause, std::uint32_t steps, std::uint32_t frames,
+mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s,
+                                                 control::DockingMode mode, const char* cause,
+                                                 std::uint32_t steps, std::uint32_t frames,
                                                  std::uint32_t frames_found, double stamp_s) {
   mdock_msgs_msg_dds__TaskState_ w =
       TaskStateWire(Robot::kChild, kChildBaseFrame, mode, static_cast<uint8_t>(s.state),
@@ -112,8 +114,9 @@ mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& 
   return w;
 }
 
-mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s, control::DockingMode mode,
-                                                  const char* cause, std::uint32_t steps, std::uint32_t taken,
+mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s,
+                                                  control::DockingMode mode, const char* cause,
+                                                  std::uint32_t steps, std::uint32_t taken,
                                                   double stamp_s) {
   mdock_msgs_msg_dds__TaskState_ w =
       TaskStateWire(Robot::kMother, kMotherBaseFrame, mode, static_cast<uint8_t>(s.state),
@@ -151,7 +154,8 @@ bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out
   return true;
 }
 
-mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r, double stamp_s) {
+mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r,
+                                                           double stamp_s) {
   mdock_msgs_msg_dds__PlatformState_ w{};
   w.header.stamp = TimeFromSeconds(stamp_s);
   w.header.frame_id = kStationFrame;
@@ -168,7 +172,8 @@ PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_
   return {w.position, w.raised, w.lowered, w.child_on_platform, w.undock_request, w.docking_id};
 }
 
-mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c, double stamp_s) {
+mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c,
+                                                             double stamp_s) {
   mdock_msgs_msg_dds__PlatformCommand_ w{};
   w.header.stamp = TimeFromSeconds(stamp_s);
   w.header.frame_id = kStationFrame;
@@ -176,7 +181,8 @@ mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCo
   return w;
 }
 
-bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w, control::PlatformCommand* out) {
+bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w,
+                             control::PlatformCommand* out) {
   if (w.command > static_cast<uint8_t>(control::PlatformCommand::kLower)) return false;
   *out = static_cast<control::PlatformCommand>(w.command);
   return true;
@@ -212,7 +218,8 @@ void OdometryIncrement(const PlanarOdometry& from, const PlanarOdometry& to, dou
                        double* yaw_rad) {
   const double turn = util::WrapToPi(to.yaw_rad - from.yaw_rad);
   const double mean_heading = from.yaw_rad + turn / 2.0;
-  *distance_m = (to.x_m - from.x_m) * std::cos(mean_heading) + (to.y_m - from.y_m) * std::sin(mean_heading);
+  *distance_m =
+      (to.x_m - from.x_m) * std::cos(mean_heading) + (to.y_m - from.y_m) * std::sin(mean_heading);
   *yaw_rad = turn;
 }
 

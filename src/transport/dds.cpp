@@ -2,9 +2,9 @@
 
 #include <dds/ddsc/dds_statistics.h>
 
+#include <stdlib.h>
 #include <cerrno>
 #include <cstdlib>
-#include <stdlib.h>
 
 namespace mdock::transport {
 
@@ -38,7 +38,8 @@ const char* const kLoopbackConfig =
     "<CycloneDDS><Domain id=\"any\"><General>"
     "<Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
     "<AllowMulticast>false</AllowMulticast></General>"
-    "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
+    "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</"
+    "MaxAutoParticipantIndex>"
     "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
 
 bool UseLoopbackUnlessConfigured() {
@@ -78,7 +79,8 @@ Entity& Entity::operator=(Entity&& other) noexcept {
 }
 
 Participant::Participant(dds_domainid_t domain)
-    : participant_(Check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant")) {}
+    : participant_(
+          Check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant")) {}
 
 namespace detail {
 
@@ -86,8 +88,9 @@ WriterBase::WriterBase(const Participant& participant, const dds_topic_descripto
                        const std::string& ros_name, QosProfile qos_profile)
     : topic_name_(RosTopicName(ros_name)) {
   dds_qos_t* qos = MakeQos(qos_profile);
-  topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
-                        "dds_create_topic " + topic_name_));
+  topic_ =
+      Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
+                   "dds_create_topic " + topic_name_));
   writer_ = Entity(Check(dds_create_writer(participant.get(), topic_.get(), qos, nullptr),
                          "dds_create_writer " + topic_name_));
   dds_delete_qos(qos);
@@ -99,7 +102,8 @@ void WriterBase::WriteSample(const void* sample) const {
 
 std::uint32_t WriterBase::MatchedReaders() const {
   dds_publication_matched_status_t status;
-  Check(dds_get_publication_matched_status(writer_.get(), &status), "matched status " + topic_name_);
+  Check(dds_get_publication_matched_status(writer_.get(), &status),
+        "matched status " + topic_name_);
   return status.current_count;
 }
 
@@ -124,13 +128,15 @@ ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descripto
                        const std::string& ros_name, QosProfile qos_profile)
     : topic_name_(RosTopicName(ros_name)) {
   dds_qos_t* qos = MakeQos(qos_profile);
-  topic_ = Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
-                        "dds_create_topic " + topic_name_));
+  topic_ =
+      Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
+                   "dds_create_topic " + topic_name_));
   reader_ = Entity(Check(dds_create_reader(participant.get(), topic_.get(), qos, nullptr),
                          "dds_create_reader " + topic_name_));
   dds_delete_qos(qos);
   waitset_ = Entity(Check(dds_create_waitset(participant.get()), "dds_create_waitset"));
-  condition_ = Entity(Check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "readcondition"));
+  condition_ =
+      Entity(Check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "readcondition"));
   Check(dds_waitset_attach(waitset_.get(), condition_.get(), reader_.get()), "dds_waitset_attach");
 }
 
@@ -139,7 +145,8 @@ bool ReaderBase::TakeSample(void* sample, dds_time_t* source_timestamp_ns) const
   dds_sample_info_t info;
   // Skips the sample-less notices (a writer gone), which carry no data.
   for (;;) {
-    const dds_return_t n = Check(dds_take(reader_.get(), samples, &info, 1, 1), "dds_take " + topic_name_);
+    const dds_return_t n =
+        Check(dds_take(reader_.get(), samples, &info, 1, 1), "dds_take " + topic_name_);
     if (n <= 0) return false;
     if (info.valid_data) {
       *source_timestamp_ns = info.source_timestamp;
@@ -167,7 +174,8 @@ void ReaderBase::SetListener(void (*on_data)(void* context), void* context) {
 
 std::uint32_t ReaderBase::MatchedWriters() const {
   dds_subscription_matched_status_t status;
-  Check(dds_get_subscription_matched_status(reader_.get(), &status), "matched status " + topic_name_);
+  Check(dds_get_subscription_matched_status(reader_.get(), &status),
+        "matched status " + topic_name_);
   return status.current_count;
 }
 

@@ -63,8 +63,8 @@ struct FeatureInbox {
 
 class MotherNode {
  public:
-  MotherNode(const robot::RobotConfig& config, const control::Calibration& calibration, control::DockingMode mode,
-             const MotherNodeOptions& options)
+  MotherNode(const robot::RobotConfig& config, const control::Calibration& calibration,
+             control::DockingMode mode, const MotherNodeOptions& options)
       : robot_(config, calibration, mode),
         options_(options),
         log_(options.log_name.c_str()),
@@ -92,7 +92,8 @@ class MotherNode {
     platform_out_.WaitForAcks(DDS_MSECS(200));
     features_in_.SetDataAvailable(nullptr, nullptr);
     Report(report);
-    std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_, control::ToString(robot_.task().state));
+    std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_,
+                 control::ToString(robot_.task().state));
   }
 
  private:
@@ -108,7 +109,8 @@ class MotherNode {
       }
       taken_ = inbox_.taken;
     }
-    while (platform_in_.Take(platform_msg_.get())) platform_ = PlatformReadingFromWire(*platform_msg_);
+    while (platform_in_.Take(platform_msg_.get()))
+      platform_ = PlatformReadingFromWire(*platform_msg_);
     in.platform = platform_;
     in.stamp_clock_s = WallSeconds();
     in.steady_s = now;
@@ -120,8 +122,8 @@ class MotherNode {
   void Handle(const robot::MotherOutputs& out, double now) {
     if (out.restarted) {
       if (out.restarted_after_steps > 0) {
-        std::fprintf(stderr, "%s: docking %u: starting afresh (was %s)\n", log_, robot_.docking_id(),
-                     control::ToString(out.restarted_from));
+        std::fprintf(stderr, "%s: docking %u: starting afresh (was %s)\n", log_,
+                     robot_.docking_id(), control::ToString(out.restarted_from));
       }
       taken_base_ = taken_;
       stale_logged_ = false;
@@ -140,9 +142,10 @@ class MotherNode {
     stale_logged_ = out.stale || (stale_logged_ && out.omega_radps == 0.0);
     cmd_vel_.Write(TwistFromMotherOmega(out.omega_radps));
     if (!out.waiting) platform_out_.Write(WireFromPlatformCommand(out.platform, WallSeconds()));
-    wire::TaskState state = WireFromMotherTask(robot_.task(), robot_.mode(),
-                                               out.waiting ? "waiting for the child's features" : robot_.last_cause(),
-                                               robot_.steps(), taken_ - taken_base_, WallSeconds());
+    wire::TaskState state =
+        WireFromMotherTask(robot_.task(), robot_.mode(),
+                           out.waiting ? "waiting for the child's features" : robot_.last_cause(),
+                           robot_.steps(), taken_ - taken_base_, WallSeconds());
     state.peers = features_in_.MatchedWriters();
     state.docking_id = robot_.docking_id();
     state_.Write(state);
@@ -182,7 +185,8 @@ class MotherNode {
 }  // namespace
 
 int RunMotherNode(const robot::RobotConfig& config, const control::Calibration& calibration,
-                  control::DockingMode mode, const MotherNodeOptions& options, MotherNodeReport* report) {
+                  control::DockingMode mode, const MotherNodeOptions& options,
+                  MotherNodeReport* report) {
   UseLoopbackUnlessConfigured();
   std::optional<MotherNode> node;
   try {

@@ -9,7 +9,8 @@ namespace mdock::transport {
 namespace {
 
 std::size_t CountOver(const std::vector<double>& v, double limit) {
-  return static_cast<std::size_t>(std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
+  return static_cast<std::size_t>(
+      std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
 }
 
 }  // namespace

@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "mdock/camera/raw_frame_file.hpp"
+#include "mdock/camera/v4l2_camera.hpp"
 #include "mdock/transport/child_node.hpp"
 #include "mdock/transport/mother_node.hpp"
 #include "mdock/transport/node_reports.hpp"
 #include "mdock/transport/node_runtime.hpp"
-#include "mdock/camera/raw_frame_file.hpp"
-#include "mdock/camera/v4l2_camera.hpp"
 
 namespace mdock::transport {
 
@@ -29,9 +29,12 @@ std::optional<Loaded> Load(const RobotProcessOptions& o) {
     std::fprintf(stderr, "%s: %s\n", name, e.what());
     return std::nullopt;
   }
-  if (!files.calibration && o.fallback_calibration) files.calibration = o.fallback_calibration(files.team);
+  if (!files.calibration && o.fallback_calibration)
+    files.calibration = o.fallback_calibration(files.team);
   if (!files.calibration) {
-    std::fprintf(stderr, "%s: no calibration: give --calibration FILE, or --config with a simulation.calibration_file\n",
+    std::fprintf(stderr,
+                 "%s: no calibration: give --calibration FILE, or --config with a "
+                 "simulation.calibration_file\n",
                  name);
     return std::nullopt;
   }
@@ -43,18 +46,23 @@ std::optional<Loaded> Load(const RobotProcessOptions& o) {
   return Loaded{files.robot, *files.calibration};
 }
 
-std::unique_ptr<camera::FrameSource> OpenCamera(const ChildProcessOptions& o, const robot::RobotConfig& r) {
+std::unique_ptr<camera::FrameSource> OpenCamera(const ChildProcessOptions& o,
+                                                const robot::RobotConfig& r) {
   try {
     if (!o.frames_path.empty()) {
       return std::make_unique<camera::RawFrameFile>(
-          o.frames_path, camera::RawFrameFormat{r.camera.width_px, r.camera.height_px, o.frame_format}, r.camera_rate_hz);
+          o.frames_path,
+          camera::RawFrameFormat{r.camera.width_px, r.camera.height_px, o.frame_format},
+          r.camera_rate_hz);
     }
     if (!o.v4l2_device.empty()) {
       return std::make_unique<camera::V4l2Camera>(
-          o.v4l2_device, camera::V4l2Format{r.camera.width_px, r.camera.height_px, o.frame_format, r.camera_rate_hz});
+          o.v4l2_device, camera::V4l2Format{r.camera.width_px, r.camera.height_px, o.frame_format,
+                                            r.camera_rate_hz});
     }
   } catch (const std::exception& e) {
-    throw std::invalid_argument(std::string(o.frames_path.empty() ? "--camera " : "--frames ") + e.what());
+    throw std::invalid_argument(std::string(o.frames_path.empty() ? "--camera " : "--frames ") +
+                                e.what());
   }
   if (!o.open_camera) return nullptr;
   std::string error;
@@ -98,7 +106,8 @@ int RunMotherProcess(const MotherProcessOptions& o) {
   MotherNodeReport report;
   int code = 0;
   try {
-    code = RunMotherNode(loaded->robot, loaded->calibration, o.robot.mode, {o.robot.ns, o.robot.name}, &report);
+    code = RunMotherNode(loaded->robot, loaded->calibration, o.robot.mode,
+                         {o.robot.ns, o.robot.name}, &report);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: %s\n", name, e.what());
     return 2;

@@ -9,26 +9,32 @@ const Topic<wire::Odometry> kChildOdometry{{"child/odom", DdsType<wire::Odometry
                                             QosProfile::kReliable10, "world", "child"}};
 const Topic<wire::Twist> kChildCmdVel{{"child/cmd_vel", DdsType<wire::Twist>::descriptor(),
                                        QosProfile::kReliable10, "child", "world"}};
-const Topic<wire::ImageFeatures> kChildFeatures{{"child/features", DdsType<wire::ImageFeatures>::descriptor(),
+const Topic<wire::ImageFeatures> kChildFeatures{{"child/features",
+                                                 DdsType<wire::ImageFeatures>::descriptor(),
                                                  QosProfile::kReliable10, "child", "mother"}};
-const Topic<wire::TaskState> kChildTaskState{{"child/task_state", DdsType<wire::TaskState>::descriptor(),
+const Topic<wire::TaskState> kChildTaskState{{"child/task_state",
+                                              DdsType<wire::TaskState>::descriptor(),
                                               QosProfile::kReliable10, "child", "world"}};
 const Topic<wire::Twist> kMotherCmdVel{{"mother/cmd_vel", DdsType<wire::Twist>::descriptor(),
                                         QosProfile::kReliable10, "mother", "world"}};
-const Topic<wire::PlatformCommand> kPlatformCommand{
-    {"mother/platform/command", DdsType<wire::PlatformCommand>::descriptor(), QosProfile::kReliable10, "mother",
-     "world"}};
-const Topic<wire::PlatformState> kPlatformState{{"mother/platform/state", DdsType<wire::PlatformState>::descriptor(),
-                                                 QosProfile::kReliable10, "world", "child, mother"}};
-const Topic<wire::TaskState> kMotherTaskState{{"mother/task_state", DdsType<wire::TaskState>::descriptor(),
+const Topic<wire::PlatformCommand> kPlatformCommand{{"mother/platform/command",
+                                                     DdsType<wire::PlatformCommand>::descriptor(),
+                                                     QosProfile::kReliable10, "mother", "world"}};
+const Topic<wire::PlatformState> kPlatformState{
+    {"mother/platform/state", DdsType<wire::PlatformState>::descriptor(), QosProfile::kReliable10,
+     "world", "child, mother"}};
+const Topic<wire::TaskState> kMotherTaskState{{"mother/task_state",
+                                               DdsType<wire::TaskState>::descriptor(),
                                                QosProfile::kReliable10, "mother", "world"}};
 }  // namespace topics
 
 const TopicInfo* const* AllTopics(int* count) {
   static const TopicInfo* const all[] = {
-      &topics::kCameraImage.info,     &topics::kChildOdometry.info,  &topics::kChildCmdVel.info,
-      &topics::kChildFeatures.info,   &topics::kChildTaskState.info, &topics::kMotherCmdVel.info,
-      &topics::kPlatformCommand.info, &topics::kPlatformState.info,  &topics::kMotherTaskState.info};
+      &topics::kCameraImage.info,     &topics::kChildOdometry.info,
+      &topics::kChildCmdVel.info,     &topics::kChildFeatures.info,
+      &topics::kChildTaskState.info,  &topics::kMotherCmdVel.info,
+      &topics::kPlatformCommand.info, &topics::kPlatformState.info,
+      &topics::kMotherTaskState.info};
   *count = static_cast<int>(sizeof all / sizeof all[0]);
   return all;
 }

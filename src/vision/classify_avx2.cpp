@@ -8,7 +8,6 @@
 // RGB565 and YUYV decode in 16-bit lanes, as in the SSE2 kernel.
 #include <immintrin.h>
 
-
 #include "mask_classify.hpp"
 
 namespace mdock::vision {
@@ -103,12 +102,14 @@ inline void WordRgb(const std::uint8_t* p, const Rule8& k, std::uint64_t* red,
 }
 
 template <int kR, int kB>
-void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule,
-            std::uint64_t* red_row, std::uint64_t* green_row) {
+void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+            std::uint64_t* green_row) {
   const Rule8 k(rule);
   classify_detail::ForEachWordPadded<192, 32>(
       row, width_px, RowBytes(PixelFormat::kRgb888, width_px), red_row, green_row,
-      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { WordRgb<kR, kB>(p, k, r, g); });
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) {
+        WordRgb<kR, kB>(p, k, r, g);
+      });
 }
 
 // ---- 16-bit lanes: RGB565 and YUYV ----
@@ -122,12 +123,12 @@ struct Rule16 {
 
 inline void Classify16(__m256i r, __m256i g, __m256i b, const Rule16& k, __m256i& red,
                        __m256i& green) {
-  red = _mm256_cmpgt_epi16(
-      _mm256_slli_epi16(r, 5),
-      _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(g, b), k.q), k.mi16));
-  green = _mm256_cmpgt_epi16(
-      _mm256_slli_epi16(g, 5),
-      _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(r, b), k.q), k.mi16));
+  red =
+      _mm256_cmpgt_epi16(_mm256_slli_epi16(r, 5),
+                         _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(g, b), k.q), k.mi16));
+  green =
+      _mm256_cmpgt_epi16(_mm256_slli_epi16(g, 5),
+                         _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(r, b), k.q), k.mi16));
 }
 
 inline void Decode565(__m256i x, __m256i& r, __m256i& g, __m256i& b) {
@@ -152,12 +153,11 @@ inline void DecodeYuyv(__m256i x, __m256i& r, __m256i& g, __m256i& b) {
   const __m256i d = _mm256_sub_epi16(u, Set16(128));
   const __m256i e = _mm256_sub_epi16(v, Set16(128));
   const __m256i k = _mm256_add_epi16(_mm256_mullo_epi16(c, Set16(42)), Set16(128));
-  const __m256i r_lo =
-      _mm256_srai_epi16(_mm256_add_epi16(k, _mm256_mullo_epi16(e, Set16(153))), 8);
-  const __m256i g_lo = _mm256_srai_epi16(
-      _mm256_add_epi16(_mm256_sub_epi16(k, _mm256_mullo_epi16(d, Set16(100))),
-                       _mm256_mullo_epi16(e, Set16(48))),
-      8);
+  const __m256i r_lo = _mm256_srai_epi16(_mm256_add_epi16(k, _mm256_mullo_epi16(e, Set16(153))), 8);
+  const __m256i g_lo =
+      _mm256_srai_epi16(_mm256_add_epi16(_mm256_sub_epi16(k, _mm256_mullo_epi16(d, Set16(100))),
+                                         _mm256_mullo_epi16(e, Set16(48))),
+                        8);
   const __m256i b_lo = _mm256_srai_epi16(_mm256_add_epi16(k, _mm256_slli_epi16(d, 2)), 8);
   r = Clamp255(_mm256_add_epi16(_mm256_add_epi16(c, e), r_lo));
   g = Clamp255(_mm256_add_epi16(_mm256_sub_epi16(c, e), g_lo));
@@ -195,12 +195,14 @@ inline void Word16(const std::uint8_t* p, const Rule16& k, std::uint64_t* red,
 }
 
 template <PixelFormat kFormat>
-void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule,
-           std::uint64_t* red_row, std::uint64_t* green_row) {
+void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+           std::uint64_t* green_row) {
   const Rule16 k(rule);
   classify_detail::ForEachWordPadded<128, 32>(
       row, width_px, RowBytes(kFormat, width_px), red_row, green_row,
-      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { Word16<kFormat>(p, k, r, g); });
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) {
+        Word16<kFormat>(p, k, r, g);
+      });
 }
 
 }  // namespace
@@ -217,7 +219,9 @@ void ClassifyRowAvx2(const std::uint8_t* row, int width_px, PixelFormat format,
     case PixelFormat::kRgb565:
       Row16<PixelFormat::kRgb565>(row, width_px, rule, red_row, green_row);
       return;
-    case PixelFormat::kYuyv: Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row); return;
+    case PixelFormat::kYuyv:
+      Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row);
+      return;
   }
   ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
 }

@@ -84,12 +84,11 @@ inline void DecodeYuyv(__m512i x, __m512i& r, __m512i& g, __m512i& b) {
   const __m512i d = _mm512_sub_epi16(u, Set16(128));
   const __m512i e = _mm512_sub_epi16(v, Set16(128));
   const __m512i k = _mm512_add_epi16(_mm512_mullo_epi16(c, Set16(42)), Set16(128));
-  const __m512i r_lo =
-      _mm512_srai_epi16(_mm512_add_epi16(k, _mm512_mullo_epi16(e, Set16(153))), 8);
-  const __m512i g_lo = _mm512_srai_epi16(
-      _mm512_add_epi16(_mm512_sub_epi16(k, _mm512_mullo_epi16(d, Set16(100))),
-                       _mm512_mullo_epi16(e, Set16(48))),
-      8);
+  const __m512i r_lo = _mm512_srai_epi16(_mm512_add_epi16(k, _mm512_mullo_epi16(e, Set16(153))), 8);
+  const __m512i g_lo =
+      _mm512_srai_epi16(_mm512_add_epi16(_mm512_sub_epi16(k, _mm512_mullo_epi16(d, Set16(100))),
+                                         _mm512_mullo_epi16(e, Set16(48))),
+                        8);
   const __m512i b_lo = _mm512_srai_epi16(_mm512_add_epi16(k, _mm512_slli_epi16(d, 2)), 8);
   r = Clamp255(_mm512_add_epi16(_mm512_add_epi16(c, e), r_lo));
   g = Clamp255(_mm512_add_epi16(_mm512_sub_epi16(c, e), g_lo));
@@ -117,8 +116,8 @@ inline void Word16(const std::uint8_t* p, const Rule16& k, std::uint64_t* red,
 }
 
 template <PixelFormat kFormat>
-void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule,
-           std::uint64_t* red_row, std::uint64_t* green_row) {
+void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+           std::uint64_t* green_row) {
   const Rule16 k(rule);
   const int row_bytes = RowBytes(kFormat, width_px);
   const int words = (width_px + 63) / 64;
@@ -196,8 +195,8 @@ inline void WordBw(const std::uint8_t* p, const RuleBw& k, std::uint64_t* red,
 }
 
 template <bool kBgr>
-void RowRgbBw(const std::uint8_t* row, int width_px, const ColourRule& rule,
-              std::uint64_t* red_row, std::uint64_t* green_row) {
+void RowRgbBw(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+              std::uint64_t* green_row) {
   const RuleBw k(rule);
   const int row_bytes = RowBytes(PixelFormat::kRgb888, width_px);
   const int words = (width_px + 63) / 64;
@@ -281,9 +280,9 @@ template <bool kBgr>
 MDOCK_VBMI inline void WordVbmi(const std::uint8_t* p, const RuleVbmi& k, std::uint64_t* red,
                                 std::uint64_t* green) {
   const __m512i a = Load(p), b = Load(p + 64), c = Load(p + 128);
-  const __m512i r = ChannelVbmi<kBgr ? 2 : 0>(a, b, c, k);
+  const __m512i r = ChannelVbmi < kBgr ? 2 : 0 > (a, b, c, k);
   const __m512i g = ChannelVbmi<1>(a, b, c, k);
-  const __m512i bl = ChannelVbmi<kBgr ? 0 : 2>(a, b, c, k);
+  const __m512i bl = ChannelVbmi < kBgr ? 0 : 2 > (a, b, c, k);
   *red = _mm512_cmpgt_epu8_mask(r, Threshold(_mm512_max_epu8(g, bl), k));
   *green = _mm512_cmpgt_epu8_mask(g, Threshold(_mm512_max_epu8(r, bl), k));
 }
@@ -321,7 +320,9 @@ void ClassifyRowAvx512(const std::uint8_t* row, int width_px, PixelFormat format
     case PixelFormat::kRgb565:
       Row16<PixelFormat::kRgb565>(row, width_px, rule, red_row, green_row);
       return;
-    case PixelFormat::kYuyv: Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row); return;
+    case PixelFormat::kYuyv:
+      Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row);
+      return;
   }
   ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
 }
@@ -338,7 +339,9 @@ void ClassifyRowAvx512Vbmi(const std::uint8_t* row, int width_px, PixelFormat fo
     case PixelFormat::kRgb888: RowRgbVbmi<false>(row, width_px, rule, red_row, green_row); return;
     case PixelFormat::kBgr888: RowRgbVbmi<true>(row, width_px, rule, red_row, green_row); return;
     case PixelFormat::kRgb565:
-    case PixelFormat::kYuyv: ClassifyRowAvx512(row, width_px, format, rule, red_row, green_row); return;
+    case PixelFormat::kYuyv:
+      ClassifyRowAvx512(row, width_px, format, rule, red_row, green_row);
+      return;
   }
   ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
 }

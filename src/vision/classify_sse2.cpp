@@ -124,8 +124,8 @@ inline int NotDominant8(__m128i c, __m128i x, __m128i y, const Rule8& k) {
   const __m128i m = _mm_max_epu8(x, y);
   const __m128i t_even = _mm_mulhi_epu16(_mm_slli_epi16(m, 8), k.q8);
   const __m128i t_odd = _mm_mulhi_epu16(_mm_and_si128(m, k.hi_byte), k.q8);
-  __m128i t = _mm_or_si128(_mm_min_epi16(t_even, k.c255),
-                           _mm_slli_epi16(_mm_min_epi16(t_odd, k.c255), 8));
+  __m128i t =
+      _mm_or_si128(_mm_min_epi16(t_even, k.c255), _mm_slli_epi16(_mm_min_epi16(t_odd, k.c255), 8));
   t = _mm_max_epu8(t, k.mi8);
   return _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(c, t), t));  // c <= t
 }
@@ -159,8 +159,8 @@ inline void WordRgb(const std::uint8_t* p, const Rule8& k, std::uint64_t* red,
 }
 
 template <int kR, int kB>
-void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule,
-            std::uint64_t* red_row, std::uint64_t* green_row) {
+void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+            std::uint64_t* green_row) {
   const Rule8 k(rule);
   const int row_bytes = RowBytes(PixelFormat::kRgb888, width_px);
   const int words = (width_px + 63) / 64;
@@ -226,9 +226,10 @@ inline void DecodeYuyv(__m128i x, __m128i& r, __m128i& g, __m128i& b) {
   const __m128i e = _mm_sub_epi16(v, Set16(128));
   const __m128i k = _mm_add_epi16(_mm_mullo_epi16(c, Set16(42)), Set16(128));
   const __m128i r_lo = _mm_srai_epi16(_mm_add_epi16(k, _mm_mullo_epi16(e, Set16(153))), 8);
-  const __m128i g_lo = _mm_srai_epi16(
-      _mm_add_epi16(_mm_sub_epi16(k, _mm_mullo_epi16(d, Set16(100))), _mm_mullo_epi16(e, Set16(48))),
-      8);
+  const __m128i g_lo =
+      _mm_srai_epi16(_mm_add_epi16(_mm_sub_epi16(k, _mm_mullo_epi16(d, Set16(100))),
+                                   _mm_mullo_epi16(e, Set16(48))),
+                     8);
   const __m128i b_lo = _mm_srai_epi16(_mm_add_epi16(k, _mm_slli_epi16(d, 2)), 8);
   r = Clamp255(_mm_add_epi16(_mm_add_epi16(c, e), r_lo));
   g = Clamp255(_mm_add_epi16(_mm_sub_epi16(c, e), g_lo));
@@ -262,12 +263,14 @@ inline void Word16(const std::uint8_t* p, const Rule16& k, std::uint64_t* red,
 }
 
 template <PixelFormat kFormat>
-void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule,
-           std::uint64_t* red_row, std::uint64_t* green_row) {
+void Row16(const std::uint8_t* row, int width_px, const ColourRule& rule, std::uint64_t* red_row,
+           std::uint64_t* green_row) {
   const Rule16 k(rule);
   classify_detail::ForEachWordPadded<128, 16>(
       row, width_px, RowBytes(kFormat, width_px), red_row, green_row,
-      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) { Word16<kFormat>(p, k, r, g); });
+      [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) {
+        Word16<kFormat>(p, k, r, g);
+      });
 }
 
 }  // namespace
@@ -284,7 +287,9 @@ void ClassifyRowSse2(const std::uint8_t* row, int width_px, PixelFormat format,
     case PixelFormat::kRgb565:
       Row16<PixelFormat::kRgb565>(row, width_px, rule, red_row, green_row);
       return;
-    case PixelFormat::kYuyv: Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row); return;
+    case PixelFormat::kYuyv:
+      Row16<PixelFormat::kYuyv>(row, width_px, rule, red_row, green_row);
+      return;
   }
   ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
 }

@@ -150,7 +150,7 @@ void FitBorder(Detector::Workspace& ws, Detection& d) {
   d.fit_rms_px = fit.rms_px;
   d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
   d.status = d.fit_rms_px <= ws.params.max_fit_rms_px ? DetectStatus::kFound
-                                                       : DetectStatus::kPoorBorderFit;
+                                                      : DetectStatus::kPoorBorderFit;
 }
 
 void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d) {
@@ -203,8 +203,8 @@ void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int u_begin, 
   ws.border_points.clear();
   d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
                               -1, 0, ws.border_points);
-  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px,
-                               d.vh_px, +1, 0, ws.border_points);
+  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
+                               +1, 0, ws.border_points);
   FitBorder(ws, d);
   d.kh_roll_corrected = d.kh;
   if (!d.found()) return;
@@ -259,7 +259,9 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
                 origin_u + image.width_px, origin_v + image.height_px, d);
   } else {
     TraceAndFit(ws,
-                MaskQuery{{&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(),
+                MaskQuery{{&image, origin_u, origin_v},
+                          ws.red_bits.data(),
+                          ws.green_bits.data(),
                           ws.words_per_row},
                 origin_u, origin_v, origin_u + image.width_px, origin_v + image.height_px, d);
   }

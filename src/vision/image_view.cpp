@@ -15,7 +15,8 @@ const char* ToString(PixelFormat format) {
 }
 
 bool PixelFormatFromString(const char* name, PixelFormat* format) {
-  for (PixelFormat f : {PixelFormat::kRgb888, PixelFormat::kBgr888, PixelFormat::kRgb565, PixelFormat::kYuyv}) {
+  for (PixelFormat f :
+       {PixelFormat::kRgb888, PixelFormat::kBgr888, PixelFormat::kRgb565, PixelFormat::kYuyv}) {
     const char* known = ToString(f);
     const char* a = name;
     const char* b = known;

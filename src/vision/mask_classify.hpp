@@ -88,7 +88,8 @@ static inline void ForEachWordPadded(const std::uint8_t* row, int width_px, int 
   }
   if (w < words) {
     alignas(kAlign) std::uint8_t buf[kBytesPerWord] = {};
-    std::memcpy(buf, row + kBytesPerWord * w, static_cast<std::size_t>(row_bytes - kBytesPerWord * w));
+    std::memcpy(buf, row + kBytesPerWord * w,
+                static_cast<std::size_t>(row_bytes - kBytesPerWord * w));
     word_fn(buf, red_row + w, green_row + w);
   }
   // Also covers an odd YUYV width, whose last pair's second pixel lands in the last word.

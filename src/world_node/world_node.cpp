@@ -112,8 +112,8 @@ class WorldIo {
 
   // The sensors first, the image last: the child acts when the image arrives, and must
   // find this step's odometry and platform state already there.
-  void Publish(const cv::Mat& bgr, const tp::PlanarOdometry& odometry, const tp::PlatformReading& platform,
-               double stamp_s) {
+  void Publish(const cv::Mat& bgr, const tp::PlanarOdometry& odometry,
+               const tp::PlatformReading& platform, double stamp_s) {
     odometry_.Write(tp::WireFromOdometry(odometry, stamp_s));
     PublishPlatform(platform, stamp_s);
     wire::Image image{};
@@ -170,8 +170,8 @@ class WorldIo {
 
 class WorldNode {
  public:
-  WorldNode(const sim::WorldConfig& config, const sim::RunOptions& options, const WorldNodeOptions& node,
-            WorldNodeResult& result)
+  WorldNode(const sim::WorldConfig& config, const sim::RunOptions& options,
+            const WorldNodeOptions& node, WorldNodeResult& result)
       : config_(config),
         options_(options),
         node_(node),
@@ -181,8 +181,9 @@ class WorldNode {
         world_(config, options, node.record ? &result.record.events : nullptr) {
     if (node.record) recorder_.emplace(config, result.record);
     // A new docking id, so that long-running robots start afresh on this world.
-    docking_id_ = static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count() %
-                                             0x7fffffff) | 1u;
+    docking_id_ = static_cast<std::uint32_t>(
+                      std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) |
+                  1u;
     io_.counts.docking_id = docking_id_;
   }
 
@@ -203,7 +204,8 @@ class WorldNode {
   bool Ready() const {
     const auto& c = in_.child_state.value;
     const auto& m = in_.mother_state.value;
-    return c && m && c->peers > 0 && m->peers > 0 && c->docking_id == docking_id_ && m->docking_id == docking_id_;
+    return c && m && c->peers > 0 && m->peers > 0 && c->docking_id == docking_id_ &&
+           m->docking_id == docking_id_;
   }
 
   // The robots announce themselves with their task state; the world publishes the
@@ -234,17 +236,21 @@ class WorldNode {
     char after[32];
     std::snprintf(after, sizeof after, "%g s", node_.wait_s);
     if (c && m && (c->docking_id != docking_id_ || m->docking_id != docking_id_)) {
-      std::fprintf(stderr, "%s: the %s did not take up this docking (no platform state from the world on rt/%s?) after %s\n",
+      std::fprintf(stderr,
+                   "%s: the %s did not take up this docking (no platform state from the world on "
+                   "rt/%s?) after %s\n",
                    log_, c->docking_id != docking_id_ ? "child" : "mother",
                    tp::TopicName(tp::topics::kPlatformState, node_.ns).c_str(), after);
     } else if (c && m) {
       std::fprintf(stderr,
-                   "%s: the child and the mother do not see each other on rt/%s after %s (same --namespace? a "
+                   "%s: the child and the mother do not see each other on rt/%s after %s (same "
+                   "--namespace? a "
                    "network between them?)\n",
                    log_, tp::TopicName(tp::topics::kChildFeatures, node_.ns).c_str(), after);
     } else {
       std::fprintf(stderr,
-                   "%s: no %s after %s (no task state on rt/%s; start `mdock child` and `mdock mother` on the same "
+                   "%s: no %s after %s (no task state on rt/%s; start `mdock child` and `mdock "
+                   "mother` on the same "
                    "ROS_DOMAIN_ID)\n",
                    log_, c ? "mother" : "child", after,
                    (c ? tp::TopicName(tp::topics::kMotherTaskState, node_.ns)
@@ -259,13 +265,15 @@ class WorldNode {
       const bool is_child = report->robot == tp::Robot::kChild;
       const char* robot = is_child ? "child" : "mother";
       if (report->mode != options_.mode) {
-        std::fprintf(stderr, "%s: --mode %s, but mdock %s runs %s (give both the same --mode)\n", log_,
-                     control::ToString(options_.mode), robot, control::ToString(report->mode));
+        std::fprintf(stderr, "%s: --mode %s, but mdock %s runs %s (give both the same --mode)\n",
+                     log_, control::ToString(options_.mode), robot,
+                     control::ToString(report->mode));
         return WorldNodeEnd::kRobotsRefused;
       }
       if (report->state != 0) {
         std::fprintf(stderr, "%s: mdock %s is in %s, not linking, on a new docking\n", log_, robot,
-                     is_child ? control::ToString(report->child_state()) : control::ToString(report->mother_state()));
+                     is_child ? control::ToString(report->child_state())
+                              : control::ToString(report->mother_state()));
         return WorldNodeEnd::kRobotsRefused;
       }
     }
@@ -295,8 +303,9 @@ class WorldNode {
     const cv::Mat& image = world_.RenderCamera();
     sensors_ = world_.Sensors();
     // The encoders' pose, integrated as the child's base driver would.
-    const control::OdometryPose pose = control::IntegrateOdometry(
-        {odometry_.x_m, odometry_.y_m, odometry_.yaw_rad}, sensors_.odometry_distance_m, sensors_.odometry_yaw_rad);
+    const control::OdometryPose pose =
+        control::IntegrateOdometry({odometry_.x_m, odometry_.y_m, odometry_.yaw_rad},
+                                   sensors_.odometry_distance_m, sensors_.odometry_yaw_rad);
     odometry_.x_m = pose.x_m;
     odometry_.y_m = pose.y_m;
     odometry_.yaw_rad = util::WrapToPi(pose.yaw_rad);
@@ -306,14 +315,18 @@ class WorldNode {
                                        sensors_.platform_lowered,  sensors_.on_platform,
                                        world_.undock_requested(),  docking_id_};
     const double stamp_s = tp::WallSeconds();
-    if (recorder_) matcher_.OnFrame(recorder_->TruthRow(world_.time_s(), world_.frame(), world_.TrueBenchmarkPose()), stamp_s);
+    if (recorder_)
+      matcher_.OnFrame(
+          recorder_->TruthRow(world_.time_s(), world_.frame(), world_.TrueBenchmarkPose()),
+          stamp_s);
     io_.Publish(image, odometry_, platform, stamp_s);
   }
 
   // The step's commands (zero for a silent robot), the judge, the move. True when over.
   bool EndStep() {
     const double now = tp::SteadySeconds();
-    const std::optional<control::ChildCommand> child_cmd = in_.child_cmd.Fresh(now, node_.command_timeout_s);
+    const std::optional<control::ChildCommand> child_cmd =
+        in_.child_cmd.Fresh(now, node_.command_timeout_s);
     const std::optional<double> mother_omega = in_.mother_omega.Fresh(now, node_.command_timeout_s);
     if (!child_cmd) ++io_.counts.stale_child_command_steps;
     if (!mother_omega) ++io_.counts.stale_mother_command_steps;
@@ -326,7 +339,9 @@ class WorldNode {
     if (child.child_state() == control::ChildState::kDirected) world_.RecordDirectedEntry();
     world_.summary().frames = static_cast<int>(io_.counts.images_published);
     world_.summary().frames_found = static_cast<int>(child.frames_found);
-    if (recorder_) RecordStep(child_cmd.value_or(control::ChildCommand{}), mother_omega.value_or(0.0), child, mother);
+    if (recorder_)
+      RecordStep(child_cmd.value_or(control::ChildCommand{}), mother_omega.value_or(0.0), child,
+                 mother);
     sim::RobotReports reports;
     reports.child = child.child_state();
     reports.child_failure = child.failure;
@@ -334,15 +349,16 @@ class WorldNode {
     reports.mother = mother.mother_state();
     reports.mother_cause = mother.cause;
     if (world_.Judge(reports)) return true;
-    return world_.Advance(child_cmd.value_or(control::ChildCommand{}), mother_omega.value_or(0.0), platform_cmd);
+    return world_.Advance(child_cmd.value_or(control::ChildCommand{}), mother_omega.value_or(0.0),
+                          platform_cmd);
   }
 
   // The trajectory and states rows, and the robots' transitions as their reports show them.
-  void RecordStep(const control::ChildCommand& child_cmd, double mother_omega, const tp::TaskReport& child,
-                  const tp::TaskReport& mother) {
+  void RecordStep(const control::ChildCommand& child_cmd, double mother_omega,
+                  const tp::TaskReport& child, const tp::TaskReport& mother) {
     const double t_s = world_.time_s();
-    recorder_->Step(t_s, world_, child_cmd, mother_omega, sensors_.platform_raised, child.child_state(),
-                    mother.mother_state());
+    recorder_->Step(t_s, world_, child_cmd, mother_omega, sensors_.platform_raised,
+                    child.child_state(), mother.mother_state());
     if (last_child_ && child.state != last_child_->state) {
       recorder_->Transition(t_s, "child", control::ToString(last_child_->child_state()),
                             control::ToString(child.child_state()), child.cause.c_str());

@@ -27,10 +27,12 @@ inline std::string ReadAll(const std::string& path) {
 
 // args is appended to the binary's path as shell words (quote them yourself).
 inline CliResult RunMdock(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mdock_cli_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mdock_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
-  const std::string cmd = std::string("timeout 120 ") + MDOCK_EXE + " " + args + " >" + out + " 2>" + err + " </dev/null";
+  const std::string cmd = std::string("timeout 120 ") + MDOCK_EXE + " " + args + " >" + out +
+                          " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);

@@ -29,10 +29,29 @@ TEST(ConfigCommand, DumpLoadsBackToTheSameValuesFromAnywhere) {
   const CliResult first = RunMdock("config dump --config " + kWorld);
   ASSERT_EQ(first.exit_code, 0) << first.err;
   // Every section and the keys a file may leave out, with their defaults.
-  for (const char* key : {"camera:", "tilt_deg: 15", "geometry:", "docking:", "detector:", "min_group_size: 32",
-                          "world:", "mother:", "station:", "benchmark:", "child:", "room:", "clutter:",
-                          "simulation:", "calibration_file: \"/", "calibration:", "profiles:", "realistic:",
-                          "ideal:", "link_loss: 0.05", "control:", "timeouts:", "feature_timeout_s: 0.3"}) {
+  for (const char* key : {"camera:",
+                          "tilt_deg: 15",
+                          "geometry:",
+                          "docking:",
+                          "detector:",
+                          "min_group_size: 32",
+                          "world:",
+                          "mother:",
+                          "station:",
+                          "benchmark:",
+                          "child:",
+                          "room:",
+                          "clutter:",
+                          "simulation:",
+                          "calibration_file: \"/",
+                          "calibration:",
+                          "profiles:",
+                          "realistic:",
+                          "ideal:",
+                          "link_loss: 0.05",
+                          "control:",
+                          "timeouts:",
+                          "feature_timeout_s: 0.3"}) {
     EXPECT_NE(first.out.find(key), std::string::npos) << key << "\n" << first.out;
   }
   EXPECT_EQ(first.out.find("criterion_su_px"), std::string::npos);  // a world's seu is measured
@@ -45,12 +64,14 @@ TEST(ConfigCommand, DumpLoadsBackToTheSameValuesFromAnywhere) {
   // file, so once written to a file it is that file's neighbour: the same value, resolved.
   const CliResult defaults = RunMdock("config dump");
   ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
-  EXPECT_NE(defaults.out.find("  calibration_file: \"calibration.yaml\"\n"), std::string::npos) << defaults.out;
+  EXPECT_NE(defaults.out.find("  calibration_file: \"calibration.yaml\"\n"), std::string::npos)
+      << defaults.out;
   const std::string defaults_file = (dir / "defaults.yaml").string();
   std::ofstream(defaults_file) << defaults.out;
   const CliResult again = RunMdock("config dump --config " + defaults_file);
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  const std::string resolved = "  calibration_file: \"" + (dir / "calibration.yaml").string() + "\"\n";
+  const std::string resolved =
+      "  calibration_file: \"" + (dir / "calibration.yaml").string() + "\"\n";
   std::string expected = Body(defaults.out);
   expected.replace(expected.find("  calibration_file: \"calibration.yaml\"\n"), 39, resolved);
   EXPECT_EQ(Body(again.out), expected);
@@ -62,7 +83,8 @@ TEST(ConfigCommand, TheDumpDocksAsTheFileItCameFrom) {
   const std::string dumped = (dir / "world.yaml").string();
   std::ofstream(dumped) << RunMdock("config dump --config " + kWorld).out;
   auto summary = [](const std::string& config) {
-    const CliResult r = RunMdock("simulate --config " + config + " --child=-1.2,-0.7,40 --seed 9 --json");
+    const CliResult r =
+        RunMdock("simulate --config " + config + " --child=-1.2,-0.7,40 --seed 9 --json");
     nlohmann::json j = nlohmann::json::parse(r.out);
     j.erase("realtime_factor");
     return j;
@@ -79,7 +101,8 @@ TEST(ConfigCommand, ABadFileIsOneLineAndExitTwo) {
   std::ofstream(bad) << "camera:\n  tilt_deg: 15\ncamera:\n  tilt_deg: 15\n";
   const CliResult r = RunMdock("config dump --config " + bad);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "mdock config dump: " + bad + ": camera: repeated at line 3 (first at line 1)\n");
+  EXPECT_EQ(r.err,
+            "mdock config dump: " + bad + ": camera: repeated at line 3 (first at line 1)\n");
   EXPECT_TRUE(r.out.empty());
   fs::remove_all(dir);
 }

@@ -16,16 +16,16 @@
 #include <opencv2/videoio.hpp>
 
 #include "geometry_msgs/msg/Twist.h"
+#include "mdock/sim/calibration_run.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/camera_renderer.hpp"
-#include "mdock_msgs/msg/ImageFeatures.h"
-#include "mdock_msgs/msg/TaskState.h"
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/world_config.hpp"
-#include "mdock/sim/calibration_run.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/topics.hpp"
+#include "mdock_msgs/msg/ImageFeatures.h"
+#include "mdock_msgs/msg/TaskState.h"
 #include "process_runner.hpp"
 
 namespace mdock::testing {
@@ -41,7 +41,8 @@ double Now() {
 }
 
 std::string LogStem(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mdock_dds_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mdock_dds_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
@@ -51,7 +52,8 @@ nlohmann::json FirstJsonLine(const std::string& text) {
   std::size_t start = 0;
   while (start < text.size()) {
     const std::size_t end = text.find('\n', start);
-    const std::string line = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string line =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!line.empty() && line.front() == '{') return nlohmann::json::parse(line);
     if (end == std::string::npos) break;
     start = end + 1;
@@ -99,8 +101,9 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
   MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("dock_mother"));
   const std::string out_dir = LogStem("dock_out");
   std::filesystem::remove_all(out_dir);
-  MdockProcess run({"world", "--config", kConfig, kStart, "--seed", "1", "--json", "--out", out_dir}, kDomain,
-                   LogStem("dock_world"));
+  MdockProcess run(
+      {"world", "--config", kConfig, kStart, "--seed", "1", "--json", "--out", out_dir}, kDomain,
+      LogStem("dock_world"));
   ASSERT_TRUE(child.started() && mother.started() && run.started());
   const std::optional<int> world_exit = run.Wait(120.0);
   ASSERT_TRUE(world_exit.has_value()) << "mdock world did not finish in 120 s";
@@ -122,8 +125,8 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
 
   // --out: the records and plots of `simulate --out`, the features rows from the child's
   // messages matched to their frames.
-  for (const char* file : {"trajectory.csv", "features.csv", "states.csv", "events.csv", "summary.json",
-                           "trajectory.png", "features.png", "states.png"}) {
+  for (const char* file : {"trajectory.csv", "features.csv", "states.csv", "events.csv",
+                           "summary.json", "trajectory.png", "features.png", "states.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out_dir + "/" + file)) << file;
   }
   const int frames = summary["frames"].get<int>();
@@ -136,7 +139,8 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
 
   // A second world for the same robots: they start afresh on its docking (left docked and
   // holding by the first) and dock again.
-  MdockProcess again({"world", "--config", kConfig, kStart, "--seed", "2", "--json"}, kDomain, LogStem("dock_world2"));
+  MdockProcess again({"world", "--config", kConfig, kStart, "--seed", "2", "--json"}, kDomain,
+                     LogStem("dock_world2"));
   ASSERT_EQ(again.Wait(120.0), std::optional<int>(0)) << again.err();
   const nlohmann::json second = FirstJsonLine(again.out());
   ASSERT_TRUE(second.is_object()) << again.out();
@@ -169,7 +173,8 @@ TEST(DdsProcesses, MotherStopsTurningWhenTheChildDies) {
   constexpr int kDomain = 92;
   TwistRecorder mother_cmd(kDomain, tp::topics::kMotherCmdVel);
   MdockProcess child({"child", "--config", kConfig}, kDomain, LogStem("wd_child"));
-  MdockProcess mother({"mother", "--config", kConfig, "--feature-timeout", "0.3"}, kDomain, LogStem("wd_mother"));
+  MdockProcess mother({"mother", "--config", kConfig, "--feature-timeout", "0.3"}, kDomain,
+                      LogStem("wd_mother"));
   MdockProcess run({"world", "--config", kConfig, kStart, "--json"}, kDomain, LogStem("wd_world"));
   // Wait until she has been turning (aligning) for half a second.
   double turning_since = -1;
@@ -192,7 +197,8 @@ TEST(DdsProcesses, MotherStopsTurningWhenTheChildDies) {
   for (std::size_t i = first; i < mother_cmd.samples.size(); ++i) {
     const TwistSample& s = mother_cmd.samples[i];
     if (zero_at < 0 && s.omega == 0.0) zero_at = s.t_s;
-    if (zero_at >= 0) EXPECT_EQ(s.omega, 0.0) << "turning again " << s.t_s - killed_at << " s after the kill";
+    if (zero_at >= 0)
+      EXPECT_EQ(s.omega, 0.0) << "turning again " << s.t_s - killed_at << " s after the kill";
   }
   ASSERT_GE(zero_at, 0) << "the mother kept turning";
   EXPECT_LE(zero_at - killed_at, 0.3 + 0.2);
@@ -205,7 +211,8 @@ TEST(DdsProcesses, MotherStopsTurningWhenTheChildDies) {
 TEST(DdsProcesses, ChildStopsWhenItsFramesStopAndOnSigterm) {
   constexpr int kDomain = 93;
   TwistRecorder child_cmd(kDomain, tp::topics::kChildCmdVel);
-  MdockProcess child({"child", "--config", kConfig, "--input-timeout", "0.2"}, kDomain, LogStem("stale_child"));
+  MdockProcess child({"child", "--config", kConfig, "--input-timeout", "0.2"}, kDomain,
+                     LogStem("stale_child"));
   MdockProcess mother({"mother", "--config", kConfig}, kDomain, LogStem("stale_mother"));
   MdockProcess run({"world", "--config", kConfig, kStart}, kDomain, LogStem("stale_world"));
   const double give_up = Now() + 60.0;
@@ -222,7 +229,8 @@ TEST(DdsProcesses, ChildStopsWhenItsFramesStopAndOnSigterm) {
   while (Now() < killed_at + 1.0) child_cmd.Poll(0.02);
   double zero_at = -1;
   for (std::size_t i = first; i < child_cmd.samples.size() && zero_at < 0; ++i) {
-    if (child_cmd.samples[i].v == 0.0 && child_cmd.samples[i].omega == 0.0) zero_at = child_cmd.samples[i].t_s;
+    if (child_cmd.samples[i].v == 0.0 && child_cmd.samples[i].omega == 0.0)
+      zero_at = child_cmd.samples[i].t_s;
   }
   ASSERT_GE(zero_at, 0) << "no zero command after the frames stopped";
   EXPECT_LE(zero_at - killed_at, 0.2 + 0.2);
@@ -239,15 +247,19 @@ TEST(DdsProcesses, ChildStopsWhenItsFramesStopAndOnSigterm) {
 TEST(DdsProcesses, WorldRefusesMissingOrMismatchedRobots) {
   constexpr int kDomain = 94;
   {
-    MdockProcess alone({"world", "--config", kConfig, "--wait", "1"}, kDomain, LogStem("alone_world"));
+    MdockProcess alone({"world", "--config", kConfig, "--wait", "1"}, kDomain,
+                       LogStem("alone_world"));
     EXPECT_EQ(alone.Wait(20.0), std::optional<int>(1));
     EXPECT_NE(alone.err().find("no child after 1 s"), std::string::npos) << alone.err();
   }
-  MdockProcess child({"child", "--config", kConfig, "--mode", "independent"}, kDomain, LogStem("mode_child"));
+  MdockProcess child({"child", "--config", kConfig, "--mode", "independent"}, kDomain,
+                     LogStem("mode_child"));
   MdockProcess mother({"mother", "--config", kConfig}, kDomain, LogStem("mode_mother"));
   MdockProcess run({"world", "--config", kConfig, "--wait", "20"}, kDomain, LogStem("mode_world"));
   EXPECT_EQ(run.Wait(30.0), std::optional<int>(2));
-  EXPECT_NE(run.err().find("--mode coordinated, but mdock child runs independent"), std::string::npos) << run.err();
+  EXPECT_NE(run.err().find("--mode coordinated, but mdock child runs independent"),
+            std::string::npos)
+      << run.err();
   child.Signal(SIGINT);
   mother.Signal(SIGINT);
   EXPECT_EQ(child.Wait(5.0), std::optional<int>(0));
@@ -281,7 +293,8 @@ TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
   const std::string video = WriteCameraVideo(LogStem("camera") + ".avi", {640, 480});
   const tp::Participant participant(LoopbackDomain(kDomain));
   const auto features = tp::MakeReader(participant, tp::topics::kChildFeatures, "");
-  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, kDomain, LogStem("camera_child"));
+  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, kDomain,
+                     LogStem("camera_child"));
   int received = 0, found = 0;
   std::uint32_t last_seq = 0;
   const double give_up = Now() + 20.0;
@@ -302,7 +315,8 @@ TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
     }
   }
   dds_sample_free(&m, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
-  EXPECT_NE(child.err().find("--camera " + video + ": no more frames"), std::string::npos) << child.err();
+  EXPECT_NE(child.err().find("--camera " + video + ": no more frames"), std::string::npos)
+      << child.err();
   // Every frame after the match, and the benchmark in every one.
   EXPECT_GE(received, 20);
   EXPECT_EQ(found, received);
@@ -315,7 +329,8 @@ TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
 
 TEST(DdsProcesses, ChildRejectsCameraFramesOfTheWrongSize) {
   const std::string video = WriteCameraVideo(LogStem("small") + ".avi", {320, 240});
-  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, 96, LogStem("small_child"));
+  MdockProcess child({"child", "--config", kConfig, "--camera", video, "--json"}, 96,
+                     LogStem("small_child"));
   const double give_up = Now() + 20.0;
   while (Now() < give_up && child.err().find("no more frames") == std::string::npos) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -323,7 +338,9 @@ TEST(DdsProcesses, ChildRejectsCameraFramesOfTheWrongSize) {
   child.Signal(SIGTERM);
   ASSERT_EQ(child.Wait(5.0), std::optional<int>(0)) << child.err();
   const std::string err = child.err();
-  EXPECT_NE(err.find("frame rejected: frame is 320x240, the configuration's camera 640x480"), std::string::npos) << err;
+  EXPECT_NE(err.find("frame rejected: frame is 320x240, the configuration's camera 640x480"),
+            std::string::npos)
+      << err;
   // Said once, not once per frame.
   EXPECT_EQ(err.find("frame rejected"), err.rfind("frame rejected")) << err;
   const nlohmann::json stats = FirstJsonLine(child.out());
@@ -337,7 +354,8 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
   const auto features = tp::MakeWriter(participant, tp::topics::kChildFeatures, "");
   MdockProcess mother({"mother", "--config", kConfig, "--json"}, kDomain, LogStem("seq_mother"));
   const double give_up = Now() + 10.0;
-  while (features.MatchedReaders() == 0 && Now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  while (features.MatchedReaders() == 0 && Now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(features.MatchedReaders(), 1u);
   // 1, 2, 2 (duplicate), 1 (late), 3, 3 (duplicate), 4; each more than four steps apart
   // (15 Hz), so that she steps on each one alone.
@@ -419,7 +437,8 @@ TEST(DdsProcesses, TopicsAreListedAndDocumented) {
     const nlohmann::json t = nlohmann::json::parse(r.out.substr(start, end - start));
     start = end + 1;
     ++topics;
-    const std::string name = t["ros_name"].get<std::string>().substr(std::string("/robots/a/").size());
+    const std::string name =
+        t["ros_name"].get<std::string>().substr(std::string("/robots/a/").size());
     EXPECT_EQ(t["topic"], "rt/robots/a/" + name);
     // The README's topic table has a row for it, with its ROS 2 type.
     const std::size_t row = readme.find("| `" + name + "` | `");

@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 const std::string kWorld = " --config " MDOCK_SOURCE_DIR "/config/world.yaml --quiet";
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mdock_exp_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("mdock_exp_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -28,9 +29,11 @@ nlohmann::json Summary(const fs::path& dir) {
 
 TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs) {
   const fs::path one = TempDir("rep1"), two = TempDir("rep2");
-  const CliResult a = RunMdock("experiment repeatability --trials 2 --jobs 1 --seed 5 --out " + one.string() + kWorld);
+  const CliResult a = RunMdock("experiment repeatability --trials 2 --jobs 1 --seed 5 --out " +
+                               one.string() + kWorld);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  const CliResult b = RunMdock("experiment repeatability --trials 2 --jobs 2 --seed 5 --out " + two.string() + kWorld);
+  const CliResult b = RunMdock("experiment repeatability --trials 2 --jobs 2 --seed 5 --out " +
+                               two.string() + kWorld);
   ASSERT_EQ(b.exit_code, 0) << b.err;
   EXPECT_EQ(ReadAll((one / "trials.csv").string()), ReadAll((two / "trials.csv").string()));
   EXPECT_EQ(ReadAll((one / "summary.json").string()), ReadAll((two / "summary.json").string()));
@@ -39,7 +42,8 @@ TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs)
   ASSERT_EQ(s["grades"].size(), 8u);
   double distance = 0.5;
   for (const auto& g : s["grades"]) {
-    for (const char* k : {"distance_m", "trials", "successes", "rate", "wilson_low", "wilson_high", "mean_time_s"}) {
+    for (const char* k : {"distance_m", "trials", "successes", "rate", "wilson_low", "wilson_high",
+                          "mean_time_s"}) {
       EXPECT_TRUE(g.contains(k)) << k;
     }
     EXPECT_NEAR(g["distance_m"].get<double>(), distance, 1e-9);
@@ -55,32 +59,43 @@ TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs)
 }
 
 TEST(ExperimentCommand, ShardsMergeIntoTheSameCsvAndSummary) {
-  const fs::path whole = TempDir("whole"), s0 = TempDir("s0"), s1 = TempDir("s1"), merged = TempDir("merged");
-  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --out " + whole.string() + kWorld).exit_code, 0);
-  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --shard 0/2 --out " + s0.string() + kWorld).exit_code, 0);
-  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --shard 1/2 --out " + s1.string() + kWorld).exit_code, 0);
+  const fs::path whole = TempDir("whole"), s0 = TempDir("s0"), s1 = TempDir("s1"),
+                 merged = TempDir("merged");
+  ASSERT_EQ(RunMdock("experiment precision --trials 6 --seed 3 --out " + whole.string() + kWorld)
+                .exit_code,
+            0);
+  ASSERT_EQ(
+      RunMdock("experiment precision --trials 6 --seed 3 --shard 0/2 --out " + s0.string() + kWorld)
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      RunMdock("experiment precision --trials 6 --seed 3 --shard 1/2 --out " + s1.string() + kWorld)
+          .exit_code,
+      0);
   EXPECT_EQ(CountLines(ReadAll((s0 / "trials.csv").string())), 4);
   const CliResult m = RunMdock("experiment merge " + s0.string() + " " + s1.string() + " --out " +
                                merged.string() + kWorld);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(ReadAll((whole / "trials.csv").string()), ReadAll((merged / "trials.csv").string()));
-  EXPECT_EQ(ReadAll((whole / "summary.json").string()), ReadAll((merged / "summary.json").string()));
+  EXPECT_EQ(ReadAll((whole / "summary.json").string()),
+            ReadAll((merged / "summary.json").string()));
   const nlohmann::json s = Summary(whole);
-  for (const char* k : {"bounds", "dxe_cm", "dalpha_deg", "fraction_inside_dxe", "fraction_inside_dalpha",
-                        "fraction_inside_both", "fraction_eq8"}) {
+  for (const char* k : {"bounds", "dxe_cm", "dalpha_deg", "fraction_inside_dxe",
+                        "fraction_inside_dalpha", "fraction_inside_both", "fraction_eq8"}) {
     EXPECT_TRUE(s.contains(k)) << k;
   }
   EXPECT_GT(s["bounds"]["dxe_cm"].get<double>(), 0.8);
   // Merging a shard twice is refused.
-  const CliResult twice = RunMdock("experiment merge " + s0.string() + " " + s0.string() + " --out " +
-                                   TempDir("twice").string() + kWorld);
+  const CliResult twice = RunMdock("experiment merge " + s0.string() + " " + s0.string() +
+                                   " --out " + TempDir("twice").string() + kWorld);
   EXPECT_EQ(twice.exit_code, 2);
   EXPECT_NE(twice.err.find("also in another shard"), std::string::npos) << twice.err;
 }
 
 TEST(ExperimentCommand, ComparisonHasLocationsWithBothModes) {
   const fs::path dir = TempDir("cmp");
-  const CliResult r = RunMdock("experiment comparison --trials 1 --json --out " + dir.string() + kWorld);
+  const CliResult r =
+      RunMdock("experiment comparison --trials 1 --json --out " + dir.string() + kWorld);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json s = nlohmann::json::parse(r.out);
   ASSERT_EQ(s["locations"].size(), 10u);
@@ -98,7 +113,8 @@ TEST(ExperimentCommand, ComparisonHasLocationsWithBothModes) {
 TEST(ExperimentCommand, SingleRunExperimentsWriteTheirPlots) {
   for (const char* name : {"trajectory", "interference"}) {
     const fs::path dir = TempDir(name);
-    const CliResult r = RunMdock(std::string("experiment ") + name + " --out " + dir.string() + kWorld);
+    const CliResult r =
+        RunMdock(std::string("experiment ") + name + " --out " + dir.string() + kWorld);
     ASSERT_EQ(r.exit_code, 0) << name << r.err;
     const nlohmann::json s = Summary(dir);
     EXPECT_EQ(s["trials"], 1) << name;
@@ -123,16 +139,21 @@ TEST(ExperimentCommand, InterferenceMakesTheChildRelinkAndStillDock) {
 TEST(ExperimentCommand, MergeCopiesTheRecordedRunsAndRefusesMissingShards) {
   const fs::path t0 = TempDir("mt0"), tm = TempDir("mtm");
   ASSERT_EQ(RunMdock("experiment trajectory --out " + t0.string() + kWorld).exit_code, 0);
-  const CliResult m = RunMdock("experiment merge " + t0.string() + " --out " + tm.string() + kWorld);
+  const CliResult m =
+      RunMdock("experiment merge " + t0.string() + " --out " + tm.string() + kWorld);
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_TRUE(fs::exists(tm / "runs" / "0" / "trajectory.csv"));
   EXPECT_EQ(ReadAll((t0 / "summary.json").string()), ReadAll((tm / "summary.json").string()));
   const fs::path s0 = TempDir("ms0");
-  ASSERT_EQ(RunMdock("experiment precision --trials 4 --shard 0/2 --out " + s0.string() + kWorld).exit_code, 0);
-  const CliResult partial = RunMdock("experiment merge " + s0.string() + " --out " + TempDir("msm").string() + kWorld);
+  ASSERT_EQ(RunMdock("experiment precision --trials 4 --shard 0/2 --out " + s0.string() + kWorld)
+                .exit_code,
+            0);
+  const CliResult partial =
+      RunMdock("experiment merge " + s0.string() + " --out " + TempDir("msm").string() + kWorld);
   EXPECT_EQ(partial.exit_code, 2);
   EXPECT_EQ(CountLines(partial.err), 1) << partial.err;
-  EXPECT_NE(partial.err.find("2 of 4 planned trials (trial 1 is missing)"), std::string::npos) << partial.err;
+  EXPECT_NE(partial.err.find("2 of 4 planned trials (trial 1 is missing)"), std::string::npos)
+      << partial.err;
 }
 
 TEST(ExperimentCommand, BadArgumentsAreOneLine) {
@@ -144,7 +165,8 @@ TEST(ExperimentCommand, BadArgumentsAreOneLine) {
       {"experiment repeatability --shard 2/2" + kWorld, "--shard: expected I/N"},
       {"experiment repeatability --shard x" + kWorld, "--shard: expected I/N"},
       {"experiment merge" + kWorld, "expected DIR... --out DIR"},
-      {"experiment merge /nonexistent --out " + TempDir("bad").string() + kWorld, "/nonexistent/summary.json: cannot open the file"},
+      {"experiment merge /nonexistent --out " + TempDir("bad").string() + kWorld,
+       "/nonexistent/summary.json: cannot open the file"},
       {"experiment precision --profile foggy" + kWorld, "'foggy' is not a profile"},
       {"experiment precision --trials 0" + kWorld, "--trials: must be a number in [1, 100000]"},
       {"experiment precision --jobs -1" + kWorld, "--jobs: must be a number in [1, 1024]"},

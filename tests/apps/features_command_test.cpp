@@ -28,10 +28,12 @@ cv::Mat CheckerFrame(int cu = 301, int cv_ = 201, int block = 40) {
 
 std::vector<std::uint8_t> Bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
 }
 void Write(const fs::path& p, const std::vector<std::uint8_t>& b, std::size_t n) {
-  std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
+  std::ofstream(p, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(n));
 }
 
 class FeaturesCommand : public ::testing::Test {
@@ -41,10 +43,12 @@ class FeaturesCommand : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     ASSERT_TRUE(cv::imwrite((dir_ / "good.png").string(), CheckerFrame()));
-    ASSERT_TRUE(cv::imwrite((dir_ / "good.jpg").string(), CheckerFrame(), {cv::IMWRITE_JPEG_QUALITY, 95}));
+    ASSERT_TRUE(
+        cv::imwrite((dir_ / "good.jpg").string(), CheckerFrame(), {cv::IMWRITE_JPEG_QUALITY, 95}));
     ASSERT_TRUE(cv::imwrite((dir_ / "good.bmp").string(), CheckerFrame()));
     ASSERT_TRUE(cv::imwrite((dir_ / "good.ppm").string(), CheckerFrame()));
-    ASSERT_TRUE(cv::imwrite((dir_ / "empty_scene.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90))));
+    ASSERT_TRUE(cv::imwrite((dir_ / "empty_scene.png").string(),
+                            cv::Mat(480, 640, CV_8UC3, cv::Scalar(90, 90, 90))));
   }
   void TearDown() override { fs::remove_all(dir_); }
   std::string P(const char* name) const { return (dir_ / name).string(); }
@@ -52,14 +56,16 @@ class FeaturesCommand : public ::testing::Test {
 };
 
 TEST_F(FeaturesCommand, JsonLinesHaveTheKeysAndTheExactFeatures) {
-  const CliResult r = RunMdock("features --json " + P("good.png") + " " + P("good.bmp") + " " + P("good.ppm"));
+  const CliResult r =
+      RunMdock("features --json " + P("good.png") + " " + P("good.bmp") + " " + P("good.ppm"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(CountLines(r.out), 3) << r.out;
   std::istringstream lines(r.out);
   std::string line;
   while (std::getline(lines, line)) {
     const auto j = nlohmann::json::parse(line);
-    for (const char* k : {"file", "frame", "found", "uh", "vh", "kh", "su", "ng"}) EXPECT_TRUE(j.contains(k)) << k;
+    for (const char* k : {"file", "frame", "found", "uh", "vh", "kh", "su", "ng"})
+      EXPECT_TRUE(j.contains(k)) << k;
     EXPECT_TRUE(j["found"].get<bool>());
     EXPECT_DOUBLE_EQ(j["uh"].get<double>(), 300.5);
     EXPECT_DOUBLE_EQ(j["vh"].get<double>(), 200.5);
@@ -104,14 +110,17 @@ TEST_F(FeaturesCommand, EachBadInputIsOneLineAndTheOthersStillRun) {
   zero[16] = zero[17] = zero[18] = zero[19] = 0;  // IHDR width = 0
   Write(dir_ / "zero.png", zero, zero.size());
   auto huge = good;
-  huge[16] = 0; huge[17] = 1; huge[18] = 0x86; huge[19] = 0xA0;  // width = 100000
+  huge[16] = 0;
+  huge[17] = 1;
+  huge[18] = 0x86;
+  huge[19] = 0xA0;  // width = 100000
   Write(dir_ / "huge.png", huge, huge.size());
   auto corrupt = good;
   for (std::size_t i = 60; i < corrupt.size() - 20; ++i) corrupt[i] ^= 0x5A;
   Write(dir_ / "corrupt.png", corrupt, corrupt.size());
 
   const char* bad[] = {"missing.png", "truncated.png", "truncated.jpg", "empty.png",
-                       "text.png", "zero.png", "huge.png", "corrupt.png"};
+                       "text.png",    "zero.png",      "huge.png",      "corrupt.png"};
   std::string args = "features --json " + P("good.png");
   for (const char* b : bad) args += " " + P(b);
   args += " " + P("good.bmp");
@@ -119,7 +128,8 @@ TEST_F(FeaturesCommand, EachBadInputIsOneLineAndTheOthersStillRun) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(CountLines(r.out), 2) << r.out;  // the two good files
   EXPECT_EQ(CountLines(r.err), static_cast<int>(std::size(bad))) << r.err;
-  for (const char* b : bad) EXPECT_NE(r.err.find(P(b) + ": "), std::string::npos) << b << "\n" << r.err;
+  for (const char* b : bad)
+    EXPECT_NE(r.err.find(P(b) + ": "), std::string::npos) << b << "\n" << r.err;
   EXPECT_NE(r.err.find("truncated PNG"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("truncated JPEG"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("zero size"), std::string::npos) << r.err;
@@ -130,7 +140,8 @@ TEST_F(FeaturesCommand, EachBadInputIsOneLineAndTheOthersStillRun) {
 
 TEST_F(FeaturesCommand, VideoGivesOneLinePerFrame) {
   const std::string video = P("clip.avi");
-  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10, cv::Size(640, 480));
+  cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
+                         cv::Size(640, 480));
   ASSERT_TRUE(writer.isOpened());
   for (int i = 0; i < 5; ++i) writer.write(CheckerFrame(301 + 3 * i, 201));
   writer.release();

@@ -36,13 +36,15 @@ std::vector<PinnedRun> ReadRuns() {
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     const std::size_t a = line.find('|'), b = line.find('|', a + 1);
-    runs.push_back({Trim(line.substr(0, a)), Trim(line.substr(a + 1, b - a - 1)), Trim(line.substr(b + 1))});
+    runs.push_back(
+        {Trim(line.substr(0, a)), Trim(line.substr(a + 1, b - a - 1)), Trim(line.substr(b + 1))});
   }
   return runs;
 }
 
 // Every leaf equal; numbers within rel (0: bit for bit).
-void ExpectSame(const nlohmann::json& expected, const nlohmann::json& actual, double rel, const std::string& path) {
+void ExpectSame(const nlohmann::json& expected, const nlohmann::json& actual, double rel,
+                const std::string& path) {
   if (expected.is_object()) {
     ASSERT_TRUE(actual.is_object()) << path;
     EXPECT_EQ(expected.size(), actual.size()) << path << ": " << actual.dump();
@@ -55,7 +57,8 @@ void ExpectSame(const nlohmann::json& expected, const nlohmann::json& actual, do
     if (rel == 0.0) {
       EXPECT_EQ(e, a) << path;
     } else {
-      EXPECT_LE(std::abs(a - e), rel * std::max(1.0, std::abs(e))) << path << ": " << a << " vs " << e;
+      EXPECT_LE(std::abs(a - e), rel * std::max(1.0, std::abs(e)))
+          << path << ": " << a << " vs " << e;
     }
   } else {
     EXPECT_EQ(expected, actual) << path;
@@ -67,7 +70,8 @@ TEST(PinnedOutputs, DockingSummariesAreWhatMainGave) {
   ASSERT_GE(runs.size(), 8u);
   for (const PinnedRun& run : runs) {
     SCOPED_TRACE(run.name);
-    const CliResult r = RunMdock("simulate --config " + kSource + "/config/world.yaml " + run.args + " --json");
+    const CliResult r =
+        RunMdock("simulate --config " + kSource + "/config/world.yaml " + run.args + " --json");
     ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
     nlohmann::json actual = nlohmann::json::parse(r.out);
     actual.erase("realtime_factor");
@@ -79,7 +83,9 @@ TEST(PinnedOutputs, DockingSummariesAreWhatMainGave) {
 }
 
 TEST(PinnedOutputs, RepeatabilityTrialsCsvIsWhatMainGave) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("mdock_pinned_" + std::to_string(::getpid()))).string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("mdock_pinned_" + std::to_string(::getpid())))
+          .string();
   std::filesystem::remove_all(out);
   const CliResult r = RunMdock("experiment repeatability --config " + kSource +
                                "/config/world.yaml --trials 3 --seed 5 --quiet --out " + out);

@@ -11,8 +11,8 @@ TEST(PrecisionCommand, JsonWithTable1HasExactlyTheKeysAndThePapersValues) {
   const CliResult r = RunMdock("precision --json --config " MDOCK_SOURCE_DIR "/config/paper.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  const char* keys[] = {"Duf", "Eu", "Dvi", "Ek", "dxe_cm", "dalpha_deg", "eq8_lhs_cm",
-                        "eq8_rhs_cm", "feasible"};
+  const char* keys[] = {"Duf",        "Eu",         "Dvi",        "Ek",      "dxe_cm",
+                        "dalpha_deg", "eq8_lhs_cm", "eq8_rhs_cm", "feasible"};
   EXPECT_EQ(j.size(), std::size(keys));
   for (const char* k : keys) EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_NEAR(j["Eu"].get<double>(), 0.8165, 5e-5);
@@ -61,9 +61,9 @@ TEST(PrecisionCommand, HelpWorks) {
 TEST(PrecisionCommand, CalibrationFileSuppliesSeuAndDe) {
   // The default world: seu measured by `mdock calibrate` (334 px at de = 22 cm) makes Ek
   // smaller than Table 1's 203 px; h = 12 cm makes the dalpha bound larger.
-  const CliResult r = RunMdock("precision --json --config " MDOCK_SOURCE_DIR
-                               "/config/world.yaml --calibration " MDOCK_SOURCE_DIR
-                               "/config/calibration.yaml");
+  const CliResult r =
+      RunMdock("precision --json --config " MDOCK_SOURCE_DIR
+               "/config/world.yaml --calibration " MDOCK_SOURCE_DIR "/config/calibration.yaml");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["Ek"].get<double>(), 0.000655, 5e-6);

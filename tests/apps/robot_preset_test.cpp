@@ -16,9 +16,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli_runner.hpp"
+#include "mdock/sim/calibration_run.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/camera_renderer.hpp"
-#include "mdock/sim/calibration_run.hpp"
 #include "mdock/sim/world_config.hpp"
 #include "mdock/synth/frame_formats.hpp"
 #include "mdock/transport/codec.hpp"
@@ -36,7 +36,8 @@ namespace tp = transport;
 const std::string kSource = MDOCK_SOURCE_DIR;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mdock_robot_" + std::to_string(::getpid())) / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("mdock_robot_" + std::to_string(::getpid())) / name;
   fs::create_directories(dir);
   return dir;
 }
@@ -54,8 +55,9 @@ std::string Shell(const std::string& command) {
 // The robot preset, built once for the tests below into the build tree.
 const fs::path& RobotBuild() {
   static const fs::path dir = fs::path(MDOCK_BINARY_DIR) / "robot-preset";
-  static const std::string log = Shell("cd " + kSource + " && cmake --preset robot -B " + dir.string() +
-                                     " >/dev/null && cmake --build " + dir.string() + " -j 2");
+  static const std::string log =
+      Shell("cd " + kSource + " && cmake --preset robot -B " + dir.string() +
+            " >/dev/null && cmake --build " + dir.string() + " -j 2");
   EXPECT_EQ(log.rfind("ok\n", 0), 0u) << log;
   return dir;
 }
@@ -73,7 +75,8 @@ TEST(RobotPreset, BuildsTheRobotsWithoutOpenCvBoostEigenOrTheSimulator) {
   }
   // Nor a header of them, anywhere in the build.
   const std::string deps = Shell("cd " + dir.string() + " && ninja -t deps");
-  for (const char* header : {"opencv2/", "boost/", "eigen3/", "mdock/sim/", "mdock/io/", "mdock/synth/"}) {
+  for (const char* header :
+       {"opencv2/", "boost/", "eigen3/", "mdock/sim/", "mdock/io/", "mdock/synth/"}) {
     EXPECT_EQ(deps.find(header), std::string::npos) << "the robot build includes " << header;
   }
   EXPECT_FALSE(fs::exists(dir / "apps/mdock/mdock"));
@@ -97,24 +100,30 @@ std::vector<cv::Mat> TestFrames() {
   light.cast_r = 1.1;
   light.noise_sigma = 3.0;
   int k = 0;
-  for (const auto& [distance_m, angle_deg] : std::vector<std::pair<double, double>>{{0.5, 0}, {0.8, 20}, {1.2, -30}, {0.35, 8}}) {
+  for (const auto& [distance_m, angle_deg] :
+       std::vector<std::pair<double, double>>{{0.5, 0}, {0.8, 20}, {1.2, -30}, {0.35, 8}}) {
     cv::Mat image;
     const sim::Pose2 X_WK = sim::CalibrationPose(world, distance_m, angle_deg);
-    renderer.Render(sim::ChildCameraPose(world.world.child, world.robot().tilt_rad, X_WK), sim::Pose2{}, light,
-                    static_cast<std::uint64_t>(++k), image);
+    renderer.Render(sim::ChildCameraPose(world.world.child, world.robot().tilt_rad, X_WK),
+                    sim::Pose2{}, light, static_cast<std::uint64_t>(++k), image);
     frames.push_back(image.clone());
   }
   return frames;
 }
 
-void WriteRawFrames(const std::vector<cv::Mat>& frames, vision::PixelFormat format, const std::string& path) {
+void WriteRawFrames(const std::vector<cv::Mat>& frames, vision::PixelFormat format,
+                    const std::string& path) {
   std::ofstream out(path, std::ios::binary);
   for (const cv::Mat& bgr : frames) {
     std::vector<std::uint8_t> bytes;
-    if (format == vision::PixelFormat::kYuyv) bytes = synth::ToYuyv(bgr);
-    else if (format == vision::PixelFormat::kRgb565) bytes = synth::ToRgb565(bgr);
-    else bytes.assign(bgr.data, bgr.data + bgr.total() * bgr.elemSize());
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (format == vision::PixelFormat::kYuyv)
+      bytes = synth::ToYuyv(bgr);
+    else if (format == vision::PixelFormat::kRgb565)
+      bytes = synth::ToRgb565(bgr);
+    else
+      bytes.assign(bgr.data, bgr.data + bgr.total() * bgr.elemSize());
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   }
 }
 
@@ -142,13 +151,14 @@ void ExpectWireMatchesFeatures(vision::PixelFormat format, const char* format_na
   const auto features_in = tp::MakeReader(participant, tp::topics::kChildFeatures, "");
   const std::string exe = (RobotBuild() / "apps/robot/mdock-child").string();
   MdockProcess child(exe,
-                     {"--config", config, "--calibration", calibration, "--frames", raw, "--frame-format", format_name,
-                      "--input-timeout", "2", "--json"},
+                     {"--config", config, "--calibration", calibration, "--frames", raw,
+                      "--frame-format", format_name, "--input-timeout", "2", "--json"},
                      domain, (dir / "child").string());
   ASSERT_TRUE(child.started());
   std::map<std::uint32_t, control::FeatureMessage> wire;  // by seq: frame seq - 1
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (wire.size() < frames.size() && std::chrono::steady_clock::now() < give_up && !child.Wait(0.0)) {
+  while (wire.size() < frames.size() && std::chrono::steady_clock::now() < give_up &&
+         !child.Wait(0.0)) {
     features_in.Wait(DDS_MSECS(100));
     tp::Sample<tp::wire::ImageFeatures> m;
     while (features_in.Take(m.get())) {
@@ -158,7 +168,8 @@ void ExpectWireMatchesFeatures(vision::PixelFormat format, const char* format_na
     }
   }
   // The file's end, then a stop as a user would give it.
-  for (int i = 0; i < 200 && child.err().find("no more frames") == std::string::npos; ++i) child.Wait(0.01);
+  for (int i = 0; i < 200 && child.err().find("no more frames") == std::string::npos; ++i)
+    child.Wait(0.01);
   child.Signal(SIGINT);
   ASSERT_EQ(child.Wait(5.0), std::optional<int>(0)) << child.err();
   const std::vector<nlohmann::json> counts = JsonLines(child.out());
@@ -167,8 +178,8 @@ void ExpectWireMatchesFeatures(vision::PixelFormat format, const char* format_na
   EXPECT_EQ(counts[0]["frames_late"], 0);
   EXPECT_NE(child.err().find("no more frames"), std::string::npos) << child.err();
 
-  const CliResult measured = RunMdock("features --config " + config + " --frames " + raw + " --frame-format " +
-                                      format_name + " --track --json");
+  const CliResult measured = RunMdock("features --config " + config + " --frames " + raw +
+                                      " --frame-format " + format_name + " --track --json");
   ASSERT_EQ(measured.exit_code, 0) << measured.err;
   const std::vector<nlohmann::json> lines = JsonLines(measured.out);
   ASSERT_EQ(lines.size(), frames.size());
@@ -206,8 +217,8 @@ TEST(RobotPreset, BadFramesFileIsOneLineAndExitTwo) {
   const std::string raw = (dir / "short.raw").string();
   std::ofstream(raw) << "not a whole frame";
   const std::string exe = (RobotBuild() / "apps/robot/mdock-child").string();
-  MdockProcess child(exe, {"--calibration", kSource + "/config/calibration.yaml", "--frames", raw}, 98,
-                     (dir / "child").string());
+  MdockProcess child(exe, {"--calibration", kSource + "/config/calibration.yaml", "--frames", raw},
+                     98, (dir / "child").string());
   EXPECT_EQ(child.Wait(10.0), std::optional<int>(2));
   const std::string err = child.err();
   EXPECT_NE(err.find("short.raw"), std::string::npos) << err;
@@ -218,8 +229,9 @@ TEST(RobotPreset, BadFramesFileIsOneLineAndExitTwo) {
   EXPECT_EQ(bare.Wait(10.0), std::optional<int>(2));
   EXPECT_NE(bare.err().find("no calibration"), std::string::npos) << bare.err();
   // A V4L2 device that is not there.
-  MdockProcess camera(exe, {"--calibration", kSource + "/config/calibration.yaml", "--camera", "/dev/video-none"}, 98,
-                      (dir / "camera").string());
+  MdockProcess camera(
+      exe, {"--calibration", kSource + "/config/calibration.yaml", "--camera", "/dev/video-none"},
+      98, (dir / "camera").string());
   EXPECT_EQ(camera.Wait(10.0), std::optional<int>(2));
   EXPECT_NE(camera.err().find("/dev/video-none: cannot open"), std::string::npos) << camera.err();
 }

@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 const std::string kWorld = " --config " MDOCK_SOURCE_DIR "/config/world.yaml";
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mdock_sim_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("mdock_sim_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

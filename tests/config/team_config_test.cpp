@@ -35,42 +35,56 @@ TEST(TeamConfig, TheShippedWorldFileIsTheDefaultsInSiUnits) {
 
 TEST(TeamConfig, ARobotSkipsTheSimulatorsSectionsButNamesEveryOtherProblem) {
   // The room, the profiles and the calibration set-up are the simulator's: a robot reads past them.
-  EXPECT_NO_THROW(ParseTeamConfig("world:\n  room: {half_size_m: 2}\nprofiles: {x: {}}\ncalibration: {}\n", "w.yaml", ""));
+  EXPECT_NO_THROW(ParseTeamConfig(
+      "world:\n  room: {half_size_m: 2}\nprofiles: {x: {}}\ncalibration: {}\n", "w.yaml", ""));
   try {
-    ParseTeamConfig("control:\n  child:\n    k_bearing_per_s: -1\n    k_bering_per_s: 2\nworld:\n  child:\n    length_m: "
-                    "0.3\ncamera:\n  tilt_deg: 15\n  tilt_deg: 16\n",
-                    "w.yaml", "");
+    ParseTeamConfig(
+        "control:\n  child:\n    k_bearing_per_s: -1\n    k_bering_per_s: 2\nworld:\n  child:\n    "
+        "length_m: "
+        "0.3\ncamera:\n  tilt_deg: 15\n  tilt_deg: 16\n",
+        "w.yaml", "");
     FAIL();
   } catch (const ConfigError& e) {
     // The repeated key stops the file at once, before anything is read.
-    EXPECT_NE(std::string(e.what()).find("camera.tilt_deg: repeated at line 10 (first at line 9)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("camera.tilt_deg: repeated at line 10 (first at line 9)"),
+              std::string::npos)
         << e.what();
   }
   try {
-    ParseTeamConfig("control:\n  child:\n    k_bearing_per_s: -1\n    k_bering_per_s: 2\nworld:\n  child:\n    length_m: 0.3\n",
-                    "w.yaml", "");
+    ParseTeamConfig(
+        "control:\n  child:\n    k_bearing_per_s: -1\n    k_bering_per_s: 2\nworld:\n  child:\n    "
+        "length_m: 0.3\n",
+        "w.yaml", "");
     FAIL();
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("control.child.k_bering_per_s: unknown key"), std::string::npos) << what;
-    EXPECT_NE(what.find("control.child.k_bearing_per_s: must be in (0, 100], got -1"), std::string::npos) << what;
-    EXPECT_NE(what.find("world.child.length_m: the child (0.3 m) is longer than the platform"), std::string::npos) << what;
+    EXPECT_NE(what.find("control.child.k_bearing_per_s: must be in (0, 100], got -1"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("world.child.length_m: the child (0.3 m) is longer than the platform"),
+              std::string::npos)
+        << what;
   }
   EXPECT_THROW(ParseTeamConfig("docking: {criterion_su_px: 200}\n", "w.yaml", ""), ConfigError);
 }
 
 TEST(TeamConfig, ARobotsCalibrationMustBeRecordedAtItsCriterionDistance) {
-  const auto dir = std::filesystem::temp_directory_path() / ("mdock_team_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mdock_team_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string world = (dir / "world.yaml").string();
-  std::ofstream(world) << "docking: {criterion_distance_cm: 25}\nsimulation: {calibration_file: cal.yaml}\n";
+  std::ofstream(world)
+      << "docking: {criterion_distance_cm: 25}\nsimulation: {calibration_file: cal.yaml}\n";
   std::ifstream shipped(std::string(MDOCK_SOURCE_DIR) + "/config/calibration.yaml");
   std::ofstream((dir / "cal.yaml").string()) << shipped.rdbuf();
   try {
     LoadRobotFiles(world, "");
     FAIL() << "a calibration recorded at de = 0.22 m accepted for de = 0.25 m";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind((dir / "cal.yaml").string() + ": calibration.criterion_distance_m", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind(
+                  (dir / "cal.yaml").string() + ": calibration.criterion_distance_m", 0),
+              0u)
         << e.what();
   }
   const RobotFiles files = LoadRobotFiles(kWorld, "");

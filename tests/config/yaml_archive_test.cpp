@@ -49,10 +49,11 @@ std::vector<std::string> Read(const std::string& yaml, Sample& s) {
 
 TEST(YamlArchive, ReadsEveryFieldAndNamesEveryProblemByItsPath) {
   Sample s;
-  EXPECT_TRUE(Read("ratio: 0.25\nname: y\nflag: true\ncolour: [9, 8, 7]\nrequired: 1\ninner: {count: 5}\n"
-                   "list: [{count: 1}, {count: 2}]\n",
-                   s)
-                  .empty());
+  EXPECT_TRUE(
+      Read("ratio: 0.25\nname: y\nflag: true\ncolour: [9, 8, 7]\nrequired: 1\ninner: {count: 5}\n"
+           "list: [{count: 1}, {count: 2}]\n",
+           s)
+          .empty());
   EXPECT_EQ(s.ratio, 0.25);
   EXPECT_EQ(s.name, "y");
   EXPECT_TRUE(s.flag);
@@ -62,8 +63,10 @@ TEST(YamlArchive, ReadsEveryFieldAndNamesEveryProblemByItsPath) {
   EXPECT_EQ(s.list[1].count, 2);
 
   Sample t;
-  const std::vector<std::string> p =
-      Read("ratio: high\nflag: maybe\ncolour: [1, 2]\ninner: {count: 2.5, cuont: 1}\nlist: [{count: x}, 3]\nextra: 1\n", t);
+  const std::vector<std::string> p = Read(
+      "ratio: high\nflag: maybe\ncolour: [1, 2]\ninner: {count: 2.5, cuont: 1}\nlist: [{count: x}, "
+      "3]\nextra: 1\n",
+      t);
   const std::vector<std::string> expected = {"ratio: expected a finite number, got 'high'",
                                              "flag: expected true or false, got 'maybe'",
                                              "colour: expected a list of 3 integers",
@@ -79,11 +82,14 @@ TEST(YamlArchive, ReadsEveryFieldAndNamesEveryProblemByItsPath) {
 
 TEST(YamlArchive, ARepeatedKeyIsAnErrorNamingTheKeyAndBothLines) {
   try {
-    LoadYamlDocument("camera:\n  tilt_deg: 15\n  width_px: 640\n  tilt_deg: 20\ndocking: {}\ndocking: {}\n", "w.yaml");
+    LoadYamlDocument(
+        "camera:\n  tilt_deg: 15\n  width_px: 640\n  tilt_deg: 20\ndocking: {}\ndocking: {}\n",
+        "w.yaml");
     FAIL() << "a repeated key was accepted";
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "w.yaml: camera.tilt_deg: repeated at line 4 (first at line 2); docking: repeated at line 6 (first at line "
+              "w.yaml: camera.tilt_deg: repeated at line 4 (first at line 2); docking: repeated at "
+              "line 6 (first at line "
               "5)");
   }
   // In a list's mappings too.

@@ -47,8 +47,12 @@ TEST(ChildControlLaw, TurnsTowardIh) {
   EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, -2000), g.max_omega_radps);  // saturated
   EXPECT_DOUBLE_EQ(SteerTowardIh(g, c, 3000), -g.max_omega_radps);
   // A benchmark to the child's left in {R} makes it turn left.
-  EXPECT_GT(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({-0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
-  EXPECT_LT(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({0.3, 1.5, M_PI / 2})).omega_radps, 0.0);
+  EXPECT_GT(
+      ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({-0.3, 1.5, M_PI / 2})).omega_radps,
+      0.0);
+  EXPECT_LT(
+      ApproachCommand(g, c, Mount(), {5, 0.02, 203}, 0.3, Seen({0.3, 1.5, M_PI / 2})).omega_radps,
+      0.0);
 }
 
 TEST(ChildControlLaw, AdvanceSlowsAsSuGrowsAndIsClamped) {

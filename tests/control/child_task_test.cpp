@@ -37,9 +37,7 @@ Features Centred(const ChildTaskParams& p, double kh, double su_px) {
 Features Far(const ChildTaskParams& p) { return Centred(p, 0.0, 0.3 * p.tolerances.seu_px); }
 Features Near(const ChildTaskParams& p) { return Centred(p, 0.0, 0.8 * p.tolerances.seu_px); }
 Features AtEntry(const ChildTaskParams& p) { return Centred(p, 0.0, p.tolerances.seu_px + 5); }
-Features Misaligned(const ChildTaskParams& p) {
-  return Centred(p, 0.1, p.tolerances.seu_px + 5);
-}
+Features Misaligned(const ChildTaskParams& p) { return Centred(p, 0.1, p.tolerances.seu_px + 5); }
 Features Lost() { return Features{}; }
 
 // Steps the machine with perfect odometry (what was commanded last step, over dt).
@@ -464,7 +462,8 @@ TEST(ChildTask, IndependentRepositionsWhenMisalignedAtTheGate) {
   EXPECT_DOUBLE_EQ(h.last.command.v_mps, -h.p.backoff_speed_mps);
   EXPECT_EQ(h.last.command.omega_radps, 0.0);
   while (h.s.reposition_phase == RepositionPhase::kBackOff) h.Step(Lost());
-  EXPECT_NEAR(-h.s.distance_in_state_m, h.p.gains.reposition_backoff_m, h.p.backoff_speed_mps * kDt);
+  EXPECT_NEAR(-h.s.distance_in_state_m, h.p.gains.reposition_backoff_m,
+              h.p.backoff_speed_mps * kDt);
   EXPECT_EQ(h.last.command.v_mps, 0.0);
   EXPECT_NE(h.last.command.omega_radps, 0.0);
   EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kLinking));

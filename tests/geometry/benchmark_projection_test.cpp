@@ -35,8 +35,9 @@ TEST(BenchmarkProjection, Eq3PointsOfHgsLieOnTheLineThroughE) {
   for (double d : {0.7, 0.8, 0.9}) {
     const double x = PointOfHgsCameraX(d, pose);
     // (x - xe, d - ye) is perpendicular to V_E.
-    EXPECT_NEAR((x - pose.xe_m) * std::cos(pose.alpha_rad) + (d - pose.ye_m) * std::sin(pose.alpha_rad),
-                0.0, 1e-12);
+    EXPECT_NEAR(
+        (x - pose.xe_m) * std::cos(pose.alpha_rad) + (d - pose.ye_m) * std::sin(pose.alpha_rad),
+        0.0, 1e-12);
   }
 }
 
@@ -115,7 +116,8 @@ TEST(BenchmarkProjection, BehindTheCameraIsNotInFront) {
 // A point in the child's ground frame, x to the right, y forward, z up from the camera's
 // height, imaged through the nominal camera (tilted up by theta about X_C, no roll):
 // Y_C = (0, sin t, -cos t), Z_C = (0, cos t, sin t).
-ImagePointPx ImageOfPoint(const CameraIntrinsics& c, double tilt_rad, double x, double y, double z) {
+ImagePointPx ImageOfPoint(const CameraIntrinsics& c, double tilt_rad, double x, double y,
+                          double z) {
   const double st = std::sin(tilt_rad), ct = std::cos(tilt_rad);
   return ProjectToImage(c, x, y * st - z * ct, y * ct + z * st);
 }
@@ -146,7 +148,8 @@ TEST(BenchmarkProjection, NominalVerticalSlopeIsTheSlopeOfAnImagedVerticalLine) 
       const double measured = SlopeDuDv(low, high);
       for (const ImagePointPx& p : {low, high}) {
         const double nominal = NominalVerticalSlope(c, tilt, p.u_px, p.v_px);
-        EXPECT_NEAR(nominal, measured, 1e-9 * (1.0 + std::fabs(measured))) << "x=" << x << " y=" << y;
+        EXPECT_NEAR(nominal, measured, 1e-9 * (1.0 + std::fabs(measured)))
+            << "x=" << x << " y=" << y;
         if (x == 0.0) EXPECT_EQ(nominal, 0.0);
         // The camera looks up, so verticals converge above the image: they lean out on
         // the right (u grows with v) and the other way on the left.
@@ -170,14 +173,17 @@ TEST(BenchmarkProjection, RollFromTheVerticalBorderUndoesAnImageRoll) {
   const CameraMount m{15 * kDeg, 0.12};
   const double tilt = m.tilt_rad;
   int checked = 0;
-  for (const BenchmarkPose& pose : {BenchmarkPose{0.0, 0.5, M_PI / 2}, BenchmarkPose{0.08, 0.4, 80 * kDeg},
-                                    BenchmarkPose{-0.15, 0.9, 105 * kDeg}, BenchmarkPose{0.3, 1.5, 70 * kDeg}}) {
+  for (const BenchmarkPose& pose :
+       {BenchmarkPose{0.0, 0.5, M_PI / 2}, BenchmarkPose{0.08, 0.4, 80 * kDeg},
+        BenchmarkPose{-0.15, 0.9, 105 * kDeg}, BenchmarkPose{0.3, 1.5, 70 * kDeg}}) {
     const ImagePointPx ih = ProjectPointAlongHgs(c, m, pose, 0.0);
     const ImagePointPx a = ProjectPointAlongHgs(c, m, pose, -0.06);
     const ImagePointPx b = ProjectPointAlongHgs(c, m, pose, 0.06);
     // The checker's vertical border through Ih, 3 cm above and below H_GS.
-    const ImagePointPx up = ImageOfPoint(c, tilt, pose.xe_m, pose.ye_m, m.benchmark_height_m + 0.03);
-    const ImagePointPx down = ImageOfPoint(c, tilt, pose.xe_m, pose.ye_m, m.benchmark_height_m - 0.03);
+    const ImagePointPx up =
+        ImageOfPoint(c, tilt, pose.xe_m, pose.ye_m, m.benchmark_height_m + 0.03);
+    const ImagePointPx down =
+        ImageOfPoint(c, tilt, pose.xe_m, pose.ye_m, m.benchmark_height_m - 0.03);
     const double kh = SlopeDvDu(a, b);
     const double kv = SlopeDuDv(down, up);
     EXPECT_NEAR(kh, TheoreticalSlope(c, m, pose), 1e-9);

@@ -11,7 +11,7 @@ TEST(DockingConditions, Eq7AllThreeMustHold) {
   const EntryTolerances tol{5, 0.02, 203};
   EXPECT_TRUE(EntryConditionHolds(319.5, 0.0, 203, 640, tol));
   EXPECT_TRUE(EntryConditionHolds(323.0, -0.019, 250, 640, tol));
-  EXPECT_FALSE(EntryConditionHolds(325.0, 0.0, 250, 640, tol));  // |uh - W/2| = 5.5
+  EXPECT_FALSE(EntryConditionHolds(325.0, 0.0, 250, 640, tol));   // |uh - W/2| = 5.5
   EXPECT_FALSE(EntryConditionHolds(319.5, 0.02, 250, 640, tol));  // open interval
   EXPECT_FALSE(EntryConditionHolds(319.5, 0.0, 202, 640, tol));
 }

@@ -21,8 +21,9 @@ TEST(ChildPerception, MeasuresTheBenchmarkAsTheModelPredictsAndTracksIt) {
   // Head-on: Ih near the image's centre column and kh near 0 (Remark 1).
   EXPECT_NEAR(m.features.uh_px, config.camera.u0_px, 1.0);
   EXPECT_NEAR(m.features.kh, 0.0, 0.003);
-  const geometry::PredictedFeatures model = geometry::PredictFeatures(
-      config.camera, config.mount(), {0.0, 0.45, 3.14159265358979 / 2.0}, config.team.benchmark_width_m);
+  const geometry::PredictedFeatures model =
+      geometry::PredictFeatures(config.camera, config.mount(), {0.0, 0.45, 3.14159265358979 / 2.0},
+                                config.team.benchmark_width_m);
   EXPECT_NEAR(m.features.su_px, model.su_px, 2.0);
 
   // Tracking gives the same features on the same frame, from the window.
@@ -42,7 +43,8 @@ TEST(ChildPerception, MeasuresTheBenchmarkAsTheModelPredictsAndTracksIt) {
 TEST(ChildPerception, RefusesBadDetectorParameters) {
   vision::DetectorParams bad;
   bad.min_group_size = 0;
-  EXPECT_THROW(robot::ChildPerception(bad, robot::RobotConfig{}.camera, 0.26), std::invalid_argument);
+  EXPECT_THROW(robot::ChildPerception(bad, robot::RobotConfig{}.camera, 0.26),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(ChildRobot, ANewDockingStartsAfresh) {
 TEST(ChildRobot, TimeBetweenFramesComesFromTheirStampsUnlessGiven) {
   EXPECT_EQ(robot::StepInterval(false, 0.0, 5.0, 0.1), 0.1);
   EXPECT_NEAR(robot::StepInterval(true, 5.0, 5.05, 0.1), 0.05, 1e-12);
-  EXPECT_EQ(robot::StepInterval(true, 5.0, 65.0, 0.1), 1.0);   // a stalled camera
+  EXPECT_EQ(robot::StepInterval(true, 5.0, 65.0, 0.1), 1.0);  // a stalled camera
   EXPECT_EQ(robot::StepInterval(true, 5.0, 5.0, 0.1), 1e-3);
   Fixture f;
   robot::ChildRobot a(f.config, f.calibration, control::DockingMode::kCoordinated);

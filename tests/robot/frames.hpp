@@ -20,8 +20,8 @@ inline cv::Mat RenderChildView(const sim::WorldConfig& world, double distance_m,
   if (away) X_WK.yaw_rad += 3.14159265358979;
   sim::CameraRenderer renderer(world.world, world.system.intrinsics());
   cv::Mat image;
-  renderer.Render(sim::ChildCameraPose(world.world.child, world.robot().tilt_rad, X_WK), sim::Pose2{},
-                  sim::Photometry{}, 0, image);
+  renderer.Render(sim::ChildCameraPose(world.world.child, world.robot().tilt_rad, X_WK),
+                  sim::Pose2{}, sim::Photometry{}, 0, image);
   return image;
 }
 

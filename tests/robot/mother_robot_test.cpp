@@ -11,14 +11,15 @@ constexpr double kPeriod = 1.0 / 15.0;
 
 struct Fixture {
   robot::RobotConfig config = sim::WorldConfig::Defaults().robot();
-  control::Calibration calibration = control::ModelCalibration(
-      config.camera, config.mount(), config.team.benchmark_width_m, 0.45, config.criterion_distance_m);
+  control::Calibration calibration =
+      control::ModelCalibration(config.camera, config.mount(), config.team.benchmark_width_m, 0.45,
+                                config.criterion_distance_m);
 };
 
 // Her step at time t_s (both her clocks), with a message from a child in state s that
 // arrived just now, when seq > 0.
-robot::MotherInputs At(double t_s, std::uint32_t seq = 0, control::ChildState s = control::ChildState::kLinking,
-                       double kh = 0.0) {
+robot::MotherInputs At(double t_s, std::uint32_t seq = 0,
+                       control::ChildState s = control::ChildState::kLinking, double kh = 0.0) {
   robot::MotherInputs in;
   in.stamp_clock_s = in.steady_s = t_s;
   in.dt_s = kPeriod;

@@ -11,7 +11,8 @@ namespace mdock::testing {
 namespace {
 
 control::Calibration DefaultCalibration(const robot::RobotConfig& c) {
-  return control::ModelCalibration(c.camera, c.mount(), c.team.benchmark_width_m, 0.45, c.criterion_distance_m);
+  return control::ModelCalibration(c.camera, c.mount(), c.team.benchmark_width_m, 0.45,
+                                   c.criterion_distance_m);
 }
 
 TEST(RobotConfig, TheGateIsTheStationsSweepPlusItsMargin) {
@@ -31,7 +32,8 @@ TEST(RobotConfig, TheGateIsTheStationsSweepPlusItsMargin) {
 TEST(RobotConfig, TaskParamsFollowFromTheBodiesMarginsAndCalibration) {
   const robot::RobotConfig c = sim::WorldConfig::Defaults().robot();
   const control::Calibration cal = DefaultCalibration(c);
-  const control::ChildTaskParams child = robot::ChildTaskParamsFor(c, cal, control::DockingMode::kIndependent);
+  const control::ChildTaskParams child =
+      robot::ChildTaskParamsFor(c, cal, control::DockingMode::kIndependent);
   EXPECT_TRUE(child.Validate().empty());
   EXPECT_EQ(child.mode, control::DockingMode::kIndependent);
   EXPECT_EQ(child.tolerances.seu_px, cal.seu_px);
@@ -42,9 +44,11 @@ TEST(RobotConfig, TaskParamsFollowFromTheBodiesMarginsAndCalibration) {
   EXPECT_EQ(child.timeouts.total_s, c.max_task_time_s);
   robot::RobotConfig shorter = c;
   shorter.margins.directed_stop_margin_m = 0.035;
-  EXPECT_NEAR(robot::ChildTaskParamsFor(shorter, cal, child.mode).directed_distance_m, 0.22 - 0.045, 1e-12);
+  EXPECT_NEAR(robot::ChildTaskParamsFor(shorter, cal, child.mode).directed_distance_m, 0.22 - 0.045,
+              1e-12);
 
-  const control::MotherTaskParams mother = robot::MotherTaskParamsFor(c, cal, control::DockingMode::kCoordinated);
+  const control::MotherTaskParams mother =
+      robot::MotherTaskParamsFor(c, cal, control::DockingMode::kCoordinated);
   EXPECT_TRUE(mother.Validate().empty());
   EXPECT_EQ(mother.seu_px, cal.seu_px);
   // She holds still a little inside the gate: su there is below seu's, and grows as the
@@ -53,7 +57,8 @@ TEST(RobotConfig, TaskParamsFollowFromTheBodiesMarginsAndCalibration) {
   EXPECT_LT(mother.hold_su_ratio, 1.0);
   robot::RobotConfig deeper = c;
   deeper.margins.mother_hold_inside_gate_m = 0.10;
-  EXPECT_GT(robot::MotherTaskParamsFor(deeper, cal, mother.mode).hold_su_ratio, mother.hold_su_ratio);
+  EXPECT_GT(robot::MotherTaskParamsFor(deeper, cal, mother.mode).hold_su_ratio,
+            mother.hold_su_ratio);
 }
 
 TEST(RobotConfig, ValidateNamesEveryBadField) {
@@ -68,7 +73,8 @@ TEST(RobotConfig, ValidateNamesEveryBadField) {
   ASSERT_EQ(p.size(), 5u);
   EXPECT_NE(p[0].find("tilt_rad"), std::string::npos);
   auto has = [&](const char* field) {
-    for (const std::string& s : p) if (s.find(field) != std::string::npos) return true;
+    for (const std::string& s : p)
+      if (s.find(field) != std::string::npos) return true;
     return false;
   };
   EXPECT_TRUE(has("input_timeout_s"));

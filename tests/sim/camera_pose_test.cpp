@@ -26,7 +26,9 @@ TEST(CameraPose, NominalCameraAxes) {
   const Eigen::Vector3d heading(std::cos(0.3), std::sin(0.3), 0.0);
   const Eigen::Vector3d right(std::sin(0.3), -std::cos(0.3), 0.0);
   EXPECT_NEAR((X_WC.translation() - (Eigen::Vector3d(1.0, 2.0, world.child.camera_height_m) +
-                                     world.child.camera_forward_m * heading)).norm(), 0.0, 1e-12);
+                                     world.child.camera_forward_m * heading))
+                  .norm(),
+              0.0, 1e-12);
   const Eigen::Vector3d z_c = X_WC.linear().col(2);
   EXPECT_NEAR(z_c.dot(heading), std::cos(kTilt), 1e-12);
   EXPECT_NEAR(z_c.z(), std::sin(kTilt), 1e-12);
@@ -95,14 +97,17 @@ TEST(CameraPose, ProjectionAgreesWithThePaper) {
           const double to_ih = std::atan2(ih.y() - g.y_m, ih.x() - g.x_m);
           const Pose2 X_WK = ChildWithCameraAt(world, g, to_ih + yaw_offset_deg * kPi / 180.0);
           const geometry::BenchmarkPose pose = TrueBenchmarkPose(world, parts, X_WK, X_WM);
-          const geometry::PredictedFeatures f = geometry::PredictFeatures(camera, mount, pose, world.benchmark.width_m);
+          const geometry::PredictedFeatures f =
+              geometry::PredictFeatures(camera, mount, pose, world.benchmark.width_m);
           ASSERT_TRUE(f.in_front);
           const Eigen::Isometry3d X_WC = ChildCameraPose(world.child, kTilt, X_WK);
           geometry::ImagePointPx p_ih, p_a, p_b;
           // H_GS's ends: the viewer's left end is +y of M.
           ASSERT_TRUE(ProjectWorldPoint(camera, X_WC, ih, &p_ih));
-          ASSERT_TRUE(ProjectWorldPoint(camera, X_WC, X_WM3 * Eigen::Vector3d(parts.ih_x_m, half, parts.ih_z_m), &p_a));
-          ASSERT_TRUE(ProjectWorldPoint(camera, X_WC, X_WM3 * Eigen::Vector3d(parts.ih_x_m, -half, parts.ih_z_m), &p_b));
+          ASSERT_TRUE(ProjectWorldPoint(
+              camera, X_WC, X_WM3 * Eigen::Vector3d(parts.ih_x_m, half, parts.ih_z_m), &p_a));
+          ASSERT_TRUE(ProjectWorldPoint(
+              camera, X_WC, X_WM3 * Eigen::Vector3d(parts.ih_x_m, -half, parts.ih_z_m), &p_b));
           EXPECT_NEAR(p_ih.u_px, f.uh_px, 1e-9);
           EXPECT_NEAR(p_ih.v_px, f.vh_px, 1e-9);
           const double slope = (p_b.v_px - p_a.v_px) / (p_b.u_px - p_a.u_px);

@@ -37,7 +37,8 @@ geometry::CameraIntrinsics Intrinsics() {
   return geometry::IntrinsicsFromDiagonalFov(640, 480, 61.0 * kDeg);
 }
 
-ClutterBox MakeBox(double x, double y, double yaw, double length, double width, double height, Rgb colour) {
+ClutterBox MakeBox(double x, double y, double yaw, double length, double width, double height,
+                   Rgb colour) {
   ClutterBox b;
   b.x_m = x;
   b.y_m = y;
@@ -94,7 +95,8 @@ Pose2 ChildFacingIh(const WorldSpec& world, const MotherParts& parts, const Pose
 
 // Whether the segment p-q passes through the (upright) box given in frame P at X_WP
 // (slab test in the box's own frame).
-bool SegmentHitsBox(const Eigen::Vector3d& p_W, const Eigen::Vector3d& q_W, const Box& box, const Pose2& X_WP) {
+bool SegmentHitsBox(const Eigen::Vector3d& p_W, const Eigen::Vector3d& q_W, const Box& box,
+                    const Pose2& X_WP) {
   const Eigen::Isometry3d X_WB = ToIsometry3(X_WP) * ToIsometry3(box.X_PB);
   const Eigen::Vector3d p = X_WB.inverse() * p_W, q = X_WB.inverse() * q_W;
   const Eigen::Vector3d lo(-box.length_m / 2, -box.width_m / 2, box.z_min_m);
@@ -116,7 +118,8 @@ bool SegmentHitsBox(const Eigen::Vector3d& p_W, const Eigen::Vector3d& q_W, cons
 }
 
 // Points of the checker (a 9 x 9 grid over it) in W.
-std::vector<Eigen::Vector3d> CheckerPoints(const WorldSpec& world, const MotherParts& parts, const Pose2& X_WM) {
+std::vector<Eigen::Vector3d> CheckerPoints(const WorldSpec& world, const MotherParts& parts,
+                                           const Pose2& X_WM) {
   std::vector<Eigen::Vector3d> out;
   const Eigen::Isometry3d X_WM3 = ToIsometry3(X_WM);
   for (int i = 0; i <= 8; ++i) {
@@ -138,7 +141,8 @@ int VisibleCheckerPoints(const WorldSpec& world, const MotherParts& parts, const
     for (const Box* b : {&parts.body, &parts.left_wall, &parts.right_wall, &parts.platform}) {
       hidden = hidden || SegmentHitsBox(camera_W, p, *b, X_WM);
     }
-    for (const Box& b : world.room.ClutterBoxes()) hidden = hidden || SegmentHitsBox(camera_W, p, b, Pose2{});
+    for (const Box& b : world.room.ClutterBoxes())
+      hidden = hidden || SegmentHitsBox(camera_W, p, b, Pose2{});
     visible += hidden ? 0 : 1;
   }
   return visible;
@@ -205,7 +209,8 @@ Photometry RealisticPhotometry(std::uint64_t& state) {
 // The detector must be able to see the benchmark here: in view (with 6 px to spare),
 // not hidden anywhere, and H_GS no steeper than the axis-aligned four-pixel check allows
 // (README, "Limits": about |kh| 0.35; we keep 0.30).
-bool FairView(const geometry::PredictedFeatures& f, const geometry::CameraIntrinsics& cam, int visible_points) {
+bool FairView(const geometry::PredictedFeatures& f, const geometry::CameraIntrinsics& cam,
+              int visible_points) {
   if (!f.in_view || std::fabs(f.kh) > 0.30 || visible_points < 81) return false;
   const double half = 0.5 * f.su_px + 6.0;
   return f.uh_px - half > 0 && f.uh_px + half < cam.width_px;
@@ -235,10 +240,12 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
       for (double offset_deg : {-18.0, -9.0, 0.0, 6.0, 14.0, 21.0}) {
         ++index;
         const Pose2 X_WM{0.0, 0.0, util::WrapToPi(0.37 * index)};
-        const Pose2 X_WK = ChildFacingIh(world, parts, X_WM, distance, bearing_deg * kDeg, offset_deg * kDeg);
+        const Pose2 X_WK =
+            ChildFacingIh(world, parts, X_WM, distance, bearing_deg * kDeg, offset_deg * kDeg);
         const Eigen::Isometry3d X_WC = ChildCameraPose(world.child, kTilt, X_WK);
         const geometry::BenchmarkPose pose = TrueBenchmarkPose(world, parts, X_WK, X_WM);
-        const geometry::PredictedFeatures f = geometry::PredictFeatures(cam, mount, pose, world.benchmark.width_m);
+        const geometry::PredictedFeatures f =
+            geometry::PredictFeatures(cam, mount, pose, world.benchmark.width_m);
         const int visible = VisibleCheckerPoints(world, parts, X_WM, X_WC.translation());
         ++r.poses;
         if (!FairView(f, cam, visible)) {
@@ -248,7 +255,9 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
             ++r.steep;
           } else if (visible < 81) {
             ++r.hidden;
-            if (std::getenv("MDOCK_RENDER_VERBOSE")) std::printf("  hidden %d/81: d %.2f bearing %.0f offset %.0f\n", 81 - visible, distance, bearing_deg, offset_deg);
+            if (std::getenv("MDOCK_RENDER_VERBOSE"))
+              std::printf("  hidden %d/81: d %.2f bearing %.0f offset %.0f\n", 81 - visible,
+                          distance, bearing_deg, offset_deg);
           } else {
             ++r.out_of_view;  // within 6 px of the image's side
           }
@@ -259,9 +268,14 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
         renderer.Render(X_WC, X_WM, ph, static_cast<std::uint64_t>(index), bgr);
         const vision::Detection d = detector.Detect(io::ViewOfBgrMat(bgr));
         if (!d.found()) {
-          std::printf("  not found (%s): d %.2f m, bearing %.0f, offset %.0f deg: predicted uh %.1f vh %.1f kh %.3f su %.1f\n",
-                      vision::ToString(d.status), distance, bearing_deg, offset_deg, f.uh_px, f.vh_px, f.kh, f.su_px);
-          Dump(std::string(realistic ? "missed_realistic_" : "missed_ideal_") + std::to_string(index), bgr);
+          std::printf(
+              "  not found (%s): d %.2f m, bearing %.0f, offset %.0f deg: predicted uh %.1f vh "
+              "%.1f kh %.3f su %.1f\n",
+              vision::ToString(d.status), distance, bearing_deg, offset_deg, f.uh_px, f.vh_px, f.kh,
+              f.su_px);
+          Dump(std::string(realistic ? "missed_realistic_" : "missed_ideal_") +
+                   std::to_string(index),
+               bgr);
           continue;
         }
         ++r.found;
@@ -274,11 +288,14 @@ AccuracyResult RunAccuracyGrid(bool realistic, double max_distance_m) {
       }
     }
   }
-  std::printf("%s photometry: found %d / %d fair views (distances 0.35-%.1f m, bearings up to 60 deg; of %d "
-              "poses %d out of view, %d with |kh| > 0.30, %d partly hidden)\n%s%s%s%s%s",
-              realistic ? "realistic" : "ideal", r.found, r.fair, max_distance_m, r.poses, r.out_of_view, r.steep, r.hidden, r.du.Line("uh - pred, px").c_str(),
-              r.dv.Line("vh - pred, px").c_str(), r.dk.Line("kh - pred").c_str(),
-              r.dk_ratio.Line("kh - pred| / (3 Ek(su) + 0.005)").c_str(), r.dsu.Line("su - pred, px").c_str());
+  std::printf(
+      "%s photometry: found %d / %d fair views (distances 0.35-%.1f m, bearings up to 60 deg; of "
+      "%d "
+      "poses %d out of view, %d with |kh| > 0.30, %d partly hidden)\n%s%s%s%s%s",
+      realistic ? "realistic" : "ideal", r.found, r.fair, max_distance_m, r.poses, r.out_of_view,
+      r.steep, r.hidden, r.du.Line("uh - pred, px").c_str(), r.dv.Line("vh - pred, px").c_str(),
+      r.dk.Line("kh - pred").c_str(), r.dk_ratio.Line("kh - pred| / (3 Ek(su) + 0.005)").c_str(),
+      r.dsu.Line("su - pred, px").c_str());
   return r;
 }
 
@@ -308,8 +325,8 @@ struct View {
   cv::Rect plate_rect;
 };
 
-View RenderAndDetect(const WorldSpec& world, const Pose2& X_WK, const Pose2& X_WM, const Photometry& ph = {},
-                     std::uint64_t seed = 1) {
+View RenderAndDetect(const WorldSpec& world, const Pose2& X_WK, const Pose2& X_WM,
+                     const Photometry& ph = {}, std::uint64_t seed = 1) {
   CameraRenderer renderer(world, Intrinsics());
   View v;
   renderer.Render(ChildCameraPose(world.child, kTilt, X_WK), X_WM, ph, seed, v.bgr);
@@ -378,7 +395,8 @@ TEST(CameraRenderer, MountErrorMovesTheImage) {
   EXPECT_NEAR(d.uh_px, ih.u_px, 1.0);
   EXPECT_NEAR(d.vh_px, ih.v_px, 1.0);
   const geometry::PredictedFeatures nominal = geometry::PredictFeatures(
-      cam, NominalMount(world, kTilt), TrueBenchmarkPose(world, parts, X_WK, X_WM), world.benchmark.width_m);
+      cam, NominalMount(world, kTilt), TrueBenchmarkPose(world, parts, X_WK, X_WM),
+      world.benchmark.width_m);
   EXPECT_GT(d.uh_px - nominal.uh_px, 15.0);  // turned 2 deg left: Ih about 24 px further right
 }
 
@@ -396,7 +414,9 @@ TEST(CameraRenderer, BodyHidesTheBenchmarkFromTheFront) {
       if (distance == 1.2 && bearing_deg == 0.0) Dump("front_of_mother", v.bgr);
       EXPECT_FALSE(v.detection.found()) << distance << " m, " << bearing_deg << " deg";
       EXPECT_TRUE(v.plate_rect.empty());  // the plate faces away: culled
-      EXPECT_EQ(VisibleCheckerPoints(world, parts, X_WM, ChildCameraPose(world.child, kTilt, X_WK).translation()), 0);
+      EXPECT_EQ(VisibleCheckerPoints(world, parts, X_WM,
+                                     ChildCameraPose(world.child, kTilt, X_WK).translation()),
+                0);
     }
   }
 }
@@ -422,7 +442,7 @@ TEST(CameraRenderer, StationWallHidesThePlateNearTheEntrance) {
   ASSERT_EQ(VisibleCheckerPoints(world, parts, X_WM, camera_W), 0);
   const View v = RenderAndDetect(world, X_WK, X_WM);
   Dump("wall_hides_plate", v.bgr);
-  EXPECT_FALSE(v.plate_rect.empty());  // the plate faces the camera, in the image ...
+  EXPECT_FALSE(v.plate_rect.empty());   // the plate faces the camera, in the image ...
   EXPECT_EQ(RedGreenPixels(v.bgr), 0);  // ... and the wall hides all of the checker
   EXPECT_FALSE(v.detection.found());
   // Not even a trace along the edges between the wall's faces (the silhouette underlay).
@@ -448,15 +468,19 @@ TEST(CameraRenderer, ClutterBoxHidesTheBenchmark) {
   const MotherParts parts = BuildMotherParts(world);
   const Pose2 X_WM{0.0, 0.0, 0.0};
   // A grey cabinet on the entry axis, 1 m in front of Ih; the child 2 m in front, facing Ih.
-  world.room.clutter.push_back(MakeBox(parts.ih_x_m - 1.0, 0.0, 0.2, 0.25, 0.4, 0.5, Rgb{140, 130, 120}));
+  world.room.clutter.push_back(
+      MakeBox(parts.ih_x_m - 1.0, 0.0, 0.2, 0.25, 0.4, 0.5, Rgb{140, 130, 120}));
   const Pose2 X_WK = ChildFacingIh(world, parts, X_WM, 2.0, 0.0, 0.0);
-  ASSERT_EQ(VisibleCheckerPoints(world, parts, X_WM, ChildCameraPose(world.child, kTilt, X_WK).translation()), 0);
+  ASSERT_EQ(VisibleCheckerPoints(world, parts, X_WM,
+                                 ChildCameraPose(world.child, kTilt, X_WK).translation()),
+            0);
   const View v = RenderAndDetect(world, X_WK, X_WM);
   Dump("behind_clutter", v.bgr);
   EXPECT_FALSE(v.detection.found());
   EXPECT_FALSE(v.plate_rect.empty());
   // Seen from beside the cabinet, the benchmark is back.
-  const View beside = RenderAndDetect(world, ChildFacingIh(world, parts, X_WM, 2.0, 25.0 * kDeg, 0.0), X_WM);
+  const View beside =
+      RenderAndDetect(world, ChildFacingIh(world, parts, X_WM, 2.0, 25.0 * kDeg, 0.0), X_WM);
   EXPECT_TRUE(beside.detection.found());
 }
 
@@ -473,21 +497,27 @@ TEST(CameraRenderer, NoFalsePositivesAmongRedAndGreenClutter) {
       for (double side_deg : {-30.0, 0.0, 30.0}) {
         // Facing the box from the room's centre side, the mother behind the child.
         const double away = std::atan2(target.X_PB.y_m, target.X_PB.x_m) + kPi + side_deg * kDeg;
-        const Point2 g{target.X_PB.x_m + distance * std::cos(away), target.X_PB.y_m + distance * std::sin(away)};
-        const Pose2 X_WK = ChildWithCameraAt(world, g, std::atan2(target.X_PB.y_m - g.y_m, target.X_PB.x_m - g.x_m));
-        const Pose2 X_WM{0.0, 0.0, std::atan2(g.y_m, g.x_m)};  // entrance facing away from the child
+        const Point2 g{target.X_PB.x_m + distance * std::cos(away),
+                       target.X_PB.y_m + distance * std::sin(away)};
+        const Pose2 X_WK = ChildWithCameraAt(
+            world, g, std::atan2(target.X_PB.y_m - g.y_m, target.X_PB.x_m - g.x_m));
+        const Pose2 X_WM{0.0, 0.0,
+                         std::atan2(g.y_m, g.x_m)};  // entrance facing away from the child
         const Photometry ph = views % 2 == 0 ? Photometry{} : RealisticPhotometry(rng);
-        renderer.Render(ChildCameraPose(world.child, kTilt, X_WK), X_WM, ph, static_cast<std::uint64_t>(views), bgr);
+        renderer.Render(ChildCameraPose(world.child, kTilt, X_WK), X_WM, ph,
+                        static_cast<std::uint64_t>(views), bgr);
         const vision::Detection d = detector.Detect(io::ViewOfBgrMat(bgr));
         if (views == 0) Dump("clutter_view", bgr);
-        EXPECT_FALSE(d.found()) << "box at " << target.X_PB.x_m << ", " << target.X_PB.y_m << ", " << distance << " m";
+        EXPECT_FALSE(d.found()) << "box at " << target.X_PB.x_m << ", " << target.X_PB.y_m << ", "
+                                << distance << " m";
         if (d.found()) Dump("false_positive_" + std::to_string(views), bgr);
         with_colour += RedGreenPixels(bgr) > 200 ? 1 : 0;
         ++views;
       }
     }
   }
-  std::printf("no-benchmark views: %d, %d of them with more than 200 red or green pixels\n", views, with_colour);
+  std::printf("no-benchmark views: %d, %d of them with more than 200 red or green pixels\n", views,
+              with_colour);
   EXPECT_GT(with_colour, views / 2);
 }
 
@@ -495,7 +525,8 @@ TEST(CameraRenderer, DeterministicAndSeeded) {
   const WorldSpec world = ClutteredWorld();
   const MotherParts parts = BuildMotherParts(world);
   const Pose2 X_WM{0.0, 0.0, 0.3};
-  const Eigen::Isometry3d X_WC = ChildCameraPose(world.child, kTilt, ChildFacingIh(world, parts, X_WM, 1.3, 0.3, 0.1));
+  const Eigen::Isometry3d X_WC =
+      ChildCameraPose(world.child, kTilt, ChildFacingIh(world, parts, X_WM, 1.3, 0.3, 0.1));
   Photometry ph;
   ph.gain = 0.8, ph.cast_r = 1.1, ph.blur_sigma_px = 0.7, ph.noise_sigma = 4.0;
   CameraRenderer a(world, Intrinsics()), b(world, Intrinsics());
@@ -547,8 +578,9 @@ TEST(CameraRenderer, NearPlaneAndCameraInsideSolids) {
   }
   // Inside the station 0.2 m from the plate, the lower half of the checker fills the view
   // (closer than about 0.15 m it is above the field of view).
-  renderer.Render(ChildCameraPose(world.child, kTilt, ChildWithCameraAt(world, {parts.ih_x_m - 0.2, 0.0}, 0.0)),
-                  X_WM, Photometry{}, 1, bgr);
+  renderer.Render(
+      ChildCameraPose(world.child, kTilt, ChildWithCameraAt(world, {parts.ih_x_m - 0.2, 0.0}, 0.0)),
+      X_WM, Photometry{}, 1, bgr);
   Dump("in_station_20cm_from_plate", bgr);
   EXPECT_GT(RedGreenPixels(bgr), 20000);
 }

@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -26,7 +26,8 @@ class DockingRunTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     config_ = new WorldConfig(LoadWorldConfig(MDOCK_SOURCE_DIR "/config/world.yaml"));
-    calibration_ = new control::Calibration(config::LoadCalibrationFile(config_->CalibrationPath()).calibration);
+    calibration_ = new control::Calibration(
+        config::LoadCalibrationFile(config_->CalibrationPath()).calibration);
   }
   static void TearDownTestSuite() {
     delete config_;
@@ -70,7 +71,8 @@ TEST_F(DockingRunTest, IdealProfileDocksFromEveryStartOfTheGrid) {
       o.child_start_M = StartAroundMother(*config_, distance_m, bearing, heading);
       for (control::DockingMode mode :
            {control::DockingMode::kCoordinated, control::DockingMode::kIndependent}) {
-        if (mode == control::DockingMode::kIndependent && !IndependentPossible(o.child_start_M)) continue;
+        if (mode == control::DockingMode::kIndependent && !IndependentPossible(o.child_start_M))
+          continue;
         o.mode = mode;
         const RunSummary s = Run(o);
         ++runs;
@@ -110,8 +112,9 @@ TEST_F(DockingRunTest, RealisticProfileDocksFromSeededRandomStarts) {
     }
     if (!s.success) failures.push_back(Describe(o, s));
   }
-  std::printf("realistic: %d/%d docked, mean time %.1f s, at C3 max |dxe| %.2f cm, max |dalpha| %.2f deg\n",
-              docked, runs, time_sum_s / runs, max_dxe_cm, max_dalpha_deg);
+  std::printf(
+      "realistic: %d/%d docked, mean time %.1f s, at C3 max |dxe| %.2f cm, max |dalpha| %.2f deg\n",
+      docked, runs, time_sum_s / runs, max_dxe_cm, max_dalpha_deg);
   for (const std::string& f : failures) std::printf("  %s\n", f.c_str());
   EXPECT_EQ(docked, runs);
   // Eq. 12 and eq. 16 for this world (mdock precision --config config/world.yaml
@@ -153,7 +156,8 @@ bool Same(const EventRow& a, const EventRow& b) {
 
 // The first row in which two tables differ ("" when they are the same).
 template <class Row>
-std::string FirstDifference(const char* table, const std::vector<Row>& a, const std::vector<Row>& b) {
+std::string FirstDifference(const char* table, const std::vector<Row>& a,
+                            const std::vector<Row>& b) {
   if (a.size() != b.size()) {
     return std::string(table) + ": " + std::to_string(a.size()) + " rows against " +
            std::to_string(b.size());
@@ -165,10 +169,10 @@ std::string FirstDifference(const char* table, const std::vector<Row>& a, const 
 }
 
 std::string FirstDifference(const RunRecord& a, const RunRecord& b) {
-  for (const std::string& d :
-       {FirstDifference("trajectory", a.trajectory, b.trajectory),
-        FirstDifference("features", a.features, b.features),
-        FirstDifference("states", a.states, b.states), FirstDifference("events", a.events, b.events)}) {
+  for (const std::string& d : {FirstDifference("trajectory", a.trajectory, b.trajectory),
+                               FirstDifference("features", a.features, b.features),
+                               FirstDifference("states", a.states, b.states),
+                               FirstDifference("events", a.events, b.events)}) {
     if (!d.empty()) return d;
   }
   return "";
@@ -241,7 +245,8 @@ double MountKhEnvelope(const WorldConfig& config, const NoiseProfile& profile, c
   const MotherParts parts = BuildMotherParts(world);
   const geometry::CameraIntrinsics camera = config.system.intrinsics();
   const double tilt = config.system.camera.tilt_deg * kDeg;
-  const double nominal = ImagedKh(camera, parts, world, ChildCameraPose(world.child, tilt, X_WK), X_WM);
+  const double nominal =
+      ImagedKh(camera, parts, world, ChildCameraPose(world.child, tilt, X_WK), X_WM);
   const double a = profile.mount_angle_error_deg * kDeg;
   const double o = profile.mount_offset_error_mm / 1000.0;
   double envelope = 0.0;
@@ -258,7 +263,8 @@ double MountKhEnvelope(const WorldConfig& config, const NoiseProfile& profile, c
     e.lateral_m = next(o);
     e.forward_m = next(o);
     e.vertical_m = next(o);
-    const double kh = ImagedKh(camera, parts, world, ChildCameraPose(world.child, tilt, X_WK, e), X_WM);
+    const double kh =
+        ImagedKh(camera, parts, world, ChildCameraPose(world.child, tilt, X_WK, e), X_WM);
     if (std::isfinite(kh)) envelope = std::max(envelope, std::fabs(kh - nominal));
   }
   return envelope;
@@ -300,11 +306,12 @@ TEST_F(DockingRunTest, SameSeedGivesBitIdenticalRecords) {
   RunOptions o_other = o;
   o_other.seed = 32;
   const RunSummary s3 = Run(o_other, &other);
-  std::printf("seed 31 twice: %zu trajectory, %zu feature, %zu state, %zu event rows, %s t=%.3f s; "
-              "seed 32: %s t=%.3f s, gain %.4f vs %.4f\n",
-              first.trajectory.size(), first.features.size(), first.states.size(),
-              first.events.size(), s1.success ? "docked" : ToString(s1.failure), s1.time_s,
-              s3.success ? "docked" : ToString(s3.failure), s3.time_s, s1.gain, s3.gain);
+  std::printf(
+      "seed 31 twice: %zu trajectory, %zu feature, %zu state, %zu event rows, %s t=%.3f s; "
+      "seed 32: %s t=%.3f s, gain %.4f vs %.4f\n",
+      first.trajectory.size(), first.features.size(), first.states.size(), first.events.size(),
+      s1.success ? "docked" : ToString(s1.failure), s1.time_s,
+      s3.success ? "docked" : ToString(s3.failure), s3.time_s, s1.gain, s3.gain);
   ASSERT_GT(first.trajectory.size(), 10u);
   ASSERT_GT(first.events.size(), 2u);
   EXPECT_EQ(FirstDifference(first, second), "");
@@ -324,7 +331,8 @@ TEST_F(DockingRunTest, MeasuredKhAgreesWithTheModelWhereSuIsLarge) {
       RunOptions o;
       o.profile = profile;
       o.seed = 500 + i;
-      o.child_start_M = StartAroundMother(*config_, 0.9 + 0.3 * i, bearings_deg[i] * kDeg, 20.0 * kDeg);
+      o.child_start_M =
+          StartAroundMother(*config_, 0.9 + 0.3 * i, bearings_deg[i] * kDeg, 20.0 * kDeg);
       RunRecord r;
       const RunSummary s = Run(o, &r);
       EXPECT_TRUE(s.success) << Describe(o, s);
@@ -333,8 +341,9 @@ TEST_F(DockingRunTest, MeasuredKhAgreesWithTheModelWhereSuIsLarge) {
         const FeatureRow& f = r.features[k];
         if (!f.found || !f.model_in_view || f.su_px < 150.0) continue;
         const TrajectoryRow& t = r.trajectory[k];
-        samples.push_back({f.kh - f.model_kh, f.kh_corrected - f.model_kh,
-                           MountKhEnvelope(*config_, realistic, t.X_WK, {0.0, 0.0, t.mother_yaw_rad})});
+        samples.push_back(
+            {f.kh - f.model_kh, f.kh_corrected - f.model_kh,
+             MountKhEnvelope(*config_, realistic, t.X_WK, {0.0, 0.0, t.mother_yaw_rad})});
       }
     }
   };
@@ -363,12 +372,13 @@ TEST_F(DockingRunTest, MeasuredKhAgreesWithTheModelWhereSuIsLarge) {
     rep.raw = AbsStats(raw);
     rep.corrected = AbsStats(corrected);
     rep.envelope = AbsStats(envelope);
-    std::printf("%s, %zu frames with su >= 150 px: |kh - model_kh| raw median %.4f p95 %.4f max %.4f; "
-                "corrected median %.4f p95 %.4f max %.4f; mount-error envelope median %.4f max "
-                "%.4f; beyond envelope + %.3f: corrected %d, raw %d frames\n",
-                name, v.size(), rep.raw.median, rep.raw.p95, rep.raw.max, rep.corrected.median,
-                rep.corrected.p95, rep.corrected.max, rep.envelope.median, rep.envelope.max,
-                kDetectorAllowance, rep.corrected_beyond, rep.raw_beyond);
+    std::printf(
+        "%s, %zu frames with su >= 150 px: |kh - model_kh| raw median %.4f p95 %.4f max %.4f; "
+        "corrected median %.4f p95 %.4f max %.4f; mount-error envelope median %.4f max "
+        "%.4f; beyond envelope + %.3f: corrected %d, raw %d frames\n",
+        name, v.size(), rep.raw.median, rep.raw.p95, rep.raw.max, rep.corrected.median,
+        rep.corrected.p95, rep.corrected.max, rep.envelope.median, rep.envelope.max,
+        kDetectorAllowance, rep.corrected_beyond, rep.raw_beyond);
     return rep;
   };
   const Report i = report("ideal", ideal);
@@ -385,7 +395,6 @@ TEST_F(DockingRunTest, MeasuredKhAgreesWithTheModelWhereSuIsLarge) {
   EXPECT_LT(r.corrected.median, r.raw.median);
   EXPECT_LT(r.corrected.max, config_->system.entry_tolerances().dk / 2.0);
 }
-
 
 // Experiment II: the child is picked up while approaching and put down elsewhere, its back
 // to the benchmark. It loses the features (C4), moves on, links again and docks; the mother
@@ -411,8 +420,8 @@ TEST_F(DockingRunTest, InterferenceMidApproachTriggersC4AndStillDocks) {
   const MotherParts parts = BuildMotherParts(config_->world);
   const Pose2 X_WM{0.0, 0.0, undisturbed.trajectory[k].mother_yaw_rad};
   const double off_axis = 35 * kDeg;
-  const Point2 p_W = Transform(
-      X_WM, {parts.entrance_x_m - 1.2 * std::cos(off_axis), -1.2 * std::sin(off_axis)});
+  const Point2 p_W =
+      Transform(X_WM, {parts.entrance_x_m - 1.2 * std::cos(off_axis), -1.2 * std::sin(off_axis)});
   const Point2 ih_W = Transform(X_WM, {parts.ih_x_m, parts.ih_y_m});
   const Pose2 put_down{p_W.x_m, p_W.y_m, std::atan2(p_W.y_m - ih_W.y_m, p_W.x_m - ih_W.x_m)};
   o.interferences = {{at_s, put_down}};
@@ -459,10 +468,11 @@ TEST_F(DockingRunTest, UndockAfterDocking) {
   const MotherParts parts = BuildMotherParts(config_->world);
   const CollisionModel collision(config_->world, parts);
   const Pose2 X_MK = Compose(Inverse(X_WM), last.X_WK);
-  std::printf("undock: %s; last pose in M (%.3f, %.3f, %.1f deg), entrance at x = %.3f, "
-              "centre %.3f m from the mother's footprint\n",
-              Describe(o, s).c_str(), X_MK.x_m, X_MK.y_m, X_MK.yaw_rad / kDeg, parts.entrance_x_m,
-              collision.DistanceToMother({last.X_WK.x_m, last.X_WK.y_m}, X_WM));
+  std::printf(
+      "undock: %s; last pose in M (%.3f, %.3f, %.1f deg), entrance at x = %.3f, "
+      "centre %.3f m from the mother's footprint\n",
+      Describe(o, s).c_str(), X_MK.x_m, X_MK.y_m, X_MK.yaw_rad / kDeg, parts.entrance_x_m,
+      collision.DistanceToMother({last.X_WK.x_m, last.X_WK.y_m}, X_WM));
   PrintEvents(r);
   EXPECT_TRUE(s.success) << Describe(o, s);
   EXPECT_NE(FindEvent(r, "child", "docked"), nullptr);
@@ -478,9 +488,10 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
   auto expect_stopped = [](const char* what, const RunRecord& r, bool child_too) {
     ASSERT_FALSE(r.trajectory.empty()) << what;
     const TrajectoryRow& last = r.trajectory.back();
-    std::printf("  %s: last commands child (%.3f m/s, %.3f rad/s), mother %.3f rad/s; states %s, %s\n",
-                what, last.child_v_mps, last.child_omega_radps, last.mother_omega_radps,
-                control::ToString(r.states.back().child), control::ToString(r.states.back().mother));
+    std::printf(
+        "  %s: last commands child (%.3f m/s, %.3f rad/s), mother %.3f rad/s; states %s, %s\n",
+        what, last.child_v_mps, last.child_omega_radps, last.mother_omega_radps,
+        control::ToString(r.states.back().child), control::ToString(r.states.back().mother));
     if (child_too) {
       EXPECT_EQ(last.child_v_mps, 0.0) << what;
       EXPECT_EQ(last.child_omega_radps, 0.0) << what;
@@ -498,7 +509,8 @@ TEST_F(DockingRunTest, FailureCausesAreTyped) {
     o.child_start_M = StartAroundMother(*config_, 1.0, 0.0, 90 * kDeg);
     RunRecord r;
     const RunSummary s = Run(o, &r);
-    std::printf("not_found: %s, %d/%d frames found\n", Describe(o, s).c_str(), s.frames_found, s.frames);
+    std::printf("not_found: %s, %d/%d frames found\n", Describe(o, s).c_str(), s.frames_found,
+                s.frames);
     EXPECT_FALSE(s.success);
     EXPECT_EQ(s.failure, RunFailure::kNotFound);
     EXPECT_EQ(s.frames_found, 0);
@@ -553,9 +565,9 @@ TEST_F(DockingRunTest, RealisticIndependentDocksWhereTheBenchmarkIsInView) {
     RunOptions o;
     o.mode = control::DockingMode::kIndependent;
     o.seed = 800 + i;
-    o.child_start_M = StartAroundMother(*config_, random.Uniform(0.8, 2.2),
-                                        kPi + random.Uniform(-40.0, 40.0) * kDeg,
-                                        random.Uniform(-kPi, kPi));
+    o.child_start_M =
+        StartAroundMother(*config_, random.Uniform(0.8, 2.2),
+                          kPi + random.Uniform(-40.0, 40.0) * kDeg, random.Uniform(-kPi, kPi));
     ASSERT_TRUE(IndependentPossible(o.child_start_M));
     const RunSummary s = Run(o);
     docked += s.success;
@@ -579,16 +591,18 @@ TEST_F(DockingRunTest, CoordinatedIsFasterThanIndependentWhereTheEntryDoesNotFac
     RunOptions o;
     o.profile = "ideal";
     const double bearing = kPi - off_axis_deg * kDeg;
-    o.child_start_M = StartAroundMother(*config_, start.distance_m, bearing, bearing + kPi);  // facing her
+    o.child_start_M =
+        StartAroundMother(*config_, start.distance_m, bearing, bearing + kPi);  // facing her
     ASSERT_TRUE(IndependentPossible(o.child_start_M)) << off_axis_deg;
     o.mode = control::DockingMode::kCoordinated;
     const RunSummary coordinated = Run(o);
     o.mode = control::DockingMode::kIndependent;
     const RunSummary independent = Run(o);
-    std::printf("%+.0f deg off the entry axis, start %s: coordinated %.2f s, independent %.2f s "
-                "(retries %d)\n",
-                off_axis_deg, ExactStart(o).c_str(), coordinated.time_s, independent.time_s,
-                independent.retries);
+    std::printf(
+        "%+.0f deg off the entry axis, start %s: coordinated %.2f s, independent %.2f s "
+        "(retries %d)\n",
+        off_axis_deg, ExactStart(o).c_str(), coordinated.time_s, independent.time_s,
+        independent.retries);
     EXPECT_TRUE(coordinated.success) << Describe(o, coordinated);
     EXPECT_TRUE(independent.success) << Describe(o, independent);
     EXPECT_LT(coordinated.time_s, independent.time_s) << off_axis_deg;

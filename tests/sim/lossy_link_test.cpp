@@ -48,7 +48,10 @@ TEST(LossyLink, PerfectLinkDeliversEverythingAtOnce) {
   int n = 0;
   for (int i = 0; i < 10; ++i) {
     link.Send(i, i);
-    link.Deliver(i, [&](int m) { EXPECT_EQ(m, i); ++n; });
+    link.Deliver(i, [&](int m) {
+      EXPECT_EQ(m, i);
+      ++n;
+    });
   }
   EXPECT_EQ(n, 10);
 }

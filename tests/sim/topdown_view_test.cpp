@@ -73,8 +73,7 @@ TEST_F(TopDownViewTest, FixedScaleDrawsEachPartInItsColour) {
   DrawTopDown(world_, parts_, X_WM_, X_WK_, trail_W_, style, bgr);
   ASSERT_EQ(bgr.cols, 480);
   ASSERT_EQ(bgr.rows, 480);
-  const TopDownMapping map =
-      ComputeTopDownMapping(world_, parts_, X_WM_, X_WK_, trail_W_, style);
+  const TopDownMapping map = ComputeTopDownMapping(world_, parts_, X_WM_, X_WK_, trail_W_, style);
   EXPECT_DOUBLE_EQ(map.metres_per_pixel, 0.01);
 
   EXPECT_EQ(PixelAt(bgr, map, {0.0, 0.0}), Bgr(world_.mother.body_colour));
@@ -136,8 +135,8 @@ TEST_F(TopDownViewTest, AutoFitKeepsMotherChildAndTrailInView) {
   EXPECT_EQ(PixelAt(bgr, map, {far_child.x_m, far_child.y_m}), Bgr(world_.child.colour));
 
   // Close together, the view does not zoom in beyond min_view_extent_m.
-  const TopDownMapping close = ComputeTopDownMapping(world_, parts_, X_WM_,
-                                                     {-0.7, 0.0, 0.0}, {}, style);
+  const TopDownMapping close =
+      ComputeTopDownMapping(world_, parts_, X_WM_, {-0.7, 0.0, 0.0}, {}, style);
   EXPECT_GE(close.metres_per_pixel * style.height_px, style.min_view_extent_m - 1e-9);
 }
 

@@ -101,8 +101,8 @@ TEST_F(VideoRecorderTest, RefusesMissingDirectory) {
   const std::string path = (dir_ / "no" / "such" / "run.mp4").string();
   VideoRecorder rec;
   EXPECT_FALSE(rec.Open(path, 10.0, {640, 480}));
-  EXPECT_EQ(rec.error(), path + ": directory '" + (dir_ / "no" / "such").string() +
-                             "' does not exist");
+  EXPECT_EQ(rec.error(),
+            path + ": directory '" + (dir_ / "no" / "such").string() + "' does not exist");
   EXPECT_EQ(rec.error().find('\n'), std::string::npos);
   EXPECT_FALSE(rec.Write(Camera(0), TopDown(0)));
 }

@@ -20,7 +20,8 @@ TEST(WorldConfig, ShippedWorldFileEqualsTheDefaults) {
   const WorldConfig file = LoadWorldConfig(MDOCK_SOURCE_DIR "/config/world.yaml");
   const WorldConfig d = WorldConfig::Defaults();
   EXPECT_DOUBLE_EQ(file.system.geometry.benchmark_height_cm, d.system.geometry.benchmark_height_cm);
-  EXPECT_DOUBLE_EQ(file.system.docking.criterion_distance_cm, d.system.docking.criterion_distance_cm);
+  EXPECT_DOUBLE_EQ(file.system.docking.criterion_distance_cm,
+                   d.system.docking.criterion_distance_cm);
   EXPECT_DOUBLE_EQ(file.world.benchmark.hgs_height_m, d.world.benchmark.hgs_height_m);
   EXPECT_DOUBLE_EQ(file.world.child.camera_height_m, d.world.child.camera_height_m);
   EXPECT_DOUBLE_EQ(file.world.station.depth_m, d.world.station.depth_m);
@@ -72,16 +73,20 @@ TEST(WorldConfig, EveryBadFieldInOneLine) {
   const std::string p = Problems(
       "world:\n"
       "  child: {lenght_m: 0.2, max_speed_mps: .nan}\n"
-      "  room: {clutter: [{x_m: 1, y_m: 1, length_m: 0.2, width_m: 0.2, height_m: 0.3, colour: [300, 0, 0]}]}\n"
+      "  room: {clutter: [{x_m: 1, y_m: 1, length_m: 0.2, width_m: 0.2, height_m: 0.3, colour: "
+      "[300, 0, 0]}]}\n"
       "profiles: {realistic: {link_loss: 1.5}}\n"
       "docking: {criterion_su_px: 200}\n");
   EXPECT_EQ(p.find('\n'), std::string::npos) << p;
   EXPECT_NE(p.find("test.yaml: "), std::string::npos) << p;
   EXPECT_NE(p.find("world.child.lenght_m: unknown key"), std::string::npos) << p;
   EXPECT_NE(p.find("world.child.max_speed_mps: expected a finite number"), std::string::npos) << p;
-  EXPECT_NE(p.find("world.room.clutter[0].colour[0]: must be in [0, 255], got 300"), std::string::npos) << p;
+  EXPECT_NE(p.find("world.room.clutter[0].colour[0]: must be in [0, 255], got 300"),
+            std::string::npos)
+      << p;
   EXPECT_NE(p.find("profiles.realistic.link_loss: must be in [0, 1)"), std::string::npos) << p;
-  EXPECT_NE(p.find("docking.criterion_su_px: in a world file seu is measured"), std::string::npos) << p;
+  EXPECT_NE(p.find("docking.criterion_su_px: in a world file seu is measured"), std::string::npos)
+      << p;
 }
 
 TEST(WorldConfig, ImpossibleGeometryIsRejected) {
@@ -98,7 +103,8 @@ TEST(WorldConfig, ImpossibleGeometryIsRejected) {
 }
 
 TEST(WorldConfig, SyntaxErrorsAndWrongShapesNameTheirPlace) {
-  EXPECT_NE(Problems("world: {child: [1, 2\n").find("YAML syntax error at line"), std::string::npos);
+  EXPECT_NE(Problems("world: {child: [1, 2\n").find("YAML syntax error at line"),
+            std::string::npos);
   EXPECT_NE(Problems("- 1\n- 2\n").find("top level: expected a mapping"), std::string::npos);
   EXPECT_NE(Problems("world: {room: {clutter: 3}}\n").find("world.room.clutter: expected a list"),
             std::string::npos);
@@ -111,7 +117,8 @@ TEST(WorldConfig, SyntaxErrorsAndWrongShapesNameTheirPlace) {
 
 TEST(WorldConfig, ControlSectionIsReadAndChecked) {
   const WorldConfig c = ParseWorldConfig(
-      "control: {child: {k_bearing_per_s: 3.5, timeouts: {linking_s: 12}}, mother: {dead_band: 0.004}}\n",
+      "control: {child: {k_bearing_per_s: 3.5, timeouts: {linking_s: 12}}, mother: {dead_band: "
+      "0.004}}\n",
       "test.yaml", ".");
   EXPECT_DOUBLE_EQ(c.child.gains.k_bearing_per_s, 3.5);
   EXPECT_DOUBLE_EQ(c.child.timeouts.linking_s, 12.0);
@@ -120,7 +127,8 @@ TEST(WorldConfig, ControlSectionIsReadAndChecked) {
       "control: {child: {k_bearing_per_s: -1, kbearing: 2}, mother: {feature_timeout_s: .nan}}\n");
   EXPECT_NE(p.find("control.child.k_bearing_per_s: must be in"), std::string::npos) << p;
   EXPECT_NE(p.find("control.child.kbearing: unknown key"), std::string::npos) << p;
-  EXPECT_NE(p.find("control.mother.feature_timeout_s: expected a finite number"), std::string::npos) << p;
+  EXPECT_NE(p.find("control.mother.feature_timeout_s: expected a finite number"), std::string::npos)
+      << p;
 }
 
 TEST(WorldConfig, MissingFileIsNamed) {

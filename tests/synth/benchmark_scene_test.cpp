@@ -102,8 +102,8 @@ TEST(BenchmarkScene, MovingTheBenchmarkKeepsTheBackground) {
 // and green in a frame are the benchmark, the decoys and the distractors.
 TEST(BenchmarkScene, BackgroundsAreNeitherRedNorGreen) {
   const mdock::vision::ColourRule rule = mdock::vision::ColourRule::FromRatio(1.5, 40);
-  const double casts[][3] = {{1.15, 0.85, 0.85}, {0.85, 1.15, 0.85}, {1.15, 0.85, 1.15},
-                             {0.85, 1.15, 1.15}};
+  const double casts[][3] = {
+      {1.15, 0.85, 0.85}, {0.85, 1.15, 0.85}, {1.15, 0.85, 1.15}, {0.85, 1.15, 1.15}};
   for (int bg = 0; bg < mdock::synth::kNumBackgrounds; ++bg) {
     for (const auto& cast : casts) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -121,7 +121,8 @@ TEST(BenchmarkScene, BackgroundsAreNeitherRedNorGreen) {
           for (int u = 0; u < f.bgr.cols; ++u) {
             const cv::Vec3b p = At(f.bgr, u, v);
             const auto m = mdock::vision::ClassifyPixel(p[2], p[1], p[0], rule);
-            coloured += m == mdock::vision::MainComponent::kRed || m == mdock::vision::MainComponent::kGreen;
+            coloured += m == mdock::vision::MainComponent::kRed ||
+                        m == mdock::vision::MainComponent::kGreen;
           }
         }
         EXPECT_LT(coloured, f.bgr.cols * f.bgr.rows / 1000)
@@ -142,7 +143,8 @@ TEST(BenchmarkScene, CorpusIsReproducibleAndCoversTheRanges) {
   }
   CorpusOptions other = o;
   other.seed += 1;
-  EXPECT_NE(mdock::synth::Describe(mdock::synth::MakeCorpus(other)[0]), mdock::synth::Describe(a[0]));
+  EXPECT_NE(mdock::synth::Describe(mdock::synth::MakeCorpus(other)[0]),
+            mdock::synth::Describe(a[0]));
 
   std::set<int> backgrounds, decoys, jpeg;
   double min_w = 1e9, max_w = 0, max_roll = 0, max_yaw = 0, max_pitch = 0;
@@ -351,14 +353,15 @@ TEST(BenchmarkScene, RenderedBlocksLieWhereTheHomographyPutsThem) {
   const struct {
     double x, y;
     MainComponent expect;
-  } samples[] = {{-0.5, -0.5, MainComponent::kRed},   {0.5, -0.5, MainComponent::kGreen},
-                 {-0.5, 0.5, MainComponent::kGreen},  {0.5, 0.5, MainComponent::kRed},
-                 {-0.1, -0.1, MainComponent::kRed},   {0.1, -0.1, MainComponent::kGreen},
-                 {-0.1, 0.1, MainComponent::kGreen},  {0.1, 0.1, MainComponent::kRed},
-                 {-1.2, 0.0, MainComponent::kNone},   {1.2, 0.0, MainComponent::kNone}};
+  } samples[] = {{-0.5, -0.5, MainComponent::kRed},  {0.5, -0.5, MainComponent::kGreen},
+                 {-0.5, 0.5, MainComponent::kGreen}, {0.5, 0.5, MainComponent::kRed},
+                 {-0.1, -0.1, MainComponent::kRed},  {0.1, -0.1, MainComponent::kGreen},
+                 {-0.1, 0.1, MainComponent::kGreen}, {0.1, 0.1, MainComponent::kRed},
+                 {-1.2, 0.0, MainComponent::kNone},  {1.2, 0.0, MainComponent::kNone}};
   for (const auto& sm : samples) {
     const cv::Point2d p = mdock::synth::ProjectPlatePoint(f.truth.plate_to_image, sm.x, sm.y);
-    const cv::Vec3b c = At(f.bgr, static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    const cv::Vec3b c =
+        At(f.bgr, static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
     EXPECT_EQ(mdock::vision::ClassifyPixel(c[2], c[1], c[0], rule), sm.expect)
         << "plate (" << sm.x << ", " << sm.y << ")";
   }
@@ -425,13 +428,16 @@ TEST(FrameFormats, EncodersRoundTripThroughTheDecoder) {
   const std::vector<std::uint8_t> yuyv = mdock::synth::ToYuyv(f.bgr);
   ASSERT_EQ(rgb565.size(), static_cast<std::size_t>(w) * h * 2);
   ASSERT_EQ(yuyv.size(), static_cast<std::size_t>(w) * h * 2);
-  mdock::vision::DecodeToRgb888(ImageView::Packed(rgb565.data(), w, h, PixelFormat::kRgb565), back.data());
+  mdock::vision::DecodeToRgb888(ImageView::Packed(rgb565.data(), w, h, PixelFormat::kRgb565),
+                                back.data());
   int worst565 = 0;
-  for (std::size_t i = 0; i < back.size(); ++i) worst565 = std::max(worst565, std::abs(back[i] - rgb[i]));
+  for (std::size_t i = 0; i < back.size(); ++i)
+    worst565 = std::max(worst565, std::abs(back[i] - rgb[i]));
   EXPECT_LE(worst565, 4);  // 5 bits: half a step of 8.2
   // YUYV shares chroma between a pixel pair: compare on pairs of equal colour (grey
   // pixels of a uniform wall would do; here, any pair whose two pixels are equal).
-  mdock::vision::DecodeToRgb888(ImageView::Packed(yuyv.data(), w, h, PixelFormat::kYuyv), back.data());
+  mdock::vision::DecodeToRgb888(ImageView::Packed(yuyv.data(), w, h, PixelFormat::kYuyv),
+                                back.data());
   int pairs = 0, worst_yuv = 0;
   for (int v = 0; v < h; ++v) {
     for (int u = 0; u < w; u += 2) {
@@ -439,7 +445,8 @@ TEST(FrameFormats, EncodersRoundTripThroughTheDecoder) {
       if (rgb[i] != rgb[i + 3] || rgb[i + 1] != rgb[i + 4] || rgb[i + 2] != rgb[i + 5]) continue;
       // Only colours inside the YCbCr gamut round trip; the benchmark's are.
       ++pairs;
-      for (int ch = 0; ch < 3; ++ch) worst_yuv = std::max(worst_yuv, std::abs(back[i + ch] - rgb[i + ch]));
+      for (int ch = 0; ch < 3; ++ch)
+        worst_yuv = std::max(worst_yuv, std::abs(back[i + ch] - rgb[i + ch]));
     }
   }
   EXPECT_GT(pairs, 100);

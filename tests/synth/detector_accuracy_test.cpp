@@ -65,7 +65,8 @@ CorpusOptions Options() {
 const std::vector<SyntheticFrame>& Corpus() {
   static const std::vector<SyntheticFrame> frames = [] {
     std::vector<SyntheticFrame> out;
-    for (const SceneSpec& s : mdock::synth::MakeCorpus(Options())) out.push_back(mdock::synth::RenderScene(s));
+    for (const SceneSpec& s : mdock::synth::MakeCorpus(Options()))
+      out.push_back(mdock::synth::RenderScene(s));
     return out;
   }();
   return frames;
@@ -81,17 +82,17 @@ std::string Show(const Detection& d) {
                 "status=%s uh=%.3f vh=%.3f kh=%.5f su=%d ng=%d cand=%d groups=%d border=%d/%d "
                 "rms=%.3f kv=%.5f vertical=%d vrms=%.3f kh_rc=%.5f cap=%d tracked=%d",
                 mdock::vision::ToString(d.status), d.uh_px, d.vh_px, d.kh, d.su_px, d.ng,
-                d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px,
-                d.kv, d.vertical_points, d.vertical_fit_rms_px, d.kh_roll_corrected,
+                d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px, d.kv,
+                d.vertical_points, d.vertical_fit_rms_px, d.kh_roll_corrected,
                 d.capacity_exceeded ? 1 : 0, d.tracked ? 1 : 0);
   return buf;
 }
 
 std::string Context(std::size_t index, const SyntheticFrame& f) {
   std::ostringstream s;
-  s << "frame " << index << ": " << mdock::synth::Describe(f.spec) << " | truth uh=" << f.truth.uh_px
-    << " vh=" << f.truth.vh_px << " kh=" << f.truth.kh << " kv=" << f.truth.kv
-    << " su=" << f.truth.su_px
+  s << "frame " << index << ": " << mdock::synth::Describe(f.spec)
+    << " | truth uh=" << f.truth.uh_px << " vh=" << f.truth.vh_px << " kh=" << f.truth.kh
+    << " kv=" << f.truth.kv << " su=" << f.truth.su_px
     << " border tilt=" << f.truth.max_border_tilt_rad * 57.29577951308232 << " deg";
   return s.str();
 }
@@ -106,15 +107,14 @@ void SaveFailure(std::size_t index, const SyntheticFrame& f, const char* what) {
 
 // Every field but the wall time.
 ::testing::AssertionResult SameDetection(const Detection& a, const Detection& b) {
-  const bool same = a.status == b.status && a.uh_px == b.uh_px && a.vh_px == b.vh_px &&
-                    a.kh == b.kh && a.su_px == b.su_px && a.ng == b.ng &&
-                    a.num_candidates == b.num_candidates && a.num_groups == b.num_groups &&
-                    a.border_left == b.border_left && a.border_right == b.border_right &&
-                    a.fit_rms_px == b.fit_rms_px && a.kv == b.kv &&
-                    a.vertical_points == b.vertical_points &&
-                    a.vertical_fit_rms_px == b.vertical_fit_rms_px &&
-                    a.kh_roll_corrected == b.kh_roll_corrected &&
-                    a.capacity_exceeded == b.capacity_exceeded && a.tracked == b.tracked;
+  const bool same =
+      a.status == b.status && a.uh_px == b.uh_px && a.vh_px == b.vh_px && a.kh == b.kh &&
+      a.su_px == b.su_px && a.ng == b.ng && a.num_candidates == b.num_candidates &&
+      a.num_groups == b.num_groups && a.border_left == b.border_left &&
+      a.border_right == b.border_right && a.fit_rms_px == b.fit_rms_px && a.kv == b.kv &&
+      a.vertical_points == b.vertical_points && a.vertical_fit_rms_px == b.vertical_fit_rms_px &&
+      a.kh_roll_corrected == b.kh_roll_corrected && a.capacity_exceeded == b.capacity_exceeded &&
+      a.tracked == b.tracked;
   if (same) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "\n  " << Show(a) << "\n  " << Show(b);
 }
@@ -141,7 +141,9 @@ double Percentile(std::vector<double> x, double p) {
   return x[std::min(i, x.size() - 1)];
 }
 
-double Max(const std::vector<double>& x) { return x.empty() ? 0.0 : *std::max_element(x.begin(), x.end()); }
+double Max(const std::vector<double>& x) {
+  return x.empty() ? 0.0 : *std::max_element(x.begin(), x.end());
+}
 
 TEST(DetectorAccuracy, CorpusIsLargeEnough) {
   const auto& frames = Corpus();
@@ -351,7 +353,8 @@ TEST(DetectorAccuracy, RollCorrectedSlopeIsInvariantToCameraRoll) {
     kh_spread.push_back(Spread(kh));
     corrected_spread.push_back(Spread(corrected));
     wrong_sign_spread.push_back(Spread(wrong_sign));
-    if (f.spec.checker_width_px >= kMinLargeWidthPx) large_corrected_spread.push_back(Spread(corrected));
+    if (f.spec.checker_width_px >= kMinLargeWidthPx)
+      large_corrected_spread.push_back(Spread(corrected));
   }
   std::printf(
       "[roll] %d scenes at roll -2..2 deg | spread of kh median %.5f max %.5f | of "
@@ -389,8 +392,8 @@ TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
     const Detection r = reference.Detect(BgrView(f.bgr));
     for (Detector& d : fast) {
       const Detection x = d.Detect(BgrView(f.bgr));
-      EXPECT_TRUE(SameDetection(r, x)) << "SIMD " << mdock::vision::ToString(d.simd_level())
-                                       << " on " << Context(i, f);
+      EXPECT_TRUE(SameDetection(r, x))
+          << "SIMD " << mdock::vision::ToString(d.simd_level()) << " on " << Context(i, f);
       EXPECT_TRUE(SamePoints(reference.border_points(), d.border_points()))
           << "border points, SIMD " << mdock::vision::ToString(d.simd_level()) << " on "
           << Context(i, f);
@@ -398,8 +401,8 @@ TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
           << "chosen group, SIMD " << mdock::vision::ToString(d.simd_level()) << " on "
           << Context(i, f);
       EXPECT_TRUE(SamePoints(reference.vertical_border_points(), d.vertical_border_points()))
-          << "vertical border points, SIMD " << mdock::vision::ToString(d.simd_level())
-          << " on " << Context(i, f);
+          << "vertical border points, SIMD " << mdock::vision::ToString(d.simd_level()) << " on "
+          << Context(i, f);
     }
   }
 }
@@ -494,7 +497,8 @@ TEST(DetectorAccuracy, TrackingMatchesFullSearch) {
     const Detection expect = full.Detect(BgrView(g.bgr));
     for (Detector* d : {&tracker, &tracker_ref}) {
       const Detection got = d->DetectTracked(BgrView(g.bgr), previous);
-      EXPECT_EQ(got.status, expect.status) << Context(i, g) << "\n  " << Show(got) << "\n  " << Show(expect);
+      EXPECT_EQ(got.status, expect.status)
+          << Context(i, g) << "\n  " << Show(got) << "\n  " << Show(expect);
       EXPECT_EQ(got.uh_px, expect.uh_px) << Context(i, g);
       EXPECT_EQ(got.vh_px, expect.vh_px) << Context(i, g);
       EXPECT_EQ(got.kh, expect.kh) << Context(i, g);
@@ -515,8 +519,8 @@ TEST(DetectorAccuracy, TrackingMatchesFullSearch) {
       }
     }
   }
-  std::printf("[tracking] %d moved frames compared, %d found inside the tracking window\n", compared,
-              tracked);
+  std::printf("[tracking] %d moved frames compared, %d found inside the tracking window\n",
+              compared, tracked);
   EXPECT_GT(found, 0);
   EXPECT_GE(compared, found * 9 / 10);  // few move out of view
   EXPECT_GT(tracked, compared / 2);     // the window is used, not only the fallback

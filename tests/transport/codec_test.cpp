@@ -60,8 +60,9 @@ TEST(Codec, TaskStatesRoundTripAndUnknownValuesAreRefused) {
   child.state = control::ChildState::kDirected;
   child.c4_events = 2;
   child.retries = 1;
-  const mdock_msgs_msg_dds__TaskState_ w = WireFromChildTask(
-      child, control::DockingMode::kIndependent, "C3: entry condition (eq. 7) holds", 120, 118, 90, 12.5);
+  const mdock_msgs_msg_dds__TaskState_ w =
+      WireFromChildTask(child, control::DockingMode::kIndependent,
+                        "C3: entry condition (eq. 7) holds", 120, 118, 90, 12.5);
   EXPECT_STREQ(w.state_name, "directed");
   TaskReport r;
   ASSERT_TRUE(TaskReportFromWire(w, &r));
@@ -80,7 +81,8 @@ TEST(Codec, TaskStatesRoundTripAndUnknownValuesAreRefused) {
   mother.state = control::MotherState::kHolding;
   mother.accepted = 280;
   mother.rejected = 3;
-  const mdock_msgs_msg_dds__TaskState_ m = WireFromMotherTask(mother, control::DockingMode::kCoordinated, nullptr, 300, 283, 1.0);
+  const mdock_msgs_msg_dds__TaskState_ m =
+      WireFromMotherTask(mother, control::DockingMode::kCoordinated, nullptr, 300, 283, 1.0);
   ASSERT_TRUE(TaskReportFromWire(m, &r));
   EXPECT_EQ(r.robot, Robot::kMother);
   EXPECT_EQ(r.mother_state(), control::MotherState::kHolding);
@@ -113,12 +115,14 @@ TEST(Codec, PlatformStateAndCommand) {
   EXPECT_FALSE(back.lowered);
   EXPECT_TRUE(back.child_on_platform);
   EXPECT_TRUE(back.undock_request);
-  for (auto c : {control::PlatformCommand::kHold, control::PlatformCommand::kRaise, control::PlatformCommand::kLower}) {
+  for (auto c : {control::PlatformCommand::kHold, control::PlatformCommand::kRaise,
+                 control::PlatformCommand::kLower}) {
     control::PlatformCommand got = control::PlatformCommand::kHold;
     ASSERT_TRUE(PlatformCommandFromWire(WireFromPlatformCommand(c, 0.0), &got));
     EXPECT_EQ(got, c);
   }
-  mdock_msgs_msg_dds__PlatformCommand_ bad = WireFromPlatformCommand(control::PlatformCommand::kLower, 0.0);
+  mdock_msgs_msg_dds__PlatformCommand_ bad =
+      WireFromPlatformCommand(control::PlatformCommand::kLower, 0.0);
   bad.command = 3;
   control::PlatformCommand got = control::PlatformCommand::kRaise;
   EXPECT_FALSE(PlatformCommandFromWire(bad, &got));
@@ -142,11 +146,13 @@ TEST(Codec, OdometryPoseAndIncrements) {
   // are what the encoders measured.
   PlanarOdometry from{0.0, 0.0, 3.1};
   const double distance = 0.05, turn = 0.1;
-  const control::OdometryPose moved = control::IntegrateOdometry({from.x_m, from.y_m, from.yaw_rad}, distance, turn);
+  const control::OdometryPose moved =
+      control::IntegrateOdometry({from.x_m, from.y_m, from.yaw_rad}, distance, turn);
   PlanarOdometry to{moved.x_m, moved.y_m, std::remainder(moved.yaw_rad, 2.0 * M_PI)};
   ASSERT_LT(to.yaw_rad, 0.0);  // wrapped
   double d = 0, y = 0;
-  OdometryIncrement(OdometryFromWire(WireFromOdometry(from, 0)), OdometryFromWire(WireFromOdometry(to, 0)), &d, &y);
+  OdometryIncrement(OdometryFromWire(WireFromOdometry(from, 0)),
+                    OdometryFromWire(WireFromOdometry(to, 0)), &d, &y);
   EXPECT_NEAR(d, distance, 1e-12);
   EXPECT_NEAR(y, turn, 1e-12);
   // Reversing gives a negative distance.

@@ -57,9 +57,11 @@ TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
   const Participant sender(kTestDomain), receiver(kTestDomain);
   const Reader<wire::Twist> twist_in(receiver, "child/cmd_vel", QosProfile::kReliable10);
   const Writer<wire::Twist> twist_out(sender, "child/cmd_vel", QosProfile::kReliable10);
-  const Reader<wire::ImageFeatures> features_in(receiver, "child/features", QosProfile::kReliable10);
+  const Reader<wire::ImageFeatures> features_in(receiver, "child/features",
+                                                QosProfile::kReliable10);
   const Writer<wire::ImageFeatures> features_out(sender, "child/features", QosProfile::kReliable10);
-  for (int i = 0; i < 200 && (twist_out.MatchedReaders() == 0 || features_out.MatchedReaders() == 0); ++i) {
+  for (int i = 0;
+       i < 200 && (twist_out.MatchedReaders() == 0 || features_out.MatchedReaders() == 0); ++i) {
     dds_sleepfor(DDS_MSECS(10));
   }
   ASSERT_EQ(twist_out.MatchedReaders(), 1u);

@@ -216,12 +216,11 @@ TEST(FastDdsCrossCheck, TwistAndFeaturesBothWaysBitForBit) {
   ASSERT_EQ(spawn_error, "");
 
   const Participant participant(kTestDomain);
-  const Writer<wire::Twist> twist_out(participant, prefix + "/cmd_vel",
-                         QosProfile::kReliable10);
-  const Writer<wire::ImageFeatures> features_out(participant,
-                            prefix + "/features", QosProfile::kReliable10);
-  const Reader<wire::Twist> reply_in(participant,
-                        prefix + "/reply_cmd_vel", QosProfile::kReliable10);
+  const Writer<wire::Twist> twist_out(participant, prefix + "/cmd_vel", QosProfile::kReliable10);
+  const Writer<wire::ImageFeatures> features_out(participant, prefix + "/features",
+                                                 QosProfile::kReliable10);
+  const Reader<wire::Twist> reply_in(participant, prefix + "/reply_cmd_vel",
+                                     QosProfile::kReliable10);
 
   // Write once both sides have matched (volatile: a sample before that may be lost); close
   // the peer's stdin once we hold its reply and it has printed both samples.
@@ -248,8 +247,8 @@ TEST(FastDdsCrossCheck, TwistAndFeaturesBothWaysBitForBit) {
   const int exit_code = peer.Wait(Clock::now() + std::chrono::seconds(2));
   if (sent) std::printf("matched after %.3f s, ", matched_after_s);
   std::printf("done after %.3f s\n", std::chrono::duration<double>(Clock::now() - start).count());
-  const std::string output = "fastdds_peer exited with " + std::to_string(exit_code) +
-                             " and printed:\n" + Joined(lines);
+  const std::string output =
+      "fastdds_peer exited with " + std::to_string(exit_code) + " and printed:\n" + Joined(lines);
   ASSERT_TRUE(sent) << "no match within the deadline\n" << output;
   ASSERT_FALSE(open) << "the peer did not finish within the deadline\n" << output;
   EXPECT_EQ(exit_code, 0) << output;

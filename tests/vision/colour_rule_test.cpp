@@ -19,7 +19,7 @@ TEST(ColourRule, BenchmarkColoursAreRedAndGreen) {
 TEST(ColourRule, GreyWhiteDarkAndSaturatedAreNothing) {
   EXPECT_EQ(ClassifyPixel(128, 128, 128, kDefault), MainComponent::kNone);
   EXPECT_EQ(ClassifyPixel(255, 255, 255, kDefault), MainComponent::kNone);
-  EXPECT_EQ(ClassifyPixel(30, 5, 5, kDefault), MainComponent::kNone);  // too dark
+  EXPECT_EQ(ClassifyPixel(30, 5, 5, kDefault), MainComponent::kNone);     // too dark
   EXPECT_EQ(ClassifyPixel(255, 250, 0, kDefault), MainComponent::kNone);  // yellow
   EXPECT_EQ(ClassifyPixel(255, 200, 255, kDefault), MainComponent::kNone);
 }
@@ -27,8 +27,8 @@ TEST(ColourRule, GreyWhiteDarkAndSaturatedAreNothing) {
 // From dim (gain 0.6) to bright (1.3) light and under +-15 % casts per channel, the
 // benchmark colours keep their class and grey never gets one.
 TEST(ColourRule, DefaultHoldsOverGainAndColourCast) {
-  const int colours[][3] = {{200, 35, 40}, {40, 170, 60}, {128, 128, 128}, {230, 230, 230},
-                            {60, 60, 60}};
+  const int colours[][3] = {
+      {200, 35, 40}, {40, 170, 60}, {128, 128, 128}, {230, 230, 230}, {60, 60, 60}};
   const MainComponent expected[] = {MainComponent::kRed, MainComponent::kGreen,
                                     MainComponent::kNone, MainComponent::kNone,
                                     MainComponent::kNone};

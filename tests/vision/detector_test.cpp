@@ -33,7 +33,9 @@ constexpr std::uint8_t kGrey[3] = {120, 120, 120};
 struct Frame {
   int width = 640, height = 480;
   std::vector<std::uint8_t> rgb = std::vector<std::uint8_t>(640 * 480 * 3, 120);
-  ImageView view() const { return ImageView::Packed(rgb.data(), width, height, PixelFormat::kRgb888); }
+  ImageView view() const {
+    return ImageView::Packed(rgb.data(), width, height, PixelFormat::kRgb888);
+  }
   void Set(int u, int v, const std::uint8_t* c) {
     std::uint8_t* p = &rgb[(static_cast<std::size_t>(v) * width + u) * 3];
     p[0] = c[0];
@@ -227,7 +229,9 @@ TEST(Detector, TrackedEqualsFullFrameAndMarksIt) {
 TEST(Detector, NoHeapAllocationPerFrame) {
   std::mt19937 rng(7);
   Frame noisy = Checker(320, 240, 50, 0.1);
-  for (auto& byte : noisy.rgb) byte = static_cast<std::uint8_t>(std::clamp<int>(byte + static_cast<int>(rng() % 21) - 10, 0, 255));
+  for (auto& byte : noisy.rgb)
+    byte = static_cast<std::uint8_t>(
+        std::clamp<int>(byte + static_cast<int>(rng() % 21) - 10, 0, 255));
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
     Detector detector(DetectorParams{}, impl);
     Detection last = detector.Detect(noisy.view());

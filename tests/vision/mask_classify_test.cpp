@@ -49,7 +49,8 @@ constexpr PixelFormat kFormats[] = {PixelFormat::kRgb888, PixelFormat::kBgr888,
 std::vector<ColourRule> Rules() {
   std::vector<ColourRule> rules;
   for (double ratio : {1.0, 1.5, 4.0}) {
-    for (int min_intensity : {0, 40, 255}) rules.push_back(ColourRule::FromRatio(ratio, min_intensity));
+    for (int min_intensity : {0, 40, 255})
+      rules.push_back(ColourRule::FromRatio(ratio, min_intensity));
   }
   // Ratios whose products are not multiples of 16, and other intensities.
   rules.push_back(ColourRule{33, 1});
@@ -79,12 +80,10 @@ constexpr std::uint64_t kSentinel = 0xA5A5A5A5A5A5A5A5ull;
   for (int w = 0; w < words; ++w) {
     if (got_r[w] != want_r[w] || got_g[w] != want_g[w]) {
       char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "word %d: red %016llx want %016llx, green %016llx want %016llx", w,
-                    static_cast<unsigned long long>(got_r[w]),
-                    static_cast<unsigned long long>(want_r[w]),
-                    static_cast<unsigned long long>(got_g[w]),
-                    static_cast<unsigned long long>(want_g[w]));
+      std::snprintf(
+          buf, sizeof buf, "word %d: red %016llx want %016llx, green %016llx want %016llx", w,
+          static_cast<unsigned long long>(got_r[w]), static_cast<unsigned long long>(want_r[w]),
+          static_cast<unsigned long long>(got_g[w]), static_cast<unsigned long long>(want_g[w]));
       return ::testing::AssertionFailure() << buf;
     }
   }
@@ -344,7 +343,8 @@ std::vector<std::uint8_t> CheckerFrame(int width, int height, int cu, int cv, in
       std::uint8_t* p = &rgb[(static_cast<std::size_t>(v) * width + u) * 3];
       const bool random_speck = speck(rng) == 0;
       for (int ch = 0; ch < 3; ++ch) {
-        p[ch] = static_cast<std::uint8_t>(random_speck ? any(rng) : std::clamp(c[ch] + n(rng), 0, 255));
+        p[ch] =
+            static_cast<std::uint8_t>(random_speck ? any(rng) : std::clamp(c[ch] + n(rng), 0, 255));
       }
     }
   }
@@ -422,9 +422,9 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
     int noise;
   };
   const Scene scenes[] = {
-      {640, 480, 301, 201, 40, 0.0, 0},    {640, 480, 320, 240, 60, 0.1, 25},
-      {640, 480, 64, 100, 30, -0.2, 40},   {318, 203, 150, 90, 35, 0.05, 30},
-      {130, 66, 66, 33, 20, 0.0, 20},      {640, 480, 600, 440, 30, 0.3, 35},
+      {640, 480, 301, 201, 40, 0.0, 0},  {640, 480, 320, 240, 60, 0.1, 25},
+      {640, 480, 64, 100, 30, -0.2, 40}, {318, 203, 150, 90, 35, 0.05, 30},
+      {130, 66, 66, 33, 20, 0.0, 20},    {640, 480, 600, 440, 30, 0.3, 35},
   };
   std::mt19937 rng(2024);
   int found = 0;
@@ -434,7 +434,8 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
     for (PixelFormat format : kFormats) {
       const std::vector<std::uint8_t> bytes = Encode(rgb, s.width, s.height, format);
       const ImageView view = ImageView::Packed(bytes.data(), s.width, s.height, format);
-      for (const ColourRule& rule : {ColourRule::FromRatio(1.5, 40), ColourRule::FromRatio(1.2, 0)}) {
+      for (const ColourRule& rule :
+           {ColourRule::FromRatio(1.5, 40), ColourRule::FromRatio(1.2, 0)}) {
         DetectorParams params;
         params.dominance_ratio = rule.ratio();
         params.min_intensity = rule.min_intensity;
@@ -452,8 +453,7 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
           ExpectSame(fast.Detect(view), want, what);
           EXPECT_TRUE(SamePoints(fast.chosen_group(), reference.chosen_group())) << what;
           EXPECT_TRUE(SamePoints(fast.border_points(), reference.border_points())) << what;
-          EXPECT_TRUE(SamePoints(fast.vertical_border_points(),
-                                 reference.vertical_border_points()))
+          EXPECT_TRUE(SamePoints(fast.vertical_border_points(), reference.vertical_border_points()))
               << what;
         }
       }

@@ -20,8 +20,8 @@ namespace mdock::config {
 
 struct CalibrationFile {
   std::string source;
-  control::Calibration calibration;   // with its lookup prepared
-  std::vector<double> angles_deg;     // per flist entry; NaN where not given
+  control::Calibration calibration;  // with its lookup prepared
+  std::vector<double> angles_deg;    // per flist entry; NaN where not given
 };
 
 // Throws ConfigError (one line naming the file and every bad field).

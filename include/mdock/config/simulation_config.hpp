@@ -9,10 +9,10 @@
 namespace mdock::config {
 
 struct SimulationConfig {
-  double camera_rate_hz = 15.0;       // one control step per camera frame
-  int physics_substeps = 4;           // kinematics and contact checks per control step
-  double max_time_s = 180.0;          // a run not ended by then fails, "timeout"; the child's whole task
-  double platform_lift_time_s = 1.5;  // the platform's travel, up or down
+  double camera_rate_hz = 15.0;  // one control step per camera frame
+  int physics_substeps = 4;      // kinematics and contact checks per control step
+  double max_time_s = 180.0;     // a run not ended by then fails, "timeout"; the child's whole task
+  double platform_lift_time_s = 1.5;                  // the platform's travel, up or down
   std::string calibration_file = "calibration.yaml";  // relative to the world file
 
   template <class Archive>

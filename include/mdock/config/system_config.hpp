@@ -16,11 +16,11 @@
 namespace mdock::config {
 
 struct CameraConfig {
-  int width_px = 640;                 // W
-  int height_px = 480;                // H
-  double tilt_deg = 15.0;             // theta, upward obliquity
-  double fov_diagonal_deg = 61.0;     // theta_f, across the image diagonal
-  double optical_deviation_deg = 1.5; // d_delta
+  int width_px = 640;                  // W
+  int height_px = 480;                 // H
+  double tilt_deg = 15.0;              // theta, upward obliquity
+  double fov_diagonal_deg = 61.0;      // theta_f, across the image diagonal
+  double optical_deviation_deg = 1.5;  // d_delta
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -49,10 +49,10 @@ struct GeometryConfig {
 };
 
 struct DockingConfig {
-  double tolerance_u_px = 5.0;        // du of eq. 7
-  double tolerance_k = 0.02;          // dk of eq. 7
+  double tolerance_u_px = 5.0;          // du of eq. 7
+  double tolerance_k = 0.02;            // dk of eq. 7
   double criterion_distance_cm = 22.0;  // de
-  int criterion_su_px = 203;          // seu
+  int criterion_su_px = 203;            // seu
 
   // du, dk and de: what a world file has (seu there is measured, by the calibration).
   template <class Archive>

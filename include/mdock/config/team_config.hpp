@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "mdock/config/simulation_config.hpp"
-#include "mdock/config/yaml_archive.hpp"
 #include "mdock/config/system_config.hpp"
 #include "mdock/config/team_spec.hpp"
+#include "mdock/config/yaml_archive.hpp"
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/mother_task.hpp"
@@ -25,9 +25,9 @@ namespace mdock::config {
 // (the room), at_top(a) the sections between `simulation` and `control` (calibration,
 // profiles). One composition for the robots' reader and the simulator's.
 template <class Archive, class InWorld, class AtTop>
-void SerializeWorldFile(Archive& a, SystemConfig& system, TeamSpec& team, SimulationConfig& simulation,
-                        control::ChildTaskParams& child, control::MotherTaskParams& mother, InWorld&& in_world,
-                        AtTop&& at_top) {
+void SerializeWorldFile(Archive& a, SystemConfig& system, TeamSpec& team,
+                        SimulationConfig& simulation, control::ChildTaskParams& child,
+                        control::MotherTaskParams& mother, InWorld&& in_world, AtTop&& at_top) {
   a.Section("camera", system.camera);
   a.Section("geometry", system.geometry);
   a.Section("docking", [&](auto& d) {
@@ -54,9 +54,9 @@ struct TeamConfig {
   SystemConfig system;
   TeamSpec world;
   SimulationConfig simulation;
-  control::ChildTaskParams child;   // the tuning: control.child
-  control::MotherTaskParams mother; // control.mother
-  std::string source_dir;           // of the file it was loaded from ("" for the defaults)
+  control::ChildTaskParams child;    // the tuning: control.child
+  control::MotherTaskParams mother;  // control.mother
+  std::string source_dir;            // of the file it was loaded from ("" for the defaults)
 
   // The defaults of config/world.yaml: Table 1 in a world in which it is consistent
   // (h = 12 cm; see the README, "The default world").
@@ -64,11 +64,12 @@ struct TeamConfig {
 
   template <class Archive>
   void Serialize(Archive& a) {
-    SerializeWorldFile(a, system, world, simulation, child, mother, [](auto& w) { w.Skip("room"); },
-                       [](auto& top) {
-                         top.Skip("calibration");
-                         top.Skip("profiles");
-                       });
+    SerializeWorldFile(
+        a, system, world, simulation, child, mother, [](auto& w) { w.Skip("room"); },
+        [](auto& top) {
+          top.Skip("calibration");
+          top.Skip("profiles");
+        });
   }
 
   // The ranges of every field, and the consistency of the paper's parameters with the
@@ -87,7 +88,8 @@ void ApplyPaperWidths(const SystemConfig& system, TeamSpec& team);
 
 // The SI configuration of the robots' computers.
 robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& team,
-                                   const SimulationConfig& simulation, const control::ChildTaskParams& child,
+                                   const SimulationConfig& simulation,
+                                   const control::ChildTaskParams& child,
                                    const control::MotherTaskParams& mother);
 inline robot::RobotConfig MakeRobotConfig(const TeamConfig& c) {
   return MakeRobotConfig(c.system, c.world, c.simulation, c.child, c.mother);
@@ -108,7 +110,7 @@ control::Calibration LoadRobotCalibration(const robot::RobotConfig& robot, const
 struct RobotFiles {
   TeamConfig team;
   robot::RobotConfig robot;
-  std::string calibration_path;                    // "" when there is none
+  std::string calibration_path;                     // "" when there is none
   std::optional<control::Calibration> calibration;  // loaded from calibration_path
 };
 // Throws ConfigError naming the file and every problem.

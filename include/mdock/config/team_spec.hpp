@@ -39,8 +39,9 @@ struct MotherSpec {
 };
 
 struct StationSpec {
-  double entrance_width_m = 0.19;  // be: between the walls' inner faces (geometry.entrance_width_cm)
-  double depth_m = 0.26;           // length of the walls and of the platform, along the entry axis
+  double entrance_width_m =
+      0.19;               // be: between the walls' inner faces (geometry.entrance_width_cm)
+  double depth_m = 0.26;  // length of the walls and of the platform, along the entry axis
   double wall_thickness_m = 0.02;
   double wall_height_m = 0.12;
   double platform_thickness_m = 0.012;
@@ -83,7 +84,7 @@ struct BenchmarkSpec {
 
 struct ChildSpec {
   double length_m = 0.20;
-  double width_m = 0.17;            // bc (geometry.child_width_cm)
+  double width_m = 0.17;  // bc (geometry.child_width_cm)
   double height_m = 0.10;
   double wheel_base_m = 0.15;       // distance between the two wheels
   double camera_forward_m = 0.095;  // camera ahead of the footprint's centre

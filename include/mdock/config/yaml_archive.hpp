@@ -138,7 +138,8 @@ class YamlReader {
   void ReadValue(const YAML::Node& field, const std::string& path, T& value) {
     if constexpr (std::is_same_v<T, std::array<int, 3>>) {
       if (!field.IsSequence() || field.size() != value.size()) {
-        problems_.push_back(path + ": expected a list of " + std::to_string(value.size()) + " integers");
+        problems_.push_back(path + ": expected a list of " + std::to_string(value.size()) +
+                            " integers");
         return;
       }
       std::array<int, 3> read = value;

@@ -57,7 +57,7 @@ struct ChildGains {
   // again.
   double reposition_angle_rad = 0.35;
   double predock_distance_m = 0.8;
-  double reposition_range_m = 1.0;  // ... checked within this range of E, and at C2
+  double reposition_range_m = 1.0;     // ... checked within this range of E, and at C2
   double reposition_backoff_m = 0.25;  // first straight back this far, then turn
   double reposition_speed_mps = 0.2;
   double reposition_turn_radps = 0.8;
@@ -127,8 +127,8 @@ bool AtGate(const ChildGains& g, const geometry::CameraIntrinsics& camera,
             const geometry::CameraMount& mount, const Features& f);
 
 // The gate as a limit on the forward speed, for every law that advances: none when aligned
-// (|kh seu / su| < gate_dk_ratio dk) or outside the gate circle; 0 (wait) within gate_band_m inside it;
-// reversing at matching_min_speed_mps deeper inside (out of the walls' sweep).
+// (|kh seu / su| < gate_dk_ratio dk) or outside the gate circle; 0 (wait) within gate_band_m inside
+// it; reversing at matching_min_speed_mps deeper inside (out of the walls' sweep).
 double GateSpeedLimit(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                       const geometry::CameraMount& mount, const geometry::EntryTolerances& tol,
                       const Features& f);

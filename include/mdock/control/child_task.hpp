@@ -105,9 +105,9 @@ struct ChildTaskParams {
   double c4_move_on_matching_m = 0.05;  // ... in matching or near the station: back, less
   // Near the station: last seen within this of the gate circle (gains.gate_radius_m).
   double near_station_margin_m = 0.35;
-  double c4_move_on_speed_mps = 0.08;   // at least this fast, straight ahead
-  double c4_move_on_max_s = 3.0;        // ... or for at most this long
-  double link_turn_speed_radps = 0.6;   // linking: on the spot toward the last seen side
+  double c4_move_on_speed_mps = 0.08;  // at least this fast, straight ahead
+  double c4_move_on_max_s = 3.0;       // ... or for at most this long
+  double link_turn_speed_radps = 0.6;  // linking: on the spot toward the last seen side
 
   // Retries: at the gate and eq. 7 not met for matching_stuck_s -> back off. Independent
   // mode, at the gate with |kh seu / su| >= gains.gate_dk_ratio dk (it cannot pass) for
@@ -118,7 +118,7 @@ struct ChildTaskParams {
   double backoff_speed_mps = 0.10;
   int max_retries = 3;
 
-  double directed_speed_mps = 0.10;   // straight onto the platform
+  double directed_speed_mps = 0.10;  // straight onto the platform
   // Directed is blind once the benchmark leaves the view, so the wheels' bias would curve
   // the child into a wall. While matching advances on Ih, the turn per metre the steering
   // needs is averaged over this time constant (0: off) and fed forward when directed.
@@ -166,7 +166,8 @@ struct ChildTaskParams {
     a.Field("reposition_backoff_m", g.reposition_backoff_m, In(0.0, 10.0));
     a.Field("reposition_speed_mps", g.reposition_speed_mps, In(0.0, 10.0, kOpen));
     a.Field("reposition_turn_radps", g.reposition_turn_radps, In(0.0, 20.0, kOpen));
-    a.Field("reposition_heading_gain_per_s", g.reposition_heading_gain_per_s, In(0.0, 100.0, kOpen));
+    a.Field("reposition_heading_gain_per_s", g.reposition_heading_gain_per_s,
+            In(0.0, 100.0, kOpen));
     a.Field("c4_move_on_speed_mps", c4_move_on_speed_mps, In(0.0, 10.0));
     a.Field("c4_move_on_max_s", c4_move_on_max_s, In(0.0, 600.0));
     a.Field("near_station_margin_m", near_station_margin_m, In(0.0, 10.0));
@@ -224,7 +225,7 @@ struct ChildTaskState {
   int found_streak = 0;  // successive frames with usable features
   int lost_frames = 0;   // successive frames without
   bool ever_found = false;
-  double last_bearing_rad = 0.0;  // bearing of Ih when last seen (> 0: left)
+  double last_bearing_rad = 0.0;        // bearing of Ih when last seen (> 0: left)
   double last_mother_distance_m = 1e9;  // DistanceToMotherCentreM when last seen
   int c2_streak = 0;
   int c3_streak = 0;
@@ -240,7 +241,7 @@ struct ChildTaskState {
   int retries = 0;
   int c4_events = 0;
   FailureCause failure = FailureCause::kNone;
-  ChildCommand last_command;  // what was commanded in the previous step
+  ChildCommand last_command;          // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
   // Repositioning: its phase, and the waypoint in K at the moment the state was entered.
   RepositionPhase reposition_phase = RepositionPhase::kBackOff;

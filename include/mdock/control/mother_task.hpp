@@ -62,7 +62,7 @@ struct MotherCommand {
 };
 
 struct MotherTimeouts {
-  double linking_s = 75.0;  // longer than the child's linking timeout
+  double linking_s = 75.0;    // longer than the child's linking timeout
   double aligning_s = 240.0;  // generous: the child may re-link and retry meanwhile
   double directing_s = 30.0;
   double lifting_s = 15.0;

@@ -23,7 +23,8 @@ bool ParseShard(const std::string& text, int* index, int* count);
 // Writes the four files and runs tools/plot_experiment.py. Empty when all went well, else
 // the one-line problem (a file that cannot be written, the plots that failed).
 std::string WriteExperimentOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
-                                   const nlohmann::ordered_json& summary, const std::string& command_line);
+                                   const nlohmann::ordered_json& summary,
+                                   const std::string& command_line);
 
 // Shards read back for a merge: every trial of each, in index order, the trials whose runs
 // were recorded, and the first shard's summary (its provenance: experiment, seed, profile,

@@ -18,7 +18,7 @@ bool ParseExperiment(const std::string& name, Experiment* e);
 
 struct PlanOptions {
   Experiment experiment = Experiment::kRepeatability;
-  int trials = 0;             // per grade / location and mode / in all; 0: the default
+  int trials = 0;  // per grade / location and mode / in all; 0: the default
   std::uint64_t seed = 1;
   std::string profile = "realistic";
 };
@@ -29,10 +29,10 @@ int DefaultTrials(Experiment e);
 
 struct TrialSpec {
   int index = 0;
-  std::uint64_t seed = 0;     // the run's seed
-  int group = 0;              // grade or location index (0-based); 0 otherwise
-  double group_value = 0.0;   // the grade's distance (m) or the location's number
-  bool record = false;        // keep the run's records (trajectory plots)
+  std::uint64_t seed = 0;    // the run's seed
+  int group = 0;             // grade or location index (0-based); 0 otherwise
+  double group_value = 0.0;  // the grade's distance (m) or the location's number
+  bool record = false;       // keep the run's records (trajectory plots)
   sim::RunOptions options;
 };
 

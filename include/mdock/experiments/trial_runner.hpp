@@ -23,8 +23,10 @@ struct RunnerOptions {
   int jobs = 1;
   int shard_index = 0;  // run only the trials whose index % shard_count == shard_index
   int shard_count = 1;
-  std::string records_dir;  // trials with record set write their run files to records_dir/runs/<index>
-  std::function<void(const RunProgress&)> on_progress;  // called from the worker threads, serialised
+  std::string
+      records_dir;  // trials with record set write their run files to records_dir/runs/<index>
+  std::function<void(const RunProgress&)>
+      on_progress;  // called from the worker threads, serialised
 };
 
 // The rows of the trials this shard runs, in index order. Throws std::runtime_error when a

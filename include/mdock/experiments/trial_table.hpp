@@ -25,7 +25,7 @@ struct TrialRow {
   double child_path_m = 0.0;
   double mother_rotation_rad = 0.0;
   bool entered_directed = false;
-  double final_dxe_cm = 0.0;    // NaN unless entered_directed
+  double final_dxe_cm = 0.0;  // NaN unless entered_directed
   double final_dalpha_deg = 0.0;
   int retries = 0;
   int c4_events = 0;

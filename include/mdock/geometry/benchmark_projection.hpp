@@ -12,12 +12,12 @@
 namespace mdock::geometry {
 
 struct CameraMount {
-  double tilt_rad = 0.0;         // theta, in (0, pi/2)
+  double tilt_rad = 0.0;            // theta, in (0, pi/2)
   double benchmark_height_m = 0.0;  // h, height of H_GS above the camera, > 0
 };
 
 struct BenchmarkPose {
-  double xe_m = 0.0;   // E in {R}
+  double xe_m = 0.0;  // E in {R}
   double ye_m = 0.0;
   double alpha_rad = 0.0;  // entry angle, in (0, pi)
 };
@@ -66,12 +66,12 @@ double RollFromVerticalSlope(const CameraIntrinsics& camera, double tilt_rad, do
 double RollCorrectedSlope(double kh, double roll_rad);
 
 struct PredictedFeatures {
-  bool in_front = false;     // eq. 2 holds and both ends of H_GS lie in front of the camera
-  bool in_view = false;      // ... and Ih and both ends project inside the image
-  double uh_px = 0.0;        // image of Ih
+  bool in_front = false;  // eq. 2 holds and both ends of H_GS lie in front of the camera
+  bool in_view = false;   // ... and Ih and both ends project inside the image
+  double uh_px = 0.0;     // image of Ih
   double vh_px = 0.0;
-  double kh = 0.0;           // eq. 6
-  double su_px = 0.0;        // |uA - uB| for the ends A, B of H_GS
+  double kh = 0.0;     // eq. 6
+  double su_px = 0.0;  // |uA - uB| for the ends A, B of H_GS
 };
 
 // The features (uh, kh, su) a perfect detector would measure for this pose, with H_GS

@@ -8,8 +8,8 @@ struct CameraIntrinsics {
   double ky_px = 0.0;
   double u0_px = 0.0;  // principal point
   double v0_px = 0.0;
-  int width_px = 0;    // W
-  int height_px = 0;   // H
+  int width_px = 0;   // W
+  int height_px = 0;  // H
 };
 
 // Fig. 8: the field of view theta_f spans the image diagonal, so the focal length is

@@ -5,9 +5,9 @@
 namespace mdock::geometry {
 
 struct EntryTolerances {
-  double du_px = 5.0;    // tolerance margin of uh
-  double dk = 0.02;      // tolerance margin of kh
-  double seu_px = 203;   // su criterion at the criterion distance de
+  double du_px = 5.0;   // tolerance margin of uh
+  double dk = 0.02;     // tolerance margin of kh
+  double seu_px = 203;  // su criterion at the criterion distance de
 };
 
 // Eq. 7: kh in (-dk, dk), uh in (W/2 - du, W/2 + du) and su >= seu.
@@ -21,7 +21,7 @@ struct SuccessMargin {
 };
 
 // Eq. 8: be cos|dalpha| / 2 > |dxe| + bc / 2.
-SuccessMargin DockingSuccessMargin(double entrance_width_cm, double child_width_cm,
-                                   double dxe_cm, double dalpha_rad);
+SuccessMargin DockingSuccessMargin(double entrance_width_cm, double child_width_cm, double dxe_cm,
+                                   double dalpha_rad);
 
 }  // namespace mdock::geometry

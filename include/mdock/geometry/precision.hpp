@@ -26,25 +26,25 @@ double LateralOffsetBound(double criterion_distance, double heading_offset_bound
 
 // Eq. 16: |dalpha| < arctan((de + h tan theta) / |h sec theta / (3 Ek + dk) - |dxe||),
 // with kx ~= ky. de, h and dxe in one unit.
-double EntryAngleOffsetBoundRad(double criterion_distance, double benchmark_height,
-                                double tilt_rad, double ek, double dk, double dxe_bound);
+double EntryAngleOffsetBoundRad(double criterion_distance, double benchmark_height, double tilt_rad,
+                                double ek, double dk, double dxe_bound);
 
 struct PrecisionInputs {
-  double check_offset_px = 8;        // o, of the candidate check
-  double min_group_size = 32;        // TN
-  double border_offset_px = 2;       // b, of the lateral border check
-  int width_px = 640;                // W
-  int height_px = 480;               // H
-  double fov_diagonal_rad = 0.0;     // theta_f
+  double check_offset_px = 8;          // o, of the candidate check
+  double min_group_size = 32;          // TN
+  double border_offset_px = 2;         // b, of the lateral border check
+  int width_px = 640;                  // W
+  int height_px = 480;                 // H
+  double fov_diagonal_rad = 0.0;       // theta_f
   double optical_deviation_rad = 0.0;  // d_delta
-  double du_px = 5;                  // tolerance margins of eq. 7
+  double du_px = 5;                    // tolerance margins of eq. 7
   double dk = 0.02;
   int seu_px = 203;
-  double criterion_distance_cm = 22; // de
-  double benchmark_height_cm = 23;   // h
-  double tilt_rad = 0.0;             // theta
-  double entrance_width_cm = 19;     // be
-  double child_width_cm = 17;        // bc
+  double criterion_distance_cm = 22;  // de
+  double benchmark_height_cm = 23;    // h
+  double tilt_rad = 0.0;              // theta
+  double entrance_width_cm = 19;      // be
+  double child_width_cm = 17;         // bc
 };
 
 struct PrecisionReport {

@@ -33,8 +33,8 @@ bool IsVideoPath(const std::string& path);
 
 struct FrameRef {
   std::string file;
-  int frame = 0;   // frame index within a video, 0 for images
-  cv::Mat bgr;     // empty when error is set
+  int frame = 0;  // frame index within a video, 0 for images
+  cv::Mat bgr;    // empty when error is set
   std::string error;
 };
 

@@ -36,16 +36,16 @@ struct ChildInputs {
   // Time since the last frame acted on; negative: from the frames' stamps (StepInterval).
   // The simulator passes its exact step.
   double dt_s = -1.0;
-  WheelOdometry odometry;      // the encoders since the last frame acted on
+  WheelOdometry odometry;  // the encoders since the last frame acted on
   PlatformReading platform;
 };
 
 // What became of this step's frame.
 enum class FrameUse : std::uint8_t {
-  kNone,          // no frame came
-  kActed,         // detected and acted on
-  kWrongSize,     // not the configured camera's size
-  kLate,          // no newer than the last acted on, or older than input_timeout_s
+  kNone,       // no frame came
+  kActed,      // detected and acted on
+  kWrongSize,  // not the configured camera's size
+  kLate,       // no newer than the last acted on, or older than input_timeout_s
 };
 const char* ToString(FrameUse use);
 
@@ -55,8 +55,8 @@ struct ChildOutputs {
   // (then zero). Otherwise the base keeps the last one.
   bool command_new = false;
   control::ChildCommand command;
-  bool watchdog = false;          // no frame for input_timeout_s: the command is zero
-  double since_frame_s = 0.0;     // time since the last frame acted on
+  bool watchdog = false;       // no frame for input_timeout_s: the command is zero
+  double since_frame_s = 0.0;  // time since the last frame acted on
   // After a frame acted on: the message for the mother (the features the task machine
   // acted on, with their capture stamp and the child's new state).
   control::FeatureMessage message;
@@ -73,9 +73,9 @@ struct ChildOutputs {
 
 // The child's counts for its task state report; per docking unless said.
 struct ChildCounts {
-  std::uint32_t steps = 0;         // frames acted on
-  std::uint32_t frames_found = 0;  // ... with the benchmark found
-  std::uint32_t features_sent = 0; // messages since the start (lifetime), = the last seq
+  std::uint32_t steps = 0;          // frames acted on
+  std::uint32_t frames_found = 0;   // ... with the benchmark found
+  std::uint32_t features_sent = 0;  // messages since the start (lifetime), = the last seq
   std::uint64_t frames_wrong_size = 0, frames_late = 0;  // lifetime
 };
 

@@ -29,22 +29,22 @@ struct MotherInputs {
   bool message_arrived = false;
   control::FeatureMessage message;
   double message_arrival_steady_s = 0.0;  // when it arrived, on her monotonic clock
-  double stamp_clock_s = 0.0;  // now, on the clock of the capture stamps (to age them)
-  double steady_s = 0.0;       // now, on her monotonic clock
-  double dt_s = 0.0;           // since her last step
+  double stamp_clock_s = 0.0;             // now, on the clock of the capture stamps (to age them)
+  double steady_s = 0.0;                  // now, on her monotonic clock
+  double dt_s = 0.0;                      // since her last step
   PlatformReading platform;
   bool docking_requested = false;  // begin now, without waiting for the child's first message
 };
 
 struct MotherOutputs {
-  bool waiting = false;       // her docking has not begun: she stands still
-  double omega_radps = 0.0;   // her turn, after the freshness rule
+  bool waiting = false;      // her docking has not begun: she stands still
+  double omega_radps = 0.0;  // her turn, after the freshness rule
   control::PlatformCommand platform = control::PlatformCommand::kHold;
-  bool stale = false;         // the machine would turn, but the link has been silent
-  double message_age_s = 0.0; // of the last message to arrive, by its capture stamp
+  bool stale = false;          // the machine would turn, but the link has been silent
+  double message_age_s = 0.0;  // of the last message to arrive, by its capture stamp
   bool transitioned = false;
   control::MotherTransition transition;
-  bool restarted = false;     // a new docking id: started afresh
+  bool restarted = false;  // a new docking id: started afresh
   control::MotherState restarted_from = control::MotherState::kLinking;
   std::uint32_t restarted_after_steps = 0;
 };

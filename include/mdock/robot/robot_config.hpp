@@ -44,8 +44,8 @@ struct RobotConfig {
   vision::DetectorParams detector;
   TeamGeometry team;
   SafetyMargins margins;
-  double camera_rate_hz = 15.0;   // frames per second: the mother steps at this rate too
-  double max_task_time_s = 180.0; // the child's whole task, from its first step
+  double camera_rate_hz = 15.0;    // frames per second: the mother steps at this rate too
+  double max_task_time_s = 180.0;  // the child's whole task, from its first step
   // The child commands zero when no frame has come for this long (its watchdog).
   double input_timeout_s = 0.2;
   // Frames between a frame's capture and the command it drives: 0 acts on each frame as
@@ -57,9 +57,7 @@ struct RobotConfig {
   control::MotherTaskParams mother;
 
   // The nominal camera of section 2: theta and h.
-  geometry::CameraMount mount() const {
-    return {tilt_rad, BenchmarkHeightAboveCameraM(team)};
-  }
+  geometry::CameraMount mount() const { return {tilt_rad, BenchmarkHeightAboveCameraM(team)}; }
   // Every problem with the values themselves, one line each; empty when usable.
   std::vector<std::string> Validate() const;
 };

@@ -6,13 +6,13 @@
 namespace mdock::robot {
 
 struct TeamGeometry {
-  double mother_body_length_m = 0.60;     // along her x; the station sticks out behind (-x)
-  double station_depth_m = 0.26;          // length of the walls and the platform
-  double station_entrance_width_m = 0.19; // be, between the walls' inner faces
+  double mother_body_length_m = 0.60;      // along her x; the station sticks out behind (-x)
+  double station_depth_m = 0.26;           // length of the walls and the platform
+  double station_entrance_width_m = 0.19;  // be, between the walls' inner faces
   double station_wall_thickness_m = 0.02;
-  double benchmark_width_m = 0.12;        // length of H_GS
-  double benchmark_standoff_m = 0.005;    // plate to the mother's rear face
-  double hgs_height_m = 0.20;             // H_GS above the floor
+  double benchmark_width_m = 0.12;      // length of H_GS
+  double benchmark_standoff_m = 0.005;  // plate to the mother's rear face
+  double hgs_height_m = 0.20;           // H_GS above the floor
   double child_length_m = 0.20;
   double child_width_m = 0.17;            // bc
   double child_camera_forward_m = 0.095;  // camera ahead of the child's centre

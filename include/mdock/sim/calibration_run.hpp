@@ -14,8 +14,8 @@
 namespace mdock::sim {
 
 struct CalibrationSample {
-  double angle_deg = 0.0;     // the child's bearing from the entry axis, seen from Ih
-  double distance_m = 0.0;    // from the camera's ground point to E
+  double angle_deg = 0.0;   // the child's bearing from the entry axis, seen from Ih
+  double distance_m = 0.0;  // from the camera's ground point to E
   bool found = false;
   double uh_px = 0.0, kh = 0.0, su_px = 0.0;
   double model_kh = 0.0, model_su_px = 0.0;  // eq. 6 and the projection, for comparison
@@ -41,7 +41,8 @@ std::string MissingAngles(const std::vector<CalibrationSample>& samples);
 nlohmann::ordered_json CalibrationJson(const config::CalibrationFile& file,
                                        const std::vector<CalibrationSample>& samples);
 // The table `mdock calibrate --out FILE` prints.
-std::string FormatCalibrationTable(const config::CalibrationFile& file, const std::vector<CalibrationSample>& samples,
+std::string FormatCalibrationTable(const config::CalibrationFile& file,
+                                   const std::vector<CalibrationSample>& samples,
                                    const std::string& out_path);
 
 // The calibration a run in this world uses: the file given, else the world file's

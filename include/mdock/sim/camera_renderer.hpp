@@ -26,10 +26,10 @@ namespace mdock::sim {
 
 // How the camera turns the scene's colours into bytes, for one frame.
 struct Photometry {
-  double gain = 1.0;  // light gain on every colour
+  double gain = 1.0;                                // light gain on every colour
   double cast_r = 1.0, cast_g = 1.0, cast_b = 1.0;  // per-channel colour cast
-  double blur_sigma_px = 0.0;  // Gaussian blur (0: none)
-  double noise_sigma = 0.0;    // additive Gaussian noise, 8-bit units (0: none)
+  double blur_sigma_px = 0.0;                       // Gaussian blur (0: none)
+  double noise_sigma = 0.0;  // additive Gaussian noise, 8-bit units (0: none)
 };
 
 class CameraRenderer {

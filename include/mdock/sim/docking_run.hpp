@@ -29,11 +29,11 @@ struct Interference {
 
 struct RunOptions {
   control::DockingMode mode = control::DockingMode::kCoordinated;
-  Pose2 child_start_M;             // the child's start in the mother's frame
+  Pose2 child_start_M;  // the child's start in the mother's frame
   std::uint64_t seed = 1;
   std::string profile = "realistic";
-  double max_time_s = 0.0;         // 0: the configuration's simulation.max_time_s
-  bool undock = false;             // after docking, lower the platform and reverse out
+  double max_time_s = 0.0;  // 0: the configuration's simulation.max_time_s
+  bool undock = false;      // after docking, lower the platform and reverse out
   std::vector<Interference> interferences;
 };
 
@@ -102,8 +102,8 @@ RunFailure RunFailureOf(control::FailureCause cause);
 struct RunSummary {
   bool success = false;
   RunFailure failure = RunFailure::kNone;
-  std::string failure_detail;      // e.g. the part hit, or the phase that timed out
-  double time_s = 0.0;             // until docked (or undocked), or the failure
+  std::string failure_detail;  // e.g. the part hit, or the phase that timed out
+  double time_s = 0.0;         // until docked (or undocked), or the failure
   double child_path_m = 0.0;
   double mother_rotation_rad = 0.0;  // total |turn|
   // At the moment the child entered the directed state (eq. 8's dxe and dalpha): the true
@@ -121,7 +121,7 @@ struct RunSummary {
   int frames = 0;
   int frames_found = 0;
   LinkStats link;
-  double wall_time_s = 0.0;        // for the realtime factor; not part of the result
+  double wall_time_s = 0.0;  // for the realtime factor; not part of the result
   // The trial's draws from the profile, reported for reproduction.
   double gain = 1.0, cast_r = 1.0, cast_g = 1.0, cast_b = 1.0, blur_sigma_px = 0.0;
 };

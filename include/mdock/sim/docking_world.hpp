@@ -31,14 +31,14 @@ struct RobotSensors {
   bool on_platform = false;          // the platform's sensor: the child rests wholly on it
   bool platform_raised = false;
   bool platform_lowered = true;
-  double platform_position = 0.0;    // 0 down .. 1 raised
+  double platform_position = 0.0;  // 0 down .. 1 raised
 };
 
 // What the judge knows of the two task machines at this step.
 struct RobotReports {
   control::ChildState child = control::ChildState::kLinking;
   control::FailureCause child_failure = control::FailureCause::kNone;
-  std::string child_cause;   // of the child's latest transition
+  std::string child_cause;  // of the child's latest transition
   control::MotherState mother = control::MotherState::kLinking;
   std::string mother_cause;  // of the mother's latest transition
 };

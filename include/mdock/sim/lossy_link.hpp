@@ -21,7 +21,9 @@ template <class Message>
 class LossyLink {
  public:
   LossyLink(double loss_probability, double delay_min_s, double delay_max_s, std::uint64_t seed)
-      : loss_(loss_probability), delay_min_s_(delay_min_s), delay_max_s_(delay_max_s),
+      : loss_(loss_probability),
+        delay_min_s_(delay_min_s),
+        delay_max_s_(delay_max_s),
         random_(seed) {
     in_flight_.reserve(64);
   }

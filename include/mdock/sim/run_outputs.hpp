@@ -21,8 +21,9 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
 
 // WriteRunOutputs, then the plots (tools/plot_run.py). Empty when all went well, else the
 // one-line problem.
-std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config, const RunOptions& options,
-                                    const RunSummary& summary, const RunRecord& record);
+std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
+                                    const RunOptions& options, const RunSummary& summary,
+                                    const RunRecord& record);
 
 // The human-readable summary `mdock simulate` prints (and `mdock world` without --json).
 std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary);

@@ -31,7 +31,8 @@ class RunRecorder {
   // for a row from TruthRow.
   void Features(FeatureRow row, const control::Features& sent);
 
-  void Transition(double t_s, const char* robot, const char* from, const char* to, const char* cause);
+  void Transition(double t_s, const char* robot, const char* from, const char* to,
+                  const char* cause);
   void Transition(double t_s, const char* robot, const control::Transition& t);
   void Transition(double t_s, const char* robot, const control::MotherTransition& t);
 

@@ -23,9 +23,8 @@ cv::Size SideBySideFrameSize(cv::Size camera_px, cv::Size topdown_px, int captio
 // Composes one video frame of frame_px: both images scaled to a common height (the frame's
 // height less the caption strip), left and right, centred horizontally on a black canvas;
 // the caption, if not empty, written in the strip below. Grey images are accepted.
-cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr,
-                          cv::Size frame_px, int caption_strip_px = 0,
-                          const std::string& caption = {});
+cv::Mat ComposeSideBySide(const cv::Mat& camera_bgr, const cv::Mat& topdown_bgr, cv::Size frame_px,
+                          int caption_strip_px = 0, const std::string& caption = {});
 
 class VideoRecorder {
  public:

@@ -61,8 +61,8 @@ struct Box {
 struct ClutterBox {
   double x_m = 0.0, y_m = 0.0, yaw_deg = 0.0;
   double length_m = 0.0, width_m = 0.0, height_m = 0.0;  // none: the file must give them
-  double bottom_m = 0.0;                                  // above the floor (one box on another)
-  std::array<int, 3> colour{0, 0, 0};                     // r, g, b
+  double bottom_m = 0.0;                                 // above the floor (one box on another)
+  std::array<int, 3> colour{0, 0, 0};                    // r, g, b
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -73,14 +73,15 @@ struct ClutterBox {
     a.Field("length_m", length_m, size);
     a.Field("width_m", width_m, size);
     a.Field("height_m", height_m, size);
-    a.Field("bottom_m", bottom_m, util::In(0.0, height_m, util::Bound::kClosed, util::Bound::kOpen));
+    a.Field("bottom_m", bottom_m,
+            util::In(0.0, height_m, util::Bound::kClosed, util::Bound::kOpen));
     a.Field("colour", colour, util::In(0, 255));
   }
   Box ToBox() const;
 };
 
 struct RoomSpec {
-  double half_size_m = 4.0;     // square room [-s, s]^2 centred on the mother
+  double half_size_m = 4.0;  // square room [-s, s]^2 centred on the mother
   double wall_height_m = 1.2;
   Rgb floor_colour{120, 110, 100};
   Rgb wall_colour{185, 185, 175};

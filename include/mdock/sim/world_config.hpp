@@ -64,11 +64,14 @@ struct WorldConfig {
     const double de_m = system.docking.criterion_distance_cm / 100.0;
     config::SerializeWorldFile(
         a, system, world, simulation, child, mother,
-        [&](auto& w) { w.Section("room", [&](auto& r) { world.room.Serialize(r, reach_m + 0.5); }); },
+        [&](auto& w) {
+          w.Section("room", [&](auto& r) { world.room.Serialize(r, reach_m + 0.5); });
+        },
         [&](auto& top) {
           top.Section("calibration", [&](auto& c) { calibration.Serialize(c, de_m); });
-          top.Map("profiles", profiles,
-                  [](const std::string& name) { return name == "ideal" ? IdealProfile() : RealisticProfile(); });
+          top.Map("profiles", profiles, [](const std::string& name) {
+            return name == "ideal" ? IdealProfile() : RealisticProfile();
+          });
         });
   }
 

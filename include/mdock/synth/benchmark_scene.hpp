@@ -64,23 +64,23 @@ struct SceneSpec {
   double pitch_rad = 0;
   double focal_px = 0;  // 0: the image width (a field of view of about 53 degrees)
   // Photometry and degradations.
-  double gain = 1.0;                // light gain on all channels
+  double gain = 1.0;                                // light gain on all channels
   double cast_r = 1.0, cast_g = 1.0, cast_b = 1.0;  // per-channel colour cast
   double blur_sigma_px = 0.0;
-  double noise_sigma = 0.0;         // additive Gaussian, in 8-bit units
-  int jpeg_quality = 0;             // 0: none; else re-encode through JPEG at this quality
-  int background = 0;               // background style index (see Background)
-  int num_distractors = 0;          // red and green objects in the background, not the benchmark
-  std::uint64_t seed = 1;           // everything random in the frame derives from this
+  double noise_sigma = 0.0;  // additive Gaussian, in 8-bit units
+  int jpeg_quality = 0;      // 0: none; else re-encode through JPEG at this quality
+  int background = 0;        // background style index (see Background)
+  int num_distractors = 0;   // red and green objects in the background, not the benchmark
+  std::uint64_t seed = 1;    // everything random in the frame derives from this
 };
 
 struct GroundTruth {
   bool present = false;  // the benchmark is in the frame (not a decoy or background only)
   // Ih and H_GS in pixel-index coordinates (pixel (u, v) centred at (u, v)).
   double uh_px = 0, vh_px = 0;
-  double kh = 0;         // slope dv/du of the imaged H_GS at Ih
-  double kv = 0;         // slope du/dv of the imaged vertical border (x = 0) at Ih
-  double su_px = 0;      // horizontal extent of the imaged H_GS
+  double kh = 0;               // slope dv/du of the imaged H_GS at Ih
+  double kv = 0;               // slope du/dv of the imaged vertical border (x = 0) at Ih
+  double su_px = 0;            // horizontal extent of the imaged H_GS
   cv::Matx33d plate_to_image;  // homography from plate coordinates to the image
   // The shortest of the four imaged half-borders from Ih (to the left and right ends of
   // H_GS, to the top and bottom ends of the vertical border), in pixels: about the size

@@ -8,27 +8,27 @@
 #include <map>
 #include <string>
 
+#include "mdock/camera/frame_source.hpp"
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/robot_config.hpp"
-#include "mdock/camera/frame_source.hpp"
 
 namespace mdock::transport {
 
 struct ChildNodeOptions {
-  std::string ns;                      // prefix of every topic (a ROS 2 namespace)
-  std::string log_name = "mdock child";  // how its lines on stderr begin
-  camera::FrameSource* camera = nullptr;       // null: the world's child/camera/image_raw
+  std::string ns;                         // prefix of every topic (a ROS 2 namespace)
+  std::string log_name = "mdock child";   // how its lines on stderr begin
+  camera::FrameSource* camera = nullptr;  // null: the world's child/camera/image_raw
 };
 
 // What it reports on exit.
 struct ChildNodeReport {
   control::ChildState state = control::ChildState::kLinking;
   control::FailureCause failure = control::FailureCause::kNone;
-  robot::ChildCounts counts;             // per docking, and lifetime
-  std::uint64_t images_rejected = 0;     // images on the topic not of a usable encoding or layout
-  double detect_ms_median = 0.0;         // over the last robot::kDetectionTimeWindow frames
+  robot::ChildCounts counts;          // per docking, and lifetime
+  std::uint64_t images_rejected = 0;  // images on the topic not of a usable encoding or layout
+  double detect_ms_median = 0.0;      // over the last robot::kDetectionTimeWindow frames
   std::map<std::string, std::uint64_t> features_writer;  // Cyclone's counters (retransmits)
 };
 
@@ -36,6 +36,7 @@ struct ChildNodeReport {
 // DDS error (logged on stderr in one line). Throws std::invalid_argument for a
 // configuration the robot refuses, before anything starts.
 int RunChildNode(const robot::RobotConfig& config, const control::Calibration& calibration,
-                 control::DockingMode mode, const ChildNodeOptions& options, ChildNodeReport* report);
+                 control::DockingMode mode, const ChildNodeOptions& options,
+                 ChildNodeReport* report);
 
 }  // namespace mdock::transport

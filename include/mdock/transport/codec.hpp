@@ -5,14 +5,14 @@
 #include <string>
 
 #include "geometry_msgs/msg/Twist.h"
+#include "mdock/control/child_control_law.hpp"
+#include "mdock/control/mother_task.hpp"
+#include "mdock/robot/messages.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
 #include "mdock_msgs/msg/PlatformCommand.h"
 #include "mdock_msgs/msg/PlatformState.h"
 #include "mdock_msgs/msg/TaskState.h"
 #include "nav_msgs/msg/Odometry.h"
-#include "mdock/control/child_control_law.hpp"
-#include "mdock/control/mother_task.hpp"
-#include "mdock/robot/messages.hpp"
 
 namespace mdock::transport {
 
@@ -31,7 +31,8 @@ geometry_msgs_msg_dds__Twist_ TwistFromMotherOmega(double omega_radps);
 // message's strings belong to DDS.
 mdock_msgs_msg_dds__ImageFeatures_ WireFromFeatureMessage(const control::FeatureMessage& m);
 // False (and *out untouched) when the child state on the wire is not one we know.
-bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w, control::FeatureMessage* out);
+bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
+                            control::FeatureMessage* out);
 
 // A robot's task state as it goes on the wire (mdock_msgs/TaskState). Strings point into
 // static storage (the task machines' state names and transition causes).
@@ -49,23 +50,28 @@ struct TaskReport {
   control::ChildState child_state() const { return static_cast<control::ChildState>(state); }
   control::MotherState mother_state() const { return static_cast<control::MotherState>(state); }
 };
-mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s, control::DockingMode mode,
-                                                 const char* cause, std::uint32_t steps, std::uint32_t frames,
+mdock_msgs_msg_dds__TaskState_ WireFromChildTask(const control::ChildTaskState& s,
+                                                 control::DockingMode mode, const char* cause,
+                                                 std::uint32_t steps, std::uint32_t frames,
                                                  std::uint32_t frames_found, double stamp_s);
-mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s, control::DockingMode mode,
-                                                  const char* cause, std::uint32_t steps, std::uint32_t taken,
+mdock_msgs_msg_dds__TaskState_ WireFromMotherTask(const control::MotherTaskState& s,
+                                                  control::DockingMode mode, const char* cause,
+                                                  std::uint32_t steps, std::uint32_t taken,
                                                   double stamp_s);
 // False (and *out untouched) for a robot, mode, state or failure we do not know.
 bool TaskReportFromWire(const mdock_msgs_msg_dds__TaskState_& w, TaskReport* out);
 
 // The lifting platform's sensors.
 using robot::PlatformReading;
-mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r, double stamp_s);
+mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading& r,
+                                                           double stamp_s);
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w);
 
-mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c, double stamp_s);
+mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c,
+                                                             double stamp_s);
 // False for a command we do not know.
-bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w, control::PlatformCommand* out);
+bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w,
+                             control::PlatformCommand* out);
 
 // Planar odometry: the child's base in the odom frame (x forward at the start, y left).
 struct PlanarOdometry {

@@ -14,9 +14,9 @@
 
 namespace mdock::transport {
 
-#define MDOCK_DDS_TYPE(T)                                                  \
-  template <>                                                              \
-  struct DdsType<T> {                                                      \
+#define MDOCK_DDS_TYPE(T)                                                             \
+  template <>                                                                         \
+  struct DdsType<T> {                                                                 \
     static constexpr const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
   }
 MDOCK_DDS_TYPE(geometry_msgs_msg_dds__Twist_);

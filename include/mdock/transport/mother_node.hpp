@@ -25,13 +25,14 @@ struct MotherNodeReport {
   std::uint32_t messages_taken = 0;  // features messages taken from DDS (lifetime)
   int accepted = 0, rejected = 0;    // by her machine, this docking (duplicate or late)
   std::uint32_t malformed = 0, take_errors = 0;
-  std::vector<double> latency_ms;    // write to take, per message (the first 65536)
+  std::vector<double> latency_ms;  // write to take, per message (the first 65536)
 };
 
 // Runs until a stop signal (transport::InstallStopSignals first). Returns 0, or 1 after a
 // DDS error (logged in one line). Throws std::invalid_argument for a configuration the
 // robot refuses, before anything starts.
 int RunMotherNode(const robot::RobotConfig& config, const control::Calibration& calibration,
-                  control::DockingMode mode, const MotherNodeOptions& options, MotherNodeReport* report);
+                  control::DockingMode mode, const MotherNodeOptions& options,
+                  MotherNodeReport* report);
 
 }  // namespace mdock::transport

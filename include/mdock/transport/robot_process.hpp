@@ -12,9 +12,9 @@
 #include <optional>
 #include <string>
 
+#include "mdock/camera/frame_source.hpp"
 #include "mdock/config/team_config.hpp"
 #include "mdock/control/calibration.hpp"
-#include "mdock/camera/frame_source.hpp"
 #include "mdock/vision/image_view.hpp"
 
 namespace mdock::transport {
@@ -26,12 +26,14 @@ struct RobotProcessOptions {
   bool json = false;
   // With neither a calibration file nor a world file: a calibration from elsewhere (the full
   // tool's simulator), or none (an error).
-  std::function<std::optional<control::Calibration>(const config::TeamConfig&)> fallback_calibration;
+  std::function<std::optional<control::Calibration>(const config::TeamConfig&)>
+      fallback_calibration;
 };
 
 // A camera of the caller's, opened once the configuration (its size and rate) is known;
 // null and *error set when it cannot be.
-using CameraOpener = std::function<std::unique_ptr<camera::FrameSource>(const robot::RobotConfig&, std::string* error)>;
+using CameraOpener = std::function<std::unique_ptr<camera::FrameSource>(const robot::RobotConfig&,
+                                                                        std::string* error)>;
 
 struct ChildProcessOptions {
   RobotProcessOptions robot;
@@ -39,7 +41,7 @@ struct ChildProcessOptions {
   std::string v4l2_device;       // a V4L2 camera read directly
   std::string frames_path;       // or a file of raw frames
   vision::PixelFormat frame_format = vision::PixelFormat::kYuyv;
-  CameraOpener open_camera;      // or a camera of the caller's (when set and the above are empty)
+  CameraOpener open_camera;  // or a camera of the caller's (when set and the above are empty)
 };
 int RunChildProcess(const ChildProcessOptions& options);
 

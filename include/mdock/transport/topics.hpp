@@ -24,15 +24,15 @@ struct Topic {
 };
 
 namespace topics {
-extern const Topic<wire::Image> kCameraImage;               // world -> child (bgr8)
-extern const Topic<wire::Odometry> kChildOdometry;          // world -> child (encoders)
-extern const Topic<wire::Twist> kChildCmdVel;               // child -> world
-extern const Topic<wire::ImageFeatures> kChildFeatures;     // child -> mother
-extern const Topic<wire::TaskState> kChildTaskState;        // child -> world
-extern const Topic<wire::Twist> kMotherCmdVel;              // mother -> world
-extern const Topic<wire::PlatformCommand> kPlatformCommand; // mother -> world
-extern const Topic<wire::PlatformState> kPlatformState;     // world -> child, mother
-extern const Topic<wire::TaskState> kMotherTaskState;       // mother -> world
+extern const Topic<wire::Image> kCameraImage;                // world -> child (bgr8)
+extern const Topic<wire::Odometry> kChildOdometry;           // world -> child (encoders)
+extern const Topic<wire::Twist> kChildCmdVel;                // child -> world
+extern const Topic<wire::ImageFeatures> kChildFeatures;      // child -> mother
+extern const Topic<wire::TaskState> kChildTaskState;         // child -> world
+extern const Topic<wire::Twist> kMotherCmdVel;               // mother -> world
+extern const Topic<wire::PlatformCommand> kPlatformCommand;  // mother -> world
+extern const Topic<wire::PlatformState> kPlatformState;      // world -> child, mother
+extern const Topic<wire::TaskState> kMotherTaskState;        // mother -> world
 }  // namespace topics
 
 // Every topic above, for listings.

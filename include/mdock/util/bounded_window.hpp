@@ -24,8 +24,10 @@ class BoundedWindow {
   // The nearest-rank quantile (util::Quantile) of the values in the window; 0 when empty.
   double Quantile(double q) const {
     std::array<double, N> scratch;
-    std::copy(values_.begin(), values_.begin() + static_cast<std::ptrdiff_t>(size_), scratch.begin());
-    return QuantileInPlace(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(size_), q);
+    std::copy(values_.begin(), values_.begin() + static_cast<std::ptrdiff_t>(size_),
+              scratch.begin());
+    return QuantileInPlace(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(size_),
+                           q);
   }
 
  private:

@@ -67,14 +67,14 @@ class FieldValidator {
   void Field(const char* name, const T& value, const Range& range = {}) {
     if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
       if (range.bounded) {
-        CheckRange(problems_, JoinField(prefix_, name), static_cast<double>(value), range.lo, range.hi, range.low,
-                   range.high);
+        CheckRange(problems_, JoinField(prefix_, name), static_cast<double>(value), range.lo,
+                   range.hi, range.low, range.high);
       }
     } else if constexpr (std::is_same_v<T, std::array<int, 3>>) {
       for (std::size_t i = 0; i < value.size(); ++i) {
         if (range.bounded) {
-          CheckRange(problems_, JoinField(prefix_, name) + "[" + std::to_string(i) + "]", value[i], range.lo,
-                     range.hi, range.low, range.high);
+          CheckRange(problems_, JoinField(prefix_, name) + "[" + std::to_string(i) + "]", value[i],
+                     range.lo, range.hi, range.low, range.high);
         }
       }
     }

@@ -22,6 +22,8 @@ double QuantileInPlace(RandomIt first, RandomIt last, double q) {
 }
 
 // 0 for an empty sample. Takes a copy: the caller's order is kept.
-inline double Quantile(std::vector<double> v, double q) { return QuantileInPlace(v.begin(), v.end(), q); }
+inline double Quantile(std::vector<double> v, double q) {
+  return QuantileInPlace(v.begin(), v.end(), q);
+}
 
 }  // namespace mdock::util

@@ -16,8 +16,8 @@ enum class MainComponent : std::uint8_t { kNone = 0, kRed = 1, kGreen = 2, kBlue
 // Integer form, so every implementation (scalar, SSE2, AVX2, AVX-512) agrees exactly:
 //   main component c  <=>  32 * c > ratio_q5 * max(other two)  and  c >= min_intensity
 struct ColourRule {
-  int ratio_q5 = 48;        // dominance ratio * 32, in [32, 128] (ratio 1.0 .. 4.0)
-  int min_intensity = 40;   // 0..255
+  int ratio_q5 = 48;       // dominance ratio * 32, in [32, 128] (ratio 1.0 .. 4.0)
+  int min_intensity = 40;  // 0..255
 
   static ColourRule FromRatio(double dominance_ratio, int min_intensity);
   double ratio() const { return ratio_q5 / 32.0; }

@@ -25,29 +25,29 @@ struct Detection {
 
   double uh_px = 0.0;  // Ih, the midpoint of H_GS (mean of the candidate squares' centres)
   double vh_px = 0.0;
-  double kh = 0.0;     // imaged slope of H_GS, dv/du (eq. 5)
-  int su_px = 0;       // horizontal length of H_GS: columns from the leftmost to the
-                       // rightmost lateral border point
+  double kh = 0.0;  // imaged slope of H_GS, dv/du (eq. 5)
+  int su_px = 0;    // horizontal length of H_GS: columns from the leftmost to the
+                    // rightmost lateral border point
 
-  int ng = 0;                // NG, pixel points in the chosen candidate group: four per
-                             // passing check (its "sub-team", section 3.4)
-  int num_candidates = 0;    // corner pixels that passed the four-pixel check
-  int num_groups = 0;        // candidate groups formed
-  int border_left = 0;       // lateral border points found left and right of Ih
+  int ng = 0;              // NG, pixel points in the chosen candidate group: four per
+                           // passing check (its "sub-team", section 3.4)
+  int num_candidates = 0;  // corner pixels that passed the four-pixel check
+  int num_groups = 0;      // candidate groups formed
+  int border_left = 0;     // lateral border points found left and right of Ih
   int border_right = 0;
-  double fit_rms_px = 0.0;   // RMS of v residuals about the fitted H_GS line
+  double fit_rms_px = 0.0;  // RMS of v residuals about the fitted H_GS line
 
   // The vertical border (between the red and green columns, through Ih), traced row by
   // row above and below H_GS once the benchmark is found. With no camera roll it images
   // vertical at uh = u0 whatever the benchmark's yaw; a camera roll r turns the whole
   // image, adding r to atan(kh) and -r to atan(kv) (v points down), so the angle between
   // the two borders is what roll cannot change.
-  double kv = 0.0;                    // du/dv of the vertical border at Ih (the fit
-                                      // u = a + kv (v - vh)); 0 when not measured (too
-                                      // few points on either side, or fit RMS too large)
-  bool kv_measured = false;           // kv is a fit (else 0: not measured)
-  int vertical_points = 0;            // vertical border points found, above plus below
-  double vertical_fit_rms_px = 0.0;   // RMS of u residuals (when both sides had enough)
+  double kv = 0.0;                   // du/dv of the vertical border at Ih (the fit
+                                     // u = a + kv (v - vh)); 0 when not measured (too
+                                     // few points on either side, or fit RMS too large)
+  bool kv_measured = false;          // kv is a fit (else 0: not measured)
+  int vertical_points = 0;           // vertical border points found, above plus below
+  double vertical_fit_rms_px = 0.0;  // RMS of u residuals (when both sides had enough)
   // kh measured from the perpendicular of the vertical border: tan(atan(kh) + atan(kv)).
   // Equals kh when kv was not measured. A pure image quantity: it cancels the camera's roll
   // only where the unrolled camera images verticals vertical (the centre column of a
@@ -55,8 +55,8 @@ struct Detection {
   // perspective of a tilted camera elsewhere.
   double kh_roll_corrected = 0.0;
   bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
-  bool tracked = false;      // found inside the tracking window (no full-frame search)
-  double time_us = 0.0;      // wall time of the call
+  bool tracked = false;            // found inside the tracking window (no full-frame search)
+  double time_us = 0.0;            // wall time of the call
 };
 
 }  // namespace mdock::vision

@@ -24,7 +24,7 @@ enum class ImageViewError : std::uint8_t {
   kOk,
   kNullData,
   kNonPositiveSize,
-  kTooLarge,         // beyond kMaxImageSidePx on a side
+  kTooLarge,  // beyond kMaxImageSidePx on a side
   kStrideTooSmall,
   kOddWidthForYuyv,  // YUYV packs pixel pairs
 };

@@ -17,19 +17,20 @@
 namespace mdock::world_node {
 
 struct WorldNodeOptions {
-  std::string ns;                    // the robots' --namespace
-  double wait_s = 30.0;              // for both robots to appear and take up the docking
-  double command_timeout_s = 0.5;    // an older command is replaced by zero (a motor driver's watchdog)
-  bool record = false;               // keep the run's records (simulate --out's files)
+  std::string ns;        // the robots' --namespace
+  double wait_s = 30.0;  // for both robots to appear and take up the docking
+  double command_timeout_s =
+      0.5;              // an older command is replaced by zero (a motor driver's watchdog)
+  bool record = false;  // keep the run's records (simulate --out's files)
   std::string log_name = "mdock world";
 };
 
 enum class WorldNodeEnd : std::uint8_t {
-  kJudged,         // the docking was run and judged (summary.success says how it ended)
-  kInterrupted,    // a stop signal while running: judged as far as it went ("interrupted")
+  kJudged,              // the docking was run and judged (summary.success says how it ended)
+  kInterrupted,         // a stop signal while running: judged as far as it went ("interrupted")
   kInterruptedWaiting,  // a stop signal while waiting for the robots
-  kNoRobots,       // the robots did not appear or take up the docking within wait_s
-  kRobotsRefused,  // a robot in another mode, or not linking on a new docking
+  kNoRobots,            // the robots did not appear or take up the docking within wait_s
+  kRobotsRefused,       // a robot in another mode, or not linking on a new docking
   kDdsError,
 };
 

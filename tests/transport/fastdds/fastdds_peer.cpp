@@ -13,6 +13,10 @@
 //   FEATURES sec nanosec seq found uh_px vh_px kh su_px child_state frame_id
 //   DONE
 // Exit: 0 done, 1 usage, 2 DDS setup failed, 3 timed out (a NOT line says what was missing).
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <poll.h>
+#include <unistd.h>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -21,10 +25,6 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
-#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
-#include <fastrtps/utils/IPLocator.h>
-#include <poll.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -192,7 +192,8 @@ class Peer {
   using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
   dds::Topic* MakeTopic(const std::string& name, const dds::TypeSupport& type) {
-    dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+    dds::Topic* topic =
+        participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
     // The TopicDataType's name is the type name on the wire; the test checks it.
     if (topic) std::printf("TYPE %s %s\n", topic->get_name().c_str(), type->getName());
     return topic;
@@ -239,8 +240,8 @@ int Run(int argc, char** argv) {
   std::fflush(stdout);
 
   using Clock = std::chrono::steady_clock;
-  const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+  const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(timeout_s));
   Clock::time_point next_reply = Clock::now();
   bool matched = false, got_twist = false, got_features = false, released = false;
   while (!(got_twist && got_features && released)) {
