@@ -39,4 +39,5 @@ format-check: deps
 # clang-tidy with .clang-tidy's checks over the core, the robots and their configuration
 # and transport (what a robot's computer runs).
 tidy: configure
-	@run-clang-tidy -quiet -p $(BUILD_DIR) '$(CURDIR)/src/(vision|geometry|control|robot|camera|config|transport)/' >/dev/null && echo "tidy: clean"
+	@run-clang-tidy -quiet -p $(BUILD_DIR) '$(CURDIR)/src/(vision|geometry|control|robot|camera|config|transport)/' \
+	  >$(BUILD_DIR)/tidy.log 2>&1 && echo "tidy: clean" || { grep -E "(error|warning): " $(BUILD_DIR)/tidy.log; exit 1; }

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -80,8 +81,8 @@ V4l2Camera::V4l2Camera(const std::string& device, const V4l2Format& format)
   if (format.rate_hz > 0) {
     v4l2_streamparm parm{};
     parm.type = V4L2_BUF_TYPE_VIDEO_CAPTURE;
-    parm.parm.capture.timeperframe = {1000,
-                                      static_cast<std::uint32_t>(format.rate_hz * 1000.0 + 0.5)};
+    parm.parm.capture.timeperframe = {
+        1000, static_cast<std::uint32_t>(std::lround(format.rate_hz * 1000.0))};
     Xioctl(fd_, VIDIOC_S_PARM, &parm);  // a hint: many drivers have one rate
   }
 

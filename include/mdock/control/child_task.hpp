@@ -93,8 +93,8 @@ struct ChildTaskParams {
   // Remark 2's flist and eq. 7's de, seu. The default is recorded from the model (eqs. 1-6)
   // with Table 1 and an 8.13 cm H_GS (which gives seu = 203 px at de = 22 cm); rebuild it
   // (ModelCalibration, or recorded on the robot) when the camera, mount or benchmark changes.
-  Calibration calibration =
-      ModelCalibration(camera, mount, 0.0813, /*matching_distance_m=*/0.5, /*de=*/0.22);
+  Calibration calibration = ModelCalibration(camera, mount, 0.0813, /*matching_distance_m=*/0.5,
+                                             /*criterion_distance_m=*/0.22);
   ChildGains gains;
 
   int c1_frames = 2;                    // C1: found in this many successive frames
