@@ -2,9 +2,8 @@
 // OpenCV's VideoCapture as a camera besides the robot-only build's V4L2 and raw frames.
 #include "commands.hpp"
 #include "mdock/io/video_capture_source.hpp"
-#include "mdock/sim/calibration_run.hpp"
-#include "mdock/sim/world_config.hpp"
 #include "robot_options.hpp"
+#include "world_option.hpp"
 
 namespace mdock::app {
 
@@ -28,11 +27,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     transport::ChildProcessOptions p;
     p.robot = RobotProcessOf(o->robot, "mdock child");
-    // Given no files, the built-in world's calibration, measured as `mdock calibrate` would.
-    p.robot.fallback_calibration = [](const config::TeamConfig&) {
-      return std::optional<control::Calibration>(
-          sim::CalibrateInSimulation(sim::WorldConfig::Defaults()).calibration);
-    };
+    p.robot.fallback_calibration = SimulatedCalibration;
     p.input_timeout_s = o->input_timeout_s;
     p.frames_path = o->frames.path;
     p.frame_format = FormatOf(o->frames);

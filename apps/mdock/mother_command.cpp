@@ -1,8 +1,7 @@
 // mdock mother: the mother robot as her own process over DDS (transport::RunMotherProcess).
 #include "commands.hpp"
-#include "mdock/sim/calibration_run.hpp"
-#include "mdock/sim/world_config.hpp"
 #include "robot_options.hpp"
+#include "world_option.hpp"
 
 namespace mdock::app {
 
@@ -21,10 +20,7 @@ void AddMotherCommand(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] {
     transport::MotherProcessOptions p;
     p.robot = RobotProcessOf(o->robot, "mdock mother");
-    p.robot.fallback_calibration = [](const config::TeamConfig&) {
-      return std::optional<control::Calibration>(
-          sim::CalibrateInSimulation(sim::WorldConfig::Defaults()).calibration);
-    };
+    p.robot.fallback_calibration = SimulatedCalibration;
     p.feature_timeout_s = o->feature_timeout_s;
     exit_code = transport::RunMotherProcess(p);
   });

@@ -41,4 +41,10 @@ inline std::optional<control::Calibration> LoadCalibrationOrReport(
   return std::nullopt;
 }
 
+// The robots' processes given no files: the built-in world's calibration, measured as
+// `mdock calibrate` would.
+inline std::optional<control::Calibration> SimulatedCalibration(const config::TeamConfig&) {
+  return sim::CalibrateInSimulation(sim::WorldConfig::Defaults()).calibration;
+}
+
 }  // namespace mdock::app

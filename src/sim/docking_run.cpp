@@ -127,89 +127,124 @@ robot::RobotConfig SimulatedRobotConfig(const WorldConfig& config, const Docking
   return r;
 }
 
+namespace {
+
+// The two robots of one run in the simulator's loop: the same ChildRobot and MotherRobot
+// as their processes run, on the simulator's clocks, the features over the lossy link.
+class SimulatedTeam {
+ public:
+  SimulatedTeam(const WorldConfig& config, const control::Calibration& calibration,
+                const RunOptions& options, DockingWorld& world, RunRecord* record)
+      : world_(world),
+        robot_config_(SimulatedRobotConfig(config, world)),
+        child_(robot_config_, calibration, options.mode),
+        mother_(robot_config_, calibration, options.mode),
+        link_(world.profile().link_loss, world.profile().link_delay_min_ms / 1000.0,
+              world.profile().link_delay_max_ms / 1000.0,
+              util::MixSeed(options.seed, kLinkStream)) {
+    if (record) recorder_.emplace(config, *record);
+  }
+
+  // One control step of both robots on this step's frame and sensors. True when the run is
+  // over (judged, or a contact).
+  bool Step(const FrameObserver& observer) {
+    world_.ApplyInterferences();
+    const double t_s = world_.time_s();
+    const cv::Mat& image = world_.RenderCamera();
+    const RobotSensors sensors = world_.Sensors();
+    const robot::PlatformReading platform = PlatformOf(sensors, world_.undock_requested());
+    const robot::ChildOutputs child = StepChild(t_s, image, sensors, platform);
+    const robot::MotherOutputs mother = StepMother(t_s, platform);
+    if (recorder_) {
+      recorder_->Step(t_s, world_, child.command, mother.omega_radps, sensors.platform_raised,
+                      child_.task().state, mother_.task().state);
+    }
+    if (observer) {
+      observer(FrameView{t_s, world_.frame(), image, world_.X_WK(), world_.X_WM(),
+                         child_.task().state, mother_.task().state, child.measured.found});
+    }
+    RobotReports reports;
+    reports.child = child_.task().state;
+    reports.child_failure = child_.task().failure;
+    reports.child_cause = child.transition.cause;
+    reports.mother = mother_.task().state;
+    reports.mother_cause = mother.transition.cause;
+    return world_.Judge(reports) ||
+           world_.Advance(child.command, mother.omega_radps, mother.platform);
+  }
+
+  // The robots' own counts, into the run's summary.
+  void Summarise(RunSummary& summary) const {
+    summary.c4_events = child_.task().c4_events;
+    summary.retries = child_.task().retries;
+    summary.link = link_.stats();
+  }
+
+ private:
+  // The child on this frame (its clocks are the simulator's); its features and state go
+  // to the mother over the link.
+  robot::ChildOutputs StepChild(double t_s, const cv::Mat& image, const RobotSensors& sensors,
+                                const robot::PlatformReading& platform) {
+    const vision::ImageView view =
+        vision::ImageView::Packed(image.data, image.cols, image.rows, vision::PixelFormat::kBgr888);
+    robot::ChildInputs in;
+    in.frame = &view;
+    in.frame_stamp_s = in.stamp_clock_s = in.steady_s = t_s;
+    in.dt_s = world_.dt_s();
+    in.odometry = {sensors.odometry_distance_m, sensors.odometry_yaw_rad};
+    in.platform = platform;
+    const robot::ChildOutputs out = child_.Step(in);
+    RunSummary& summary = world_.summary();
+    ++summary.frames;
+    if (out.measured.found) ++summary.frames_found;
+    if (recorder_) {
+      recorder_->Features(t_s, world_.frame(), world_.TrueBenchmarkPose(), out.detection,
+                          out.measured);
+    }
+    if (out.transitioned) {
+      if (recorder_) recorder_->Transition(t_s, "child", out.transition);
+      if (out.transition.to == control::ChildState::kDirected) world_.RecordDirectedEntry();
+    }
+    link_.Send(t_s, out.message);
+    return out;
+  }
+
+  // The mother on the last message to arrive.
+  robot::MotherOutputs StepMother(double t_s, const robot::PlatformReading& platform) {
+    robot::MotherInputs in;
+    link_.Deliver(t_s, [&](const control::FeatureMessage& m) {
+      in.message_arrived = true;
+      in.message = m;
+      in.message_arrival_steady_s = t_s;
+    });
+    in.stamp_clock_s = in.steady_s = t_s;
+    in.dt_s = world_.dt_s();
+    in.platform = platform;
+    in.docking_requested = true;  // the world starts both robots at t = 0
+    const robot::MotherOutputs out = mother_.Step(in);
+    if (out.transitioned && recorder_) recorder_->Transition(t_s, "mother", out.transition);
+    return out;
+  }
+
+  DockingWorld& world_;
+  robot::RobotConfig robot_config_;
+  robot::ChildRobot child_;
+  robot::MotherRobot mother_;
+  LossyLink<control::FeatureMessage> link_;
+  std::optional<RunRecorder> recorder_;
+};
+
+}  // namespace
+
 RunSummary RunDocking(const WorldConfig& config, const control::Calibration& calibration,
                       const RunOptions& options, RunRecord* record, const FrameObserver& observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   DockingWorld world(config, options, record ? &record->events : nullptr);
-  const NoiseProfile& profile = world.profile();
-  const robot::RobotConfig robot_config = SimulatedRobotConfig(config, world);
-  robot::ChildRobot child(robot_config, calibration, options.mode);
-  robot::MotherRobot mother(robot_config, calibration, options.mode);
-  const double dt_s = world.dt_s();
-  std::optional<RunRecorder> recorder;
-  if (record) recorder.emplace(config, *record);
-
-  LossyLink<control::FeatureMessage> link(profile.link_loss, profile.link_delay_min_ms / 1000.0,
-                                          profile.link_delay_max_ms / 1000.0,
-                                          util::MixSeed(options.seed, kLinkStream));
-  RunSummary& summary = world.summary();
-
-  while (true) {
-    world.ApplyInterferences();
-    const double t_s = world.time_s();
-    const std::uint32_t frame = world.frame();
-    const cv::Mat& image = world.RenderCamera();
-    const vision::ImageView view =
-        vision::ImageView::Packed(image.data, image.cols, image.rows, vision::PixelFormat::kBgr888);
-    const RobotSensors sensors = world.Sensors();
-    const robot::PlatformReading platform = PlatformOf(sensors, world.undock_requested());
-
-    // The child, on this frame (its clocks are the simulator's).
-    robot::ChildInputs child_in;
-    child_in.frame = &view;
-    child_in.frame_stamp_s = child_in.stamp_clock_s = child_in.steady_s = t_s;
-    child_in.dt_s = dt_s;
-    child_in.odometry = {sensors.odometry_distance_m, sensors.odometry_yaw_rad};
-    child_in.platform = platform;
-    const robot::ChildOutputs child_out = child.Step(child_in);
-    ++summary.frames;
-    if (child_out.measured.found) ++summary.frames_found;
-    if (recorder)
-      recorder->Features(t_s, frame, world.TrueBenchmarkPose(), child_out.detection,
-                         child_out.measured);
-    if (child_out.transitioned) {
-      if (recorder) recorder->Transition(t_s, "child", child_out.transition);
-      if (child_out.transition.to == control::ChildState::kDirected) world.RecordDirectedEntry();
-    }
-    // The features and the child's state go to the mother over the link.
-    link.Send(t_s, child_out.message);
-
-    // The mother, on the last message to arrive.
-    robot::MotherInputs mother_in;
-    link.Deliver(t_s, [&](const control::FeatureMessage& m) {
-      mother_in.message_arrived = true;
-      mother_in.message = m;
-      mother_in.message_arrival_steady_s = t_s;
-    });
-    mother_in.stamp_clock_s = mother_in.steady_s = t_s;
-    mother_in.dt_s = dt_s;
-    mother_in.platform = platform;
-    mother_in.docking_requested = true;  // the world starts both robots at t = 0
-    const robot::MotherOutputs mother_out = mother.Step(mother_in);
-    if (mother_out.transitioned && recorder)
-      recorder->Transition(t_s, "mother", mother_out.transition);
-
-    if (recorder) {
-      recorder->Step(t_s, world, child_out.command, mother_out.omega_radps, sensors.platform_raised,
-                     child.task().state, mother.task().state);
-    }
-    if (observer) {
-      observer(FrameView{t_s, frame, image, world.X_WK(), world.X_WM(), child.task().state,
-                         mother.task().state, child_out.measured.found});
-    }
-
-    RobotReports reports;
-    reports.child = child.task().state;
-    reports.child_failure = child.task().failure;
-    reports.child_cause = child_out.transition.cause;
-    reports.mother = mother.task().state;
-    reports.mother_cause = mother_out.transition.cause;
-    if (world.Judge(reports)) break;
-    if (world.Advance(child_out.command, mother_out.omega_radps, mother_out.platform)) break;
+  SimulatedTeam team(config, calibration, options, world, record);
+  while (!team.Step(observer)) {
   }
-  summary.c4_events = child.task().c4_events;
-  summary.retries = child.task().retries;
-  summary.link = link.stats();
+  RunSummary& summary = world.summary();
+  team.Summarise(summary);
   summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return summary;

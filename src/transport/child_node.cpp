@@ -202,21 +202,8 @@ class ChildNode {
 int RunChildNode(const robot::RobotConfig& config, const control::Calibration& calibration,
                  control::DockingMode mode, const ChildNodeOptions& options,
                  ChildNodeReport* report) {
-  UseLoopbackUnlessConfigured();
-  std::optional<ChildNode> node;
-  try {
-    node.emplace(config, calibration, mode, options);
-  } catch (const DdsError& e) {
-    std::fprintf(stderr, "%s: %s\n", options.log_name.c_str(), e.what());
-    return 1;
-  }
-  try {
-    node->Run(report);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", options.log_name.c_str(), e.what());
-    return 1;
-  }
-  return 0;
+  return RunNodeUntilStopped<ChildNode>(options.log_name, report, config, calibration, mode,
+                                        options);
 }
 
 }  // namespace mdock::transport

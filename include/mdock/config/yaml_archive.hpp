@@ -48,15 +48,9 @@ class YamlReader {
 
   template <class S>
   void Section(const char* name, S&& section) {
-    known_.insert(name);
-    const YAML::Node node = node_[name];
-    if (!node || node.IsNull()) return;
-    const std::string path = util::JoinField(prefix_, name);
-    if (!node.IsMap()) {
-      problems_.push_back(path + ": expected a mapping");
-      return;
-    }
-    ReadMapping(node, path, section, problems_);
+    std::string path;
+    const YAML::Node node = MappingAt(name, &path);
+    if (node) ReadMapping(node, path, section, problems_);
   }
 
   // A list of mappings; when the key is given, its elements replace the defaults.
@@ -91,14 +85,9 @@ class YamlReader {
   // Named mappings; a name not yet present starts from make_default(name).
   template <class T, class MakeDefault>
   void Map(const char* name, std::map<std::string, T>& items, const MakeDefault& make_default) {
-    known_.insert(name);
-    const YAML::Node node = node_[name];
-    if (!node || node.IsNull()) return;
-    const std::string path = util::JoinField(prefix_, name);
-    if (!node.IsMap()) {
-      problems_.push_back(path + ": expected a mapping");
-      return;
-    }
+    std::string path;
+    const YAML::Node node = MappingAt(name, &path);
+    if (!node) return;
     for (const auto& kv : node) {
       const std::string key = kv.first.Scalar();
       const std::string element = util::JoinField(path, key);
@@ -134,6 +123,18 @@ class YamlReader {
   }
 
  private:
+  // The mapping given under name; undefined when there is none, or when it is not a
+  // mapping (a problem).
+  YAML::Node MappingAt(const char* name, std::string* path) {
+    known_.insert(name);
+    const YAML::Node node = node_[name];
+    *path = util::JoinField(prefix_, name);
+    if (!node || node.IsNull()) return YAML::Node(YAML::NodeType::Undefined);
+    if (node.IsMap()) return node;
+    problems_.push_back(*path + ": expected a mapping");
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+
   template <class T>
   void ReadValue(const YAML::Node& field, const std::string& path, T& value) {
     if constexpr (std::is_same_v<T, std::array<int, 3>>) {

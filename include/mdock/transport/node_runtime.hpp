@@ -3,6 +3,11 @@
 #pragma once
 
 #include <csignal>
+#include <cstdio>
+#include <exception>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/dds_types.hpp"
@@ -38,5 +43,27 @@ class ZeroOnExit {
  private:
   const Writer<wire::Twist>& cmd_vel_;
 };
+
+// Builds a node (its robot, then its DDS entities) and runs it until a stop signal: 0, or 1
+// after a DDS error (logged as "log_name: what"). A configuration the robot refuses
+// (std::invalid_argument) is the caller's to report.
+template <class Node, class Report, class... Args>
+int RunNodeUntilStopped(const std::string& log_name, Report* report, Args&&... args) {
+  UseLoopbackUnlessConfigured();
+  std::optional<Node> node;
+  try {
+    node.emplace(std::forward<Args>(args)...);
+  } catch (const DdsError& e) {
+    std::fprintf(stderr, "%s: %s\n", log_name.c_str(), e.what());
+    return 1;
+  }
+  try {
+    node->Run(report);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", log_name.c_str(), e.what());
+    return 1;
+  }
+  return 0;
+}
 
 }  // namespace mdock::transport
