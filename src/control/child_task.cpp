@@ -432,6 +432,80 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
   return c;
 }
 
+// The streaks of frames with and without usable features, and where the benchmark was last
+// seen. True when this frame's are usable.
+bool RememberFeatures(const ChildTaskParams& p, const Features& f, ChildTaskState& n) {
+  if (!FeaturesUsable(f)) {
+    n.found_streak = 0;
+    ++n.lost_frames;
+    return false;
+  }
+  ++n.found_streak;
+  n.lost_frames = 0;
+  n.ever_found = true;
+  n.last_bearing_rad = geometry::BearingOfIhRad(p.camera, f.uh_px);
+  n.last_mother_distance_m = DistanceToMotherCentreM(p.gains, p.camera, p.mount, f);
+  return true;
+}
+
+// Linking: C1, or the benchmark never found (or lost) within the linking timeout.
+void StepLinking(const ChildTaskParams& p, ChildStep& step) {
+  const ChildTaskState& n = step.next;
+  if (C1BenchmarkCaptured(p, n.found_streak)) {
+    Enter(step, ChildState::kApproaching, "C1: benchmark captured");
+  } else if (Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
+    Fail(step, n.ever_found ? FailureCause::kLost : FailureCause::kNotFound,
+         n.ever_found ? "timeout: linking, benchmark lost"
+                      : "timeout: linking, benchmark not found");
+  }
+}
+
+// Directed: blind onto the platform by odometry, then docked once it is raised.
+void StepDirected(const ChildTaskParams& p, const ChildInputs& in, bool stalled, ChildStep& step) {
+  ChildTaskState& n = step.next;
+  if (Reached(n.distance_in_state_m, p.directed_distance_m)) n.directed_arrived = true;
+  if (stalled) {
+    if (!in.on_platform) {
+      Fail(step, FailureCause::kCollision, "collision: blocked before reaching the platform");
+      return;
+    }
+    n.directed_arrived = true;  // stopped against the station's back, on the platform
+  }
+  if (n.directed_arrived && in.on_platform && in.platform_raised) {
+    Enter(step, ChildState::kDocked, "docked: on the platform, platform raised");
+  } else if (Elapsed(n.time_in_state_s, p.timeouts.directed_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: directed");
+  }
+}
+
+// Backing off before a retry, and undocking: reversing a set distance; docked: waiting
+// for an undock request with the platform down.
+void StepBackingOffOrUndocking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  const ChildTaskState& n = step.next;
+  switch (n.state) {
+    case ChildState::kBackingOff:
+      if (Reached(-n.distance_in_state_m, p.backoff_distance_m)) {
+        Enter(step, ChildState::kApproaching, "backed off: retrying");
+      } else if (Elapsed(n.time_in_state_s, p.timeouts.backing_off_s)) {
+        Fail(step, FailureCause::kTimeout, "timeout: backing off");
+      }
+      break;
+    case ChildState::kDocked:
+      if (in.undock_request && in.platform_lowered) {
+        Enter(step, ChildState::kUndocking, "undock requested, platform lowered");
+      }
+      break;
+    case ChildState::kUndocking:
+      if (Reached(-n.distance_in_state_m, p.undock_distance_m)) {
+        Enter(step, ChildState::kUndocked, "undocked: reversed off the platform");
+      } else if (Elapsed(n.time_in_state_s, p.timeouts.undocking_s)) {
+        Fail(step, FailureCause::kTimeout, "timeout: undocking");
+      }
+      break;
+    default: break;
+  }
+}
+
 }  // namespace
 
 ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in) {
@@ -443,17 +517,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   n.distance_in_state_m += in.odometry_distance_m;
   n.odometry = IntegrateOdometry(n.odometry, in.odometry_distance_m, in.odometry_yaw_rad);
 
-  const bool usable = FeaturesUsable(in.features);
-  if (usable) {
-    ++n.found_streak;
-    n.lost_frames = 0;
-    n.ever_found = true;
-    n.last_bearing_rad = geometry::BearingOfIhRad(p.camera, in.features.uh_px);
-    n.last_mother_distance_m = DistanceToMotherCentreM(p.gains, p.camera, p.mount, in.features);
-  } else {
-    n.found_streak = 0;
-    ++n.lost_frames;
-  }
+  const bool usable = RememberFeatures(p, in.features, n);
   const bool stalled = UpdateStall(p, s, in, n);
 
   if (!IsTerminal(s.state) && p.timeouts.total_s > 0.0 &&
@@ -463,53 +527,14 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
     Fail(step, FailureCause::kCollision, "collision: no progress while driving");
   } else {
     switch (s.state) {
-      case ChildState::kLinking:
-        if (C1BenchmarkCaptured(p, n.found_streak)) {
-          Enter(step, ChildState::kApproaching, "C1: benchmark captured");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
-          Fail(step, n.ever_found ? FailureCause::kLost : FailureCause::kNotFound,
-               n.ever_found ? "timeout: linking, benchmark lost"
-                            : "timeout: linking, benchmark not found");
-        }
-        break;
+      case ChildState::kLinking: StepLinking(p, step); break;
       case ChildState::kApproaching: StepApproaching(p, in, usable, step); break;
       case ChildState::kMatching: StepMatching(p, in, usable, step); break;
-      case ChildState::kDirected:
-        if (Reached(n.distance_in_state_m, p.directed_distance_m)) n.directed_arrived = true;
-        if (stalled) {
-          if (in.on_platform) {
-            n.directed_arrived = true;  // stopped against the station's back, on the platform
-          } else {
-            Fail(step, FailureCause::kCollision, "collision: blocked before reaching the platform");
-            break;
-          }
-        }
-        if (n.directed_arrived && in.on_platform && in.platform_raised) {
-          Enter(step, ChildState::kDocked, "docked: on the platform, platform raised");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.directed_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: directed");
-        }
-        break;
+      case ChildState::kDirected: StepDirected(p, in, stalled, step); break;
       case ChildState::kRepositioning: StepRepositioning(p, usable, step); break;
       case ChildState::kBackingOff:
-        if (Reached(-n.distance_in_state_m, p.backoff_distance_m)) {
-          Enter(step, ChildState::kApproaching, "backed off: retrying");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.backing_off_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: backing off");
-        }
-        break;
       case ChildState::kDocked:
-        if (in.undock_request && in.platform_lowered) {
-          Enter(step, ChildState::kUndocking, "undock requested, platform lowered");
-        }
-        break;
-      case ChildState::kUndocking:
-        if (Reached(-n.distance_in_state_m, p.undock_distance_m)) {
-          Enter(step, ChildState::kUndocked, "undocked: reversed off the platform");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.undocking_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: undocking");
-        }
-        break;
+      case ChildState::kUndocking: StepBackingOffOrUndocking(p, in, step); break;
       case ChildState::kUndocked:
       case ChildState::kFailed: break;
     }

@@ -94,96 +94,89 @@ double AlignOmegaFor(const MotherTaskParams& p, const FeatureMessage& m) {
   return AlignOmega(p.gains, m.features.kh, m.features.su_px, p.seu_px);
 }
 
-}  // namespace
+// Never act twice on one message, nor on one older than what was already acted on. True
+// when this step's message is accepted.
+bool AcceptMessage(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in,
+                   MotherTaskState& n) {
+  if (!in.new_message) return false;
+  if (s.have_message && !SeqNewer(in.message.seq, s.last_seq)) {
+    ++n.rejected;
+    return false;
+  }
+  n.have_message = true;
+  n.last_seq = in.message.seq;
+  n.last_message = in.message;
+  n.message_age_s = in.message_age_s;
+  n.align_omega_radps = AlignOmegaFor(p, in.message);
+  ++n.accepted;
+  return true;
+}
 
-MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in) {
-  MotherStep step;
-  step.next = s;
+// Linking and aligning: C1 and C3 as the child reports them, the platform's sensor, the
+// timeouts, and turning again when the child has been linking too long.
+void StepLinkingOrAligning(const MotherTaskParams& p, const MotherTaskState& s,
+                           const MotherInputs& in, bool accepted, MotherStep& step) {
   MotherTaskState& n = step.next;
-  n.total_time_s += in.dt_s;
-  n.time_in_state_s += in.dt_s;
-  n.message_age_s += in.dt_s;
-
-  // Never act twice on one message, nor on one older than what was already acted on.
-  bool accepted = false;
-  if (in.new_message) {
-    if (!s.have_message || SeqNewer(in.message.seq, s.last_seq)) {
-      accepted = true;
-      n.have_message = true;
-      n.last_seq = in.message.seq;
-      n.last_message = in.message;
-      n.message_age_s = in.message_age_s;
-      n.align_omega_radps = AlignOmegaFor(p, in.message);
-      ++n.accepted;
-    } else {
-      ++n.rejected;
-    }
-  }
   const ChildState child = n.last_message.child_state;
-  n.on_platform_s = in.child_on_platform ? n.on_platform_s + in.dt_s : 0.0;
-  n.child_linking_s =
-      n.have_message && child == ChildState::kLinking ? n.child_linking_s + in.dt_s : 0.0;
-
-  const bool active = s.state == MotherState::kLinking || s.state == MotherState::kAligning ||
-                      s.state == MotherState::kDirecting;
-  if (active && accepted && child == ChildState::kFailed) {
-    Fail(step, FailureCause::kChildFailed, "child failed");
-  } else {
-    switch (s.state) {
-      case MotherState::kLinking:
-      case MotherState::kAligning:
-        if (in.child_on_platform) {
-          Enter(step, MotherState::kDirecting, "platform sensor: child on the platform");
-        } else if (accepted && ChildDirected(child)) {
-          Enter(step, MotherState::kDirecting, "C3: child directed");
-        } else if (s.state == MotherState::kLinking && accepted && ChildCapturedBenchmark(child)) {
-          Enter(step, MotherState::kAligning, "C1: child captured the benchmark");
-        } else if (s.state == MotherState::kLinking &&
-                   Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: linking");
-        } else if (s.state == MotherState::kAligning && p.mode == DockingMode::kCoordinated &&
-                   p.relink_s > 0.0 && Elapsed(n.child_linking_s, p.relink_s)) {
-          // The child has turned round more than once without finding the benchmark: from
-          // here her station faces away from it. Turn again, as when linking.
-          Enter(step, MotherState::kLinking, "child re-linking too long: turning again");
-        } else if (s.state == MotherState::kAligning &&
-                   Elapsed(n.time_in_state_s, p.timeouts.aligning_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: aligning");
-        }
-        if (step.transitioned && step.next.state == MotherState::kDirecting) {
-          n.on_platform_s = in.child_on_platform ? in.dt_s : 0.0;
-        }
-        break;
-      case MotherState::kDirecting:
-        if (Elapsed(n.on_platform_s, p.lift_delay_s) && in.child_on_platform) {
-          Enter(step, MotherState::kLifting, "child on the platform: lifting");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.directing_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: directing");
-        }
-        break;
-      case MotherState::kLifting:
-        if (in.platform_raised) {
-          Enter(step, MotherState::kHolding, "platform raised");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.lifting_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: lifting");
-        }
-        break;
-      case MotherState::kHolding:
-        if (in.undock_request) Enter(step, MotherState::kLowering, "undock requested");
-        break;
-      case MotherState::kLowering:
-        if (in.platform_lowered) {
-          Enter(step, MotherState::kIdle, "platform lowered");
-        } else if (Elapsed(n.time_in_state_s, p.timeouts.lowering_s)) {
-          Fail(step, FailureCause::kTimeout, "timeout: lowering");
-        }
-        break;
-      case MotherState::kIdle:
-      case MotherState::kFailed: break;
-    }
+  if (in.child_on_platform) {
+    Enter(step, MotherState::kDirecting, "platform sensor: child on the platform");
+  } else if (accepted && ChildDirected(child)) {
+    Enter(step, MotherState::kDirecting, "C3: child directed");
+  } else if (s.state == MotherState::kLinking && accepted && ChildCapturedBenchmark(child)) {
+    Enter(step, MotherState::kAligning, "C1: child captured the benchmark");
+  } else if (s.state == MotherState::kLinking && Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: linking");
+  } else if (s.state == MotherState::kAligning && p.mode == DockingMode::kCoordinated &&
+             p.relink_s > 0.0 && Elapsed(n.child_linking_s, p.relink_s)) {
+    // The child has turned round more than once without finding the benchmark: from
+    // here her station faces away from it. Turn again, as when linking.
+    Enter(step, MotherState::kLinking, "child re-linking too long: turning again");
+  } else if (s.state == MotherState::kAligning &&
+             Elapsed(n.time_in_state_s, p.timeouts.aligning_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: aligning");
   }
+  if (step.transitioned && step.next.state == MotherState::kDirecting) {
+    n.on_platform_s = in.child_on_platform ? in.dt_s : 0.0;
+  }
+}
 
-  MotherCommand& c = step.command;
+// Directing, lifting, holding and lowering: the platform's sequence.
+void StepPlatform(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in,
+                  MotherStep& step) {
+  const MotherTaskState& n = step.next;
+  switch (s.state) {
+    case MotherState::kDirecting:
+      if (Elapsed(n.on_platform_s, p.lift_delay_s) && in.child_on_platform) {
+        Enter(step, MotherState::kLifting, "child on the platform: lifting");
+      } else if (Elapsed(n.time_in_state_s, p.timeouts.directing_s)) {
+        Fail(step, FailureCause::kTimeout, "timeout: directing");
+      }
+      break;
+    case MotherState::kLifting:
+      if (in.platform_raised) {
+        Enter(step, MotherState::kHolding, "platform raised");
+      } else if (Elapsed(n.time_in_state_s, p.timeouts.lifting_s)) {
+        Fail(step, FailureCause::kTimeout, "timeout: lifting");
+      }
+      break;
+    case MotherState::kHolding:
+      if (in.undock_request) Enter(step, MotherState::kLowering, "undock requested");
+      break;
+    case MotherState::kLowering:
+      if (in.platform_lowered) {
+        Enter(step, MotherState::kIdle, "platform lowered");
+      } else if (Elapsed(n.time_in_state_s, p.timeouts.lowering_s)) {
+        Fail(step, FailureCause::kTimeout, "timeout: lowering");
+      }
+      break;
+    default: break;
+  }
+}
+
+// What the state asks of her base and her platform: the linking turn, the alignment turn
+// by fresh features, raising or lowering.
+MotherCommand CommandFor(const MotherTaskParams& p, const MotherTaskState& n) {
+  MotherCommand c;
   const bool fresh = n.have_message && n.message_age_s <= p.feature_timeout_s;
   switch (n.state) {
     case MotherState::kLinking:
@@ -196,6 +189,34 @@ MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const
     case MotherState::kLowering: c.platform = PlatformCommand::kLower; break;
     default: break;
   }
+  return c;
+}
+
+}  // namespace
+
+MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in) {
+  MotherStep step;
+  step.next = s;
+  MotherTaskState& n = step.next;
+  n.total_time_s += in.dt_s;
+  n.time_in_state_s += in.dt_s;
+  n.message_age_s += in.dt_s;
+  const bool accepted = AcceptMessage(p, s, in, n);
+  const ChildState child = n.last_message.child_state;
+  n.on_platform_s = in.child_on_platform ? n.on_platform_s + in.dt_s : 0.0;
+  n.child_linking_s =
+      n.have_message && child == ChildState::kLinking ? n.child_linking_s + in.dt_s : 0.0;
+
+  const bool active = s.state == MotherState::kLinking || s.state == MotherState::kAligning ||
+                      s.state == MotherState::kDirecting;
+  if (active && accepted && child == ChildState::kFailed) {
+    Fail(step, FailureCause::kChildFailed, "child failed");
+  } else if (s.state == MotherState::kLinking || s.state == MotherState::kAligning) {
+    StepLinkingOrAligning(p, s, in, accepted, step);
+  } else {
+    StepPlatform(p, s, in, step);
+  }
+  step.command = CommandFor(p, n);
   return step;
 }
 
