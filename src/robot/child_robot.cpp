@@ -69,48 +69,19 @@ FrameUse ChildRobot::Admit(const ChildInputs& in) const {
   return FrameUse::kActed;
 }
 
-ChildOutputs ChildRobot::Step(const ChildInputs& in) {
-  ChildOutputs out;
-  if (in.platform.docking_id != 0 && in.platform.docking_id != docking_id_) {
-    out.restarted = true;
-    out.restarted_from = task_.state;
-    out.restarted_after_steps = counts_.steps;
-    StartAfresh(in.platform.docking_id);
-  }
-  if (!have_steady_) {  // the input timeout runs from the first step
-    have_steady_ = true;
-    last_frame_steady_s_ = in.steady_s;
-  }
-  out.frame = in.frame ? Admit(in) : FrameUse::kNone;
-  if (out.frame == FrameUse::kWrongSize) ++counts_.frames_wrong_size;
-  if (out.frame == FrameUse::kLate) ++counts_.frames_late;
-  if (out.frame != FrameUse::kActed) {
-    // The watchdog: no frames, no motion.
-    out.since_frame_s = in.steady_s - last_frame_steady_s_;
-    out.watchdog = out.since_frame_s > input_timeout_s_;
-    out.command_new = out.watchdog;
-    return out;
-  }
-
-  const Measurement measured = perception_.Track(*in.frame);
-  out.detection = measured.detection;
-  out.measured = measured.features;
-  detect_ms_.Add(out.detection.time_us / 1000.0);
-  ++counts_.steps;
-  if (out.measured.found) ++counts_.frames_found;
-
-  // The latency pipeline: the task machine acts on the frame latency_frames back (not found
-  // until it fills).
+ChildRobot::Captured ChildRobot::ThroughPipeline(double stamp_s,
+                                                 const control::Features& measured) {
   const int depth = latency_frames_ + 1;
-  pipeline_[(pipeline_head_ + pipeline_size_) % depth] = {in.frame_stamp_s, out.measured};
+  pipeline_[(pipeline_head_ + pipeline_size_) % depth] = {stamp_s, measured};
   ++pipeline_size_;
-  Captured acting{in.frame_stamp_s, control::Features{}};
-  if (pipeline_size_ > latency_frames_) {
-    acting = pipeline_[pipeline_head_];
-    pipeline_head_ = (pipeline_head_ + 1) % depth;
-    --pipeline_size_;
-  }
+  if (pipeline_size_ <= latency_frames_) return {stamp_s, control::Features{}};  // still filling
+  const Captured acting = pipeline_[pipeline_head_];
+  pipeline_head_ = (pipeline_head_ + 1) % depth;
+  --pipeline_size_;
+  return acting;
+}
 
+void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out) {
   control::ChildInputs task_in;
   task_in.features = acting.features;
   task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s
@@ -138,6 +109,37 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
   out.message.features = acting.features;
   out.message.child_state = task_.state;
   counts_.features_sent = seq_;
+}
+
+ChildOutputs ChildRobot::Step(const ChildInputs& in) {
+  ChildOutputs out;
+  if (in.platform.docking_id != 0 && in.platform.docking_id != docking_id_) {
+    out.restarted = true;
+    out.restarted_from = task_.state;
+    out.restarted_after_steps = counts_.steps;
+    StartAfresh(in.platform.docking_id);
+  }
+  if (!have_steady_) {  // the input timeout runs from the first step
+    have_steady_ = true;
+    last_frame_steady_s_ = in.steady_s;
+  }
+  out.frame = in.frame ? Admit(in) : FrameUse::kNone;
+  if (out.frame == FrameUse::kWrongSize) ++counts_.frames_wrong_size;
+  if (out.frame == FrameUse::kLate) ++counts_.frames_late;
+  if (out.frame != FrameUse::kActed) {
+    // The watchdog: no frames, no motion.
+    out.since_frame_s = in.steady_s - last_frame_steady_s_;
+    out.watchdog = out.since_frame_s > input_timeout_s_;
+    out.command_new = out.watchdog;
+    return out;
+  }
+  const Measurement measured = perception_.Track(*in.frame);
+  out.detection = measured.detection;
+  out.measured = measured.features;
+  detect_ms_.Add(out.detection.time_us / 1000.0);
+  ++counts_.steps;
+  if (out.measured.found) ++counts_.frames_found;
+  Act(in, ThroughPipeline(in.frame_stamp_s, out.measured), out);
   return out;
 }
 

@@ -4,24 +4,18 @@
 #include <cmath>
 #include <optional>
 
-#include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
-#include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/collision.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/sim/run_recorder.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/util/random.hpp"
-#include "mdock/vision/detector.hpp"
 #include "mdock/vision/image_view.hpp"
 
 namespace mdock::sim {
 
 namespace {
-
-using util::kPi;
-constexpr double kDegToRad = util::kRadPerDeg;
 
 // The link's random stream of the trial (streams 1-3 and 1000 on are the world's).
 constexpr std::uint64_t kLinkStream = 4;

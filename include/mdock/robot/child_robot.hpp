@@ -111,6 +111,11 @@ class ChildRobot {
   };
   void StartAfresh(std::uint32_t docking_id);
   FrameUse Admit(const ChildInputs& in) const;
+  // The latency pipeline: the features of the frame latency_frames back (not found, with
+  // this frame's stamp, until it fills).
+  Captured ThroughPipeline(double stamp_s, const control::Features& measured);
+  // The task machine on the features acted on; the command and the message out.
+  void Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out);
 
   control::ChildTaskParams params_;
   double input_timeout_s_;
