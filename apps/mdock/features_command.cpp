@@ -80,11 +80,13 @@ class FrameProcessor {
         camera_(cfg.intrinsics()),
         tilt_rad_(cfg.camera.tilt_deg * util::kRadPerDeg),
         detector_(cfg.detector, opt.impl == "reference" ? vision::DetectorImpl::kReference
-                                                        : vision::DetectorImpl::kFast) {
-    if (!opt.json) {
-      std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh",
-                  "kh", "su", "NG", "status");
-    }
+                                                        : vision::DetectorImpl::kFast) {}
+
+  // The table's header (not with --json).
+  void PrintHeader() const {
+    if (opt_.json) return;
+    std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh",
+                "kh", "su", "NG", "status");
   }
 
   bool Process(const io::FrameRef& f, const vision::ImageView& view) {
@@ -134,25 +136,29 @@ class FrameProcessor {
   std::string previous_file_;
 };
 
-// A file of raw frames of the configuration's camera size; false when it cannot be read.
-bool ForEachRawFrame(
+// A file of raw frames of the configuration's camera size, frame by frame.
+// The exit code: 2 when the file cannot be read as frames of the camera's size (bad input),
+// 1 when an overlay could not be written.
+int ForEachRawFrame(
     const FeaturesOptions& opt, const config::SystemConfig& cfg,
+    const std::function<void()>& on_open,
     const std::function<bool(const io::FrameRef&, const vision::ImageView&)>& on_frame) {
   vision::PixelFormat format = vision::PixelFormat::kYuyv;
   vision::PixelFormatFromString(opt.frame_format.c_str(), &format);
   try {
     camera::RawFrameReader reader(opt.frames_path,
                                   {cfg.camera.width_px, cfg.camera.height_px, format});
+    on_open();
     std::vector<std::uint8_t> bytes;
     vision::ImageView view;
     bool ok = true;
     io::FrameRef ref;
     ref.file = opt.frames_path;
     for (; reader.Next(bytes, &view); ++ref.frame) ok = on_frame(ref, view) && ok;
-    return ok;
+    return ok ? 0 : 1;
   } catch (const std::runtime_error& e) {
     std::cerr << "mdock features: --frames " << e.what() << "\n";
-    return false;
+    return 2;
   }
 }
 
@@ -174,13 +180,13 @@ int Run(const FeaturesOptions& opt) {
   }
   FrameProcessor processor(opt, *cfg);
   if (!opt.frames_path.empty()) {
-    return ForEachRawFrame(opt, *cfg,
-                           [&](const io::FrameRef& f, const vision::ImageView& view) {
-                             return processor.Process(f, view);
-                           })
-               ? 0
-               : 1;
+    return ForEachRawFrame(
+        opt, *cfg, [&] { processor.PrintHeader(); },
+        [&](const io::FrameRef& f, const vision::ImageView& view) {
+          return processor.Process(f, view);
+        });
   }
+  processor.PrintHeader();
   bool overlays_ok = true;
   const bool ok = io::ForEachFrame(opt.paths, [&](const io::FrameRef& f) {
     if (!f.error.empty()) {

@@ -198,6 +198,44 @@ TEST_F(FeaturesCommand, ReferenceAndFastAgree) {
   for (const char* k : {"uh", "vh", "kh", "su", "ng"}) EXPECT_EQ(ja[k], jb[k]) << k;
 }
 
+TEST_F(FeaturesCommand, RawFramesAreTheSamePicturesAsTheImages) {
+  // Two frames of the checker as raw BGR888, one truncated file, one missing.
+  const cv::Mat frame = CheckerFrame();
+  {
+    std::ofstream out(P("two.bgr"), std::ios::binary);
+    for (int i = 0; i < 2; ++i)
+      out.write(reinterpret_cast<const char*>(frame.data),
+                static_cast<std::streamsize>(frame.total() * 3));
+  }
+  const CliResult raw =
+      RunMdock("features --json --frames " + P("two.bgr") + " --frame-format bgr888");
+  ASSERT_EQ(raw.exit_code, 0) << raw.err;
+  const CliResult image = RunMdock("features --json " + P("good.png"));
+  ASSERT_EQ(image.exit_code, 0) << image.err;
+  std::istringstream lines(raw.out);
+  std::string line;
+  int frames = 0;
+  const auto from_image = nlohmann::json::parse(image.out);
+  while (std::getline(lines, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_EQ(j["frame"].get<int>(), frames++);
+    for (const char* k : {"found", "uh", "vh", "kh", "su", "kh_corrected", "ng"})
+      EXPECT_EQ(j[k], from_image[k]) << k;
+  }
+  EXPECT_EQ(frames, 2);
+  std::ofstream(P("short.bgr")) << "abc";
+  const CliResult bad = RunMdock("features --frames " + P("short.bgr") + " --frame-format bgr888");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(
+      bad.err,
+      "mdock features: --frames " + P("short.bgr") +
+          " (raw bgr888 frames of 640x480): 3 bytes is not a whole number of 921600-byte frames\n");
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  EXPECT_EQ(RunMdock("features --frames " + P("missing.raw")).exit_code, 2);
+  EXPECT_EQ(RunMdock("features --frames " + P("two.bgr") + " " + P("good.png")).exit_code,
+            2);  // one or the other
+}
+
 TEST_F(FeaturesCommand, UsageErrorsAreNonZero) {
   EXPECT_NE(RunMdock("features").exit_code, 0);
   EXPECT_NE(RunMdock("features --impl quantum " + P("good.png")).exit_code, 0);
