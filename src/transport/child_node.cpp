@@ -36,7 +36,7 @@ class ChildNode {
             control::DockingMode mode, const ChildNodeOptions& options)
       : robot_(config, calibration, mode),
         options_(options),
-        log_(options.log_name.c_str()),
+        log_(options_.log_name.c_str()),
         cmd_vel_(MakeWriter(participant_, topics::kChildCmdVel, options.ns)),
         features_(MakeWriter(participant_, topics::kChildFeatures, options.ns)),
         state_(MakeWriter(participant_, topics::kChildTaskState, options.ns)),

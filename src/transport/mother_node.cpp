@@ -67,7 +67,7 @@ class MotherNode {
              control::DockingMode mode, const MotherNodeOptions& options)
       : robot_(config, calibration, mode),
         options_(options),
-        log_(options.log_name.c_str()),
+        log_(options_.log_name.c_str()),
         period_s_(1.0 / config.camera_rate_hz),
         cmd_vel_(MakeWriter(participant_, topics::kMotherCmdVel, options.ns)),
         platform_out_(MakeWriter(participant_, topics::kPlatformCommand, options.ns)),

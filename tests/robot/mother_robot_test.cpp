@@ -2,7 +2,24 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
 #include "mdock/sim/world_config.hpp"
+
+// Counts the heap allocations made while counting is on: the robot's Step must make none.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+void* operator new(std::size_t n) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace mdock::testing {
 namespace {
@@ -117,6 +134,23 @@ TEST(MotherRobot, ANewDockingStartsHerAfresh) {
   EXPECT_TRUE(out.waiting);  // the last docking's message does not begin the new one
   EXPECT_EQ(mother.task().state, control::MotherState::kLinking);
   EXPECT_EQ(mother.Step(At(0.3, 4)).omega_radps, f.config.mother.link_omega_radps);
+}
+
+TEST(MotherRobot, StepAllocatesNothing) {
+  Fixture f;
+  robot::MotherRobot mother(f.config, f.calibration, control::DockingMode::kCoordinated);
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 2000; ++k) {
+    const auto state = k < 500 ? control::ChildState::kLinking : control::ChildState::kApproaching;
+    robot::MotherInputs in =
+        At(k * kPeriod, k % 3 ? static_cast<std::uint32_t>(k) : 0, state, -0.02);
+    in.platform.child_on_platform = k > 1800;
+    mother.Step(in);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(mother.steps(), 1000u);
 }
 
 TEST(MotherRobot, IndependentNeverTurns) {
