@@ -146,7 +146,13 @@ control:                      # the robots' tuning (README, "Task model and cont
     dead_band: 0.005              # |kh seu / su| below this: aligned, hold still
     max_su_scale: 3.0
     link_omega_radps: 0.15        # linking: slower than the child
-    feature_timeout_s: 0.3        # older features: stop turning
+    feature_timeout_s: 0.3        # no features arrived this long: stop turning
     lift_delay_s: 0.5
     relink_s: 15                  # child linking this long: link (turn) again
     timeouts: {linking_s: 75, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}
+  margins:                        # what the robots keep from the station (robot::SafetyMargins)
+    gate_margin_m: 0.03           # the gate circle lies this far outside the station's sweep
+    mother_hold_inside_gate_m: 0.02  # the mother holds still once the child is this far inside it
+    directed_stop_margin_m: 0.015 # directed: the child's front stops this short of the plate
+  watchdogs:
+    input_timeout_s: 0.2          # the child: no frame this long, zero velocity (--input-timeout)

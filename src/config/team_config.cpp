@@ -131,7 +131,8 @@ std::string ResolvePath(const std::string& dir, const std::string& file) {
 robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& team,
                                    const SimulationConfig& simulation,
                                    const control::ChildTaskParams& child,
-                                   const control::MotherTaskParams& mother) {
+                                   const control::MotherTaskParams& mother,
+                                   const robot::SafetyMargins& margins, double input_timeout_s) {
   robot::RobotConfig r;
   r.camera = system.intrinsics();
   r.tilt_rad = system.camera.tilt_deg * kDegToRad;
@@ -144,6 +145,8 @@ robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& t
   r.max_task_time_s = simulation.max_time_s;
   r.child = child;
   r.mother = mother;
+  r.margins = margins;
+  r.input_timeout_s = input_timeout_s;
   return r;
 }
 

@@ -20,9 +20,7 @@ std::vector<std::string> RobotConfig::Validate() const {
   CheckRange(e, "max_task_time_s", max_task_time_s, 0.0, 1e6);
   CheckRange(e, "input_timeout_s", input_timeout_s, 0.0, 60.0, Bound::kOpen);
   CheckRange(e, "pipeline_latency_frames", pipeline_latency_frames, 0, 8);
-  CheckRange(e, "margins.gate_margin_m", margins.gate_margin_m, 0.0, 1.0);
-  CheckRange(e, "margins.mother_hold_inside_gate_m", margins.mother_hold_inside_gate_m, 0.0, 1.0);
-  CheckRange(e, "margins.directed_stop_margin_m", margins.directed_stop_margin_m, 0.0, 1.0);
+  for (std::string& p : util::ValidateFields(margins, "margins")) e.push_back(std::move(p));
   if (!(BenchmarkHeightAboveCameraM(team) > 0.0)) {
     e.push_back("team.hgs_height_m: H_GS must be above the camera (h > 0)");
   }

@@ -44,6 +44,8 @@ WorldConfig WorldConfig::Defaults() {
   c.simulation = team.simulation;
   c.child = team.child;
   c.mother = team.mother;
+  c.margins = team.margins;
+  c.input_timeout_s = team.input_timeout_s;
   c.world.room.clutter = DefaultClutter();
   c.profiles["realistic"] = RealisticProfile();
   c.profiles["ideal"] = IdealProfile();
@@ -60,7 +62,8 @@ std::vector<std::string> WorldConfig::Validate() const {
 }
 
 robot::RobotConfig WorldConfig::robot() const {
-  return config::MakeRobotConfig(system, world, simulation, child, mother);
+  return config::MakeRobotConfig(system, world, simulation, child, mother, margins,
+                                 input_timeout_s);
 }
 
 std::string WorldConfig::CalibrationPath() const {

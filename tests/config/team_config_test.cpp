@@ -69,6 +69,27 @@ TEST(TeamConfig, ARobotSkipsTheSimulatorsSectionsButNamesEveryOtherProblem) {
   EXPECT_THROW(ParseTeamConfig("docking: {criterion_su_px: 200}\n", "w.yaml", ""), ConfigError);
 }
 
+TEST(TeamConfig, TheMarginsAndTheWatchdogAreTheFilesToSet) {
+  const robot::RobotConfig r = MakeRobotConfig(
+      ParseTeamConfig("control:\n  margins: {gate_margin_m: 0.08, directed_stop_margin_m: 0.02}\n  "
+                      "watchdogs: {input_timeout_s: 0.5}\n",
+                      "w.yaml", ""));
+  EXPECT_EQ(r.margins.gate_margin_m, 0.08);
+  EXPECT_EQ(r.margins.directed_stop_margin_m, 0.02);
+  EXPECT_EQ(r.margins.mother_hold_inside_gate_m, robot::SafetyMargins{}.mother_hold_inside_gate_m);
+  EXPECT_EQ(r.input_timeout_s, 0.5);
+  try {
+    ParseTeamConfig(
+        "control:\n  margins: {gate_margin_m: -0.1}\n  watchdogs: {input_timeout_s: 0}\n", "w.yaml",
+        "");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "w.yaml: control.margins.gate_margin_m: must be in [0, 1], got -0.1; "
+              "control.watchdogs.input_timeout_s: must be in (0, 60], got 0");
+  }
+}
+
 TEST(TeamConfig, ARobotsCalibrationMustBeRecordedAtItsCriterionDistance) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("mdock_team_" + std::to_string(::getpid()));

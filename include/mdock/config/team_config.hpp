@@ -21,13 +21,31 @@
 
 namespace mdock::config {
 
+// The `control` section: the robots' tuning, the margins they keep, their watchdogs.
+struct ControlSection {
+  control::ChildTaskParams& child;
+  control::MotherTaskParams& mother;
+  robot::SafetyMargins& margins;
+  double& input_timeout_s;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    a.Section("child", child);
+    a.Section("mother", mother);
+    a.Section("margins", margins);
+    a.Section("watchdogs", [this](auto& w) {
+      w.Field("input_timeout_s", input_timeout_s, util::In(0.0, 60.0, util::Bound::kOpen));
+    });
+  }
+};
+
 // The sections of a world file in their order; in_world(a) adds to the `world` section
 // (the room), at_top(a) the sections between `simulation` and `control` (calibration,
 // profiles). One composition for the robots' reader and the simulator's.
 template <class Archive, class InWorld, class AtTop>
 void SerializeWorldFile(Archive& a, SystemConfig& system, TeamSpec& team,
-                        SimulationConfig& simulation, control::ChildTaskParams& child,
-                        control::MotherTaskParams& mother, InWorld&& in_world, AtTop&& at_top) {
+                        SimulationConfig& simulation, ControlSection robots, InWorld&& in_world,
+                        AtTop&& at_top) {
   a.Section("camera", system.camera);
   a.Section("geometry", system.geometry);
   a.Section("docking", [&](auto& d) {
@@ -41,10 +59,7 @@ void SerializeWorldFile(Archive& a, SystemConfig& system, TeamSpec& team,
   });
   a.Section("simulation", simulation);
   at_top(a);
-  a.Section("control", [&](auto& c) {
-    c.Section("child", child);
-    c.Section("mother", mother);
-  });
+  a.Section("control", robots);
 }
 
 // A world file's keys that have a better message than "unknown key".
@@ -56,6 +71,8 @@ struct TeamConfig {
   SimulationConfig simulation;
   control::ChildTaskParams child;    // the tuning: control.child
   control::MotherTaskParams mother;  // control.mother
+  robot::SafetyMargins margins;      // control.margins
+  double input_timeout_s = 0.2;      // control.watchdogs: the child's
   std::string source_dir;            // of the file it was loaded from ("" for the defaults)
 
   // The defaults of config/world.yaml: Table 1 in a world in which it is consistent
@@ -65,7 +82,8 @@ struct TeamConfig {
   template <class Archive>
   void Serialize(Archive& a) {
     SerializeWorldFile(
-        a, system, world, simulation, child, mother, [](auto& w) { w.Skip("room"); },
+        a, system, world, simulation, {child, mother, margins, input_timeout_s},
+        [](auto& w) { w.Skip("room"); },
         [](auto& top) {
           top.Skip("calibration");
           top.Skip("profiles");
@@ -90,9 +108,11 @@ void ApplyPaperWidths(const SystemConfig& system, TeamSpec& team);
 robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& team,
                                    const SimulationConfig& simulation,
                                    const control::ChildTaskParams& child,
-                                   const control::MotherTaskParams& mother);
+                                   const control::MotherTaskParams& mother,
+                                   const robot::SafetyMargins& margins, double input_timeout_s);
 inline robot::RobotConfig MakeRobotConfig(const TeamConfig& c) {
-  return MakeRobotConfig(c.system, c.world, c.simulation, c.child, c.mother);
+  return MakeRobotConfig(c.system, c.world, c.simulation, c.child, c.mother, c.margins,
+                         c.input_timeout_s);
 }
 
 // Missing keys keep their defaults; unknown and repeated keys are errors. Throws ConfigError

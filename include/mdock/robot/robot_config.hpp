@@ -14,6 +14,7 @@
 #include "mdock/geometry/camera.hpp"
 #include "mdock/robot/team_geometry.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/util/fields.hpp"
 #include "mdock/vision/detector_params.hpp"
 
 namespace mdock::robot {
@@ -29,6 +30,14 @@ struct SafetyMargins {
   // Directed: the child's front stops this short of the benchmark's plate, with the whole
   // child on the platform.
   double directed_stop_margin_m = 0.015;
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    const util::Range margin = util::In(0.0, 1.0);
+    a.Field("gate_margin_m", gate_margin_m, margin);
+    a.Field("mother_hold_inside_gate_m", mother_hold_inside_gate_m, margin);
+    a.Field("directed_stop_margin_m", directed_stop_margin_m, margin);
+  }
 };
 
 struct RobotConfig {

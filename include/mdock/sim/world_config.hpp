@@ -51,7 +51,9 @@ struct WorldConfig {
   // the robots' tuning.
   control::ChildTaskParams child;
   control::MotherTaskParams mother;
-  std::string source_dir;  // directory of the file it was loaded from ("" for defaults)
+  robot::SafetyMargins margins;  // control.margins
+  double input_timeout_s = 0.2;  // control.watchdogs: the child's
+  std::string source_dir;        // directory of the file it was loaded from ("" for defaults)
 
   // The defaults of config/world.yaml: a world in which Table 1's geometry is consistent.
   static WorldConfig Defaults();
@@ -63,7 +65,7 @@ struct WorldConfig {
     const double reach_m = config::MotherReachM(world);
     const double de_m = system.docking.criterion_distance_cm / 100.0;
     config::SerializeWorldFile(
-        a, system, world, simulation, child, mother,
+        a, system, world, simulation, {child, mother, margins, input_timeout_s},
         [&](auto& w) {
           w.Section("room", [&](auto& r) { world.room.Serialize(r, reach_m + 0.5); });
         },
