@@ -122,7 +122,9 @@ nlohmann::ordered_json SummarizeExperiment(const std::string& experiment,
   } else if (experiment == "comparison") {
     std::map<int, std::pair<Tally, Tally>> locations;  // coordinated, independent
     for (const TrialRow& r : rows) {
-      (r.mode == "coordinated" ? locations[r.group].first : locations[r.group].second).Add(r);
+      (r.mode == control::DockingMode::kCoordinated ? locations[r.group].first
+                                                    : locations[r.group].second)
+          .Add(r);
     }
     const std::vector<double> bearings = ComparisonBearingsDeg();
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
@@ -146,7 +148,7 @@ nlohmann::ordered_json SummarizeExperiment(const std::string& experiment,
     nlohmann::ordered_json runs = nlohmann::ordered_json::object();
     for (int index : recorded_indices) {
       for (const TrialRow& r : rows) {
-        if (r.index == index) runs[r.mode] = run_dir(index);
+        if (r.index == index) runs[control::ToString(r.mode)] = run_dir(index);
       }
     }
     j["trajectory_runs"] = runs;

@@ -44,7 +44,7 @@ TrialRow MakeRow(Experiment experiment, const TrialSpec& spec, const sim::RunSum
   r.experiment = ToString(experiment);
   r.group = spec.group;
   r.group_value = spec.group_value;
-  r.mode = control::ToString(spec.options.mode);
+  r.mode = spec.options.mode;
   r.profile = spec.options.profile;
   r.start_x_m = spec.options.child_start_M.x_m;
   r.start_y_m = spec.options.child_start_M.y_m;
@@ -68,13 +68,14 @@ std::string FormatTrialCsv(const std::vector<TrialRow>& rows) {
   std::string out = std::string(TrialCsvHeader()) + "\n";
   for (const TrialRow& r : rows) {
     out += std::to_string(r.index) + ',' + std::to_string(r.seed) + ',' + r.experiment + ',' +
-           std::to_string(r.group) + ',' + Num(r.group_value, 3) + ',' + r.mode + ',' + r.profile +
-           ',' + Num(r.start_x_m, 4) + ',' + Num(r.start_y_m, 4) + ',' + Num(r.start_yaw_deg, 3) +
-           ',' + (r.success ? "1" : "0") + ',' + sim::ToString(r.failure) + ',' + Num(r.time_s, 4) +
-           ',' + Num(r.child_path_m, 4) + ',' + Num(r.mother_rotation_rad, 4) + ',' +
-           (r.entered_directed ? "1" : "0") + ',' + Num(r.final_dxe_cm, 4) + ',' +
-           Num(r.final_dalpha_deg, 4) + ',' + std::to_string(r.retries) + ',' +
-           std::to_string(r.c4_events) + ',' + std::to_string(r.frames) + '\n';
+           std::to_string(r.group) + ',' + Num(r.group_value, 3) + ',' + control::ToString(r.mode) +
+           ',' + r.profile + ',' + Num(r.start_x_m, 4) + ',' + Num(r.start_y_m, 4) + ',' +
+           Num(r.start_yaw_deg, 3) + ',' + (r.success ? "1" : "0") + ',' +
+           sim::ToString(r.failure) + ',' + Num(r.time_s, 4) + ',' + Num(r.child_path_m, 4) + ',' +
+           Num(r.mother_rotation_rad, 4) + ',' + (r.entered_directed ? "1" : "0") + ',' +
+           Num(r.final_dxe_cm, 4) + ',' + Num(r.final_dalpha_deg, 4) + ',' +
+           std::to_string(r.retries) + ',' + std::to_string(r.c4_events) + ',' +
+           std::to_string(r.frames) + '\n';
   }
   return out;
 }
@@ -131,7 +132,12 @@ std::vector<TrialRow> ParseTrialCsv(const std::string& csv_text, const std::stri
     r.experiment = f[2];
     r.group = static_cast<int>(integer(f[3], "group"));
     r.group_value = number(f[4], "group_value");
-    r.mode = f[5];
+    if (f[5] == "coordinated" || f[5] == "independent") {
+      r.mode = f[5] == "coordinated" ? control::DockingMode::kCoordinated
+                                     : control::DockingMode::kIndependent;
+    } else {
+      throw std::runtime_error(where + "mode: not coordinated or independent, '" + f[5] + "'");
+    }
     r.profile = f[6];
     r.start_x_m = number(f[7], "start_x_m");
     r.start_y_m = number(f[8], "start_y_m");

@@ -213,9 +213,11 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
   const double lift_step = config_.simulation.platform_lift_time_s > 0
                                ? dt_s_ / config_.simulation.platform_lift_time_s
                                : 1.0;
-  if (platform == control::PlatformCommand::kRaise) platform_direction_ = 1;
-  if (platform == control::PlatformCommand::kLower) platform_direction_ = -1;
-  platform_position_ = std::clamp(platform_position_ + platform_direction_ * lift_step, 0.0, 1.0);
+  // It keeps going the way it was last sent until it reaches its end.
+  if (platform == control::PlatformCommand::kRaise) platform_motion_ = PlatformMotion::kUp;
+  if (platform == control::PlatformCommand::kLower) platform_motion_ = PlatformMotion::kDown;
+  platform_position_ =
+      std::clamp(platform_position_ + static_cast<int>(platform_motion_) * lift_step, 0.0, 1.0);
 
   ++frame_;
   t_s_ = frame_ * dt_s_;

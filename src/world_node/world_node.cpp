@@ -270,7 +270,9 @@ class WorldNode {
                      control::ToString(report->mode));
         return WorldNodeEnd::kRobotsRefused;
       }
-      if (report->state != 0) {
+      const bool linking = is_child ? report->child_state() == control::ChildState::kLinking
+                                    : report->mother_state() == control::MotherState::kLinking;
+      if (!linking) {
         std::fprintf(stderr, "%s: mdock %s is in %s, not linking, on a new docking\n", log_, robot,
                      is_child ? control::ToString(report->child_state())
                               : control::ToString(report->mother_state()));

@@ -16,7 +16,7 @@ struct TrialRow {
   std::string experiment;
   int group = 0;
   double group_value = 0.0;
-  std::string mode;
+  control::DockingMode mode = control::DockingMode::kCoordinated;
   std::string profile;
   double start_x_m = 0.0, start_y_m = 0.0, start_yaw_deg = 0.0;
   bool success = false;

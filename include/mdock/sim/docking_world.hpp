@@ -118,7 +118,11 @@ class DockingWorld {
   double odometry_distance_m_ = 0.0;
   double odometry_yaw_rad_ = 0.0;
   double platform_position_ = 0.0;
-  int platform_direction_ = 0;
+  enum class PlatformMotion {
+    kDown = -1,
+    kStill = 0,
+    kUp = 1
+  } platform_motion_ = PlatformMotion::kStill;
   std::size_t next_interference_ = 0;
 
   double t_s_ = 0.0;
