@@ -2,24 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "count_allocations.hpp"
 
 #include "frames.hpp"
-
-// Counts the heap allocations made while counting is on: the robot's Step must make none.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace mdock::testing {
 namespace {
@@ -186,18 +171,20 @@ TEST(ChildRobot, StepAllocatesNothingAndKeepsABoundedWindowOfTimes) {
   robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
   const vision::ImageView seen = ViewOf(f.head_on), empty = ViewOf(f.away);
   for (int k = 0; k < 4; ++k) child.Step(FrameAt(k % 2 ? seen : empty, k));  // sizes the buffers
-  g_allocations = 0;
-  g_counting = true;
-  for (int k = 4; k < 1200; ++k) {
-    robot::ChildInputs in = FrameAt(k % 3 ? seen : empty, k);
-    in.odometry = {0.001, 0.0005};
-    child.Step(in);
-    robot::ChildInputs none;
-    none.steady_s = in.steady_s + 0.01;
-    child.Step(none);
+  long allocations = 0;
+  {
+    const CountAllocations counting;
+    for (int k = 4; k < 1200; ++k) {
+      robot::ChildInputs in = FrameAt(k % 3 ? seen : empty, k);
+      in.odometry = {0.001, 0.0005};
+      child.Step(in);
+      robot::ChildInputs none;
+      none.steady_s = in.steady_s + 0.01;
+      child.Step(none);
+    }
+    allocations = counting.count();
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
   EXPECT_EQ(child.counts().steps, 1200u);
   EXPECT_GT(child.DetectionTimeMs(0.5), 0.0);
   EXPECT_EQ(child.detection_times(), robot::kDetectionTimeWindow);

@@ -2,24 +2,9 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "count_allocations.hpp"
 
 #include "mdock/sim/world_config.hpp"
-
-// Counts the heap allocations made while counting is on: the robot's Step must make none.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  if (g_counting) ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace mdock::testing {
 namespace {
@@ -139,17 +124,20 @@ TEST(MotherRobot, ANewDockingStartsHerAfresh) {
 TEST(MotherRobot, StepAllocatesNothing) {
   Fixture f;
   robot::MotherRobot mother(f.config, f.calibration, control::DockingMode::kCoordinated);
-  g_allocations = 0;
-  g_counting = true;
-  for (int k = 0; k < 2000; ++k) {
-    const auto state = k < 500 ? control::ChildState::kLinking : control::ChildState::kApproaching;
-    robot::MotherInputs in =
-        At(k * kPeriod, k % 3 ? static_cast<std::uint32_t>(k) : 0, state, -0.02);
-    in.platform.child_on_platform = k > 1800;
-    mother.Step(in);
+  long allocations = 0;
+  {
+    const CountAllocations counting;
+    for (int k = 0; k < 2000; ++k) {
+      const auto state =
+          k < 500 ? control::ChildState::kLinking : control::ChildState::kApproaching;
+      robot::MotherInputs in =
+          At(k * kPeriod, k % 3 ? static_cast<std::uint32_t>(k) : 0, state, -0.02);
+      in.platform.child_on_platform = k > 1800;
+      mother.Step(in);
+    }
+    allocations = counting.count();
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(allocations, 0);
   EXPECT_GT(mother.steps(), 1000u);
 }
 
