@@ -10,14 +10,60 @@
 
 namespace mdock::app {
 
+namespace {
+
+struct SimulateOptions {
+  RunCommandOptions run;
+  std::string calibration, out, video;
+  bool undock = false;
+};
+
+int Simulate(const SimulateOptions& o) {
+  auto run = PrepareRun(o.run, "simulate");
+  const auto calibration =
+      run ? LoadCalibrationOrReport(run->world, o.run.config, o.calibration, "simulate")
+          : std::nullopt;
+  std::error_code ec;
+  if (!run || !calibration ||
+      (!o.out.empty() && !std::filesystem::create_directories(o.out, ec) && ec)) {
+    if (ec) {
+      std::cerr << "mdock simulate: --out " << o.out
+                << ": cannot create the directory: " << ec.message() << "\n";
+    }
+    return 2;
+  }
+  run->options.undock = o.undock;
+  sim::RunVideo video(run->world);
+  if (!o.video.empty() && !video.Open(o.video)) {
+    std::cerr << "mdock simulate: " << video.error() << "\n";
+    return 2;
+  }
+  sim::RunRecord record;
+  sim::RunSummary summary;
+  try {
+    summary = sim::RunDocking(
+        run->world, *calibration, run->options, o.out.empty() ? nullptr : &record,
+        o.video.empty() ? sim::FrameObserver()
+                        : [&](const sim::FrameView& f) { video.Observe(f); });
+  } catch (const std::exception& e) {
+    std::cerr << "mdock simulate: " << e.what() << "\n";
+    return 1;
+  }
+  video.Close();
+  const double realtime = summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0;
+  const int code =
+      ReportRun(o.run, *run, summary, record, o.out, {{"realtime_factor", realtime}}, "simulate");
+  if (!o.video.empty() && !o.run.json) {
+    std::printf("  video             %s (%d frames)\n", o.video.c_str(), video.frames_written());
+  }
+  return code;
+}
+
+}  // namespace
+
 void AddSimulateCommand(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("simulate", "Run one docking in the simulated world");
-  struct Options {
-    RunCommandOptions run;
-    std::string calibration, out, video;
-    bool undock = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<SimulateOptions>();
   AddRunOptions(cmd, o->run);
   cmd->add_option("--calibration", o->calibration,
                   "Calibration file (default: the world file's simulation.calibration_file)");
@@ -26,48 +72,7 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--video", o->video,
                   "Write the camera view beside a top-down view (.mp4 or .avi)");
   cmd->add_flag("--undock", o->undock, "After docking, lower the platform and reverse out");
-  cmd->callback([o, &exit_code] {
-    auto run = PrepareRun(o->run, "simulate");
-    const auto calibration =
-        run ? LoadCalibrationOrReport(run->world, o->run.config, o->calibration, "simulate")
-            : std::nullopt;
-    std::error_code ec;
-    if (!run || !calibration ||
-        (!o->out.empty() && !std::filesystem::create_directories(o->out, ec) && ec)) {
-      if (ec)
-        std::cerr << "mdock simulate: --out " << o->out
-                  << ": cannot create the directory: " << ec.message() << "\n";
-      exit_code = 2;
-      return;
-    }
-    run->options.undock = o->undock;
-    sim::RunVideo video(run->world);
-    if (!o->video.empty() && !video.Open(o->video)) {
-      std::cerr << "mdock simulate: " << video.error() << "\n";
-      exit_code = 2;
-      return;
-    }
-    sim::RunRecord record;
-    sim::RunSummary summary;
-    try {
-      summary = sim::RunDocking(
-          run->world, *calibration, run->options, o->out.empty() ? nullptr : &record,
-          o->video.empty() ? sim::FrameObserver()
-                           : [&](const sim::FrameView& f) { video.Observe(f); });
-    } catch (const std::exception& e) {
-      std::cerr << "mdock simulate: " << e.what() << "\n";
-      exit_code = 1;
-      return;
-    }
-    video.Close();
-    exit_code = ReportRun(
-        o->run, *run, summary, record, o->out,
-        {{"realtime_factor", summary.wall_time_s > 0 ? summary.time_s / summary.wall_time_s : 0.0}},
-        "simulate");
-    if (!o->video.empty() && !o->run.json) {
-      std::printf("  video             %s (%d frames)\n", o->video.c_str(), video.frames_written());
-    }
-  });
+  cmd->callback([o, &exit_code] { exit_code = Simulate(*o); });
 }
 
 }  // namespace mdock::app
