@@ -63,9 +63,21 @@ YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& sou
 }
 
 std::string ReadTextFile(const std::string& path) {
+  // A configuration is a small regular file: a device (/dev/zero) or a fifo would be read
+  // for ever, a huge file parsed for minutes.
+  constexpr std::uintmax_t kMaxBytes = 16u << 20;
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError(path, {"is a directory, not a file"});
+  if (!std::filesystem::exists(path, ec)) throw ConfigError(path, {"cannot open the file"});
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ConfigError(path, {"is not a regular file"});
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxBytes) {
+    throw ConfigError(path,
+                      {"is " + std::to_string(size) + " bytes; a configuration file is at most " +
+                       std::to_string(kMaxBytes) + " bytes"});
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, {"cannot open the file"});
   std::ostringstream text;

@@ -4,7 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 
 #include "mdock/config/system_config.hpp"
@@ -121,6 +125,27 @@ TEST(YamlArchive, WhatIsWrittenReadsBackToTheSameValues) {
     EXPECT_EQ(std::stod(YamlWriter::FormatDouble(v)), v) << YamlWriter::FormatDouble(v);
   }
   EXPECT_EQ(YamlWriter::FormatDouble(0.4463062834512, 10), "0.4463062835");
+}
+
+TEST(YamlArchive, OnlyASmallRegularFileIsRead) {
+  auto what = [](const std::string& path) {
+    try {
+      ReadTextFile(path);
+      return std::string("read");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(what("/dev/zero"), "/dev/zero: is not a regular file");  // would never end
+  EXPECT_EQ(what("/nonexistent.yaml"), "/nonexistent.yaml: cannot open the file");
+  EXPECT_EQ(what("/tmp"), "/tmp: is a directory, not a file");
+  const std::string big = "/tmp/mdock_big_" + std::to_string(::getpid()) + ".yaml";
+  {
+    std::ofstream out(big);
+    out << std::string((16u << 20) + 1, '#');
+  }
+  EXPECT_EQ(what(big), big + ": is 16777217 bytes; a configuration file is at most 16777216 bytes");
+  std::remove(big.c_str());
 }
 
 TEST(YamlArchive, TheValidatorChecksTheSameRangesTheFileIsReadWith) {
