@@ -5,19 +5,12 @@
 #include <chrono>
 #include <thread>
 
+#include "mdock/util/clocks.hpp"
+
 namespace mdock::camera {
 
-namespace {
-
-double SteadySeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-// Capture stamps are the system clock's, as every stamp of the robots' messages.
-double WallSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
+using util::SteadySeconds;
+using util::WallSeconds;
 
 ThreadedFrameSource::~ThreadedFrameSource() { Stop(); }
 

@@ -10,12 +10,6 @@ namespace mdock::config {
 
 namespace {
 
-std::string JoinProblems(const std::string& source, const std::vector<std::string>& problems) {
-  std::string line = source + ": ";
-  for (std::size_t i = 0; i < problems.size(); ++i) line += (i ? "; " : "") + problems[i];
-  return line;
-}
-
 // A key given twice in one mapping: yaml-cpp keeps both and reads the first, so the second
 // would be silently ignored.
 void FindRepeatedKeys(const YAML::Node& node, const std::string& path,
@@ -44,7 +38,7 @@ void FindRepeatedKeys(const YAML::Node& node, const std::string& path,
 }  // namespace
 
 ConfigError::ConfigError(const std::string& source, const std::vector<std::string>& problems)
-    : std::runtime_error(JoinProblems(source, problems)), problems_(problems) {}
+    : std::runtime_error(source + ": " + util::JoinProblems(problems)), problems_(problems) {}
 
 YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& source_name) {
   YAML::Node root;

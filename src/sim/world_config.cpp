@@ -72,18 +72,7 @@ std::string WorldConfig::CalibrationPath() const {
 
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name,
                              const std::string& source_dir) {
-  const YAML::Node root = config::LoadYamlDocument(yaml_text, source_name);
-  WorldConfig c = WorldConfig::Defaults();
-  c.source_dir = source_dir;
-  std::vector<std::string> problems;
-  config::CheckWorldFileKeys(root, problems);
-  if (root.IsMap()) config::YamlReader::ReadMapping(root, "", c, problems);
-  config::ApplyPaperWidths(c.system, c.world);
-  // Fields that failed to parse kept their defaults, so validating the rest adds no
-  // false reports.
-  for (std::string& q : c.Validate()) problems.push_back(std::move(q));
-  if (!problems.empty()) throw config::ConfigError(source_name, problems);
-  return c;
+  return config::ParseWorldFile<WorldConfig>(yaml_text, source_name, source_dir);
 }
 
 WorldConfig LoadWorldConfig(const std::string& path) {

@@ -1,5 +1,6 @@
 #include "mdock/vision/image_view.hpp"
 
+#include <cstring>
 #include <initializer_list>
 
 namespace mdock::vision {
@@ -17,11 +18,7 @@ const char* ToString(PixelFormat format) {
 bool PixelFormatFromString(const char* name, PixelFormat* format) {
   for (PixelFormat f :
        {PixelFormat::kRgb888, PixelFormat::kBgr888, PixelFormat::kRgb565, PixelFormat::kYuyv}) {
-    const char* known = ToString(f);
-    const char* a = name;
-    const char* b = known;
-    while (*a && *a == *b) ++a, ++b;
-    if (*a == 0 && *b == 0) {
+    if (std::strcmp(name, ToString(f)) == 0) {
       *format = f;
       return true;
     }

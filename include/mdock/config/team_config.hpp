@@ -62,8 +62,31 @@ void SerializeWorldFile(Archive& a, SystemConfig& system, TeamSpec& team,
   a.Section("control", robots);
 }
 
+// be and bc come from the paper's geometry section: one value each.
+void ApplyPaperWidths(const SystemConfig& system, TeamSpec& team);
+
 // A world file's keys that have a better message than "unknown key".
 void CheckWorldFileKeys(const YAML::Node& root, std::vector<std::string>& problems);
+
+// A world file read into Config (TeamConfig, or the simulator's WorldConfig): its defaults,
+// the file's values over them, be and bc from the paper's geometry, then every problem,
+// the file's and the values', in one ConfigError naming the file.
+template <class Config>
+Config ParseWorldFile(const std::string& yaml_text, const std::string& source_name,
+                      const std::string& source_dir) {
+  const YAML::Node root = LoadYamlDocument(yaml_text, source_name);
+  Config c = Config::Defaults();
+  c.source_dir = source_dir;
+  std::vector<std::string> problems;
+  CheckWorldFileKeys(root, problems);
+  if (root.IsMap()) YamlReader::ReadMapping(root, "", c, problems);
+  ApplyPaperWidths(c.system, c.world);
+  // Fields that failed to parse kept their defaults, so validating the rest adds no false
+  // reports.
+  for (std::string& q : c.Validate()) problems.push_back(std::move(q));
+  if (!problems.empty()) throw ConfigError(source_name, problems);
+  return c;
+}
 
 struct TeamConfig {
   SystemConfig system;
@@ -100,9 +123,6 @@ struct TeamConfig {
 
 // Every problem of the team's values beyond their ranges (the consistency above).
 std::vector<std::string> CheckTeamConsistency(const SystemConfig& system, const TeamSpec& team);
-
-// be and bc come from the paper's geometry section: one value each.
-void ApplyPaperWidths(const SystemConfig& system, TeamSpec& team);
 
 // The SI configuration of the robots' computers.
 robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& team,

@@ -11,6 +11,7 @@
 
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/dds_types.hpp"
+#include "mdock/util/clocks.hpp"
 
 namespace mdock::transport {
 
@@ -20,11 +21,9 @@ namespace mdock::transport {
 void InstallStopSignals();
 bool StopRequested();
 
-// Seconds since the epoch on the system clock: ROS 2's time, the stamps of every message
-// (robots on different computers need their clocks synchronised, e.g. by chrony).
-double WallSeconds();
-// Seconds on the monotonic clock: for pacing and ages measured on one computer.
-double SteadySeconds();
+// The clocks (util/clocks.hpp): the system clock stamps, the monotonic one paces.
+using util::SteadySeconds;
+using util::WallSeconds;
 void SleepSeconds(double s);
 
 // The domain of ROS_DOMAIN_ID, checked before anything starts; an empty string when it is

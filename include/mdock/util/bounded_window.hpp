@@ -19,8 +19,6 @@ class BoundedWindow {
     if (size_ < N) ++size_;
   }
   std::size_t size() const { return size_; }
-  static constexpr std::size_t capacity() { return N; }
-  void Clear() { size_ = next_ = 0; }
   // The nearest-rank quantile (util::Quantile) of the values in the window; 0 when empty.
   double Quantile(double q) const {
     std::array<double, N> scratch;

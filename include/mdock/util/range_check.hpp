@@ -24,4 +24,11 @@ inline void CheckRange(std::vector<std::string>& problems, const std::string& fi
   problems.push_back(msg.str());
 }
 
+// The problems on one line, "; "-separated, for a message that names them all.
+inline std::string JoinProblems(const std::vector<std::string>& problems) {
+  std::string line;
+  for (const std::string& p : problems) line += (line.empty() ? "" : "; ") + p;
+  return line;
+}
+
 }  // namespace mdock::util
