@@ -29,11 +29,16 @@ world:
     body_height_m: 0.35
     max_angular_speed_radps: 0.6
     max_angular_accel_radps2: 2.0
+    proximity:                # her ring of range sensors, measuring from her centre
+      beams: 36               # 10 deg apart
+      max_range_m: 1.0
+      noise_sigma_m: 0.003
   station:                    # sticks out behind the mother's body (her -x side)
     depth_m: 0.26             # length of the platform and of the two walls
     wall_thickness_m: 0.02
     wall_height_m: 0.12
     platform_thickness_m: 0.012
+    capsules: 3               # storing capsules the platform lifts children to
   benchmark:                  # on the mother's rear face, centred on the entry axis
     width_m: 0.12             # length of H_GS
     height_m: 0.10
@@ -50,6 +55,10 @@ world:
     max_accel_mps2: 0.6
     max_angular_speed_radps: 1.5
     max_angular_accel_radps2: 4.0
+    proximity:                # its ring, measuring clearance from its footprint
+      beams: 16
+      max_range_m: 0.6
+      noise_sigma_m: 0.005
   room:
     half_size_m: 4.0          # the room is [-4, 4]^2 m around the mother
     wall_height_m: 1.2
@@ -151,8 +160,10 @@ control:                      # the robots' tuning (README, "Task model and cont
     relink_s: 15                  # child linking this long: link (turn) again
     timeouts: {linking_s: 75, aligning_s: 240, directing_s: 30, lifting_s: 15, lowering_s: 15}
   margins:                        # what the robots keep from the station (robot::SafetyMargins)
-    gate_margin_m: 0.03           # the gate circle lies this far outside the station's sweep
+    gate_margin_m: 0.08           # the gate circle lies this far outside the station's sweep
     mother_hold_inside_gate_m: 0.02  # the mother holds still once the child is this far inside it
     directed_stop_margin_m: 0.015 # directed: the child's front stops this short of the plate
+    sweep_clearance_m: 0.02       # she does not turn while her ring sees a robot this near her sweep
+    standoff_beyond_gate_m: 0.25  # a child waiting for her grant holds this far outside the gate
   watchdogs:
     input_timeout_s: 0.2          # the child: no frame this long, zero velocity (--input-timeout)

@@ -15,6 +15,7 @@ add_library(mdock_core
   control/child_task.cpp
   control/mother_control_law.cpp
   control/mother_task.cpp
+  control/station_task.cpp
 )
 add_library(mdock::core ALIAS mdock_core)
 set_target_properties(mdock_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mdock_core)

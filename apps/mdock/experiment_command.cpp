@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "mdock/experiments/experiment_outputs.hpp"
 #include "mdock/experiments/experiment_report.hpp"
+#include "mdock/experiments/team_experiment.hpp"
 #include "mdock/experiments/trial_runner.hpp"
 #include "option_checks.hpp"
 #include "world_option.hpp"
@@ -108,12 +109,71 @@ std::vector<TrialRow> RunShard(const ExperimentArgs& a, const sim::WorldConfig& 
   return experiments::ParseTrialCsv(experiments::FormatTrialCsv(rows), "trials.csv");
 }
 
+// The team experiment (experiments/team_experiment.hpp): its own table and summary.
+int RunTeamExperimentCommand(const ExperimentArgs& a) {
+  if (!a.shard.empty()) {
+    std::cerr << "mdock experiment team: --shard is not supported for the team experiment\n";
+    return 2;
+  }
+  const auto world = LoadWorldOrReport(a.config, "experiment");
+  if (world && !world->profiles.count(a.profile)) {
+    std::cerr << "mdock experiment: --profile: '" << a.profile << "' is not a profile of "
+              << (a.config.empty() ? "the built-in world" : a.config) << "\n";
+    return 2;
+  }
+  const auto calibration =
+      world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
+  if (!calibration || !MakeOutDir(a.out, "mdock experiment")) return 2;
+  if (world->world.station.capsules < 3) {
+    std::cerr << "mdock experiment team: the world's mother has " << world->world.station.capsules
+              << " capsules; the experiment needs 3\n";
+    return 2;
+  }
+  experiments::TeamExperimentOptions o;
+  if (a.trials > 0) o.trials = a.trials;
+  o.seed = a.seed;
+  o.profile = a.profile;
+  o.jobs =
+      a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const bool show_progress = !a.quiet && isatty(STDERR_FILENO);
+  std::vector<experiments::TeamTrialRow> rows;
+  try {
+    rows = experiments::RunTeamExperiment(*world, *calibration, o, [&](int done, int total) {
+      if (show_progress) std::fprintf(stderr, "\rteam: %d/%d missions   ", done, total);
+    });
+  } catch (const std::exception& e) {
+    std::cerr << "\nmdock experiment: " << e.what() << "\n";
+    return 1;
+  }
+  if (show_progress) std::fprintf(stderr, "\n");
+  nlohmann::ordered_json summary = experiments::SummarizeTeamExperiment(rows, o);
+  const std::string report = experiments::FormatTeamReport(summary, CommandLine(a));
+  int code = 0;
+  if (!a.out.empty()) {
+    const std::filesystem::path dir(a.out);
+    for (const auto& [name, text] :
+         {std::pair<std::string, std::string>{"trials.csv", experiments::FormatTeamTrialCsv(rows)},
+          {"summary.json", summary.dump(2) + "\n"},
+          {"report.md", report}}) {
+      std::FILE* f = std::fopen((dir / name).c_str(), "wb");
+      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0) {
+        std::cerr << "mdock experiment: " << (dir / name).string() << ": cannot be written\n";
+        code = 1;
+      }
+    }
+  }
+  std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());
+  return code;
+}
+
 int RunExperiment(const ExperimentArgs& a) {
+  if (a.name == "team") return RunTeamExperimentCommand(a);
   experiments::Experiment experiment;
   int shard_index = 0, shard_count = 1;
   if (!experiments::ParseExperiment(a.name, &experiment)) {
-    std::cerr << "mdock experiment: unknown experiment '" << a.name
-              << "' (trajectory, interference, comparison, repeatability, precision, merge)\n";
+    std::cerr
+        << "mdock experiment: unknown experiment '" << a.name
+        << "' (trajectory, interference, comparison, repeatability, precision, team, merge)\n";
     return 2;
   }
   if (!experiments::ParseShard(a.shard, &shard_index, &shard_count)) {
@@ -208,8 +268,9 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
       "Run one of the paper's experiments (trajectory, interference, comparison, repeatability, "
       "precision), or merge shards: experiment merge DIR... --out DIR");
   auto a = std::make_shared<ExperimentArgs>();
-  cmd->add_option("name", a->name,
-                  "trajectory | interference | comparison | repeatability | precision | merge")
+  cmd->add_option(
+         "name", a->name,
+         "trajectory | interference | comparison | repeatability | precision | team | merge")
       ->required();
   cmd->add_option("inputs", a->inputs, "merge: the shard output directories");
   cmd->add_option("--config", a->config,

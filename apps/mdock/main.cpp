@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   mdock::app::AddSynthCommand(app, exit_code);
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
+  mdock::app::AddTeamCommand(app, exit_code);
   mdock::app::AddExperimentCommand(app, exit_code);
   mdock::app::AddConfigCommand(app, exit_code);
 #ifdef MDOCK_HAVE_DDS

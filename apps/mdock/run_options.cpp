@@ -14,8 +14,6 @@
 
 namespace mdock::app {
 
-namespace {
-
 using util::kPi;
 
 // "X,Y,YAW": metres, metres, degrees, in the mother's frame.
@@ -46,8 +44,6 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
   pose = {v[0], v[1], v[2] * kPi / 180.0};
   return true;
 }
-
-}  // namespace
 
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
   cmd->add_option("--config", o.config,

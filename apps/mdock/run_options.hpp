@@ -22,6 +22,9 @@ struct RunCommandOptions {
   bool json = false;
 };
 
+// "X,Y,YAW" (m, m, deg) as --child takes it; false with one line in error otherwise.
+bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error);
+
 // --config, --mode, --child, --seed, --profile, --max-time, --json.
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o);
 

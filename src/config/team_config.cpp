@@ -30,6 +30,7 @@ double MotherReachM(const TeamSpec& team) {
 robot::TeamGeometry TeamGeometryOf(const TeamSpec& team) {
   robot::TeamGeometry t;
   t.mother_body_length_m = team.mother.body_length_m;
+  t.mother_body_width_m = team.mother.body_width_m;
   t.station_depth_m = team.station.depth_m;
   t.station_entrance_width_m = team.station.entrance_width_m;
   t.station_wall_thickness_m = team.station.wall_thickness_m;
@@ -152,18 +153,7 @@ robot::RobotConfig MakeRobotConfig(const SystemConfig& system, const TeamSpec& t
 
 TeamConfig ParseTeamConfig(const std::string& yaml_text, const std::string& source_name,
                            const std::string& source_dir) {
-  const YAML::Node root = LoadYamlDocument(yaml_text, source_name);
-  TeamConfig c = TeamConfig::Defaults();
-  c.source_dir = source_dir;
-  std::vector<std::string> problems;
-  CheckWorldFileKeys(root, problems);
-  if (root.IsMap()) YamlReader::ReadMapping(root, "", c, problems);
-  ApplyPaperWidths(c.system, c.world);
-  // Fields that failed to parse kept their defaults, so validating the rest adds no false
-  // reports.
-  for (std::string& q : c.Validate()) problems.push_back(std::move(q));
-  if (!problems.empty()) throw ConfigError(source_name, problems);
-  return c;
+  return ParseWorldFile<TeamConfig>(yaml_text, source_name, source_dir);
 }
 
 RobotFiles LoadRobotFiles(const std::string& config_path, const std::string& calibration_path) {

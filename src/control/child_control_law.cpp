@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mdock/util/angles.hpp"
+
 namespace mdock::control {
 
 OdometryPose IntegrateOdometry(const OdometryPose& pose, double distance_m, double yaw_rad) {
@@ -157,6 +159,48 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
   c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, v_min, v_max) *
             BearingSpeedScale(g, aim.heading_change_rad);
   c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
+  return c;
+}
+
+ChildCommand ClearingCommand(const ClearingGains& g, double obstacle_m, double obstacle_bearing_rad,
+                             double turn_clearance_m, double clear_ahead_m, double clear_behind_m,
+                             int beside_sign) {
+  constexpr double kAheadRad = util::kPi / 3.0;  // within 60 deg of the heading
+  const double away_rad = util::WrapToPi(obstacle_bearing_rad + util::kPi);
+  ChildCommand c;
+  if (std::fabs(away_rad) <= kAheadRad) {
+    c.v_mps = g.speed_mps;
+    c.omega_radps = g.turn_gain_per_s * away_rad;
+  } else if (std::fabs(away_rad) >= util::kPi - kAheadRad) {
+    c.v_mps = -g.speed_mps;  // the rear leads: turn it toward away_rad
+    c.omega_radps = g.turn_gain_per_s * util::WrapToPi(away_rad - util::kPi);
+  } else {
+    c.v_mps = beside_sign > 0 ? g.speed_mps : -g.speed_mps;
+  }
+  c.omega_radps = obstacle_m < turn_clearance_m
+                      ? 0.0
+                      : std::clamp(c.omega_radps, -g.max_omega_radps, g.max_omega_radps);
+  if ((c.v_mps > 0.0 && clear_ahead_m < g.stop_clearance_m) ||
+      (c.v_mps < 0.0 && clear_behind_m < g.stop_clearance_m)) {
+    c.v_mps = 0.0;
+  }
+  return c;
+}
+
+ChildCommand WaitingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                            const geometry::CameraMount& mount, double standoff_radius_m,
+                            double standoff_band_m, const Features& f) {
+  ChildCommand c;
+  c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
+  const double distance_m = DistanceToMotherCentreM(g, camera, mount, f);
+  if (distance_m > standoff_radius_m + standoff_band_m) {
+    c.v_mps = g.approach_max_speed_mps *
+              BearingSpeedScale(g, geometry::BearingOfIhRad(camera, f.uh_px)) *
+              std::min(1.0, (distance_m - standoff_radius_m) / 0.5);
+    c.v_mps = std::max(c.v_mps, 0.0);
+  } else if (distance_m < standoff_radius_m) {
+    c.v_mps = -g.matching_max_speed_mps;
+  }
   return c;
 }
 

@@ -17,6 +17,8 @@ const char* ToString(ChildState s) {
     case ChildState::kDirected: return "directed";
     case ChildState::kBackingOff: return "backing_off";
     case ChildState::kRepositioning: return "repositioning";
+    case ChildState::kClearing: return "clearing";
+    case ChildState::kWaiting: return "waiting";
     case ChildState::kDocked: return "docked";
     case ChildState::kUndocking: return "undocking";
     case ChildState::kUndocked: return "undocked";
@@ -99,6 +101,9 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "gains.child_front_half_width_m", gains.child_front_half_width_m, 0.0, 5.0);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "clear_range_m", clear_range_m, 0.0, 10.0);
+  CheckRange(e, "turn_clearance_m", turn_clearance_m, 0.0, 10.0);
+  CheckRange(e, "standoff_radius_m", standoff_radius_m, 0.0, 100.0);
   CheckRange(e, "timeouts.total_s", timeouts.total_s, 0.0, 1e6);
   // The tuning.
   for (std::string& p : util::ValidateFields(*this)) e.push_back(std::move(p));
@@ -146,6 +151,8 @@ void Enter(ChildStep& step, ChildState to, const char* cause) {
   n.stall_time_s = 0.0;
   n.stall_expected_m = 0.0;
   n.stall_moved_m = 0.0;
+  n.sweep_clear_s = 0.0;
+  n.clearing_sign = 0;
 }
 
 void Fail(ChildStep& step, FailureCause cause, const char* text) {
@@ -156,7 +163,8 @@ void Fail(ChildStep& step, FailureCause cause, const char* text) {
 bool Drives(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
          s == ChildState::kDirected || s == ChildState::kBackingOff ||
-         s == ChildState::kRepositioning || s == ChildState::kUndocking;
+         s == ChildState::kRepositioning || s == ChildState::kUndocking ||
+         s == ChildState::kClearing || s == ChildState::kWaiting;
 }
 
 // The collision check: one window of commanded motion against the odometry. True when a
@@ -287,6 +295,10 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
     Fail(step, FailureCause::kTimeout, "timeout: approaching");
     return;
   }
+  if (!in.granted) {
+    Enter(step, ChildState::kWaiting, "not granted: waiting at the standoff");
+    return;
+  }
   if (!usable) {
     HandleLost(p, in, step);
     return;
@@ -315,6 +327,10 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
   ChildTaskState& n = step.next;
   if (Elapsed(n.time_in_state_s, p.timeouts.matching_s)) {
     Fail(step, FailureCause::kTimeout, "timeout: matching");
+    return;
+  }
+  if (!in.granted) {
+    Enter(step, ChildState::kWaiting, "grant withdrawn: waiting at the standoff");
     return;
   }
   if (!usable) {
@@ -363,8 +379,20 @@ void UpdateCurvatureTrim(const ChildTaskParams& p, const ChildInputs& in, bool u
   n.curvature_trim_per_m += weight * (c.omega_radps / c.v_mps - n.curvature_trim_per_m);
 }
 
+// In a team, outside the gate: the others may cross from the side; keep a bubble.
+void KeepClearOfTeam(const ChildTaskParams& p, const ChildInputs& in, ChildCommand& c) {
+  if (!in.in_team) return;
+  // Slowing down as the gap closes, so that it stops (at its deceleration) before it.
+  const double ahead_mps =
+      std::max(0.0, (in.clear_front_half_m - p.team_keep_clear_m) * p.team_slow_down_per_s);
+  const double behind_mps =
+      std::max(0.0, (in.clear_rear_half_m - p.team_keep_clear_m) * p.team_slow_down_per_s);
+  c.v_mps = std::clamp(c.v_mps, -behind_mps, ahead_mps);
+}
+
 ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
-                        const ChildTaskState& n, const Features& f, bool usable) {
+                        const ChildTaskState& n, const ChildInputs& in, bool usable) {
+  const Features& f = in.features;
   ChildCommand c;
   switch (n.state) {
     case ChildState::kLinking:
@@ -379,10 +407,16 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
           return IndependentCommand(p.gains, p.camera, p.mount, p.tolerances,
                                     p.calibration.criterion_distance_m, f, matching);
         }
-        return matching ? MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
-                                          p.calibration.criterion_distance_m, f)
-                        : ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
-                                          p.calibration.criterion_distance_m, f);
+        if (matching) {
+          return MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
+                                 p.calibration.criterion_distance_m, f);
+        }
+        c = ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
+                            p.calibration.criterion_distance_m, f);
+        // Never forward into another robot (or anything) the ring sees just ahead.
+        if (in.clear_ahead_m < p.clearing.stop_clearance_m) c.v_mps = std::min(c.v_mps, 0.0);
+        KeepClearOfTeam(p, in, c);
+        return c;
       }
       const bool near = NearStation(p, n);
       if (n.moving_on) {
@@ -425,6 +459,26 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       return c;
     }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
+    case ChildState::kClearing:
+      return ClearingCommand(p.clearing, in.obstacle_m, in.obstacle_bearing_rad, p.turn_clearance_m,
+                             in.clear_ahead_m, in.clear_behind_m, n.clearing_sign);
+    case ChildState::kWaiting:
+      // Lost (the mother turned to another child): stand still, clear of her sweep.
+      if (usable) {
+        c = WaitingCommand(p.gains, p.camera, p.mount, p.standoff_radius_m, p.standoff_band_m, f);
+      }
+      if (in.in_team && in.clear_front_half_m < p.team_yield_m &&
+          in.clear_front_half_m <= in.clear_rear_half_m) {
+        c = {-p.gains.matching_max_speed_mps, 0.0};  // give way
+      } else if (in.in_team && in.clear_rear_half_m < p.team_yield_m) {
+        c = {p.gains.matching_max_speed_mps, 0.0};
+      }
+      if ((c.v_mps > 0.0 && in.clear_ahead_m < p.clearing.stop_clearance_m) ||
+          (c.v_mps < 0.0 && in.clear_behind_m < p.clearing.stop_clearance_m)) {
+        c.v_mps = 0.0;
+      }
+      KeepClearOfTeam(p, in, c);
+      return c;
     case ChildState::kDocked:
     case ChildState::kUndocked:
     case ChildState::kFailed: return c;
@@ -448,15 +502,60 @@ bool RememberFeatures(const ChildTaskParams& p, const Features& f, ChildTaskStat
   return true;
 }
 
-// Linking: C1, or the benchmark never found (or lost) within the linking timeout.
-void StepLinking(const ChildTaskParams& p, ChildStep& step) {
+// Linking: first out of the mother's sweep when she says it is blocked and something is
+// near; then C1, or the benchmark never found (or lost) within the linking timeout.
+void StepLinking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
   const ChildTaskState& n = step.next;
-  if (C1BenchmarkCaptured(p, n.found_streak)) {
+  if (in.held) {
+    Enter(step, ChildState::kDocked, "held by the station: docked");
+  } else if (in.obstacle_m < p.turn_clearance_m) {
+    Enter(step, ChildState::kClearing, "too near an obstacle to turn on the spot: clearing");
+  } else if (in.sweep_blocked && in.obstacle_m < p.clear_range_m) {
+    Enter(step, ChildState::kClearing, "sweep blocked and an obstacle near: clearing");
+  } else if (C1BenchmarkCaptured(p, n.found_streak)) {
     Enter(step, ChildState::kApproaching, "C1: benchmark captured");
   } else if (Elapsed(n.time_in_state_s, p.timeouts.linking_s)) {
     Fail(step, n.ever_found ? FailureCause::kLost : FailureCause::kNotFound,
          n.ever_found ? "timeout: linking, benchmark lost"
                       : "timeout: linking, benchmark not found");
+  }
+}
+
+// Clearing the mother's sweep: done when the ring sees nothing within clear_range_m plus
+// the hysteresis, or when she has reported her sweep clear for a second.
+void StepClearing(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  constexpr double kClearConfirmS = 1.0;
+  ChildTaskState& n = step.next;
+  n.sweep_clear_s = in.sweep_blocked ? 0.0 : n.sweep_clear_s + in.dt_s;
+  // Beside the obstacle it goes the roomier way, and keeps going so until that is blocked.
+  const double ahead_m = in.clear_ahead_m;
+  const double behind_m = in.clear_behind_m;
+  if (n.clearing_sign == 0) n.clearing_sign = ahead_m >= behind_m ? 1 : -1;
+  if ((n.clearing_sign > 0 ? ahead_m : behind_m) < p.clearing.stop_clearance_m &&
+      (n.clearing_sign > 0 ? behind_m : ahead_m) >= p.clearing.stop_clearance_m) {
+    n.clearing_sign = -n.clearing_sign;
+  }
+  if (Reached(in.obstacle_m, p.clear_range_m + p.clear_hysteresis_m)) {
+    Enter(step, ChildState::kLinking, "clear: nothing near");
+  } else if (Elapsed(n.sweep_clear_s, kClearConfirmS) &&
+             Reached(in.obstacle_m, p.turn_clearance_m + p.clear_hysteresis_m)) {
+    Enter(step, ChildState::kLinking, "clear: the mother's sweep is free");
+  } else if (Elapsed(n.time_in_state_s, p.timeouts.clearing_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: clearing the mother's sweep");
+  }
+}
+
+// Waiting for the grant at the standoff; C4 does not apply (the mother may face another
+// child for minutes).
+void StepWaiting(const ChildTaskParams& p, const ChildInputs& in, bool usable, ChildStep& step) {
+  if (in.granted) {
+    if (usable) {
+      Enter(step, ChildState::kApproaching, "granted: approaching");
+    } else {
+      Enter(step, ChildState::kLinking, "granted: finding the benchmark");
+    }
+  } else if (Elapsed(step.next.time_in_state_s, p.timeouts.waiting_s)) {
+    Fail(step, FailureCause::kTimeout, "timeout: waiting for the grant");
   }
 }
 
@@ -513,7 +612,10 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   step.next = s;
   ChildTaskState& n = step.next;
   n.total_time_s += in.dt_s;
-  n.time_in_state_s += in.dt_s;
+  // Linking while the mother serves another child: she faces away, so not finding the
+  // benchmark says nothing yet.
+  const bool paused = s.state == ChildState::kLinking && !in.granted && in.mother_busy;
+  if (!paused) n.time_in_state_s += in.dt_s;
   n.distance_in_state_m += in.odometry_distance_m;
   n.odometry = IntegrateOdometry(n.odometry, in.odometry_distance_m, in.odometry_yaw_rad);
 
@@ -527,7 +629,9 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
     Fail(step, FailureCause::kCollision, "collision: no progress while driving");
   } else {
     switch (s.state) {
-      case ChildState::kLinking: StepLinking(p, step); break;
+      case ChildState::kLinking: StepLinking(p, in, step); break;
+      case ChildState::kClearing: StepClearing(p, in, step); break;
+      case ChildState::kWaiting: StepWaiting(p, in, usable, step); break;
       case ChildState::kApproaching: StepApproaching(p, in, usable, step); break;
       case ChildState::kMatching: StepMatching(p, in, usable, step); break;
       case ChildState::kDirected: StepDirected(p, in, stalled, step); break;
@@ -539,7 +643,7 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
       case ChildState::kFailed: break;
     }
   }
-  step.command = CommandFor(p, s, n, in.features, usable);
+  step.command = CommandFor(p, s, n, in, usable);
   n.last_command = step.command;
   UpdateCurvatureTrim(p, in, usable, step.command, n);
   return step;

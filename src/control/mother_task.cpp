@@ -60,7 +60,7 @@ bool SeqNewer(std::uint32_t a, std::uint32_t b) {
 bool ChildCapturedBenchmark(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
          s == ChildState::kDirected || s == ChildState::kBackingOff ||
-         s == ChildState::kRepositioning || s == ChildState::kDocked;
+         s == ChildState::kRepositioning || s == ChildState::kWaiting || s == ChildState::kDocked;
 }
 
 bool ChildDirected(ChildState s) { return s == ChildState::kDirected || s == ChildState::kDocked; }

@@ -7,6 +7,7 @@ add_library(mdock_experiments
   trial_runner.cpp
   experiment_report.cpp
   experiment_outputs.cpp
+  team_experiment.cpp
 )
 add_library(mdock::experiments ALIAS mdock_experiments)
 target_link_libraries(mdock_experiments PUBLIC mdock::sim nlohmann_json::nlohmann_json Threads::Threads)

@@ -2,11 +2,13 @@
 # task machine, watchdogs) and the mother (task machine, freshness), one Step each.
 # Plain C++17 on mdock::core: no OpenCV, Boost, Eigen or simulator.
 add_library(mdock_robot
+  messages.cpp
   team_geometry.cpp
   robot_config.cpp
   child_perception.cpp
   child_robot.cpp
   mother_robot.cpp
+  station_robot.cpp
 )
 add_library(mdock::robot ALIAS mdock_robot)
 set_target_properties(mdock_robot PROPERTIES EXPORT_NAME robot)

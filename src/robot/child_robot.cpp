@@ -1,24 +1,23 @@
 #include "mdock/robot/child_robot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "mdock/util/angles.hpp"
+#include "mdock/util/range_check.hpp"
 
 namespace mdock::robot {
 
 namespace {
 
-std::string JoinProblems(const std::vector<std::string>& problems) {
-  std::string text;
-  for (const std::string& p : problems) text += (text.empty() ? "" : "; ") + p;
-  return text;
-}
-
 // Checked before anything is built from it: a bad configuration is an exception, once.
 const RobotConfig& Checked(const RobotConfig& config, const control::ChildTaskParams& params) {
   std::vector<std::string> problems = config.Validate();
   for (const std::string& p : params.Validate()) problems.push_back("child task: " + p);
-  if (!problems.empty()) throw std::invalid_argument("child robot: " + JoinProblems(problems));
+  if (!problems.empty())
+    throw std::invalid_argument("child robot: " + util::JoinProblems(problems));
   return config;
 }
 
@@ -44,7 +43,9 @@ ChildRobot::ChildRobot(const RobotConfig& config, const control::Calibration& ca
       input_timeout_s_(Checked(config, params_).input_timeout_s),
       nominal_period_s_(1.0 / config.camera_rate_hz),
       latency_frames_(config.pipeline_latency_frames),
-      perception_(config.detector, config.camera, config.tilt_rad) {}
+      perception_(config.detector, config.camera, config.tilt_rad),
+      child_id_(static_cast<std::uint32_t>(config.child_id)),
+      priority_(config.child_priority) {}
 
 void ChildRobot::StartAfresh(std::uint32_t docking_id) {
   docking_id_ = docking_id;
@@ -81,6 +82,34 @@ ChildRobot::Captured ChildRobot::ThroughPipeline(double stamp_s,
   return acting;
 }
 
+namespace {
+
+// The ring as the task machine reads it: the nearest obstacle, and what lies ahead and
+// behind (within 50 deg of the heading either way, and within 100 deg).
+void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
+  constexpr double kConeRad = 50.0 * util::kRadPerDeg + 1e-9;
+  // The "halves" reach past the sides (a robot passing beside is in both).
+  constexpr double kHalfRad = 100.0 * util::kRadPerDeg;
+  if (ring.beams <= 0) return;
+  task_in.obstacle_m = std::min(1e9, ring.NearestM(&task_in.obstacle_bearing_rad));
+  for (int i = 0; i < ring.beams && i < RangeScan::kMaxBeams; ++i) {
+    const double bearing_rad = std::fabs(ring.BearingRad(i));
+    if (!(ring.range_m[i] >= 0.0)) continue;  // NaN: a broken beam
+    if (bearing_rad <= kConeRad)
+      task_in.clear_ahead_m = std::min(task_in.clear_ahead_m, ring.range_m[i]);
+    if (bearing_rad >= util::kPi - kConeRad)
+      task_in.clear_behind_m = std::min(task_in.clear_behind_m, ring.range_m[i]);
+    if (bearing_rad <= kHalfRad) {
+      task_in.clear_front_half_m = std::min(task_in.clear_front_half_m, ring.range_m[i]);
+    }
+    if (bearing_rad >= util::kPi - kHalfRad) {
+      task_in.clear_rear_half_m = std::min(task_in.clear_rear_half_m, ring.range_m[i]);
+    }
+  }
+}
+
+}  // namespace
+
 void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out) {
   control::ChildInputs task_in;
   task_in.features = acting.features;
@@ -92,7 +121,16 @@ void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs
   task_in.on_platform = in.platform.child_on_platform;
   task_in.platform_raised = in.platform.raised;
   task_in.platform_lowered = in.platform.lowered;
-  task_in.undock_request = in.platform.undock_request;
+  task_in.undock_request = in.platform.undock_request || (child_id_ != 0 && in.status_heard &&
+                                                          in.status.release_child_id == child_id_);
+  task_in.held = in.platform.child_held;
+  // Alone (id 0) the child is always granted; in a team only when the mother names it.
+  task_in.granted = child_id_ == 0 || (in.status_heard && in.status.served_child_id == child_id_);
+  task_in.sweep_blocked = in.status_heard && in.status.sweep_blocked;
+  task_in.mother_busy = child_id_ != 0 && in.status_heard && in.status.served_child_id != 0 &&
+                        in.status.served_child_id != child_id_;
+  ReadRing(in.proximity, task_in);
+  task_in.in_team = child_id_ != 0;  // the half-planes are read for everyone, used in a team
   have_stamp_ = true;
   last_stamp_s_ = in.frame_stamp_s;
   last_frame_steady_s_ = in.steady_s;
@@ -108,6 +146,8 @@ void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs
   out.message.capture_time_s = acting.stamp_s;
   out.message.features = acting.features;
   out.message.child_state = task_.state;
+  out.message.child_id = child_id_;
+  out.message.priority = priority_;
   counts_.features_sent = seq_;
 }
 

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "mdock/util/range_check.hpp"
 
 namespace mdock::robot {
 
@@ -11,10 +14,10 @@ control::MotherTaskParams CheckedParams(const RobotConfig& config,
                                         const control::Calibration& calibration,
                                         control::DockingMode mode) {
   control::MotherTaskParams params = MotherTaskParamsFor(config, calibration, mode);
-  std::string problems;
-  for (const std::string& p : params.Validate())
-    problems += (problems.empty() ? "" : "; ") + ("mother task: " + p);
-  if (!problems.empty()) throw std::invalid_argument("mother robot: " + problems);
+  std::vector<std::string> problems;
+  for (const std::string& p : params.Validate()) problems.push_back("mother task: " + p);
+  if (!problems.empty())
+    throw std::invalid_argument("mother robot: " + util::JoinProblems(problems));
   return params;
 }
 
@@ -22,7 +25,12 @@ control::MotherTaskParams CheckedParams(const RobotConfig& config,
 
 MotherRobot::MotherRobot(const RobotConfig& config, const control::Calibration& calibration,
                          control::DockingMode mode)
-    : params_(CheckedParams(config, calibration, mode)) {}
+    : params_(CheckedParams(config, calibration, mode)),
+      sweep_limit_m_(SweepRadiusM(config) + config.margins.sweep_clearance_m) {}
+
+bool MotherRobot::SweepOccupied(const RangeScan& ring) const {
+  return ring.NearestM() < sweep_limit_m_;
+}
 
 MotherOutputs MotherRobot::Step(const MotherInputs& in) {
   MotherOutputs out;
@@ -43,8 +51,10 @@ MotherOutputs MotherRobot::Step(const MotherInputs& in) {
     latest_arrival_steady_s_ = in.message_arrival_steady_s;
     heard_ = true;
   }
+  out.sweep_blocked = SweepOccupied(in.proximity);
   if (!begun_ && !in.docking_requested && !arrived) {
     out.waiting = true;
+    out.status = Status(in.stamp_clock_s, out.sweep_blocked);
     return out;
   }
   begun_ = true;
@@ -72,7 +82,20 @@ MotherOutputs MotherRobot::Step(const MotherInputs& in) {
     out.stale = out.omega_radps != 0.0;
     out.omega_radps = 0.0;
   }
+  // Sweep safety, whatever the machine says: a robot inside her sweep, no turning.
+  if (out.sweep_blocked) out.omega_radps = 0.0;
+  out.status = Status(in.stamp_clock_s, out.sweep_blocked);
   return out;
+}
+
+control::MotherStatus MotherRobot::Status(double stamp_s, bool sweep_blocked) {
+  control::MotherStatus status;
+  status.seq = ++status_seq_;
+  status.stamp_s = stamp_s;
+  status.state = task_.state;
+  status.served_child_id = served_child_id_;
+  status.sweep_blocked = sweep_blocked;
+  return status;
 }
 
 }  // namespace mdock::robot

@@ -1,5 +1,6 @@
 #include "mdock/robot/robot_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "mdock/geometry/benchmark_projection.hpp"
@@ -25,15 +26,20 @@ std::vector<std::string> RobotConfig::Validate() const {
     e.push_back("team.hgs_height_m: H_GS must be above the camera (h > 0)");
   }
   for (const std::string& p : detector.Validate()) e.push_back("detector." + p);
+  util::CheckRange(e, "child_id", child_id, 0, 255);
+  util::CheckRange(e, "child_priority", child_priority, -1000000, 1000000);
   return e;
 }
 
-double GateRadiusM(const RobotConfig& config) {
+double SweepRadiusM(const RobotConfig& config) {
   const TeamGeometry& t = config.team;
   const StationLayout station = LayOutStation(t);
   return std::hypot(station.entrance_x_m,
-                    t.station_entrance_width_m / 2.0 + t.station_wall_thickness_m) +
-         config.margins.gate_margin_m;
+                    t.station_entrance_width_m / 2.0 + t.station_wall_thickness_m);
+}
+
+double GateRadiusM(const RobotConfig& config) {
+  return SweepRadiusM(config) + config.margins.gate_margin_m;
 }
 
 control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
@@ -56,6 +62,14 @@ control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
   p.gains.mother_centre_behind_ih_m = -station.ih_x_m;
   p.gains.child_front_half_width_m = t.child_width_m / 2.0;
   p.gains.gate_radius_m = GateRadiusM(config);
+  // Clearing: a child this far from the mother's body is outside the gate's band (the
+  // nearest that body gets to its centre is its half width or half length).
+  p.clear_range_m = GateRadiusM(config) - p.gains.gate_band_m -
+                    std::min(t.mother_body_length_m, t.mother_body_width_m) / 2.0;
+  // The corners reach hypot(L/2, W/2) from the centre when it turns, the sides only W/2.
+  p.turn_clearance_m = std::hypot(t.child_length_m / 2.0, t.child_width_m / 2.0) -
+                       std::min(t.child_length_m, t.child_width_m) / 2.0 + 0.015;
+  p.standoff_radius_m = GateRadiusM(config) + config.margins.standoff_beyond_gate_m;
   p.timeouts.total_s = config.max_task_time_s;
   return p;
 }

@@ -9,6 +9,9 @@ add_library(mdock_sim
   noise_profile.cpp
   diff_drive.cpp
   collision.cpp
+  proximity.cpp
+  team_run.cpp
+  team_outputs.cpp
   docking_run.cpp
   docking_world.cpp
   run_recorder.cpp

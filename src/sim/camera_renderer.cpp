@@ -54,7 +54,7 @@ struct Face {
   Rgb colour;
 };
 
-enum class Frame : std::uint8_t { kWorld, kMother };
+enum class Frame : std::uint8_t { kWorld, kMother, kMoving };
 
 struct Solid {
   Frame frame = Frame::kWorld;
@@ -179,7 +179,14 @@ struct CameraRenderer::Impl {
   double noise_scaled_sigma = -1.0;
   cv::Rect plate_rect;
 
-  Impl(const WorldSpec& world, const geometry::CameraIntrinsics& intrinsics)
+  // The other robots (Frame::kMoving, after the clutter): their poses and whether they are
+  // drawn at all (set before each Render).
+  std::size_t first_moving = 0;
+  std::vector<Pose2> moving_W;
+  std::vector<std::uint8_t> moving_shown;
+
+  Impl(const WorldSpec& world, const geometry::CameraIntrinsics& intrinsics,
+       const std::vector<Box>& moving)
       : camera(intrinsics), raster(intrinsics.width_px) {
     const MotherParts parts = BuildMotherParts(world);
     room = RoomSolid(world.room);
@@ -189,6 +196,10 @@ struct CameraRenderer::Impl {
     solids.push_back(BoxSolid(parts.left_wall, Frame::kMother));
     solids.push_back(BoxSolid(parts.right_wall, Frame::kMother));
     for (const Box& box : world.room.ClutterBoxes()) solids.push_back(BoxSolid(box, Frame::kWorld));
+    first_moving = solids.size();
+    for (const Box& box : moving) solids.push_back(BoxSolid(box, Frame::kMoving));
+    moving_W.resize(moving.size());
+    moving_shown.assign(moving.size(), 0);
     const Rgb& w = world.room.wall_colour;
     background = {static_cast<std::uint8_t>(w.r * 0.6), static_cast<std::uint8_t>(w.g * 0.6),
                   static_cast<std::uint8_t>(w.b * 0.6)};
@@ -432,10 +443,20 @@ struct CameraRenderer::Impl {
       const Solid& s = solids[i];
       SolidFrame& f = frames[i];
       const bool in_mother = s.frame == Frame::kMother;
-      const Eigen::Isometry3d X_WF = in_mother ? X_WM3 : Eigen::Isometry3d::Identity();
       f.first_polygon = static_cast<int>(polygons.size());
-      f.polygon_count =
-          AddSolid(s, X_WF, in_mother ? X_CM : X_CW, in_mother ? camera_M : camera_W, ph);
+      Eigen::Isometry3d X_WF = in_mother ? X_WM3 : Eigen::Isometry3d::Identity();
+      if (s.frame == Frame::kMoving) {
+        const std::size_t m = i - first_moving;
+        if (!moving_shown[m]) {
+          f.polygon_count = 0;
+          continue;
+        }
+        X_WF = ToIsometry3(moving_W[m]);
+        f.polygon_count = AddSolid(s, X_WF, X_CW * X_WF, X_WF.inverse() * camera_W, ph);
+      } else {
+        f.polygon_count =
+            AddSolid(s, X_WF, in_mother ? X_CM : X_CW, in_mother ? camera_M : camera_W, ph);
+      }
       if (f.polygon_count == 0) continue;
       if (static_cast<int>(i) != kPlate) AddSilhouette(f);  // the plate's faces nest, one plane
       Vector3d lo = Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
@@ -516,8 +537,17 @@ struct CameraRenderer::Impl {
   }
 };
 
-CameraRenderer::CameraRenderer(const WorldSpec& world, const geometry::CameraIntrinsics& camera)
-    : impl_(std::make_unique<Impl>(world, camera)) {}
+CameraRenderer::CameraRenderer(const WorldSpec& world, const geometry::CameraIntrinsics& camera,
+                               const std::vector<Box>& moving)
+    : impl_(std::make_unique<Impl>(world, camera, moving)) {}
+
+void CameraRenderer::SetMovingPoses(const std::vector<Pose2>& X_WB,
+                                    const std::vector<bool>& shown) {
+  for (std::size_t m = 0; m < impl_->moving_W.size(); ++m) {
+    impl_->moving_shown[m] = m < X_WB.size() && m < shown.size() && shown[m];
+    if (m < X_WB.size()) impl_->moving_W[m] = X_WB[m];
+  }
+}
 CameraRenderer::~CameraRenderer() = default;
 CameraRenderer::CameraRenderer(CameraRenderer&&) noexcept = default;
 CameraRenderer& CameraRenderer::operator=(CameraRenderer&&) noexcept = default;

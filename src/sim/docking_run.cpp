@@ -19,6 +19,7 @@ namespace {
 
 // The link's random stream of the trial (streams 1-3 and 1000 on are the world's).
 constexpr std::uint64_t kLinkStream = 4;
+constexpr std::uint64_t kStatusLinkStream = 7;  // the mother's status to the child
 
 }  // namespace
 
@@ -134,8 +135,10 @@ class SimulatedTeam {
         child_(robot_config_, calibration, options.mode),
         mother_(robot_config_, calibration, options.mode),
         link_(world.profile().link_loss, world.profile().link_delay_min_ms / 1000.0,
-              world.profile().link_delay_max_ms / 1000.0,
-              util::MixSeed(options.seed, kLinkStream)) {
+              world.profile().link_delay_max_ms / 1000.0, util::MixSeed(options.seed, kLinkStream)),
+        status_link_(world.profile().link_loss, world.profile().link_delay_min_ms / 1000.0,
+                     world.profile().link_delay_max_ms / 1000.0,
+                     util::MixSeed(options.seed, kStatusLinkStream)) {
     if (record) recorder_.emplace(config, *record);
   }
 
@@ -187,6 +190,13 @@ class SimulatedTeam {
     in.dt_s = world_.dt_s();
     in.odometry = {sensors.odometry_distance_m, sensors.odometry_yaw_rad};
     in.platform = platform;
+    in.proximity = world_.ChildProximity();
+    status_link_.Deliver(t_s, [&](const control::MotherStatus& s) {
+      status_heard_ = true;
+      status_ = s;
+    });
+    in.status_heard = status_heard_;
+    in.status = status_;
     const robot::ChildOutputs out = child_.Step(in);
     RunSummary& summary = world_.summary();
     ++summary.frames;
@@ -214,8 +224,10 @@ class SimulatedTeam {
     in.stamp_clock_s = in.steady_s = t_s;
     in.dt_s = world_.dt_s();
     in.platform = platform;
+    in.proximity = world_.MotherProximity();
     in.docking_requested = true;  // the world starts both robots at t = 0
     const robot::MotherOutputs out = mother_.Step(in);
+    status_link_.Send(t_s, out.status);
     if (out.transitioned && recorder_) recorder_->Transition(t_s, "mother", out.transition);
     return out;
   }
@@ -225,6 +237,9 @@ class SimulatedTeam {
   robot::ChildRobot child_;
   robot::MotherRobot mother_;
   LossyLink<control::FeatureMessage> link_;
+  LossyLink<control::MotherStatus> status_link_;
+  bool status_heard_ = false;
+  control::MotherStatus status_;
   std::optional<RunRecorder> recorder_;
 };
 

@@ -20,6 +20,9 @@ enum Stream : std::uint64_t {
   kTrialConstants = 1,
   kChildWheels = 2,
   kMotherWheels = 3,
+  // 4 is the features link's, 7 the status link's (docking_run.cpp).
+  kMotherRing = 5,
+  kChildRing = 6,
   kPixelNoise = 1000,
 };
 
@@ -70,7 +73,10 @@ DockingWorld::DockingWorld(const WorldConfig& config, const RunOptions& options,
       draws_(DrawTrial(profile_, options.seed)),
       renderer_(config.world, config.system.intrinsics()),
       child_wheel_noise_(util::MixSeed(options.seed, kChildWheels)),
-      mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)) {
+      mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
+      mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
+      child_ring_noise_(util::MixSeed(options.seed, kChildRing)),
+      clutter_W_(config.world.room.ClutterBoxes()) {
   const WorldSpec& w = config.world;
   child_limits_.max_speed_mps = w.child.max_speed_mps;
   child_limits_.max_accel_mps2 = w.child.max_accel_mps2;
@@ -123,6 +129,16 @@ RobotSensors DockingWorld::Sensors() const {
   s.platform_lowered = platform_position_ <= 0.0;
   s.platform_position = platform_position_;
   return s;
+}
+
+robot::RangeScan DockingWorld::MotherProximity() {
+  return MotherRingScan(config_.world.mother.proximity, X_WM(), config_.world.child, {child_.X_WB},
+                        mother_ring_noise_);
+}
+
+robot::RangeScan DockingWorld::ChildProximity() {
+  return ChildRingScan(config_.world.child.proximity, config_.world.child, 0, {child_.X_WB}, parts_,
+                       X_WM(), clutter_W_, config_.world.room.half_size_m, child_ring_noise_);
 }
 
 void DockingWorld::RecordDirectedEntry() {

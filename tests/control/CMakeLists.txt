@@ -6,3 +6,4 @@ mdock_add_test(mother_control_law_test SOURCES mother_control_law_test.cpp LIBS 
 mdock_add_test(mother_task_test SOURCES mother_task_test.cpp LIBS mdock::core)
 mdock_add_test(closed_loop_test SOURCES closed_loop_test.cpp LIBS mdock::core)
 mdock_add_test(features_test SOURCES features_test.cpp LIBS mdock::core)
+mdock_add_test(station_task_test SOURCES station_task_test.cpp LIBS mdock::core)

@@ -579,5 +579,138 @@ TEST(ChildTask, IndependentApproachAimsAtTheAxis) {
   EXPECT_LT(ind.last.command.omega_radps, co.last.command.omega_radps);
 }
 
+// Team: the sweep, the grant, the standoff, the capsule.
+
+TEST(ChildTaskTeam, LinkingClearsTheSweepWhenTheMotherReportsItBlockedAndSomethingIsNear) {
+  Harness h(Params());
+  h.base.sweep_blocked = true;
+  h.base.obstacle_m = 0.2;                   // nearer than clear_range_m
+  h.base.obstacle_bearing_rad = M_PI / 2.0;  // on its left
+  h.base.clear_front_half_m = h.base.clear_rear_half_m = 0.2;
+  h.Step(Lost());
+  ASSERT_EQ(h.s.state, ChildState::kClearing);
+  EXPECT_STREQ(h.LastCause(), "sweep blocked and an obstacle near: clearing");
+  // Beside it: straight on (no turn), never into it.
+  EXPECT_NE(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  // Clear: nothing within clear_range_m + the hysteresis.
+  h.base.obstacle_m = h.p.clear_range_m + h.p.clear_hysteresis_m;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  EXPECT_STREQ(h.LastCause(), "clear: nothing near");
+}
+
+TEST(ChildTaskTeam, TooNearToTurnClearsWhateverTheMotherSaysAndNeverTurns) {
+  Harness h(Params());
+  h.base.obstacle_m = 0.5 * h.p.turn_clearance_m;
+  h.base.obstacle_bearing_rad = 0.0;  // ahead: back away
+  h.Step(Lost());
+  ASSERT_EQ(h.s.state, ChildState::kClearing);
+  EXPECT_LT(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  // Boxed in ahead and behind: it stops.
+  h.base.clear_behind_m = 0.01;
+  h.Step(Lost());
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  // It never clears for ever: the timeout ends it, failed, zero velocity.
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+}
+
+TEST(ChildTaskTeam, NotGrantedWaitsAtTheStandoffWithoutC4AndComesInWhenGranted) {
+  Harness h(Params());
+  h.base.granted = false;
+  h.Steps(Far(h.p), h.p.c1_frames);  // C1 -> approaching
+  h.Step(Far(h.p));
+  ASSERT_EQ(h.s.state, ChildState::kWaiting);
+  EXPECT_STREQ(h.LastCause(), "not granted: waiting at the standoff");
+  // Far out: it closes in toward the standoff, facing Ih.
+  EXPECT_GT(h.last.command.v_mps, 0.0);
+  // Lost for far longer than C4's frames: it stands still and stays waiting.
+  h.Steps(Lost(), 20 * h.p.lost_frames_for_c4);
+  EXPECT_EQ(h.s.state, ChildState::kWaiting);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  // Granted while blind: it finds the benchmark first.
+  h.base.granted = true;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  EXPECT_STREQ(h.LastCause(), "granted: finding the benchmark");
+}
+
+TEST(ChildTaskTeam, WaitingFailsOnlyAfterItsTimeout) {
+  ChildTaskParams p = Params();
+  p.timeouts.waiting_s = 5.0;
+  Harness h(p);
+  h.base.granted = false;
+  h.Steps(Far(h.p), h.p.c1_frames + 1);
+  ASSERT_EQ(h.s.state, ChildState::kWaiting);
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kFailed));
+  EXPECT_STREQ(h.LastCause(), "timeout: waiting for the grant");
+  EXPECT_EQ(h.s.failure, FailureCause::kTimeout);
+}
+
+TEST(ChildTaskTeam, AWaitingChildGivesWayToOneInFrontOfIt) {
+  Harness h(Params());
+  h.base.granted = false;
+  h.base.in_team = true;
+  h.Steps(Far(h.p), h.p.c1_frames + 1);
+  ASSERT_EQ(h.s.state, ChildState::kWaiting);
+  h.base.clear_front_half_m = 0.5 * h.p.team_yield_m;
+  h.Step(Far(h.p));
+  EXPECT_LT(h.last.command.v_mps, 0.0);
+  // Approaching (granted) it does not drive into a robot in its front half.
+  Harness g(Params());
+  g.base.in_team = true;
+  g.Steps(Far(g.p), g.p.c1_frames);
+  ASSERT_EQ(g.s.state, ChildState::kApproaching);
+  g.Step(Far(g.p));
+  EXPECT_GT(g.last.command.v_mps, 0.0);
+  g.base.clear_front_half_m = 0.5 * g.p.team_keep_clear_m;
+  g.Step(Far(g.p));
+  EXPECT_EQ(g.last.command.v_mps, 0.0);
+}
+
+TEST(ChildTaskTeam, HeldByTheStationItIsDockedAndBacksOutWhenReleased) {
+  Harness h(Params());
+  h.base.held = true;
+  h.base.platform_lowered = false;
+  h.Step(Lost());
+  ASSERT_EQ(h.s.state, ChildState::kDocked);
+  EXPECT_STREQ(h.LastCause(), "held by the station: docked");
+  h.base.held = false;
+  h.base.platform_lowered = true;
+  h.base.undock_request = true;
+  h.Step(Lost());
+  EXPECT_EQ(h.s.state, ChildState::kUndocking);
+  EXPECT_LT(h.last.command.v_mps, 0.0);
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kUndocked));
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+}
+
+TEST(ChildTaskTeam, LinkingTimeoutPausesWhileTheMotherServesAnother) {
+  Harness h(Params());
+  h.base.granted = false;
+  h.base.mother_busy = true;
+  const int beyond = static_cast<int>(2 * h.p.timeouts.linking_s / kDt);
+  h.Steps(Lost(), beyond);
+  EXPECT_EQ(h.s.state, ChildState::kLinking);
+  h.base.mother_busy = false;
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kFailed, beyond));
+  EXPECT_EQ(h.s.failure, FailureCause::kNotFound);
+}
+
+TEST(ChildTaskTeam, AloneNothingChanges) {
+  // A child alone is always granted and never told the sweep is blocked: linking goes to
+  // approaching on C1 as before.
+  Harness h(Params());
+  h.Steps(Far(h.p), h.p.c1_frames);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+  h.Steps(Far(h.p), 10);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching);
+}
+
 }  // namespace
 }  // namespace mdock::control

@@ -19,10 +19,19 @@ TEST(RobotConfig, TheGateIsTheStationsSweepPlusItsMargin) {
   const robot::RobotConfig c = sim::WorldConfig::Defaults().robot();
   // The entrance's outer corners, in the mother's frame: x = -(0.30 + 0.26), y = +-(0.095 + 0.02).
   const double sweep_m = std::hypot(0.56, 0.115);
-  EXPECT_NEAR(robot::GateRadiusM(c), sweep_m + 0.03, 1e-12);
+  EXPECT_NEAR(robot::SweepRadiusM(c), sweep_m, 1e-12);
+  EXPECT_NEAR(robot::GateRadiusM(c), sweep_m + 0.08, 1e-12);
   robot::RobotConfig wider = c;
-  wider.margins.gate_margin_m = 0.08;
+  wider.margins.gate_margin_m = 0.13;
   EXPECT_NEAR(robot::GateRadiusM(wider) - robot::GateRadiusM(c), 0.05, 1e-12);
+  // The child waits in its gate band (0.04 m inside the gate) outside what the mother's
+  // ring treats as her sweep (the sweep plus sweep_clearance_m).
+  const control::ChildTaskParams p =
+      robot::ChildTaskParamsFor(c, {}, control::DockingMode::kCoordinated);
+  EXPECT_GT(p.gains.gate_radius_m - p.gains.gate_band_m,
+            robot::SweepRadiusM(c) + c.margins.sweep_clearance_m);
+  // A child that far from her body (clear_range_m) is outside the gate's band.
+  EXPECT_NEAR(p.clear_range_m + 0.25, p.gains.gate_radius_m - p.gains.gate_band_m, 1e-12);
   // The simulator lays the station out with the same function: Ih on the plate.
   const sim::MotherParts parts = sim::BuildMotherParts(sim::WorldConfig::Defaults().world);
   EXPECT_EQ(robot::LayOutStation(c.team).ih_x_m, parts.ih_x_m);

@@ -18,6 +18,21 @@ struct Rgb {
   std::uint8_t b = 0;
 };
 
+// A ring of range sensors on a robot (robot::RangeScan): beams evenly spaced all round.
+struct RangeRingSpec {
+  int beams = 36;                // 0: none fitted
+  double max_range_m = 1.0;      // a beam sees nothing farther
+  double noise_sigma_m = 0.003;  // Gaussian, fresh for every beam and reading
+
+  template <class Archive>
+  void Serialize(Archive& a) {
+    using util::In;
+    a.Field("beams", beams, In(0, 36));
+    a.Field("max_range_m", max_range_m, In(0.0, 20.0, util::Bound::kOpen));
+    a.Field("noise_sigma_m", noise_sigma_m, In(0.0, 1.0));
+  }
+};
+
 struct MotherSpec {
   double body_length_m = 0.60;  // along x
   double body_width_m = 0.50;   // along y
@@ -25,6 +40,9 @@ struct MotherSpec {
   Rgb body_colour{70, 80, 95};
   double max_angular_speed_radps = 0.6;
   double max_angular_accel_radps2 = 2.0;
+  // Her proximity ring, measuring from her centre: 36 beams (10 deg apart, so that a child
+  // at the sweep's edge is always seen by at least one), reaching 1 m.
+  RangeRingSpec proximity{36, 1.0, 0.003};
 
   template <class Archive>
   void Serialize(Archive& a) {
@@ -35,6 +53,7 @@ struct MotherSpec {
     a.Field("body_height_m", body_height_m, In(0.05, 3.0));
     a.Field("max_angular_speed_radps", max_angular_speed_radps, In(0.0, 10.0, Bound::kOpen));
     a.Field("max_angular_accel_radps2", max_angular_accel_radps2, In(0.0, 100.0, Bound::kOpen));
+    a.Section("proximity", proximity);
   }
 };
 
@@ -45,6 +64,9 @@ struct StationSpec {
   double wall_thickness_m = 0.02;
   double wall_height_m = 0.12;
   double platform_thickness_m = 0.012;
+  // Storing capsules above the platform: it lifts a docked child to capsule k's level
+  // (k + 1) / capsules of its travel, and brings it down from there.
+  int capsules = 3;
   Rgb wall_colour{150, 150, 140};
   Rgb platform_colour{90, 90, 90};
 
@@ -55,6 +77,7 @@ struct StationSpec {
     a.Field("wall_thickness_m", wall_thickness_m, In(0.001, 0.5));
     a.Field("wall_height_m", wall_height_m, In(0.0, 2.0));
     a.Field("platform_thickness_m", platform_thickness_m, In(0.0, 0.2));
+    a.Field("capsules", capsules, In(1, 8));
   }
 };
 
@@ -93,6 +116,8 @@ struct ChildSpec {
   double max_accel_mps2 = 0.6;
   double max_angular_speed_radps = 1.5;
   double max_angular_accel_radps2 = 4.0;
+  // Its proximity ring, measuring clearance from its footprint: 16 beams, 0.6 m.
+  RangeRingSpec proximity{16, 0.6, 0.005};
   Rgb colour{200, 170, 40};
 
   template <class Archive>
@@ -109,6 +134,7 @@ struct ChildSpec {
     a.Field("max_accel_mps2", max_accel_mps2, In(0.0, 50.0, kOpen));
     a.Field("max_angular_speed_radps", max_angular_speed_radps, In(0.0, 20.0, kOpen));
     a.Field("max_angular_accel_radps2", max_angular_accel_radps2, In(0.0, 200.0, kOpen));
+    a.Section("proximity", proximity);
   }
 };
 

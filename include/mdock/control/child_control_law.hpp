@@ -166,4 +166,30 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
                                 const geometry::EntryTolerances& tol, double de_m,
                                 const Features& f, bool matching);
 
+// Clearing the mother's sweep (team safety): move away from the nearest obstacle the
+// child's own ring sees at obstacle_bearing_rad (in K). Ahead: reverse; behind: forward;
+// beside: straight on, since turning on the spot swings the corners into it. Steering
+// turns the direction of travel away from it, but only once the obstacle is no nearer than
+// turn_clearance_m (the corners swing out when turning); never into less than
+// stop_clearance_m ahead or behind.
+struct ClearingGains {
+  double speed_mps = 0.08;
+  double turn_gain_per_s = 1.0;
+  double max_omega_radps = 0.6;
+  double stop_clearance_m = 0.05;
+};
+// beside_sign (+1 ahead, -1 back) is the way it goes with the obstacle beside, kept once
+// chosen so that it does not dither.
+ChildCommand ClearingCommand(const ClearingGains& g, double obstacle_m, double obstacle_bearing_rad,
+                             double turn_clearance_m, double clear_ahead_m, double clear_behind_m,
+                             int beside_sign);
+
+// Waiting for the mother's grant (team): face Ih and hold the child's front at
+// standoff_radius_m from her centre (by DistanceToMotherCentreM), out of her sweep and of the
+// entry corridor: forward while farther than standoff + band, back while nearer than
+// standoff, still between.
+ChildCommand WaitingCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                            const geometry::CameraMount& mount, double standoff_radius_m,
+                            double standoff_band_m, const Features& f);
+
 }  // namespace mdock::control

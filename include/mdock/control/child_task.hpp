@@ -7,6 +7,10 @@
 //      +-- C4 (lost for a few frames, then moved on c4_move_on_m) --+   backing off    undock
 //                      ^                       |  (close, eq. 7 not met)               v
 //                      +------- retries + 1 ---+                   undocking --> undocked
+// In a team, or too close to anything to turn on the spot:
+//   linking --sweep blocked and an obstacle near, or one too near to turn--> clearing --clear-->
+//   linking;
+// approaching or matching --not granted--> waiting --granted--> approaching (or linking).
 // Any phase that outlasts its timeout, and a retry beyond max_retries, ends in failed.
 // Failed, docked and undocked always command exactly zero velocity.
 #pragma once
@@ -35,6 +39,8 @@ enum class ChildState {
   kDirected,
   kBackingOff,
   kRepositioning,  // independent mode: to the pre-dock point on the entry axis, by odometry
+  kClearing,       // team: out of the mother's sweep, by the child's own proximity ring
+  kWaiting,        // team: captured, not granted: holding at the standoff
   kDocked,
   kUndocking,
   kUndocked,
@@ -70,6 +76,23 @@ struct ChildInputs {
   bool platform_raised = false;
   bool platform_lowered = false;
   bool undock_request = false;
+  // The team. A child alone is always granted, and its mother's sweep is never blocked.
+  bool granted = true;  // the mother serves this child: it may come in
+  bool held = false;    // held by the station (in a capsule, or carried on the platform)
+  // She serves another child: her entry faces away, so linking's timeout does not run.
+  bool mother_busy = false;
+  bool sweep_blocked = false;  // her proximity ring sees a robot inside her sweep
+  // The child's own proximity ring: the nearest obstacle (clearance from its footprint)
+  // and its bearing in K, and the clearance within 50 deg ahead and behind.
+  double obstacle_m = 1e9;
+  double obstacle_bearing_rad = 0.0;
+  double clear_ahead_m = 1e9;
+  double clear_behind_m = 1e9;
+  // In a team: the clearance within 100 deg of the heading, and of its reverse (the other
+  // children may come from the side).
+  bool in_team = false;
+  double clear_front_half_m = 1e9;
+  double clear_rear_half_m = 1e9;
 };
 
 struct ChildTimeouts {
@@ -80,7 +103,9 @@ struct ChildTimeouts {
   double backing_off_s = 10.0;
   double repositioning_s = 40.0;
   double undocking_s = 20.0;
-  double total_s = 0.0;  // whole task from the first step; 0 = no limit
+  double clearing_s = 30.0;
+  double waiting_s = 600.0;  // for the grant: the others dock meanwhile
+  double total_s = 0.0;      // whole task from the first step; 0 = no limit
 };
 
 struct ChildTaskParams {
@@ -134,6 +159,29 @@ struct ChildTaskParams {
   double stall_window_s = 2.0;
   double stall_min_ratio = 0.2;
   double stall_min_speed_mps = 0.02;
+
+  // Team. Clearing: from linking, when the mother reports her sweep blocked and the
+  // child's ring sees an obstacle within clear_range_m (then the child may be what blocks
+  // it), it moves away until clear_range_m + clear_hysteresis_m. ChildTaskParamsFor sets
+  // clear_range_m so that a child that far from the mother's body is outside her sweep.
+  double clear_range_m = 0.36;
+  double clear_hysteresis_m = 0.03;
+  // ... and, whatever the mother says, when the ring sees anything nearer than this: its
+  // corners would swing into it on the spot (ChildTaskParamsFor: from the footprint).
+  double turn_clearance_m = 0.06;
+  ClearingGains clearing;
+  // Waiting: the child's front held standoff_radius_m (.. + standoff_band_m) from the
+  // mother's centre (ChildTaskParamsFor: the gate plus robot::SafetyMargins).
+  double standoff_radius_m = 0.9;
+  double standoff_band_m = 0.05;
+  // In a team, approaching and waiting: no advance with anything this near in the front
+  // half, no reverse with anything this near in the rear half, and at most
+  // team_slow_down_per_s times the gap beyond it (0.25 m/s at 0.22 m beyond).
+  double team_keep_clear_m = 0.10;
+  double team_slow_down_per_s = 1.2;
+  // A waiting child gives way: with another robot this near in its front half it backs
+  // away (the one granted may be coming past), in its rear half it moves ahead.
+  double team_yield_m = 0.25;
 
   ChildTimeouts timeouts;
 
@@ -191,6 +239,15 @@ struct ChildTaskParams {
     a.Field("directed_heading_gain_per_s", directed_heading_gain_per_s, In(0.0, 100.0));
     a.Field("trim_time_constant_s", trim_time_constant_s, In(0.0, 600.0));
     a.Field("undock_distance_m", undock_distance_m, In(0.0, 10.0, kOpen));
+    a.Field("clear_hysteresis_m", clear_hysteresis_m, In(0.0, 1.0));
+    a.Field("clear_speed_mps", clearing.speed_mps, In(0.0, 10.0, kOpen));
+    a.Field("clear_turn_gain_per_s", clearing.turn_gain_per_s, In(0.0, 100.0));
+    a.Field("clear_max_omega_radps", clearing.max_omega_radps, In(0.0, 100.0));
+    a.Field("stop_clearance_m", clearing.stop_clearance_m, In(0.0, 1.0));
+    a.Field("standoff_band_m", standoff_band_m, In(0.0, 1.0, kOpen));
+    a.Field("team_keep_clear_m", team_keep_clear_m, In(0.0, 1.0));
+    a.Field("team_slow_down_per_s", team_slow_down_per_s, In(0.0, 100.0, kOpen));
+    a.Field("team_yield_m", team_yield_m, In(0.0, 2.0));
     a.Section("timeouts", [this](auto& t) {
       const util::Range positive = In(0.0, 1e5, kOpen);
       t.Field("linking_s", timeouts.linking_s, positive);
@@ -200,6 +257,8 @@ struct ChildTaskParams {
       t.Field("backing_off_s", timeouts.backing_off_s, positive);
       t.Field("repositioning_s", timeouts.repositioning_s, positive);
       t.Field("undocking_s", timeouts.undocking_s, positive);
+      t.Field("clearing_s", timeouts.clearing_s, positive);
+      t.Field("waiting_s", timeouts.waiting_s, positive);
     });
   }
 
@@ -238,6 +297,8 @@ struct ChildTaskState {
   double stall_time_s = 0.0;       // collision check window
   double stall_expected_m = 0.0;
   double stall_moved_m = 0.0;
+  double sweep_clear_s = 0.0;  // clearing: the mother has reported her sweep free this long
+  int clearing_sign = 0;       // clearing with the obstacle beside: +1 ahead, -1 back; 0 not chosen
   int retries = 0;
   int c4_events = 0;
   FailureCause failure = FailureCause::kNone;

@@ -43,6 +43,22 @@ struct FeatureMessage {
   double capture_time_s = 0.0;  // when the frame was captured, child clock
   Features features;
   ChildState child_state = ChildState::kLinking;
+  // In a team: who speaks (0: a child alone), and its request's priority (higher first
+  // under the `priority` policy). A child past linking asks to dock.
+  std::uint32_t child_id = 0;
+  std::int32_t priority = 0;
+};
+
+// What the mother tells every child, each step: whom she serves, and whether her turn is
+// held by a robot inside her sweep.
+struct MotherStatus {
+  std::uint32_t seq = 0;
+  double stamp_s = 0.0;  // her clock
+  MotherState state = MotherState::kLinking;
+  std::uint32_t served_child_id = 0;   // granted; 0 none
+  std::uint32_t release_child_id = 0;  // lowered on the platform: it may back out
+  bool sweep_blocked = false;
+  std::uint8_t station_state = 0;  // a team's StationState (station_task.hpp); 0 alone
 };
 
 struct MotherInputs {

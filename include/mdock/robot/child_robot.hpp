@@ -38,6 +38,10 @@ struct ChildInputs {
   double dt_s = -1.0;
   WheelOdometry odometry;  // the encoders since the last frame acted on
   PlatformReading platform;
+  RangeScan proximity;  // its own ring (clearance from its footprint); beams 0: none
+  // The mother's latest status, once one has come (a child alone needs none).
+  bool status_heard = false;
+  control::MotherStatus status;
 };
 
 // What became of this step's frame.
@@ -97,6 +101,7 @@ class ChildRobot {
   control::DockingMode mode() const { return params_.mode; }
   const ChildCounts& counts() const { return counts_; }
   std::uint32_t docking_id() const { return docking_id_; }
+  std::uint32_t child_id() const { return child_id_; }
   // The cause of the latest transition ("" until the first).
   const char* last_cause() const { return last_cause_; }
   // Median (or any quantile) of the last kDetectionTimeWindow detections' wall time, ms.
@@ -132,6 +137,8 @@ class ChildRobot {
   bool have_steady_ = false;
   double last_frame_steady_s_ = 0.0;
   std::uint32_t docking_id_ = 0;
+  std::uint32_t child_id_ = 0;
+  std::int32_t priority_ = 0;
   std::uint32_t seq_ = 0;
   const char* last_cause_ = "";
   ChildCounts counts_;

@@ -3,6 +3,7 @@
 // message the child sends the mother.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "mdock/control/mother_task.hpp"
@@ -19,6 +20,22 @@ struct PlatformReading {
   bool child_on_platform = false;  // the child rests wholly on it
   bool undock_request = false;     // the team is asked to undock the child
   std::uint32_t docking_id = 0;    // the docking under way; 0 none. A new id starts afresh.
+  bool child_held = false;         // the station holds the child (a capsule, or carried)
+};
+
+// A ring of range sensors (infrared or time-of-flight), beam i pointing at bearing
+// 2 pi i / beams in the robot's frame (0 = its forward, counter-clockwise). The mother's
+// ring measures from her centre, so that a reading compares directly with the circle her
+// station sweeps; the child's measures clearance from its own footprint. A beam that sees
+// nothing within range reads +infinity.
+struct RangeScan {
+  static constexpr int kMaxBeams = 36;
+  int beams = 0;  // 0: no ring fitted (nothing is known)
+  std::array<double, kMaxBeams> range_m{};
+
+  double BearingRad(int i) const;
+  // The shortest reading and its bearing; +infinity (bearing 0) when none.
+  double NearestM(double* bearing_rad = nullptr) const;
 };
 
 // The child's wheel encoders over the last step.

@@ -33,6 +33,7 @@ struct MotherInputs {
   double steady_s = 0.0;                  // now, on her monotonic clock
   double dt_s = 0.0;                      // since her last step
   PlatformReading platform;
+  RangeScan proximity;             // her ring, from her centre; beams 0: none fitted
   bool docking_requested = false;  // begin now, without waiting for the child's first message
 };
 
@@ -41,12 +42,14 @@ struct MotherOutputs {
   double omega_radps = 0.0;  // her turn, after the freshness rule
   control::PlatformCommand platform = control::PlatformCommand::kHold;
   bool stale = false;          // the machine would turn, but the link has been silent
+  bool sweep_blocked = false;  // her ring sees a robot inside her sweep: she does not turn
   double message_age_s = 0.0;  // of the last message to arrive, by its capture stamp
   bool transitioned = false;
   control::MotherTransition transition;
   bool restarted = false;  // a new docking id: started afresh
   control::MotherState restarted_from = control::MotherState::kLinking;
   std::uint32_t restarted_after_steps = 0;
+  control::MotherStatus status;  // for the children
 };
 
 class MotherRobot {
@@ -64,9 +67,17 @@ class MotherRobot {
   std::uint32_t steps() const { return steps_; }
   std::uint32_t docking_id() const { return docking_id_; }
   const char* last_cause() const { return last_cause_; }
+  // The child she serves now (granted), 0 none; her status names it. The team's station
+  // layer sets it.
+  void set_served_child(std::uint32_t id) { served_child_id_ = id; }
+  double sweep_limit_m() const { return sweep_limit_m_; }
 
  private:
+  bool SweepOccupied(const RangeScan& ring) const;
+  control::MotherStatus Status(double stamp_s, bool sweep_blocked);
+
   control::MotherTaskParams params_;
+  double sweep_limit_m_;  // her ring's readings below this: a robot inside her sweep
   control::MotherTaskState task_;
   bool begun_ = false;
   bool heard_ = false;  // a message has arrived in this docking: the freshness rule is armed
@@ -75,6 +86,8 @@ class MotherRobot {
   std::uint32_t docking_id_ = 0;
   std::uint32_t steps_ = 0;
   const char* last_cause_ = "";
+  std::uint32_t served_child_id_ = 0;
+  std::uint32_t status_seq_ = 0;
 };
 
 }  // namespace mdock::robot

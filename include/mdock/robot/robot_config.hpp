@@ -22,8 +22,14 @@ namespace mdock::robot {
 // The margins the robots keep from the station, each with its reason.
 struct SafetyMargins {
   // The gate circle lies this far outside the circle the station's entrance corners sweep
-  // when the mother turns: outside it the child is clear of the walls.
-  double gate_margin_m = 0.03;
+  // when the mother turns: outside it the child is clear of the walls. With the child's
+  // gate band (0.04 m, where it waits for her) the waiting child stays 0.04 m outside the
+  // sweep, beyond sweep_clearance_m.
+  double gate_margin_m = 0.08;
+  // The mother does not turn while her ring sees a robot within this of her sweep.
+  double sweep_clearance_m = 0.02;
+  // A child waiting for her grant holds its front this far outside the gate.
+  double standoff_beyond_gate_m = 0.25;
   // The mother holds still once the child is this far inside the gate circle (its front
   // is then near or between the walls, which her turn would sweep into it).
   double mother_hold_inside_gate_m = 0.02;
@@ -37,6 +43,8 @@ struct SafetyMargins {
     a.Field("gate_margin_m", gate_margin_m, margin);
     a.Field("mother_hold_inside_gate_m", mother_hold_inside_gate_m, margin);
     a.Field("directed_stop_margin_m", directed_stop_margin_m, margin);
+    a.Field("sweep_clearance_m", sweep_clearance_m, margin);
+    a.Field("standoff_beyond_gate_m", standoff_beyond_gate_m, util::In(0.0, 10.0));
   }
 };
 
@@ -57,6 +65,10 @@ struct RobotConfig {
   double max_task_time_s = 180.0;  // the child's whole task, from its first step
   // The child commands zero when no frame has come for this long (its watchdog).
   double input_timeout_s = 0.2;
+  // The child's id in a team (1, 2, ...): it docks only when the mother grants it. 0: a
+  // child alone, always granted.
+  int child_id = 0;
+  int child_priority = 0;  // its requests' priority (the mother's `priority` policy)
   // Frames between a frame's capture and the command it drives: 0 acts on each frame as
   // it comes (a robot); the simulator's profiles model a slower board with 1.
   int pipeline_latency_frames = 0;
@@ -85,8 +97,9 @@ control::MotherTaskParams MotherTaskParamsFor(const RobotConfig& config,
                                               const control::Calibration& calibration,
                                               control::DockingMode mode);
 
-// The gate circle's radius about the mother's centre: the sweep of the entrance's outer
-// corners plus gate_margin_m.
+// The circle the station's entrance corners sweep about the mother's centre when she turns.
+double SweepRadiusM(const RobotConfig& config);
+// The gate circle's radius about the mother's centre: the sweep plus gate_margin_m.
 double GateRadiusM(const RobotConfig& config);
 
 }  // namespace mdock::robot

@@ -7,6 +7,7 @@ namespace mdock::robot {
 
 struct TeamGeometry {
   double mother_body_length_m = 0.60;      // along her x; the station sticks out behind (-x)
+  double mother_body_width_m = 0.50;       // along her y
   double station_depth_m = 0.26;           // length of the walls and the platform
   double station_entrance_width_m = 0.19;  // be, between the walls' inner faces
   double station_wall_thickness_m = 0.02;

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
@@ -34,7 +35,9 @@ struct Photometry {
 
 class CameraRenderer {
  public:
-  CameraRenderer(const WorldSpec& world, const geometry::CameraIntrinsics& camera);
+  // moving: boxes that move (the other children of a team), each in its own frame B.
+  CameraRenderer(const WorldSpec& world, const geometry::CameraIntrinsics& camera,
+                 const std::vector<Box>& moving = {});
   ~CameraRenderer();
   CameraRenderer(CameraRenderer&&) noexcept;
   CameraRenderer& operator=(CameraRenderer&&) noexcept;
@@ -46,6 +49,10 @@ class CameraRenderer {
               std::uint64_t frame_seed, cv::Mat& bgr);
 
   const geometry::CameraIntrinsics& intrinsics() const;
+
+  // Where the moving boxes are (X_WB, in their order) and which are drawn, from the next
+  // Render on. None is drawn until this is called.
+  void SetMovingPoses(const std::vector<Pose2>& X_WB, const std::vector<bool>& shown);
 
   // The image rectangle of the benchmark plate in the last Render, before occlusion (empty
   // when it faced away or lay off the image). The blur is applied there (with 3 sigma

@@ -20,6 +20,7 @@
 #include "mdock/sim/collision.hpp"
 #include "mdock/sim/diff_drive.hpp"
 #include "mdock/sim/docking_run.hpp"
+#include "mdock/sim/proximity.hpp"
 #include "mdock/util/random.hpp"
 
 namespace mdock::sim {
@@ -66,6 +67,9 @@ class DockingWorld {
   // The benchmark's true pose in {R} of the nominal camera, now.
   geometry::BenchmarkPose TrueBenchmarkPose() const;
   RobotSensors Sensors() const;
+  // The proximity rings' readings now (each draws its noise from its own stream).
+  robot::RangeScan MotherProximity();
+  robot::RangeScan ChildProximity();
   // Eq. 8's dxe and dalpha from the truth, at the moment the child enters directed (the
   // first time only).
   void RecordDirectedEntry();
@@ -108,6 +112,9 @@ class DockingWorld {
   cv::Mat image_;
   util::Random child_wheel_noise_;
   util::Random mother_wheel_noise_;
+  util::Random mother_ring_noise_;
+  util::Random child_ring_noise_;
+  std::vector<Box> clutter_W_;
 
   DriveState child_;
   struct MotherDrive {
