@@ -71,8 +71,7 @@ bool BuildTeam(const TeamCommandOptions& o, const sim::WorldConfig& world, sim::
     char* end = nullptr;
     const std::string id_text = colon == std::string::npos ? "" : text.substr(0, colon);
     const long id = std::strtol(id_text.c_str(), &end, 10);
-    if (id_text.empty() || end != id_text.c_str() + id_text.size() || id < 1 ||
-        id > o.children) {
+    if (id_text.empty() || end != id_text.c_str() + id_text.size() || id < 1 || id > o.children) {
       *error = "--child " + text + ": expected ID:X,Y,YAW with ID in 1.." +
                std::to_string(o.children) + " (--children)";
       return false;

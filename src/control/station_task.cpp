@@ -84,9 +84,8 @@ std::vector<std::string> StationParams::Validate() const {
 }
 
 bool ChildAsksToDock(ChildState s) {
-  return s == ChildState::kApproaching || s == ChildState::kMatching ||
-         s == ChildState::kWaiting || s == ChildState::kBackingOff ||
-         s == ChildState::kRepositioning;
+  return s == ChildState::kApproaching || s == ChildState::kMatching || s == ChildState::kWaiting ||
+         s == ChildState::kBackingOff || s == ChildState::kRepositioning;
 }
 
 StationTaskState StartMission(const StationParams& p, const StationMission& mission,
@@ -215,7 +214,8 @@ void Finish(StationTaskState& n, int i, ChildJob job, FailureCause failure) {
 void RememberBearing(const StationParams& p, const StationInputs& in, ChildRecord& c) {
   const Features& f = c.last.features;
   if (!FeaturesUsable(f)) return;
-  const geometry::PoseEstimate pose = geometry::EstimatePose(p.camera, p.mount, f.uh_px, f.vh_px, f.kh);
+  const geometry::PoseEstimate pose =
+      geometry::EstimatePose(p.camera, p.mount, f.uh_px, f.vh_px, f.kh);
   if (!pose.valid) return;
   c.bearing_known = true;
   c.entry_yaw_rad = util::WrapToPi(in.yaw_rad + OffAxisAngleRad(pose));
@@ -350,16 +350,16 @@ void StepServing(const StationParams& p, const StationInputs& in, StationStep& s
   if (n.mother.state == MotherState::kLinking && r.bearing_known && !n.bearing_given_up &&
       p.mother.mode == DockingMode::kCoordinated) {
     const double error_rad = util::WrapToPi(r.entry_yaw_rad - in.yaw_rad);
-    const double omega = std::clamp(p.turn_to_gain_per_s * error_rad, -p.turn_to_max_radps,
-                                    p.turn_to_max_radps);
+    const double omega =
+        std::clamp(p.turn_to_gain_per_s * error_rad, -p.turn_to_max_radps, p.turn_to_max_radps);
     n.at_bearing_s = std::fabs(error_rad) < 0.05 ? n.at_bearing_s + in.dt_s : 0.0;
     if (Elapsed(n.at_bearing_s, p.turn_to_give_up_s)) n.bearing_given_up = true;
     step.command.omega_radps = std::fabs(error_rad) < 0.02 ? 0.0 : omega;
   }
   step.command.platform = ms.command.platform;
   step.command.platform_capsule = n.target_capsule;
-  const bool outside = n.mother.state == MotherState::kLinking ||
-                       n.mother.state == MotherState::kAligning;
+  const bool outside =
+      n.mother.state == MotherState::kLinking || n.mother.state == MotherState::kAligning;
   const std::uint32_t blocking = outside ? ChildInCorridor(p, n) : 0;
   if (blocking != 0) {
     // Not a retry of the served child: it keeps its place in the queue.
@@ -435,7 +435,8 @@ void StepDeploy(const StationParams& p, const StationInputs& in, StationStep& st
 
 }  // namespace
 
-StationStep StepStation(const StationParams& p, const StationTaskState& s, const StationInputs& in) {
+StationStep StepStation(const StationParams& p, const StationTaskState& s,
+                        const StationInputs& in) {
   StationStep step;
   step.next = s;
   StationTaskState& n = step.next;

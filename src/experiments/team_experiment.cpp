@@ -27,8 +27,7 @@ struct Mission {
 TeamTrialRow RunOne(const sim::WorldConfig& world, const control::Calibration& calibration,
                     const TeamExperimentOptions& o, const Mission& m, bool sequential) {
   sim::TeamOptions team;
-  team.children =
-      sim::RandomTeamStarts(world, m.n, m.seed, o.min_clearance_m, o.max_clearance_m);
+  team.children = sim::RandomTeamStarts(world, m.n, m.seed, o.min_clearance_m, o.max_clearance_m);
   team.mission.retrieve_mask = (1u << m.n) - 1u;
   team.mission.policy = o.policy;
   team.sequential = sequential;
@@ -185,11 +184,13 @@ nlohmann::ordered_json SummarizeTeamExperiment(const std::vector<TeamTrialRow>& 
 std::string FormatTeamReport(const nlohmann::ordered_json& s, const std::string& command) {
   using util::FixedDecimals;
   std::string out = "# Team experiment\n\n`" + command + "`\n\n";
-  out += "Missions of N children from random starts (seed " + std::to_string(s["seed"].get<std::uint64_t>()) +
-         ", " + s["profile"].get<std::string>() + " profile, " + s["policy"].get<std::string>() +
+  out += "Missions of N children from random starts (seed " +
+         std::to_string(s["seed"].get<std::uint64_t>()) + ", " + s["profile"].get<std::string>() +
+         " profile, " + s["policy"].get<std::string>() +
          " policy), each also run as the one-after-another baseline from the same starts.\n\n";
-  out += "| N | missions | team: stowed (rate, 95 % Wilson) | collisions | team done | baseline "
-         "done | team mean s | baseline mean s | ratio (both done) | team wait s |\n";
+  out +=
+      "| N | missions | team: stowed (rate, 95 % Wilson) | collisions | team done | baseline "
+      "done | team mean s | baseline mean s | ratio (both done) | team wait s |\n";
   out += "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& z : s["sizes"]) {
     const auto& t = z["team"];
@@ -211,14 +212,17 @@ std::string FormatTeamReport(const nlohmann::ordered_json& s, const std::string&
   }
   out += "\nFailures (team): ";
   for (const auto& z : s["sizes"]) {
-    out += "N=" + std::to_string(z["children"].get<int>()) + " " + z["team"]["failures"].dump() + "  ";
+    out +=
+        "N=" + std::to_string(z["children"].get<int>()) + " " + z["team"]["failures"].dump() + "  ";
   }
   out += "\nFailures (baseline): ";
   for (const auto& z : s["sizes"]) {
-    out += "N=" + std::to_string(z["children"].get<int>()) + " " + z["baseline"]["failures"].dump() + "  ";
+    out += "N=" + std::to_string(z["children"].get<int>()) + " " +
+           z["baseline"]["failures"].dump() + "  ";
   }
-  out += "\n\nThe ratio is the team's total mission time over the baseline's, on the missions "
-         "both completed.\n";
+  out +=
+      "\n\nThe ratio is the team's total mission time over the baseline's, on the missions "
+      "both completed.\n";
   return out;
 }
 

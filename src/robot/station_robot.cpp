@@ -23,7 +23,8 @@ control::StationParams ParamsFor(const RobotConfig& config, const control::Calib
   p.lost_s = station.lost_s;
   std::vector<std::string> problems;
   for (const std::string& e : p.Validate()) problems.push_back("station: " + e);
-  if (!problems.empty()) throw std::invalid_argument("mother robot: " + util::JoinProblems(problems));
+  if (!problems.empty())
+    throw std::invalid_argument("mother robot: " + util::JoinProblems(problems));
   return p;
 }
 

@@ -32,8 +32,8 @@ void Close(std::ofstream& out, const std::filesystem::path& path) {
   if (!out) throw std::runtime_error(path.string() + ": write failed");
 }
 
-void WriteTeamOutputs(const std::string& dir, const TeamOptions& options, const TeamSummary& summary,
-                      const TeamRecord& record) {
+void WriteTeamOutputs(const std::string& dir, const TeamOptions& options,
+                      const TeamSummary& summary, const TeamRecord& record) {
   namespace fs = std::filesystem;
   const fs::path base(dir);
   {
@@ -51,7 +51,8 @@ void WriteTeamOutputs(const std::string& dir, const TeamOptions& options, const 
     const fs::path p = base / "states.csv";
     std::ofstream f = Open(p);
     f << "t_s,id,state\n";
-    for (const TeamStateRow& r : record.states) f << Num(r.t_s, 4) << ',' << r.id << ',' << Csv(r.state) << '\n';
+    for (const TeamStateRow& r : record.states)
+      f << Num(r.t_s, 4) << ',' << r.id << ',' << Csv(r.state) << '\n';
     Close(f, p);
   }
   {
@@ -118,8 +119,8 @@ std::string FormatTeamSummary(const TeamOptions& options, const TeamSummary& s) 
                 options.sequential ? ", one after another" : "",
                 static_cast<unsigned long long>(options.seed), options.profile.c_str());
   out += line;
-  std::snprintf(line, sizeof line, "  result            %s%s%s\n", s.success ? "done" : "FAILED: ",
-                s.success ? "" : ToString(s.failure),
+  std::snprintf(line, sizeof line, "  result            %s%s%s\n",
+                s.success ? "done" : "FAILED: ", s.success ? "" : ToString(s.failure),
                 s.failure_detail.empty() ? "" : (" (" + s.failure_detail + ")").c_str());
   out += line;
   std::snprintf(line, sizeof line, "  time              %.2f s (%d frames)\n", s.time_s, s.frames);
@@ -129,8 +130,9 @@ std::string FormatTeamSummary(const TeamOptions& options, const TeamSummary& s) 
   out += line;
   out += "  child  job          result      time_s  capsule  path_m  wait_s  dxe_cm  dalpha_deg\n";
   for (const TeamChildSummary& c : s.children) {
-    std::snprintf(line, sizeof line, "  %5u  %-11s  %-10s  %6.1f  %7d  %6.2f  %6.1f  %6.2f  %10.2f\n",
-                  c.id, control::ToString(c.job), c.success ? "ok" : ToString(c.failure), c.time_s,
+    std::snprintf(line, sizeof line,
+                  "  %5u  %-11s  %-10s  %6.1f  %7d  %6.2f  %6.1f  %6.2f  %10.2f\n", c.id,
+                  control::ToString(c.job), c.success ? "ok" : ToString(c.failure), c.time_s,
                   c.capsule + 1, c.path_m, c.wait_s, c.final_dxe_cm, c.final_dalpha_deg);
     out += line;
   }

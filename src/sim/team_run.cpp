@@ -50,7 +50,7 @@ enum Stream : std::uint64_t {
   kTrialConstants = 1,
   kMotherWheels = 3,
   kMotherRing = 5,
-  kChildBase = 100,  // + 16 id: constants, wheels, ring, features link, status link
+  kChildBase = 100,            // + 16 id: constants, wheels, ring, features link, status link
   kPixelNoiseBase = 1u << 20,  // + (id << 24) + frame
 };
 std::uint64_t ChildStream(std::uint32_t id, int k) { return kChildBase + 16u * id + k; }
@@ -61,8 +61,8 @@ const NoiseProfile& FindProfile(const WorldConfig& config, const std::string& na
   return it->second;
 }
 
-bool TouchesAnother(const CollisionModel& collision, const std::vector<Pose2>& poses,
-                    std::size_t i, const std::vector<bool>& present) {
+bool TouchesAnother(const CollisionModel& collision, const std::vector<Pose2>& poses, std::size_t i,
+                    const std::vector<bool>& present) {
   const BgPolygon a = PolygonOf(collision.ChildFootprint(poses[i]));
   for (std::size_t j = 0; j < poses.size(); ++j) {
     if (j == i || !present[j]) continue;
@@ -132,7 +132,8 @@ std::vector<std::string> CheckTeam(const WorldConfig& config, const TeamOptions&
   std::array<int, kMaxTeamChildren> stowed;
   stowed.fill(-1);
   for (const TeamChildStart& c : options.children) {
-    if (c.id >= 1 && c.id <= static_cast<std::uint32_t>(kMaxTeamChildren)) stowed[c.id - 1] = c.capsule;
+    if (c.id >= 1 && c.id <= static_cast<std::uint32_t>(kMaxTeamChildren))
+      stowed[c.id - 1] = c.capsule;
   }
   control::StationParams station;
   station.capsules = capsules;
@@ -243,7 +244,7 @@ class TeamMission {
     robot::StationConfig station;
     station.capsules = config.world.station.capsules;
     mother_ = std::make_unique<robot::StationRobot>(rc, calibration, options.mode, station,
-                                                     options.mission, stowed);
+                                                    options.mission, stowed);
     for (std::size_t i = 0; i < children_.size(); ++i) {
       children_[i].last_state = ToString(control::ChildState::kLinking);
       RecordState(children_[i].start.id, children_[i].last_state);
@@ -389,9 +390,10 @@ void TeamMission::StepChild(std::size_t i, double t_s) {
     renderer_.SetMovingPoses(Poses(), shown);
     const Eigen::Isometry3d X_WC =
         ChildCameraPose(config_.world.child, tilt_rad_, c.drive.X_WB, c.mount);
-    renderer_.Render(X_WC, X_WM(), photometry_,
-                     util::MixSeed(options_.seed, kPixelNoiseBase + (std::uint64_t{c.start.id} << 24) + frame_),
-                     c.image);
+    renderer_.Render(
+        X_WC, X_WM(), photometry_,
+        util::MixSeed(options_.seed, kPixelNoiseBase + (std::uint64_t{c.start.id} << 24) + frame_),
+        c.image);
     view = vision::ImageView::Packed(c.image.data, c.image.cols, c.image.rows,
                                      vision::PixelFormat::kBgr888);
     in.frame = &*view;
@@ -403,9 +405,9 @@ void TeamMission::StepChild(std::size_t i, double t_s) {
       if (j == i) self = floor.size();
       floor.push_back(children_[j].drive.X_WB);
     }
-    in.proximity = ChildRingScan(config_.world.child.proximity, config_.world.child, self, floor,
-                                 parts_, X_WM(), clutter_W_, config_.world.room.half_size_m,
-                                 c.ring_noise);
+    in.proximity =
+        ChildRingScan(config_.world.child.proximity, config_.world.child, self, floor, parts_,
+                      X_WM(), clutter_W_, config_.world.room.half_size_m, c.ring_noise);
   }
   in.frame_stamp_s = in.stamp_clock_s = in.steady_s = t_s;
   in.dt_s = dt_s_;
@@ -451,7 +453,8 @@ robot::StationRobotOutputs TeamMission::StepMother(double t_s) {
   in.platform.lowered = platform_position_ <= 0.0;
   in.yaw_rad = mother_yaw_rad_;  // her encoders: the wheels' actual turn
   for (const SimChild& c : children_) {
-    in.platform.child_on_platform = in.platform.child_on_platform || PlatformFor(c).child_on_platform;
+    in.platform.child_on_platform =
+        in.platform.child_on_platform || PlatformFor(c).child_on_platform;
   }
   std::vector<Pose2> floor;
   for (const SimChild& c : children_) {
@@ -468,13 +471,15 @@ robot::StationRobotOutputs TeamMission::StepMother(double t_s) {
   }
   if (out.transitioned) {
     std::string cause = out.transition.cause;
-    if (out.transition.child_id != 0) cause += " (child " + std::to_string(out.transition.child_id) + ")";
+    if (out.transition.child_id != 0)
+      cause += " (child " + std::to_string(out.transition.child_id) + ")";
     Event("station", ToString(out.transition.from), ToString(out.transition.to), cause);
   }
   const std::string station_state = ToString(mother_->task().state);
   std::string state = station_state;
   if (mother_->task().state == control::StationState::kServing) {
-    state += " " + std::to_string(mother_->task().current) + ": " + ToString(mother_->task().mother.state);
+    state += " " + std::to_string(mother_->task().current) + ": " +
+             ToString(mother_->task().mother.state);
   }
   if (state != last_station_state_) {
     last_station_state_ = state;
@@ -490,8 +495,9 @@ void TeamMission::Transfer(const robot::StationRobotOutputs& out) {
       if (c.start.id != id) continue;
       c.where = Where::kCapsule;
       c.drive.v_mps = c.drive.omega_radps = c.drive.v_actual_mps = c.drive.omega_actual_radps = 0.0;
-      Event("world", "", "", "child " + std::to_string(id) + " into capsule " +
-                                 std::to_string(out.transfer_capsule + 1));
+      Event("world", "", "",
+            "child " + std::to_string(id) + " into capsule " +
+                std::to_string(out.transfer_capsule + 1));
     }
   } else if (out.transfer == control::CapsuleTransfer::kCapsuleToPlatform) {
     const std::uint32_t id = mother_->task().current;
@@ -501,11 +507,13 @@ void TeamMission::Transfer(const robot::StationRobotOutputs& out) {
       c.carried = true;
       // On the platform as a docked child stands: its front at the directed stop.
       const double x_M = parts_.rear_x_m - config_.world.benchmark.standoff_m -
-                         config_.margins.directed_stop_margin_m - config_.world.child.length_m / 2.0;
+                         config_.margins.directed_stop_margin_m -
+                         config_.world.child.length_m / 2.0;
       c.drive = DriveState{};
       c.drive.X_WB = Compose(X_WM(), Pose2{x_M, parts_.ih_y_m, 0.0});
-      Event("world", "", "", "child " + std::to_string(id) + " out of capsule " +
-                                 std::to_string(out.transfer_capsule + 1) + " onto the platform");
+      Event("world", "", "",
+            "child " + std::to_string(id) + " out of capsule " +
+                std::to_string(out.transfer_capsule + 1) + " onto the platform");
     }
   }
   for (SimChild& c : children_) {
@@ -514,9 +522,8 @@ void TeamMission::Transfer(const robot::StationRobotOutputs& out) {
   // The platform goes to the level commanded, keeps its target otherwise.
   const int capsules = config_.world.station.capsules;
   if (out.platform == control::PlatformCommand::kRaise) {
-    platform_target_ = out.platform_capsule >= 0
-                           ? static_cast<double>(out.platform_capsule + 1) / capsules
-                           : 1.0;
+    platform_target_ =
+        out.platform_capsule >= 0 ? static_cast<double>(out.platform_capsule + 1) / capsules : 1.0;
   } else if (out.platform == control::PlatformCommand::kLower) {
     platform_target_ = 0.0;
   }
@@ -550,7 +557,8 @@ void TeamMission::Advance(const robot::StationRobotOutputs& out) {
     for (std::size_t i = 0; i < children_.size(); ++i) {
       SimChild& c = children_[i];
       if (c.where != Where::kFloor || c.carried) continue;
-      c.drive = StepDrive(limits, c.drive, c.command.v_mps, c.command.omega_radps, errors[i], sub_dt_s);
+      c.drive =
+          StepDrive(limits, c.drive, c.command.v_mps, c.command.omega_radps, errors[i], sub_dt_s);
       c.odometry_distance_m += c.drive.v_actual_mps * sub_dt_s;
       c.odometry_yaw_rad += c.drive.omega_actual_radps * sub_dt_s;
       c.path_m += std::abs(c.drive.v_actual_mps) * sub_dt_s;
@@ -575,7 +583,8 @@ void TeamMission::Advance(const robot::StationRobotOutputs& out) {
       const ContactPart part = collision_.FirstContact(c.drive.X_WB, X_WM());
       std::string detail;
       if (part != ContactPart::kNone) {
-        detail = std::string("child ") + std::to_string(c.start.id) + " touched the " + ToString(part);
+        detail =
+            std::string("child ") + std::to_string(c.start.id) + " touched the " + ToString(part);
       } else if (TouchesAnother(collision_, poses, i, present)) {
         detail = "child " + std::to_string(c.start.id) + " touched another child";
       }
@@ -622,7 +631,8 @@ void TeamMission::Activate() {
     }
     if (before_done) {
       children_[i].active = true;
-      Event("world", "", "", "sequential: child " + std::to_string(children_[i].start.id) + " starts");
+      Event("world", "", "",
+            "sequential: child " + std::to_string(children_[i].start.id) + " starts");
     }
     break;
   }
@@ -650,8 +660,9 @@ bool TeamMission::Step(const TeamFrameObserver& observer) {
   const robot::StationRobotOutputs mother = StepMother(t_s);
   if (record_) {
     for (const SimChild& c : children_) {
-      record_->trajectory.push_back({t_s, c.start.id, c.drive.X_WB, mother_yaw_rad_, c.command.v_mps,
-                                     c.command.omega_radps, c.where == Where::kFloor});
+      record_->trajectory.push_back({t_s, c.start.id, c.drive.X_WB, mother_yaw_rad_,
+                                     c.command.v_mps, c.command.omega_radps,
+                                     c.where == Where::kFloor});
     }
   }
   if (observer) {
@@ -703,9 +714,9 @@ TeamSummary TeamMission::Summarise() const {
     } else if (r.job == ChildJob::kFailed) {
       const control::ChildTaskState& task = c.robot->task();
       cs.failure = task.state == control::ChildState::kFailed ? RunFailureOf(task.failure)
-                                                             : RunFailureOf(r.failure);
-      cs.failure_detail = task.state == control::ChildState::kFailed ? c.robot->last_cause()
-                                                                     : ToString(r.failure);
+                                                              : RunFailureOf(r.failure);
+      cs.failure_detail =
+          task.state == control::ChildState::kFailed ? c.robot->last_cause() : ToString(r.failure);
     } else if (!cs.success) {
       cs.failure = failure_ == RunFailure::kNone ? RunFailure::kTimeout : failure_;
       cs.failure_detail = failure_ == RunFailure::kCollision ? "the mission ended by a collision"

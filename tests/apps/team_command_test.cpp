@@ -36,8 +36,10 @@ TEST(TeamCommand, JsonSummaryHasTheDocumentedKeysAndEveryChildIsStowed) {
 TEST(TeamCommand, GivenStartsAndADeployWithOutputs) {
   const fs::path dir = fs::temp_directory_path() / ("mdock_team_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const CliResult r = RunMdock("team --children 2 --child=2:1.4,0.6,-150 --deploy 1 --retrieve 2 "
-                               "--seed 3 --json --out " + dir.string() + kWorld);
+  const CliResult r = RunMdock(
+      "team --children 2 --child=2:1.4,0.6,-150 --deploy 1 --retrieve 2 "
+      "--seed 3 --json --out " +
+      dir.string() + kWorld);
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["children"][0]["job"], "deployed");

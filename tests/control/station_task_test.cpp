@@ -61,8 +61,7 @@ struct Harness {
   }
   // Steps with every listed child repeating its state, until `until` holds or t_s passes.
   template <class Until>
-  bool Run(double t_s, const std::vector<std::pair<std::uint32_t, ChildState>>& talk,
-           Until until) {
+  bool Run(double t_s, const std::vector<std::pair<std::uint32_t, ChildState>>& talk, Until until) {
     for (int k = 0; k < static_cast<int>(t_s / kDt); ++k) {
       for (const auto& [id, state] : talk) Say(id, state, 150.0);
       Step();
@@ -154,8 +153,8 @@ TEST(StepStation, ServesOneChildAtATimeStowsEachInItsOwnCapsuleAndEnds) {
   h.in.child_on_platform = false;
   h.in.platform_raised = false;
   h.in.platform_lowered = true;
-  ASSERT_TRUE(h.Run(1.0, {{2, ChildState::kWaiting}},
-                    [&] { return h.s.state == StationState::kServing; }));
+  ASSERT_TRUE(
+      h.Run(1.0, {{2, ChildState::kWaiting}}, [&] { return h.s.state == StationState::kServing; }));
   EXPECT_EQ(h.s.current, 2u);
   EXPECT_EQ(h.s.target_capsule, 1);
   EXPECT_EQ(h.last.command.served_child_id, 2u);
@@ -172,8 +171,8 @@ TEST(StepStation, AFailedChildEndsItsJobAndTheNextIsServed) {
   h.Step();
   EXPECT_EQ(h.s.children[0].job, ChildJob::kFailed);
   EXPECT_EQ(h.s.children[0].failure, FailureCause::kChildFailed);
-  ASSERT_TRUE(h.Run(1.0, {{2, ChildState::kWaiting}},
-                    [&] { return h.s.state == StationState::kServing; }));
+  ASSERT_TRUE(
+      h.Run(1.0, {{2, ChildState::kWaiting}}, [&] { return h.s.state == StationState::kServing; }));
   EXPECT_EQ(h.s.current, 2u);
 }
 
@@ -255,7 +254,8 @@ TEST(StepStation, AChildInTheEntryCorridorIsServedFirst) {
   h.Step();
   EXPECT_EQ(h.s.current, 2u);
   ASSERT_FALSE(h.transitions.empty());
-  EXPECT_STREQ(h.transitions.back().cause, "pre-empted: another child stands in the entry corridor");
+  EXPECT_STREQ(h.transitions.back().cause,
+               "pre-empted: another child stands in the entry corridor");
   EXPECT_EQ(h.s.children[0].serves, 0);  // not a retry
   // One far off the line does not pre-empt.
   Harness g(0b011u);

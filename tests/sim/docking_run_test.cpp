@@ -295,6 +295,34 @@ void PrintEvents(const RunRecord& r) {
 
 // ---------------------------------------------------------------------------------------
 
+// Sweep safety: starts close beside, in front of or behind her (inside the circle her
+// station sweeps), drawn at random from a seed, any heading. Before her proximity ring held
+// her turn and the child cleared the sweep, her station swung a wall into most of them.
+TEST_F(DockingRunTest, StartsCloseBesideAndInFrontOfTheMotherDock) {
+  util::Random r(2026);
+  const CollisionModel collision(config_->world, BuildMotherParts(config_->world));
+  int runs = 0, inside_sweep = 0;
+  while (runs < 14) {
+    const double radius_m = r.Uniform(0.33, 0.9), bearing = r.Uniform(-kPi, kPi);
+    RunOptions o;
+    o.child_start_M = {radius_m * std::cos(bearing), radius_m * std::sin(bearing),
+                       r.Uniform(-kPi, kPi)};
+    o.seed = static_cast<std::uint64_t>(runs + 1);
+    if (!CheckStartPose(*config_, o.child_start_M).empty()) continue;
+    ++runs;
+    for (const Point2& p : collision.ChildFootprint(o.child_start_M)) {
+      if (std::hypot(p.x_m, p.y_m) < 0.572) {
+        ++inside_sweep;
+        break;
+      }
+    }
+    RunRecord record;
+    const RunSummary s = Run(o, &record);
+    EXPECT_TRUE(s.success) << Describe(o, s);
+  }
+  EXPECT_GE(inside_sweep, 7);  // most start where her turn would sweep into them
+}
+
 TEST_F(DockingRunTest, SameSeedGivesBitIdenticalRecords) {
   RunOptions o;
   o.profile = "realistic";

@@ -53,13 +53,13 @@ TEST(ChildRing, MeasuresClearanceFromItsFootprintToTheMotherAndToAnotherChild) {
   const MotherParts parts = BuildMotherParts(w.world);
   // Facing her front from 0.2 m: body front at x = 0.3, child's front 0.2 m from it.
   const Pose2 me{0.3 + 0.2 + w.world.child.length_m / 2.0, 0.0, M_PI};
-  const robot::RangeScan alone =
-      ChildRingScan(ring, w.world.child, 0, {me}, parts, Pose2{}, {}, w.world.room.half_size_m, noise);
+  const robot::RangeScan alone = ChildRingScan(ring, w.world.child, 0, {me}, parts, Pose2{}, {},
+                                               w.world.room.half_size_m, noise);
   EXPECT_NEAR(alone.range_m[0], 0.2, 1e-9);
   // Another child 0.1 m behind it (footprint to footprint).
   const Pose2 other{me.x_m + w.world.child.length_m + 0.1, 0.0, M_PI};
-  const robot::RangeScan two = ChildRingScan(ring, w.world.child, 0, {me, other}, parts, Pose2{}, {},
-                                             w.world.room.half_size_m, noise);
+  const robot::RangeScan two = ChildRingScan(ring, w.world.child, 0, {me, other}, parts, Pose2{},
+                                             {}, w.world.room.half_size_m, noise);
   double bearing = 0.0;
   EXPECT_NEAR(two.NearestM(&bearing), 0.1, 1e-9);
   EXPECT_NEAR(std::fabs(bearing), M_PI, 1e-9);

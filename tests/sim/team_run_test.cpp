@@ -124,8 +124,11 @@ TEST(RunTeam, TheSequentialBaselineStartsEachChildAfterTheOneBefore) {
 
 TEST(CheckTeam, NamesEveryBadStartAndMission) {
   TeamOptions o;
-  o.children = {{1, {-1.5, 0.0, 0.0}}, {1, {-1.5, 1.0, 0.0}}, {2, {-1.5, 0.05, 0.0}},
-                {3, {0.0, 0.0, 0.0}}, {4, {-1.0, -1.0, 0.0}}};
+  o.children = {{1, {-1.5, 0.0, 0.0}},
+                {1, {-1.5, 1.0, 0.0}},
+                {2, {-1.5, 0.05, 0.0}},
+                {3, {0.0, 0.0, 0.0}},
+                {4, {-1.0, -1.0, 0.0}}};
   o.mission.retrieve_mask = 0b1'0001u;  // child 5 is not in the team
   const std::vector<std::string> e = CheckTeam(World(), o);
   auto has = [&](const std::string& text) {

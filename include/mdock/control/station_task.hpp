@@ -73,9 +73,9 @@ struct StationParams {
   // relative to her entry, eqs. 1-6 inverted, to turn back to it when she grants it).
   geometry::CameraIntrinsics camera = geometry::IntrinsicsFromDiagonalFov(640, 480, 1.0646);
   geometry::CameraMount mount{0.2618, 0.12};
-  double turn_to_gain_per_s = 1.5;   // turning to a granted child's remembered bearing
+  double turn_to_gain_per_s = 1.5;  // turning to a granted child's remembered bearing
   double turn_to_max_radps = 0.5;
-  double turn_to_give_up_s = 8.0;    // at the bearing this long unseen: turn as linking
+  double turn_to_give_up_s = 8.0;  // at the bearing this long unseen: turn as linking
   // The corridor: a child asking to dock that stands nearer to her entry than the one she
   // serves, within the corridor's half width of its line, is served first (the other could
   // not pass it). Estimates older than corridor_fresh_s do not count, but for a waiting
@@ -84,13 +84,13 @@ struct StationParams {
   double corridor_half_width_m = 0.2;
   double corridor_fresh_s = 1.0;
   int capsules = 3;
-  int max_retries = 2;        // serves of one child that may time out before it fails
-  double serve_s = 150.0;     // one serve, grant to stowed
-  double lost_s = 20.0;       // a child to retrieve silent this long fails, lost
-  double grant_heard_s = 1.0; // only a child heard this recently is granted
-  double fetch_s = 20.0;      // platform to a capsule and back, each way
-  double release_s = 30.0;    // a released child reports undocked
-  double turn_rad = 2.0;      // after a release, before the next: the entry turned away
+  int max_retries = 2;         // serves of one child that may time out before it fails
+  double serve_s = 150.0;      // one serve, grant to stowed
+  double lost_s = 20.0;        // a child to retrieve silent this long fails, lost
+  double grant_heard_s = 1.0;  // only a child heard this recently is granted
+  double fetch_s = 20.0;       // platform to a capsule and back, each way
+  double release_s = 30.0;     // a released child reports undocked
+  double turn_rad = 2.0;       // after a release, before the next: the entry turned away
   double turn_omega_radps = 0.3;
   double turn_s = 60.0;
 

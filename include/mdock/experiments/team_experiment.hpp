@@ -50,10 +50,9 @@ std::uint64_t TeamTrialSeed(std::uint64_t seed, int n, int index);
 
 // Every mission of every size, both ways, on `jobs` threads; rows ordered by size, index,
 // then team before baseline. on_done (may be null) after each mission.
-std::vector<TeamTrialRow> RunTeamExperiment(const sim::WorldConfig& world,
-                                            const control::Calibration& calibration,
-                                            const TeamExperimentOptions& options,
-                                            const std::function<void(int done, int total)>& on_done);
+std::vector<TeamTrialRow> RunTeamExperiment(
+    const sim::WorldConfig& world, const control::Calibration& calibration,
+    const TeamExperimentOptions& options, const std::function<void(int done, int total)>& on_done);
 
 // trials.csv (fixed formatting, the same bytes for the same rows; no wall times).
 std::string FormatTeamTrialCsv(const std::vector<TeamTrialRow>& rows);

@@ -58,8 +58,8 @@ struct TeamChildSummary {
   RunFailure failure = RunFailure::kNone;
   std::string failure_detail;
   control::ChildJob job = control::ChildJob::kNone;  // what became of it
-  double time_s = 0.0;  // stowed, deployed or failed at
-  int capsule = -1;     // where it ended (0-based), -1 on the floor
+  double time_s = 0.0;                               // stowed, deployed or failed at
+  int capsule = -1;                                  // where it ended (0-based), -1 on the floor
   double path_m = 0.0;
   double wait_s = 0.0;  // asking to dock, not served
   bool entered_directed = false;
