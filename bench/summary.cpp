@@ -200,6 +200,9 @@ int PrintSummary(std::ostream& out, const CollectingReporter& results, const Sum
   // Simulated time over the loop's CPU time of whole dockings (render + detect + control).
   target("whole docking (realistic), x real time",
          results.Value("BM_WholeDocking/realistic", "x_realtime"), 50.0, false, "not run");
+  // A whole 3-child mission: three cameras and three detectors per step.
+  target("3-child mission (realistic), x real time",
+         results.Value("BM_WholeTeamMission", "x_realtime"), 30.0, false, "not run");
   // The features' one-way latency between two processes on loopback (half a round trip),
   // against a raw UDP datagram's in the same run.
   const double dds_p99 = results.Value("BM_FeaturesEchoLatency", "one_way_us_p99");

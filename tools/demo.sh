@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # make demo: one coordinated docking from a start facing away from the mother (the paper's
-# experiment I), with its summary, plots and video under out/demo/; then the vision alone
+# experiment I), with its summary, plots and video under out/demo/; a team of three children
+# retrieved, and a mission that deploys one and retrieves two; then the vision alone
 # on the bundled example frames, and the precision analysis; then the same docking as three
 # processes over DDS, when mdock was built with Cyclone DDS.
 set -euo pipefail
@@ -11,6 +12,13 @@ mdock="$build_dir/apps/mdock/mdock"
 echo "== mdock simulate: coordinated docking, experiment I's start (plots and video in $out/docking/)"
 "$mdock" simulate --config config/world.yaml --child=-1.6,0.6,160 --seed 1 \
   --out "$out/docking" --video "$out/docking/docking.mp4"
+echo
+echo "== mdock team: three children retrieved through one entrance (plots in $out/team/)"
+"$mdock" team --config config/world.yaml --children 3 --seed 1 --out "$out/team"
+echo
+echo "== mdock team: child 1 deployed from its capsule, 2 and 3 retrieved (plots in $out/team_deploy/)"
+"$mdock" team --config config/world.yaml --children 3 --deploy 1 --retrieve 2,3 \
+  --child=2:1.4,0.6,-150 --child=3:0.5,-1.6,90 --seed 2 --out "$out/team_deploy"
 echo
 echo "== mdock features data/examples (overlays in $out/features/)"
 "$mdock" features --overlay "$out/features" data/examples

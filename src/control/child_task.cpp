@@ -408,8 +408,13 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
                                     p.calibration.criterion_distance_m, f, matching);
         }
         if (matching) {
-          return MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
-                                 p.calibration.criterion_distance_m, f);
+          c = MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
+                              p.calibration.criterion_distance_m, f);
+          // Outside the gate another robot may still be in the way; inside, the walls are.
+          const double outside_m =
+              DistanceToMotherCentreM(p.gains, p.camera, p.mount, f) - p.gains.gate_radius_m;
+          if (outside_m > p.team_keep_clear_m) KeepClearOfTeam(p, in, c);
+          return c;
         }
         c = ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
                             p.calibration.criterion_distance_m, f);
@@ -419,21 +424,27 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
         return c;
       }
       const bool near = NearStation(p, n);
+      // Blind, in a team, another robot may be what hides the benchmark: keep clear of it
+      // (outside the gate; inside, the walls are near by design).
+      const bool keep_clear =
+          n.last_mother_distance_m - p.gains.gate_radius_m > p.team_keep_clear_m;
       if (n.moving_on) {
         if (matching || near) {
           // Near the station the way ahead may be a wall that hid the benchmark: move the
           // short distance back, away from it.
           c.v_mps = -p.c4_move_on_speed_mps;
-          return c;
+        } else {
+          c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
+                              std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
         }
-        c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
-                            std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
+        if (keep_clear) KeepClearOfTeam(p, in, c);
         return c;
       }
       // A few frames lost: carry on as before (until C4), but near the station never
       // forward: a wall may be what hides the benchmark.
       c = prev.last_command;
       if (near) c.v_mps = std::min(c.v_mps, 0.0);
+      if (keep_clear) KeepClearOfTeam(p, in, c);
       return c;
     }
     case ChildState::kDirected:
