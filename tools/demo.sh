@@ -13,8 +13,9 @@ echo "== mdock simulate: coordinated docking, experiment I's start (plots and vi
 "$mdock" simulate --config config/world.yaml --child=-1.6,0.6,160 --seed 1 \
   --out "$out/docking" --video "$out/docking/docking.mp4"
 echo
-echo "== mdock team: three children retrieved through one entrance (plots in $out/team/)"
-"$mdock" team --config config/world.yaml --children 3 --seed 1 --out "$out/team"
+echo "== mdock team: three children retrieved through one entrance (plots and video in $out/team/)"
+"$mdock" team --config config/world.yaml --children 3 --seed 1 --out "$out/team" \
+  --video "$out/team/team.mp4"
 echo
 echo "== mdock team: child 1 deployed from its capsule, 2 and 3 retrieved (plots in $out/team_deploy/)"
 "$mdock" team --config config/world.yaml --children 3 --deploy 1 --retrieve 2,3 \

@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "mdock/sim/team_outputs.hpp"
 #include "mdock/sim/team_run.hpp"
+#include "mdock/sim/team_video.hpp"
 #include "mode_option.hpp"
 #include "option_checks.hpp"
 #include "run_options.hpp"
@@ -21,7 +22,7 @@ namespace {
 
 struct TeamCommandOptions {
   std::string config, calibration, mode = "coordinated", profile = "realistic";
-  std::string retrieve, deploy, policy = "fifo", out;
+  std::string retrieve, deploy, policy = "fifo", out, video;
   int children = 3;
   std::vector<std::string> child;
   std::uint64_t seed = 1;
@@ -152,14 +153,23 @@ int Team(const TeamCommandOptions& o) {
               << "\n";
     return 2;
   }
+  sim::TeamVideo video(*world, static_cast<int>(team.children.size()));
+  if (!o.video.empty() && !video.Open(o.video)) {
+    std::cerr << "mdock team: " << video.error() << "\n";
+    return 2;
+  }
   sim::TeamRecord record;
   sim::TeamSummary summary;
   try {
-    summary = sim::RunTeam(*world, *calibration, team, o.out.empty() ? nullptr : &record);
+    summary = sim::RunTeam(
+        *world, *calibration, team, o.out.empty() ? nullptr : &record,
+        o.video.empty() ? sim::TeamFrameObserver()
+                        : [&](const sim::TeamFrameView& f) { video.Observe(f); });
   } catch (const std::exception& e) {
     std::cerr << "mdock team: " << e.what() << "\n";
     return 1;
   }
+  video.Close();
   int code = summary.success ? 0 : 3;
   if (!o.out.empty()) {
     const std::string problem = sim::WriteTeamOutputsAndPlots(o.out, team, summary, record);
@@ -173,6 +183,9 @@ int Team(const TeamCommandOptions& o) {
   } else {
     std::printf("%s", sim::FormatTeamSummary(team, summary).c_str());
     if (!o.out.empty()) std::printf("  outputs           %s\n", o.out.c_str());
+    if (!o.video.empty()) {
+      std::printf("  video             %s (%d frames)\n", o.video.c_str(), video.frames_written());
+    }
   }
   return code;
 }
@@ -209,6 +222,8 @@ void AddTeamCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out,
                   "Write trajectory/states/events CSV, summary.json, the top-down plot and the "
                   "Gantt chart here");
+  cmd->add_option("--video", o->video,
+                  "Write every child's camera beside a top-down view of the team (.mp4 or .avi)");
   cmd->add_flag("--json", o->json, "Print one JSON summary object");
   cmd->callback([o, &exit_code] { exit_code = Team(*o); });
 }

@@ -12,6 +12,7 @@ add_library(mdock_sim
   proximity.cpp
   team_run.cpp
   team_outputs.cpp
+  team_video.cpp
   docking_run.cpp
   docking_world.cpp
   run_recorder.cpp

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "cli_runner.hpp"
 
@@ -48,6 +49,28 @@ TEST(TeamCommand, GivenStartsAndADeployWithOutputs) {
                         "trajectories.png", "gantt.png"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
   }
+  fs::remove_all(dir);
+}
+
+TEST(TeamCommand, VideoHasEveryCameraBesideTheTopDownView) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("mdock_team_video_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const CliResult r = RunMdock("team --children 2 --profile ideal --max-time 3 --video " +
+                               (dir / "team.mp4").string() + kWorld);
+  // 3 s is too short: exit 3 (not done), and a 45-frame video two cameras high.
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  cv::VideoCapture video((dir / "team.mp4").string());
+  ASSERT_TRUE(video.isOpened());
+  cv::Mat frame;
+  ASSERT_TRUE(video.read(frame));
+  EXPECT_EQ(frame.rows, 480);
+  EXPECT_GT(frame.cols, 480);
+  EXPECT_GE(video.get(cv::CAP_PROP_FRAME_COUNT), 40);
+  const CliResult bad = RunMdock("team --video " + (dir / "team.xyz").string() + kWorld);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("team.xyz"), std::string::npos) << bad.err;
   fs::remove_all(dir);
 }
 
