@@ -3,9 +3,11 @@
 
 Usage: /usr/bin/python3 tools/plot_team.py RUN_DIR
 
-Reads RUN_DIR/trajectory.csv and states.csv and writes into RUN_DIR:
+Reads RUN_DIR/trajectory.csv and states.csv (mdock team --out) and writes into RUN_DIR:
   trajectories.png  every child's path, top-down in W, with the mother at start and end
   gantt.png         every robot's task state over time (the mother's station on top)
+or, for mdock experiment team --out (trials.csv and summary.json):
+  team_experiment.png  children stowed per N (Wilson intervals), mission time vs baseline
 
 Needs only matplotlib and numpy (Debian's python3-matplotlib). A missing or malformed input
 stops the script with one line on stderr naming the file, and exit status 1.
@@ -119,11 +121,55 @@ def plot_gantt(run_dir, end_s):
     plot_run.save(fig, os.path.join(run_dir, "gantt.png"))
 
 
+def plot_experiment(run_dir):
+    """mdock experiment team's summary.json: children stowed and mission times per N."""
+    import json
+    path = os.path.join(run_dir, "summary.json")
+    try:
+        with open(path, encoding="utf-8") as f:
+            summary = json.load(f)
+        sizes = summary["sizes"]
+        n = [z["children"] for z in sizes]
+        rate = [100.0 * z["team"]["child_rate"] for z in sizes]
+        low = [100.0 * z["team"]["wilson_low"] for z in sizes]
+        high = [100.0 * z["team"]["wilson_high"] for z in sizes]
+        team_s = [z["team_mean_time_s"] for z in sizes]
+        base_s = [z["baseline_mean_time_s"] for z in sizes]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise InputError("%s: not a team experiment summary (%s)" % (path, e))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    x = np.arange(len(n))
+    a.bar(x, rate, color="tab:green")
+    yerr = np.maximum(0.0, [np.array(rate) - np.array(low), np.array(high) - np.array(rate)])
+    a.errorbar(x, rate, yerr=yerr,
+               fmt="none", color="k", capsize=4)
+    a.set_xticks(x)
+    a.set_xticklabels(["N = %d" % k for k in n])
+    a.set_ylim(min(80.0, min(low) - 2.0), 100.5)
+    a.set_ylabel("children stowed (%, 95 % Wilson)")
+    a.set_title("Team: success per child")
+    a.grid(True, axis="y", lw=0.3)
+    b.bar(x - 0.2, team_s, 0.4, label="team (queue)", color="tab:blue")
+    b.bar(x + 0.2, base_s, 0.4, label="one after another", color="tab:gray")
+    b.set_xticks(x)
+    b.set_xticklabels(["N = %d" % k for k in n])
+    b.set_ylabel("mean mission time (s), missions both done")
+    b.set_title("Mission time against the baseline")
+    b.legend(fontsize=8)
+    b.grid(True, axis="y", lw=0.3)
+    fig.tight_layout()
+    plot_run.save(fig, os.path.join(run_dir, "team_experiment.png"))
+
+
 def main(argv):
     if len(argv) != 2:
         sys.stderr.write("usage: %s RUN_DIR\n" % PROG)
         return 2
     try:
+        if not os.path.exists(os.path.join(argv[1], "trajectory.csv")) and \
+                os.path.exists(os.path.join(argv[1], "trials.csv")):
+            plot_experiment(argv[1])
+            return 0
         end_s = plot_trajectories(argv[1])
         plot_gantt(argv[1], end_s)
     except InputError as e:

@@ -12,6 +12,7 @@
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/experiments/team_experiment.hpp"
 #include "mdock/experiments/trial_runner.hpp"
+#include "mdock/sim/plot_script.hpp"
 #include "option_checks.hpp"
 #include "world_option.hpp"
 
@@ -160,6 +161,12 @@ int RunTeamExperimentCommand(const ExperimentArgs& a) {
         std::cerr << "mdock experiment: " << (dir / name).string() << ": cannot be written\n";
         code = 1;
       }
+    }
+    const std::string script = sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT");
+    if (code == 0 && !sim::RunPlotScript(script, a.out)) {
+      std::cerr << "mdock experiment: plotting failed (" << script << "); the tables are in "
+                << a.out << "\n";
+      code = 1;
     }
   }
   std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());

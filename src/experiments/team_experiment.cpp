@@ -222,7 +222,7 @@ std::string FormatTeamReport(const nlohmann::ordered_json& s, const std::string&
   }
   out +=
       "\n\nThe ratio is the team's total mission time over the baseline's, on the missions "
-      "both completed.\n";
+      "both completed.\n\n![children stowed and mission times](team_experiment.png)\n";
   return out;
 }
 

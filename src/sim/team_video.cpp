@@ -48,8 +48,8 @@ void TeamVideo::Observe(const TeamFrameView& f) {
   const Pose2 hidden{1e3, 1e3, 0.0};
   DrawTopDown(config_.world, parts_, f.X_WM, first < n ? f.X_WK[first] : hidden,
               first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_);
-  const TopDownMapping map = ComputeTopDownMapping(
-      config_.world, parts_, f.X_WM, first < n ? f.X_WK[first] : hidden, {}, style_);
+  const TopDownMapping map = ComputeTopDownMapping(config_.world, parts_, f.X_WM,
+                                                   first < n ? f.X_WK[first] : hidden, {}, style_);
   const CollisionModel collision(config_.world, parts_);
   const Rgb& c = config_.world.child.colour;
   for (std::size_t i = 0; i < n; ++i) {
@@ -72,8 +72,8 @@ void TeamVideo::Observe(const TeamFrameView& f) {
   cameras_.create(kTileHeightPx * children_, kTileWidthPx, CV_8UC3);
   cameras_.setTo(cv::Scalar(0, 0, 0));
   for (std::size_t i = 0; i < n && static_cast<int>(i) < children_; ++i) {
-    cv::Mat tile = cameras_(cv::Rect(0, static_cast<int>(i) * kTileHeightPx, kTileWidthPx,
-                                     kTileHeightPx));
+    cv::Mat tile =
+        cameras_(cv::Rect(0, static_cast<int>(i) * kTileHeightPx, kTileWidthPx, kTileHeightPx));
     if (f.on_floor[i] && !f.cameras_bgr[i].empty()) {
       cv::resize(f.cameras_bgr[i], tile, tile.size(), 0, 0, cv::INTER_AREA);
     }

@@ -1,6 +1,7 @@
 // The experiments in small: a few trials each, through the real binary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -56,6 +57,39 @@ TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs)
   EXPECT_EQ(CountLines(ReadAll((one / "trials.csv").string())), 17);
   EXPECT_NE(ReadAll((one / "report.md").string()).find("| distance (m) |"), std::string::npos);
   EXPECT_TRUE(fs::exists(one / "repeatability.png"));
+}
+
+TEST(ExperimentCommand, TeamRunsEachMissionAsATeamAndAsTheBaselineWhateverTheJobs) {
+  const fs::path a = TempDir("team_j1"), b = TempDir("team_j2");
+  const CliResult r1 =
+      RunMdock("experiment team --trials 1 --seed 3 --jobs 1 --json --out " + a.string() + kWorld);
+  ASSERT_EQ(r1.exit_code, 0) << r1.err;
+  const CliResult r2 =
+      RunMdock("experiment team --trials 1 --seed 3 --jobs 2 --out " + b.string() + kWorld);
+  ASSERT_EQ(r2.exit_code, 0) << r2.err;
+  // The same missions whatever the threads: the table byte for byte.
+  EXPECT_EQ(ReadAll((a / "trials.csv").string()), ReadAll((b / "trials.csv").string()));
+  const auto j = nlohmann::json::parse(r1.out);
+  EXPECT_EQ(j["experiment"], "team");
+  ASSERT_EQ(j["sizes"].size(), 3u);
+  for (const auto& z : j["sizes"]) {
+    for (const char* side : {"team", "baseline"}) {
+      for (const char* k : {"missions_done", "children", "children_stowed", "child_rate",
+                            "wilson_low", "wilson_high", "collisions", "mean_time_s"}) {
+        EXPECT_TRUE(z[side].contains(k)) << side << "." << k;
+      }
+    }
+    EXPECT_TRUE(z.contains("time_ratio"));
+  }
+  // 3 sizes x 1 mission x (team, baseline), after the header.
+  const std::string csv = ReadAll((a / "trials.csv").string());
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  for (const char* f : {"summary.json", "report.md", "team_experiment.png"}) {
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  }
+  EXPECT_EQ(RunMdock("experiment team --shard 0/2" + kWorld).exit_code, 2);
+  fs::remove_all(a);
+  fs::remove_all(b);
 }
 
 TEST(ExperimentCommand, ShardsMergeIntoTheSameCsvAndSummary) {
