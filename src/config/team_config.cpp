@@ -1,5 +1,6 @@
 #include "mdock/config/team_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -117,6 +118,14 @@ std::vector<std::string> CheckTeamConsistency(const SystemConfig& system, const 
 std::vector<std::string> TeamConfig::Validate() const {
   std::vector<std::string> p = util::ValidateFields(*this);
   for (std::string& q : CheckTeamConsistency(system, world)) p.push_back(std::move(q));
+  // Across fields, once each is in its range.
+  const bool control_ok = std::none_of(
+      p.begin(), p.end(), [](const std::string& q) { return q.rfind("control.", 0) == 0; });
+  if (control_ok) {
+    for (std::string& q : robot::MarginProblems(margins, child, "control.margins.")) {
+      p.push_back(std::move(q));
+    }
+  }
   return p;
 }
 

@@ -22,12 +22,27 @@ std::vector<std::string> RobotConfig::Validate() const {
   CheckRange(e, "input_timeout_s", input_timeout_s, 0.0, 60.0, Bound::kOpen);
   CheckRange(e, "pipeline_latency_frames", pipeline_latency_frames, 0, 8);
   for (std::string& p : util::ValidateFields(margins, "margins")) e.push_back(std::move(p));
+  for (std::string& p : MarginProblems(margins, child, "margins.")) e.push_back(std::move(p));
   if (!(BenchmarkHeightAboveCameraM(team) > 0.0)) {
     e.push_back("team.hgs_height_m: H_GS must be above the camera (h > 0)");
   }
   for (const std::string& p : detector.Validate()) e.push_back("detector." + p);
   util::CheckRange(e, "child_id", child_id, 0, 255);
   util::CheckRange(e, "child_priority", child_priority, -1000000, 1000000);
+  return e;
+}
+
+std::vector<std::string> MarginProblems(const SafetyMargins& margins,
+                                        const control::ChildTaskParams& child,
+                                        const std::string& prefix) {
+  std::vector<std::string> e;
+  const double needed_m = child.gains.gate_band_m + margins.sweep_clearance_m;
+  if (margins.gate_margin_m <= needed_m) {
+    e.push_back(prefix +
+                "gate_margin_m: must exceed the child's gate_band_m plus sweep_clearance_m (" +
+                std::to_string(needed_m) + " m), got " + std::to_string(margins.gate_margin_m) +
+                ": a child waiting at the gate would stand where the mother's ring stops her turn");
+  }
   return e;
 }
 

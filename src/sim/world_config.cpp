@@ -1,5 +1,6 @@
 #include "mdock/sim/world_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -58,6 +59,14 @@ std::vector<std::string> WorldConfig::Validate() const {
     if (!profiles.count(name)) p.push_back(std::string("profiles.") + name + ": missing");
   }
   for (std::string& q : config::CheckTeamConsistency(system, world)) p.push_back(std::move(q));
+  // Across fields, once each is in its range.
+  const bool control_ok = std::none_of(
+      p.begin(), p.end(), [](const std::string& q) { return q.rfind("control.", 0) == 0; });
+  if (control_ok) {
+    for (std::string& q : robot::MarginProblems(margins, child, "control.margins.")) {
+      p.push_back(std::move(q));
+    }
+  }
   return p;
 }
 

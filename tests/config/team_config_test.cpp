@@ -90,6 +90,22 @@ TEST(TeamConfig, TheMarginsAndTheWatchdogAreTheFilesToSet) {
   }
 }
 
+TEST(TeamConfig, AGateTooNearTheSweepForTheRingIsRefused) {
+  // The old default (0.03 m) put a waiting child inside what her ring treats as her sweep.
+  try {
+    ParseTeamConfig("control:\n  margins: {gate_margin_m: 0.03}\n", "w.yaml", "");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.yaml: control.margins.gate_margin_m: must exceed the "
+                                         "child's gate_band_m plus sweep_clearance_m"),
+              std::string::npos)
+        << e.what();
+  }
+  // A narrower band fits.
+  EXPECT_NO_THROW(ParseTeamConfig(
+      "control:\n  margins: {gate_margin_m: 0.05}\n  child: {gate_band_m: 0.02}\n", "w.yaml", ""));
+}
+
 TEST(TeamConfig, ARobotsCalibrationMustBeRecordedAtItsCriterionDistance) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("mdock_team_" + std::to_string(::getpid()));

@@ -97,6 +97,13 @@ control::MotherTaskParams MotherTaskParamsFor(const RobotConfig& config,
                                               const control::Calibration& calibration,
                                               control::DockingMode mode);
 
+// The margins against the child's gate band, one line each (prefix + the field): a child
+// waiting in its band must stand outside what the mother's ring treats as her sweep, or
+// she could never turn to align it.
+std::vector<std::string> MarginProblems(const SafetyMargins& margins,
+                                        const control::ChildTaskParams& child,
+                                        const std::string& prefix);
+
 // The circle the station's entrance corners sweep about the mother's centre when she turns.
 double SweepRadiusM(const RobotConfig& config);
 // The gate circle's radius about the mother's centre: the sweep plus gate_margin_m.
