@@ -110,21 +110,30 @@ std::vector<TrialRow> RunShard(const ExperimentArgs& a, const sim::WorldConfig& 
   return experiments::ParseTrialCsv(experiments::FormatTrialCsv(rows), "trials.csv");
 }
 
+// The world (with --profile checked), its calibration and the --out directory, or false
+// with one line on stderr.
+bool LoadExperimentInputs(const ExperimentArgs& a, std::optional<sim::WorldConfig>& world,
+                          std::optional<control::Calibration>& calibration) {
+  world = LoadWorldOrReport(a.config, "experiment");
+  if (world && !world->profiles.count(a.profile)) {
+    std::cerr << "mdock experiment: --profile: '" << a.profile << "' is not a profile of "
+              << (a.config.empty() ? "the built-in world" : a.config) << "\n";
+    return false;
+  }
+  calibration =
+      world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
+  return calibration && MakeOutDir(a.out, "mdock experiment");
+}
+
 // The team experiment (experiments/team_experiment.hpp): its own table and summary.
 int RunTeamExperimentCommand(const ExperimentArgs& a) {
   if (!a.shard.empty()) {
     std::cerr << "mdock experiment team: --shard is not supported for the team experiment\n";
     return 2;
   }
-  const auto world = LoadWorldOrReport(a.config, "experiment");
-  if (world && !world->profiles.count(a.profile)) {
-    std::cerr << "mdock experiment: --profile: '" << a.profile << "' is not a profile of "
-              << (a.config.empty() ? "the built-in world" : a.config) << "\n";
-    return 2;
-  }
-  const auto calibration =
-      world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
-  if (!calibration || !MakeOutDir(a.out, "mdock experiment")) return 2;
+  std::optional<sim::WorldConfig> world;
+  std::optional<control::Calibration> calibration;
+  if (!LoadExperimentInputs(a, world, calibration)) return 2;
   if (world->world.station.capsules < 3) {
     std::cerr << "mdock experiment team: the world's mother has " << world->world.station.capsules
               << " capsules; the experiment needs 3\n";
@@ -188,15 +197,9 @@ int RunExperiment(const ExperimentArgs& a) {
               << "'\n";
     return 2;
   }
-  const auto world = LoadWorldOrReport(a.config, "experiment");
-  if (world && !world->profiles.count(a.profile)) {
-    std::cerr << "mdock experiment: --profile: '" << a.profile << "' is not a profile of "
-              << (a.config.empty() ? "the built-in world" : a.config) << "\n";
-    return 2;
-  }
-  const auto calibration =
-      world ? LoadCalibrationOrReport(*world, a.config, a.calibration, "experiment") : std::nullopt;
-  if (!calibration || !MakeOutDir(a.out, "mdock experiment")) return 2;
+  std::optional<sim::WorldConfig> world;
+  std::optional<control::Calibration> calibration;
+  if (!LoadExperimentInputs(a, world, calibration)) return 2;
   const std::vector<experiments::TrialSpec> trials =
       experiments::PlanExperiment(*world, {experiment, a.trials, a.seed, a.profile});
   for (const experiments::TrialSpec& t : trials) {

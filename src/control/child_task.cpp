@@ -390,9 +390,84 @@ void KeepClearOfTeam(const ChildTaskParams& p, const ChildInputs& in, ChildComma
   c.v_mps = std::clamp(c.v_mps, -behind_mps, ahead_mps);
 }
 
+// Approaching and matching: the laws on usable features; without them, C4's move-on or
+// the last command (never forward near the station), keeping clear of the team.
+ChildCommand ApproachingOrMatchingCommand(const ChildTaskParams& p, const ChildTaskState& prev,
+                                          const ChildTaskState& n, const ChildInputs& in,
+                                          bool usable) {
+  const Features& f = in.features;
+  ChildCommand c;
+  const bool matching = n.state == ChildState::kMatching;
+  if (usable) {
+    if (p.mode == DockingMode::kIndependent) {
+      return IndependentCommand(p.gains, p.camera, p.mount, p.tolerances,
+                                p.calibration.criterion_distance_m, f, matching);
+    }
+    if (matching) {
+      c = MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
+                          p.calibration.criterion_distance_m, f);
+      // Outside the gate another robot may still be in the way; inside, the walls are.
+      const double outside_m =
+          DistanceToMotherCentreM(p.gains, p.camera, p.mount, f) - p.gains.gate_radius_m;
+      if (outside_m > p.team_keep_clear_m) KeepClearOfTeam(p, in, c);
+      return c;
+    }
+    c = ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
+                        p.calibration.criterion_distance_m, f);
+    // Never forward into another robot (or anything) the ring sees just ahead.
+    if (in.clear_ahead_m < p.clearing.stop_clearance_m) c.v_mps = std::min(c.v_mps, 0.0);
+    KeepClearOfTeam(p, in, c);
+    return c;
+  }
+  const bool near = NearStation(p, n);
+  // Blind, in a team, another robot may be what hides the benchmark: keep clear of it
+  // (outside the gate; inside, the walls are near by design).
+  const bool keep_clear = n.last_mother_distance_m - p.gains.gate_radius_m > p.team_keep_clear_m;
+  if (n.moving_on) {
+    if (matching || near) {
+      // Near the station the way ahead may be a wall that hid the benchmark: move the
+      // short distance back, away from it.
+      c.v_mps = -p.c4_move_on_speed_mps;
+    } else {
+      c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
+                          std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
+    }
+    if (keep_clear) KeepClearOfTeam(p, in, c);
+    return c;
+  }
+  // A few frames lost: carry on as before (until C4), but near the station never
+  // forward: a wall may be what hides the benchmark.
+  c = prev.last_command;
+  if (near) c.v_mps = std::min(c.v_mps, 0.0);
+  if (keep_clear) KeepClearOfTeam(p, in, c);
+  return c;
+}
+
+// Waiting for the grant: hold at the standoff facing Ih (still when blind), giving way to
+// a robot in front or behind, never into what the ring sees.
+ChildCommand WaitingStateCommand(const ChildTaskParams& p, const ChildInputs& in, bool usable) {
+  const Features& f = in.features;
+  ChildCommand c;
+  // Lost (the mother turned to another child): stand still, clear of her sweep.
+  if (usable) {
+    c = WaitingCommand(p.gains, p.camera, p.mount, p.standoff_radius_m, p.standoff_band_m, f);
+  }
+  if (in.in_team && in.clear_front_half_m < p.team_yield_m &&
+      in.clear_front_half_m <= in.clear_rear_half_m) {
+    c = {-p.gains.matching_max_speed_mps, 0.0};  // give way
+  } else if (in.in_team && in.clear_rear_half_m < p.team_yield_m) {
+    c = {p.gains.matching_max_speed_mps, 0.0};
+  }
+  if ((c.v_mps > 0.0 && in.clear_ahead_m < p.clearing.stop_clearance_m) ||
+      (c.v_mps < 0.0 && in.clear_behind_m < p.clearing.stop_clearance_m)) {
+    c.v_mps = 0.0;
+  }
+  KeepClearOfTeam(p, in, c);
+  return c;
+}
+
 ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
                         const ChildTaskState& n, const ChildInputs& in, bool usable) {
-  const Features& f = in.features;
   ChildCommand c;
   switch (n.state) {
     case ChildState::kLinking:
@@ -400,53 +475,7 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
           n.last_bearing_rad >= 0.0 ? p.link_turn_speed_radps : -p.link_turn_speed_radps;
       return c;
     case ChildState::kApproaching:
-    case ChildState::kMatching: {
-      const bool matching = n.state == ChildState::kMatching;
-      if (usable) {
-        if (p.mode == DockingMode::kIndependent) {
-          return IndependentCommand(p.gains, p.camera, p.mount, p.tolerances,
-                                    p.calibration.criterion_distance_m, f, matching);
-        }
-        if (matching) {
-          c = MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
-                              p.calibration.criterion_distance_m, f);
-          // Outside the gate another robot may still be in the way; inside, the walls are.
-          const double outside_m =
-              DistanceToMotherCentreM(p.gains, p.camera, p.mount, f) - p.gains.gate_radius_m;
-          if (outside_m > p.team_keep_clear_m) KeepClearOfTeam(p, in, c);
-          return c;
-        }
-        c = ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
-                            p.calibration.criterion_distance_m, f);
-        // Never forward into another robot (or anything) the ring sees just ahead.
-        if (in.clear_ahead_m < p.clearing.stop_clearance_m) c.v_mps = std::min(c.v_mps, 0.0);
-        KeepClearOfTeam(p, in, c);
-        return c;
-      }
-      const bool near = NearStation(p, n);
-      // Blind, in a team, another robot may be what hides the benchmark: keep clear of it
-      // (outside the gate; inside, the walls are near by design).
-      const bool keep_clear =
-          n.last_mother_distance_m - p.gains.gate_radius_m > p.team_keep_clear_m;
-      if (n.moving_on) {
-        if (matching || near) {
-          // Near the station the way ahead may be a wall that hid the benchmark: move the
-          // short distance back, away from it.
-          c.v_mps = -p.c4_move_on_speed_mps;
-        } else {
-          c.v_mps = std::fmin(std::fmax(prev.last_command.v_mps, p.c4_move_on_speed_mps),
-                              std::fmax(p.gains.approach_max_speed_mps, p.c4_move_on_speed_mps));
-        }
-        if (keep_clear) KeepClearOfTeam(p, in, c);
-        return c;
-      }
-      // A few frames lost: carry on as before (until C4), but near the station never
-      // forward: a wall may be what hides the benchmark.
-      c = prev.last_command;
-      if (near) c.v_mps = std::min(c.v_mps, 0.0);
-      if (keep_clear) KeepClearOfTeam(p, in, c);
-      return c;
-    }
+    case ChildState::kMatching: return ApproachingOrMatchingCommand(p, prev, n, in, usable);
     case ChildState::kDirected:
       if (!n.directed_arrived) {
         // Blind once the benchmark leaves the view: hold the heading C3 was met at, by the
@@ -473,23 +502,7 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
     case ChildState::kClearing:
       return ClearingCommand(p.clearing, in.obstacle_m, in.obstacle_bearing_rad, p.turn_clearance_m,
                              in.clear_ahead_m, in.clear_behind_m, n.clearing_sign);
-    case ChildState::kWaiting:
-      // Lost (the mother turned to another child): stand still, clear of her sweep.
-      if (usable) {
-        c = WaitingCommand(p.gains, p.camera, p.mount, p.standoff_radius_m, p.standoff_band_m, f);
-      }
-      if (in.in_team && in.clear_front_half_m < p.team_yield_m &&
-          in.clear_front_half_m <= in.clear_rear_half_m) {
-        c = {-p.gains.matching_max_speed_mps, 0.0};  // give way
-      } else if (in.in_team && in.clear_rear_half_m < p.team_yield_m) {
-        c = {p.gains.matching_max_speed_mps, 0.0};
-      }
-      if ((c.v_mps > 0.0 && in.clear_ahead_m < p.clearing.stop_clearance_m) ||
-          (c.v_mps < 0.0 && in.clear_behind_m < p.clearing.stop_clearance_m)) {
-        c.v_mps = 0.0;
-      }
-      KeepClearOfTeam(p, in, c);
-      return c;
+    case ChildState::kWaiting: return WaitingStateCommand(p, in, usable);
     case ChildState::kDocked:
     case ChildState::kUndocked:
     case ChildState::kFailed: return c;

@@ -291,7 +291,7 @@ int FirstEmptyCapsule(const StationParams& p, const StationTaskState& n) {
 }
 
 // Idle: the next job. Deploys first (they free capsules), then the retrieves.
-void StepIdle(const StationParams& p, StationStep& step) {
+void StepIdle(StationStep& step) {
   StationTaskState& n = step.next;
   for (int i = 0; i < kMaxTeamChildren; ++i) {
     if (n.children[i].job == ChildJob::kToDeploy) {
@@ -310,7 +310,6 @@ void StepIdle(const StationParams& p, StationStep& step) {
   }
   n.current = 0;
   Enter(step, StationState::kDone, "mission complete");
-  (void)p;
 }
 
 // The serve did not end in the capsule: the child goes back in the queue, or fails after
@@ -445,7 +444,7 @@ StationStep StepStation(const StationParams& p, const StationTaskState& s,
   HearChildren(p, in, n);
   StationCommand& c = step.command;
   switch (s.state) {
-    case StationState::kIdle: StepIdle(p, step); break;
+    case StationState::kIdle: StepIdle(step); break;
     case StationState::kFetching:
     case StationState::kLowering:
     case StationState::kReleasing: StepDeploy(p, in, step); break;

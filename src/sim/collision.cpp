@@ -92,6 +92,14 @@ bool CollisionModel::OverlapsMother(const Pose2& X_WK, const Pose2& X_WM) const 
          bg::intersects(child, FootprintInWorld(parts_.platform, X_WM));
 }
 
+bool CollisionModel::ChildrenTouch(const Pose2& X_WA, const Pose2& X_WB) const {
+  return bg::intersects(PolygonOf(ChildFootprint(X_WA)), PolygonOf(ChildFootprint(X_WB)));
+}
+
+double CollisionModel::DistanceBetweenChildren(const Pose2& X_WA, const Pose2& X_WB) const {
+  return bg::distance(PolygonOf(ChildFootprint(X_WA)), PolygonOf(ChildFootprint(X_WB)));
+}
+
 double CollisionModel::DistanceToMother(const Point2& p_W, const Pose2& X_WM) const {
   const BgPoint p(p_W.x_m, p_W.y_m);
   double d = bg::distance(p, FootprintInWorld(parts_.body, X_WM));

@@ -57,4 +57,21 @@ DriveState StepDrive(const DriveLimits& limits, const DriveState& state, double 
   return next;
 }
 
+DriveLimits ChildDriveLimits(const config::ChildSpec& child) {
+  DriveLimits l;
+  l.max_speed_mps = child.max_speed_mps;
+  l.max_accel_mps2 = child.max_accel_mps2;
+  l.max_angular_speed_radps = child.max_angular_speed_radps;
+  l.max_angular_accel_radps2 = child.max_angular_accel_radps2;
+  l.wheel_base_m = child.wheel_base_m;
+  return l;
+}
+
+DriveLimits MotherTurnLimits(const config::MotherSpec& mother) {
+  DriveLimits l;
+  l.max_angular_speed_radps = mother.max_angular_speed_radps;
+  l.max_angular_accel_radps2 = mother.max_angular_accel_radps2;
+  return l;
+}
+
 }  // namespace mdock::sim

@@ -26,12 +26,6 @@ enum Stream : std::uint64_t {
   kPixelNoise = 1000,
 };
 
-const NoiseProfile& FindProfile(const WorldConfig& config, const std::string& name) {
-  const auto it = config.profiles.find(name);
-  if (it == config.profiles.end()) throw std::invalid_argument("unknown profile '" + name + "'");
-  return it->second;
-}
-
 }  // namespace
 
 DockingWorld::TrialDraws DockingWorld::DrawTrial(const NoiseProfile& p, std::uint64_t seed) {
@@ -62,7 +56,7 @@ DockingWorld::DockingWorld(const WorldConfig& config, const RunOptions& options,
                            std::vector<EventRow>* events)
     : config_(config),
       options_(options),
-      profile_(FindProfile(config, options.profile)),
+      profile_(config.Profile(options.profile)),
       events_(events),
       parts_(BuildMotherParts(config.world)),
       collision_(config.world, parts_),
@@ -71,20 +65,14 @@ DockingWorld::DockingWorld(const WorldConfig& config, const RunOptions& options,
       max_time_s_(options.max_time_s > 0 ? options.max_time_s : config.simulation.max_time_s),
       dt_s_(1.0 / config.simulation.camera_rate_hz),
       draws_(DrawTrial(profile_, options.seed)),
+      child_limits_(ChildDriveLimits(config.world.child)),
+      mother_limits_(MotherTurnLimits(config.world.mother)),
       renderer_(config.world, config.system.intrinsics()),
       child_wheel_noise_(util::MixSeed(options.seed, kChildWheels)),
       mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
       mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
       child_ring_noise_(util::MixSeed(options.seed, kChildRing)),
       clutter_W_(config.world.room.ClutterBoxes()) {
-  const WorldSpec& w = config.world;
-  child_limits_.max_speed_mps = w.child.max_speed_mps;
-  child_limits_.max_accel_mps2 = w.child.max_accel_mps2;
-  child_limits_.max_angular_speed_radps = w.child.max_angular_speed_radps;
-  child_limits_.max_angular_accel_radps2 = w.child.max_angular_accel_radps2;
-  child_limits_.wheel_base_m = w.child.wheel_base_m;
-  mother_limits_.max_angular_speed_radps = w.mother.max_angular_speed_radps;
-  mother_limits_.max_angular_accel_radps2 = w.mother.max_angular_accel_radps2;
   child_.X_WB = options.child_start_M;  // W is the mother's frame at t = 0
   summary_.gain = draws_.photometry.gain;
   summary_.cast_r = draws_.photometry.cast_r;

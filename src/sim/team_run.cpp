@@ -1,12 +1,5 @@
 #include "mdock/sim/team_run.hpp"
 
-// GCC 12 reports a false -Wmaybe-uninitialized inside Boost.Geometry's rescale policy.
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-
-#include <boost/geometry.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/polygon.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,21 +21,10 @@
 
 namespace mdock::sim {
 
-namespace bg = boost::geometry;
-
 namespace {
 
-using BgPoint = bg::model::d2::point_xy<double>;
-using BgPolygon = bg::model::polygon<BgPoint, /*clockwise=*/false>;
 using control::ChildJob;
 using control::kMaxTeamChildren;
-
-BgPolygon PolygonOf(const std::vector<Point2>& corners) {
-  BgPolygon poly;
-  for (const Point2& p : corners) bg::append(poly.outer(), BgPoint(p.x_m, p.y_m));
-  bg::append(poly.outer(), BgPoint(corners.front().x_m, corners.front().y_m));
-  return poly;
-}
 
 // Random streams of a team mission: the trial's constants and the mother's, then a block
 // per child (so that adding a child does not change another's draws).
@@ -55,18 +37,10 @@ enum Stream : std::uint64_t {
 };
 std::uint64_t ChildStream(std::uint32_t id, int k) { return kChildBase + 16u * id + k; }
 
-const NoiseProfile& FindProfile(const WorldConfig& config, const std::string& name) {
-  const auto it = config.profiles.find(name);
-  if (it == config.profiles.end()) throw std::invalid_argument("unknown profile '" + name + "'");
-  return it->second;
-}
-
 bool TouchesAnother(const CollisionModel& collision, const std::vector<Pose2>& poses, std::size_t i,
                     const std::vector<bool>& present) {
-  const BgPolygon a = PolygonOf(collision.ChildFootprint(poses[i]));
   for (std::size_t j = 0; j < poses.size(); ++j) {
-    if (j == i || !present[j]) continue;
-    if (bg::intersects(a, PolygonOf(collision.ChildFootprint(poses[j])))) return true;
+    if (j != i && present[j] && collision.ChildrenTouch(poses[i], poses[j])) return true;
   }
   return false;
 }
@@ -112,9 +86,8 @@ std::vector<std::string> CheckTeam(const WorldConfig& config, const TeamOptions&
       continue;
     }
     for (const std::string& p : CheckStartPose(config, c.start_M)) e.push_back(name + ": " + p);
-    const BgPolygon mine = PolygonOf(collision.ChildFootprint(c.start_M));
     for (std::size_t j = 0; j < floor.size(); ++j) {
-      if (bg::intersects(mine, PolygonOf(collision.ChildFootprint(floor[j])))) {
+      if (collision.ChildrenTouch(c.start_M, floor[j])) {
         e.push_back(name + ": its start overlaps child " + std::to_string(floor_ids[j]) + "'s");
       }
     }
@@ -158,10 +131,9 @@ std::vector<TeamChildStart> RandomTeamStarts(const WorldConfig& config, int n, s
     c.id = static_cast<std::uint32_t>(starts.size() + 1);
     c.start_M = StartAroundMother(config, clearance_m, bearing_rad, heading_rad);
     if (!CheckStartPose(config, c.start_M).empty()) continue;
-    const BgPolygon mine = PolygonOf(collision.ChildFootprint(c.start_M));
     bool clear = true;
     for (const TeamChildStart& o : starts) {
-      clear = clear && bg::distance(mine, PolygonOf(collision.ChildFootprint(o.start_M))) >= 0.15;
+      clear = clear && collision.DistanceBetweenChildren(c.start_M, o.start_M) >= 0.15;
     }
     if (clear) starts.push_back(c);
   }
@@ -203,13 +175,15 @@ class TeamMission {
               const TeamOptions& options, TeamRecord* record)
       : config_(config),
         options_(options),
-        profile_(FindProfile(config, options.profile)),
+        profile_(config.Profile(options.profile)),
         record_(record),
         parts_(BuildMotherParts(config.world)),
         collision_(config.world, parts_),
         clutter_W_(config.world.room.ClutterBoxes()),
         tilt_rad_(config.system.camera.tilt_deg * util::kRadPerDeg),
         dt_s_(1.0 / config.simulation.camera_rate_hz),
+        child_limits_(ChildDriveLimits(config.world.child)),
+        mother_limits_(MotherTurnLimits(config.world.mother)),
         renderer_(config.world, config.system.intrinsics(),
                   std::vector<Box>(options.children.size(), ChildBox(config))),
         mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
@@ -288,6 +262,7 @@ class TeamMission {
   std::vector<Box> clutter_W_;
   double tilt_rad_;
   double dt_s_;
+  DriveLimits child_limits_, mother_limits_;
   double max_time_s_ = 0.0;
   CameraRenderer renderer_;
   Photometry photometry_;
@@ -532,16 +507,6 @@ void TeamMission::Transfer(const robot::StationRobotOutputs& out) {
 void TeamMission::Advance(const robot::StationRobotOutputs& out) {
   const int substeps = config_.simulation.physics_substeps;
   const double sub_dt_s = dt_s_ / substeps;
-  const ChildSpec& spec = config_.world.child;
-  DriveLimits limits;
-  limits.max_speed_mps = spec.max_speed_mps;
-  limits.max_accel_mps2 = spec.max_accel_mps2;
-  limits.max_angular_speed_radps = spec.max_angular_speed_radps;
-  limits.max_angular_accel_radps2 = spec.max_angular_accel_radps2;
-  limits.wheel_base_m = spec.wheel_base_m;
-  DriveLimits mother_limits;
-  mother_limits.max_angular_speed_radps = config_.world.mother.max_angular_speed_radps;
-  mother_limits.max_angular_accel_radps2 = config_.world.mother.max_angular_accel_radps2;
   std::vector<WheelErrors> errors;
   for (SimChild& c : children_) {
     errors.push_back({c.bias_left + profile_.wheel_speed_noise * c.wheel_noise.Normal(),
@@ -557,14 +522,14 @@ void TeamMission::Advance(const robot::StationRobotOutputs& out) {
     for (std::size_t i = 0; i < children_.size(); ++i) {
       SimChild& c = children_[i];
       if (c.where != Where::kFloor || c.carried) continue;
-      c.drive =
-          StepDrive(limits, c.drive, c.command.v_mps, c.command.omega_radps, errors[i], sub_dt_s);
+      c.drive = StepDrive(child_limits_, c.drive, c.command.v_mps, c.command.omega_radps, errors[i],
+                          sub_dt_s);
       c.odometry_distance_m += c.drive.v_actual_mps * sub_dt_s;
       c.odometry_yaw_rad += c.drive.omega_actual_radps * sub_dt_s;
       c.path_m += std::abs(c.drive.v_actual_mps) * sub_dt_s;
     }
     double w = out.omega_radps, unused_v = 0.0;
-    LimitCommand(mother_limits, 0.0, mother_omega_radps_, sub_dt_s, unused_v, w);
+    LimitCommand(mother_limits_, 0.0, mother_omega_radps_, sub_dt_s, unused_v, w);
     mother_omega_radps_ = w;
     const double turn_rad = w * (1.0 + mother_error) * sub_dt_s;
     mother_yaw_rad_ = util::WrapToPi(mother_yaw_rad_ + turn_rad);

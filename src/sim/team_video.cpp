@@ -5,8 +5,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "mdock/sim/collision.hpp"
-
 namespace mdock::sim {
 
 namespace {
@@ -17,7 +15,10 @@ constexpr int kTileHeightPx = 240;
 }  // namespace
 
 TeamVideo::TeamVideo(const WorldConfig& config, int children)
-    : config_(config), parts_(BuildMotherParts(config.world)), children_(children) {
+    : config_(config),
+      parts_(BuildMotherParts(config.world)),
+      collision_(config.world, parts_),
+      children_(children) {
   const geometry::CameraIntrinsics intrinsics = config.system.intrinsics();
   style_.camera_half_fov_rad = std::atan((intrinsics.width_px - 1) / 2.0 / intrinsics.kx_px);
   style_.width_px = style_.height_px = std::max(480, kTileHeightPx * children);
@@ -50,12 +51,11 @@ void TeamVideo::Observe(const TeamFrameView& f) {
               first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_);
   const TopDownMapping map = ComputeTopDownMapping(config_.world, parts_, f.X_WM,
                                                    first < n ? f.X_WK[first] : hidden, {}, style_);
-  const CollisionModel collision(config_.world, parts_);
   const Rgb& c = config_.world.child.colour;
   for (std::size_t i = 0; i < n; ++i) {
     if (!f.on_floor[i]) continue;
     std::vector<cv::Point> poly;
-    for (const Point2& p : collision.ChildFootprint(f.X_WK[i])) {
+    for (const Point2& p : collision_.ChildFootprint(f.X_WK[i])) {
       const cv::Point2d q = map.ToPixel(p);
       poly.emplace_back(static_cast<int>(std::lround(q.x)), static_cast<int>(std::lround(q.y)));
     }

@@ -53,6 +53,12 @@ WorldConfig WorldConfig::Defaults() {
   return c;
 }
 
+const NoiseProfile& WorldConfig::Profile(const std::string& name) const {
+  const auto it = profiles.find(name);
+  if (it == profiles.end()) throw std::invalid_argument("unknown profile '" + name + "'");
+  return it->second;
+}
+
 std::vector<std::string> WorldConfig::Validate() const {
   std::vector<std::string> p = util::ValidateFields(*this);
   for (const char* name : {"realistic", "ideal"}) {

@@ -30,6 +30,11 @@ class CollisionModel {
   // platform); 0 inside it.
   double DistanceToMother(const Point2& p_W, const Pose2& X_WM) const;
 
+  // Two children's footprints (at X_WA, X_WB) overlap or touch; and the distance between
+  // them (0 when they do).
+  bool ChildrenTouch(const Pose2& X_WA, const Pose2& X_WB) const;
+  double DistanceBetweenChildren(const Pose2& X_WA, const Pose2& X_WB) const;
+
   // The child's footprint corners in W.
   std::vector<Point2> ChildFootprint(const Pose2& X_WK) const;
 

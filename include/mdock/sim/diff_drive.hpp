@@ -13,6 +13,10 @@ struct DriveLimits {
   double wheel_base_m = 0.15;
 };
 
+// The child's limits, and the mother's turn-on-the-spot limits, from their specs.
+DriveLimits ChildDriveLimits(const config::ChildSpec& child);
+DriveLimits MotherTurnLimits(const config::MotherSpec& mother);
+
 struct DriveState {
   Pose2 X_WB;                // the base's pose in the world
   double v_mps = 0.0;        // the motor controllers' speed set-point (accel-limited)

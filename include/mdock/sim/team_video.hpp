@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "mdock/sim/collision.hpp"
 #include "mdock/sim/team_run.hpp"
 #include "mdock/sim/topdown_view.hpp"
 #include "mdock/sim/video_recorder.hpp"
@@ -27,6 +28,7 @@ class TeamVideo {
  private:
   const WorldConfig& config_;
   MotherParts parts_;
+  CollisionModel collision_;  // the children's footprints
   int children_;
   TopDownStyle style_;
   VideoRecorder video_;
