@@ -11,6 +11,7 @@ add_library(mdock_sim
   collision.cpp
   proximity.cpp
   team_run.cpp
+  team_world.cpp
   team_outputs.cpp
   team_video.cpp
   docking_run.cpp
