@@ -58,6 +58,21 @@ inline transport::RobotProcessOptions RobotProcessOf(const RobotOptions& o, cons
   return p;
 }
 
+// --id and --priority: a child of a team, on its own namespace (child_<id>/...).
+struct TeamChildOptions {
+  int id = 0;
+  int priority = 0;
+};
+inline void AddTeamChildOptions(CLI::App* cmd, TeamChildOptions& o) {
+  cmd->add_option("--id", o.id,
+                  "This child's id in a team (1..8): its topics are child_<id>/..., it asks the "
+                  "mother to dock and waits for her grant (default: 0, a child alone)")
+      ->check(CLI::Range(0, 8));
+  cmd->add_option("--priority", o.priority,
+                  "Its dock requests' priority under the mother's `priority` policy (higher first)")
+      ->check(CLI::Range(-1000000, 1000000));
+}
+
 // --input-timeout and --feature-timeout: the robots' watchdogs.
 inline void AddInputTimeoutOption(CLI::App* cmd, double& seconds) {
   cmd->add_option("--input-timeout", seconds,

@@ -15,6 +15,7 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
     std::string camera;
     RawFramesOptions frames;
     double input_timeout_s = 0.0;
+    TeamChildOptions team;
   };
   auto o = std::make_shared<Options>();
   AddRobotOptions(cmd, o->robot, "On exit, print one JSON object of the child's counts");
@@ -24,11 +25,14 @@ void AddChildCommand(CLI::App& app, int& exit_code) {
       "instead of the image topic");
   AddRawFramesOptions(cmd, o->frames);
   AddInputTimeoutOption(cmd, o->input_timeout_s);
+  AddTeamChildOptions(cmd, o->team);
   cmd->callback([o, &exit_code] {
     transport::ChildProcessOptions p;
     p.robot = RobotProcessOf(o->robot, "mdock child");
     p.robot.fallback_calibration = SimulatedCalibration;
     p.input_timeout_s = o->input_timeout_s;
+    p.child_id = o->team.id;
+    p.priority = o->team.priority;
     p.frames_path = o->frames.path;
     p.frame_format = FormatOf(o->frames);
     if (!o->camera.empty()) {

@@ -1,13 +1,19 @@
 // mdock world: the simulated world as its own process over DDS (world_node::RunWorldNode),
-// judged as `mdock simulate` judges a run.
+// judged as `mdock simulate` judges a run; with --children N the team's world
+// (world_node::RunTeamWorldNode), judged as `mdock team` judges a mission.
 #include <filesystem>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
+#include "mdock/sim/team_outputs.hpp"
 #include "mdock/transport/node_runtime.hpp"
+#include "mdock/world_node/team_world_node.hpp"
 #include "mdock/world_node/world_node.hpp"
 #include "option_checks.hpp"
 #include "run_options.hpp"
+#include "team_options.hpp"
 
 namespace mdock::app {
 
@@ -18,17 +24,92 @@ struct WorldOptions {
   world_node::WorldNodeOptions node;
   bool undock = false;
   std::string out;
+  std::vector<std::string> child;  // X,Y,YAW alone; ID:X,Y,YAW per child of a team
+  int children = 0;                // 0: one child alone
+  std::string retrieve, deploy, policy = "fifo";
 };
 
-int RunWorld(const WorldOptions& o) {
-  auto run = PrepareRun(o.run, "world");
+bool MakeOutDir(const std::string& out) {
   std::error_code ec;
-  if (!run || (!o.out.empty() && !std::filesystem::create_directories(o.out, ec) && ec)) {
-    if (ec)
-      std::cerr << "mdock world: --out " << o.out
-                << ": cannot create the directory: " << ec.message() << "\n";
+  if (out.empty() || std::filesystem::create_directories(out, ec) || !ec) return true;
+  std::cerr << "mdock world: --out " << out << ": cannot create the directory: " << ec.message()
+            << "\n";
+  return false;
+}
+
+// `--children N`: the team's world, with `mdock child --id i` per child and `mdock mother`.
+int RunTeamWorld(const WorldOptions& o) {
+  if (o.undock) {
+    std::cerr << "mdock world: --undock is for one child; a team's children are put down with "
+                 "--deploy\n";
     return 2;
   }
+  TeamCommandOptions t;
+  t.config = o.run.config;
+  t.mode = o.run.mode;
+  t.profile = o.run.profile;
+  t.seed = o.run.seed;
+  t.max_time_s = o.run.max_time_s;
+  t.children = o.children;
+  t.child = o.child;
+  t.retrieve = o.retrieve;
+  t.deploy = o.deploy;
+  t.policy = o.policy;
+  auto prepared = PrepareTeam(t, "world");
+  if (!prepared || !MakeOutDir(o.out)) return 2;
+  const std::string domain = transport::CheckDomain();
+  if (!domain.empty()) {
+    std::cerr << "mdock world: " << domain << "\n";
+    return 2;
+  }
+  world_node::WorldNodeOptions node = o.node;
+  node.record = !o.out.empty();
+  const world_node::TeamWorldNodeResult result =
+      world_node::RunTeamWorldNode(prepared->world, prepared->team, node);
+  using world_node::WorldNodeEnd;
+  if (result.end == WorldNodeEnd::kRobotsRefused) return 2;
+  if (result.end != WorldNodeEnd::kJudged && result.end != WorldNodeEnd::kInterrupted) return 1;
+  int code = result.summary.success ? 0 : 3;
+  if (!o.out.empty()) {
+    const std::string problem =
+        sim::WriteTeamOutputsAndPlots(o.out, prepared->team, result.summary, result.record);
+    if (!problem.empty()) {
+      std::cerr << "mdock world: " << problem << "\n";
+      code = 1;
+    }
+  }
+  const world_node::TransportCounts& tc = result.transport;
+  if (o.run.json) {
+    nlohmann::json j = sim::TeamSummaryJson(prepared->team, result.summary);
+    j["realtime_factor"] = tc.wall_s > 0 ? result.simulated_s / tc.wall_s : 0.0;
+    j["transport"] = world_node::TransportJson(tc);
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%s", sim::FormatTeamSummary(prepared->team, result.summary).c_str());
+    if (!o.out.empty()) std::printf("  outputs           %s\n", o.out.c_str());
+    std::printf("  transport         %llu images (%.1f MB/s), %llu late steps\n",
+                static_cast<unsigned long long>(tc.images_published),
+                tc.wall_s > 0 ? static_cast<double>(tc.image_bytes) / tc.wall_s / 1e6 : 0.0,
+                static_cast<unsigned long long>(tc.late_steps));
+  }
+  std::fflush(stdout);
+  return result.end == WorldNodeEnd::kInterrupted ? 1 : code;
+}
+
+int RunWorld(WorldOptions o) {
+  if (o.children > 0) return RunTeamWorld(o);
+  if (!o.retrieve.empty() || !o.deploy.empty()) {
+    std::cerr << "mdock world: --retrieve and --deploy are a team's: give --children N\n";
+    return 2;
+  }
+  if (o.child.size() > 1) {
+    std::cerr << "mdock world: --child given " << o.child.size()
+              << " times for one child (a team's: --children N --child=ID:X,Y,YAW)\n";
+    return 2;
+  }
+  if (!o.child.empty()) o.run.child = o.child.front();
+  auto run = PrepareRun(o.run, "world");
+  if (!run || !MakeOutDir(o.out)) return 2;
   const std::string domain = transport::CheckDomain();
   if (!domain.empty()) {
     std::cerr << "mdock world: " << domain << "\n";
@@ -65,6 +146,23 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
                                  "child` and `mdock mother`)");
   auto o = std::make_shared<WorldOptions>();
   AddRunOptions(cmd, o->run);
+  // --child once for one child, or once per child of a team (ID:X,Y,YAW).
+  cmd->remove_option(cmd->get_option("--child"));
+  cmd->add_option("--child", o->child,
+                  "X,Y,YAW: the child's start in the mother's frame (m, m, deg); with --children, "
+                  "ID:X,Y,YAW per child (the others drawn from --seed)")
+      ->allow_extra_args(false);
+  cmd->add_option("--children", o->children,
+                  "A team of N children (ids 1..N), one `mdock child --id i` each, and `mdock "
+                  "mother`, judged as `mdock team`")
+      ->check(CLI::Range(1, control::kMaxTeamChildren));
+  cmd->add_option("--retrieve", o->retrieve,
+                  "With --children: children to dock and stow, IDS or all (default: all, unless "
+                  "--deploy)");
+  cmd->add_option("--deploy", o->deploy,
+                  "With --children: children to put down, IDS or all; they start in the capsules");
+  cmd->add_option("--policy", o->policy,
+                  "With --children: whom the mother grants next: fifo, nearest or priority");
   cmd->add_option("--namespace", o->node.ns,
                   "Prefix of every topic (as a ROS 2 namespace), e.g. robots/a");
   cmd->add_option("--wait", o->node.wait_s,

@@ -10,15 +10,19 @@ int main(int argc, char** argv) {
   mdock::app::RawFramesOptions frames;
   std::string device;
   double input_timeout_s = 0.0;
+  mdock::app::TeamChildOptions team;
   mdock::app::AddRobotOptions(&app, robot, "On exit, print one JSON object of the child's counts");
   app.add_option("--camera", device,
                  "Read this V4L2 camera (e.g. /dev/video0) in --frame-format, mmap streaming");
   mdock::app::AddRawFramesOptions(&app, frames);
   mdock::app::AddInputTimeoutOption(&app, input_timeout_s);
+  mdock::app::AddTeamChildOptions(&app, team);
   return mdock::app::RobotMain(app, argc, argv, [&] {
     mdock::transport::ChildProcessOptions p;
     p.robot = mdock::app::RobotProcessOf(robot, "mdock-child");
     p.input_timeout_s = input_timeout_s;
+    p.child_id = team.id;
+    p.priority = team.priority;
     p.v4l2_device = device;
     p.frames_path = frames.path;
     p.frame_format = mdock::app::FormatOf(frames);

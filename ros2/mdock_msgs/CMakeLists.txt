@@ -10,5 +10,8 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/TaskState.msg"
   "msg/PlatformCommand.msg"
   "msg/PlatformState.msg"
+  "msg/MotherStatus.msg"
+  "msg/StationMission.msg"
+  "msg/StationState.msg"
   DEPENDENCIES std_msgs)
 ament_package()

@@ -15,11 +15,15 @@ idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENS
     ${PROJECT_SOURCE_DIR}/idl/geometry_msgs/msg/TwistWithCovariance.idl
     ${PROJECT_SOURCE_DIR}/idl/nav_msgs/msg/Odometry.idl
     ${PROJECT_SOURCE_DIR}/idl/sensor_msgs/msg/Image.idl
+    ${PROJECT_SOURCE_DIR}/idl/sensor_msgs/msg/LaserScan.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/ImageFeatures.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/TaskState.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformCommand.idl
-    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformState.idl)
-add_library(mdock_transport dds.cpp codec.cpp topics.cpp node_runtime.cpp child_node.cpp mother_node.cpp node_reports.cpp robot_process.cpp)
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/PlatformState.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/MotherStatus.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/StationMission.idl
+    ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/msg/StationState.idl)
+add_library(mdock_transport dds.cpp codec.cpp topics.cpp node_runtime.cpp child_node.cpp mother_node.cpp node_reports.cpp robot_process.cpp team_codec.cpp)
 add_library(mdock::transport ALIAS mdock_transport)
 target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(mdock_transport PUBLIC mdock::core mdock::robot mdock::config mdock::camera mdock_idl

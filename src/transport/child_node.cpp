@@ -7,6 +7,7 @@
 
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/node_runtime.hpp"
+#include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
 
 namespace mdock::transport {
@@ -37,13 +38,19 @@ class ChildNode {
       : robot_(config, calibration, mode),
         options_(options),
         log_(options_.log_name.c_str()),
-        cmd_vel_(MakeWriter(participant_, topics::kChildCmdVel, options.ns)),
-        features_(MakeWriter(participant_, topics::kChildFeatures, options.ns)),
-        state_(MakeWriter(participant_, topics::kChildTaskState, options.ns)),
-        odometry_in_(MakeReader(participant_, topics::kChildOdometry, options.ns)),
-        platform_in_(MakeReader(participant_, topics::kPlatformState, options.ns)) {
+        id_(static_cast<std::uint32_t>(config.child_id)),
+        cmd_vel_(MakeWriter(participant_, topics::kChildCmdVel, options.ns, id_)),
+        features_(MakeWriter(participant_, topics::kChildFeatures, options.ns, id_)),
+        state_(MakeWriter(participant_, topics::kChildTaskState, options.ns, id_)),
+        odometry_in_(MakeReader(participant_, topics::kChildOdometry, options.ns, id_)),
+        // A team child reads its own platform reading (whether the station holds it).
+        platform_in_(MakeReader(participant_,
+                                id_ != 0 ? topics::kChildPlatformState : topics::kPlatformState,
+                                options.ns, id_)),
+        proximity_in_(MakeReader(participant_, topics::kChildProximity, options.ns, id_)) {
     if (!options.camera)
-      image_in_.emplace(MakeReader(participant_, topics::kCameraImage, options.ns));
+      image_in_.emplace(MakeReader(participant_, topics::kCameraImage, options.ns, id_));
+    if (id_ != 0) status_in_.emplace(MakeReader(participant_, topics::kMotherStatus, options.ns));
   }
 
   void Run(ChildNodeReport* report) {
@@ -72,6 +79,9 @@ class ChildNode {
     if (odometry_ && odometry_used_)
       OdometryIncrement(*odometry_used_, *odometry_, &in.odometry.distance_m, &in.odometry.yaw_rad);
     in.platform = platform_;
+    in.proximity = proximity_;
+    in.status_heard = status_heard_;
+    in.status = status_;
     const robot::ChildOutputs out = robot_.Step(in);
     if (out.frame == robot::FrameUse::kActed) odometry_used_ = odometry_;
     Handle(out, view);
@@ -100,7 +110,7 @@ class ChildNode {
       return true;
     }
     ++images_rejected_;
-    LogRejectOnce("image on rt/" + TopicName(topics::kCameraImage, options_.ns) +
+    LogRejectOnce("image on rt/" + TopicName(topics::kCameraImage, options_.ns, id_) +
                   " rejected: " + reject);
     return false;
   }
@@ -109,6 +119,20 @@ class ChildNode {
     while (odometry_in_.Take(odom_.get())) odometry_ = OdometryFromWire(*odom_);
     while (platform_in_.Take(platform_msg_.get()))
       platform_ = PlatformReadingFromWire(*platform_msg_);
+    while (proximity_in_.Take(proximity_msg_.get())) {
+      if (!RangeScanFromWire(*proximity_msg_, &proximity_)) ++bad_messages_;
+    }
+    if (status_in_) {
+      while (status_in_->Take(status_msg_.get())) {
+        control::MotherStatus s;
+        if (MotherStatusFromWire(*status_msg_, &s)) {
+          status_ = s;
+          status_heard_ = true;
+        } else {
+          ++bad_messages_;
+        }
+      }
+    }
   }
 
   void Handle(const robot::ChildOutputs& out, const vision::ImageView& view) {
@@ -173,11 +197,14 @@ class ChildNode {
     report->images_rejected = images_rejected_;
     report->detect_ms_median = robot_.DetectionTimeMs(0.5);
     report->features_writer = features_.Statistics();
+    report->bad_messages = bad_messages_;
+    report->child_id = id_;
   }
 
   robot::ChildRobot robot_;
   ChildNodeOptions options_;
   const char* log_;
+  std::uint32_t id_;  // a team's child id; 0 a child alone
   Participant participant_;
   Writer<wire::Twist> cmd_vel_;
   Writer<wire::ImageFeatures> features_;
@@ -185,6 +212,14 @@ class ChildNode {
   std::optional<Reader<wire::Image>> image_in_;
   Reader<wire::Odometry> odometry_in_;
   Reader<wire::PlatformState> platform_in_;
+  Reader<wire::LaserScan> proximity_in_;
+  std::optional<Reader<wire::MotherStatus>> status_in_;
+  Sample<wire::LaserScan> proximity_msg_;
+  Sample<wire::MotherStatus> status_msg_;
+  robot::RangeScan proximity_;
+  bool status_heard_ = false;
+  control::MotherStatus status_;
+  std::uint64_t bad_messages_ = 0;
   Sample<wire::Image> image_;
   Sample<wire::Odometry> odom_;
   Sample<wire::PlatformState> platform_msg_;

@@ -63,17 +63,22 @@ mdock_msgs_msg_dds__ImageFeatures_ WireFromFeatureMessage(const control::Feature
   w.kh = m.features.kh;
   w.su_px = m.features.su_px;
   w.child_state = static_cast<uint8_t>(m.child_state);
+  w.child_id = static_cast<uint8_t>(m.child_id);
+  w.priority = m.priority;
   return w;
 }
 
 bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
                             control::FeatureMessage* out) {
   if (w.child_state > static_cast<uint8_t>(control::ChildState::kFailed)) return false;
+  if (w.child_id > control::kMaxTeamChildren) return false;
   control::FeatureMessage m;
   m.seq = w.seq;
   m.capture_time_s = SecondsFromTime(w.header.stamp);
   m.features = {w.found, w.uh_px, w.vh_px, w.kh, w.su_px};
   m.child_state = static_cast<control::ChildState>(w.child_state);
+  m.child_id = w.child_id;
+  m.priority = w.priority;
   *out = m;
   return true;
 }
@@ -165,26 +170,31 @@ mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading
   w.child_on_platform = r.child_on_platform;
   w.undock_request = r.undock_request;
   w.docking_id = r.docking_id;
+  w.child_held = r.child_held;
   return w;
 }
 
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w) {
-  return {w.position, w.raised, w.lowered, w.child_on_platform, w.undock_request, w.docking_id};
+  return {w.position,       w.raised,     w.lowered,   w.child_on_platform,
+          w.undock_request, w.docking_id, w.child_held};
 }
 
 mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c,
-                                                             double stamp_s) {
+                                                             double stamp_s, int capsule) {
   mdock_msgs_msg_dds__PlatformCommand_ w{};
   w.header.stamp = TimeFromSeconds(stamp_s);
   w.header.frame_id = kStationFrame;
   w.command = static_cast<uint8_t>(c);
+  w.capsule = static_cast<int8_t>(capsule >= 0 && capsule < control::kMaxCapsules ? capsule : -1);
   return w;
 }
 
 bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w,
-                             control::PlatformCommand* out) {
+                             control::PlatformCommand* out, int* capsule) {
   if (w.command > static_cast<uint8_t>(control::PlatformCommand::kLower)) return false;
+  if (w.capsule < -1 || w.capsule >= control::kMaxCapsules) return false;
   *out = static_cast<control::PlatformCommand>(w.command);
+  if (capsule) *capsule = w.capsule;
   return true;
 }
 

@@ -1,15 +1,21 @@
 #include "mdock/transport/mother_node.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <exception>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
+#include "mdock/robot/station_robot.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/node_runtime.hpp"
+#include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
 
 namespace mdock::transport {
@@ -19,6 +25,7 @@ namespace {
 // What the receive thread hands the mother's loop: the newest features message, when it
 // arrived, and the counts, under a lock.
 struct FeatureInbox {
+  std::uint32_t expected_id = 0;  // a team child's inbox takes that child's messages only
   std::mutex mutex;
   control::FeatureMessage latest;
   bool fresh = false;                    // arrived since the loop last looked
@@ -45,7 +52,7 @@ struct FeatureInbox {
     const double arrival_s = WallSeconds();
     const double arrival_steady_s = SteadySeconds();
     control::FeatureMessage m;
-    const bool ok = FeatureMessageFromWire(wire, &m);
+    const bool ok = FeatureMessageFromWire(wire, &m) && m.child_id == expected_id;
     const std::lock_guard<std::mutex> lock(mutex);
     if (!ok) {
       ++malformed;
@@ -61,11 +68,49 @@ struct FeatureInbox {
   }
 };
 
+// Her team's side: the mission she is given, one features inbox per child (each on its
+// own namespace), her heading and her station; she runs robot::StationRobot while the
+// world's docking is the mission's, and her single-child robot otherwise.
+struct TeamSide {
+  TeamSide(const Participant& p, const std::string& ns)
+      : mission_in(MakeReader(p, topics::kStationMission, ns)),
+        odometry_in(MakeReader(p, topics::kMotherOdometry, ns)),
+        status_out(MakeWriter(p, topics::kMotherStatus, ns)),
+        station_out(MakeWriter(p, topics::kStationState, ns)) {
+    for (int i = 0; i < control::kMaxTeamChildren; ++i) {
+      const auto id = static_cast<std::uint32_t>(i + 1);
+      inboxes[i].expected_id = id;
+      features_in.emplace_back(MakeReader(p, topics::kChildFeatures, ns, id));
+    }
+  }
+  std::uint32_t MatchedWriters() const {
+    std::uint32_t n = 0;
+    for (const auto& r : features_in) n += r.MatchedWriters();
+    return n;
+  }
+
+  Reader<wire::StationMission> mission_in;
+  Reader<wire::Odometry> odometry_in;
+  Writer<wire::MotherStatus> status_out;
+  Writer<wire::StationState> station_out;
+  std::array<FeatureInbox, control::kMaxTeamChildren> inboxes;
+  std::vector<Reader<wire::ImageFeatures>> features_in;
+  Sample<wire::StationMission> mission_msg;
+  Sample<wire::Odometry> odometry_msg;
+  std::optional<MissionMessage> mission;  // the latest taken up
+  std::optional<robot::StationRobot> station;
+  double yaw_rad = 0.0;
+  std::string cause = "mission started";
+  std::uint32_t steps = 0;
+};
+
 class MotherNode {
  public:
   MotherNode(const robot::RobotConfig& config, const control::Calibration& calibration,
              control::DockingMode mode, const MotherNodeOptions& options)
-      : robot_(config, calibration, mode),
+      : config_(config),
+        calibration_(calibration),
+        robot_(config, calibration, mode),
         options_(options),
         log_(options_.log_name.c_str()),
         period_s_(1.0 / config.camera_rate_hz),
@@ -73,12 +118,18 @@ class MotherNode {
         platform_out_(MakeWriter(participant_, topics::kPlatformCommand, options.ns)),
         state_(MakeWriter(participant_, topics::kMotherTaskState, options.ns)),
         features_in_(MakeReader(participant_, topics::kChildFeatures, options.ns)),
-        platform_in_(MakeReader(participant_, topics::kPlatformState, options.ns)) {}
+        platform_in_(MakeReader(participant_, topics::kPlatformState, options.ns)),
+        proximity_in_(MakeReader(participant_, topics::kMotherProximity, options.ns)),
+        team_(participant_, options.ns) {}
 
   void Run(MotherNodeReport* report) {
     const ZeroOnExit zero_on_exit(cmd_vel_);
     features_in_.SetDataAvailable(&FeatureInbox::OnData, &inbox_);
     FeatureInbox::OnData(features_in_, &inbox_);  // what arrived before the callback was set
+    for (int i = 0; i < control::kMaxTeamChildren; ++i) {
+      team_.features_in[i].SetDataAvailable(&FeatureInbox::OnData, &team_.inboxes[i]);
+      FeatureInbox::OnData(team_.features_in[i], &team_.inboxes[i]);
+    }
     double next_step_s = SteadySeconds();
     while (!StopRequested()) {
       SleepSeconds(std::min(0.02, next_step_s - SteadySeconds()));
@@ -91,13 +142,77 @@ class MotherNode {
     platform_out_.Write(WireFromPlatformCommand(control::PlatformCommand::kHold, WallSeconds()));
     platform_out_.WaitForAcks(DDS_MSECS(200));
     features_in_.SetDataAvailable(nullptr, nullptr);
+    for (auto& r : team_.features_in) r.SetDataAvailable(nullptr, nullptr);
     Report(report);
-    std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_,
-                 control::ToString(robot_.task().state));
+    if (TeamMode()) {
+      std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_,
+                   control::ToString(team_.station->task().state));
+    } else {
+      std::fprintf(stderr, "%s: stopped in %s; zero velocity\n", log_,
+                   control::ToString(robot_.task().state));
+    }
   }
 
  private:
+  // A team's mission is under way while the world's docking is the mission's.
+  bool TeamMode() const {
+    return team_.station &&
+           (platform_.docking_id == 0 || platform_.docking_id == team_.mission->docking_id);
+  }
+
   void StepOnce(double now) {
+    DrainSensors();
+    if (TeamMode()) {
+      StepStation(now);
+    } else {
+      StepSingle(now);
+    }
+  }
+
+  void DrainSensors() {
+    while (platform_in_.Take(platform_msg_.get()))
+      platform_ = PlatformReadingFromWire(*platform_msg_);
+    while (proximity_in_.Take(proximity_msg_.get())) {
+      if (!RangeScanFromWire(*proximity_msg_, &proximity_)) ++bad_messages_;
+    }
+    while (team_.odometry_in.Take(team_.odometry_msg.get()))
+      team_.yaw_rad = OdometryFromWire(*team_.odometry_msg).yaw_rad;
+    while (team_.mission_in.Take(team_.mission_msg.get())) {
+      MissionMessage m;
+      if (!MissionFromWire(*team_.mission_msg, &m)) {
+        ++bad_messages_;
+      } else if (m.docking_id != 0 &&
+                 (!team_.mission || m.docking_id != team_.mission->docking_id)) {
+        TakeUpMission(m);
+      }
+    }
+  }
+
+  // A new mission: her station afresh, or a one-line refusal (the mission stays unserved).
+  void TakeUpMission(const MissionMessage& m) {
+    team_.mission = m;
+    team_.station.reset();
+    robot::StationConfig station;
+    station.capsules = options_.capsules;
+    try {
+      team_.station.emplace(config_, calibration_, robot_.mode(), station, m.mission, m.stowed);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "%s: mission %u refused: %s\n", log_, m.docking_id, e.what());
+      return;
+    }
+    team_.steps = 0;
+    team_.cause = "mission started";
+    have_last_step_ = false;
+    for (FeatureInbox& inbox : team_.inboxes) {
+      const std::lock_guard<std::mutex> lock(inbox.mutex);
+      inbox.fresh = false;
+    }
+    std::fprintf(stderr, "%s: mission %u: retrieve 0x%x, deploy 0x%x, %s\n", log_, m.docking_id,
+                 m.mission.retrieve_mask, m.mission.deploy_mask,
+                 control::ToString(m.mission.policy));
+  }
+
+  void StepSingle(double now) {
     robot::MotherInputs in;
     {
       const std::lock_guard<std::mutex> lock(inbox_.mutex);
@@ -109,14 +224,65 @@ class MotherNode {
       }
       taken_ = inbox_.taken;
     }
-    while (platform_in_.Take(platform_msg_.get()))
-      platform_ = PlatformReadingFromWire(*platform_msg_);
     in.platform = platform_;
+    in.proximity = proximity_;
     in.stamp_clock_s = WallSeconds();
     in.steady_s = now;
     in.dt_s = robot::StepInterval(have_last_step_, last_step_s_, now, period_s_);
     const robot::MotherOutputs out = robot_.Step(in);
     Handle(out, now);
+  }
+
+  void StepStation(double now) {
+    robot::StationRobot& station = *team_.station;
+    robot::StationRobotInputs in;
+    std::uint32_t taken = 0;
+    for (int i = 0; i < control::kMaxTeamChildren; ++i) {
+      FeatureInbox& inbox = team_.inboxes[i];
+      const std::lock_guard<std::mutex> lock(inbox.mutex);
+      if (inbox.fresh) {
+        in.arrived[i] = true;
+        in.messages[i] = inbox.latest;
+        inbox.fresh = false;
+      }
+      taken += inbox.taken;
+    }
+    in.stamp_clock_s = WallSeconds();
+    in.steady_s = now;
+    in.dt_s = robot::StepInterval(have_last_step_, last_step_s_, now, period_s_);
+    have_last_step_ = true;
+    last_step_s_ = now;
+    in.platform = platform_;
+    in.yaw_rad = team_.yaw_rad;
+    in.proximity = proximity_;
+    const robot::StationRobotOutputs out = station.Step(in);
+    ++team_.steps;
+    if (out.transitioned) {
+      team_.cause = out.transition.cause;
+      std::fprintf(stderr, "%s: station %s -> %s (%s", log_, control::ToString(out.transition.from),
+                   control::ToString(out.transition.to), out.transition.cause);
+      if (out.transition.child_id != 0) std::fprintf(stderr, ", child %u", out.transition.child_id);
+      std::fprintf(stderr, ")\n");
+    }
+    if (out.mother_transitioned) {
+      std::fprintf(stderr, "%s: serving %u: %s -> %s (%s)\n", log_, station.task().current,
+                   control::ToString(out.mother_transition.from),
+                   control::ToString(out.mother_transition.to), out.mother_transition.cause);
+    }
+    const double stamp_s = WallSeconds();
+    cmd_vel_.Write(TwistFromMotherOmega(out.omega_radps));
+    platform_out_.Write(WireFromPlatformCommand(out.platform, stamp_s, out.platform_capsule));
+    team_.status_out.Write(WireFromMotherStatus(out.status));
+    const std::uint32_t peers = team_.MatchedWriters();
+    wire::StationState st = WireFromStation(
+        station.task(), options_.capsules, team_.mission->docking_id, team_.cause.c_str(), stamp_s);
+    st.peers = peers;
+    team_.station_out.Write(st);
+    wire::TaskState state = WireFromMotherTask(station.task().mother, robot_.mode(),
+                                               team_.cause.c_str(), team_.steps, taken, stamp_s);
+    state.peers = peers;
+    state.docking_id = team_.mission->docking_id;
+    state_.Write(state);
   }
 
   void Handle(const robot::MotherOutputs& out, double now) {
@@ -146,7 +312,8 @@ class MotherNode {
         WireFromMotherTask(robot_.task(), robot_.mode(),
                            out.waiting ? "waiting for the child's features" : robot_.last_cause(),
                            robot_.steps(), taken_ - taken_base_, WallSeconds());
-    state.peers = features_in_.MatchedWriters();
+    // A team's children on their own namespaces count too: the world waits for them.
+    state.peers = features_in_.MatchedWriters() + team_.MatchedWriters();
     state.docking_id = robot_.docking_id();
     state_.Write(state);
   }
@@ -161,8 +328,21 @@ class MotherNode {
     report->malformed = inbox_.malformed;
     report->take_errors = inbox_.take_errors;
     report->latency_ms = inbox_.latency_ms;
+    report->bad_messages = bad_messages_;
+    for (FeatureInbox& inbox : team_.inboxes) {
+      const std::lock_guard<std::mutex> team_lock(inbox.mutex);
+      report->team_messages_taken += inbox.taken;
+      report->malformed += inbox.malformed;
+      report->take_errors += inbox.take_errors;
+    }
+    if (team_.station) {
+      report->station_state = team_.station->task().state;
+      report->mission_id = team_.mission->docking_id;
+    }
   }
 
+  robot::RobotConfig config_;
+  control::Calibration calibration_;
   robot::MotherRobot robot_;
   MotherNodeOptions options_;
   const char* log_;
@@ -174,9 +354,14 @@ class MotherNode {
   FeatureInbox inbox_;  // outlives nothing that fills it: the reader's callback is cleared in Run
   Reader<wire::ImageFeatures> features_in_;
   Reader<wire::PlatformState> platform_in_;
+  Reader<wire::LaserScan> proximity_in_;
   Sample<wire::PlatformState> platform_msg_;
+  Sample<wire::LaserScan> proximity_msg_;
   PlatformReading platform_;
+  robot::RangeScan proximity_;
+  TeamSide team_;
   std::uint32_t taken_ = 0, taken_base_ = 0;
+  std::uint64_t bad_messages_ = 0;
   bool have_last_step_ = false;
   double last_step_s_ = 0.0;
   bool stale_logged_ = false;

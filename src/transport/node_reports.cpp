@@ -17,6 +17,7 @@ std::size_t CountOver(const std::vector<double>& v, double limit) {
 
 nlohmann::json ChildReportJson(const ChildNodeReport& r) {
   return {{"robot", "child"},
+          {"child_id", r.child_id},
           {"state", control::ToString(r.state)},
           {"failure", control::ToString(r.failure)},
           {"frames", r.counts.steps},
@@ -25,27 +26,36 @@ nlohmann::json ChildReportJson(const ChildNodeReport& r) {
           {"frames_late", r.counts.frames_late},
           {"features_sent", r.counts.features_sent},
           {"detect_ms_median", r.detect_ms_median},
-          {"features_writer", r.features_writer}};
+          {"features_writer", r.features_writer},
+          {"bad_messages", r.bad_messages}};
 }
 
 nlohmann::json MotherReportJson(const MotherNodeReport& r) {
   const std::vector<double>& latency = r.latency_ms;
-  return {{"robot", "mother"},
-          {"state", control::ToString(r.state)},
-          {"messages_taken", r.messages_taken},
-          {"accepted", r.accepted},
-          {"rejected", r.rejected},
-          {"malformed", r.malformed},
-          {"take_errors", r.take_errors},
-          {"latency_ms",
-           {{"count", latency.size()},
-            {"median", util::Quantile(latency, 0.5)},
-            {"p99", util::Quantile(latency, 0.99)},
-            {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())},
-            {"over_0_5", CountOver(latency, 0.5)},
-            {"over_1", CountOver(latency, 1.0)},
-            {"over_2", CountOver(latency, 2.0)},
-            {"over_5", CountOver(latency, 5.0)}}}};
+  nlohmann::json j = {
+      {"robot", "mother"},
+      {"state", control::ToString(r.state)},
+      {"messages_taken", r.messages_taken},
+      {"accepted", r.accepted},
+      {"rejected", r.rejected},
+      {"malformed", r.malformed},
+      {"take_errors", r.take_errors},
+      {"latency_ms",
+       {{"count", latency.size()},
+        {"median", util::Quantile(latency, 0.5)},
+        {"p99", util::Quantile(latency, 0.99)},
+        {"max", latency.empty() ? 0.0 : *std::max_element(latency.begin(), latency.end())},
+        {"over_0_5", CountOver(latency, 0.5)},
+        {"over_1", CountOver(latency, 1.0)},
+        {"over_2", CountOver(latency, 2.0)},
+        {"over_5", CountOver(latency, 5.0)}}},
+      {"bad_messages", r.bad_messages}};
+  if (r.mission_id != 0) {
+    j["team"] = {{"mission_id", r.mission_id},
+                 {"station_state", control::ToString(r.station_state)},
+                 {"messages_taken", r.team_messages_taken}};
+  }
+  return j;
 }
 
 }  // namespace mdock::transport

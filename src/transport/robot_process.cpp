@@ -17,6 +17,7 @@ namespace {
 struct Loaded {
   robot::RobotConfig robot;
   control::Calibration calibration;
+  int capsules = 3;
 };
 
 // The files, the calibration and the domain; one line on stderr and nothing when bad.
@@ -43,7 +44,7 @@ std::optional<Loaded> Load(const RobotProcessOptions& o) {
     std::fprintf(stderr, "%s: %s\n", name, domain.c_str());
     return std::nullopt;
   }
-  return Loaded{files.robot, *files.calibration};
+  return Loaded{files.robot, *files.calibration, files.team.world.station.capsules};
 }
 
 std::unique_ptr<camera::FrameSource> OpenCamera(const ChildProcessOptions& o,
@@ -78,6 +79,8 @@ int RunChildProcess(const ChildProcessOptions& o) {
   std::optional<Loaded> loaded = Load(o.robot);
   if (!loaded) return 2;
   if (o.input_timeout_s > 0) loaded->robot.input_timeout_s = o.input_timeout_s;
+  loaded->robot.child_id = o.child_id;
+  loaded->robot.child_priority = o.priority;
   std::unique_ptr<camera::FrameSource> camera;
   try {
     camera = OpenCamera(o, loaded->robot);
@@ -107,7 +110,7 @@ int RunMotherProcess(const MotherProcessOptions& o) {
   int code = 0;
   try {
     code = RunMotherNode(loaded->robot, loaded->calibration, o.robot.mode,
-                         {o.robot.ns, o.robot.name}, &report);
+                         {o.robot.ns, o.robot.name, loaded->capsules}, &report);
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "%s: %s\n", name, e.what());
     return 2;

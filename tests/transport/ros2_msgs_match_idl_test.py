@@ -10,8 +10,9 @@ msg_dir = source / "ros2" / "mdock_msgs" / "msg"
 idl_dir = source / "idl" / "mdock_msgs" / "msg"
 
 # ROS 2 field types and their IDL spelling (the rosidl mapping).
-PRIMITIVES = {"bool": "boolean", "uint8": "uint8", "uint16": "uint16", "uint32": "uint32",
-              "int32": "int32", "float32": "float", "float64": "double", "string": "string"}
+PRIMITIVES = {"bool": "boolean", "int8": "int8", "uint8": "uint8", "uint16": "uint16",
+              "uint32": "uint32", "int32": "int32", "float32": "float", "float64": "double",
+              "string": "string"}
 
 
 def msg_fields(path):
@@ -23,19 +24,25 @@ def msg_fields(path):
         kind, name = line.split()[:2]
         if "=" in name:
             continue  # a constant
+        # A fixed array, uint8[8]: in IDL the size follows the name (uint8 name[8]).
+        size = ""
+        array = re.fullmatch(r"(\w+)\[(\d+)\]", kind)
+        if array:
+            kind, size = array.group(1), "[%s]" % array.group(2)
         if "/" in kind:
             pkg, typ = kind.split("/")
             kind = "%s::msg::dds_::%s_" % (pkg, typ)
         else:
             kind = PRIMITIVES[kind]
-        fields.append((kind, name))
+        fields.append((kind + size, name))
     return fields
 
 
 def idl_fields(path):
     text = re.sub(r"//.*", "", path.read_text())
     body = re.search(r"struct\s+\w+_\s*\{(.*?)\};", text, re.S).group(1)
-    return [tuple(m.groups()) for m in re.finditer(r"([\w:]+)\s+(\w+)\s*;", body)]
+    return [(m.group(1) + (m.group(3) or ""), m.group(2))
+            for m in re.finditer(r"([\w:]+)\s+(\w+)\s*(\[\d+\])?\s*;", body)]
 
 
 problems = []

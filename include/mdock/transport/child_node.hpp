@@ -1,7 +1,10 @@
 // The child robot as a DDS process: robot::ChildRobot::Step on every camera frame (from the
 // world's image topic, or a camera of its own), its wheel command to child/cmd_vel, its
 // features (never the image) to child/features for the mother, its task state for the
-// world. It runs until SIGINT or SIGTERM and commands zero velocity on every exit.
+// world. It runs until SIGINT or SIGTERM and commands zero velocity on every exit. Its
+// proximity ring comes on child/proximity. A team's child (RobotConfig::child_id 1..8)
+// speaks on its own namespace, child_<id>/..., and hears the mother's grant and waits on
+// mother/status.
 #pragma once
 
 #include <cstdint>
@@ -30,6 +33,8 @@ struct ChildNodeReport {
   std::uint64_t images_rejected = 0;  // images on the topic not of a usable encoding or layout
   double detect_ms_median = 0.0;      // over the last robot::kDetectionTimeWindow frames
   std::map<std::string, std::uint64_t> features_writer;  // Cyclone's counters (retransmits)
+  std::uint64_t bad_messages = 0;  // a proximity scan or mother's status it could not read
+  std::uint32_t child_id = 0;
 };
 
 // Runs until a stop signal (transport::InstallStopSignals first). Returns 0, or 1 after a

@@ -7,6 +7,7 @@
 #include "geometry_msgs/msg/Twist.h"
 #include "mdock/control/child_control_law.hpp"
 #include "mdock/control/mother_task.hpp"
+#include "mdock/control/station_task.hpp"
 #include "mdock/robot/messages.hpp"
 #include "mdock_msgs/msg/ImageFeatures.h"
 #include "mdock_msgs/msg/PlatformCommand.h"
@@ -67,11 +68,12 @@ mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading
                                                            double stamp_s);
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w);
 
+// capsule: a team's raise goes to this capsule's level (0-based); -1 the top.
 mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c,
-                                                             double stamp_s);
-// False for a command we do not know.
+                                                             double stamp_s, int capsule = -1);
+// False for a command or capsule we do not know.
 bool PlatformCommandFromWire(const mdock_msgs_msg_dds__PlatformCommand_& w,
-                             control::PlatformCommand* out);
+                             control::PlatformCommand* out, int* capsule = nullptr);
 
 // Planar odometry: the child's base in the odom frame (x forward at the start, y left).
 struct PlanarOdometry {

@@ -2,7 +2,11 @@
 // thread the moment they arrive (their one-way latency is measured there), and
 // robot::MotherRobot::Step runs at the camera rate; her turn goes to mother/cmd_vel, her
 // platform command to mother/platform/command, her task state to the world. She runs until
-// SIGINT or SIGTERM, and on every exit commands zero and holds the platform.
+// SIGINT or SIGTERM, and on every exit commands zero and holds the platform. Given a team's
+// mission (mother/mission) she serves its children instead, each on its own namespace
+// (child_<id>/features), with robot::StationRobot: her grant and waits go to
+// mother/status, her capsules and records to mother/station/state. Her proximity ring
+// (mother/proximity) holds her turn in both.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +15,7 @@
 
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/mother_task.hpp"
+#include "mdock/control/station_task.hpp"
 #include "mdock/robot/robot_config.hpp"
 
 namespace mdock::transport {
@@ -18,6 +23,7 @@ namespace mdock::transport {
 struct MotherNodeOptions {
   std::string ns;
   std::string log_name = "mdock mother";
+  int capsules = 3;  // her storing capsules (world.station.capsules), for a team's mission
 };
 
 struct MotherNodeReport {
@@ -26,6 +32,12 @@ struct MotherNodeReport {
   int accepted = 0, rejected = 0;    // by her machine, this docking (duplicate or late)
   std::uint32_t malformed = 0, take_errors = 0;
   std::vector<double> latency_ms;  // write to take, per message (the first 65536)
+  // A team's: features messages from children on their own namespaces, the last mission
+  // (0 none) and where her station ended.
+  std::uint32_t team_messages_taken = 0;
+  std::uint32_t mission_id = 0;
+  control::StationState station_state = control::StationState::kIdle;
+  std::uint64_t bad_messages = 0;  // a proximity scan or mission she could not read
 };
 
 // Runs until a stop signal (transport::InstallStopSignals first). Returns 0, or 1 after a

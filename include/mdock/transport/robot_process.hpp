@@ -38,6 +38,8 @@ using CameraOpener = std::function<std::unique_ptr<camera::FrameSource>(const ro
 struct ChildProcessOptions {
   RobotProcessOptions robot;
   double input_timeout_s = 0.0;  // 0: the configuration's
+  int child_id = 0;              // a team's child (1..8), on child_<id>/...; 0 alone
+  int priority = 0;              // its dock requests' priority
   std::string v4l2_device;       // a V4L2 camera read directly
   std::string frames_path;       // or a file of raw frames
   vision::PixelFormat frame_format = vision::PixelFormat::kYuyv;

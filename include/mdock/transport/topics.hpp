@@ -2,6 +2,7 @@
 // "rt/" wire prefix), type and QoS. The README's topic table lists the same.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "mdock/transport/dds.hpp"
@@ -33,25 +34,40 @@ extern const Topic<wire::Twist> kMotherCmdVel;               // mother -> world
 extern const Topic<wire::PlatformCommand> kPlatformCommand;  // mother -> world
 extern const Topic<wire::PlatformState> kPlatformState;      // world -> child, mother
 extern const Topic<wire::TaskState> kMotherTaskState;        // mother -> world
+// The proximity rings (sensor_msgs/LaserScan).
+extern const Topic<wire::LaserScan> kChildProximity;   // world -> child
+extern const Topic<wire::LaserScan> kMotherProximity;  // world -> mother
+// A team's: the mission, the mother's heading, her status for the children (grant, wait,
+// release) and her station's state (capsules, the children's records); each child reads
+// its own platform reading (whether the station holds it).
+extern const Topic<wire::StationMission> kStationMission;     // world -> mother
+extern const Topic<wire::Odometry> kMotherOdometry;           // world -> mother
+extern const Topic<wire::MotherStatus> kMotherStatus;         // mother -> children
+extern const Topic<wire::StationState> kStationState;         // mother -> world
+extern const Topic<wire::PlatformState> kChildPlatformState;  // world -> child
 }  // namespace topics
 
 // Every topic above, for listings.
 const TopicInfo* const* AllTopics(int* count);
 
 // The topic's name under an optional namespace ("" or e.g. "robots/a"), as ROS 2 remaps.
-std::string TopicName(const TopicInfo& topic, const std::string& ns);
+// In a team, child id's topics live in its own namespace: child_id 2 turns
+// "child/cmd_vel" into "child_2/cmd_vel" (the mother's are shared).
+std::string TopicName(const TopicInfo& topic, const std::string& ns, std::uint32_t child_id = 0);
 template <class T>
-std::string TopicName(const Topic<T>& topic, const std::string& ns) {
-  return TopicName(topic.info, ns);
+std::string TopicName(const Topic<T>& topic, const std::string& ns, std::uint32_t child_id = 0) {
+  return TopicName(topic.info, ns, child_id);
 }
 
 template <class T>
-Writer<T> MakeWriter(const Participant& p, const Topic<T>& topic, const std::string& ns) {
-  return Writer<T>(p, TopicName(topic, ns), topic.info.qos);
+Writer<T> MakeWriter(const Participant& p, const Topic<T>& topic, const std::string& ns,
+                     std::uint32_t child_id = 0) {
+  return Writer<T>(p, TopicName(topic, ns, child_id), topic.info.qos);
 }
 template <class T>
-Reader<T> MakeReader(const Participant& p, const Topic<T>& topic, const std::string& ns) {
-  return Reader<T>(p, TopicName(topic, ns), topic.info.qos);
+Reader<T> MakeReader(const Participant& p, const Topic<T>& topic, const std::string& ns,
+                     std::uint32_t child_id = 0) {
+  return Reader<T>(p, TopicName(topic, ns, child_id), topic.info.qos);
 }
 
 }  // namespace mdock::transport

@@ -6,3 +6,4 @@ bool lowered
 bool child_on_platform   # the child rests wholly on it (and stands still)
 bool undock_request      # the operator asks to undock (held while docked)
 uint32 docking_id        # the docking under way (the robots start afresh on a new one); 0 none
+bool child_held          # a team child's own reading: its capsule (or the platform) holds it

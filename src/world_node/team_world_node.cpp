@@ -1,0 +1,468 @@
+#include "mdock/world_node/team_world_node.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mdock/sim/team_world.hpp"
+#include "mdock/transport/codec.hpp"
+#include "mdock/transport/node_runtime.hpp"
+#include "mdock/transport/team_codec.hpp"
+#include "mdock/transport/topics.hpp"
+#include "mdock/util/angles.hpp"
+
+namespace mdock::world_node {
+
+namespace {
+
+namespace tp = transport;
+namespace wire = transport::wire;
+
+char kBgr8[] = "bgr8";
+char kCameraFrame[] = "child_camera";
+const char kChildBase[] = "child_base_link";
+const char kMotherBase[] = "mother_base_link";
+
+template <class T>
+struct Latest {
+  std::optional<T> value;
+  double received_s = -1e9;
+  std::optional<T> Fresh(double now_s, double timeout_s) const {
+    return value && now_s - received_s <= timeout_s ? value : std::nullopt;
+  }
+};
+
+// One child's topics, on its own namespace.
+struct ChildIo {
+  ChildIo(const tp::Participant& p, const std::string& ns, std::uint32_t id)
+      : image(tp::MakeWriter(p, tp::topics::kCameraImage, ns, id)),
+        odometry(tp::MakeWriter(p, tp::topics::kChildOdometry, ns, id)),
+        platform(tp::MakeWriter(p, tp::topics::kChildPlatformState, ns, id)),
+        proximity(tp::MakeWriter(p, tp::topics::kChildProximity, ns, id)),
+        cmd_vel(tp::MakeReader(p, tp::topics::kChildCmdVel, ns, id)),
+        task_state(tp::MakeReader(p, tp::topics::kChildTaskState, ns, id)) {}
+
+  tp::Writer<wire::Image> image;
+  tp::Writer<wire::Odometry> odometry;
+  tp::Writer<wire::PlatformState> platform;
+  tp::Writer<wire::LaserScan> proximity;
+  tp::Reader<wire::Twist> cmd_vel;
+  tp::Reader<wire::TaskState> task_state;
+  Latest<control::ChildCommand> command;
+  Latest<tp::TaskReport> report;
+  std::optional<tp::TaskReport> recorded;  // the last report the records saw
+  tp::PlanarOdometry pose;                 // its encoders integrated, as its base driver would
+  std::array<float, robot::RangeScan::kMaxBeams> scan{};
+};
+
+class TeamWorldNode {
+ public:
+  TeamWorldNode(const sim::WorldConfig& config, const sim::TeamOptions& team,
+                const WorldNodeOptions& node, TeamWorldNodeResult& result)
+      : config_(config),
+        team_(team),
+        node_(node),
+        log_(node.log_name.c_str()),
+        result_(result),
+        mother_platform_(tp::MakeWriter(participant_, tp::topics::kPlatformState, node.ns)),
+        mother_proximity_(tp::MakeWriter(participant_, tp::topics::kMotherProximity, node.ns)),
+        mother_odometry_(tp::MakeWriter(participant_, tp::topics::kMotherOdometry, node.ns)),
+        mission_(tp::MakeWriter(participant_, tp::topics::kStationMission, node.ns)),
+        mother_cmd_(tp::MakeReader(participant_, tp::topics::kMotherCmdVel, node.ns)),
+        platform_cmd_(tp::MakeReader(participant_, tp::topics::kPlatformCommand, node.ns)),
+        station_state_(tp::MakeReader(participant_, tp::topics::kStationState, node.ns)),
+        status_(tp::MakeReader(participant_, tp::topics::kMotherStatus, node.ns)),
+        mother_state_(tp::MakeReader(participant_, tp::topics::kMotherTaskState, node.ns)),
+        world_(config, team, node.record ? &result.record : nullptr) {
+    for (const sim::TeamChildStart& c : team.children)
+      children_.push_back(std::make_unique<ChildIo>(participant_, node.ns, c.id));
+    docking_id_ = static_cast<std::uint32_t>(
+                      std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) |
+                  1u;
+    counts_.docking_id = docking_id_;
+    mission_msg_.docking_id = docking_id_;
+    mission_msg_.mission = team.mission;
+    mission_msg_.stowed = world_.Stowed();
+    for (std::size_t i = 0; i < children_.size(); ++i)
+      world_.RecordState(world_.id(i), control::ToString(control::ChildState::kLinking));
+    step_.child_commands.resize(children_.size());
+  }
+
+  WorldNodeEnd Run() {
+    WorldNodeEnd e = WaitFor([this] { return RobotsReady(); }, false, "the robots");
+    if (e != WorldNodeEnd::kJudged) return e;
+    e = CheckRobots();
+    if (e != WorldNodeEnd::kJudged) return e;
+    e = WaitFor([this] { return StationReady(); }, true, "the mother to take up the mission");
+    if (e != WorldNodeEnd::kJudged) return e;
+    last_station_state_ = sim::StationStateName(station_->station);
+    world_.RecordState(0, last_station_state_);
+    const bool interrupted = RunSteps();
+    DrainFinalReports();
+    Summarise(interrupted);
+    return interrupted ? WorldNodeEnd::kInterrupted : WorldNodeEnd::kJudged;
+  }
+
+ private:
+  // Every child on this docking and heard by the mother's features readers, the mother
+  // on it too (her platform reading carries its id) with every child's writer matched.
+  bool RobotsReady() const {
+    for (const auto& c : children_) {
+      const auto& r = c->report.value;
+      if (!r || r->docking_id != docking_id_ || r->peers == 0) return false;
+    }
+    const auto& m = mother_report_.value;
+    return m && m->docking_id == docking_id_ && m->peers >= children_.size();
+  }
+
+  bool StationReady() const { return station_ && station_->docking_id == docking_id_; }
+
+  template <class Ready>
+  WorldNodeEnd WaitFor(Ready ready, bool with_mission, const char* what) {
+    const double wait_until = tp::SteadySeconds() + node_.wait_s;
+    tp::PlatformReading waiting;
+    waiting.docking_id = docking_id_;
+    while (!ready()) {
+      if (tp::StopRequested()) {
+        std::fprintf(stderr, "%s: interrupted while waiting for %s\n", log_, what);
+        return WorldNodeEnd::kInterruptedWaiting;
+      }
+      if (tp::SteadySeconds() > wait_until) {
+        ReportMissing(with_mission);
+        return WorldNodeEnd::kNoRobots;
+      }
+      const double stamp_s = tp::WallSeconds();
+      mother_platform_.Write(tp::WireFromPlatformReading(waiting, stamp_s));
+      for (std::size_t i = 0; i < children_.size(); ++i) {
+        tp::PlatformReading r = waiting;
+        r.child_held = team_.children[i].capsule >= 0;
+        children_[i]->platform.Write(tp::WireFromPlatformReading(r, stamp_s));
+      }
+      if (with_mission) mission_.Write(tp::WireFromMission(mission_msg_, stamp_s));
+      tp::SleepSeconds(0.05);
+      Drain();
+    }
+    return WorldNodeEnd::kJudged;
+  }
+
+  void ReportMissing(bool with_mission) const {
+    char after[32];
+    std::snprintf(after, sizeof after, "%g s", node_.wait_s);
+    if (with_mission) {
+      std::fprintf(stderr,
+                   "%s: the mother did not take up the mission on rt/%s after %s (her log says "
+                   "why)\n",
+                   log_, tp::TopicName(tp::topics::kStationMission, node_.ns).c_str(), after);
+      return;
+    }
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      const auto& r = children_[i]->report.value;
+      const std::uint32_t id = world_.id(i);
+      if (!r) {
+        std::fprintf(stderr,
+                     "%s: no child %u after %s (no task state on rt/%s; start `mdock child --id "
+                     "%u` on the same ROS_DOMAIN_ID)\n",
+                     log_, id, after,
+                     tp::TopicName(tp::topics::kChildTaskState, node_.ns, id).c_str(), id);
+        return;
+      }
+      if (r->docking_id != docking_id_) {
+        std::fprintf(stderr, "%s: child %u did not take up this docking (no rt/%s?) after %s\n",
+                     log_, id, tp::TopicName(tp::topics::kChildPlatformState, node_.ns, id).c_str(),
+                     after);
+        return;
+      }
+      if (r->peers == 0) {
+        std::fprintf(stderr,
+                     "%s: child %u and the mother do not see each other on rt/%s after %s\n", log_,
+                     id, tp::TopicName(tp::topics::kChildFeatures, node_.ns, id).c_str(), after);
+        return;
+      }
+    }
+    const auto& m = mother_report_.value;
+    if (!m) {
+      std::fprintf(stderr,
+                   "%s: no mother after %s (no task state on rt/%s; start `mdock mother` on the "
+                   "same ROS_DOMAIN_ID)\n",
+                   log_, after, tp::TopicName(tp::topics::kMotherTaskState, node_.ns).c_str());
+    } else if (m->docking_id != docking_id_) {
+      std::fprintf(stderr, "%s: the mother did not take up this docking (no rt/%s?) after %s\n",
+                   log_, tp::TopicName(tp::topics::kPlatformState, node_.ns).c_str(), after);
+    } else {
+      std::fprintf(stderr, "%s: the mother hears %u of the %zu children's features after %s\n",
+                   log_, m->peers, children_.size(), after);
+    }
+  }
+
+  WorldNodeEnd CheckRobots() const {
+    for (std::size_t i = 0; i <= children_.size(); ++i) {
+      const bool is_child = i < children_.size();
+      const tp::TaskReport& r = is_child ? *children_[i]->report.value : *mother_report_.value;
+      const std::string robot = is_child ? "child --id " + std::to_string(world_.id(i)) : "mother";
+      if (r.mode != team_.mode) {
+        std::fprintf(stderr, "%s: --mode %s, but mdock %s runs %s (give all the same --mode)\n",
+                     log_, control::ToString(team_.mode), robot.c_str(), control::ToString(r.mode));
+        return WorldNodeEnd::kRobotsRefused;
+      }
+      if (is_child && r.child_state() != control::ChildState::kLinking) {
+        std::fprintf(stderr, "%s: mdock %s is in %s, not linking, on a new docking\n", log_,
+                     robot.c_str(), control::ToString(r.child_state()));
+        return WorldNodeEnd::kRobotsRefused;
+      }
+    }
+    return WorldNodeEnd::kJudged;
+  }
+
+  void Drain() {
+    const double now = tp::SteadySeconds();
+    wire::Twist twist{};
+    for (auto& c : children_) {
+      while (c->cmd_vel.Take(&twist)) c->command = {tp::ChildCommandFromTwist(twist), now};
+      DrainState(c->task_state, tp::Robot::kChild, now, c->report);
+    }
+    while (mother_cmd_.Take(&twist)) mother_omega_ = {twist.angular.z, now};
+    while (platform_cmd_.Take(platform_cmd_msg_.get())) {
+      PlatformOrder order;
+      if (tp::PlatformCommandFromWire(*platform_cmd_msg_, &order.command, &order.capsule)) {
+        platform_ = {order, now};
+      } else {
+        ++counts_.bad_messages;
+      }
+    }
+    while (station_state_.Take(station_msg_.get())) {
+      tp::StationReport report;
+      if (tp::StationFromWire(*station_msg_, &report)) {
+        if (report.docking_id == docking_id_) station_ = std::move(report);
+      } else {
+        ++counts_.bad_messages;
+      }
+    }
+    while (status_.Take(status_msg_.get())) {
+      control::MotherStatus st;
+      if (tp::MotherStatusFromWire(*status_msg_, &st)) {
+        mother_status_ = {st, now};
+      } else {
+        ++counts_.bad_messages;
+      }
+    }
+    DrainState(mother_state_, tp::Robot::kMother, now, mother_report_);
+  }
+
+  void DrainState(const tp::Reader<wire::TaskState>& reader, tp::Robot robot, double now,
+                  Latest<tp::TaskReport>& slot) {
+    tp::Sample<wire::TaskState> sample;
+    while (reader.Take(sample.get())) {
+      tp::TaskReport report;
+      if (tp::TaskReportFromWire(*sample, &report) && report.robot == robot) {
+        slot = {report, now};
+      } else {
+        ++counts_.bad_messages;
+      }
+    }
+  }
+
+  bool RunSteps() {
+    start_s_ = tp::SteadySeconds();
+    for (;;) {
+      if (tp::StopRequested()) return true;
+      PublishStep();
+      const double step_end_s = start_s_ + (world_.frame() + 1) * world_.dt_s();
+      if (tp::SteadySeconds() > step_end_s) ++counts_.late_steps;
+      do {
+        tp::SleepSeconds(std::max(0.0, std::min(0.002, step_end_s - tp::SteadySeconds())));
+        Drain();
+      } while (tp::SteadySeconds() < step_end_s && !tp::StopRequested());
+      if (EndStep()) return false;
+    }
+  }
+
+  void PublishStep() {
+    world_.BeginStep(station_->station);
+    const double stamp_s = tp::WallSeconds();
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      if (!world_.active(i)) continue;
+      ChildIo& c = *children_[i];
+      const sim::TeamChildSensors s = world_.SenseChild(i);
+      const control::OdometryPose pose = control::IntegrateOdometry(
+          {c.pose.x_m, c.pose.y_m, c.pose.yaw_rad}, s.odometry.distance_m, s.odometry.yaw_rad);
+      c.pose = {pose.x_m, pose.y_m, util::WrapToPi(pose.yaw_rad),
+                s.odometry.distance_m / world_.dt_s(), s.odometry.yaw_rad / world_.dt_s()};
+      c.odometry.Write(tp::WireFromOdometry(c.pose, stamp_s));
+      tp::PlatformReading platform = s.platform;
+      platform.docking_id = docking_id_;
+      c.platform.Write(tp::WireFromPlatformReading(platform, stamp_s));
+      if (!s.on_floor) continue;  // in a capsule: no camera, no ring
+      c.proximity.Write(tp::WireFromRangeScan(
+          s.proximity, config_.world.child.proximity.max_range_m, kChildBase, stamp_s, &c.scan));
+      PublishImage(c, *s.image, stamp_s);
+    }
+    const sim::TeamMotherSensors m = world_.SenseMother();
+    tp::PlanarOdometry yaw;
+    yaw.yaw_rad = m.yaw_rad;
+    mother_odometry_.Write(tp::WireFromOdometry(yaw, stamp_s));
+    tp::PlatformReading platform = m.platform;
+    platform.docking_id = docking_id_;
+    mother_platform_.Write(tp::WireFromPlatformReading(platform, stamp_s));
+    mother_proximity_.Write(tp::WireFromRangeScan(m.proximity,
+                                                  config_.world.mother.proximity.max_range_m,
+                                                  kMotherBase, stamp_s, &mother_scan_));
+  }
+
+  void PublishImage(ChildIo& c, const cv::Mat& bgr, double stamp_s) {
+    wire::Image image{};
+    image.header.stamp = tp::TimeFromSeconds(stamp_s);
+    image.header.frame_id = kCameraFrame;
+    image.height = static_cast<uint32_t>(bgr.rows);
+    image.width = static_cast<uint32_t>(bgr.cols);
+    image.encoding = kBgr8;
+    image.step = static_cast<uint32_t>(bgr.step[0]);
+    // Lent, not copied: DDS serialises it during the write.
+    image.data._buffer = bgr.data;
+    image.data._length = image.data._maximum = static_cast<uint32_t>(bgr.step[0] * bgr.rows);
+    image.data._release = false;
+    c.image.Write(image);
+    counts_.image_bytes += image.data._length;
+    ++counts_.images_published;
+  }
+
+  // The step's commands (zero for a silent robot), the records, the judge, the move.
+  bool EndStep() {
+    const double now = tp::SteadySeconds();
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      ChildIo& c = *children_[i];
+      const std::optional<control::ChildCommand> cmd =
+          c.command.Fresh(now, node_.command_timeout_s);
+      if (!cmd && world_.active(i)) ++counts_.stale_child_command_steps;
+      step_.child_commands[i] = cmd.value_or(control::ChildCommand{});
+      RecordChild(i);
+    }
+    const std::optional<double> omega = mother_omega_.Fresh(now, node_.command_timeout_s);
+    if (!omega) ++counts_.stale_mother_command_steps;
+    step_.mother.omega_radps = omega.value_or(0.0);
+    // The platform keeps the level of the last order (a held order changes nothing).
+    step_.mother.platform =
+        platform_.value ? platform_.value->command : control::PlatformCommand::kHold;
+    step_.mother.platform_capsule = platform_.value ? platform_.value->capsule : -1;
+    // What she tells the children: whom she releases, and whether her ring holds her turn.
+    const std::optional<control::MotherStatus> status =
+        mother_status_.Fresh(now, node_.command_timeout_s);
+    step_.mother.release_child_id = status ? status->release_child_id : 0;
+    step_.mother.sweep_blocked = status && status->sweep_blocked;
+    step_.station = &station_->station;
+    RecordStation();
+    return world_.EndStep(step_);
+  }
+
+  // A child's transitions as its reports show them, and eq. 8's truth at its entry into
+  // directed (up to a step after its decision: the report's transit).
+  void RecordChild(std::size_t i) {
+    ChildIo& c = *children_[i];
+    if (!c.report.value) return;
+    const tp::TaskReport& r = *c.report.value;
+    if (c.recorded && r.state != c.recorded->state) {
+      const std::uint32_t id = world_.id(i);
+      world_.Event("child_" + std::to_string(id), control::ToString(c.recorded->child_state()),
+                   control::ToString(r.child_state()), r.cause);
+      world_.RecordState(id, control::ToString(r.child_state()));
+      if (r.child_state() == control::ChildState::kDirected) world_.RecordDirectedEntry(i);
+    }
+    c.recorded = r;
+  }
+
+  void RecordStation() {
+    const std::string state = sim::StationStateName(station_->station);
+    if (state == last_station_state_) return;
+    world_.Event("station", last_station_state_, state, station_->cause);
+    world_.RecordState(0, state);
+    last_station_state_ = state;
+  }
+
+  void DrainFinalReports() {
+    const double drain_until = tp::SteadySeconds() + 0.5;
+    while (tp::SteadySeconds() < drain_until) {
+      tp::SleepSeconds(0.02);
+      Drain();
+    }
+  }
+
+  void Summarise(bool interrupted) {
+    counts_.wall_s = tp::SteadySeconds() - start_s_;
+    std::vector<sim::TeamChildReport> reports;
+    for (const auto& c : children_) {
+      const tp::TaskReport& r = *c->report.value;
+      reports.push_back({r.child_state(), r.failure, r.cause, static_cast<int>(r.retries)});
+    }
+    result_.summary = world_.Summarise(station_->station, reports);
+    result_.summary.wall_time_s = counts_.wall_s;
+    if (interrupted) {
+      result_.summary.success = false;
+      result_.summary.failure = sim::RunFailure::kInterrupted;
+      result_.summary.failure_detail = "mdock world stopped by a signal";
+      result_.summary.time_s = world_.time_s();
+    }
+    result_.simulated_s = world_.time_s();
+    result_.transport = counts_;
+  }
+
+  struct PlatformOrder {
+    control::PlatformCommand command = control::PlatformCommand::kHold;
+    int capsule = -1;
+  };
+
+  const sim::WorldConfig& config_;
+  const sim::TeamOptions& team_;
+  const WorldNodeOptions& node_;
+  const char* log_;
+  TeamWorldNodeResult& result_;
+  tp::Participant participant_;
+  tp::Writer<wire::PlatformState> mother_platform_;
+  tp::Writer<wire::LaserScan> mother_proximity_;
+  tp::Writer<wire::Odometry> mother_odometry_;
+  tp::Writer<wire::StationMission> mission_;
+  tp::Reader<wire::Twist> mother_cmd_;
+  tp::Reader<wire::PlatformCommand> platform_cmd_;
+  tp::Reader<wire::StationState> station_state_;
+  tp::Reader<wire::MotherStatus> status_;
+  tp::Reader<wire::TaskState> mother_state_;
+  tp::Sample<wire::MotherStatus> status_msg_;
+  Latest<control::MotherStatus> mother_status_;
+  tp::Sample<wire::PlatformCommand> platform_cmd_msg_;
+  tp::Sample<wire::StationState> station_msg_;
+  sim::TeamWorld world_;
+  std::vector<std::unique_ptr<ChildIo>> children_;
+  std::array<float, robot::RangeScan::kMaxBeams> mother_scan_{};
+  Latest<double> mother_omega_;
+  Latest<PlatformOrder> platform_;
+  Latest<tp::TaskReport> mother_report_;
+  std::optional<tp::StationReport> station_;
+  std::string last_station_state_;
+  tp::MissionMessage mission_msg_;
+  sim::TeamStepInputs step_;
+  TransportCounts counts_;
+  std::uint32_t docking_id_ = 0;
+  double start_s_ = 0.0;
+};
+
+}  // namespace
+
+TeamWorldNodeResult RunTeamWorldNode(const sim::WorldConfig& config, const sim::TeamOptions& team,
+                                     const WorldNodeOptions& node_options) {
+  TeamWorldNodeResult result;
+  tp::UseLoopbackUnlessConfigured();
+  try {
+    TeamWorldNode node(config, team, node_options, result);
+    result.end = node.Run();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", node_options.log_name.c_str(), e.what());
+    result.end = WorldNodeEnd::kDdsError;
+  }
+  return result;
+}
+
+}  // namespace mdock::world_node
