@@ -25,10 +25,14 @@ void AddTopicsCommand(CLI::App& app, int& exit_code) {
   struct Options {
     std::string ns;
     bool json = false;
+    int child_id = 0;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("--namespace", o->ns, "The processes' --namespace");
   cmd->add_flag("--json", o->json, "One JSON object per topic (JSON Lines)");
+  cmd->add_option("--child-id", o->child_id,
+                  "The names of a team's child with this id (child_<id>/...)")
+      ->check(CLI::Range(1, 8));
   cmd->callback([o, &exit_code] {
     int count = 0;
     const transport::TopicInfo* const* all = transport::AllTopics(&count);
@@ -37,14 +41,17 @@ void AddTopicsCommand(CLI::App& app, int& exit_code) {
                   "from", "to");
     for (int i = 0; i < count; ++i) {
       const transport::TopicInfo& t = *all[i];
-      const std::string wire = transport::RosTopicName(transport::TopicName(t, o->ns));
+      const std::string wire = transport::RosTopicName(
+          transport::TopicName(t, o->ns, static_cast<std::uint32_t>(o->child_id)));
       if (o->json) {
-        const nlohmann::json j = {{"topic", wire},
-                                  {"ros_name", "/" + transport::TopicName(t, o->ns)},
-                                  {"type", t.type->m_typename},
-                                  {"qos", QosName(t.qos)},
-                                  {"from", t.from},
-                                  {"to", t.to}};
+        const nlohmann::json j = {
+            {"topic", wire},
+            {"ros_name",
+             "/" + transport::TopicName(t, o->ns, static_cast<std::uint32_t>(o->child_id))},
+            {"type", t.type->m_typename},
+            {"qos", QosName(t.qos)},
+            {"from", t.from},
+            {"to", t.to}};
         std::printf("%s\n", j.dump().c_str());
       } else {
         std::printf("%-34s %-40s %-34s %-7s %s\n", wire.c_str(), t.type->m_typename, QosName(t.qos),

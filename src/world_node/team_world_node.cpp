@@ -161,29 +161,16 @@ class TeamWorldNode {
                    log_, tp::TopicName(tp::topics::kStationMission, node_.ns).c_str(), after);
       return;
     }
+    // The processes not there first, then those not on this docking, then the links.
     for (std::size_t i = 0; i < children_.size(); ++i) {
-      const auto& r = children_[i]->report.value;
       const std::uint32_t id = world_.id(i);
-      if (!r) {
-        std::fprintf(stderr,
-                     "%s: no child %u after %s (no task state on rt/%s; start `mdock child --id "
-                     "%u` on the same ROS_DOMAIN_ID)\n",
-                     log_, id, after,
-                     tp::TopicName(tp::topics::kChildTaskState, node_.ns, id).c_str(), id);
-        return;
-      }
-      if (r->docking_id != docking_id_) {
-        std::fprintf(stderr, "%s: child %u did not take up this docking (no rt/%s?) after %s\n",
-                     log_, id, tp::TopicName(tp::topics::kChildPlatformState, node_.ns, id).c_str(),
-                     after);
-        return;
-      }
-      if (r->peers == 0) {
-        std::fprintf(stderr,
-                     "%s: child %u and the mother do not see each other on rt/%s after %s\n", log_,
-                     id, tp::TopicName(tp::topics::kChildFeatures, node_.ns, id).c_str(), after);
-        return;
-      }
+      if (children_[i]->report.value) continue;
+      std::fprintf(stderr,
+                   "%s: no child %u after %s (no task state on rt/%s; start `mdock child --id %u` "
+                   "on the same ROS_DOMAIN_ID)\n",
+                   log_, id, after,
+                   tp::TopicName(tp::topics::kChildTaskState, node_.ns, id).c_str(), id);
+      return;
     }
     const auto& m = mother_report_.value;
     if (!m) {
@@ -191,13 +178,30 @@ class TeamWorldNode {
                    "%s: no mother after %s (no task state on rt/%s; start `mdock mother` on the "
                    "same ROS_DOMAIN_ID)\n",
                    log_, after, tp::TopicName(tp::topics::kMotherTaskState, node_.ns).c_str());
-    } else if (m->docking_id != docking_id_) {
+      return;
+    }
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      const std::uint32_t id = world_.id(i);
+      if (children_[i]->report.value->docking_id == docking_id_) continue;
+      std::fprintf(stderr, "%s: child %u did not take up this docking (no rt/%s?) after %s\n", log_,
+                   id, tp::TopicName(tp::topics::kChildPlatformState, node_.ns, id).c_str(), after);
+      return;
+    }
+    if (m->docking_id != docking_id_) {
       std::fprintf(stderr, "%s: the mother did not take up this docking (no rt/%s?) after %s\n",
                    log_, tp::TopicName(tp::topics::kPlatformState, node_.ns).c_str(), after);
-    } else {
-      std::fprintf(stderr, "%s: the mother hears %u of the %zu children's features after %s\n",
-                   log_, m->peers, children_.size(), after);
+      return;
     }
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      const std::uint32_t id = world_.id(i);
+      if (children_[i]->report.value->peers > 0) continue;
+      std::fprintf(stderr, "%s: child %u and the mother do not see each other on rt/%s after %s\n",
+                   log_, id, tp::TopicName(tp::topics::kChildFeatures, node_.ns, id).c_str(),
+                   after);
+      return;
+    }
+    std::fprintf(stderr, "%s: the mother hears %u of the %zu children's features after %s\n", log_,
+                 m->peers, children_.size(), after);
   }
 
   WorldNodeEnd CheckRobots() const {

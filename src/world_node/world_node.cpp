@@ -1,6 +1,7 @@
 #include "mdock/world_node/world_node.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -13,6 +14,7 @@
 #include "mdock/sim/run_recorder.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/node_runtime.hpp"
+#include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
 #include "mdock/util/angles.hpp"
 
@@ -73,12 +75,20 @@ class FeaturesMatcher {
   std::deque<Pending> pending_;
 };
 
+// The proximity rings' readings of a step, and their ranges.
+struct Rings {
+  robot::RangeScan child, mother;
+  double child_range_m = 0.0, mother_range_m = 0.0;
+};
+
 class WorldIo {
  public:
   WorldIo(const tp::Participant& p, const std::string& ns, bool features)
       : image_(tp::MakeWriter(p, tp::topics::kCameraImage, ns)),
         odometry_(tp::MakeWriter(p, tp::topics::kChildOdometry, ns)),
         platform_state_(tp::MakeWriter(p, tp::topics::kPlatformState, ns)),
+        child_proximity_(tp::MakeWriter(p, tp::topics::kChildProximity, ns)),
+        mother_proximity_(tp::MakeWriter(p, tp::topics::kMotherProximity, ns)),
         child_cmd_(tp::MakeReader(p, tp::topics::kChildCmdVel, ns)),
         mother_cmd_(tp::MakeReader(p, tp::topics::kMotherCmdVel, ns)),
         platform_cmd_(tp::MakeReader(p, tp::topics::kPlatformCommand, ns)),
@@ -113,9 +123,13 @@ class WorldIo {
   // The sensors first, the image last: the child acts when the image arrives, and must
   // find this step's odometry and platform state already there.
   void Publish(const cv::Mat& bgr, const tp::PlanarOdometry& odometry,
-               const tp::PlatformReading& platform, double stamp_s) {
+               const tp::PlatformReading& platform, const Rings& rings, double stamp_s) {
     odometry_.Write(tp::WireFromOdometry(odometry, stamp_s));
     PublishPlatform(platform, stamp_s);
+    child_proximity_.Write(tp::WireFromRangeScan(rings.child, rings.child_range_m,
+                                                 "child_base_link", stamp_s, &child_scan_));
+    mother_proximity_.Write(tp::WireFromRangeScan(rings.mother, rings.mother_range_m,
+                                                  "mother_base_link", stamp_s, &mother_scan_));
     wire::Image image{};
     image.header.stamp = tp::TimeFromSeconds(stamp_s);
     image.header.frame_id = kCameraFrame;
@@ -163,6 +177,8 @@ class WorldIo {
   tp::Writer<wire::Image> image_;
   tp::Writer<wire::Odometry> odometry_;
   tp::Writer<wire::PlatformState> platform_state_;
+  tp::Writer<wire::LaserScan> child_proximity_, mother_proximity_;
+  std::array<float, robot::RangeScan::kMaxBeams> child_scan_{}, mother_scan_{};
   tp::Reader<wire::Twist> child_cmd_, mother_cmd_;
   tp::Reader<wire::PlatformCommand> platform_cmd_;
   tp::Reader<wire::TaskState> child_state_, mother_state_;
@@ -321,7 +337,10 @@ class WorldNode {
       matcher_.OnFrame(
           recorder_->TruthRow(world_.time_s(), world_.frame(), world_.TrueBenchmarkPose()),
           stamp_s);
-    io_.Publish(image, odometry_, platform, stamp_s);
+    const Rings rings{world_.ChildProximity(), world_.MotherProximity(),
+                      config_.world.child.proximity.max_range_m,
+                      config_.world.mother.proximity.max_range_m};
+    io_.Publish(image, odometry_, platform, rings, stamp_s);
   }
 
   // The step's commands (zero for a silent robot), the judge, the move. True when over.

@@ -14,6 +14,13 @@ if(TARGET mdock_transport)
   target_compile_definitions(dds_processes_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
   add_dependencies(dds_processes_test mdock)
 endif()
+# The team as processes over DDS; alone too (real time).
+if(TARGET mdock_transport)
+  mdock_add_test(dds_team_test SERIAL SOURCES dds_team_test.cpp process_runner.hpp cli_runner.hpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(dds_team_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
+  add_dependencies(dds_team_test mdock)
+endif()
 # The robot-only build and its child against `mdock features` on the same raw frames.
 if(TARGET mdock_transport)
   mdock_add_test(robot_preset_test SERIAL SOURCES robot_preset_test.cpp process_runner.hpp cli_runner.hpp

@@ -40,27 +40,6 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-std::string LogStem(const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("mdock_dds_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
-
-// The first JSON object on a line of text.
-nlohmann::json FirstJsonLine(const std::string& text) {
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    const std::string line =
-        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!line.empty() && line.front() == '{') return nlohmann::json::parse(line);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return nlohmann::json();
-}
-
 // The processes' default: loopback only (the test's own participant must match it).
 dds_domainid_t LoopbackDomain(int domain) {
   tp::UseLoopbackUnlessConfigured();
@@ -448,7 +427,12 @@ TEST(DdsProcesses, TopicsAreListedAndDocumented) {
            type.substr(type.rfind("::") + 2, type.size() - type.rfind("::") - 3);
     EXPECT_EQ(readme.compare(row + name.size() + 8, type.size(), type), 0) << name << ": " << type;
   }
-  EXPECT_EQ(topics, 9);
+  EXPECT_EQ(topics, 16);
+  // A team's child speaks on its own namespace.
+  const CliResult team = RunMdock("topics --json --child-id 2");
+  ASSERT_EQ(team.exit_code, 0) << team.err;
+  EXPECT_NE(team.out.find("\"topic\":\"rt/child_2/cmd_vel\""), std::string::npos) << team.out;
+  EXPECT_NE(team.out.find("\"topic\":\"rt/mother/status\""), std::string::npos) << team.out;
 }
 
 TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {

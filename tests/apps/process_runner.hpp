@@ -16,6 +16,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli_runner.hpp"
 
 extern char** environ;
@@ -92,5 +94,27 @@ class MdockProcess {
   std::optional<int> exit_code_;
   std::string out_path_, err_path_;
 };
+
+// A file stem for a process's logs under a directory of this test process's own.
+inline std::string LogStem(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("mdock_dds_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+// The first JSON object on a line of text.
+inline nlohmann::json FirstJsonLine(const std::string& text) {
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    const std::string line =
+        text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!line.empty() && line.front() == '{') return nlohmann::json::parse(line);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return nlohmann::json();
+}
 
 }  // namespace mdock::testing

@@ -1,5 +1,6 @@
 mdock_add_test(dds_loopback_test SOURCES dds_loopback_test.cpp LIBS mdock::transport)
 mdock_add_test(codec_test SOURCES codec_test.cpp LIBS mdock::transport)
+mdock_add_test(team_codec_test SOURCES team_codec_test.cpp LIBS mdock::transport)
 
 # Issue 5: the wire format cross-checked against a second, independent DDS implementation
 # (eProsima Fast DDS with types from fastddsgen). Without it the test is reported as skipped,

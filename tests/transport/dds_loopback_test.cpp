@@ -2,6 +2,7 @@
 // QoS, and the values of every field after the round trip.
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/dds_types.hpp"
+#include "mdock/transport/topics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,16 @@ TEST(Dds, TypeAndTopicNamesFollowRos2) {
   // Key-less, as ROS 2's types are.
   EXPECT_EQ(geometry_msgs_msg_dds__Twist__desc.m_nkeys, 0u);
   EXPECT_EQ(mdock_msgs_msg_dds__ImageFeatures__desc.m_nkeys, 0u);
+}
+
+TEST(Dds, EachChildOfATeamSpeaksInItsOwnNamespace) {
+  EXPECT_EQ(TopicName(topics::kChildCmdVel, ""), "child/cmd_vel");
+  EXPECT_EQ(TopicName(topics::kChildCmdVel, "", 2), "child_2/cmd_vel");
+  EXPECT_EQ(TopicName(topics::kCameraImage, "robots/a", 3), "robots/a/child_3/camera/image_raw");
+  EXPECT_EQ(TopicName(topics::kChildPlatformState, "", 1), "child_1/platform/state");
+  // The mother's topics are shared by the team.
+  EXPECT_EQ(TopicName(topics::kMotherStatus, "", 2), "mother/status");
+  EXPECT_EQ(TopicName(topics::kPlatformState, "/robots/", 2), "robots/mother/platform/state");
 }
 
 TEST(Dds, DomainComesFromRosDomainId) {
