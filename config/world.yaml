@@ -146,8 +146,9 @@ control:                      # the robots' tuning (README, "Task model and cont
     directed_heading_gain_per_s: 2.0  # directed: hold the heading C3 was met at (encoders)
     trim_time_constant_s: 2.0     # wheel-bias trim learned in matching, fed forward when directed
     undock_distance_m: 0.4
+    park_lateral_m: 0.45          # team deploy: backed out, then this far to its clearer side
     timeouts: {linking_s: 60, approaching_s: 90, matching_s: 60, directed_s: 15,
-               backing_off_s: 10, repositioning_s: 40, undocking_s: 20}
+               backing_off_s: 10, repositioning_s: 40, undocking_s: 20, parking_s: 20}
   mother:
     k_align_radps: 1.5            # omega = -k kh seu / su (Remark 1), saturated
     max_omega_radps: 0.3

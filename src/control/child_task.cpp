@@ -19,6 +19,7 @@ const char* ToString(ChildState s) {
     case ChildState::kRepositioning: return "repositioning";
     case ChildState::kClearing: return "clearing";
     case ChildState::kWaiting: return "waiting";
+    case ChildState::kParking: return "parking";
     case ChildState::kDocked: return "docked";
     case ChildState::kUndocking: return "undocking";
     case ChildState::kUndocked: return "undocked";
@@ -153,6 +154,8 @@ void Enter(ChildStep& step, ChildState to, const char* cause) {
   n.stall_moved_m = 0.0;
   n.sweep_clear_s = 0.0;
   n.clearing_sign = 0;
+  n.blocked_s = 0.0;
+  n.detour = false;
 }
 
 void Fail(ChildStep& step, FailureCause cause, const char* text) {
@@ -164,7 +167,7 @@ bool Drives(ChildState s) {
   return s == ChildState::kApproaching || s == ChildState::kMatching ||
          s == ChildState::kDirected || s == ChildState::kBackingOff ||
          s == ChildState::kRepositioning || s == ChildState::kUndocking ||
-         s == ChildState::kClearing || s == ChildState::kWaiting;
+         s == ChildState::kClearing || s == ChildState::kWaiting || s == ChildState::kParking;
 }
 
 // The collision check: one window of commanded motion against the odometry. True when a
@@ -225,7 +228,8 @@ double RepositionHeadingErrorRad(const ChildTaskState& n) {
   return util::WrapToPi(target - n.odometry.yaw_rad);
 }
 
-void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
+void StepRepositioning(const ChildTaskParams& p, const ChildInputs& in, bool usable,
+                       ChildStep& step) {
   constexpr double kHeadingToleranceRad = 0.03;
   constexpr double kArrivedM = 0.02;
   ChildTaskState& n = step.next;
@@ -233,8 +237,11 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
     Fail(step, FailureCause::kTimeout, "timeout: repositioning");
     return;
   }
+  // In a team its ring cuts a leg short rather than drive into another robot.
+  const double stop_m = in.in_team ? p.clearing.stop_clearance_m : -1.0;
   if (n.reposition_phase == RepositionPhase::kBackOff &&
-      Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m)) {
+      (Reached(-n.distance_in_state_m, p.gains.reposition_backoff_m) ||
+       in.clear_behind_m < stop_m)) {
     n.reposition_phase = RepositionPhase::kTurnToGoal;
   } else if (n.reposition_phase == RepositionPhase::kTurnToGoal &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
@@ -244,11 +251,14 @@ void StepRepositioning(const ChildTaskParams& p, bool usable, ChildStep& step) {
     const double dy = n.reposition_goal.y_m - n.odometry.y_m;
     const bool passed =
         dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
-    if (std::hypot(dx, dy) < kArrivedM || passed)
+    if (std::hypot(dx, dy) < kArrivedM || passed || in.clear_ahead_m < stop_m)
       n.reposition_phase = RepositionPhase::kFaceBenchmark;
   } else if (n.reposition_phase == RepositionPhase::kFaceBenchmark &&
              std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
-    if (usable) {
+    if (n.detour) {
+      Enter(step, usable ? ChildState::kApproaching : ChildState::kLinking,
+            usable ? "went round: benchmark in view" : "went round: finding the benchmark");
+    } else if (usable) {
       Enter(step, ChildState::kApproaching, "repositioned on the entry axis: benchmark in view");
     } else {
       Enter(step, ChildState::kLinking, "repositioned on the entry axis: finding the benchmark");
@@ -288,6 +298,28 @@ bool HandleLost(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step
   return false;
 }
 
+// In a team, well outside the gate, the bubble has held it still for team_blocked_s:
+// a robot stands in its way.
+bool HeldByARobotAhead(const ChildTaskParams& p, const ChildInputs& in, ChildTaskState& n) {
+  constexpr double kHeldWithinM = 0.05;  // of the bubble's edge
+  const bool held = in.in_team && in.clear_front_half_m < p.team_keep_clear_m + kHeldWithinM &&
+                    n.last_mother_distance_m - p.gains.gate_radius_m > p.team_blocked_outside_m;
+  n.blocked_s = held ? n.blocked_s + in.dt_s : 0.0;
+  return held && Elapsed(n.blocked_s, p.team_blocked_s);
+}
+
+// Round it, by odometry: back a little, on to its clearer side, then facing the way it
+// was (where the benchmark was). A retry.
+void GoRound(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  ++step.next.retries;
+  Enter(step, ChildState::kRepositioning, "blocked by a robot ahead: going round it");
+  ChildTaskState& n = step.next;
+  const double side = in.clear_right_m > in.clear_left_m ? -1.0 : 1.0;
+  n.detour = true;
+  n.reposition_phase = RepositionPhase::kBackOff;
+  n.reposition_goal = {p.detour_ahead_m, side * p.detour_side_m, 0.0};
+}
+
 void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usable,
                      ChildStep& step) {
   ChildTaskState& n = step.next;
@@ -297,6 +329,10 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
   }
   if (!in.granted) {
     Enter(step, ChildState::kWaiting, "not granted: waiting at the standoff");
+    return;
+  }
+  if (HeldByARobotAhead(p, in, n) && n.retries < p.max_retries) {
+    GoRound(p, in, step);
     return;
   }
   if (!usable) {
@@ -499,6 +535,14 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       return c;
     }
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
+    case ChildState::kParking: {
+      const double turn = p.gains.reposition_turn_radps;
+      c.omega_radps = std::clamp(
+          p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n), -turn, turn);
+      if (n.reposition_phase == RepositionPhase::kDriveToGoal)
+        c.v_mps = p.gains.reposition_speed_mps;
+      return c;
+    }
     case ChildState::kClearing:
       return ClearingCommand(p.clearing, in.obstacle_m, in.obstacle_bearing_rad, p.turn_clearance_m,
                              in.clear_ahead_m, in.clear_behind_m, n.clearing_sign);
@@ -601,6 +645,44 @@ void StepDirected(const ChildTaskParams& p, const ChildInputs& in, bool stalled,
   }
 }
 
+// A team child off the platform: to its side by park_lateral_m (a quarter turn, then
+// straight on), the side its ring sees clearer.
+void EnterParking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  Enter(step, ChildState::kParking, "reversed off the platform: parking off the entry axis");
+  const double side = in.clear_right_m > in.clear_left_m ? -1.0 : 1.0;
+  ChildTaskState& n = step.next;
+  n.reposition_phase = RepositionPhase::kTurnToGoal;
+  n.reposition_goal = {0.0, side * p.park_lateral_m, side * util::kPi / 2.0};
+}
+
+// Parking ends undocked: at its place, or short of it when its ring sees something in the
+// way (it does not turn on the spot nearer than turn_clearance_m to anything).
+void StepParking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  constexpr double kHeadingToleranceRad = 0.03;
+  constexpr double kArrivedM = 0.02;
+  ChildTaskState& n = step.next;
+  if (Elapsed(n.time_in_state_s, p.timeouts.parking_s)) {
+    Enter(step, ChildState::kUndocked, "parking timed out: stopped where it is");
+  } else if (n.reposition_phase == RepositionPhase::kTurnToGoal) {
+    if (in.obstacle_m < p.turn_clearance_m) {
+      Enter(step, ChildState::kUndocked,
+            "undocked: too near an obstacle to turn, parked on the axis");
+    } else if (std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+      n.reposition_phase = RepositionPhase::kDriveToGoal;
+    }
+  } else {
+    const double dx = n.reposition_goal.x_m - n.odometry.x_m;
+    const double dy = n.reposition_goal.y_m - n.odometry.y_m;
+    const bool passed =
+        dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
+    if (std::hypot(dx, dy) < kArrivedM || passed) {
+      Enter(step, ChildState::kUndocked, "undocked: parked clear of the entry corridor");
+    } else if (in.clear_ahead_m < p.team_keep_clear_m) {
+      Enter(step, ChildState::kUndocked, "undocked: parked short, something ahead");
+    }
+  }
+}
+
 // Backing off before a retry, and undocking: reversing a set distance; docked: waiting
 // for an undock request with the platform down.
 void StepBackingOffOrUndocking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
@@ -619,7 +701,10 @@ void StepBackingOffOrUndocking(const ChildTaskParams& p, const ChildInputs& in, 
       }
       break;
     case ChildState::kUndocking:
-      if (Reached(-n.distance_in_state_m, p.undock_distance_m)) {
+      if (Reached(-n.distance_in_state_m, p.undock_distance_m) && in.in_team &&
+          p.park_lateral_m > 0.0) {
+        EnterParking(p, in, step);
+      } else if (Reached(-n.distance_in_state_m, p.undock_distance_m)) {
         Enter(step, ChildState::kUndocked, "undocked: reversed off the platform");
       } else if (Elapsed(n.time_in_state_s, p.timeouts.undocking_s)) {
         Fail(step, FailureCause::kTimeout, "timeout: undocking");
@@ -659,7 +744,8 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
       case ChildState::kApproaching: StepApproaching(p, in, usable, step); break;
       case ChildState::kMatching: StepMatching(p, in, usable, step); break;
       case ChildState::kDirected: StepDirected(p, in, stalled, step); break;
-      case ChildState::kRepositioning: StepRepositioning(p, usable, step); break;
+      case ChildState::kRepositioning: StepRepositioning(p, in, usable, step); break;
+      case ChildState::kParking: StepParking(p, in, step); break;
       case ChildState::kBackingOff:
       case ChildState::kDocked:
       case ChildState::kUndocking: StepBackingOffOrUndocking(p, in, step); break;

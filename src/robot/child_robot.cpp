@@ -85,7 +85,8 @@ ChildRobot::Captured ChildRobot::ThroughPipeline(double stamp_s,
 namespace {
 
 // The ring as the task machine reads it: the nearest obstacle, and what lies ahead and
-// behind (within 50 deg of the heading either way, and within 100 deg).
+// behind (within 50 deg of the heading either way, and within 100 deg), left and right
+// (within 50 deg of either side).
 void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
   constexpr double kConeRad = 50.0 * util::kRadPerDeg + 1e-9;
   // The "halves" reach past the sides (a robot passing beside is in both).
@@ -104,6 +105,10 @@ void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
     }
     if (bearing_rad >= util::kPi - kHalfRad) {
       task_in.clear_rear_half_m = std::min(task_in.clear_rear_half_m, ring.range_m[i]);
+    }
+    if (std::fabs(bearing_rad - util::kPi / 2.0) <= kConeRad) {
+      double& side = ring.BearingRad(i) > 0.0 ? task_in.clear_left_m : task_in.clear_right_m;
+      side = std::min(side, ring.range_m[i]);
     }
   }
 }

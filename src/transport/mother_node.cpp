@@ -257,17 +257,19 @@ class MotherNode {
     in.proximity = proximity_;
     const robot::StationRobotOutputs out = station.Step(in);
     ++team_.steps;
+    // The serve's machine first: when both change in one step, the station's cause stands.
+    if (out.mother_transitioned) {
+      team_.cause = out.mother_transition.cause;
+      std::fprintf(stderr, "%s: serving %u: %s -> %s (%s)\n", log_, station.task().current,
+                   control::ToString(out.mother_transition.from),
+                   control::ToString(out.mother_transition.to), out.mother_transition.cause);
+    }
     if (out.transitioned) {
       team_.cause = out.transition.cause;
       std::fprintf(stderr, "%s: station %s -> %s (%s", log_, control::ToString(out.transition.from),
                    control::ToString(out.transition.to), out.transition.cause);
       if (out.transition.child_id != 0) std::fprintf(stderr, ", child %u", out.transition.child_id);
       std::fprintf(stderr, ")\n");
-    }
-    if (out.mother_transitioned) {
-      std::fprintf(stderr, "%s: serving %u: %s -> %s (%s)\n", log_, station.task().current,
-                   control::ToString(out.mother_transition.from),
-                   control::ToString(out.mother_transition.to), out.mother_transition.cause);
     }
     const double stamp_s = WallSeconds();
     cmd_vel_.Write(TwistFromMotherOmega(out.omega_radps));

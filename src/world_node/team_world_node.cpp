@@ -101,7 +101,8 @@ class TeamWorldNode {
     if (e != WorldNodeEnd::kJudged) return e;
     e = WaitFor([this] { return StationReady(); }, true, "the mother to take up the mission");
     if (e != WorldNodeEnd::kJudged) return e;
-    last_station_state_ = sim::StationStateName(station_->station);
+    last_station_ = station_->station;
+    last_station_state_ = sim::StationStateName(last_station_);
     world_.RecordState(0, last_station_state_);
     const bool interrupted = RunSteps();
     DrainFinalReports();
@@ -379,10 +380,23 @@ class TeamWorldNode {
     c.recorded = r;
   }
 
+  // Her transitions as her reports show them: the station's, and the serve's machine's
+  // (as "mother", as `mdock team` logs them); the states' rows for the Gantt chart.
   void RecordStation() {
-    const std::string state = sim::StationStateName(station_->station);
+    const control::StationTaskState& st = station_->station;
+    if (st.state != last_station_.state) {
+      std::string cause = station_->cause;
+      if (st.current != 0) cause += " (child " + std::to_string(st.current) + ")";
+      world_.Event("station", control::ToString(last_station_.state), control::ToString(st.state),
+                   cause);
+    } else if (st.state == control::StationState::kServing &&
+               st.mother.state != last_station_.mother.state) {
+      world_.Event("mother", control::ToString(last_station_.mother.state),
+                   control::ToString(st.mother.state), station_->cause);
+    }
+    last_station_ = st;
+    const std::string state = sim::StationStateName(st);
     if (state == last_station_state_) return;
-    world_.Event("station", last_station_state_, state, station_->cause);
     world_.RecordState(0, state);
     last_station_state_ = state;
   }
@@ -445,6 +459,7 @@ class TeamWorldNode {
   Latest<PlatformOrder> platform_;
   Latest<tp::TaskReport> mother_report_;
   std::optional<tp::StationReport> station_;
+  control::StationTaskState last_station_;  // as the records last saw it
   std::string last_station_state_;
   tp::MissionMessage mission_msg_;
   sim::TeamStepInputs step_;

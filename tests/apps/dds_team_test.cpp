@@ -82,8 +82,12 @@ TEST(DdsTeam, TwoChildrenDockWhereTheTeamDocksAndEveryProcessExitsCleanly) {
     EXPECT_TRUE(std::filesystem::exists(out_dir + "/" + file)) << file;
   }
   const std::string events = ReadAll(out_dir + "/events.csv");
-  EXPECT_NE(events.find(",station,queueing,serving 1"), std::string::npos) << events;
-  EXPECT_NE(events.find(",child_2,matching,directed,C3"), std::string::npos) << events;
+  // Who is served first depends on when each asks; both are, one after the other.
+  EXPECT_NE(events.find(",station,queueing,serving,"), std::string::npos) << events;
+  EXPECT_NE(events.find(",mother,aligning,directing,\"C3"), std::string::npos) << events;
+  EXPECT_NE(events.find(",station,serving,stowing,\"child docked"), std::string::npos) << events;
+  for (const char* child : {",child_1,matching,directed,\"C3", ",child_2,matching,directed,\"C3"})
+    EXPECT_NE(events.find(child), std::string::npos) << child << "\n" << events;
   EXPECT_NE(events.find("into capsule"), std::string::npos) << events;
 
   const std::vector<nlohmann::json> stats = robots.Stop();

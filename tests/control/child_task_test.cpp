@@ -690,6 +690,121 @@ TEST(ChildTaskTeam, HeldByTheStationItIsDockedAndBacksOutWhenReleased) {
   EXPECT_EQ(h.last.command.v_mps, 0.0);
 }
 
+// Released by the station, a team child backs out and parks to the side its ring sees
+// clearer; the pose is from its own odometry, in its frame as it left the platform.
+OdometryPose ReleaseAndPark(Harness& h) {
+  h.base.in_team = true;
+  h.base.held = true;
+  h.base.platform_lowered = false;
+  h.Step(Lost());
+  h.base.held = false;
+  h.base.platform_lowered = true;
+  h.base.undock_request = true;
+  EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kParking, 400));
+  EXPECT_STREQ(h.LastCause(), "reversed off the platform: parking off the entry axis");
+  OdometryPose parked;
+  for (int i = 0; i < 2000 && h.s.state == ChildState::kParking; ++i) {
+    parked = h.s.odometry;
+    h.Step(Lost());
+  }
+  EXPECT_EQ(h.s.state, ChildState::kUndocked);
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  return parked;
+}
+
+TEST(ChildTaskTeam, ReleasedItParksOffTheEntryAxisOnItsClearerSide) {
+  Harness left(Params());
+  const OdometryPose l = ReleaseAndPark(left);
+  EXPECT_STREQ(left.LastCause(), "undocked: parked clear of the entry corridor");
+  // It stops within 2 cm of its place; the pose seen is the one a step before it stopped.
+  const double within_m = 0.02 + left.p.gains.reposition_speed_mps * kDt + 1e-6;
+  EXPECT_NEAR(l.x_m, 0.0, within_m);
+  EXPECT_NEAR(l.y_m, left.p.park_lateral_m, within_m);  // a tie: left
+  Harness right(Params());
+  right.base.clear_left_m = 0.3;  // something on its left
+  right.base.clear_right_m = 0.5;
+  const OdometryPose r = ReleaseAndPark(right);
+  EXPECT_NEAR(r.y_m, -right.p.park_lateral_m, within_m);
+  // Alone it stays on the axis, as before.
+  Harness alone(Params());
+  alone.ToDocked();
+  alone.base.undock_request = true;
+  alone.base.platform_lowered = true;
+  alone.base.platform_raised = false;
+  ASSERT_TRUE(alone.RunUntil(Lost(), ChildState::kUndocked, 400));
+  for (const Transition& t : alone.transitions) EXPECT_NE(t.to, ChildState::kParking);
+}
+
+TEST(ChildTaskTeam, ParkingStopsShortOfAnythingInItsWay) {
+  // Too near to turn on the spot: it stays on the axis.
+  Harness h(Params());
+  h.base.obstacle_m = 0.5 * h.p.turn_clearance_m;
+  h.base.in_team = true;
+  h.base.held = true;
+  h.base.platform_lowered = false;
+  h.Step(Lost());
+  h.base.held = false;
+  h.base.platform_lowered = true;
+  h.base.undock_request = true;
+  ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kUndocked, 400));
+  EXPECT_STREQ(h.LastCause(), "undocked: too near an obstacle to turn, parked on the axis");
+  // Something ahead once it has turned: it stops there.
+  Harness g(Params());
+  g.base.in_team = true;
+  g.base.held = true;
+  g.base.platform_lowered = false;
+  g.Step(Lost());
+  g.base.held = false;
+  g.base.platform_lowered = true;
+  g.base.undock_request = true;
+  ASSERT_TRUE(g.RunUntil(Lost(), ChildState::kParking, 400));
+  for (int i = 0; i < 400 && g.s.reposition_phase != RepositionPhase::kDriveToGoal; ++i)
+    g.Step(Lost());
+  ASSERT_EQ(g.s.reposition_phase, RepositionPhase::kDriveToGoal);
+  g.base.clear_ahead_m = 0.5 * g.p.team_keep_clear_m;
+  g.Step(Lost());
+  EXPECT_EQ(g.s.state, ChildState::kUndocked);
+  EXPECT_STREQ(g.LastCause(), "undocked: parked short, something ahead");
+  EXPECT_EQ(g.last.command.v_mps, 0.0);
+}
+
+TEST(ChildTaskTeam, HeldByARobotAheadItGoesRoundItOnItsClearerSide) {
+  Harness h(Params());
+  h.base.in_team = true;
+  h.Steps(Far(h.p), h.p.c1_frames);
+  ASSERT_EQ(h.s.state, ChildState::kApproaching);
+  h.base.clear_front_half_m = 0.5 * h.p.team_keep_clear_m;  // a robot stands in its way
+  h.base.clear_left_m = 0.3;
+  h.base.clear_right_m = 0.6;
+  const int held_frames = static_cast<int>(h.p.team_blocked_s / kDt);
+  h.Steps(Far(h.p), held_frames - 2);
+  EXPECT_EQ(h.s.state, ChildState::kApproaching) << "held, not yet blocked";
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  ASSERT_TRUE(h.RunUntil(Far(h.p), ChildState::kRepositioning, 10));
+  EXPECT_STREQ(h.LastCause(), "blocked by a robot ahead: going round it");
+  EXPECT_EQ(h.s.retries, 1);
+  EXPECT_LT(h.s.reposition_goal.y_m, 0.0) << "its right is clearer";
+  EXPECT_LT(h.last.command.v_mps, 0.0) << "first a little back";
+  h.base.clear_front_half_m = 1e9;  // beside it now
+  ASSERT_TRUE(h.RunUntil(Far(h.p), ChildState::kApproaching, 2000));
+  EXPECT_STREQ(h.LastCause(), "went round: benchmark in view");
+  // Held again and again: after max_retries it no longer goes round (the approach's
+  // timeout ends it).
+  ChildTaskParams p = Params();
+  p.max_retries = 0;
+  Harness g(p);
+  g.base.in_team = true;
+  g.base.clear_front_half_m = 0.5 * g.p.team_keep_clear_m;
+  g.Steps(Far(g.p), g.p.c1_frames + 3 * held_frames);
+  EXPECT_EQ(g.s.state, ChildState::kApproaching);
+  // Alone, no bubble, no detour.
+  Harness alone(Params());
+  alone.base.clear_front_half_m = 0.5 * alone.p.team_keep_clear_m;
+  alone.Steps(Far(alone.p), alone.p.c1_frames + 3 * held_frames);
+  for (const Transition& t : alone.transitions) EXPECT_NE(t.to, ChildState::kRepositioning);
+}
+
 TEST(ChildTaskTeam, LinkingTimeoutPausesWhileTheMotherServesAnother) {
   Harness h(Params());
   h.base.granted = false;

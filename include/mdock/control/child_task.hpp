@@ -41,6 +41,7 @@ enum class ChildState {
   kRepositioning,  // independent mode: to the pre-dock point on the entry axis, by odometry
   kClearing,       // team: out of the mother's sweep, by the child's own proximity ring
   kWaiting,        // team: captured, not granted: holding at the standoff
+  kParking,        // team: deployed and backed out, off the entry axis by odometry
   kDocked,
   kUndocking,
   kUndocked,
@@ -93,6 +94,9 @@ struct ChildInputs {
   bool in_team = false;
   double clear_front_half_m = 1e9;
   double clear_rear_half_m = 1e9;
+  // The clearance within 50 deg of its left (+90 deg) and of its right: where to park.
+  double clear_left_m = 1e9;
+  double clear_right_m = 1e9;
 };
 
 struct ChildTimeouts {
@@ -103,6 +107,7 @@ struct ChildTimeouts {
   double backing_off_s = 10.0;
   double repositioning_s = 40.0;
   double undocking_s = 20.0;
+  double parking_s = 20.0;
   double clearing_s = 30.0;
   double waiting_s = 600.0;  // for the grant: the others dock meanwhile
   double total_s = 0.0;      // whole task from the first step; 0 = no limit
@@ -153,6 +158,10 @@ struct ChildTaskParams {
   double directed_distance_m = 0.30;  // odometry, then stop and wait for the platform
   double undock_speed_mps = 0.10;     // reverse off the lowered platform
   double undock_distance_m = 0.40;
+  // A team child put down by the station, once backed out: this far to its side (the one
+  // its ring sees clearer, left on a tie), out of the entry corridor
+  // that the next child to be retrieved may need; 0 stays on the axis.
+  double park_lateral_m = 0.45;
 
   // Collision: commanded |v| >= stall_min_speed_mps for stall_window_s while the odometry
   // moved less than stall_min_ratio of it. stall_window_s = 0 disables the check.
@@ -182,6 +191,14 @@ struct ChildTaskParams {
   // A waiting child gives way: with another robot this near in its front half it backs
   // away (the one granted may be coming past), in its rear half it moves ahead.
   double team_yield_m = 0.25;
+  // Approaching outside the gate (by more than team_blocked_outside_m), held by that
+  // bubble for team_blocked_s: a robot stands in its way (a deployed child, one waiting);
+  // it goes round it, repositioning to detour_ahead_m on and detour_side_m to its clearer
+  // side, then on toward the benchmark. Counts as a retry.
+  double team_blocked_s = 4.0;
+  double team_blocked_outside_m = 0.15;
+  double detour_ahead_m = 0.3;
+  double detour_side_m = 0.45;
 
   ChildTimeouts timeouts;
 
@@ -239,6 +256,7 @@ struct ChildTaskParams {
     a.Field("directed_heading_gain_per_s", directed_heading_gain_per_s, In(0.0, 100.0));
     a.Field("trim_time_constant_s", trim_time_constant_s, In(0.0, 600.0));
     a.Field("undock_distance_m", undock_distance_m, In(0.0, 10.0, kOpen));
+    a.Field("park_lateral_m", park_lateral_m, In(0.0, 5.0));
     a.Field("clear_hysteresis_m", clear_hysteresis_m, In(0.0, 1.0));
     a.Field("clear_speed_mps", clearing.speed_mps, In(0.0, 10.0, kOpen));
     a.Field("clear_turn_gain_per_s", clearing.turn_gain_per_s, In(0.0, 100.0));
@@ -248,6 +266,10 @@ struct ChildTaskParams {
     a.Field("team_keep_clear_m", team_keep_clear_m, In(0.0, 1.0));
     a.Field("team_slow_down_per_s", team_slow_down_per_s, In(0.0, 100.0, kOpen));
     a.Field("team_yield_m", team_yield_m, In(0.0, 2.0));
+    a.Field("team_blocked_s", team_blocked_s, In(0.0, 600.0, kOpen));
+    a.Field("team_blocked_outside_m", team_blocked_outside_m, In(0.0, 10.0));
+    a.Field("detour_ahead_m", detour_ahead_m, In(0.0, 5.0));
+    a.Field("detour_side_m", detour_side_m, In(0.0, 5.0));
     a.Section("timeouts", [this](auto& t) {
       const util::Range positive = In(0.0, 1e5, kOpen);
       t.Field("linking_s", timeouts.linking_s, positive);
@@ -257,6 +279,7 @@ struct ChildTaskParams {
       t.Field("backing_off_s", timeouts.backing_off_s, positive);
       t.Field("repositioning_s", timeouts.repositioning_s, positive);
       t.Field("undocking_s", timeouts.undocking_s, positive);
+      t.Field("parking_s", timeouts.parking_s, positive);
       t.Field("clearing_s", timeouts.clearing_s, positive);
       t.Field("waiting_s", timeouts.waiting_s, positive);
     });
@@ -299,6 +322,8 @@ struct ChildTaskState {
   double stall_moved_m = 0.0;
   double sweep_clear_s = 0.0;  // clearing: the mother has reported her sweep free this long
   int clearing_sign = 0;       // clearing with the obstacle beside: +1 ahead, -1 back; 0 not chosen
+  double blocked_s = 0.0;      // approaching: held by the team's bubble this long
+  bool detour = false;         // repositioning round a robot in the way (not onto the axis)
   int retries = 0;
   int c4_events = 0;
   FailureCause failure = FailureCause::kNone;

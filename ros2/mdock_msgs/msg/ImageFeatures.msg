@@ -6,6 +6,6 @@ float64 uh_px
 float64 vh_px
 float64 kh               # roll-corrected
 float64 su_px
-uint8 child_state        # linking 0, approaching 1, matching 2, directed 3, backing_off 4, repositioning 5, clearing 6, waiting 7, docked 8, undocking 9, undocked 10, failed 11
+uint8 child_state        # linking 0, approaching 1, matching 2, directed 3, backing_off 4, repositioning 5, clearing 6, waiting 7, parking 8, docked 9, undocking 10, undocked 11, failed 12
 uint8 child_id           # in a team, who speaks (1..8); 0 a child alone
 int32 priority           # its dock request's priority (policy priority: higher first)
