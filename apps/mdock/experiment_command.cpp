@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -125,10 +126,41 @@ bool LoadExperimentInputs(const ExperimentArgs& a, std::optional<sim::WorldConfi
   return calibration && MakeOutDir(a.out, "mdock experiment");
 }
 
+// The team experiment's files under --out (trials.csv, summary.json, report.md, the plot)
+// and its summary on stdout; 1 when a file cannot be written or the plot fails.
+int FinishTeam(const ExperimentArgs& a, const std::vector<experiments::TeamTrialRow>& rows,
+               const nlohmann::ordered_json& summary, const char* who) {
+  const std::string report = experiments::FormatTeamReport(summary, CommandLine(a));
+  int code = 0;
+  if (!a.out.empty()) {
+    const std::filesystem::path dir(a.out);
+    for (const auto& [name, text] :
+         {std::pair<std::string, std::string>{"trials.csv", experiments::FormatTeamTrialCsv(rows)},
+          {"summary.json", summary.dump(2) + "\n"},
+          {"report.md", report}}) {
+      std::FILE* f = std::fopen((dir / name).c_str(), "wb");
+      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0) {
+        std::cerr << who << ": " << (dir / name).string() << ": cannot be written\n";
+        code = 1;
+      }
+    }
+    const std::string script = sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT");
+    if (code == 0 && !sim::RunPlotScript(script, a.out)) {
+      std::cerr << who << ": plotting failed (" << script << "); the tables are in " << a.out
+                << "\n";
+      code = 1;
+    }
+  }
+  std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());
+  return code;
+}
+
 // The team experiment (experiments/team_experiment.hpp): its own table and summary.
 int RunTeamExperimentCommand(const ExperimentArgs& a) {
-  if (!a.shard.empty()) {
-    std::cerr << "mdock experiment team: --shard is not supported for the team experiment\n";
+  experiments::TeamExperimentOptions o;
+  if (!experiments::ParseShard(a.shard, &o.shard_index, &o.shard_count)) {
+    std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << a.shard
+              << "'\n";
     return 2;
   }
   std::optional<sim::WorldConfig> world;
@@ -139,7 +171,6 @@ int RunTeamExperimentCommand(const ExperimentArgs& a) {
               << " capsules; the experiment needs 3\n";
     return 2;
   }
-  experiments::TeamExperimentOptions o;
   if (a.trials > 0) o.trials = a.trials;
   o.seed = a.seed;
   o.profile = a.profile;
@@ -156,30 +187,43 @@ int RunTeamExperimentCommand(const ExperimentArgs& a) {
     return 1;
   }
   if (show_progress) std::fprintf(stderr, "\n");
-  nlohmann::ordered_json summary = experiments::SummarizeTeamExperiment(rows, o);
-  const std::string report = experiments::FormatTeamReport(summary, CommandLine(a));
-  int code = 0;
-  if (!a.out.empty()) {
-    const std::filesystem::path dir(a.out);
-    for (const auto& [name, text] :
-         {std::pair<std::string, std::string>{"trials.csv", experiments::FormatTeamTrialCsv(rows)},
-          {"summary.json", summary.dump(2) + "\n"},
-          {"report.md", report}}) {
-      std::FILE* f = std::fopen((dir / name).c_str(), "wb");
-      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0) {
-        std::cerr << "mdock experiment: " << (dir / name).string() << ": cannot be written\n";
-        code = 1;
-      }
-    }
-    const std::string script = sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT");
-    if (code == 0 && !sim::RunPlotScript(script, a.out)) {
-      std::cerr << "mdock experiment: plotting failed (" << script << "); the tables are in "
-                << a.out << "\n";
-      code = 1;
-    }
+  // Summarised as written, so that a merge of shards, which reads the CSV back, gives the
+  // same summary bit for bit; the wall times (the realtime factor only) are kept.
+  std::vector<experiments::TeamTrialRow> as_written =
+      experiments::ParseTeamTrialCsv(experiments::FormatTeamTrialCsv(rows), "trials.csv");
+  for (std::size_t k = 0; k < rows.size(); ++k) as_written[k].wall_time_s = rows[k].wall_time_s;
+  nlohmann::ordered_json summary = experiments::SummarizeTeamExperiment(as_written, o);
+  if (o.shard_count > 1) summary["shard"] = a.shard;
+  return FinishTeam(a, as_written, summary, "mdock experiment");
+}
+
+// A team experiment's shards merged: the whole run's table and summary (its realtime
+// factor from the shards' own).
+int MergeTeam(const ExperimentArgs& a) {
+  experiments::TeamShards shards;
+  try {
+    shards = experiments::ReadTeamShards(a.inputs);
+  } catch (const std::exception& e) {
+    std::cerr << "mdock experiment merge: " << e.what() << "\n";
+    return 2;
   }
-  std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());
-  return code;
+  const nlohmann::ordered_json summary = experiments::SummarizeTeamExperiment(
+      shards.rows, shards.options, shards.wall_s > 0 ? shards.simulated_s / shards.wall_s : 0.0);
+  ExperimentArgs as_run = a;
+  as_run.name = "team";
+  as_run.seed = shards.options.seed;
+  as_run.profile = shards.options.profile;
+  as_run.trials = shards.options.trials;
+  return FinishTeam(as_run, shards.rows, summary, "mdock experiment merge");
+}
+
+// The experiment a shard directory holds, from its summary.json ("" when unreadable: the
+// merge says why).
+std::string ShardExperiment(const std::string& dir) {
+  std::ifstream in(std::filesystem::path(dir) / "summary.json");
+  if (!in) return "";
+  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
+  return s.is_object() ? s.value("experiment", "") : "";
 }
 
 int RunExperiment(const ExperimentArgs& a) {
@@ -234,6 +278,7 @@ int Merge(const ExperimentArgs& a) {
     return 2;
   }
   if (!MakeOutDir(a.out, "mdock experiment merge")) return 2;
+  if (ShardExperiment(a.inputs.front()) == "team") return MergeTeam(a);
   experiments::ShardSet shards;
   try {
     shards = experiments::ReadShards(a.inputs, a.out);

@@ -2,9 +2,17 @@
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
+#include <sstream>
+#include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/util/fixed_format.hpp"
@@ -61,8 +69,12 @@ std::vector<TeamTrialRow> RunTeamExperiment(const sim::WorldConfig& world,
                                             const TeamExperimentOptions& o,
                                             const std::function<void(int, int)>& on_done) {
   std::vector<Mission> missions;
+  int number = 0;
   for (int n : o.sizes) {
-    for (int i = 0; i < o.trials; ++i) missions.push_back({n, i, TeamTrialSeed(o.seed, n, i)});
+    for (int i = 0; i < o.trials; ++i, ++number) {
+      if (number % std::max(1, o.shard_count) == o.shard_index)
+        missions.push_back({n, i, TeamTrialSeed(o.seed, n, i)});
+    }
   }
   std::vector<TeamTrialRow> rows(missions.size() * 2);
   std::atomic<std::size_t> next{0};
@@ -98,6 +110,150 @@ std::string FormatTeamTrialCsv(const std::vector<TeamTrialRow>& rows) {
            FixedDecimals(r.mean_wait_s, 4) + ',' + FixedDecimals(r.mother_rotation_rad, 4) + '\n';
   }
   return out;
+}
+
+std::vector<TeamTrialRow> ParseTeamTrialCsv(const std::string& text,
+                                            const std::string& source_name) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line + '\n' != FormatTeamTrialCsv({})) {
+    throw std::runtime_error(source_name + ": line 1: not a team trials.csv header");
+  }
+  std::vector<TeamTrialRow> rows;
+  for (int line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.empty()) continue;
+    const std::string where = source_name + ": line " + std::to_string(line_no) + ": ";
+    std::vector<std::string> f;
+    std::size_t start = 0;
+    for (std::size_t comma; (comma = line.find(',', start)) != std::string::npos; start = comma + 1)
+      f.push_back(line.substr(start, comma - start));
+    f.push_back(line.substr(start));
+    if (f.size() != 11)
+      throw std::runtime_error(where + "expected 11 fields, got " + std::to_string(f.size()));
+    auto integer = [&](const std::string& t, const char* name, long long lo, long long hi) {
+      long long v = 0;
+      const auto [end, err] = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (t.empty() || err != std::errc() || end != t.data() + t.size() || v < lo || v > hi)
+        throw std::runtime_error(where + name + ": not an integer in [" + std::to_string(lo) +
+                                 ", " + std::to_string(hi) + "], '" + t + "'");
+      return v;
+    };
+    auto number = [&](const std::string& t, const char* name) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v))
+        throw std::runtime_error(where + name + ": not a finite number, '" + t + "'");
+      return v;
+    };
+    TeamTrialRow r;
+    r.children = static_cast<int>(integer(f[0], "children", 1, control::kMaxTeamChildren));
+    r.index = static_cast<int>(integer(f[1], "index", 0, 2147483647LL));
+    r.sequential = integer(f[2], "sequential", 0, 1) == 1;
+    {
+      const auto [end, err] = std::from_chars(f[3].data(), f[3].data() + f[3].size(), r.seed);
+      if (f[3].empty() || err != std::errc() || end != f[3].data() + f[3].size())
+        throw std::runtime_error(where + "seed: not an unsigned 64-bit integer, '" + f[3] + "'");
+    }
+    r.success = integer(f[4], "success", 0, 1) == 1;
+    r.failure = f[5];
+    r.time_s = number(f[6], "time_s");
+    r.stowed = static_cast<int>(integer(f[7], "stowed", 0, control::kMaxTeamChildren));
+    r.collisions = static_cast<int>(integer(f[8], "collisions", 0, 2147483647LL));
+    r.mean_wait_s = number(f[9], "mean_wait_s");
+    r.mother_rotation_rad = number(f[10], "mother_rotation_rad");
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+namespace {
+
+nlohmann::json ReadShardSummary(const std::filesystem::path& dir) {
+  const std::string path = (dir / "summary.json").string();
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error(path + ": not valid JSON");
+  }
+}
+
+TeamExperimentOptions OptionsOfSummary(const nlohmann::json& s, const std::string& path) {
+  TeamExperimentOptions o;
+  try {
+    o.seed = s.at("seed").get<std::uint64_t>();
+    o.profile = s.at("profile").get<std::string>();
+    if (!control::GrantPolicyFromString(s.at("policy").get<std::string>(), &o.policy))
+      throw std::runtime_error(path + ": policy: not fifo, nearest or priority");
+    o.trials = s.at("trials_per_size").get<int>();
+    o.min_clearance_m = s.at("start_clearance_m").at(0).get<double>();
+    o.max_clearance_m = s.at("start_clearance_m").at(1).get<double>();
+    o.sizes.clear();
+    for (const auto& z : s.at("sizes")) o.sizes.push_back(z.at("children").get<int>());
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": not a team experiment's summary (" + e.what() + ")");
+  }
+  return o;
+}
+
+}  // namespace
+
+TeamShards ReadTeamShards(const std::vector<std::string>& dirs) {
+  TeamShards set;
+  std::set<std::tuple<int, int, bool>> seen;
+  nlohmann::json first;
+  for (const std::string& dir : dirs) {
+    const std::filesystem::path d(dir);
+    const std::string path = (d / "summary.json").string();
+    const nlohmann::json s = ReadShardSummary(d);
+    if (s.value("experiment", "") != "team")
+      throw std::runtime_error(path + ": not a team experiment's shard");
+    const TeamExperimentOptions o = OptionsOfSummary(s, path);
+    if (first.is_null()) {
+      first = s;
+      set.options = o;
+    } else if (o.seed != set.options.seed || o.profile != set.options.profile ||
+               o.policy != set.options.policy || o.trials != set.options.trials ||
+               o.sizes != set.options.sizes || o.min_clearance_m != set.options.min_clearance_m ||
+               o.max_clearance_m != set.options.max_clearance_m) {
+      throw std::runtime_error(path + ": another seed, profile, policy, trials or sizes than " +
+                               dirs.front() + "'s");
+    }
+    const std::string csv_path = (d / "trials.csv").string();
+    std::ifstream in(csv_path, std::ios::binary);
+    if (!in) throw std::runtime_error(csv_path + ": cannot open the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    double shard_sim_s = 0.0;
+    for (const TeamTrialRow& r : ParseTeamTrialCsv(text.str(), csv_path)) {
+      if (!seen.insert({r.children, r.index, r.sequential}).second) {
+        throw std::runtime_error(csv_path + ": mission " + std::to_string(r.index) + " of " +
+                                 std::to_string(r.children) + " children is also in another shard");
+      }
+      shard_sim_s += r.time_s;
+      set.rows.push_back(r);
+    }
+    const double rt = s.value("realtime_factor", 0.0);
+    set.simulated_s += shard_sim_s;
+    if (rt > 0) set.wall_s += shard_sim_s / rt;
+  }
+  for (int n : set.options.sizes) {
+    for (int i = 0; i < set.options.trials; ++i) {
+      for (bool seq : {false, true}) {
+        if (!seen.count({n, i, seq})) {
+          throw std::runtime_error("mission " + std::to_string(i) + " of " + std::to_string(n) +
+                                   " children (" + (seq ? "baseline" : "team") +
+                                   ") is in no shard: a shard is missing");
+        }
+      }
+    }
+  }
+  std::sort(set.rows.begin(), set.rows.end(), [](const TeamTrialRow& x, const TeamTrialRow& y) {
+    return std::tie(x.children, x.index, x.sequential) <
+           std::tie(y.children, y.index, y.sequential);
+  });
+  return set;
 }
 
 namespace {
@@ -137,7 +293,8 @@ nlohmann::ordered_json Side(const std::vector<const TeamTrialRow*>& rows, int n)
 }  // namespace
 
 nlohmann::ordered_json SummarizeTeamExperiment(const std::vector<TeamTrialRow>& rows,
-                                               const TeamExperimentOptions& o) {
+                                               const TeamExperimentOptions& o,
+                                               double realtime_factor) {
   nlohmann::ordered_json j;
   j["experiment"] = "team";
   j["seed"] = o.seed;
@@ -177,7 +334,8 @@ nlohmann::ordered_json SummarizeTeamExperiment(const std::vector<TeamTrialRow>& 
   }
   j["sizes"] = sizes;
   // Not part of the result (it depends on the machine): simulated over wall seconds, per core.
-  j["realtime_factor"] = wall_s > 0 ? sim_s / wall_s : 0.0;
+  j["realtime_factor"] =
+      realtime_factor >= 0.0 ? realtime_factor : (wall_s > 0 ? sim_s / wall_s : 0.0);
   return j;
 }
 

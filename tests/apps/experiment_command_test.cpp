@@ -87,9 +87,41 @@ TEST(ExperimentCommand, TeamRunsEachMissionAsATeamAndAsTheBaselineWhateverTheJob
   for (const char* f : {"summary.json", "report.md", "team_experiment.png"}) {
     EXPECT_TRUE(fs::exists(a / f)) << f;
   }
-  EXPECT_EQ(RunMdock("experiment team --shard 0/2" + kWorld).exit_code, 2);
+  EXPECT_EQ(RunMdock("experiment team --shard 2/2" + kWorld).exit_code, 2);
   fs::remove_all(a);
   fs::remove_all(b);
+}
+
+TEST(ExperimentCommand, TeamShardsMergeIntoTheSameTableAndSummary) {
+  const fs::path whole = TempDir("team_whole"), s0 = TempDir("team_s0"), s1 = TempDir("team_s1"),
+                 merged = TempDir("team_merged");
+  const std::string run = "experiment team --trials 2 --seed 4 --quiet";
+  ASSERT_EQ(RunMdock(run + " --out " + whole.string() + kWorld).exit_code, 0);
+  ASSERT_EQ(RunMdock(run + " --shard 0/2 --out " + s0.string() + kWorld).exit_code, 0);
+  ASSERT_EQ(RunMdock(run + " --shard 1/2 --out " + s1.string() + kWorld).exit_code, 0);
+  // 6 missions (3 sizes x 2), team and baseline each: 3 of them in each shard.
+  EXPECT_EQ(CountLines(ReadAll((s0 / "trials.csv").string())), 1 + 6);
+  EXPECT_EQ(CountLines(ReadAll((s1 / "trials.csv").string())), 1 + 6);
+  // A shard alone is not a whole run.
+  const CliResult half = RunMdock("experiment merge " + s0.string() + " --out " + merged.string());
+  EXPECT_EQ(half.exit_code, 2);
+  EXPECT_NE(half.err.find("is in no shard: a shard is missing"), std::string::npos) << half.err;
+  // Nor is a shard given twice.
+  const CliResult twice =
+      RunMdock("experiment merge " + s0.string() + " " + s0.string() + " --out " + merged.string());
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("is also in another shard"), std::string::npos) << twice.err;
+  const CliResult m = RunMdock("experiment merge " + s1.string() + " " + s0.string() + " --out " +
+                               merged.string() + " --json");
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(ReadAll((merged / "trials.csv").string()), ReadAll((whole / "trials.csv").string()));
+  auto a = nlohmann::json::parse(ReadAll((whole / "summary.json").string()));
+  auto b = nlohmann::json::parse(ReadAll((merged / "summary.json").string()));
+  a.erase("realtime_factor");  // the machine's, not the result's
+  b.erase("realtime_factor");
+  EXPECT_EQ(a, b);
+  EXPECT_TRUE(fs::exists(merged / "team_experiment.png"));
+  for (const fs::path& d : {whole, s0, s1, merged}) fs::remove_all(d);
 }
 
 TEST(ExperimentCommand, ShardsMergeIntoTheSameCsvAndSummary) {

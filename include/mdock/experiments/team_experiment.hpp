@@ -27,6 +27,10 @@ struct TeamExperimentOptions {
   double min_clearance_m = 0.3;
   double max_clearance_m = 2.0;
   int jobs = 1;
+  // Run only the missions whose number (size by size, index within) % shard_count ==
+  // shard_index; a merge of every shard gives the whole run's table and summary.
+  int shard_index = 0;
+  int shard_count = 1;
 };
 
 // One mission, run as a team or as the baseline.
@@ -56,13 +60,30 @@ std::vector<TeamTrialRow> RunTeamExperiment(
 
 // trials.csv (fixed formatting, the same bytes for the same rows; no wall times).
 std::string FormatTeamTrialCsv(const std::vector<TeamTrialRow>& rows);
+// Its rows back; throws std::runtime_error naming source_name and the line.
+std::vector<TeamTrialRow> ParseTeamTrialCsv(const std::string& text,
+                                            const std::string& source_name);
+
+// The shards of one team experiment read back (their trials.csv and summary.json): the
+// rows in order, the options they ran with, and their simulated and wall seconds. Throws
+// std::runtime_error naming the file: unreadable, another experiment or other options
+// than the first shard's, a mission in two shards, a mission missing.
+struct TeamShards {
+  std::vector<TeamTrialRow> rows;
+  TeamExperimentOptions options;
+  double simulated_s = 0.0, wall_s = 0.0;
+};
+TeamShards ReadTeamShards(const std::vector<std::string>& dirs);
 
 // Keys: experiment "team", seed, profile, policy, trials_per_size, sizes [{children,
 // missions, team: {missions_done, children, children_stowed, child_rate, wilson_low,
 // wilson_high, collisions, mean_time_s, mean_wait_s, failures}, baseline: {...},
 // both_done, team_mean_time_s, baseline_mean_time_s, time_ratio}], realtime_factor.
+// Rows ordered by size, index, then team before baseline. realtime_factor < 0: from the
+// rows' wall times.
 nlohmann::ordered_json SummarizeTeamExperiment(const std::vector<TeamTrialRow>& rows,
-                                               const TeamExperimentOptions& options);
+                                               const TeamExperimentOptions& options,
+                                               double realtime_factor = -1.0);
 
 // report.md: the command and the tables.
 std::string FormatTeamReport(const nlohmann::ordered_json& summary, const std::string& command);
