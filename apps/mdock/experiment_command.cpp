@@ -4,8 +4,8 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <thread>
 
 #include "commands.hpp"
@@ -220,10 +220,12 @@ int MergeTeam(const ExperimentArgs& a) {
 // The experiment a shard directory holds, from its summary.json ("" when unreadable: the
 // merge says why).
 std::string ShardExperiment(const std::string& dir) {
-  std::ifstream in(std::filesystem::path(dir) / "summary.json");
-  if (!in) return "";
-  const nlohmann::json s = nlohmann::json::parse(in, nullptr, false);
-  return s.is_object() ? s.value("experiment", "") : "";
+  try {
+    const nlohmann::json s = experiments::ReadShardSummary(dir);
+    return s.is_object() ? s.value("experiment", "") : "";
+  } catch (const std::runtime_error&) {
+    return "";
+  }
 }
 
 int RunExperiment(const ExperimentArgs& a) {

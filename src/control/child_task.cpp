@@ -426,6 +426,21 @@ void KeepClearOfTeam(const ChildTaskParams& p, const ChildInputs& in, ChildComma
   c.v_mps = std::clamp(c.v_mps, -behind_mps, ahead_mps);
 }
 
+// Repositioning and parking, by odometry: straight back first (repositioning), on the spot
+// toward the waypoint, straight to it holding the bearing, on the spot to its heading.
+ChildCommand WaypointCommand(const ChildTaskParams& p, const ChildTaskState& n) {
+  ChildCommand c;
+  if (n.reposition_phase == RepositionPhase::kBackOff) {
+    c.v_mps = -p.backoff_speed_mps;
+    return c;
+  }
+  const double turn = p.gains.reposition_turn_radps;
+  c.omega_radps =
+      std::clamp(p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n), -turn, turn);
+  if (n.reposition_phase == RepositionPhase::kDriveToGoal) c.v_mps = p.gains.reposition_speed_mps;
+  return c;
+}
+
 // Approaching and matching: the laws on usable features; without them, C4's move-on or
 // the last command (never forward near the station), keeping clear of the team.
 ChildCommand ApproachingOrMatchingCommand(const ChildTaskParams& p, const ChildTaskState& prev,
@@ -522,27 +537,9 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
       }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
-    case ChildState::kRepositioning: {
-      if (n.reposition_phase == RepositionPhase::kBackOff) {
-        c.v_mps = -p.backoff_speed_mps;
-        return c;
-      }
-      const double turn = p.gains.reposition_turn_radps;
-      c.omega_radps = std::clamp(
-          p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n), -turn, turn);
-      if (n.reposition_phase == RepositionPhase::kDriveToGoal)
-        c.v_mps = p.gains.reposition_speed_mps;
-      return c;
-    }
+    case ChildState::kRepositioning:
+    case ChildState::kParking: return WaypointCommand(p, n);
     case ChildState::kUndocking: c.v_mps = -p.undock_speed_mps; return c;
-    case ChildState::kParking: {
-      const double turn = p.gains.reposition_turn_radps;
-      c.omega_radps = std::clamp(
-          p.gains.reposition_heading_gain_per_s * RepositionHeadingErrorRad(n), -turn, turn);
-      if (n.reposition_phase == RepositionPhase::kDriveToGoal)
-        c.v_mps = p.gains.reposition_speed_mps;
-      return c;
-    }
     case ChildState::kClearing:
       return ClearingCommand(p.clearing, in.obstacle_m, in.obstacle_bearing_rad, p.turn_clearance_m,
                              in.clear_ahead_m, in.clear_behind_m, n.clearing_sign);

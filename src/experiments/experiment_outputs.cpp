@@ -24,17 +24,6 @@ void WriteFile(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error(path.string() + ": cannot be written");
 }
 
-nlohmann::json ReadSummary(const std::string& dir) {
-  const std::string path = (fs::path(dir) / "summary.json").string();
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw std::runtime_error(path + ": not valid JSON");
-  }
-}
-
 // The runs/<index> directories of a shard, copied into out_dir/runs; their indices.
 std::vector<int> CopyRuns(const std::string& dir, const std::string& out_dir) {
   std::vector<int> recorded;
@@ -99,11 +88,22 @@ std::string WriteExperimentOutputs(const std::string& dir, const std::vector<Tri
   return "";
 }
 
+nlohmann::json ReadShardSummary(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "summary.json").string();
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw std::runtime_error(path + ": not valid JSON");
+  }
+}
+
 ShardSet ReadShards(const std::vector<std::string>& dirs, const std::string& out_dir) {
   ShardSet set;
   std::set<int> seen;
   for (const std::string& dir : dirs) {
-    const nlohmann::json s = ReadSummary(dir);
+    const nlohmann::json s = ReadShardSummary(dir);
     if (set.first_summary.is_null()) {
       set.first_summary = s;
     } else {

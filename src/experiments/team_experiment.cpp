@@ -14,6 +14,7 @@
 #include <thread>
 #include <tuple>
 
+#include "mdock/experiments/experiment_outputs.hpp"
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/util/fixed_format.hpp"
 #include "mdock/util/random.hpp"
@@ -168,17 +169,6 @@ std::vector<TeamTrialRow> ParseTeamTrialCsv(const std::string& text,
 
 namespace {
 
-nlohmann::json ReadShardSummary(const std::filesystem::path& dir) {
-  const std::string path = (dir / "summary.json").string();
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open the file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw std::runtime_error(path + ": not valid JSON");
-  }
-}
-
 TeamExperimentOptions OptionsOfSummary(const nlohmann::json& s, const std::string& path) {
   TeamExperimentOptions o;
   try {
@@ -206,7 +196,7 @@ TeamShards ReadTeamShards(const std::vector<std::string>& dirs) {
   for (const std::string& dir : dirs) {
     const std::filesystem::path d(dir);
     const std::string path = (d / "summary.json").string();
-    const nlohmann::json s = ReadShardSummary(d);
+    const nlohmann::json s = ReadShardSummary(dir);
     if (s.value("experiment", "") != "team")
       throw std::runtime_error(path + ": not a team experiment's shard");
     const TeamExperimentOptions o = OptionsOfSummary(s, path);

@@ -16,6 +16,7 @@
 #include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
 #include "mdock/util/angles.hpp"
+#include "world_io.hpp"
 
 namespace mdock::world_node {
 
@@ -24,19 +25,9 @@ namespace {
 namespace tp = transport;
 namespace wire = transport::wire;
 
-char kBgr8[] = "bgr8";
-char kCameraFrame[] = "child_camera";
+using io::Latest;
 const char kChildBase[] = "child_base_link";
 const char kMotherBase[] = "mother_base_link";
-
-template <class T>
-struct Latest {
-  std::optional<T> value;
-  double received_s = -1e9;
-  std::optional<T> Fresh(double now_s, double timeout_s) const {
-    return value && now_s - received_s <= timeout_s ? value : std::nullopt;
-  }
-};
 
 // One child's topics, on its own namespace.
 struct ChildIo {
@@ -82,9 +73,7 @@ class TeamWorldNode {
         world_(config, team, node.record ? &result.record : nullptr) {
     for (const sim::TeamChildStart& c : team.children)
       children_.push_back(std::make_unique<ChildIo>(participant_, node.ns, c.id));
-    docking_id_ = static_cast<std::uint32_t>(
-                      std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) |
-                  1u;
+    docking_id_ = io::NewDockingId();
     counts_.docking_id = docking_id_;
     mission_msg_.docking_id = docking_id_;
     mission_msg_.mission = team.mission;
@@ -229,7 +218,7 @@ class TeamWorldNode {
     wire::Twist twist{};
     for (auto& c : children_) {
       while (c->cmd_vel.Take(&twist)) c->command = {tp::ChildCommandFromTwist(twist), now};
-      DrainState(c->task_state, tp::Robot::kChild, now, c->report);
+      io::TakeTaskReports(c->task_state, tp::Robot::kChild, now, c->report, counts_.bad_messages);
     }
     while (mother_cmd_.Take(&twist)) mother_omega_ = {twist.angular.z, now};
     while (platform_cmd_.Take(platform_cmd_msg_.get())) {
@@ -256,20 +245,8 @@ class TeamWorldNode {
         ++counts_.bad_messages;
       }
     }
-    DrainState(mother_state_, tp::Robot::kMother, now, mother_report_);
-  }
-
-  void DrainState(const tp::Reader<wire::TaskState>& reader, tp::Robot robot, double now,
-                  Latest<tp::TaskReport>& slot) {
-    tp::Sample<wire::TaskState> sample;
-    while (reader.Take(sample.get())) {
-      tp::TaskReport report;
-      if (tp::TaskReportFromWire(*sample, &report) && report.robot == robot) {
-        slot = {report, now};
-      } else {
-        ++counts_.bad_messages;
-      }
-    }
+    io::TakeTaskReports(mother_state_, tp::Robot::kMother, now, mother_report_,
+                        counts_.bad_messages);
   }
 
   bool RunSteps() {
@@ -320,17 +297,7 @@ class TeamWorldNode {
   }
 
   void PublishImage(ChildIo& c, const cv::Mat& bgr, double stamp_s) {
-    wire::Image image{};
-    image.header.stamp = tp::TimeFromSeconds(stamp_s);
-    image.header.frame_id = kCameraFrame;
-    image.height = static_cast<uint32_t>(bgr.rows);
-    image.width = static_cast<uint32_t>(bgr.cols);
-    image.encoding = kBgr8;
-    image.step = static_cast<uint32_t>(bgr.step[0]);
-    // Lent, not copied: DDS serialises it during the write.
-    image.data._buffer = bgr.data;
-    image.data._length = image.data._maximum = static_cast<uint32_t>(bgr.step[0] * bgr.rows);
-    image.data._release = false;
+    const wire::Image image = io::ImageMessage(bgr, stamp_s);
     c.image.Write(image);
     counts_.image_bytes += image.data._length;
     ++counts_.images_published;
@@ -472,16 +439,8 @@ class TeamWorldNode {
 
 TeamWorldNodeResult RunTeamWorldNode(const sim::WorldConfig& config, const sim::TeamOptions& team,
                                      const WorldNodeOptions& node_options) {
-  TeamWorldNodeResult result;
-  tp::UseLoopbackUnlessConfigured();
-  try {
-    TeamWorldNode node(config, team, node_options, result);
-    result.end = node.Run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", node_options.log_name.c_str(), e.what());
-    result.end = WorldNodeEnd::kDdsError;
-  }
-  return result;
+  return io::RunNode<TeamWorldNode, TeamWorldNodeResult>(node_options.log_name, config, team,
+                                                         node_options);
 }
 
 }  // namespace mdock::world_node

@@ -17,6 +17,7 @@
 #include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
 #include "mdock/util/angles.hpp"
+#include "world_io.hpp"
 
 namespace mdock::world_node {
 
@@ -25,19 +26,7 @@ namespace {
 namespace tp = transport;
 namespace wire = transport::wire;
 
-char kBgr8[] = "bgr8";
-char kCameraFrame[] = "child_camera";
-
-// The latest of one robot's messages and when it arrived (steady clock).
-template <class T>
-struct Latest {
-  std::optional<T> value;
-  double received_s = -1e9;
-  // The value if it is younger than timeout_s, else none (its sender went silent).
-  std::optional<T> Fresh(double now_s, double timeout_s) const {
-    return value && now_s - received_s <= timeout_s ? value : std::nullopt;
-  }
-};
+using io::Latest;
 
 struct WorldInputs {
   Latest<control::ChildCommand> child_cmd;
@@ -116,8 +105,8 @@ class WorldIo {
         if (matcher && recorder) matcher->OnFeatures(*features_sample_, *recorder);
       }
     }
-    DrainState(child_state_, tp::Robot::kChild, now, in.child_state, in);
-    DrainState(mother_state_, tp::Robot::kMother, now, in.mother_state, in);
+    io::TakeTaskReports(child_state_, tp::Robot::kChild, now, in.child_state, in.bad_messages);
+    io::TakeTaskReports(mother_state_, tp::Robot::kMother, now, in.mother_state, in.bad_messages);
   }
 
   // The sensors first, the image last: the child acts when the image arrives, and must
@@ -130,17 +119,7 @@ class WorldIo {
                                                  "child_base_link", stamp_s, &child_scan_));
     mother_proximity_.Write(tp::WireFromRangeScan(rings.mother, rings.mother_range_m,
                                                   "mother_base_link", stamp_s, &mother_scan_));
-    wire::Image image{};
-    image.header.stamp = tp::TimeFromSeconds(stamp_s);
-    image.header.frame_id = kCameraFrame;
-    image.height = static_cast<uint32_t>(bgr.rows);
-    image.width = static_cast<uint32_t>(bgr.cols);
-    image.encoding = kBgr8;
-    image.step = static_cast<uint32_t>(bgr.step[0]);
-    // Lent, not copied: DDS serialises it during the write.
-    image.data._buffer = bgr.data;
-    image.data._length = image.data._maximum = static_cast<uint32_t>(bgr.step[0] * bgr.rows);
-    image.data._release = false;
+    const wire::Image image = io::ImageMessage(bgr, stamp_s);
     image_.Write(image);
     counts.image_bytes += image.data._length;
     ++counts.images_published;
@@ -158,19 +137,6 @@ class WorldIo {
   TransportCounts counts;
 
  private:
-  static void DrainState(const tp::Reader<wire::TaskState>& reader, tp::Robot robot, double now,
-                         Latest<tp::TaskReport>& slot, WorldInputs& in) {
-    tp::Sample<wire::TaskState> sample;
-    while (reader.Take(sample.get())) {
-      tp::TaskReport report;
-      if (tp::TaskReportFromWire(*sample, &report) && report.robot == robot) {
-        slot = {report, now};
-      } else {
-        ++in.bad_messages;
-      }
-    }
-  }
-
   std::optional<tp::Reader<wire::ImageFeatures>> features_;
   tp::Sample<wire::ImageFeatures> features_sample_;
   tp::Sample<wire::PlatformCommand> platform_sample_;
@@ -197,9 +163,7 @@ class WorldNode {
         world_(config, options, node.record ? &result.record.events : nullptr) {
     if (node.record) recorder_.emplace(config, result.record);
     // A new docking id, so that long-running robots start afresh on this world.
-    docking_id_ = static_cast<std::uint32_t>(
-                      std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) |
-                  1u;
+    docking_id_ = io::NewDockingId();
     io_.counts.docking_id = docking_id_;
   }
 
@@ -450,16 +414,8 @@ class WorldNode {
 
 WorldNodeResult RunWorldNode(const sim::WorldConfig& config, const sim::RunOptions& options,
                              const WorldNodeOptions& node_options) {
-  WorldNodeResult result;
-  tp::UseLoopbackUnlessConfigured();
-  try {
-    WorldNode node(config, options, node_options, result);
-    result.end = node.Run();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", node_options.log_name.c_str(), e.what());
-    result.end = WorldNodeEnd::kDdsError;
-  }
-  return result;
+  return io::RunNode<WorldNode, WorldNodeResult>(node_options.log_name, config, options,
+                                                 node_options);
 }
 
 nlohmann::json TransportJson(const TransportCounts& t) {

@@ -690,9 +690,8 @@ TEST(ChildTaskTeam, HeldByTheStationItIsDockedAndBacksOutWhenReleased) {
   EXPECT_EQ(h.last.command.v_mps, 0.0);
 }
 
-// Released by the station, a team child backs out and parks to the side its ring sees
-// clearer; the pose is from its own odometry, in its frame as it left the platform.
-OdometryPose ReleaseAndPark(Harness& h) {
+// A team child held by the station, then released on the lowered platform.
+void HoldThenRelease(Harness& h) {
   h.base.in_team = true;
   h.base.held = true;
   h.base.platform_lowered = false;
@@ -700,6 +699,12 @@ OdometryPose ReleaseAndPark(Harness& h) {
   h.base.held = false;
   h.base.platform_lowered = true;
   h.base.undock_request = true;
+}
+
+// Released by the station, a team child backs out and parks to the side its ring sees
+// clearer; the pose is from its own odometry, in its frame as it left the platform.
+OdometryPose ReleaseAndPark(Harness& h) {
+  HoldThenRelease(h);
   EXPECT_TRUE(h.RunUntil(Lost(), ChildState::kParking, 400));
   EXPECT_STREQ(h.LastCause(), "reversed off the platform: parking off the entry axis");
   OdometryPose parked;
@@ -740,24 +745,12 @@ TEST(ChildTaskTeam, ParkingStopsShortOfAnythingInItsWay) {
   // Too near to turn on the spot: it stays on the axis.
   Harness h(Params());
   h.base.obstacle_m = 0.5 * h.p.turn_clearance_m;
-  h.base.in_team = true;
-  h.base.held = true;
-  h.base.platform_lowered = false;
-  h.Step(Lost());
-  h.base.held = false;
-  h.base.platform_lowered = true;
-  h.base.undock_request = true;
+  HoldThenRelease(h);
   ASSERT_TRUE(h.RunUntil(Lost(), ChildState::kUndocked, 400));
   EXPECT_STREQ(h.LastCause(), "undocked: too near an obstacle to turn, parked on the axis");
   // Something ahead once it has turned: it stops there.
   Harness g(Params());
-  g.base.in_team = true;
-  g.base.held = true;
-  g.base.platform_lowered = false;
-  g.Step(Lost());
-  g.base.held = false;
-  g.base.platform_lowered = true;
-  g.base.undock_request = true;
+  HoldThenRelease(g);
   ASSERT_TRUE(g.RunUntil(Lost(), ChildState::kParking, 400));
   for (int i = 0; i < 400 && g.s.reposition_phase != RepositionPhase::kDriveToGoal; ++i)
     g.Step(Lost());

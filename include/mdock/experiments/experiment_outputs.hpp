@@ -40,6 +40,10 @@ struct ShardSet {
 // runs, a trial in two shards, a run directory not named by its trial.
 ShardSet ReadShards(const std::vector<std::string>& dirs, const std::string& out_dir);
 
+// A shard directory's summary.json; throws std::runtime_error naming the file when it
+// cannot be opened or is not JSON.
+nlohmann::json ReadShardSummary(const std::string& dir);
+
 // "" when the rows are exactly the planned trials, else why not (the first missing one).
 std::string CheckComplete(const std::vector<TrialRow>& rows, int planned_trials);
 
