@@ -1,6 +1,9 @@
 #include "mdock/transport/codec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "mdock/util/angles.hpp"
@@ -19,20 +22,32 @@ char kStationFrame[] = "station";
 
 builtin_interfaces_msg_dds__Time_ TimeFromSeconds(double t_s) {
   builtin_interfaces_msg_dds__Time_ t{};
+  // sec carries the seconds since 1970 as an unsigned 32-bit count (its bits in the int32
+  // field), so that stamps stay ordered past 2038-01-19 (until 2106); later or non-finite
+  // times saturate. Every conversion is checked first: none is undefined.
+  constexpr double kLastSecond = 4294967295.0;
   if (!(t_s > 0.0)) return t;
+  if (t_s >= kLastSecond) {
+    const std::uint32_t last = UINT32_MAX;
+    std::memcpy(&t.sec, &last, sizeof last);
+    return t;
+  }
   double whole = std::floor(t_s);
   long long ns = std::llround((t_s - whole) * 1e9);
   if (ns >= 1000000000LL) {  // rounded up to the next second
     whole += 1.0;
     ns -= 1000000000LL;
   }
-  t.sec = static_cast<int32_t>(whole);
+  const auto seconds = static_cast<std::uint32_t>(std::min(whole, kLastSecond));
+  std::memcpy(&t.sec, &seconds, sizeof seconds);
   t.nanosec = static_cast<uint32_t>(ns);
   return t;
 }
 
 double SecondsFromTime(const builtin_interfaces_msg_dds__Time_& t) {
-  return static_cast<double>(t.sec) + static_cast<double>(t.nanosec) * 1e-9;
+  std::uint32_t seconds = 0;
+  std::memcpy(&seconds, &t.sec, sizeof seconds);
+  return static_cast<double>(seconds) + static_cast<double>(t.nanosec) * 1e-9;
 }
 
 geometry_msgs_msg_dds__Twist_ TwistFromChildCommand(const control::ChildCommand& c) {

@@ -323,13 +323,24 @@ Detection Detector::Detect(const ImageView& image) {
 Detection Detector::DetectTracked(const ImageView& image, const Detection& previous) {
   const auto start = std::chrono::steady_clock::now();
   if (!previous.found() || image.Check() != ImageViewError::kOk) return Detect(image);
+  // A previous detection that places the benchmark outside this frame, or is not finite
+  // (a caller's own, or a corrupt one), says nothing about where to look: the whole frame.
+  // Checked before any conversion to int, which would be undefined beyond int's range.
+  const double uh = previous.uh_px, vh = previous.vh_px, su = previous.su_px;
+  if (!(uh >= 0.0 && uh < image.width_px && vh >= 0.0 && vh < image.height_px && su > 0.0 &&
+        su < 1e6)) {
+    return Detect(image);
+  }
   const DetectorParams& p = ws_->params;
-  const int half = std::max(p.tracking_min_half_size_px,
-                            static_cast<int>(std::ceil(p.tracking_window_scale * previous.su_px)));
-  int u0 = std::max(0, static_cast<int>(std::floor(previous.uh_px)) - half);
-  int u1 = std::min(image.width_px, static_cast<int>(std::floor(previous.uh_px)) + half + 1);
-  const int v0 = std::max(0, static_cast<int>(std::floor(previous.vh_px)) - half);
-  const int v1 = std::min(image.height_px, static_cast<int>(std::floor(previous.vh_px)) + half + 1);
+  const double largest = std::max(image.width_px, image.height_px);
+  const int half = static_cast<int>(std::min(
+      largest,
+      std::max<double>(p.tracking_min_half_size_px, std::ceil(p.tracking_window_scale * su))));
+  const int u_px = static_cast<int>(uh), v_px = static_cast<int>(vh);  // >= 0: floor
+  int u0 = std::max(0, u_px - half);
+  int u1 = std::min(image.width_px, u_px + half + 1);
+  const int v0 = std::max(0, v_px - half);
+  const int v1 = std::min(image.height_px, v_px + half + 1);
   if (image.format == PixelFormat::kYuyv) {
     u0 &= ~1;
     u1 = std::min(image.width_px, (u1 + 1) & ~1);

@@ -16,6 +16,25 @@ TEST(Codec, TimeRoundTrip) {
   EXPECT_EQ(TimeFromSeconds(1.9999999999).sec, 2);  // rounds up into the next second
   EXPECT_EQ(TimeFromSeconds(1.9999999999).nanosec, 0u);
   EXPECT_EQ(TimeFromSeconds(NAN).nanosec, 0u);
+  EXPECT_EQ(TimeFromSeconds(NAN).sec, 0);
+}
+
+TEST(Codec, StampsStayOrderedPast2038AndSaturateWithoutUndefinedBehaviour) {
+  // 2038-01-19T03:14:08Z is 2^31 s: an int32 count of seconds would turn negative there.
+  const double after_2038_s = 2147483648.0 + 12.25;
+  const builtin_interfaces_msg_dds__Time_ t = TimeFromSeconds(after_2038_s);
+  EXPECT_NEAR(SecondsFromTime(t), after_2038_s, 1e-6);
+  EXPECT_GT(SecondsFromTime(t), SecondsFromTime(TimeFromSeconds(2147483647.0)));
+  EXPECT_EQ(t.nanosec, 250000000u);
+  // Beyond 2106, or infinite: the last second, never a wrapped or undefined one.
+  for (double far : {4294967296.0, 1e20, HUGE_VAL}) {
+    EXPECT_DOUBLE_EQ(SecondsFromTime(TimeFromSeconds(far)), 4294967295.0) << far;
+  }
+  EXPECT_DOUBLE_EQ(SecondsFromTime(TimeFromSeconds(-HUGE_VAL)), 0.0);
+  // A stamp from a ROS 2 node with int32 sec -1 reads as the last second, not 1969.
+  builtin_interfaces_msg_dds__Time_ w{};
+  w.sec = -1;
+  EXPECT_DOUBLE_EQ(SecondsFromTime(w), 4294967295.0);
 }
 
 TEST(Codec, CommandsFollowRep103) {

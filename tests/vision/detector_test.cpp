@@ -226,6 +226,34 @@ TEST(Detector, TrackedEqualsFullFrameAndMarksIt) {
   EXPECT_DOUBLE_EQ(fallback.uh_px, 99.5);
 }
 
+TEST(Detector, TrackingFromAPreviousDetectionOutsideTheFrameSearchesTheWholeFrame) {
+  // A caller's own (or corrupt) previous detection: NaN, infinite, huge or outside the
+  // frame. Each must give the full-frame answer, never a window computed from it (the
+  // conversion to int would be undefined, and the window read outside the frame).
+  Detector detector(DetectorParams{});
+  const Frame frame = Checker(300, 220, 40);
+  const Detection full = detector.Detect(frame.view());
+  ASSERT_TRUE(full.found());
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  const struct {
+    double uh, vh, su;
+  } bad[] = {{nan, 220, 40},  {300, nan, 40},   {300, 220, nan},  {inf, 220, 40},
+             {300, -inf, 40}, {300, 220, inf},  {3e9, 220, 40},   {300, 220, 2.2e9},
+             {-1, 220, 40},   {640, 220, 40},   {300, 480, 40},   {300, 220, -5},
+             {300, 220, 0},   {-3e9, -3e9, 40}, {300, 220, 1e300}};
+  for (const auto& b : bad) {
+    Detection previous = full;
+    previous.uh_px = b.uh;
+    previous.vh_px = b.vh;
+    previous.su_px = b.su;
+    const Detection d = detector.DetectTracked(frame.view(), previous);
+    ASSERT_TRUE(d.found()) << b.uh << " " << b.vh << " " << b.su;
+    EXPECT_FALSE(d.tracked) << b.uh << " " << b.vh << " " << b.su;
+    EXPECT_EQ(d.uh_px, full.uh_px);
+    EXPECT_EQ(d.su_px, full.su_px);
+  }
+}
+
 TEST(Detector, NoHeapAllocationPerFrame) {
   std::mt19937 rng(7);
   Frame noisy = Checker(320, 240, 50, 0.1);
