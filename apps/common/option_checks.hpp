@@ -26,4 +26,20 @@ inline CLI::Validator FiniteInRange(double lo, double hi) {
       "in " + text);
 }
 
+// A seed: a decimal integer in [0, 2^64 - 1]. (CLI11 alone turns "-1" and an overlong
+// number into 2^64 - 1 without a word.)
+inline CLI::Validator SeedCheck() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        const std::string limit = "18446744073709551615";
+        const bool digits = !value.empty() && value.size() <= limit.size() &&
+                            value.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || (value.size() == limit.size() && value > limit)) {
+          return "must be an integer in [0, " + limit + "], got '" + value + "'";
+        }
+        return std::string();
+      },
+      "in [0, 2^64 - 1]");
+}
+
 }  // namespace mdock::app

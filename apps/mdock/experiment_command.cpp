@@ -339,7 +339,8 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs", a->jobs, "Threads (default: all cores); results do not depend on it")
       ->check(FiniteInRange(1, 1024));
   cmd->add_option("--seed", a->seed,
-                  "Seed of the experiment; each trial's derives from it and its index");
+                  "Seed of the experiment; each trial's derives from it and its index")
+      ->check(SeedCheck());
   cmd->add_option("--shard", a->shard, "I/N: run only the trials whose index % N == I");
   cmd->add_option("--profile", a->profile, "Noise profile (default realistic)");
   cmd->add_option("--out", a->out, "Write trials.csv, summary.json, report.md and plots here");

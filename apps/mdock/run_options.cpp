@@ -35,9 +35,13 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
   for (int i = 0; i < 3; ++i) {
     char* end = nullptr;
     v[i] = std::strtod(items[i].c_str(), &end);
-    if (items[i].empty() || end != items[i].c_str() + items[i].size() || !std::isfinite(v[i]) ||
-        std::fabs(v[i]) > 1e6) {
+    if (items[i].empty() || end != items[i].c_str() + items[i].size() || !std::isfinite(v[i])) {
       error = "--child: '" + items[i] + "' is not a finite number (expected X,Y,YAW in m, m, deg)";
+      return false;
+    }
+    if (std::fabs(v[i]) > 1e6) {
+      error =
+          "--child: " + items[i] + " is out of range (|X|, |Y| in m and |YAW| in deg up to 1e6)";
       return false;
     }
   }
@@ -53,7 +57,7 @@ void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
                   "Child start X,Y,YAW in the mother's frame (m, m, deg; +x her forward, +y her "
                   "left, the station entrance faces -x); use --child=-1.2,0.4,150 for negatives")
       ->allow_extra_args(false);
-  cmd->add_option("--seed", o.seed, "Seed of every random draw of the run");
+  cmd->add_option("--seed", o.seed, "Seed of every random draw of the run")->check(SeedCheck());
   cmd->add_option("--profile", o.profile, "Noise profile from the world file: realistic or ideal");
   cmd->add_option("--max-time", o.max_time_s, "Give up after this many simulated seconds")
       ->check(FiniteInRange(1e-3, 36000.0));

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "mdock/synth/benchmark_scene.hpp"
+#include "option_checks.hpp"
 
 namespace mdock::app {
 
@@ -78,7 +79,7 @@ void AddSynthCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--negatives", opt->negatives, "Frames without it")->check(CLI::Range(0, 100000));
   cmd->add_option("--decoys", opt->decoys, "Frames with a red/green pattern that is not it")
       ->check(CLI::Range(0, 100000));
-  cmd->add_option("--seed", opt->seed, "Seed of the corpus");
+  cmd->add_option("--seed", opt->seed, "Seed of the corpus")->check(SeedCheck());
   cmd->add_option("--format", opt->format, "Image format")
       ->check(CLI::IsMember({"png", "jpg", "bmp", "ppm"}));
   cmd->callback([opt, &exit_code] { exit_code = Run(*opt); });

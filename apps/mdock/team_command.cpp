@@ -95,7 +95,8 @@ void AddTeamCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--policy", o->policy, "Whom the mother grants next: fifo, nearest or priority");
   cmd->add_flag("--sequential", o->sequential,
                 "The one-after-another baseline: each child starts when the one before is stowed");
-  cmd->add_option("--seed", o->seed, "Seed of every random draw, the drawn starts included");
+  cmd->add_option("--seed", o->seed, "Seed of every random draw, the drawn starts included")
+      ->check(SeedCheck());
   cmd->add_option("--profile", o->profile, "Noise profile from the world file: realistic or ideal");
   cmd->add_option("--max-time", o->max_time_s,
                   "Give up after this many simulated seconds (default: max_time_s per child)")
