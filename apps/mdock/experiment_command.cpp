@@ -15,6 +15,7 @@
 #include "mdock/experiments/trial_runner.hpp"
 #include "mdock/sim/plot_script.hpp"
 #include "option_checks.hpp"
+#include "run_options.hpp"
 #include "world_option.hpp"
 
 namespace mdock::app {
@@ -67,12 +68,8 @@ int Finish(const ExperimentArgs& a, const std::vector<TrialRow>& rows,
            const nlohmann::ordered_json& summary, const char* command) {
   int code = 0;
   if (!a.out.empty()) {
-    const std::string problem =
-        experiments::WriteExperimentOutputs(a.out, rows, summary, CommandLine(a));
-    if (!problem.empty()) {
-      std::cerr << command << ": " << problem << "\n";
-      code = 1;
-    }
+    code = ReportOutputs(experiments::WriteExperimentOutputs(a.out, rows, summary, CommandLine(a)),
+                         command);
   }
   if (a.json) {
     std::printf("%s\n", summary.dump().c_str());
@@ -144,11 +141,10 @@ int FinishTeam(const ExperimentArgs& a, const std::vector<experiments::TeamTrial
         code = 1;
       }
     }
-    const std::string script = sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT");
-    if (code == 0 && !sim::RunPlotScript(script, a.out)) {
-      std::cerr << who << ": plotting failed (" << script << "); the tables are in " << a.out
-                << "\n";
-      code = 1;
+    if (code == 0) {
+      ReportOutputs(sim::PlotOutputs(sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT"),
+                                     a.out, "tables"),
+                    who);
     }
   }
   std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());

@@ -92,17 +92,24 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
   return run;
 }
 
+int ReportOutputs(const sim::OutputsWritten& written, const char* who) {
+  if (!written.error.empty()) {
+    std::fprintf(stderr, "%s: %s\n", who, written.error.c_str());
+    return 1;
+  }
+  if (!written.warning.empty())
+    std::fprintf(stderr, "%s: warning: %s\n", who, written.warning.c_str());
+  return 0;
+}
+
 int ReportRun(const RunCommandOptions& o, const PreparedRun& run, const sim::RunSummary& summary,
               const sim::RunRecord& record, const std::string& out_dir, const nlohmann::json& extra,
               const char* command) {
   int code = 0;
   if (!out_dir.empty()) {
-    const std::string problem =
+    const sim::OutputsWritten written =
         sim::WriteRunOutputsAndPlots(out_dir, run.world, run.options, summary, record);
-    if (!problem.empty()) {
-      std::fprintf(stderr, "mdock %s: %s\n", command, problem.c_str());
-      code = 1;
-    }
+    code = ReportOutputs(written, (std::string("mdock ") + command).c_str());
   }
   if (o.json) {
     nlohmann::json j = sim::SummaryJson(run.world, run.options, summary);

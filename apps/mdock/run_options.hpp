@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mdock/sim/docking_run.hpp"
+#include "mdock/sim/plot_script.hpp"
 #include "mdock/sim/world_config.hpp"
 
 namespace mdock::app {
@@ -35,6 +36,10 @@ struct PreparedRun {
 // Loads the world and checks the profile and the start; prints one line naming the bad
 // option and returns nothing if any is wrong.
 std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* command);
+
+// An outputs' error on stderr (returns 1), or their warning (a plot that failed: returns
+// 0, the run's own result stands).
+int ReportOutputs(const sim::OutputsWritten& written, const char* who);
 
 // The run's summary: one JSON object (with extra's keys) or the text, and the outputs
 // under out_dir when given. The exit code: 0 docked, 3 not docked, 1 when the outputs

@@ -53,9 +53,8 @@ int Team(const TeamCommandOptions& o) {
   video.Close();
   int code = summary.success ? 0 : 3;
   if (!o.out.empty()) {
-    const std::string problem = sim::WriteTeamOutputsAndPlots(o.out, team, summary, record);
-    if (!problem.empty()) {
-      std::cerr << "mdock team: " << problem << "\n";
+    if (ReportOutputs(sim::WriteTeamOutputsAndPlots(o.out, team, summary, record), "mdock team") !=
+        0) {
       code = 1;
     }
   }

@@ -71,10 +71,9 @@ int RunTeamWorld(const WorldOptions& o) {
   if (result.end != WorldNodeEnd::kJudged && result.end != WorldNodeEnd::kInterrupted) return 1;
   int code = result.summary.success ? 0 : 3;
   if (!o.out.empty()) {
-    const std::string problem =
-        sim::WriteTeamOutputsAndPlots(o.out, prepared->team, result.summary, result.record);
-    if (!problem.empty()) {
-      std::cerr << "mdock world: " << problem << "\n";
+    if (ReportOutputs(
+            sim::WriteTeamOutputsAndPlots(o.out, prepared->team, result.summary, result.record),
+            "mdock world") != 0) {
       code = 1;
     }
   }

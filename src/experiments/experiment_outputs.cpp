@@ -71,21 +71,19 @@ bool ParseShard(const std::string& text, int* index, int* count) {
   return true;
 }
 
-std::string WriteExperimentOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
-                                   const nlohmann::ordered_json& summary,
-                                   const std::string& command_line) {
+sim::OutputsWritten WriteExperimentOutputs(const std::string& dir,
+                                           const std::vector<TrialRow>& rows,
+                                           const nlohmann::ordered_json& summary,
+                                           const std::string& command_line) {
   try {
     WriteFile(fs::path(dir) / "trials.csv", FormatTrialCsv(rows));
     WriteFile(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
     WriteFile(fs::path(dir) / "report.md", FormatReport(summary, command_line));
   } catch (const std::exception& e) {
-    return e.what();
+    return {e.what(), ""};
   }
-  const std::string script =
-      sim::PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT");
-  if (!sim::RunPlotScript(script, dir))
-    return "plotting failed (" + script + "); the tables are in " + dir;
-  return "";
+  return sim::PlotOutputs(sim::PlotScriptPath("plot_experiment.py", "MDOCK_EXPERIMENT_PLOT_SCRIPT"),
+                          dir, "tables");
 }
 
 nlohmann::json ReadShardSummary(const std::string& dir) {

@@ -29,4 +29,13 @@ bool RunPlotScript(const std::string& script, const std::string& dir) {
   return std::system(command.c_str()) == 0;
 }
 
+OutputsWritten PlotOutputs(const std::string& script, const std::string& dir,
+                           const char* what_is_there) {
+  OutputsWritten w;
+  if (!RunPlotScript(script, dir)) {
+    w.warning = "plotting failed (" + script + "); the " + what_is_there + " are in " + dir;
+  }
+  return w;
+}
+
 }  // namespace mdock::sim

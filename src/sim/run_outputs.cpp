@@ -160,18 +160,15 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
   if (!out) throw std::runtime_error(summary_path.string() + ": write failed");
 }
 
-std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
-                                    const RunOptions& options, const RunSummary& summary,
-                                    const RunRecord& record) {
+OutputsWritten WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
+                                       const RunOptions& options, const RunSummary& summary,
+                                       const RunRecord& record) {
   try {
     WriteRunOutputs(dir, config, options, summary, record);
   } catch (const std::exception& e) {
-    return e.what();
+    return {e.what(), ""};
   }
-  const std::string script = PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT");
-  if (!RunPlotScript(script, dir))
-    return "plotting failed (" + script + "); the CSV files are in " + dir;
-  return "";
+  return PlotOutputs(PlotScriptPath("plot_run.py", "MDOCK_PLOT_SCRIPT"), dir, "CSV files");
 }
 
 std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary) {

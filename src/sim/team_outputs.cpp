@@ -142,18 +142,14 @@ std::string FormatTeamSummary(const TeamOptions& options, const TeamSummary& s) 
   return out;
 }
 
-std::string WriteTeamOutputsAndPlots(const std::string& dir, const TeamOptions& options,
-                                     const TeamSummary& summary, const TeamRecord& record) {
+OutputsWritten WriteTeamOutputsAndPlots(const std::string& dir, const TeamOptions& options,
+                                        const TeamSummary& summary, const TeamRecord& record) {
   try {
     WriteTeamOutputs(dir, options, summary, record);
   } catch (const std::exception& e) {
-    return e.what();
+    return {e.what(), ""};
   }
-  const std::string script = PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT");
-  if (!RunPlotScript(script, dir)) {
-    return "plotting failed (" + script + "); the CSV files are in " + dir;
-  }
-  return "";
+  return PlotOutputs(PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT"), dir, "CSV files");
 }
 
 }  // namespace mdock::sim

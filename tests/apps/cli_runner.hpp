@@ -25,14 +25,15 @@ inline std::string ReadAll(const std::string& path) {
   return s.str();
 }
 
-// args is appended to the binary's path as shell words (quote them yourself).
-inline CliResult RunMdock(const std::string& args) {
+// args is appended to the binary's path as shell words (quote them yourself); env, when
+// given, as NAME=VALUE words before it.
+inline CliResult RunMdockWithEnv(const std::string& env, const std::string& args) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("mdock_cli_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string out = (dir / "out.txt").string(), err = (dir / "err.txt").string();
-  const std::string cmd = std::string("timeout 120 ") + MDOCK_EXE + " " + args + " >" + out +
-                          " 2>" + err + " </dev/null";
+  const std::string cmd = std::string("env ") + env + " timeout 120 " + MDOCK_EXE + " " + args +
+                          " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -40,6 +41,8 @@ inline CliResult RunMdock(const std::string& args) {
   r.err = ReadAll(err);
   return r;
 }
+
+inline CliResult RunMdock(const std::string& args) { return RunMdockWithEnv("", args); }
 
 inline int CountLines(const std::string& s) {
   int n = 0;

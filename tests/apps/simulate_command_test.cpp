@@ -64,6 +64,19 @@ TEST(SimulateCommand, OutWritesTheRecordsAndPlots) {
   EXPECT_NE(events.find("C3"), std::string::npos);
 }
 
+TEST(SimulateCommand, AFailingPlotIsAWarningAndTheDockingStandsDocked) {
+  const fs::path dir = TempDir("plot_fails");
+  const CliResult failing =
+      RunMdockWithEnv("MDOCK_PLOT_SCRIPT=/nonexistent/plot_run.py",
+                      "simulate --profile ideal --out " + dir.string() + kWorld);
+  EXPECT_EQ(failing.exit_code, 0) << failing.err;
+  EXPECT_NE(failing.err.find("mdock simulate: warning: plotting failed (/nonexistent/plot_run.py)"),
+            std::string::npos)
+      << failing.err;
+  EXPECT_TRUE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
 TEST(SimulateCommand, VideoWritesAFileOpenCvCanRead) {
   const fs::path dir = TempDir("video");
   const CliResult r = RunMdock("simulate --profile ideal --max-time 4 --video " +

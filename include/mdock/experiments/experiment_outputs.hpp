@@ -10,6 +10,7 @@
 #include "mdock/control/calibration.hpp"
 #include "mdock/experiments/experiment_report.hpp"
 #include "mdock/experiments/trial_table.hpp"
+#include "mdock/sim/plot_script.hpp"
 #include "mdock/sim/world_config.hpp"
 
 namespace mdock::experiments {
@@ -20,11 +21,12 @@ PrecisionBounds BoundsFor(const sim::WorldConfig& world, const control::Calibrat
 // "I/N" with 0 <= I < N ("" is 0/1); false for anything else.
 bool ParseShard(const std::string& text, int* index, int* count);
 
-// Writes the four files and runs tools/plot_experiment.py. Empty when all went well, else
-// the one-line problem (a file that cannot be written, the plots that failed).
-std::string WriteExperimentOutputs(const std::string& dir, const std::vector<TrialRow>& rows,
-                                   const nlohmann::ordered_json& summary,
-                                   const std::string& command_line);
+// Writes the four files and runs tools/plot_experiment.py: a file that cannot be written is
+// the error, plots that failed the warning (one line each).
+sim::OutputsWritten WriteExperimentOutputs(const std::string& dir,
+                                           const std::vector<TrialRow>& rows,
+                                           const nlohmann::ordered_json& summary,
+                                           const std::string& command_line);
 
 // Shards read back for a merge: every trial of each, in index order, the trials whose runs
 // were recorded, and the first shard's summary (its provenance: experiment, seed, profile,

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mdock/sim/docking_run.hpp"
+#include "mdock/sim/plot_script.hpp"
 
 namespace mdock::sim {
 
@@ -19,11 +20,11 @@ nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
 void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const RunOptions& options,
                      const RunSummary& summary, const RunRecord& record);
 
-// WriteRunOutputs, then the plots (tools/plot_run.py). Empty when all went well, else the
-// one-line problem.
-std::string WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
-                                    const RunOptions& options, const RunSummary& summary,
-                                    const RunRecord& record);
+// WriteRunOutputs, then the plots (tools/plot_run.py): a file not written is the error, a
+// plot that failed the warning (one line each).
+OutputsWritten WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig& config,
+                                       const RunOptions& options, const RunSummary& summary,
+                                       const RunRecord& record);
 
 // The human-readable summary `mdock simulate` prints (and `mdock world` without --json).
 std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mdock/sim/plot_script.hpp"
 #include "mdock/sim/team_run.hpp"
 
 namespace mdock::sim {
@@ -19,9 +20,9 @@ nlohmann::json TeamSummaryJson(const TeamOptions& options, const TeamSummary& su
 
 std::string FormatTeamSummary(const TeamOptions& options, const TeamSummary& summary);
 
-// Writes the files and runs the plot script; "" when all went well, else one line naming
-// the file or the script.
-std::string WriteTeamOutputsAndPlots(const std::string& dir, const TeamOptions& options,
-                                     const TeamSummary& summary, const TeamRecord& record);
+// Writes the files and runs the plot script: a file not written is the error, a plot that
+// failed the warning (one line each, naming the file or the script).
+OutputsWritten WriteTeamOutputsAndPlots(const std::string& dir, const TeamOptions& options,
+                                        const TeamSummary& summary, const TeamRecord& record);
 
 }  // namespace mdock::sim
