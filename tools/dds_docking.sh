@@ -13,6 +13,9 @@
 #   tools/dds_docking.sh [--link loopback|netns (loopback)] [--mdock BIN] [--loss PCT (0)] [--runs N]
 #                        [--seed S] [--child X,Y,YAW] [--config FILE] [--out FILE]
 #
+# --out FILE is overwritten. ROS_DOMAIN_ID comes from the environment, else one of 100..199
+# from the process id (not 0, a ROS 2 system's default).
+#
 # netns needs root (CAP_NET_ADMIN), iproute2 and nftables; it exits 77 with a message on
 # stderr when namespaces cannot be made here (as ctest's SKIP_RETURN_CODE).
 set -euo pipefail
@@ -46,6 +49,10 @@ case "$runs" in ''|*[!0-9]*|0) echo "dds_docking.sh: --runs must be a positive i
 case "$link" in loopback|netns) ;; *) echo "dds_docking.sh: --link must be loopback or netns, got '$link'" >&2; exit 2 ;; esac
 [ "$link" = netns ] || [ "$loss" -eq 0 ] || { echo "dds_docking.sh: --loss needs --link netns" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
+# A file given with --out holds this invocation's runs only.
+if [ "$out" != /dev/stdout ]; then : >"$out" || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
+# A domain of its own unless one is given: not a ROS 2 system's default 0.
+export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$((100 + $$ % 100))}
 config=$(readlink -f "$config")
 work=$(mktemp -d /tmp/mdock_dds.XXXXXX)
 pids=()

@@ -9,7 +9,8 @@
 #
 # Run r uses --seed S + r. WORLD_OPTIONS go to both `mdock world` and `mdock team` (e.g.
 # --deploy 1 --retrieve 2, --policy nearest, --child=1:-1.2,0.5,170). ROS_DOMAIN_ID is
-# taken from the environment (default 0): give each concurrent use its own.
+# taken from the environment, else one of 100..199 from the process id; --out FILE is
+# overwritten.
 set -euo pipefail
 
 mdock=build/apps/mdock/mdock
@@ -33,6 +34,10 @@ case "$runs" in ''|*[!0-9]*|0) echo "dds_team.sh: --runs must be a positive inte
 case "$seed" in ''|*[!0-9]*) echo "dds_team.sh: --seed must be a non-negative integer, got '$seed'" >&2; exit 2 ;; esac
 [ -x "$mdock" ] || { echo "dds_team.sh: --mdock $mdock: not an executable" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
+# A file given with --out holds this invocation's runs only.
+if [ "$out" != /dev/stdout ]; then : >"$out" || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
+# A domain of its own unless one is given: not a ROS 2 system's default 0.
+export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$((100 + $$ % 100))}
 work=$(mktemp -d /tmp/mdock_team.XXXXXX)
 pids=()
 cleanup() {
