@@ -50,7 +50,7 @@ case "$link" in loopback|netns) ;; *) echo "dds_docking.sh: --link must be loopb
 [ "$link" = netns ] || [ "$loss" -eq 0 ] || { echo "dds_docking.sh: --loss needs --link netns" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
 # A file given with --out holds this invocation's runs only.
-if [ "$out" != /dev/stdout ]; then : >"$out" || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
+if [ "$out" != /dev/stdout ]; then { : >"$out"; } 2>/dev/null || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
 # A domain of its own unless one is given: not a ROS 2 system's default 0.
 export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$((100 + $$ % 100))}
 config=$(readlink -f "$config")

@@ -35,7 +35,7 @@ case "$seed" in ''|*[!0-9]*) echo "dds_team.sh: --seed must be a non-negative in
 [ -x "$mdock" ] || { echo "dds_team.sh: --mdock $mdock: not an executable" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
 # A file given with --out holds this invocation's runs only.
-if [ "$out" != /dev/stdout ]; then : >"$out" || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
+if [ "$out" != /dev/stdout ]; then { : >"$out"; } 2>/dev/null || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
 # A domain of its own unless one is given: not a ROS 2 system's default 0.
 export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$((100 + $$ % 100))}
 work=$(mktemp -d /tmp/mdock_team.XXXXXX)
