@@ -19,8 +19,19 @@ struct PrecisionOptions {
   bool json = false;
 };
 
-void PrintJson(const geometry::PrecisionReport& r) {
+// Where seu and de came from: a calibration file, or Table 1 / the configuration.
+struct CriterionSource {
+  std::string calibration;  // "" none: the configuration's docking.criterion_su_px
+  int seu_px = 0;
+  double criterion_distance_cm = 0.0;
+};
+
+void PrintJson(const geometry::PrecisionReport& r, const CriterionSource& source) {
   nlohmann::ordered_json j;
+  j["calibration"] = source.calibration.empty() ? nlohmann::ordered_json()
+                                                : nlohmann::ordered_json(source.calibration);
+  j["seu_px"] = source.seu_px;
+  j["criterion_distance_cm"] = source.criterion_distance_cm;
   j["Duf"] = r.duf_px2;
   j["Eu"] = r.eu_px;
   j["Dvi"] = r.dvi_px2;
@@ -33,9 +44,14 @@ void PrintJson(const geometry::PrecisionReport& r) {
   std::printf("%s\n", j.dump().c_str());
 }
 
-void PrintText(const geometry::PrecisionReport& r, const std::string& config_path) {
+void PrintText(const geometry::PrecisionReport& r, const std::string& config_path,
+               const CriterionSource& source) {
   std::printf("precision analysis (section 3.4)%s\n",
               config_path.empty() ? ", Table 1" : (", " + config_path).c_str());
+  std::printf("  seu %d px at de %.1f cm, %s\n", source.seu_px, source.criterion_distance_cm,
+              source.calibration.empty()
+                  ? (config_path.empty() ? "Table 1's" : "the configuration's docking section")
+                  : ("from " + source.calibration).c_str());
   std::printf("  eq. 9   Duf          = %.4f px^2\n", r.duf_px2);
   std::printf("  eq. 10  Eu          <= %.4f px\n", r.eu_px);
   std::printf("  eq. 13  Dvi          = %.4f px^2\n", r.dvi_px2);
@@ -53,9 +69,15 @@ void PrintText(const geometry::PrecisionReport& r, const std::string& config_pat
 int Precision(const PrecisionOptions& o) {
   auto cfg = LoadConfigOrReport(o.config, "precision");
   if (!cfg) return 2;
-  if (!o.calibration.empty()) {
+  // seu as docking uses it: --calibration, else a world file's simulation.calibration_file,
+  // else the configuration's (Table 1's) docking.criterion_su_px.
+  CriterionSource source;
+  source.calibration = o.calibration;
+  if (source.calibration.empty() && !o.config.empty() && config::IsWorldFile(o.config))
+    source.calibration = sim::LoadWorldConfig(o.config).CalibrationPath();
+  if (!source.calibration.empty()) {
     try {
-      const config::CalibrationFile file = config::LoadCalibrationFile(o.calibration);
+      const config::CalibrationFile file = config::LoadCalibrationFile(source.calibration);
       cfg->docking.criterion_su_px = static_cast<int>(std::lround(file.calibration.seu_px));
       cfg->docking.criterion_distance_cm = file.calibration.criterion_distance_m * 100.0;
     } catch (const config::ConfigError& e) {
@@ -63,11 +85,13 @@ int Precision(const PrecisionOptions& o) {
       return 2;
     }
   }
+  source.seu_px = cfg->docking.criterion_su_px;
+  source.criterion_distance_cm = cfg->docking.criterion_distance_cm;
   const geometry::PrecisionReport r = geometry::AnalysePrecision(cfg->precision_inputs());
   if (o.json) {
-    PrintJson(r);
+    PrintJson(r, source);
   } else {
-    PrintText(r, o.config);
+    PrintText(r, o.config, source);
   }
   return 0;
 }
@@ -80,7 +104,8 @@ void AddPrecisionCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<PrecisionOptions>();
   cmd->add_option("--config", o->config, "YAML configuration (default: Table 1 of the paper)");
   cmd->add_option("--calibration", o->calibration,
-                  "Take seu and de from this calibration file (mdock calibrate)");
+                  "Take seu and de from this calibration file (mdock calibrate; default: a world "
+                  "file's simulation.calibration_file)");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &exit_code] { exit_code = Precision(*o); });
 }

@@ -66,6 +66,15 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
   return c;
 }
 
+bool IsWorldFile(const std::string& path) {
+  const YAML::Node root = LoadYamlDocument(ReadTextFile(path), path);
+  if (!root.IsMap()) return false;
+  for (const char* section : {"world", "simulation", "profiles", "control", "calibration"}) {
+    if (root[section]) return true;
+  }
+  return false;
+}
+
 SystemConfig LoadSystemConfig(const std::string& path) {
   return ParseSystemConfig(ReadTextFile(path), path);
 }

@@ -96,4 +96,9 @@ struct SystemConfig {
 SystemConfig LoadSystemConfig(const std::string& path);
 SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& source_name);
 
+// True when the file holds a world file's own sections (world, simulation, profiles,
+// control, calibration): it is then validated as a world file, whatever command reads it.
+// Throws ConfigError when it cannot be read or parsed.
+bool IsWorldFile(const std::string& path);
+
 }  // namespace mdock::config
