@@ -23,6 +23,31 @@ struct SynthOptions {
   std::string format = "png";
 };
 
+// The frames an earlier corpus left in dir (frame_NNNN.png or .jpg, as Run names them),
+// removed so that `features DIR` reads this corpus alone; how many, or -1 with *error.
+int RemoveEarlierFrames(const std::filesystem::path& dir, std::string* error) {
+  int removed = 0;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool ours =
+        name.size() >= 14 && name.rfind("frame_", 0) == 0 &&
+        name.find_first_not_of("0123456789", 6) == name.size() - 4 &&
+        (name.substr(name.size() - 4) == ".png" || name.substr(name.size() - 4) == ".jpg");
+    if (!ours || !entry.is_regular_file()) continue;
+    if (!std::filesystem::remove(entry.path(), ec)) {
+      *error = entry.path().string() + ": cannot remove (" + ec.message() + ")";
+      return -1;
+    }
+    ++removed;
+  }
+  if (ec) {
+    *error = dir.string() + ": cannot list (" + ec.message() + ")";
+    return -1;
+  }
+  return removed;
+}
+
 int Run(const SynthOptions& opt) {
   std::error_code ec;
   std::filesystem::create_directories(opt.out_dir, ec);
@@ -31,6 +56,14 @@ int Run(const SynthOptions& opt) {
               << ")\n";
     return 2;
   }
+  std::string error;
+  const int removed = RemoveEarlierFrames(opt.out_dir, &error);
+  if (removed < 0) {
+    std::cerr << "mdock synth: " << error << "\n";
+    return 2;
+  }
+  if (removed > 0)
+    std::printf("removed %d frames of an earlier corpus from %s\n", removed, opt.out_dir.c_str());
   synth::CorpusOptions corpus;
   corpus.positives = opt.positives;
   corpus.negatives = opt.negatives;
