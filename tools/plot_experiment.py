@@ -429,6 +429,15 @@ HANDLERS = {
 }
 
 
+def shard_is_empty(path):
+    """True when trials.csv holds its header and no row."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            return sum(1 for line in f if line.strip()) <= 1
+    except OSError:
+        return False
+
+
 def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         sys.stderr.write("usage: %s DIR\n" % PROG)
@@ -444,7 +453,13 @@ def main(argv):
         if experiment not in HANDLERS:
             summary.fail("experiment", "must be one of %s, not %s"
                          % (", ".join(EXPERIMENTS), json.dumps(experiment)))
-        trials = read_trials(os.path.join(exp_dir, "trials.csv"))
+        trials_path = os.path.join(exp_dir, "trials.csv")
+        if summary.obj.get("shard") and shard_is_empty(trials_path):
+            # A shard of more shards than trials: nothing to plot, and nothing wrong.
+            sys.stderr.write("%s: %s: a shard with no trials, nothing to plot\n"
+                             % (PROG, trials_path))
+            return 0
+        trials = read_trials(trials_path)
         # Every input is read and checked before the first PNG is written.
         jobs = HANDLERS[experiment](exp_dir, summary, trials)
     except InputError as e:

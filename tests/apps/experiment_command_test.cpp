@@ -158,6 +158,18 @@ TEST(ExperimentCommand, ShardsMergeIntoTheSameCsvAndSummary) {
   EXPECT_NE(twice.err.find("also in another shard"), std::string::npos) << twice.err;
 }
 
+TEST(ExperimentCommand, AShardWithNoTrialsIsNotAFailure) {
+  // More shards than trials: shard 1 of 2 of one trial has none; no warning that the plot
+  // failed, exit 0, and the (empty) tables are there.
+  const fs::path dir = TempDir("empty_shard");
+  const CliResult r = RunMdock("experiment precision --trials 1 --shard 1/2 --quiet --out " +
+                               dir.string() + kWorld);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("plotting failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("a shard with no trials, nothing to plot"), std::string::npos) << r.err;
+  EXPECT_EQ(CountLines(ReadAll((dir / "trials.csv").string())), 1);
+}
+
 TEST(ExperimentCommand, ComparisonHasLocationsWithBothModes) {
   const fs::path dir = TempDir("cmp");
   const CliResult r =
