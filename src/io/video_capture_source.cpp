@@ -22,6 +22,16 @@ std::unique_ptr<VideoCaptureSource> VideoCaptureSource::Open(const std::string& 
         "--camera " + spec + ": cannot open (not a V4L2 device or a video file OpenCV can read)";
     return nullptr;
   }
+  // A file that opens but gives no frame (a still image, text, a broken video) is refused
+  // now, not found out once the robot runs; its first frame is kept for the first Capture.
+  if (!is_device) {
+    if (!source->capture_.read(source->reading_) || source->reading_.empty()) {
+      *error =
+          "--camera " + spec + ": no frame could be read from it (not a video OpenCV can decode)";
+      return nullptr;
+    }
+    source->first_read_ = true;
+  }
   // A file plays at its own rate (as the camera recorded it); a device paces itself.
   const double fps = source->capture_.get(cv::CAP_PROP_FPS);
   source->Start(is_device ? 0.0 : 1.0 / (fps > 0 && fps < 1000 ? fps : fallback_rate_hz));
@@ -31,7 +41,9 @@ std::unique_ptr<VideoCaptureSource> VideoCaptureSource::Open(const std::string& 
 VideoCaptureSource::~VideoCaptureSource() { Stop(); }
 
 bool VideoCaptureSource::Capture(Frame& frame, std::string& end_reason) {
-  if (!capture_.read(reading_) || reading_.empty()) {
+  const bool have_first = first_read_;
+  first_read_ = false;
+  if (!have_first && (!capture_.read(reading_) || reading_.empty())) {
     end_reason = "no more frames";
     return false;
   }

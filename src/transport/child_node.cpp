@@ -55,6 +55,7 @@ class ChildNode {
 
   void Run(ChildNodeReport* report) {
     const ZeroOnExit zero_on_exit(cmd_vel_);
+    start_s_ = SteadySeconds();
     while (!StopRequested()) StepOnce();
     PublishState();
     state_.WaitForAcks(DDS_MSECS(100));
@@ -72,6 +73,9 @@ class ChildNode {
     if (NextFrame(&view, &stamp_s)) {
       in.frame = &view;
       in.frame_stamp_s = stamp_s;
+      had_frame_ = true;
+    } else {
+      SayWhatItWaitsFor();
     }
     DrainSensors();
     in.stamp_clock_s = WallSeconds();
@@ -184,6 +188,22 @@ class ChildNode {
     last_state_s_ = SteadySeconds();
   }
 
+  // Started alone, it says once what it waits for, rather than nothing.
+  void SayWhatItWaitsFor() {
+    constexpr double kQuietS = 3.0;
+    if (had_frame_ || waiting_said_ || SteadySeconds() - start_s_ < kQuietS) return;
+    waiting_said_ = true;
+    if (options_.camera) {
+      std::fprintf(stderr, "%s: no frame from --camera %s after %.0f s; waiting (zero velocity)\n",
+                   log_, options_.camera->name().c_str(), kQuietS);
+    } else {
+      std::fprintf(stderr,
+                   "%s: waiting for frames on rt/%s (zero velocity): start `mdock world` on the "
+                   "same ROS_DOMAIN_ID, or give --camera or --frames\n",
+                   log_, TopicName(topics::kCameraImage, options_.ns, id_).c_str());
+    }
+  }
+
   void LogRejectOnce(const std::string& text) {
     if (text != last_reject_) std::fprintf(stderr, "%s: %s\n", log_, text.c_str());
     last_reject_ = text;
@@ -230,6 +250,8 @@ class ChildNode {
   double last_state_s_ = -1.0;
   bool watchdog_logged_ = false;
   bool camera_ended_ = false;
+  double start_s_ = 0.0;
+  bool had_frame_ = false, waiting_said_ = false;
 };
 
 }  // namespace

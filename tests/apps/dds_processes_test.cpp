@@ -440,6 +440,27 @@ TEST(DdsProcesses, ChildRejectsACameraItCannotOpen) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--camera /nonexistent/video.mp4: cannot open"), std::string::npos) << r.err;
   EXPECT_EQ(CountLines(r.err), 1) << r.err;
+  // A file OpenCV opens but cannot decode a frame from (here text): refused at once, not a
+  // robot that runs on with "no more frames".
+  const std::string text = LogStem("not_a_video") + ".png";
+  {
+    std::ofstream out(text);
+    out << "not an image\n";
+  }
+  const CliResult t = RunMdock("child --config " + kConfig + " --camera " + text);
+  EXPECT_EQ(t.exit_code, 2) << t.err;
+  EXPECT_NE(t.err.find("no frame could be read from it"), std::string::npos) << t.err;
+  EXPECT_EQ(CountLines(t.err), 1) << t.err;
+}
+
+TEST(DdsProcesses, AChildStartedAloneSaysWhatItWaitsFor) {
+  MdockProcess child({"child", "--config", kConfig}, 95, LogStem("alone_child"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(4500));
+  child.Signal(SIGINT);
+  EXPECT_EQ(child.Wait(5.0), std::optional<int>(0));
+  EXPECT_NE(child.err().find("waiting for frames on rt/child/camera/image_raw (zero velocity)"),
+            std::string::npos)
+      << child.err();
 }
 
 }  // namespace

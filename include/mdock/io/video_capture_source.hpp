@@ -24,6 +24,7 @@ class VideoCaptureSource : public camera::ThreadedFrameSource {
 
   cv::VideoCapture capture_;
   cv::Mat reading_;
+  bool first_read_ = false;  // a file's first frame, read at Open to prove it decodes
 };
 
 }  // namespace mdock::io
