@@ -15,6 +15,7 @@
 #include "mdock/experiments/trial_runner.hpp"
 #include "mdock/sim/plot_script.hpp"
 #include "option_checks.hpp"
+#include "out_dir.hpp"
 #include "run_options.hpp"
 #include "world_option.hpp"
 
@@ -54,13 +55,7 @@ std::string CommandLine(const ExperimentArgs& a) {
   return c;
 }
 
-bool MakeOutDir(const std::string& out, const char* command) {
-  std::error_code ec;
-  if (out.empty() || std::filesystem::create_directories(out, ec) || !ec) return true;
-  std::cerr << command << ": --out " << out << ": cannot create the directory: " << ec.message()
-            << "\n";
-  return false;
-}
+bool MakeOutDir(const std::string& out, const char* command) { return PrepareOutDir(out, command); }
 
 // The end of a run and of a merge: the files under --out (when given), then the summary
 // (--json) or the report on stdout.

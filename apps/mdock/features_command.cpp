@@ -17,6 +17,7 @@
 #include "mdock/io/overlay.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/vision/detector.hpp"
+#include "out_dir.hpp"
 
 namespace mdock::app {
 
@@ -169,15 +170,7 @@ int Run(const FeaturesOptions& opt) {
     std::cerr << "mdock features: give PATH... or --frames FILE\n";
     return 2;
   }
-  if (!opt.overlay_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(opt.overlay_dir, ec);
-    if (ec) {
-      std::cerr << "mdock features: " << opt.overlay_dir
-                << ": cannot create the overlay directory (" << ec.message() << ")\n";
-      return 2;
-    }
-  }
+  if (!PrepareOutDir(opt.overlay_dir, "mdock features", "--overlay")) return 2;
   FrameProcessor processor(opt, *cfg);
   if (!opt.frames_path.empty()) {
     return ForEachRawFrame(

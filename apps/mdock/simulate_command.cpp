@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "mdock/sim/docking_run.hpp"
 #include "mdock/sim/run_video.hpp"
+#include "out_dir.hpp"
 #include "run_options.hpp"
 #include "world_option.hpp"
 
@@ -23,15 +24,7 @@ int Simulate(const SimulateOptions& o) {
   const auto calibration =
       run ? LoadCalibrationOrReport(run->world, o.run.config, o.calibration, "simulate")
           : std::nullopt;
-  std::error_code ec;
-  if (!run || !calibration ||
-      (!o.out.empty() && !std::filesystem::create_directories(o.out, ec) && ec)) {
-    if (ec) {
-      std::cerr << "mdock simulate: --out " << o.out
-                << ": cannot create the directory: " << ec.message() << "\n";
-    }
-    return 2;
-  }
+  if (!run || !calibration || !PrepareOutDir(o.out, "mdock simulate")) return 2;
   run->options.undock = o.undock;
   sim::RunVideo video(run->world);
   if (!o.video.empty() && !video.Open(o.video)) {

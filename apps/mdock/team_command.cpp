@@ -13,6 +13,7 @@
 #include "mdock/sim/team_video.hpp"
 #include "mode_option.hpp"
 #include "option_checks.hpp"
+#include "out_dir.hpp"
 #include "run_options.hpp"
 #include "team_options.hpp"
 #include "world_option.hpp"
@@ -28,12 +29,7 @@ int Team(const TeamCommandOptions& o) {
   const sim::TeamOptions& team = prepared->team;
   const auto calibration = LoadCalibrationOrReport(world, o.config, o.calibration, "team");
   if (!calibration) return 2;
-  std::error_code ec;
-  if (!o.out.empty() && !std::filesystem::create_directories(o.out, ec) && ec) {
-    std::cerr << "mdock team: --out " << o.out << ": cannot create the directory: " << ec.message()
-              << "\n";
-    return 2;
-  }
+  if (!PrepareOutDir(o.out, "mdock team")) return 2;
   sim::TeamVideo video(world, static_cast<int>(team.children.size()));
   if (!o.video.empty() && !video.Open(o.video)) {
     std::cerr << "mdock team: " << video.error() << "\n";

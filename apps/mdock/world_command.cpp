@@ -12,6 +12,7 @@
 #include "mdock/world_node/team_world_node.hpp"
 #include "mdock/world_node/world_node.hpp"
 #include "option_checks.hpp"
+#include "out_dir.hpp"
 #include "run_options.hpp"
 #include "team_options.hpp"
 
@@ -29,13 +30,7 @@ struct WorldOptions {
   std::string retrieve, deploy, policy = "fifo";
 };
 
-bool MakeOutDir(const std::string& out) {
-  std::error_code ec;
-  if (out.empty() || std::filesystem::create_directories(out, ec) || !ec) return true;
-  std::cerr << "mdock world: --out " << out << ": cannot create the directory: " << ec.message()
-            << "\n";
-  return false;
-}
+bool MakeOutDir(const std::string& out) { return PrepareOutDir(out, "mdock world"); }
 
 // `--children N`: the team's world, with `mdock child --id i` per child and `mdock mother`.
 int RunTeamWorld(const WorldOptions& o) {

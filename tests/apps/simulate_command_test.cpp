@@ -77,6 +77,19 @@ TEST(SimulateCommand, AFailingPlotIsAWarningAndTheDockingStandsDocked) {
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
 }
 
+TEST(SimulateCommand, AnOutputFolderThatCannotBeWrittenIsRefusedBeforeTheRun) {
+  // /proc/self exists and takes no files (even for root): every command that writes there
+  // says so in one line, exit 2, before it runs anything.
+  for (const char* command : {"simulate --profile ideal", "team --children 1",
+                              "experiment precision --trials 2", "world"}) {
+    const CliResult r = RunMdock(std::string(command) + " --out /proc/self" + kWorld);
+    EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+    EXPECT_NE(r.err.find("--out /proc/self: cannot write there"), std::string::npos)
+        << command << ": " << r.err;
+    EXPECT_EQ(CountLines(r.err), 1) << command << ": " << r.err;
+  }
+}
+
 TEST(SimulateCommand, VideoWritesAFileOpenCvCanRead) {
   const fs::path dir = TempDir("video");
   const CliResult r = RunMdock("simulate --profile ideal --max-time 4 --video " +
