@@ -1,6 +1,10 @@
 #include "mdock/config/calibration_file.hpp"
 
 #include <cmath>
+
+#include "mdock/util/range_check.hpp"
+
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -17,7 +21,7 @@ struct Record {
   double su_px = 0.0;
   template <class Archive>
   void Serialize(Archive& a) {
-    a.Field("angle_deg", angle_deg);
+    a.Field("angle_deg", angle_deg);  // optional: NaN when absent (checked below)
     a.Field("kh", kh, util::Required());
     a.Field("su_px", su_px, util::Required());
   }
@@ -61,9 +65,15 @@ CalibrationFile ParseCalibrationFile(const std::string& yaml_text, const std::st
   c.matching_distance_m = file.calibration.matching_distance_m;
   c.criterion_distance_m = file.calibration.criterion_distance_m;
   c.seu_px = file.calibration.seu_px;
-  for (const Record& r : file.calibration.flist) {
+  for (std::size_t i = 0; i < file.calibration.flist.size(); ++i) {
+    const Record& r = file.calibration.flist[i];
     c.flist.push_back({r.kh, r.su_px});
     out.angles_deg.push_back(r.angle_deg);
+    // For the record only, but a number a reader can trust: within a turn when given.
+    if (!std::isnan(r.angle_deg)) {
+      util::CheckRange(problems, "calibration.flist[" + std::to_string(i) + "].angle_deg",
+                       r.angle_deg, -360.0, 360.0);
+    }
   }
   if (problems.empty()) {
     for (std::string& q : c.Validate()) problems.push_back("calibration." + q);

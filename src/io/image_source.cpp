@@ -178,9 +178,17 @@ Header ParsePnm(const std::vector<std::uint8_t>& b) {
   std::istringstream in(cleaned);
   std::string magic;
   long long maxval = 0;
+  // A side beyond 2^24 px is no camera's, and bounds the byte count below well inside
+  // int64 (2^24 * 2^24 * 3 * 2 < 2^63): nothing can overflow.
+  constexpr long long kMaxSidePx = 1LL << 24;
   if (!(in >> magic >> h.width >> h.height >> maxval) || h.width <= 0 || h.height <= 0 ||
       maxval <= 0 || maxval > 65535) {
     h.problem = "corrupt PPM/PGM header";
+    return h;
+  }
+  if (h.width > kMaxSidePx || h.height > kMaxSidePx) {
+    h.problem = "PPM/PGM header: " + std::to_string(h.width) + " x " + std::to_string(h.height) +
+                " px is beyond 16777216 px a side";
     return h;
   }
   h.size_known = true;

@@ -138,6 +138,22 @@ TEST_F(FeaturesCommand, EachBadInputIsOneLineAndTheOthersStillRun) {
   EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
 }
 
+TEST_F(FeaturesCommand, APpmHeaderOfAbsurdSizeIsRefusedWithoutOverflow) {
+  // W * H * 3 * 2 would overflow int64 (undefined behaviour) before any check of the size.
+  std::ofstream(dir_ / "overflow.ppm") << "P6\n9223372036854775807 9223372036854775807\n65535\nxx";
+  std::ofstream(dir_ / "wide.ppm") << "P6\n99999999 2\n255\nxx";
+  const CliResult r = RunMdock("features " + P("overflow.ppm") + " " + P("wide.ppm"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 2) << r.err;
+  EXPECT_NE(r.err.find(P("overflow.ppm") +
+                       ": PPM/PGM header: 9223372036854775807 x 9223372036854775807 px is beyond "
+                       "16777216 px a side"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(P("wide.ppm") + ": PPM/PGM header: 99999999 x 2 px"), std::string::npos)
+      << r.err;
+}
+
 TEST_F(FeaturesCommand, VideoGivesOneLinePerFrame) {
   const std::string video = P("clip.avi");
   cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,

@@ -89,6 +89,19 @@ TEST(WorldConfig, EveryBadFieldInOneLine) {
       << p;
 }
 
+TEST(WorldConfig, ClutterFarOutsideAnyRoomIsRefused) {
+  const std::string p = Problems(
+      "world:\n"
+      "  room: {clutter: [{x_m: 1e308, y_m: -1e308, yaw_deg: 1e300, length_m: 0.2, width_m: 0.2, "
+      "height_m: 0.3, colour: [10, 10, 10]}]}\n");
+  EXPECT_NE(p.find("world.room.clutter[0].x_m: must be in [-100, 100], got 1e+308"),
+            std::string::npos)
+      << p;
+  EXPECT_NE(p.find("world.room.clutter[0].y_m: must be in [-100, 100]"), std::string::npos) << p;
+  EXPECT_NE(p.find("world.room.clutter[0].yaw_deg: must be in [-3600, 3600]"), std::string::npos)
+      << p;
+}
+
 TEST(WorldConfig, ImpossibleGeometryIsRejected) {
   EXPECT_NE(Problems("geometry: {child_width_cm: 20}\n").find("does not fit the entrance"),
             std::string::npos);

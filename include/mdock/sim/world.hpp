@@ -67,9 +67,11 @@ struct ClutterBox {
   template <class Archive>
   void Serialize(Archive& a) {
     const util::Range size = util::In(0.0, 10.0, util::Bound::kOpen);
-    a.Field("x_m", x_m);
-    a.Field("y_m", y_m);
-    a.Field("yaw_deg", yaw_deg);
+    // Within the largest room (half_size_m <= 100) and a few turns: finite, and far from
+    // where the geometry's arithmetic would lose its digits.
+    a.Field("x_m", x_m, util::In(-100.0, 100.0));
+    a.Field("y_m", y_m, util::In(-100.0, 100.0));
+    a.Field("yaw_deg", yaw_deg, util::In(-3600.0, 3600.0));
     a.Field("length_m", length_m, size);
     a.Field("width_m", width_m, size);
     a.Field("height_m", height_m, size);
