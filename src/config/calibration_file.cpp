@@ -1,14 +1,11 @@
 #include "mdock/config/calibration_file.hpp"
 
 #include <cmath>
-
-#include "mdock/util/range_check.hpp"
-
-#include <cmath>
 #include <limits>
 #include <sstream>
 
 #include "mdock/config/yaml_archive.hpp"
+#include "mdock/util/range_check.hpp"
 
 namespace mdock::config {
 
