@@ -82,6 +82,7 @@ class ChildNode {
     in.steady_s = SteadySeconds();
     if (odometry_ && odometry_used_)
       OdometryIncrement(*odometry_used_, *odometry_, &in.odometry.distance_m, &in.odometry.yaw_rad);
+    SayIfNoOdometry(in.frame != nullptr);
     in.platform = platform_;
     in.proximity = proximity_;
     in.status_heard = status_heard_;
@@ -188,6 +189,21 @@ class ChildNode {
     last_state_s_ = SteadySeconds();
   }
 
+  // Frames but no wheel encoders: its collision check would take every drive for a stall,
+  // and its blind last stretch could not be measured; said once, so that a "collision"
+  // that follows is not a mystery.
+  void SayIfNoOdometry(bool frame) {
+    constexpr double kQuietS = 1.0;
+    if (!frame || odometry_ || no_odometry_said_) return;
+    if (first_frame_s_ < 0.0) first_frame_s_ = SteadySeconds();
+    if (SteadySeconds() - first_frame_s_ < kQuietS) return;
+    no_odometry_said_ = true;
+    std::fprintf(stderr,
+                 "%s: frames but no odometry on rt/%s after %.0f s: its collision check and its "
+                 "blind drive onto the platform need the wheel encoders\n",
+                 log_, TopicName(topics::kChildOdometry, options_.ns, id_).c_str(), kQuietS);
+  }
+
   // Started alone, it says once what it waits for, rather than nothing.
   void SayWhatItWaitsFor() {
     constexpr double kQuietS = 3.0;
@@ -252,6 +268,8 @@ class ChildNode {
   bool camera_ended_ = false;
   double start_s_ = 0.0;
   bool had_frame_ = false, waiting_said_ = false;
+  double first_frame_s_ = -1.0;
+  bool no_odometry_said_ = false;
 };
 
 }  // namespace

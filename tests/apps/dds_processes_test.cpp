@@ -296,6 +296,9 @@ TEST(DdsProcesses, ChildRunsOnAVideoFileAsItsCamera) {
   dds_sample_free(&m, &mdock_msgs_msg_dds__ImageFeatures__desc, DDS_FREE_CONTENTS);
   EXPECT_NE(child.err().find("--camera " + video + ": no more frames"), std::string::npos)
       << child.err();
+  // No world, so no wheel encoders: said, once, while it ran on the frames.
+  EXPECT_NE(child.err().find("frames but no odometry on rt/child/odom"), std::string::npos)
+      << child.err();
   // Every frame after the match, and the benchmark in every one.
   EXPECT_GE(received, 20);
   EXPECT_EQ(found, received);
