@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <random>
 #include <vector>
@@ -235,12 +236,13 @@ TEST(Detector, TrackingFromAPreviousDetectionOutsideTheFrameSearchesTheWholeFram
   const Detection full = detector.Detect(frame.view());
   ASSERT_TRUE(full.found());
   const double nan = std::nan(""), inf = HUGE_VAL;
+  constexpr int kMax = std::numeric_limits<int>::max(), kMin = std::numeric_limits<int>::min();
   const struct {
-    double uh, vh, su;
-  } bad[] = {{nan, 220, 40},  {300, nan, 40},   {300, 220, nan},  {inf, 220, 40},
-             {300, -inf, 40}, {300, 220, inf},  {3e9, 220, 40},   {300, 220, 2.2e9},
-             {-1, 220, 40},   {640, 220, 40},   {300, 480, 40},   {300, 220, -5},
-             {300, 220, 0},   {-3e9, -3e9, 40}, {300, 220, 1e300}};
+    double uh, vh;
+    int su;  // su_px is a whole number of columns
+  } bad[] = {{nan, 220, 40}, {300, nan, 40},   {inf, 220, 40},   {300, -inf, 40},   {3e9, 220, 40},
+             {-1, 220, 40},  {640, 220, 40},   {300, 480, 40},   {-3e9, -3e9, 40},  {300, 220, -5},
+             {300, 220, 0},  {300, 220, kMax}, {300, 220, kMin}, {1e300, 220, kMax}};
   for (const auto& b : bad) {
     Detection previous = full;
     previous.uh_px = b.uh;
