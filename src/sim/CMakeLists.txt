@@ -36,4 +36,8 @@ target_include_directories(mdock_sim SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS} ${Boos
 target_link_libraries(mdock_sim PUBLIC Eigen3::Eigen)
 target_compile_options(mdock_sim PRIVATE ${MDOCK_WARNINGS})
 # The plot scripts are found beside the sources (MDOCK_PLOT_SCRIPT overrides them).
-set_source_files_properties(plot_script.cpp PROPERTIES COMPILE_DEFINITIONS MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(plot_script.cpp PROPERTIES COMPILE_DEFINITIONS
+  "MDOCK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";MDOCK_INSTALLED_TOOLS=\"${CMAKE_INSTALL_DATADIR}/mdock/tools\"")
+# The plot scripts go with the binary: an installed mdock finds them beside it.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tools/plot_run.py ${PROJECT_SOURCE_DIR}/tools/plot_team.py
+  ${PROJECT_SOURCE_DIR}/tools/plot_experiment.py DESTINATION ${CMAKE_INSTALL_DATADIR}/mdock/tools)

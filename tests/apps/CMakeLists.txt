@@ -33,3 +33,8 @@ if(TARGET mdock_transport)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_loss_test.sh $<TARGET_FILE:mdock> ${PROJECT_SOURCE_DIR})
   set_tests_properties(apps.netns_lossy_link_docking PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 endif()
+# An installed mdock finds its plot scripts beside it.
+add_test(NAME apps.installed_mdock_plots_with_its_own_scripts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/installed_plots_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(apps.installed_mdock_plots_with_its_own_scripts PROPERTIES TIMEOUT 300)
+

@@ -6,7 +6,8 @@
 
 namespace mdock::sim {
 
-// The script's path: $env_override, else tools/<name> beside the sources.
+// The script's path: $env_override, else PREFIX/share/mdock/tools/<name> when this binary
+// runs installed in PREFIX/bin, else tools/<name> in the sources it was built from.
 std::string PlotScriptPath(const char* name, const char* env_override);
 
 // True when the script ran on dir and succeeded; its output goes to stderr.
