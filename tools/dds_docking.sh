@@ -49,10 +49,8 @@ case "$runs" in ''|*[!0-9]*|0) echo "dds_docking.sh: --runs must be a positive i
 case "$link" in loopback|netns) ;; *) echo "dds_docking.sh: --link must be loopback or netns, got '$link'" >&2; exit 2 ;; esac
 [ "$link" = netns ] || [ "$loss" -eq 0 ] || { echo "dds_docking.sh: --loss needs --link netns" >&2; exit 2; }
 mdock=$(readlink -f "$mdock")
-# A file given with --out holds this invocation's runs only.
-if [ "$out" != /dev/stdout ]; then { : >"$out"; } 2>/dev/null || { echo "${0##*/}: --out $out: cannot be written" >&2; exit 2; }; fi
-# A domain of its own unless one is given: not a ROS 2 system's default 0.
-export ROS_DOMAIN_ID=${ROS_DOMAIN_ID:-$((100 + $$ % 100))}
+source "$(dirname "${BASH_SOURCE[0]}")/process_lib.sh"
+prepare_out "$out"
 config=$(readlink -f "$config")
 work=$(mktemp -d /tmp/mdock_dds.XXXXXX)
 pids=()
@@ -146,18 +144,6 @@ print(json.dumps({k: {"packets": v["packets"], "bytes": v["bytes"]} for k, v in 
 }
 fi
 
-# wait_exit PID SECONDS: its exit code; killed (137) if still running after SECONDS.
-wait_exit() {
-  for ((i = 0; i < $2 * 10; i++)); do
-    kill -0 "$1" 2>/dev/null || break
-    sleep 0.1
-  done
-  if kill -0 "$1" 2>/dev/null; then
-    echo "dds_docking.sh: process $1 still running after $2 s: killed" >&2
-    kill -KILL "$1" 2>/dev/null || true
-  fi
-  wait "$1"
-}
 
 for ((run = 0; run < runs; run++)); do
   run_seed=$((seed + run))

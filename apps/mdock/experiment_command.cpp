@@ -118,42 +118,34 @@ bool LoadExperimentInputs(const ExperimentArgs& a, std::optional<sim::WorldConfi
   return calibration && MakeOutDir(a.out, "mdock experiment");
 }
 
-// The team experiment's files under --out (trials.csv, summary.json, report.md, the plot)
-// and its summary on stdout; 1 when a file cannot be written or the plot fails.
+// The team experiment's end, as Finish: its files under --out, then the summary (--json) or
+// the report on stdout.
 int FinishTeam(const ExperimentArgs& a, const std::vector<experiments::TeamTrialRow>& rows,
                const nlohmann::ordered_json& summary, const char* who) {
-  const std::string report = experiments::FormatTeamReport(summary, CommandLine(a));
   int code = 0;
   if (!a.out.empty()) {
-    const std::filesystem::path dir(a.out);
-    for (const auto& [name, text] :
-         {std::pair<std::string, std::string>{"trials.csv", experiments::FormatTeamTrialCsv(rows)},
-          {"summary.json", summary.dump(2) + "\n"},
-          {"report.md", report}}) {
-      std::FILE* f = std::fopen((dir / name).c_str(), "wb");
-      if (!f || std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fclose(f) != 0) {
-        std::cerr << who << ": " << (dir / name).string() << ": cannot be written\n";
-        code = 1;
-      }
-    }
-    if (code == 0) {
-      ReportOutputs(sim::PlotOutputs(sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT"),
-                                     a.out, "tables"),
-                    who);
-    }
+    code = ReportOutputs(
+        experiments::WriteTeamExperimentOutputs(a.out, rows, summary, CommandLine(a)), who);
   }
-  std::printf("%s\n", a.json ? summary.dump().c_str() : report.c_str());
+  if (a.json) {
+    std::printf("%s\n", summary.dump().c_str());
+  } else {
+    std::printf("%s\n", experiments::FormatTeamReport(summary, CommandLine(a)).c_str());
+  }
   return code;
+}
+
+// --shard I/N as the experiments take it, or one line on stderr.
+bool ParseShardOrReport(const std::string& shard, int* index, int* count) {
+  if (experiments::ParseShard(shard, index, count)) return true;
+  std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << shard << "'\n";
+  return false;
 }
 
 // The team experiment (experiments/team_experiment.hpp): its own table and summary.
 int RunTeamExperimentCommand(const ExperimentArgs& a) {
   experiments::TeamExperimentOptions o;
-  if (!experiments::ParseShard(a.shard, &o.shard_index, &o.shard_count)) {
-    std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << a.shard
-              << "'\n";
-    return 2;
-  }
+  if (!ParseShardOrReport(a.shard, &o.shard_index, &o.shard_count)) return 2;
   std::optional<sim::WorldConfig> world;
   std::optional<control::Calibration> calibration;
   if (!LoadExperimentInputs(a, world, calibration)) return 2;
@@ -229,11 +221,7 @@ int RunExperiment(const ExperimentArgs& a) {
         << "' (trajectory, interference, comparison, repeatability, precision, team, merge)\n";
     return 2;
   }
-  if (!experiments::ParseShard(a.shard, &shard_index, &shard_count)) {
-    std::cerr << "mdock experiment: --shard: expected I/N with 0 <= I < N, got '" << a.shard
-              << "'\n";
-    return 2;
-  }
+  if (!ParseShardOrReport(a.shard, &shard_index, &shard_count)) return 2;
   std::optional<sim::WorldConfig> world;
   std::optional<control::Calibration> calibration;
   if (!LoadExperimentInputs(a, world, calibration)) return 2;

@@ -86,6 +86,21 @@ sim::OutputsWritten WriteExperimentOutputs(const std::string& dir,
                           dir, "tables");
 }
 
+sim::OutputsWritten WriteTeamExperimentOutputs(const std::string& dir,
+                                               const std::vector<TeamTrialRow>& rows,
+                                               const nlohmann::ordered_json& summary,
+                                               const std::string& command_line) {
+  try {
+    WriteFile(fs::path(dir) / "trials.csv", FormatTeamTrialCsv(rows));
+    WriteFile(fs::path(dir) / "summary.json", summary.dump(2) + "\n");
+    WriteFile(fs::path(dir) / "report.md", FormatTeamReport(summary, command_line));
+  } catch (const std::exception& e) {
+    return {e.what(), ""};
+  }
+  return sim::PlotOutputs(sim::PlotScriptPath("plot_team.py", "MDOCK_TEAM_PLOT_SCRIPT"), dir,
+                          "tables");
+}
+
 nlohmann::json ReadShardSummary(const std::string& dir) {
   const std::string path = (fs::path(dir) / "summary.json").string();
   std::ifstream in(path);

@@ -9,6 +9,7 @@
 
 #include "mdock/control/calibration.hpp"
 #include "mdock/experiments/experiment_report.hpp"
+#include "mdock/experiments/team_experiment.hpp"
 #include "mdock/experiments/trial_table.hpp"
 #include "mdock/sim/plot_script.hpp"
 #include "mdock/sim/world_config.hpp"
@@ -23,6 +24,13 @@ bool ParseShard(const std::string& text, int* index, int* count);
 
 // Writes the four files and runs tools/plot_experiment.py: a file that cannot be written is
 // the error, plots that failed the warning (one line each).
+// The same for the team experiment: its trials.csv, summary.json and report.md, then
+// tools/plot_team.py.
+sim::OutputsWritten WriteTeamExperimentOutputs(const std::string& dir,
+                                               const std::vector<TeamTrialRow>& rows,
+                                               const nlohmann::ordered_json& summary,
+                                               const std::string& command_line);
+
 sim::OutputsWritten WriteExperimentOutputs(const std::string& dir,
                                            const std::vector<TrialRow>& rows,
                                            const nlohmann::ordered_json& summary,
