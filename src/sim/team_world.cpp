@@ -267,6 +267,8 @@ TeamMotherSensors TeamWorld::Impl::SenseMother() {
   s.platform.raised = platform_target_ > 0.0 && PlatformAtTarget();
   s.platform.lowered = platform_position_ <= 0.0;
   s.yaw_rad = mother_yaw_rad_;  // her encoders: the wheels' actual turn
+  for (int k = 0; k < control::kMaxCapsules; ++k)
+    s.platform.capsule_child[k] = static_cast<std::uint8_t>(capsule_child_[k]);
   for (const WorldChild& c : children_) {
     s.platform.child_on_platform = s.platform.child_on_platform || PlatformFor(c).child_on_platform;
   }

@@ -80,6 +80,7 @@ mdock_msgs_msg_dds__ImageFeatures_ WireFromFeatureMessage(const control::Feature
   w.child_state = static_cast<uint8_t>(m.child_state);
   w.child_id = static_cast<uint8_t>(m.child_id);
   w.priority = m.priority;
+  w.failure = static_cast<uint8_t>(m.failure);
   return w;
 }
 
@@ -87,6 +88,7 @@ bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
                             control::FeatureMessage* out) {
   if (w.child_state > static_cast<uint8_t>(control::ChildState::kFailed)) return false;
   if (w.child_id > control::kMaxTeamChildren) return false;
+  if (w.failure > static_cast<uint8_t>(control::FailureCause::kChildFailed)) return false;
   control::FeatureMessage m;
   m.seq = w.seq;
   m.capture_time_s = SecondsFromTime(w.header.stamp);
@@ -94,6 +96,7 @@ bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
   m.child_state = static_cast<control::ChildState>(w.child_state);
   m.child_id = w.child_id;
   m.priority = w.priority;
+  m.failure = static_cast<control::FailureCause>(w.failure);
   *out = m;
   return true;
 }
@@ -186,12 +189,15 @@ mdock_msgs_msg_dds__PlatformState_ WireFromPlatformReading(const PlatformReading
   w.undock_request = r.undock_request;
   w.docking_id = r.docking_id;
   w.child_held = r.child_held;
+  for (std::size_t k = 0; k < r.capsule_child.size(); ++k) w.capsule_child[k] = r.capsule_child[k];
   return w;
 }
 
 PlatformReading PlatformReadingFromWire(const mdock_msgs_msg_dds__PlatformState_& w) {
-  return {w.position,       w.raised,     w.lowered,   w.child_on_platform,
-          w.undock_request, w.docking_id, w.child_held};
+  PlatformReading r{w.position,       w.raised,     w.lowered,   w.child_on_platform,
+                    w.undock_request, w.docking_id, w.child_held};
+  for (std::size_t k = 0; k < r.capsule_child.size(); ++k) r.capsule_child[k] = w.capsule_child[k];
+  return r;
 }
 
 mdock_msgs_msg_dds__PlatformCommand_ WireFromPlatformCommand(control::PlatformCommand c,

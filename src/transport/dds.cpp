@@ -4,6 +4,7 @@
 
 #include <stdlib.h>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 
 namespace mdock::transport {
@@ -15,17 +16,26 @@ dds_entity_t Check(dds_entity_t result, const std::string& what) {
   return result;
 }
 
-// ROS 2's profiles (rmw_qos_profile_default and rmw_qos_profile_sensor_data).
-dds_qos_t* MakeQos(QosProfile profile) {
+// ROS 2's profiles (rmw_qos_profile_default, rmw_qos_profile_sensor_data and rcl_action's
+// status profile), with the endpoint's USER_DATA.
+dds_qos_t* MakeQos(QosProfile profile, const std::string& user_data) {
   dds_qos_t* qos = dds_create_qos();
+  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   if (profile == QosProfile::kReliable10) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 10);
+  } else if (profile == QosProfile::kActionStatus) {
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+    // As rmw_cyclonedds: the durability service keeps what the history keeps.
+    dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   } else {
     dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 5);
   }
-  dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
+  if (!user_data.empty()) dds_qset_userdata(qos, user_data.data(), user_data.size());
   // ROS 2 sends XCDR1.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);
@@ -78,16 +88,44 @@ Entity& Entity::operator=(Entity&& other) noexcept {
   return *this;
 }
 
-Participant::Participant(dds_domainid_t domain)
-    : participant_(
-          Check(dds_create_participant(domain, nullptr, nullptr), "dds_create_participant")) {}
+namespace {
+
+dds_entity_t CreateParticipant(dds_domainid_t domain) {
+  static const char kEnclave[] = "enclave=/;";
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_userdata(qos, kEnclave, sizeof kEnclave - 1);
+  const dds_entity_t p = dds_create_participant(domain, qos, nullptr);
+  dds_delete_qos(qos);
+  return Check(p, "dds_create_participant");
+}
+
+}  // namespace
+
+Participant::Participant(dds_domainid_t domain) : participant_(CreateParticipant(domain)) {}
+
+std::string Participant::NextServiceClientId() const {
+  dds_guid_t guid;
+  Check(dds_get_guid(participant_.get(), &guid), "dds_get_guid");
+  const std::uint32_t n = ++service_client_count_;
+  unsigned char id[16];
+  for (int i = 0; i < 12; ++i) id[i] = guid.v[i];
+  for (int i = 0; i < 4; ++i) id[12 + i] = static_cast<unsigned char>(n >> (8 * (3 - i)));
+  std::string out;
+  char hex[4];
+  for (int i = 0; i < 16; ++i) {
+    std::snprintf(hex, sizeof hex, i == 0 ? "%2x" : ".%x", id[i]);
+    out += hex;
+  }
+  return out;
+}
 
 namespace detail {
 
 WriterBase::WriterBase(const Participant& participant, const dds_topic_descriptor_t* desc,
-                       const std::string& ros_name, QosProfile qos_profile)
-    : topic_name_(RosTopicName(ros_name)) {
-  dds_qos_t* qos = MakeQos(qos_profile);
+                       const std::string& ros_name, QosProfile qos_profile,
+                       const std::string& user_data, bool wire_name)
+    : topic_name_(wire_name ? ros_name : RosTopicName(ros_name)) {
+  dds_qos_t* qos = MakeQos(qos_profile, user_data);
   topic_ =
       Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
                    "dds_create_topic " + topic_name_));
@@ -105,6 +143,12 @@ std::uint32_t WriterBase::MatchedReaders() const {
   Check(dds_get_publication_matched_status(writer_.get(), &status),
         "matched status " + topic_name_);
   return status.current_count;
+}
+
+std::uint64_t WriterBase::InstanceHandle() const {
+  dds_instance_handle_t handle = 0;
+  Check(dds_get_instance_handle(writer_.get(), &handle), "dds_get_instance_handle " + topic_name_);
+  return handle;
 }
 
 bool WriterBase::WaitForAcks(dds_duration_t timeout_ns) const {
@@ -125,9 +169,10 @@ std::map<std::string, std::uint64_t> WriterBase::Statistics() const {
 }
 
 ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descriptor_t* desc,
-                       const std::string& ros_name, QosProfile qos_profile)
-    : topic_name_(RosTopicName(ros_name)) {
-  dds_qos_t* qos = MakeQos(qos_profile);
+                       const std::string& ros_name, QosProfile qos_profile,
+                       const std::string& user_data, bool wire_name)
+    : topic_name_(wire_name ? ros_name : RosTopicName(ros_name)) {
+  dds_qos_t* qos = MakeQos(qos_profile, user_data);
   topic_ =
       Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
                    "dds_create_topic " + topic_name_));

@@ -10,10 +10,14 @@
 #include <string>
 #include <vector>
 
+#include "mdock/geometry/pose_from_features.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
 #include "mdock/robot/station_robot.hpp"
+#include "mdock/transport/action_server.hpp"
 #include "mdock/transport/codec.hpp"
+#include "mdock/transport/mission_goal.hpp"
+#include "mdock/transport/mission_report.hpp"
 #include "mdock/transport/node_runtime.hpp"
 #include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
@@ -76,7 +80,8 @@ struct TeamSide {
       : mission_in(MakeReader(p, topics::kStationMission, ns)),
         odometry_in(MakeReader(p, topics::kMotherOdometry, ns)),
         status_out(MakeWriter(p, topics::kMotherStatus, ns)),
-        station_out(MakeWriter(p, topics::kStationState, ns)) {
+        station_out(MakeWriter(p, topics::kStationState, ns)),
+        active_out(MakeWriter(p, topics::kActiveMission, ns)) {
     for (int i = 0; i < control::kMaxTeamChildren; ++i) {
       const auto id = static_cast<std::uint32_t>(i + 1);
       inboxes[i].expected_id = id;
@@ -93,6 +98,7 @@ struct TeamSide {
   Reader<wire::Odometry> odometry_in;
   Writer<wire::MotherStatus> status_out;
   Writer<wire::StationState> station_out;
+  Writer<wire::StationMission> active_out;
   std::array<FeatureInbox, control::kMaxTeamChildren> inboxes;
   std::vector<Reader<wire::ImageFeatures>> features_in;
   Sample<wire::StationMission> mission_msg;
@@ -102,6 +108,37 @@ struct TeamSide {
   double yaw_rad = 0.0;
   std::string cause = "mission started";
   std::uint32_t steps = 0;
+  bool halted = false;  // the mission's goal was canceled: all hold still
+};
+
+// The four actions she serves, and the one goal she runs (a second is rejected: busy).
+struct ActionSide {
+  ActionSide(const Participant& p, const std::string& ns)
+      : retrieve(p, TopicName(RetrieveAction::kRosName, ns)),
+        deploy(p, TopicName(DeployAction::kRosName, ns)),
+        dock(p, TopicName(DockAction::kRosName, ns)),
+        undock(p, TopicName(UndockAction::kRosName, ns)) {}
+
+  static std::string TopicName(const char* name, const std::string& ns) {
+    TopicInfo info{name, nullptr, QosProfile::kReliable10, "", ""};
+    return transport::TopicName(info, ns);
+  }
+
+  ActionServer<RetrieveAction> retrieve;
+  ActionServer<DeployAction> deploy;
+  ActionServer<DockAction> dock;
+  ActionServer<UndockAction> undock;
+  struct Running {
+    MissionKind kind = MissionKind::kRetrieve;
+    GoalId id{};
+    std::uint32_t mission_id = 0;
+  };
+  std::optional<Running> running;
+  // A goal accepted in this poll, planned after it.
+  std::optional<std::pair<Running, MissionRequest>> arrived;
+  bool cancel_asked = false;
+  double last_feedback_s = -1e9;
+  ChildObservations seen;
 };
 
 class MotherNode {
@@ -120,7 +157,8 @@ class MotherNode {
         features_in_(MakeReader(participant_, topics::kChildFeatures, options.ns)),
         platform_in_(MakeReader(participant_, topics::kPlatformState, options.ns)),
         proximity_in_(MakeReader(participant_, topics::kMotherProximity, options.ns)),
-        team_(participant_, options.ns) {}
+        team_(participant_, options.ns),
+        actions_(participant_, options.ns) {}
 
   void Run(MotherNodeReport* report) {
     const ZeroOnExit zero_on_exit(cmd_vel_);
@@ -138,6 +176,8 @@ class MotherNode {
       next_step_s = std::max(next_step_s + period_s_, now);  // no burst after a stall
       StepOnce(now);
     }
+    // A goal still running ends: she stops (preempted), and says so to its client.
+    if (actions_.running) EndGoal(GoalEvent::kAbort, MissionError::kPreempted);
     // Zero velocity (zero_on_exit, at the end of this scope) and the platform held.
     platform_out_.Write(WireFromPlatformCommand(control::PlatformCommand::kHold, WallSeconds()));
     platform_out_.WaitForAcks(DDS_MSECS(200));
@@ -162,11 +202,237 @@ class MotherNode {
 
   void StepOnce(double now) {
     DrainSensors();
-    if (TeamMode()) {
+    PollActions();
+    if (TeamMode() && team_.halted) {
+      StepHalted();
+    } else if (TeamMode()) {
       StepStation(now);
     } else {
       StepSingle(now);
     }
+    UpdateGoal(now);
+    if (team_.mission) {
+      team_.active_out.Write(WireFromMission(*team_.mission, WallSeconds()));
+    }
+  }
+
+  // ---- the actions ----
+
+  template <class A, class ToRequest>
+  void PollServer(ActionServer<A>& server, MissionKind kind, ToRequest to_request) {
+    server.Poll(
+        [&](const GoalId& id, const typename A::Goal& goal) {
+          if (actions_.running || actions_.arrived) {
+            std::fprintf(stderr, "%s: %s goal %s rejected: busy with another goal\n", log_,
+                         ToString(kind), ToString(id).c_str());
+            return false;
+          }
+          ActionSide::Running r;
+          r.kind = kind;
+          r.id = id;
+          actions_.arrived = std::make_pair(r, to_request(goal));
+          return true;
+        },
+        [&](const GoalId& id) {
+          const bool ours = actions_.running && actions_.running->id == id;
+          if (ours) actions_.cancel_asked = true;
+          return ours;
+        });
+  }
+
+  void PollActions() {
+    const auto ids = [](const dds_sequence_uint8& s) {
+      std::vector<std::uint32_t> v;
+      for (std::uint32_t k = 0; k < s._length; ++k) v.push_back(s._buffer[k]);
+      return v;
+    };
+    PollServer(actions_.retrieve, MissionKind::kRetrieve, [&](const RetrieveAction::Goal& g) {
+      MissionRequest r;
+      r.kind = MissionKind::kRetrieve;
+      r.child_ids = ids(g.child_ids);
+      r.all = g.all;
+      r.policy = g.policy ? g.policy : "";
+      return r;
+    });
+    PollServer(actions_.deploy, MissionKind::kDeploy, [&](const DeployAction::Goal& g) {
+      MissionRequest r;
+      r.kind = MissionKind::kDeploy;
+      r.child_ids = ids(g.child_ids);
+      r.all = g.all;
+      r.target_poses = g.target_poses._length;
+      return r;
+    });
+    PollServer(actions_.dock, MissionKind::kDock, [&](const DockAction::Goal& g) {
+      MissionRequest r;
+      r.kind = MissionKind::kDock;
+      r.child_ids = {g.child_id};
+      return r;
+    });
+    PollServer(actions_.undock, MissionKind::kUndock, [&](const UndockAction::Goal& g) {
+      MissionRequest r;
+      r.kind = MissionKind::kUndock;
+      r.child_ids = {g.child_id};
+      return r;
+    });
+    if (actions_.arrived) {
+      auto [running, request] = *actions_.arrived;
+      actions_.arrived.reset();
+      BeginGoal(running, request);
+    }
+  }
+
+  MotherKnowledge Knowledge() const {
+    MotherKnowledge k;
+    for (int i = 0; i < control::kMaxTeamChildren; ++i)
+      k.on_network[i] = team_.features_in[i].MatchedWriters() > 0;
+    k.single_child_on_network = features_in_.MatchedWriters() > 0;
+    k.capsule_child = platform_.capsule_child;
+    k.capsules = options_.capsules;
+    return k;
+  }
+
+  // Calls f(server) with the server of the goal's action.
+  template <class F>
+  void WithServer(MissionKind kind, F f) {
+    switch (kind) {
+      case MissionKind::kRetrieve: f(actions_.retrieve); break;
+      case MissionKind::kDeploy: f(actions_.deploy); break;
+      case MissionKind::kDock: f(actions_.dock); break;
+      case MissionKind::kUndock: f(actions_.undock); break;
+    }
+  }
+
+  void BeginGoal(const ActionSide::Running& goal, const MissionRequest& request) {
+    MissionPlan plan = PlanMission(request, Knowledge());
+    if (plan.code == MissionError::kNone && plan.single) {
+      plan.code = MissionError::kInvalidGoal;
+      plan.message = "a child alone docks when its world starts the docking (mdock world)";
+    }
+    if (plan.code != MissionError::kNone) {
+      std::fprintf(stderr, "%s: %s goal %s aborted: %s (%u)\n", log_, ToString(goal.kind),
+                   ToString(goal.id).c_str(), plan.message.c_str(),
+                   static_cast<unsigned>(plan.code));
+      WithServer(goal.kind, [&](auto& server) {
+        server.Execute(goal.id);
+        server.Finish(goal.id, GoalEvent::kAbort, RefusedResult(plan.code, plan.message));
+      });
+      return;
+    }
+    MissionMessage m;
+    m.docking_id = NewMissionId();
+    m.mission = plan.mission;
+    m.stowed = plan.stowed;
+    TakeUpMission(m);
+    if (!team_.station) {
+      WithServer(goal.kind, [&](auto& server) {
+        server.Execute(goal.id);
+        server.Finish(goal.id, GoalEvent::kAbort,
+                      RefusedResult(MissionError::kInvalidGoal, "her station refused the mission"));
+      });
+      return;
+    }
+    actions_.running = goal;
+    actions_.running->mission_id = m.docking_id;
+    actions_.cancel_asked = false;
+    actions_.seen = ChildObservations{};
+    actions_.last_feedback_s = -1e9;
+    WithServer(goal.kind, [&](auto& server) { server.Execute(goal.id); });
+    std::fprintf(stderr, "%s: %s goal %s accepted: mission %u\n", log_, ToString(goal.kind),
+                 ToString(goal.id).c_str(), m.docking_id);
+  }
+
+  std::uint32_t NewMissionId() {
+    std::uint32_t id = static_cast<std::uint32_t>(WallSeconds() * 1000.0) & 0x7fffffffu;
+    id |= 1u;
+    if (team_.mission && id == team_.mission->docking_id) id += 2;
+    return id;
+  }
+
+  // Ends the running goal: event kSucceed, kAbort or kCanceled.
+  void EndGoal(GoalEvent event, MissionError ended) {
+    const ActionSide::Running goal = *actions_.running;
+    actions_.running.reset();
+    const MissionResult result =
+        ResultFromStation(team_.station->task(), team_.mission->mission, actions_.seen,
+                          goal.mission_id, ended);
+    WithServer(goal.kind, [&](auto& server) { server.Finish(goal.id, event, result); });
+    std::fprintf(stderr, "%s: %s goal %s %s: %s (%u)\n", log_, ToString(goal.kind),
+                 ToString(goal.id).c_str(),
+                 event == GoalEvent::kSucceed    ? "succeeded"
+                 : event == GoalEvent::kCanceled ? "canceled"
+                                                 : "aborted",
+                 ToString(result.code), static_cast<unsigned>(result.code));
+  }
+
+  void UpdateGoal(double now) {
+    if (!actions_.running) return;
+    if (!team_.station || !team_.mission ||
+        team_.mission->docking_id != actions_.running->mission_id) {
+      EndGoal(GoalEvent::kAbort, MissionError::kPreempted);  // another mission took over
+      return;
+    }
+    if (actions_.cancel_asked) {
+      actions_.cancel_asked = false;
+      team_.halted = true;  // every robot holds still from this step on
+      StepHalted();
+      EndGoal(GoalEvent::kCanceled, MissionError::kCanceled);
+      return;
+    }
+    const control::StationTaskState& st = team_.station->task();
+    if (st.state == control::StationState::kDone) {
+      const MissionResult r = ResultFromStation(st, team_.mission->mission, actions_.seen,
+                                                actions_.running->mission_id);
+      EndGoal(r.code == MissionError::kNone ? GoalEvent::kSucceed : GoalEvent::kAbort,
+              MissionError::kNone);
+      return;
+    }
+    if (now - actions_.last_feedback_s >= 0.2) {
+      actions_.last_feedback_s = now;
+      std::string state = control::ToString(st.state);
+      if (st.state == control::StationState::kServing && st.current != 0) {
+        state += " " + std::to_string(st.current) + ": " + control::ToString(st.mother.state);
+      }
+      const MissionFeedback f = FeedbackFromStation(st, team_.mission->mission, actions_.seen,
+                                                    state, actions_.running->mission_id);
+      const GoalId id = actions_.running->id;
+      WithServer(actions_.running->kind, [&](auto& server) { server.PublishFeedback(id, f); });
+    }
+  }
+
+  // Her mission's goal was canceled: zero turn, the platform held, every child told to
+  // hold still (MotherStatus.halted), until a new mission.
+  void StepHalted() {
+    const double stamp_s = WallSeconds();
+    cmd_vel_.Write(TwistFromMotherOmega(0.0));
+    platform_out_.Write(WireFromPlatformCommand(control::PlatformCommand::kHold, stamp_s));
+    control::MotherStatus status;
+    status.seq = ++halted_seq_;
+    status.stamp_s = stamp_s;
+    status.halted = true;
+    status.station_state = static_cast<std::uint8_t>(team_.station->task().state);
+    team_.status_out.Write(WireFromMotherStatus(status));
+  }
+
+  // What she knows of each child beside her records: its latest features, their age, and
+  // her estimate of its pose (eqs. 1-6 inverted) when it entered directed.
+  void Observe(int i, const control::FeatureMessage& m, double arrival_steady_s, double now) {
+    ChildObservations::One& o = actions_.seen.child[i];
+    const bool entered_directed = m.child_state == control::ChildState::kDirected &&
+                                  (!o.heard || o.last.child_state != control::ChildState::kDirected);
+    if (entered_directed && team_.station) {
+      const control::StationParams& p = team_.station->params();
+      const geometry::PoseEstimate pose =
+          geometry::EstimatePose(p.camera, p.mount, m.features.uh_px, m.features.vh_px,
+                                 m.features.kh);
+      if (pose.valid) {
+        o.directed_estimate = true;
+        o.dxe_m = pose.xe_m;
+        o.dalpha_rad = pose.alpha_rad;
+      }
+    }
+    o.heard = true;
+    o.last = m;
+    o.age_s = now - arrival_steady_s;
   }
 
   void DrainSensors() {
@@ -201,6 +467,7 @@ class MotherNode {
       return;
     }
     team_.steps = 0;
+    team_.halted = false;
     team_.cause = "mission started";
     have_last_step_ = false;
     for (FeatureInbox& inbox : team_.inboxes) {
@@ -244,6 +511,9 @@ class MotherNode {
         in.arrived[i] = true;
         in.messages[i] = inbox.latest;
         inbox.fresh = false;
+        Observe(i, inbox.latest, inbox.latest_arrival_steady_s, now);
+      } else if (actions_.seen.child[i].heard) {
+        actions_.seen.child[i].age_s = now - inbox.latest_arrival_steady_s;
       }
       taken += inbox.taken;
     }
@@ -362,11 +632,13 @@ class MotherNode {
   PlatformReading platform_;
   robot::RangeScan proximity_;
   TeamSide team_;
+  ActionSide actions_;
   std::uint32_t taken_ = 0, taken_base_ = 0;
   std::uint64_t bad_messages_ = 0;
   bool have_last_step_ = false;
   double last_step_s_ = 0.0;
   bool stale_logged_ = false;
+  std::uint32_t halted_seq_ = 0;
 };
 
 }  // namespace

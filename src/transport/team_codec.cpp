@@ -28,6 +28,7 @@ mdock_msgs_msg_dds__MotherStatus_ WireFromMotherStatus(const control::MotherStat
   w.served_child_id = static_cast<uint8_t>(s.served_child_id);
   w.release_child_id = static_cast<uint8_t>(s.release_child_id);
   w.sweep_blocked = s.sweep_blocked;
+  w.halted = s.halted;
   return w;
 }
 
@@ -43,6 +44,7 @@ bool MotherStatusFromWire(const mdock_msgs_msg_dds__MotherStatus_& w, control::M
   s.served_child_id = w.served_child_id;
   s.release_child_id = w.release_child_id;
   s.sweep_blocked = w.sweep_blocked;
+  s.halted = w.halted;
   *out = s;
   return true;
 }

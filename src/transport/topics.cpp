@@ -46,6 +46,9 @@ const Topic<wire::StationState> kStationState{{"mother/station/state",
 const Topic<wire::PlatformState> kChildPlatformState{
     {"child/platform/state", DdsType<wire::PlatformState>::descriptor(), QosProfile::kReliable10,
      "world", "child (team)"}};
+const Topic<wire::StationMission> kActiveMission{{"mother/mission/active",
+                                                  DdsType<wire::StationMission>::descriptor(),
+                                                  QosProfile::kReliable10, "mother", "world"}};
 }  // namespace topics
 
 const TopicInfo* const* AllTopics(int* count) {
@@ -57,7 +60,8 @@ const TopicInfo* const* AllTopics(int* count) {
       &topics::kMotherTaskState.info, &topics::kChildProximity.info,
       &topics::kMotherProximity.info, &topics::kStationMission.info,
       &topics::kMotherOdometry.info,  &topics::kMotherStatus.info,
-      &topics::kStationState.info,    &topics::kChildPlatformState.info};
+      &topics::kStationState.info,    &topics::kChildPlatformState.info,
+      &topics::kActiveMission.info};
   *count = static_cast<int>(sizeof all / sizeof all[0]);
   return all;
 }

@@ -47,6 +47,7 @@ struct FeatureMessage {
   // under the `priority` policy). A child past linking asks to dock.
   std::uint32_t child_id = 0;
   std::int32_t priority = 0;
+  FailureCause failure = FailureCause::kNone;  // why it failed (child_state failed)
 };
 
 // What the mother tells every child, each step: whom she serves, and whether her turn is
@@ -59,6 +60,7 @@ struct MotherStatus {
   std::uint32_t release_child_id = 0;  // lowered on the platform: it may back out
   bool sweep_blocked = false;
   std::uint8_t station_state = 0;  // a team's StationState (station_task.hpp); 0 alone
+  bool halted = false;  // her mission was canceled: every child holds still until the next
 };
 
 struct MotherInputs {

@@ -21,6 +21,8 @@ struct PlatformReading {
   bool undock_request = false;     // the team is asked to undock the child
   std::uint32_t docking_id = 0;    // the docking under way; 0 none. A new id starts afresh.
   bool child_held = false;         // the station holds the child (a capsule, or carried)
+  // The mother's capsule sensors: the child id each capsule holds, 0 empty.
+  std::array<std::uint8_t, 8> capsule_child{};
 };
 
 // A ring of range sensors (infrared or time-of-flight), beam i pointing at bearing

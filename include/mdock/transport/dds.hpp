@@ -26,6 +26,7 @@ class DdsError : public std::runtime_error {
 enum class QosProfile {
   kReliable10,   // commands, features, states: reliable, keep last 10, volatile
   kBestEffort5,  // camera images: best effort, keep last 5 (ROS 2's sensor data)
+  kActionStatus,  // an action's status: reliable, keep last 1, transient local (rcl_action)
 };
 
 // The IDL descriptor of a sample type T: specialised for every type (dds_types.hpp).
@@ -62,13 +63,20 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
+// A domain participant. Its USER_DATA is "enclave=/;", as rmw_cyclonedds's: a ROS 2 graph
+// (`ros2 topic list`, `ros2 action list`) takes in only participants that carry it.
 class Participant {
  public:
   explicit Participant(dds_domainid_t domain = DomainFromEnvironment());
   dds_entity_t get() const { return participant_.get(); }
+  // A service's or client's id for its endpoints' USER_DATA, as rmw_cyclonedds forms it:
+  // this participant's 12-byte GUID prefix and a big-endian count (1, 2, ...), each byte in
+  // hex, '.' between them. Each call gives the next.
+  std::string NextServiceClientId() const;
 
  private:
   Entity participant_;
+  mutable std::uint32_t service_client_count_ = 0;
 };
 
 namespace detail {
@@ -77,9 +85,15 @@ namespace detail {
 // reader.
 class WriterBase {
  public:
+  // user_data: the writer's USER_DATA QoS ("" none), e.g. "serviceid=...;" for a service.
+  // topic_name: as given on the wire (rt/, rq/, rr/ prefixed) when wire_name is true, else
+  // a ROS name that gets "rt/".
   WriterBase(const Participant& participant, const dds_topic_descriptor_t* desc,
-             const std::string& ros_name, QosProfile qos);
+             const std::string& ros_name, QosProfile qos, const std::string& user_data = "",
+             bool wire_name = false);
   std::uint32_t MatchedReaders() const;
+  // Cyclone's 64-bit handle of this writer: rmw_cyclonedds's client id in a request header.
+  std::uint64_t InstanceHandle() const;
   // Waits until every matched reliable reader has acknowledged what was written (at most
   // timeout_ns); true if they all did. Used before shutting down, so the last zero-velocity
   // command is not lost with the process.
@@ -101,7 +115,8 @@ class WriterBase {
 class ReaderBase {
  public:
   ReaderBase(const Participant& participant, const dds_topic_descriptor_t* desc,
-             const std::string& ros_name, QosProfile qos);
+             const std::string& ros_name, QosProfile qos, const std::string& user_data = "",
+             bool wire_name = false);
   std::uint32_t MatchedWriters() const;
   // Waits up to timeout_ns for a sample to arrive; true if one is ready.
   bool Wait(dds_duration_t timeout_ns) const;
@@ -128,8 +143,9 @@ class ReaderBase {
 template <class T>
 class Writer : public detail::WriterBase {
  public:
-  Writer(const Participant& participant, const std::string& ros_name, QosProfile qos)
-      : WriterBase(participant, DdsType<T>::descriptor(), ros_name, qos) {}
+  Writer(const Participant& participant, const std::string& ros_name, QosProfile qos,
+         const std::string& user_data = "", bool wire_name = false)
+      : WriterBase(participant, DdsType<T>::descriptor(), ros_name, qos, user_data, wire_name) {}
   void Write(const T& sample) const { WriteSample(&sample); }
 };
 
@@ -137,8 +153,9 @@ class Writer : public detail::WriterBase {
 template <class T>
 class Reader : public detail::ReaderBase {
  public:
-  Reader(const Participant& participant, const std::string& ros_name, QosProfile qos)
-      : ReaderBase(participant, DdsType<T>::descriptor(), ros_name, qos) {}
+  Reader(const Participant& participant, const std::string& ros_name, QosProfile qos,
+         const std::string& user_data = "", bool wire_name = false)
+      : ReaderBase(participant, DdsType<T>::descriptor(), ros_name, qos, user_data, wire_name) {}
   // Moves at most one sample into *sample (true if it did); *source_timestamp_ns, when
   // given, is when the writer wrote it (its clock, ns since the epoch), for one-way
   // latency. Strings and sequences in it are allocated by DDS: take into a Sample<T>, or

@@ -45,6 +45,9 @@ extern const Topic<wire::Odometry> kMotherOdometry;           // world -> mother
 extern const Topic<wire::MotherStatus> kMotherStatus;         // mother -> children
 extern const Topic<wire::StationState> kStationState;         // mother -> world
 extern const Topic<wire::PlatformState> kChildPlatformState;  // world -> child
+// The mission she works on now (a goal's, or the world's), each step: the world adopts
+// its docking id (0: none).
+extern const Topic<wire::StationMission> kActiveMission;  // mother -> world
 }  // namespace topics
 
 // Every topic above, for listings.

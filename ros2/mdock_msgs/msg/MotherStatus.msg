@@ -7,3 +7,4 @@ uint8 station_state      # idle 0, fetching 1, lowering 2, releasing 3, turning 
 uint8 served_child_id    # granted: it may come in; 0 none (the others wait)
 uint8 release_child_id   # lowered on the platform: it may back out; 0 none
 bool sweep_blocked       # a robot inside her sweep holds her turn
+bool halted              # her mission was canceled: every child holds still until the next

@@ -1,0 +1,46 @@
+// From an action's goal to the mission the mother runs, or the numbered reason she refuses
+// it (mission_report.hpp's codes): unknown children, capsules full or empty, a bad policy.
+// Pure: what she knows (which children are on the network, what her capsule sensors
+// read) is passed in.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mdock/control/station_task.hpp"
+#include "mdock/transport/mission_report.hpp"
+
+namespace mdock::transport {
+
+enum class MissionKind { kRetrieve, kDeploy, kDock, kUndock };
+const char* ToString(MissionKind k);  // "retrieve", "deploy", "dock", "undock"
+
+struct MissionRequest {
+  MissionKind kind = MissionKind::kRetrieve;
+  std::vector<std::uint32_t> child_ids;  // Retrieve/Deploy's; Dock/Undock's one id (0: alone)
+  bool all = false;
+  std::string policy;  // "" fifo
+  std::size_t target_poses = 0;
+};
+
+// What the mother knows when a goal arrives.
+struct MotherKnowledge {
+  std::array<bool, control::kMaxTeamChildren> on_network{};  // its features writer matched
+  bool single_child_on_network = false;                      // child/features (a child alone)
+  std::array<std::uint8_t, control::kMaxCapsules> capsule_child{};  // her capsule sensors
+  int capsules = 3;
+};
+
+struct MissionPlan {
+  MissionError code = MissionError::kNone;  // kNone: run it
+  std::string message;                      // why not, one line
+  bool single = false;                      // a child alone: her single-child docking
+  control::StationMission mission;
+  std::array<int, control::kMaxTeamChildren> stowed{};  // capsule of child i + 1, -1 none
+};
+
+MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& known);
+
+}  // namespace mdock::transport

@@ -1,0 +1,106 @@
+#include "mdock/transport/mission_goal.hpp"
+
+#include <algorithm>
+
+namespace mdock::transport {
+
+const char* ToString(MissionKind k) {
+  switch (k) {
+    case MissionKind::kRetrieve: return "retrieve";
+    case MissionKind::kDeploy: return "deploy";
+    case MissionKind::kDock: return "dock";
+    case MissionKind::kUndock: return "undock";
+  }
+  return "?";
+}
+
+namespace {
+
+MissionPlan Refuse(MissionError code, const std::string& message) {
+  MissionPlan p;
+  p.code = code;
+  p.message = message;
+  return p;
+}
+
+}  // namespace
+
+MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& known) {
+  MissionPlan plan;
+  plan.stowed.fill(-1);
+  for (int k = 0; k < known.capsules && k < control::kMaxCapsules; ++k) {
+    const std::uint8_t id = known.capsule_child[k];
+    if (id >= 1 && id <= control::kMaxTeamChildren) plan.stowed[id - 1] = k;
+  }
+  const bool retrieving = request.kind == MissionKind::kRetrieve || request.kind == MissionKind::kDock;
+  if (request.kind == MissionKind::kDock || request.kind == MissionKind::kUndock) {
+    if (request.child_ids.size() != 1) return Refuse(MissionError::kInvalidGoal, "one child id");
+    if (request.child_ids[0] == 0) {
+      if (request.kind == MissionKind::kUndock)
+        return Refuse(MissionError::kInvalidGoal,
+                      "a child alone is undocked by its platform's undock request, not by undock");
+      if (!known.single_child_on_network)
+        return Refuse(MissionError::kUnknownChild, "no child alone on rt/child/features");
+      plan.single = true;
+      return plan;
+    }
+  }
+  if (request.target_poses > 0)
+    return Refuse(MissionError::kInvalidGoal, "deploy target poses are not supported yet");
+  control::GrantPolicy policy = control::GrantPolicy::kFifo;
+  if (!request.policy.empty() && !control::GrantPolicyFromString(request.policy, &policy))
+    return Refuse(MissionError::kInvalidGoal,
+                  "policy '" + request.policy + "': fifo, nearest or priority");
+  plan.mission.policy = policy;
+
+  std::vector<std::uint32_t> ids = request.child_ids;
+  if (request.all) {
+    if (!ids.empty()) return Refuse(MissionError::kInvalidGoal, "child ids and all together");
+    for (std::uint32_t id = 1; id <= control::kMaxTeamChildren; ++id) {
+      const bool stowed = plan.stowed[id - 1] >= 0;
+      if (known.on_network[id - 1] && stowed != retrieving) ids.push_back(id);
+    }
+    if (ids.empty())
+      return Refuse(retrieving ? MissionError::kUnknownChild : MissionError::kCapsuleEmpty,
+                    retrieving ? "no child on the floor to retrieve" : "no stowed child to deploy");
+  }
+  if (ids.empty()) return Refuse(MissionError::kInvalidGoal, "no child ids (or all)");
+  std::uint32_t mask = 0;
+  int to_stow = 0;
+  for (std::uint32_t id : ids) {
+    if (id < 1 || id > control::kMaxTeamChildren)
+      return Refuse(MissionError::kUnknownChild, "child " + std::to_string(id) + ": ids are 1..8");
+    if (mask & (1u << (id - 1)))
+      return Refuse(MissionError::kInvalidGoal, "child " + std::to_string(id) + " twice");
+    if (!known.on_network[id - 1])
+      return Refuse(MissionError::kUnknownChild,
+                    "child " + std::to_string(id) + ": no writer on rt/child_" +
+                        std::to_string(id) + "/features (is `mdock child --id " +
+                        std::to_string(id) + "` running?)");
+    const bool stowed = plan.stowed[id - 1] >= 0;
+    if (retrieving && stowed)
+      return Refuse(MissionError::kInvalidGoal,
+                    "child " + std::to_string(id) + " is already stowed (capsule " +
+                        std::to_string(plan.stowed[id - 1] + 1) + ")");
+    if (!retrieving && !stowed)
+      return Refuse(MissionError::kCapsuleEmpty,
+                    "child " + std::to_string(id) + " is in no capsule: nothing to deploy");
+    mask |= 1u << (id - 1);
+    if (retrieving) ++to_stow;
+  }
+  int empty = 0;
+  for (int k = 0; k < known.capsules && k < control::kMaxCapsules; ++k)
+    empty += known.capsule_child[k] == 0 ? 1 : 0;
+  if (to_stow > empty)
+    return Refuse(MissionError::kCapsuleFull, std::to_string(to_stow) + " to retrieve, " +
+                                                  std::to_string(empty) + " empty capsule" +
+                                                  (empty == 1 ? "" : "s"));
+  if (retrieving) {
+    plan.mission.retrieve_mask = mask;
+  } else {
+    plan.mission.deploy_mask = mask;
+  }
+  return plan;
+}
+
+}  // namespace mdock::transport
