@@ -5,7 +5,7 @@ target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::s
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The three DDS processes, where Cyclone DDS was found.
 if(TARGET mdock_transport)
-  target_sources(mdock PRIVATE world_command.cpp child_command.cpp mother_command.cpp topics_command.cpp)
+  target_sources(mdock PRIVATE world_command.cpp child_command.cpp mother_command.cpp topics_command.cpp request_command.cpp)
   target_link_libraries(mdock PRIVATE mdock::transport mdock::world_node)
   target_compile_definitions(mdock PRIVATE MDOCK_HAVE_DDS=1)
 endif()

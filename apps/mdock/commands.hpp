@@ -19,6 +19,7 @@ void AddWorldCommand(CLI::App& app, int& exit_code);
 void AddChildCommand(CLI::App& app, int& exit_code);
 void AddMotherCommand(CLI::App& app, int& exit_code);
 void AddTopicsCommand(CLI::App& app, int& exit_code);
+void AddRequestCommand(CLI::App& app, int& exit_code);
 #endif
 
 }  // namespace mdock::app

@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   mdock::app::AddChildCommand(app, exit_code);
   mdock::app::AddMotherCommand(app, exit_code);
   mdock::app::AddTopicsCommand(app, exit_code);
+  mdock::app::AddRequestCommand(app, exit_code);
 #endif
   // A command that is not one: named, with the nearest that is (CLI11 says only that a
   // subcommand is required).

@@ -58,10 +58,29 @@ int RunTeamWorld(const WorldOptions& o) {
     return 2;
   }
   world_node::WorldNodeOptions node = o.node;
-  node.record = !o.out.empty();
+  node.record = !o.out.empty() && !node.serve;
+  // Serving, each mission's summary as it ends (a JSON line with --json).
+  const bool json = o.run.json;
+  const auto on_mission = [json](const sim::TeamOptions& team,
+                                 const world_node::TeamWorldNodeResult& r) {
+    if (json) {
+      nlohmann::json j = sim::TeamSummaryJson(team, r.summary);
+      j["mission_id"] = r.transport.docking_id;
+      std::printf("%s\n", j.dump().c_str());
+    } else {
+      std::printf("mission %u\n%s", r.transport.docking_id,
+                  sim::FormatTeamSummary(team, r.summary).c_str());
+    }
+    std::fflush(stdout);
+  };
   const world_node::TeamWorldNodeResult result =
-      world_node::RunTeamWorldNode(prepared->world, prepared->team, node);
+      world_node::RunTeamWorldNode(prepared->world, prepared->team, node, on_mission);
   using world_node::WorldNodeEnd;
+  if (node.serve)
+    return result.end == WorldNodeEnd::kInterrupted ||
+                   result.end == WorldNodeEnd::kInterruptedWaiting
+               ? 0
+               : 1;
   if (result.end == WorldNodeEnd::kRobotsRefused) return 2;
   if (result.end != WorldNodeEnd::kJudged && result.end != WorldNodeEnd::kInterrupted) return 1;
   int code = result.summary.success ? 0 : 3;
@@ -92,6 +111,11 @@ int RunTeamWorld(const WorldOptions& o) {
 
 int RunWorld(WorldOptions o) {
   if (o.children > 0) return RunTeamWorld(o);
+  if (o.node.serve) {
+    std::cerr << "mdock world: --serve is a team's (give --children N); a child alone docks "
+                 "when the world starts it\n";
+    return 2;
+  }
   if (!o.retrieve.empty() || !o.deploy.empty()) {
     std::cerr << "mdock world: --retrieve and --deploy are a team's: give --children N\n";
     return 2;
@@ -173,6 +197,10 @@ void AddWorldCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag(
       "--undock", o->undock,
       "After docking, ask to undock (platform state's undock_request): lower and reverse out");
+  cmd->add_flag("--serve", o->node.serve,
+                "With --children: simulate and wait for the missions from `mdock request` (the "
+                "mother's actions), one after another, until SIGINT; --deploy IDS only says "
+                "which children start in the capsules");
   cmd->callback([o, &exit_code] { exit_code = RunWorld(*o); });
 }
 

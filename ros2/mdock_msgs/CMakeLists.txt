@@ -5,6 +5,8 @@ project(mdock_msgs)
 find_package(ament_cmake REQUIRED)
 find_package(rosidl_default_generators REQUIRED)
 find_package(std_msgs REQUIRED)
+find_package(geometry_msgs REQUIRED)
+find_package(action_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/ImageFeatures.msg"
   "msg/TaskState.msg"
@@ -13,5 +15,11 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/MotherStatus.msg"
   "msg/StationMission.msg"
   "msg/StationState.msg"
-  DEPENDENCIES std_msgs)
+  "msg/ChildProgress.msg"
+  "msg/ChildResult.msg"
+  "action/Retrieve.action"
+  "action/Deploy.action"
+  "action/Dock.action"
+  "action/Undock.action"
+  DEPENDENCIES std_msgs geometry_msgs action_msgs)
 ament_package()

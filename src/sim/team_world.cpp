@@ -106,6 +106,7 @@ struct TeamWorld::Impl {
         mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
         mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
         children_(options.children.size()) {
+    mother_yaw_rad_ = options.mother_yaw_rad;
     for (std::size_t i = 0; i < options.children.size(); ++i) {
       WorldChild& c = children_[i];
       c.start = options.children[i];
@@ -113,7 +114,7 @@ struct TeamWorld::Impl {
         c.where = Where::kCapsule;
         capsule_child_[c.start.capsule] = c.start.id;
       }
-      c.drive.X_WB = c.start.start_M;
+      c.drive.X_WB = Compose(X_WM(), c.start.start_M);
       c.active = !options.sequential || i == 0;
     }
     DrawTrial();
@@ -578,5 +579,24 @@ std::uint32_t TeamWorld::frame() const { return impl_->frame_; }
 double TeamWorld::max_time_s() const { return impl_->max_time_s_; }
 std::size_t TeamWorld::children() const { return impl_->children_.size(); }
 std::uint32_t TeamWorld::id(std::size_t i) const { return impl_->children_[i].start.id; }
+
+std::vector<TeamChildStart> TeamWorld::Bodies() const {
+  std::vector<TeamChildStart> out;
+  const Pose2 X_MW = Inverse(impl_->X_WM());
+  for (const auto& c : impl_->children_) {
+    TeamChildStart s = c.start;
+    s.capsule = -1;
+    if (c.where == Where::kCapsule) {
+      for (int k = 0; k < control::kMaxCapsules; ++k)
+        if (impl_->capsule_child_[k] == c.start.id) s.capsule = k;
+    } else {
+      s.start_M = Compose(X_MW, c.drive.X_WB);
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+double TeamWorld::mother_yaw_rad() const { return impl_->mother_yaw_rad_; }
 
 }  // namespace mdock::sim

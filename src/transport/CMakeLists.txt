@@ -36,7 +36,7 @@ idlc_generate(TARGET mdock_idl BASE_DIR ${PROJECT_SOURCE_DIR}/idl DEFAULT_EXTENS
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/action/Dock.idl
     ${PROJECT_SOURCE_DIR}/idl/mdock_msgs/action/Undock.idl)
 add_library(mdock_transport dds.cpp codec.cpp topics.cpp node_runtime.cpp child_node.cpp mother_node.cpp node_reports.cpp robot_process.cpp team_codec.cpp
-  goal_state.cpp mission_report.cpp mission_goal.cpp action_types.cpp)
+  goal_state.cpp mission_report.cpp mission_goal.cpp action_types.cpp request.cpp)
 add_library(mdock::transport ALIAS mdock_transport)
 target_include_directories(mdock_transport PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(mdock_transport PUBLIC mdock::core mdock::robot mdock::config mdock::camera mdock_idl

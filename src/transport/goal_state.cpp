@@ -52,8 +52,7 @@ std::optional<GoalStatus> NextGoalStatus(GoalStatus s, GoalEvent e) {
       if (e == GoalEvent::kSucceed) return GoalStatus::kSucceeded;
       if (e == GoalEvent::kAbort) return GoalStatus::kAborted;
       return std::nullopt;
-    default:
-      return std::nullopt;  // terminal or unknown: nothing moves it
+    default: return std::nullopt;  // terminal or unknown: nothing moves it
   }
 }
 

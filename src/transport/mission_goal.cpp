@@ -32,7 +32,8 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
     const std::uint8_t id = known.capsule_child[k];
     if (id >= 1 && id <= control::kMaxTeamChildren) plan.stowed[id - 1] = k;
   }
-  const bool retrieving = request.kind == MissionKind::kRetrieve || request.kind == MissionKind::kDock;
+  const bool retrieving =
+      request.kind == MissionKind::kRetrieve || request.kind == MissionKind::kDock;
   if (request.kind == MissionKind::kDock || request.kind == MissionKind::kUndock) {
     if (request.child_ids.size() != 1) return Refuse(MissionError::kInvalidGoal, "one child id");
     if (request.child_ids[0] == 0) {
@@ -79,9 +80,9 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
                         std::to_string(id) + "` running?)");
     const bool stowed = plan.stowed[id - 1] >= 0;
     if (retrieving && stowed)
-      return Refuse(MissionError::kInvalidGoal,
-                    "child " + std::to_string(id) + " is already stowed (capsule " +
-                        std::to_string(plan.stowed[id - 1] + 1) + ")");
+      return Refuse(MissionError::kInvalidGoal, "child " + std::to_string(id) +
+                                                    " is already stowed (capsule " +
+                                                    std::to_string(plan.stowed[id - 1] + 1) + ")");
     if (!retrieving && !stowed)
       return Refuse(MissionError::kCapsuleEmpty,
                     "child " + std::to_string(id) + " is in no capsule: nothing to deploy");

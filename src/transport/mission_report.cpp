@@ -128,7 +128,8 @@ MissionResult ResultFromStation(const control::StationTaskState& st,
     ChildOutcome c;
     c.child_id = id;
     const bool retrieve = (mission.retrieve_mask >> (id - 1)) & 1u;
-    c.success = retrieve ? r.job == control::ChildJob::kStowed : r.job == control::ChildJob::kDeployed;
+    c.success =
+        retrieve ? r.job == control::ChildJob::kStowed : r.job == control::ChildJob::kDeployed;
     c.job = control::ToString(r.job);
     c.capsule = r.capsule;
     c.time_s = r.finished_s;

@@ -352,9 +352,8 @@ class MotherNode {
   void EndGoal(GoalEvent event, MissionError ended) {
     const ActionSide::Running goal = *actions_.running;
     actions_.running.reset();
-    const MissionResult result =
-        ResultFromStation(team_.station->task(), team_.mission->mission, actions_.seen,
-                          goal.mission_id, ended);
+    const MissionResult result = ResultFromStation(team_.station->task(), team_.mission->mission,
+                                                   actions_.seen, goal.mission_id, ended);
     WithServer(goal.kind, [&](auto& server) { server.Finish(goal.id, event, result); });
     std::fprintf(stderr, "%s: %s goal %s %s: %s (%u)\n", log_, ToString(goal.kind),
                  ToString(goal.id).c_str(),
@@ -417,17 +416,17 @@ class MotherNode {
   // her estimate of its pose (eqs. 1-6 inverted) when it entered directed.
   void Observe(int i, const control::FeatureMessage& m, double arrival_steady_s, double now) {
     ChildObservations::One& o = actions_.seen.child[i];
-    const bool entered_directed = m.child_state == control::ChildState::kDirected &&
-                                  (!o.heard || o.last.child_state != control::ChildState::kDirected);
+    const bool entered_directed =
+        m.child_state == control::ChildState::kDirected &&
+        (!o.heard || o.last.child_state != control::ChildState::kDirected);
     if (entered_directed && team_.station) {
       const control::StationParams& p = team_.station->params();
-      const geometry::PoseEstimate pose =
-          geometry::EstimatePose(p.camera, p.mount, m.features.uh_px, m.features.vh_px,
-                                 m.features.kh);
+      const geometry::PoseEstimate pose = geometry::EstimatePose(
+          p.camera, p.mount, m.features.uh_px, m.features.vh_px, m.features.kh);
       if (pose.valid) {
         o.directed_estimate = true;
         o.dxe_m = pose.xe_m;
-        o.dalpha_rad = pose.alpha_rad;
+        o.dalpha_rad = pose.alpha_rad - 1.5707963267948966;  // eq. 8: off the entry axis
       }
     }
     o.heard = true;

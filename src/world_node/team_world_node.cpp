@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mdock/sim/team_world.hpp"
+#include "mdock/transport/action_client.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/node_runtime.hpp"
 #include "mdock/transport/team_codec.hpp"
@@ -55,10 +56,12 @@ struct ChildIo {
 class TeamWorldNode {
  public:
   TeamWorldNode(const sim::WorldConfig& config, const sim::TeamOptions& team,
-                const WorldNodeOptions& node, TeamWorldNodeResult& result)
+                const WorldNodeOptions& node, const TeamMissionReport& on_mission,
+                TeamWorldNodeResult& result)
       : config_(config),
         team_(team),
         node_(node),
+        on_mission_(on_mission),
         log_(node.log_name.c_str()),
         result_(result),
         mother_platform_(tp::MakeWriter(participant_, tp::topics::kPlatformState, node.ns)),
@@ -70,36 +73,174 @@ class TeamWorldNode {
         station_state_(tp::MakeReader(participant_, tp::topics::kStationState, node.ns)),
         status_(tp::MakeReader(participant_, tp::topics::kMotherStatus, node.ns)),
         mother_state_(tp::MakeReader(participant_, tp::topics::kMotherTaskState, node.ns)),
-        world_(config, team, node.record ? &result.record : nullptr) {
+        active_in_(tp::MakeReader(participant_, tp::topics::kActiveMission, node.ns)),
+        retrieve_(participant_, ActionName(tp::RetrieveAction::kRosName, node.ns)),
+        deploy_(participant_, ActionName(tp::DeployAction::kRosName, node.ns)),
+        world_(std::make_unique<sim::TeamWorld>(config, team,
+                                                node.record ? &result.record : nullptr)) {
     for (const sim::TeamChildStart& c : team.children)
       children_.push_back(std::make_unique<ChildIo>(participant_, node.ns, c.id));
-    docking_id_ = io::NewDockingId();
-    counts_.docking_id = docking_id_;
-    mission_msg_.docking_id = docking_id_;
     mission_msg_.mission = team.mission;
-    mission_msg_.stowed = world_.Stowed();
+    mission_msg_.stowed = world_->Stowed();
     for (std::size_t i = 0; i < children_.size(); ++i)
-      world_.RecordState(world_.id(i), control::ToString(control::ChildState::kLinking));
+      world_->RecordState(world_->id(i), control::ToString(control::ChildState::kLinking));
     step_.child_commands.resize(children_.size());
   }
 
   WorldNodeEnd Run() {
-    WorldNodeEnd e = WaitFor([this] { return RobotsReady(); }, false, "the robots");
+    WorldNodeEnd e = WaitFor([this] { return RobotsHeard(); }, false, "the robots");
     if (e != WorldNodeEnd::kJudged) return e;
     e = CheckRobots();
     if (e != WorldNodeEnd::kJudged) return e;
-    e = WaitFor([this] { return StationReady(); }, true, "the mother to take up the mission");
-    if (e != WorldNodeEnd::kJudged) return e;
-    last_station_ = station_->station;
-    last_station_state_ = sim::StationStateName(last_station_);
-    world_.RecordState(0, last_station_state_);
-    const bool interrupted = RunSteps();
-    DrainFinalReports();
-    Summarise(interrupted);
-    return interrupted ? WorldNodeEnd::kInterrupted : WorldNodeEnd::kJudged;
+    for (;;) {
+      if (!node_.serve && !StartMission()) return WorldNodeEnd::kNoRobots;
+      if (node_.serve) {
+        std::fprintf(stderr, "%s: serving: waiting for a mission (mdock request)\n", log_);
+      }
+      e = WaitForMission();
+      if (e != WorldNodeEnd::kJudged) return e;
+      e = WaitFor([this] { return RobotsReady(); }, false, "the robots to take up the mission");
+      if (e != WorldNodeEnd::kJudged) return e;
+      e = WaitFor([this] { return StationReady(); }, false, "the mother's station");
+      if (e != WorldNodeEnd::kJudged) return e;
+      last_station_ = station_->station;
+      last_station_state_ = sim::StationStateName(last_station_);
+      world_->RecordState(0, last_station_state_);
+      const bool interrupted = RunSteps();
+      DrainFinalReports();
+      Summarise(interrupted);
+      if (!node_.serve || interrupted)
+        return interrupted ? WorldNodeEnd::kInterrupted : WorldNodeEnd::kJudged;
+      if (on_mission_) on_mission_(team_, result_);
+      // The next mission starts where this one left the bodies.
+      team_.children = world_->Bodies();
+      team_.mother_yaw_rad = world_->mother_yaw_rad();
+    }
   }
 
  private:
+  static std::string ActionName(const char* ros_name, const std::string& ns) {
+    const tp::TopicInfo info{ros_name, nullptr, tp::QosProfile::kReliable10, "", ""};
+    return tp::TopicName(info, ns);
+  }
+
+  // Every robot heard, each child's features link matched, the mother hearing them all.
+  bool RobotsHeard() const {
+    for (const auto& c : children_) {
+      const auto& r = c->report.value;
+      if (!r || r->peers == 0) return false;
+    }
+    const auto& m = mother_report_.value;
+    return m && m->peers >= children_.size();
+  }
+
+  // The world's own mission: a retrieve only or a deploy only as the mother's action goal
+  // (she names the mission), a mixed one on mother/mission with the world's docking id.
+  bool StartMission() {
+    const control::StationMission& m = team_.mission;
+    if (m.retrieve_mask != 0 && m.deploy_mask != 0) {
+      docking_id_ = io::NewDockingId();
+      mission_msg_.docking_id = docking_id_;
+      publish_mission_ = true;
+      return true;
+    }
+    std::vector<std::uint8_t> ids;
+    for (int i = 0; i < control::kMaxTeamChildren; ++i)
+      if ((m.retrieve_mask | m.deploy_mask) & (1u << i))
+        ids.push_back(static_cast<std::uint8_t>(i + 1));
+    goal_id_ = tp::detail::RandomGoalId();
+    std::optional<bool> accepted;
+    const char* action = m.retrieve_mask != 0 ? "mother/retrieve" : "mother/deploy";
+    if (m.retrieve_mask != 0) {
+      if (!retrieve_.WaitForServer(node_.wait_s)) return NoServer(action);
+      tp::RetrieveAction::Goal g{};
+      g.child_ids = {static_cast<std::uint32_t>(ids.size()), static_cast<std::uint32_t>(ids.size()),
+                     ids.data(), false};
+      std::string policy = control::ToString(m.policy);
+      g.policy = policy.data();
+      accepted = retrieve_.SendGoal(goal_id_, g, 5.0);
+      if (accepted && *accepted) retrieve_.RequestResult(goal_id_);
+    } else {
+      if (!deploy_.WaitForServer(node_.wait_s)) return NoServer(action);
+      tp::DeployAction::Goal g{};
+      g.child_ids = {static_cast<std::uint32_t>(ids.size()), static_cast<std::uint32_t>(ids.size()),
+                     ids.data(), false};
+      accepted = deploy_.SendGoal(goal_id_, g, 5.0);
+      if (accepted && *accepted) deploy_.RequestResult(goal_id_);
+    }
+    if (!accepted || !*accepted) {
+      std::fprintf(stderr, "%s: the mother %s the goal on /%s\n", log_,
+                   accepted ? "rejected" : "did not answer", action);
+      return false;
+    }
+    docking_id_ = 0;  // hers: adopted from mother/mission/active
+    publish_mission_ = false;
+    return true;
+  }
+
+  bool NoServer(const char* action) const {
+    std::fprintf(stderr, "%s: no action server /%s after %g s (an older `mdock mother`?)\n", log_,
+                 action, node_.wait_s);
+    return false;
+  }
+
+  // The mission she announces on mother/mission/active: a new one (or, for the world's
+  // mixed mission, the one it published) is adopted: its docking id stamps every platform
+  // reading from now on, and the world is set up for its jobs.
+  WorldNodeEnd WaitForMission() {
+    const double wait_until = tp::SteadySeconds() + node_.wait_s;
+    for (;;) {
+      if (tp::StopRequested()) {
+        std::fprintf(stderr, "%s: interrupted while waiting for a mission\n", log_);
+        return WorldNodeEnd::kInterruptedWaiting;
+      }
+      if (!node_.serve && tp::SteadySeconds() > wait_until) {
+        std::fprintf(stderr, "%s: the mother announced no mission on rt/%s after %g s\n", log_,
+                     tp::TopicName(tp::topics::kActiveMission, node_.ns).c_str(), node_.wait_s);
+        return WorldNodeEnd::kNoRobots;
+      }
+      PublishWaiting(publish_mission_);
+      tp::SleepSeconds(0.05);
+      Drain();
+      while (active_in_.Take(active_msg_.get())) {
+        tp::MissionMessage m;
+        if (!tp::MissionFromWire(*active_msg_, &m)) {
+          ++counts_.bad_messages;
+          continue;
+        }
+        const bool wanted = publish_mission_ ? m.docking_id == docking_id_
+                                             : m.docking_id != 0 && m.docking_id != adopted_id_;
+        if (wanted) {
+          Adopt(m);
+          return WorldNodeEnd::kJudged;
+        }
+      }
+    }
+  }
+
+  void Adopt(const tp::MissionMessage& m) {
+    docking_id_ = adopted_id_ = m.docking_id;
+    counts_ = TransportCounts{};
+    counts_.docking_id = docking_id_;
+    mission_msg_ = m;
+    station_.reset();
+    if (m.mission.retrieve_mask != team_.mission.retrieve_mask ||
+        m.mission.deploy_mask != team_.mission.deploy_mask ||
+        m.mission.policy != team_.mission.policy || missions_ > 0) {
+      team_.mission = m.mission;
+      result_.record = sim::TeamRecord{};
+      world_ = std::make_unique<sim::TeamWorld>(config_, team_,
+                                                node_.record ? &result_.record : nullptr);
+      for (std::size_t i = 0; i < children_.size(); ++i) {
+        world_->RecordState(world_->id(i), control::ToString(control::ChildState::kLinking));
+        children_[i]->recorded.reset();
+      }
+    }
+    ++missions_;
+    std::fprintf(stderr, "%s: mission %u: retrieve 0x%x, deploy 0x%x, %s\n", log_, docking_id_,
+                 m.mission.retrieve_mask, m.mission.deploy_mask,
+                 control::ToString(m.mission.policy));
+  }
   // Every child on this docking and heard by the mother's features readers, the mother
   // on it too (her platform reading carries its id) with every child's writer matched.
   bool RobotsReady() const {
@@ -116,8 +257,6 @@ class TeamWorldNode {
   template <class Ready>
   WorldNodeEnd WaitFor(Ready ready, bool with_mission, const char* what) {
     const double wait_until = tp::SteadySeconds() + node_.wait_s;
-    tp::PlatformReading waiting;
-    waiting.docking_id = docking_id_;
     while (!ready()) {
       if (tp::StopRequested()) {
         std::fprintf(stderr, "%s: interrupted while waiting for %s\n", log_, what);
@@ -127,18 +266,29 @@ class TeamWorldNode {
         ReportMissing(with_mission);
         return WorldNodeEnd::kNoRobots;
       }
-      const double stamp_s = tp::WallSeconds();
-      mother_platform_.Write(tp::WireFromPlatformReading(waiting, stamp_s));
-      for (std::size_t i = 0; i < children_.size(); ++i) {
-        tp::PlatformReading r = waiting;
-        r.child_held = team_.children[i].capsule >= 0;
-        children_[i]->platform.Write(tp::WireFromPlatformReading(r, stamp_s));
-      }
-      if (with_mission) mission_.Write(tp::WireFromMission(mission_msg_, stamp_s));
+      PublishWaiting(with_mission || publish_mission_);
       tp::SleepSeconds(0.05);
       Drain();
     }
     return WorldNodeEnd::kJudged;
+  }
+
+  // While no step runs: the platform readings (her capsule sensors among them), with the
+  // docking id, and the world's own mission when it has one to give.
+  void PublishWaiting(bool with_mission) {
+    tp::PlatformReading waiting;
+    waiting.docking_id = docking_id_;
+    const std::vector<sim::TeamChildStart> bodies = world_->Bodies();
+    for (const sim::TeamChildStart& b : bodies)
+      if (b.capsule >= 0) waiting.capsule_child[b.capsule] = static_cast<std::uint8_t>(b.id);
+    const double stamp_s = tp::WallSeconds();
+    mother_platform_.Write(tp::WireFromPlatformReading(waiting, stamp_s));
+    for (std::size_t i = 0; i < children_.size(); ++i) {
+      tp::PlatformReading r = waiting;
+      r.child_held = bodies[i].capsule >= 0;
+      children_[i]->platform.Write(tp::WireFromPlatformReading(r, stamp_s));
+    }
+    if (with_mission) mission_.Write(tp::WireFromMission(mission_msg_, stamp_s));
   }
 
   void ReportMissing(bool with_mission) const {
@@ -153,7 +303,7 @@ class TeamWorldNode {
     }
     // The processes not there first, then those not on this docking, then the links.
     for (std::size_t i = 0; i < children_.size(); ++i) {
-      const std::uint32_t id = world_.id(i);
+      const std::uint32_t id = world_->id(i);
       if (children_[i]->report.value) continue;
       std::fprintf(stderr,
                    "%s: no child %u after %s (no task state on rt/%s; start `mdock child --id %u` "
@@ -171,7 +321,7 @@ class TeamWorldNode {
       return;
     }
     for (std::size_t i = 0; i < children_.size(); ++i) {
-      const std::uint32_t id = world_.id(i);
+      const std::uint32_t id = world_->id(i);
       if (children_[i]->report.value->docking_id == docking_id_) continue;
       std::fprintf(stderr, "%s: child %u did not take up this docking (no rt/%s?) after %s\n", log_,
                    id, tp::TopicName(tp::topics::kChildPlatformState, node_.ns, id).c_str(), after);
@@ -183,7 +333,7 @@ class TeamWorldNode {
       return;
     }
     for (std::size_t i = 0; i < children_.size(); ++i) {
-      const std::uint32_t id = world_.id(i);
+      const std::uint32_t id = world_->id(i);
       if (children_[i]->report.value->peers > 0) continue;
       std::fprintf(stderr, "%s: child %u and the mother do not see each other on rt/%s after %s\n",
                    log_, id, tp::TopicName(tp::topics::kChildFeatures, node_.ns, id).c_str(),
@@ -198,7 +348,7 @@ class TeamWorldNode {
     for (std::size_t i = 0; i <= children_.size(); ++i) {
       const bool is_child = i < children_.size();
       const tp::TaskReport& r = is_child ? *children_[i]->report.value : *mother_report_.value;
-      const std::string robot = is_child ? "child --id " + std::to_string(world_.id(i)) : "mother";
+      const std::string robot = is_child ? "child --id " + std::to_string(world_->id(i)) : "mother";
       if (r.mode != team_.mode) {
         std::fprintf(stderr, "%s: --mode %s, but mdock %s runs %s (give all the same --mode)\n",
                      log_, control::ToString(team_.mode), robot.c_str(), control::ToString(r.mode));
@@ -254,27 +404,33 @@ class TeamWorldNode {
     for (;;) {
       if (tp::StopRequested()) return true;
       PublishStep();
-      const double step_end_s = start_s_ + (world_.frame() + 1) * world_.dt_s();
+      const double step_end_s = start_s_ + (world_->frame() + 1) * world_->dt_s();
       if (tp::SteadySeconds() > step_end_s) ++counts_.late_steps;
       do {
         tp::SleepSeconds(std::max(0.0, std::min(0.002, step_end_s - tp::SteadySeconds())));
         Drain();
       } while (tp::SteadySeconds() < step_end_s && !tp::StopRequested());
       if (EndStep()) return false;
+      if (mother_status_.value && mother_status_.value->halted) {
+        std::fprintf(stderr, "%s: mission %u canceled: every robot holds still\n", log_,
+                     docking_id_);
+        canceled_ = true;
+        return false;
+      }
     }
   }
 
   void PublishStep() {
-    world_.BeginStep(station_->station);
+    world_->BeginStep(station_->station);
     const double stamp_s = tp::WallSeconds();
     for (std::size_t i = 0; i < children_.size(); ++i) {
-      if (!world_.active(i)) continue;
+      if (!world_->active(i)) continue;
       ChildIo& c = *children_[i];
-      const sim::TeamChildSensors s = world_.SenseChild(i);
+      const sim::TeamChildSensors s = world_->SenseChild(i);
       const control::OdometryPose pose = control::IntegrateOdometry(
           {c.pose.x_m, c.pose.y_m, c.pose.yaw_rad}, s.odometry.distance_m, s.odometry.yaw_rad);
       c.pose = {pose.x_m, pose.y_m, util::WrapToPi(pose.yaw_rad),
-                s.odometry.distance_m / world_.dt_s(), s.odometry.yaw_rad / world_.dt_s()};
+                s.odometry.distance_m / world_->dt_s(), s.odometry.yaw_rad / world_->dt_s()};
       c.odometry.Write(tp::WireFromOdometry(c.pose, stamp_s));
       tp::PlatformReading platform = s.platform;
       platform.docking_id = docking_id_;
@@ -284,7 +440,7 @@ class TeamWorldNode {
           s.proximity, config_.world.child.proximity.max_range_m, kChildBase, stamp_s, &c.scan));
       PublishImage(c, *s.image, stamp_s);
     }
-    const sim::TeamMotherSensors m = world_.SenseMother();
+    const sim::TeamMotherSensors m = world_->SenseMother();
     tp::PlanarOdometry yaw;
     yaw.yaw_rad = m.yaw_rad;
     mother_odometry_.Write(tp::WireFromOdometry(yaw, stamp_s));
@@ -310,7 +466,7 @@ class TeamWorldNode {
       ChildIo& c = *children_[i];
       const std::optional<control::ChildCommand> cmd =
           c.command.Fresh(now, node_.command_timeout_s);
-      if (!cmd && world_.active(i)) ++counts_.stale_child_command_steps;
+      if (!cmd && world_->active(i)) ++counts_.stale_child_command_steps;
       step_.child_commands[i] = cmd.value_or(control::ChildCommand{});
       RecordChild(i);
     }
@@ -328,7 +484,7 @@ class TeamWorldNode {
     step_.mother.sweep_blocked = status && status->sweep_blocked;
     step_.station = &station_->station;
     RecordStation();
-    return world_.EndStep(step_);
+    return world_->EndStep(step_);
   }
 
   // A child's transitions as its reports show them, and eq. 8's truth at its entry into
@@ -338,11 +494,11 @@ class TeamWorldNode {
     if (!c.report.value) return;
     const tp::TaskReport& r = *c.report.value;
     if (c.recorded && r.state != c.recorded->state) {
-      const std::uint32_t id = world_.id(i);
-      world_.Event("child_" + std::to_string(id), control::ToString(c.recorded->child_state()),
-                   control::ToString(r.child_state()), r.cause);
-      world_.RecordState(id, control::ToString(r.child_state()));
-      if (r.child_state() == control::ChildState::kDirected) world_.RecordDirectedEntry(i);
+      const std::uint32_t id = world_->id(i);
+      world_->Event("child_" + std::to_string(id), control::ToString(c.recorded->child_state()),
+                    control::ToString(r.child_state()), r.cause);
+      world_->RecordState(id, control::ToString(r.child_state()));
+      if (r.child_state() == control::ChildState::kDirected) world_->RecordDirectedEntry(i);
     }
     c.recorded = r;
   }
@@ -354,17 +510,17 @@ class TeamWorldNode {
     if (st.state != last_station_.state) {
       std::string cause = station_->cause;
       if (st.current != 0) cause += " (child " + std::to_string(st.current) + ")";
-      world_.Event("station", control::ToString(last_station_.state), control::ToString(st.state),
-                   cause);
+      world_->Event("station", control::ToString(last_station_.state), control::ToString(st.state),
+                    cause);
     } else if (st.state == control::StationState::kServing &&
                st.mother.state != last_station_.mother.state) {
-      world_.Event("mother", control::ToString(last_station_.mother.state),
-                   control::ToString(st.mother.state), station_->cause);
+      world_->Event("mother", control::ToString(last_station_.mother.state),
+                    control::ToString(st.mother.state), station_->cause);
     }
     last_station_ = st;
     const std::string state = sim::StationStateName(st);
     if (state == last_station_state_) return;
-    world_.RecordState(0, state);
+    world_->RecordState(0, state);
     last_station_state_ = state;
   }
 
@@ -383,15 +539,21 @@ class TeamWorldNode {
       const tp::TaskReport& r = *c->report.value;
       reports.push_back({r.child_state(), r.failure, r.cause, static_cast<int>(r.retries)});
     }
-    result_.summary = world_.Summarise(station_->station, reports);
+    result_.summary = world_->Summarise(station_->station, reports);
     result_.summary.wall_time_s = counts_.wall_s;
+    if (canceled_) {
+      result_.summary.success = false;
+      result_.summary.failure = sim::RunFailure::kInterrupted;
+      result_.summary.failure_detail = "the mission's goal was canceled";
+      canceled_ = false;
+    }
     if (interrupted) {
       result_.summary.success = false;
       result_.summary.failure = sim::RunFailure::kInterrupted;
       result_.summary.failure_detail = "mdock world stopped by a signal";
-      result_.summary.time_s = world_.time_s();
+      result_.summary.time_s = world_->time_s();
     }
-    result_.simulated_s = world_.time_s();
+    result_.simulated_s = world_->time_s();
     result_.transport = counts_;
   }
 
@@ -401,8 +563,9 @@ class TeamWorldNode {
   };
 
   const sim::WorldConfig& config_;
-  const sim::TeamOptions& team_;
+  sim::TeamOptions team_;  // the mission under way, from where the bodies are
   const WorldNodeOptions& node_;
+  TeamMissionReport on_mission_;
   const char* log_;
   TeamWorldNodeResult& result_;
   tp::Participant participant_;
@@ -419,7 +582,16 @@ class TeamWorldNode {
   Latest<control::MotherStatus> mother_status_;
   tp::Sample<wire::PlatformCommand> platform_cmd_msg_;
   tp::Sample<wire::StationState> station_msg_;
-  sim::TeamWorld world_;
+  tp::Reader<wire::StationMission> active_in_;
+  tp::Sample<wire::StationMission> active_msg_;
+  tp::ActionClient<tp::RetrieveAction> retrieve_;
+  tp::ActionClient<tp::DeployAction> deploy_;
+  tp::GoalId goal_id_{};
+  bool publish_mission_ = false;
+  std::uint32_t adopted_id_ = 0;
+  int missions_ = 0;
+  bool canceled_ = false;
+  std::unique_ptr<sim::TeamWorld> world_;
   std::vector<std::unique_ptr<ChildIo>> children_;
   std::array<float, robot::RangeScan::kMaxBeams> mother_scan_{};
   Latest<double> mother_omega_;
@@ -438,9 +610,10 @@ class TeamWorldNode {
 }  // namespace
 
 TeamWorldNodeResult RunTeamWorldNode(const sim::WorldConfig& config, const sim::TeamOptions& team,
-                                     const WorldNodeOptions& node_options) {
+                                     const WorldNodeOptions& node_options,
+                                     const TeamMissionReport& on_mission) {
   return io::RunNode<TeamWorldNode, TeamWorldNodeResult>(node_options.log_name, config, team,
-                                                         node_options);
+                                                         node_options, on_mission);
 }
 
 }  // namespace mdock::world_node

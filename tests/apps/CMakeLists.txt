@@ -21,6 +21,14 @@ if(TARGET mdock_transport)
   target_compile_definitions(dds_team_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")
   add_dependencies(dds_team_test mdock)
 endif()
+# The mother's actions, by `mdock request` and by a raw Cyclone client (real time, alone).
+if(TARGET mdock_transport AND TARGET raw_action_client)
+  mdock_add_test(dds_actions_test SERIAL SOURCES dds_actions_test.cpp process_runner.hpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(dds_actions_test PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>"
+    MDOCK_RAW_ACTION_CLIENT="$<TARGET_FILE:raw_action_client>")
+  add_dependencies(dds_actions_test mdock raw_action_client)
+endif()
 # The robot-only build and its child against `mdock features` on the same raw frames.
 if(TARGET mdock_transport)
   mdock_add_test(robot_preset_test SERIAL SOURCES robot_preset_test.cpp process_runner.hpp cli_runner.hpp

@@ -412,12 +412,23 @@ TEST(DdsProcesses, TopicsAreListedAndDocumented) {
   const CliResult r = RunMdock("topics --json --namespace robots/a");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string readme = ReadAll(std::string(MDOCK_SOURCE_DIR) + "/README.md");
-  int topics = 0;
+  int topics = 0, action_endpoints = 0;
   std::size_t start = 0;
   while (start < r.out.size()) {
     const std::size_t end = r.out.find('\n', start);
     const nlohmann::json t = nlohmann::json::parse(r.out.substr(start, end - start));
     start = end + 1;
+    if (t.contains("action")) {
+      // An action's endpoint: rq/rr/rt + its name; the action in the README's action table.
+      ++action_endpoints;
+      const std::string action = t["action"].get<std::string>();
+      EXPECT_EQ(action.rfind("/robots/a/mother/", 0), 0u) << action;
+      EXPECT_NE(t["topic"].get<std::string>().find(action + "/_action/"), std::string::npos);
+      const std::string row = "| `" + action.substr(std::string("/robots/a").size()) + "` | `" +
+                              t["action_type"].get<std::string>() + "` |";
+      EXPECT_NE(readme.find(row), std::string::npos) << row << " is not in the README";
+      continue;
+    }
     ++topics;
     const std::string name =
         t["ros_name"].get<std::string>().substr(std::string("/robots/a/").size());
@@ -430,7 +441,8 @@ TEST(DdsProcesses, TopicsAreListedAndDocumented) {
            type.substr(type.rfind("::") + 2, type.size() - type.rfind("::") - 3);
     EXPECT_EQ(readme.compare(row + name.size() + 8, type.size(), type), 0) << name << ": " << type;
   }
-  EXPECT_EQ(topics, 16);
+  EXPECT_EQ(topics, 17);
+  EXPECT_EQ(action_endpoints, 4 * 8);  // three services' two topics, feedback, status
   // A team's child speaks on its own namespace.
   const CliResult team = RunMdock("topics --json --child-id 2");
   ASSERT_EQ(team.exit_code, 0) << team.err;

@@ -1,6 +1,11 @@
 mdock_add_test(dds_loopback_test SOURCES dds_loopback_test.cpp LIBS mdock::transport)
 mdock_add_test(codec_test SOURCES codec_test.cpp LIBS mdock::transport)
 mdock_add_test(team_codec_test SOURCES team_codec_test.cpp LIBS mdock::transport)
+mdock_add_test(goal_state_test SOURCES goal_state_test.cpp LIBS mdock::transport)
+mdock_add_test(mission_goal_test SOURCES mission_goal_test.cpp LIBS mdock::transport)
+# A ROS 2 action client on the raw Cyclone C API, from the public wire layout only
+# (tests/apps/dds_actions_test runs it against the mother).
+add_subdirectory(action_wire)
 
 # Issue 5: the wire format cross-checked against a second, independent DDS implementation
 # (eProsima Fast DDS with types from fastddsgen). Without it the test is reported as skipped,

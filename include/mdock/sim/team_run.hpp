@@ -38,6 +38,9 @@ struct TeamOptions {
   std::uint64_t seed = 1;
   std::string profile = "realistic";
   double max_time_s = 0.0;  // 0: simulation.max_time_s per child in the mission
+  // Her heading in the world at the start (the children's starts are in her frame): a
+  // mission that follows another in the same world starts where that one ended.
+  double mother_yaw_rad = 0.0;
 };
 
 // Problems with the team's starts and mission, one line each ("child 2: ..."): ids out

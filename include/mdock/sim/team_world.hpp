@@ -97,6 +97,11 @@ class TeamWorld {
   TeamSummary Summarise(const control::StationTaskState& station,
                         const std::vector<TeamChildReport>& reports) const;
 
+  // Where the bodies are now, as the starts of a mission that follows in this world: each
+  // child in her frame (or its capsule), and her heading.
+  std::vector<TeamChildStart> Bodies() const;
+  double mother_yaw_rad() const;
+
   double time_s() const;
   double dt_s() const;
   std::uint32_t frame() const;

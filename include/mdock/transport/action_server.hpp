@@ -100,9 +100,8 @@ class ActionServer {
     return it == goals_.end() ? GoalStatus::kUnknown : it->second.status;
   }
   std::size_t ActiveGoals() const {
-    return static_cast<std::size_t>(std::count_if(goals_.begin(), goals_.end(), [](const auto& g) {
-      return IsActive(g.second.status);
-    }));
+    return static_cast<std::size_t>(std::count_if(
+        goals_.begin(), goals_.end(), [](const auto& g) { return IsActive(g.second.status); }));
   }
 
  private:

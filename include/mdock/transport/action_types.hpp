@@ -23,23 +23,23 @@ MDOCK_DDS_TYPE(action_msgs_msg_dds__GoalStatusArray_);
 MDOCK_DDS_TYPE(action_msgs_srv_dds__CancelGoal_Request_);
 MDOCK_DDS_TYPE(action_msgs_srv_dds__CancelGoal_Response_);
 
-#define MDOCK_ACTION_TYPES(Name, ros_name)                                     \
-  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_SendGoal_Request_);           \
-  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_SendGoal_Response_);          \
-  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_GetResult_Request_);          \
-  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_GetResult_Response_);         \
-  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_FeedbackMessage_);            \
-  struct Name##Action {                                                        \
-    using Goal = mdock_msgs_action_dds__##Name##_Goal_;                        \
-    using Result = mdock_msgs_action_dds__##Name##_Result_;                    \
-    using Feedback = mdock_msgs_action_dds__##Name##_Feedback_;                \
-    using SendGoalRequest = mdock_msgs_action_dds__##Name##_SendGoal_Request_; \
-    using SendGoalResponse = mdock_msgs_action_dds__##Name##_SendGoal_Response_; \
-    using GetResultRequest = mdock_msgs_action_dds__##Name##_GetResult_Request_; \
+#define MDOCK_ACTION_TYPES(Name, ros_name)                                         \
+  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_SendGoal_Request_);               \
+  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_SendGoal_Response_);              \
+  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_GetResult_Request_);              \
+  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_GetResult_Response_);             \
+  MDOCK_DDS_TYPE(mdock_msgs_action_dds__##Name##_FeedbackMessage_);                \
+  struct Name##Action {                                                            \
+    using Goal = mdock_msgs_action_dds__##Name##_Goal_;                            \
+    using Result = mdock_msgs_action_dds__##Name##_Result_;                        \
+    using Feedback = mdock_msgs_action_dds__##Name##_Feedback_;                    \
+    using SendGoalRequest = mdock_msgs_action_dds__##Name##_SendGoal_Request_;     \
+    using SendGoalResponse = mdock_msgs_action_dds__##Name##_SendGoal_Response_;   \
+    using GetResultRequest = mdock_msgs_action_dds__##Name##_GetResult_Request_;   \
     using GetResultResponse = mdock_msgs_action_dds__##Name##_GetResult_Response_; \
-    using FeedbackMessage = mdock_msgs_action_dds__##Name##_FeedbackMessage_;  \
-    static constexpr const char* kRosName = ros_name;                          \
-    static constexpr const char* kType = "mdock_msgs/action/" #Name;           \
+    using FeedbackMessage = mdock_msgs_action_dds__##Name##_FeedbackMessage_;      \
+    static constexpr const char* kRosName = ros_name;                              \
+    static constexpr const char* kType = "mdock_msgs/action/" #Name;               \
   }
 
 MDOCK_ACTION_TYPES(Retrieve, "mother/retrieve");

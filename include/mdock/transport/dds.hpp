@@ -24,8 +24,8 @@ class DdsError : public std::runtime_error {
 
 // ROS 2's QoS profiles for what mdock sends.
 enum class QosProfile {
-  kReliable10,   // commands, features, states: reliable, keep last 10, volatile
-  kBestEffort5,  // camera images: best effort, keep last 5 (ROS 2's sensor data)
+  kReliable10,    // commands, features, states: reliable, keep last 10, volatile
+  kBestEffort5,   // camera images: best effort, keep last 5 (ROS 2's sensor data)
   kActionStatus,  // an action's status: reliable, keep last 1, transient local (rcl_action)
 };
 

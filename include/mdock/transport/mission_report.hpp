@@ -38,7 +38,8 @@ enum class MissionError : std::uint16_t {
 const char* ToString(MissionError e);
 // The code of a child's failure, as the mother records it (her station's cause, or the
 // child's own when it reported failed).
-MissionError ErrorForFailure(control::FailureCause station_cause, control::FailureCause child_cause);
+MissionError ErrorForFailure(control::FailureCause station_cause,
+                             control::FailureCause child_cause);
 
 struct ChildProgress {
   std::uint32_t child_id = 0;

@@ -23,6 +23,9 @@ struct WorldNodeOptions {
       0.5;              // an older command is replaced by zero (a motor driver's watchdog)
   bool record = false;  // keep the run's records (simulate --out's files)
   std::string log_name = "mdock world";
+  // A team's world: simulate and wait for missions from the mother's actions (`mdock
+  // request`), one after another in the same world, until a stop signal.
+  bool serve = false;
 };
 
 enum class WorldNodeEnd : std::uint8_t {
