@@ -504,4 +504,12 @@ StationStep StepStation(const StationParams& p, const StationTaskState& s,
   return step;
 }
 
+std::string StationStateName(const StationTaskState& station) {
+  std::string state = ToString(station.state);
+  if (station.state == StationState::kServing) {
+    state += " " + std::to_string(station.current) + ": " + ToString(station.mother.state);
+  }
+  return state;
+}
+
 }  // namespace mdock::control

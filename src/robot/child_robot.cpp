@@ -116,24 +116,6 @@ void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
 }  // namespace
 
 void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out) {
-  if (child_id_ != 0 && in.status_heard && in.status.halted) {
-    // Her mission was canceled: hold still, the task as it was, until a new docking.
-    out.command_new = true;
-    out.command = control::ChildCommand{};
-    out.message.seq = ++seq_;
-    out.message.capture_time_s = acting.stamp_s;
-    out.message.features = acting.features;
-    out.message.child_state = task_.state;
-    out.message.failure = task_.failure;
-    out.message.child_id = child_id_;
-    out.message.priority = priority_;
-    counts_.features_sent = seq_;
-    last_cause_ = "halted: the mother's mission was canceled";
-    have_stamp_ = true;
-    last_stamp_s_ = in.frame_stamp_s;
-    last_frame_steady_s_ = in.steady_s;
-    return;
-  }
   control::ChildInputs task_in;
   task_in.features = acting.features;
   task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s
@@ -158,13 +140,24 @@ void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs
   last_stamp_s_ = in.frame_stamp_s;
   last_frame_steady_s_ = in.steady_s;
 
+  out.command_new = true;
+  if (child_id_ != 0 && in.status_heard && in.status.halted) {
+    // Her mission was canceled: hold still, the task as it was, until a new docking.
+    out.command = control::ChildCommand{};
+    last_cause_ = "halted: the mother's mission was canceled";
+    SendFeatures(acting, out);
+    return;
+  }
   const control::ChildStep step = control::StepChild(params_, task_, task_in);
   task_ = step.next;
   out.transitioned = step.transitioned;
   out.transition = step.transition;
   if (step.transitioned) last_cause_ = step.transition.cause;
-  out.command_new = true;
   out.command = step.command;
+  SendFeatures(acting, out);
+}
+
+void ChildRobot::SendFeatures(const Captured& acting, ChildOutputs& out) {
   out.message.seq = ++seq_;
   out.message.capture_time_s = acting.stamp_s;
   out.message.features = acting.features;

@@ -71,14 +71,6 @@ struct WorldChild {
 
 std::uint64_t TeamChildStream(std::uint32_t id, int k) { return 100u + 16u * id + k; }
 
-std::string StationStateName(const control::StationTaskState& station) {
-  std::string state = ToString(station.state);
-  if (station.state == control::StationState::kServing) {
-    state += " " + std::to_string(station.current) + ": " + ToString(station.mother.state);
-  }
-  return state;
-}
-
 robot::RobotConfig TeamRobotConfig(const WorldConfig& config, const TeamOptions& options,
                                    double max_time_s) {
   robot::RobotConfig rc = config.robot();

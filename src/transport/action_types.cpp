@@ -1,6 +1,7 @@
 #include "mdock/transport/action_types.hpp"
 
 #include "mdock/transport/action_client.hpp"
+#include "mdock/transport/topics.hpp"
 
 namespace mdock::transport {
 
@@ -20,42 +21,53 @@ ActionTopicNames ActionTopics(const std::string& ros_action) {
   return n;
 }
 
+namespace {
+
+template <class A>
+ActionEndpointInfo InfoOf() {
+  return {A::kRosName,
+          A::kType,
+          DdsType<typename A::SendGoalRequest>::descriptor(),
+          DdsType<typename A::SendGoalResponse>::descriptor(),
+          DdsType<typename A::GetResultRequest>::descriptor(),
+          DdsType<typename A::GetResultResponse>::descriptor(),
+          DdsType<typename A::FeedbackMessage>::descriptor()};
+}
+
+}  // namespace
+
 const ActionEndpointInfo* AllActions(int* count) {
-  static const ActionEndpointInfo all[] = {
-      {RetrieveAction::kRosName, RetrieveAction::kType},
-      {DeployAction::kRosName, DeployAction::kType},
-      {DockAction::kRosName, DockAction::kType},
-      {UndockAction::kRosName, UndockAction::kType},
-  };
+  static const ActionEndpointInfo all[] = {InfoOf<RetrieveAction>(), InfoOf<DeployAction>(),
+                                           InfoOf<DockAction>(), InfoOf<UndockAction>()};
   *count = static_cast<int>(sizeof all / sizeof all[0]);
   return all;
 }
 
+std::vector<ActionEndpoint> ActionEndpoints(const ActionEndpointInfo& a, const std::string& ns) {
+  const ActionTopicNames n = ActionTopics(NamespacedName(a.action, ns));
+  const auto* cancel_request = DdsType<wire::CancelRequest>::descriptor();
+  const auto* cancel_response = DdsType<wire::CancelResponse>::descriptor();
+  const auto* status = DdsType<wire::GoalStatusArray>::descriptor();
+  const QosProfile services = QosProfile::kReliable10;
+  return {{n.send_goal_request, a.send_goal_request, services, "client", "mother"},
+          {n.send_goal_reply, a.send_goal_response, services, "mother", "client"},
+          {n.cancel_request, cancel_request, services, "client", "mother"},
+          {n.cancel_reply, cancel_response, services, "mother", "client"},
+          {n.get_result_request, a.get_result_request, services, "client", "mother"},
+          {n.get_result_reply, a.get_result_response, services, "mother", "client"},
+          {n.feedback, a.feedback, QosProfile::kReliable10, "mother", "client"},
+          {n.status, status, QosProfile::kActionStatus, "mother", "client"}};
+}
+
 }  // namespace mdock::transport
 
-#include <chrono>
-#include <cstdio>
 #include <random>
-#include <thread>
 
 namespace mdock::transport::detail {
 
 void WaitForReader(const WriterBase& writer, double timeout_s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (writer.MatchedReaders() == 0 && std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-}
-
-double WallNow() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-double SteadyNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-void SleepFor(double seconds) {
-  if (seconds > 0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  const double until = util::SteadySeconds() + timeout_s;
+  while (writer.MatchedReaders() == 0 && util::SteadySeconds() < until) SleepSeconds(0.005);
 }
 
 GoalId GoalIdFromWire(const std::uint8_t (&uuid)[16]) {

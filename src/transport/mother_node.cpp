@@ -111,18 +111,50 @@ struct TeamSide {
   bool halted = false;  // the mission's goal was canceled: all hold still
 };
 
+// Each action's goal as the mission request she plans from (mission_goal.hpp).
+std::vector<std::uint32_t> ChildIds(const dds_sequence_uint8& ids) {
+  return std::vector<std::uint32_t>(ids._buffer, ids._buffer + ids._length);
+}
+
+MissionRequest RequestOf(const RetrieveAction::Goal& g) {
+  MissionRequest r;
+  r.kind = MissionKind::kRetrieve;
+  r.child_ids = ChildIds(g.child_ids);
+  r.all = g.all;
+  r.policy = g.policy ? g.policy : "";
+  return r;
+}
+
+MissionRequest RequestOf(const DeployAction::Goal& g) {
+  MissionRequest r;
+  r.kind = MissionKind::kDeploy;
+  r.child_ids = ChildIds(g.child_ids);
+  r.all = g.all;
+  r.target_poses = g.target_poses._length;
+  return r;
+}
+
+template <class OneChildGoal>
+MissionRequest OneChildRequest(MissionKind kind, const OneChildGoal& g) {
+  MissionRequest r;
+  r.kind = kind;
+  r.child_ids = {g.child_id};
+  return r;
+}
+MissionRequest RequestOf(const DockAction::Goal& g) {
+  return OneChildRequest(MissionKind::kDock, g);
+}
+MissionRequest RequestOf(const UndockAction::Goal& g) {
+  return OneChildRequest(MissionKind::kUndock, g);
+}
+
 // The four actions she serves, and the one goal she runs (a second is rejected: busy).
 struct ActionSide {
   ActionSide(const Participant& p, const std::string& ns)
-      : retrieve(p, TopicName(RetrieveAction::kRosName, ns)),
-        deploy(p, TopicName(DeployAction::kRosName, ns)),
-        dock(p, TopicName(DockAction::kRosName, ns)),
-        undock(p, TopicName(UndockAction::kRosName, ns)) {}
-
-  static std::string TopicName(const char* name, const std::string& ns) {
-    TopicInfo info{name, nullptr, QosProfile::kReliable10, "", ""};
-    return transport::TopicName(info, ns);
-  }
+      : retrieve(p, NamespacedName(RetrieveAction::kRosName, ns)),
+        deploy(p, NamespacedName(DeployAction::kRosName, ns)),
+        dock(p, NamespacedName(DockAction::kRosName, ns)),
+        undock(p, NamespacedName(UndockAction::kRosName, ns)) {}
 
   ActionServer<RetrieveAction> retrieve;
   ActionServer<DeployAction> deploy;
@@ -218,19 +250,20 @@ class MotherNode {
 
   // ---- the actions ----
 
-  template <class A, class ToRequest>
-  void PollServer(ActionServer<A>& server, MissionKind kind, ToRequest to_request) {
+  template <class A>
+  void PollServer(ActionServer<A>& server) {
     server.Poll(
         [&](const GoalId& id, const typename A::Goal& goal) {
+          const MissionRequest request = RequestOf(goal);
           if (actions_.running || actions_.arrived) {
             std::fprintf(stderr, "%s: %s goal %s rejected: busy with another goal\n", log_,
-                         ToString(kind), ToString(id).c_str());
+                         ToString(request.kind), ToString(id).c_str());
             return false;
           }
           ActionSide::Running r;
-          r.kind = kind;
+          r.kind = request.kind;
           r.id = id;
-          actions_.arrived = std::make_pair(r, to_request(goal));
+          actions_.arrived = std::make_pair(r, request);
           return true;
         },
         [&](const GoalId& id) {
@@ -241,39 +274,10 @@ class MotherNode {
   }
 
   void PollActions() {
-    const auto ids = [](const dds_sequence_uint8& s) {
-      std::vector<std::uint32_t> v;
-      for (std::uint32_t k = 0; k < s._length; ++k) v.push_back(s._buffer[k]);
-      return v;
-    };
-    PollServer(actions_.retrieve, MissionKind::kRetrieve, [&](const RetrieveAction::Goal& g) {
-      MissionRequest r;
-      r.kind = MissionKind::kRetrieve;
-      r.child_ids = ids(g.child_ids);
-      r.all = g.all;
-      r.policy = g.policy ? g.policy : "";
-      return r;
-    });
-    PollServer(actions_.deploy, MissionKind::kDeploy, [&](const DeployAction::Goal& g) {
-      MissionRequest r;
-      r.kind = MissionKind::kDeploy;
-      r.child_ids = ids(g.child_ids);
-      r.all = g.all;
-      r.target_poses = g.target_poses._length;
-      return r;
-    });
-    PollServer(actions_.dock, MissionKind::kDock, [&](const DockAction::Goal& g) {
-      MissionRequest r;
-      r.kind = MissionKind::kDock;
-      r.child_ids = {g.child_id};
-      return r;
-    });
-    PollServer(actions_.undock, MissionKind::kUndock, [&](const UndockAction::Goal& g) {
-      MissionRequest r;
-      r.kind = MissionKind::kUndock;
-      r.child_ids = {g.child_id};
-      return r;
-    });
+    PollServer(actions_.retrieve);
+    PollServer(actions_.deploy);
+    PollServer(actions_.dock);
+    PollServer(actions_.undock);
     if (actions_.arrived) {
       auto [running, request] = *actions_.arrived;
       actions_.arrived.reset();
@@ -319,7 +323,7 @@ class MotherNode {
       return;
     }
     MissionMessage m;
-    m.docking_id = NewMissionId();
+    m.docking_id = NewDockingId(team_.mission ? team_.mission->docking_id : 0);
     m.mission = plan.mission;
     m.stowed = plan.stowed;
     TakeUpMission(m);
@@ -339,13 +343,6 @@ class MotherNode {
     WithServer(goal.kind, [&](auto& server) { server.Execute(goal.id); });
     std::fprintf(stderr, "%s: %s goal %s accepted: mission %u\n", log_, ToString(goal.kind),
                  ToString(goal.id).c_str(), m.docking_id);
-  }
-
-  std::uint32_t NewMissionId() {
-    std::uint32_t id = static_cast<std::uint32_t>(WallSeconds() * 1000.0) & 0x7fffffffu;
-    id |= 1u;
-    if (team_.mission && id == team_.mission->docking_id) id += 2;
-    return id;
   }
 
   // Ends the running goal: event kSucceed, kAbort or kCanceled.
@@ -387,12 +384,9 @@ class MotherNode {
     }
     if (now - actions_.last_feedback_s >= 0.2) {
       actions_.last_feedback_s = now;
-      std::string state = control::ToString(st.state);
-      if (st.state == control::StationState::kServing && st.current != 0) {
-        state += " " + std::to_string(st.current) + ": " + control::ToString(st.mother.state);
-      }
-      const MissionFeedback f = FeedbackFromStation(st, team_.mission->mission, actions_.seen,
-                                                    state, actions_.running->mission_id);
+      const MissionFeedback f =
+          FeedbackFromStation(st, team_.mission->mission, actions_.seen,
+                              control::StationStateName(st), actions_.running->mission_id);
       const GoalId id = actions_.running->id;
       WithServer(actions_.running->kind, [&](auto& server) { server.PublishFeedback(id, f); });
     }

@@ -20,6 +20,14 @@ void InstallStopSignals() {
 
 bool StopRequested() { return g_stop_signal != 0; }
 
+std::uint32_t NewDockingId(std::uint32_t previous) {
+  std::uint32_t id = static_cast<std::uint32_t>(
+                         std::chrono::system_clock::now().time_since_epoch().count() % 0x7fffffff) |
+                     1u;
+  if (id == previous) id += 2;
+  return id;
+}
+
 void SleepSeconds(double s) {
   if (s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }

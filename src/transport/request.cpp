@@ -15,11 +15,6 @@ namespace mdock::transport {
 
 namespace {
 
-std::string ActionName(const char* ros_name, const std::string& ns) {
-  const TopicInfo info{ros_name, nullptr, QosProfile::kReliable10, "", ""};
-  return "/" + TopicName(info, ns);
-}
-
 std::string ProgressLine(const MissionFeedback& f) {
   char head[96];
   std::snprintf(head, sizeof head, "%7.1f s  %-24s", f.elapsed_s, f.station_state.c_str());
@@ -83,7 +78,7 @@ nlohmann::json ResultJson(const MissionResult& r, GoalStatus status, const GoalI
 
 template <class A>
 int Run(const RequestOptions& o, const typename A::Goal& goal) {
-  const std::string action = ActionName(A::kRosName, o.ns);
+  const std::string action = "/" + NamespacedName(A::kRosName, o.ns);
   const char* log = "mdock request";
   Participant participant;
   ActionClient<A> client(participant, action);
@@ -170,31 +165,23 @@ int Run(const RequestOptions& o, const typename A::Goal& goal) {
   return all_ok ? 0 : 1;
 }
 
-template <class Goal>
-void FillIds(const std::vector<std::uint32_t>& ids, std::vector<std::uint8_t>& store, Goal* g) {
-  store.assign(ids.begin(), ids.end());
-  g->child_ids._buffer = store.data();
-  g->child_ids._length = g->child_ids._maximum = static_cast<std::uint32_t>(store.size());
-  g->child_ids._release = false;
-}
-
 }  // namespace
 
 int RunRequest(const RequestOptions& o) {
   UseLoopbackUnlessConfigured();
   try {
-    std::vector<std::uint8_t> ids;
+    std::vector<std::uint8_t> ids(o.child_ids.begin(), o.child_ids.end());
     switch (o.kind) {
       case MissionKind::kRetrieve: {
         RetrieveAction::Goal g{};
-        FillIds(o.child_ids, ids, &g);
+        PointChildIds(ids, &g);
         g.all = o.all;
         g.policy = const_cast<char*>(o.policy.c_str());
         return Run<RetrieveAction>(o, g);
       }
       case MissionKind::kDeploy: {
         DeployAction::Goal g{};
-        FillIds(o.child_ids, ids, &g);
+        PointChildIds(ids, &g);
         g.all = o.all;
         return Run<DeployAction>(o, g);
       }

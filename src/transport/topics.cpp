@@ -70,6 +70,10 @@ std::string TopicName(const TopicInfo& topic, const std::string& ns, std::uint32
   std::string name = topic.ros_name;
   if (child_id != 0 && name.rfind("child/", 0) == 0)
     name = "child_" + std::to_string(child_id) + name.substr(5);
+  return NamespacedName(name, ns);
+}
+
+std::string NamespacedName(const std::string& name, const std::string& ns) {
   if (ns.empty()) return name;
   std::string prefix = ns;
   while (!prefix.empty() && prefix.front() == '/') prefix.erase(prefix.begin());

@@ -13,6 +13,7 @@
 #include "mdock/sim/team_world.hpp"
 #include "mdock/transport/action_client.hpp"
 #include "mdock/transport/codec.hpp"
+#include "mdock/transport/mission_report.hpp"
 #include "mdock/transport/node_runtime.hpp"
 #include "mdock/transport/team_codec.hpp"
 #include "mdock/transport/topics.hpp"
@@ -74,8 +75,8 @@ class TeamWorldNode {
         status_(tp::MakeReader(participant_, tp::topics::kMotherStatus, node.ns)),
         mother_state_(tp::MakeReader(participant_, tp::topics::kMotherTaskState, node.ns)),
         active_in_(tp::MakeReader(participant_, tp::topics::kActiveMission, node.ns)),
-        retrieve_(participant_, ActionName(tp::RetrieveAction::kRosName, node.ns)),
-        deploy_(participant_, ActionName(tp::DeployAction::kRosName, node.ns)),
+        retrieve_(participant_, tp::NamespacedName(tp::RetrieveAction::kRosName, node.ns)),
+        deploy_(participant_, tp::NamespacedName(tp::DeployAction::kRosName, node.ns)),
         world_(std::make_unique<sim::TeamWorld>(config, team,
                                                 node.record ? &result.record : nullptr)) {
     for (const sim::TeamChildStart& c : team.children)
@@ -101,7 +102,7 @@ class TeamWorldNode {
       if (e != WorldNodeEnd::kJudged) return e;
       e = WaitFor([this] { return RobotsReady(); }, false, "the robots to take up the mission");
       if (e != WorldNodeEnd::kJudged) return e;
-      e = WaitFor([this] { return StationReady(); }, false, "the mother's station");
+      e = WaitFor([this] { return StationReady(); }, true, "the mother's station");
       if (e != WorldNodeEnd::kJudged) return e;
       last_station_ = station_->station;
       last_station_state_ = sim::StationStateName(last_station_);
@@ -119,11 +120,6 @@ class TeamWorldNode {
   }
 
  private:
-  static std::string ActionName(const char* ros_name, const std::string& ns) {
-    const tp::TopicInfo info{ros_name, nullptr, tp::QosProfile::kReliable10, "", ""};
-    return tp::TopicName(info, ns);
-  }
-
   // Every robot heard, each child's features link matched, the mother hearing them all.
   bool RobotsHeard() const {
     for (const auto& c : children_) {
@@ -144,29 +140,23 @@ class TeamWorldNode {
       publish_mission_ = true;
       return true;
     }
-    std::vector<std::uint8_t> ids;
-    for (int i = 0; i < control::kMaxTeamChildren; ++i)
-      if ((m.retrieve_mask | m.deploy_mask) & (1u << i))
-        ids.push_back(static_cast<std::uint8_t>(i + 1));
-    goal_id_ = tp::detail::RandomGoalId();
+    const std::vector<std::uint32_t> children = tp::MissionChildren(m);
+    std::vector<std::uint8_t> ids(children.begin(), children.end());
+    const tp::GoalId goal_id = tp::detail::RandomGoalId();
     std::optional<bool> accepted;
     const char* action = m.retrieve_mask != 0 ? "mother/retrieve" : "mother/deploy";
     if (m.retrieve_mask != 0) {
       if (!retrieve_.WaitForServer(node_.wait_s)) return NoServer(action);
       tp::RetrieveAction::Goal g{};
-      g.child_ids = {static_cast<std::uint32_t>(ids.size()), static_cast<std::uint32_t>(ids.size()),
-                     ids.data(), false};
+      tp::PointChildIds(ids, &g);
       std::string policy = control::ToString(m.policy);
       g.policy = policy.data();
-      accepted = retrieve_.SendGoal(goal_id_, g, 5.0);
-      if (accepted && *accepted) retrieve_.RequestResult(goal_id_);
+      accepted = retrieve_.SendGoal(goal_id, g, 5.0);
     } else {
       if (!deploy_.WaitForServer(node_.wait_s)) return NoServer(action);
       tp::DeployAction::Goal g{};
-      g.child_ids = {static_cast<std::uint32_t>(ids.size()), static_cast<std::uint32_t>(ids.size()),
-                     ids.data(), false};
-      accepted = deploy_.SendGoal(goal_id_, g, 5.0);
-      if (accepted && *accepted) deploy_.RequestResult(goal_id_);
+      tp::PointChildIds(ids, &g);
+      accepted = deploy_.SendGoal(goal_id, g, 5.0);
     }
     if (!accepted || !*accepted) {
       std::fprintf(stderr, "%s: the mother %s the goal on /%s\n", log_,
@@ -199,7 +189,7 @@ class TeamWorldNode {
                      tp::TopicName(tp::topics::kActiveMission, node_.ns).c_str(), node_.wait_s);
         return WorldNodeEnd::kNoRobots;
       }
-      PublishWaiting(publish_mission_);
+      PublishWaiting();
       tp::SleepSeconds(0.05);
       Drain();
       while (active_in_.Take(active_msg_.get())) {
@@ -220,7 +210,7 @@ class TeamWorldNode {
 
   void Adopt(const tp::MissionMessage& m) {
     docking_id_ = adopted_id_ = m.docking_id;
-    counts_ = TransportCounts{};
+    if (missions_ > 0) counts_ = TransportCounts{};  // each served mission's own
     counts_.docking_id = docking_id_;
     mission_msg_ = m;
     station_.reset();
@@ -255,7 +245,8 @@ class TeamWorldNode {
   bool StationReady() const { return station_ && station_->docking_id == docking_id_; }
 
   template <class Ready>
-  WorldNodeEnd WaitFor(Ready ready, bool with_mission, const char* what) {
+  // for_station: what is awaited is her station's report of the mission (else the robots).
+  WorldNodeEnd WaitFor(Ready ready, bool for_station, const char* what) {
     const double wait_until = tp::SteadySeconds() + node_.wait_s;
     while (!ready()) {
       if (tp::StopRequested()) {
@@ -263,10 +254,10 @@ class TeamWorldNode {
         return WorldNodeEnd::kInterruptedWaiting;
       }
       if (tp::SteadySeconds() > wait_until) {
-        ReportMissing(with_mission);
+        ReportMissing(for_station);
         return WorldNodeEnd::kNoRobots;
       }
-      PublishWaiting(with_mission || publish_mission_);
+      PublishWaiting();
       tp::SleepSeconds(0.05);
       Drain();
     }
@@ -275,7 +266,7 @@ class TeamWorldNode {
 
   // While no step runs: the platform readings (her capsule sensors among them), with the
   // docking id, and the world's own mission when it has one to give.
-  void PublishWaiting(bool with_mission) {
+  void PublishWaiting() {
     tp::PlatformReading waiting;
     waiting.docking_id = docking_id_;
     const std::vector<sim::TeamChildStart> bodies = world_->Bodies();
@@ -288,17 +279,18 @@ class TeamWorldNode {
       r.child_held = bodies[i].capsule >= 0;
       children_[i]->platform.Write(tp::WireFromPlatformReading(r, stamp_s));
     }
-    if (with_mission) mission_.Write(tp::WireFromMission(mission_msg_, stamp_s));
+    if (publish_mission_) mission_.Write(tp::WireFromMission(mission_msg_, stamp_s));
   }
 
-  void ReportMissing(bool with_mission) const {
+  void ReportMissing(bool for_station) const {
     char after[32];
     std::snprintf(after, sizeof after, "%g s", node_.wait_s);
-    if (with_mission) {
+    if (for_station) {
       std::fprintf(stderr,
-                   "%s: the mother did not take up the mission on rt/%s after %s (her log says "
-                   "why)\n",
-                   log_, tp::TopicName(tp::topics::kStationMission, node_.ns).c_str(), after);
+                   "%s: the mother's station did not report mission %u on rt/%s after %s (her "
+                   "log says why)\n",
+                   log_, docking_id_, tp::TopicName(tp::topics::kStationState, node_.ns).c_str(),
+                   after);
       return;
     }
     // The processes not there first, then those not on this docking, then the links.
@@ -586,7 +578,6 @@ class TeamWorldNode {
   tp::Sample<wire::StationMission> active_msg_;
   tp::ActionClient<tp::RetrieveAction> retrieve_;
   tp::ActionClient<tp::DeployAction> deploy_;
-  tp::GoalId goal_id_{};
   bool publish_mission_ = false;
   std::uint32_t adopted_id_ = 0;
   int missions_ = 0;

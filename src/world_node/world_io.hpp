@@ -31,12 +31,7 @@ struct Latest {
   }
 };
 
-// A new docking id (odd, from the clock), so that long-running robots start afresh.
-inline std::uint32_t NewDockingId() {
-  return static_cast<std::uint32_t>(std::chrono::system_clock::now().time_since_epoch().count() %
-                                    0x7fffffff) |
-         1u;
-}
+using transport::NewDockingId;
 
 // The frame as bgr8 in child_camera, its pixels lent, not copied (DDS serialises them
 // during the write): bgr must outlive the write.

@@ -53,6 +53,43 @@ TEST(ChildRobot, ActsOnEachFrameAndSendsItsFeatures) {
   EXPECT_GT(child.DetectionTimeMs(0.5), 0.0);
 }
 
+// A team child whose mother's mission was canceled (MotherStatus.halted) holds still with
+// its task as it was, keeps sending features, and goes on when the halt is lifted.
+TEST(ChildRobot, AHaltedTeamChildCommandsZeroAndKeepsItsState) {
+  Fixture f;
+  f.config.child_id = 2;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  robot::ChildInputs in = FrameAt(view, 0);
+  in.status_heard = true;
+  child.Step(in);
+  in = FrameAt(view, 1);
+  in.status_heard = true;
+  const robot::ChildOutputs moving = child.Step(in);
+  ASSERT_EQ(moving.message.child_state, control::ChildState::kApproaching);
+  ASSERT_GT(moving.command.v_mps, 0.0);
+  for (int k = 2; k < 30; ++k) {
+    in = FrameAt(view, k);
+    in.status_heard = true;
+    in.status.halted = true;
+    const robot::ChildOutputs held = child.Step(in);
+    EXPECT_TRUE(held.command_new) << k;
+    EXPECT_EQ(held.command.v_mps, 0.0) << k;
+    EXPECT_EQ(held.command.omega_radps, 0.0) << k;
+    EXPECT_FALSE(held.transitioned) << k;
+    EXPECT_EQ(held.message.child_state, control::ChildState::kApproaching) << k;
+    EXPECT_EQ(held.message.seq, static_cast<std::uint32_t>(k + 1)) << k;
+  }
+  EXPECT_STREQ(child.last_cause(), "halted: the mother's mission was canceled");
+  // The halt lifted, its task steps again: at 0.6 m and not granted, it waits at the standoff.
+  in = FrameAt(view, 30);
+  in.status_heard = true;
+  const robot::ChildOutputs resumed = child.Step(in);
+  EXPECT_TRUE(resumed.transitioned);
+  EXPECT_EQ(resumed.message.child_state, control::ChildState::kWaiting);
+  EXPECT_STRNE(child.last_cause(), "halted: the mother's mission was canceled");
+}
+
 TEST(ChildRobot, TheWatchdogCommandsZeroWhenFramesStop) {
   Fixture f;
   robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);

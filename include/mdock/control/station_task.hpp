@@ -133,6 +133,10 @@ struct StationTaskState {
   MotherTaskState mother;  // the single-child machine of the current serve
 };
 
+// Her state in words, for records and an action's feedback: "queueing", or "serving 2:
+// aligning" (the served child and her machine's state).
+std::string StationStateName(const StationTaskState& station);
+
 struct StationLink {
   bool arrived = false;  // a message from this child arrived during this step
   FeatureMessage message;

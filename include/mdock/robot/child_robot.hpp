@@ -121,6 +121,8 @@ class ChildRobot {
   Captured ThroughPipeline(double stamp_s, const control::Features& measured);
   // The task machine on the features acted on; the command and the message out.
   void Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out);
+  // The features message of the frame acted on, with the task's state as it now is.
+  void SendFeatures(const Captured& acting, ChildOutputs& out);
 
   control::ChildTaskParams params_;
   double input_timeout_s_;

@@ -118,8 +118,8 @@ class TeamWorld {
 // 3 its features link, 4 the mother's status link: where the caller simulates links).
 std::uint64_t TeamChildStream(std::uint32_t id, int k);
 
-// The station's state for the records: "queueing", or "serving 2: aligning".
-std::string StationStateName(const control::StationTaskState& station);
+// The station's state for the records (control::StationStateName).
+using control::StationStateName;
 
 // The robots' parameters of a team mission: the world file's, with the mission's time
 // limit and the profile's pipeline latency (the in-process robots and the DDS world

@@ -14,12 +14,12 @@
 #include "mdock/transport/action_wire.hpp"
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/goal_state.hpp"
+#include "mdock/transport/node_runtime.hpp"
+#include "mdock/util/clocks.hpp"
 
 namespace mdock::transport {
 
 namespace detail {
-void SleepFor(double seconds);
-double SteadyNow();
 GoalId RandomGoalId();
 }  // namespace detail
 
@@ -50,10 +50,10 @@ class ActionClient {
   }
 
   bool WaitForServer(double timeout_s) const {
-    const double until = detail::SteadyNow() + timeout_s;
+    const double until = util::SteadySeconds() + timeout_s;
     while (!ServerAvailable()) {
-      if (detail::SteadyNow() > until) return false;
-      detail::SleepFor(0.02);
+      if (util::SteadySeconds() > until) return false;
+      SleepSeconds(0.02);
     }
     return true;
   }
@@ -65,8 +65,8 @@ class ActionClient {
     detail::GoalIdToWire(id, req.goal_id.uuid);
     req.goal = goal;
     goal_out_.Write(req);
-    const double until = detail::SteadyNow() + timeout_s;
-    while (detail::SteadyNow() < until) {
+    const double until = util::SteadySeconds() + timeout_s;
+    while (util::SteadySeconds() < until) {
       goal_in_.Wait(DDS_MSECS(20));
       while (goal_in_.Take(goal_reply_.get())) {
         if (Mine(*goal_reply_, seq)) return goal_reply_->accepted;
@@ -99,8 +99,8 @@ class ActionClient {
     const std::int64_t seq = Header(&req);
     detail::GoalIdToWire(id, req.goal_info.goal_id.uuid);
     cancel_out_.Write(req);
-    const double until = detail::SteadyNow() + timeout_s;
-    while (detail::SteadyNow() < until) {
+    const double until = util::SteadySeconds() + timeout_s;
+    while (util::SteadySeconds() < until) {
       cancel_in_.Wait(DDS_MSECS(20));
       while (cancel_in_.Take(cancel_reply_.get())) {
         if (Mine(*cancel_reply_, seq)) return static_cast<CancelReturn>(cancel_reply_->return_code);

@@ -13,7 +13,6 @@
 // thread-safe: one loop calls it all.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -26,6 +25,7 @@
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/goal_state.hpp"
 #include "mdock/transport/mission_report.hpp"
+#include "mdock/util/clocks.hpp"
 
 namespace mdock::transport {
 
@@ -33,7 +33,6 @@ namespace detail {
 // Waits up to timeout_ns for the writer to match a reader (rmw_cyclonedds waits 100 ms for
 // the client's reply reader before it answers).
 void WaitForReader(const WriterBase& writer, double timeout_s);
-double WallNow();
 GoalId GoalIdFromWire(const std::uint8_t (&uuid)[16]);
 void GoalIdToWire(const GoalId& id, std::uint8_t (&uuid)[16]);
 }  // namespace detail
@@ -49,7 +48,6 @@ class ActionServer {
 
   ActionServer(const Participant& p, const std::string& ros_action, double result_timeout_s = 900.0)
       : names_(ActionTopics(ros_action)),
-        ros_action_("/" + StripSlash(ros_action)),
         id_(p.NextServiceClientId()),
         user_data_("serviceid=" + id_ + ";"),
         goal_in_(p, names_.send_goal_request, QosProfile::kReliable10, user_data_, true),
@@ -61,8 +59,6 @@ class ActionServer {
         feedback_out_(p, names_.feedback, QosProfile::kReliable10, "", true),
         status_out_(p, names_.status, QosProfile::kActionStatus, "", true),
         result_timeout_s_(result_timeout_s) {}
-
-  const std::string& ros_action() const { return ros_action_; }
 
   // Takes every request that arrived: new goals (on_goal decides), cancels (on_cancel
   // decides for each active goal covered), result requests. Ends expired results.
@@ -82,7 +78,7 @@ class ActionServer {
     if (!Move(id, event)) return false;
     GoalRecord& g = it->second;
     g.result = result;
-    g.finished_wall_s = detail::WallNow();
+    g.finished_wall_s = util::WallSeconds();
     for (const auto& req : g.waiting) Reply(req.first, req.second, g);
     g.waiting.clear();
     return true;
@@ -95,15 +91,6 @@ class ActionServer {
     feedback_out_.Write(m);
   }
 
-  GoalStatus Status(const GoalId& id) const {
-    auto it = goals_.find(id);
-    return it == goals_.end() ? GoalStatus::kUnknown : it->second.status;
-  }
-  std::size_t ActiveGoals() const {
-    return static_cast<std::size_t>(std::count_if(
-        goals_.begin(), goals_.end(), [](const auto& g) { return IsActive(g.second.status); }));
-  }
-
  private:
   struct GoalRecord {
     GoalStatus status = GoalStatus::kAccepted;
@@ -114,17 +101,12 @@ class ActionServer {
     std::vector<std::pair<std::uint64_t, std::int64_t>> waiting;  // get_result requests
   };
 
-  static std::string StripSlash(std::string s) {
-    while (!s.empty() && s.front() == '/') s.erase(s.begin());
-    return s;
-  }
-
   void HandleGoal(const typename A::SendGoalRequest& req, const GoalHandler& on_goal) {
     const GoalId id = detail::GoalIdFromWire(req.goal_id.uuid);
     typename A::SendGoalResponse reply{};
     reply.rmw_client_guid = req.rmw_client_guid;
     reply.rmw_sequence = req.rmw_sequence;
-    const double now = detail::WallNow();
+    const double now = util::WallSeconds();
     const auto sec = static_cast<std::int32_t>(now);
     const auto nanosec = static_cast<std::uint32_t>((now - sec) * 1e9);
     // A goal id already known is refused (rcl_action does the same).
@@ -239,7 +221,7 @@ class ActionServer {
   }
 
   void Expire() {
-    const double now = detail::WallNow();
+    const double now = util::WallSeconds();
     bool expired = false;
     for (auto it = goals_.begin(); it != goals_.end();) {
       if (IsTerminal(it->second.status) && now - it->second.finished_wall_s > result_timeout_s_) {
@@ -253,7 +235,6 @@ class ActionServer {
   }
 
   ActionTopicNames names_;
-  std::string ros_action_;
   std::string id_;
   std::string user_data_;
   Reader<typename A::SendGoalRequest> goal_in_;

@@ -4,6 +4,9 @@
 // filled and read by action_wire.hpp.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "action_msgs/msg/GoalStatusArray.h"
 #include "action_msgs/srv/CancelGoal.h"
 #include "mdock/transport/dds.hpp"
@@ -14,11 +17,6 @@
 
 namespace mdock::transport {
 
-#define MDOCK_DDS_TYPE(T)                                                             \
-  template <>                                                                         \
-  struct DdsType<T> {                                                                 \
-    static constexpr const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
-  }
 MDOCK_DDS_TYPE(action_msgs_msg_dds__GoalStatusArray_);
 MDOCK_DDS_TYPE(action_msgs_srv_dds__CancelGoal_Request_);
 MDOCK_DDS_TYPE(action_msgs_srv_dds__CancelGoal_Response_);
@@ -47,7 +45,6 @@ MDOCK_ACTION_TYPES(Deploy, "mother/deploy");
 MDOCK_ACTION_TYPES(Dock, "mother/dock");
 MDOCK_ACTION_TYPES(Undock, "mother/undock");
 #undef MDOCK_ACTION_TYPES
-#undef MDOCK_DDS_TYPE
 
 namespace wire {
 using GoalStatusArray = action_msgs_msg_dds__GoalStatusArray_;
@@ -68,11 +65,29 @@ struct ActionTopicNames {
 // ros_action: e.g. "mother/retrieve" (a namespace already applied).
 ActionTopicNames ActionTopics(const std::string& ros_action);
 
-// An action's endpoints, for listings (`mdock topics`, the README): each of the five.
+// The mother's actions, for listings (`mdock topics`, the README).
 struct ActionEndpointInfo {
   const char* action;  // "mother/retrieve"
   const char* type;    // "mdock_msgs/action/Retrieve"
+  // Its send_goal, get_result and feedback types (cancel and status are action_msgs's).
+  const dds_topic_descriptor_t* send_goal_request;
+  const dds_topic_descriptor_t* send_goal_response;
+  const dds_topic_descriptor_t* get_result_request;
+  const dds_topic_descriptor_t* get_result_response;
+  const dds_topic_descriptor_t* feedback;
 };
 const ActionEndpointInfo* AllActions(int* count);
+
+// One of an action's eight topics on the wire: the three services' request and reply
+// topics, feedback and status.
+struct ActionEndpoint {
+  std::string topic;  // e.g. "rq/mother/retrieve/_action/send_goalRequest"
+  const dds_topic_descriptor_t* type;
+  QosProfile qos;
+  const char* from;
+  const char* to;
+};
+std::vector<ActionEndpoint> ActionEndpoints(const ActionEndpointInfo& action,
+                                            const std::string& ns);
 
 }  // namespace mdock::transport

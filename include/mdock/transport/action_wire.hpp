@@ -19,6 +19,14 @@ inline char* Chars(const std::string& s) { return const_cast<char*>(s.c_str()); 
 inline std::string Str(const char* s) { return s ? s : ""; }
 }  // namespace detail
 
+// Points a Retrieve or Deploy goal's child_ids at ids (which must outlive the write).
+template <class Goal>
+void PointChildIds(std::vector<std::uint8_t>& ids, Goal* goal) {
+  goal->child_ids._buffer = ids.data();
+  goal->child_ids._length = goal->child_ids._maximum = static_cast<std::uint32_t>(ids.size());
+  goal->child_ids._release = false;
+}
+
 // The wire children of a result or feedback while it is written.
 struct WireChildren {
   std::vector<mdock_msgs_msg_dds__ChildResult_> results;

@@ -29,9 +29,16 @@ enum class QosProfile {
   kActionStatus,  // an action's status: reliable, keep last 1, transient local (rcl_action)
 };
 
-// The IDL descriptor of a sample type T: specialised for every type (dds_types.hpp).
+// The IDL descriptor of a sample type T: specialised for every type (dds_types.hpp,
+// action_types.hpp) by MDOCK_DDS_TYPE(T), T an idlc-generated struct (T##_desc its
+// descriptor). Use it inside namespace mdock::transport.
 template <class T>
 struct DdsType;
+#define MDOCK_DDS_TYPE(T)                                                             \
+  template <>                                                                         \
+  struct DdsType<T> {                                                                 \
+    static constexpr const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
+  }
 
 // Cyclone's configuration when the user gives none: loopback only, no multicast, the peers
 // found by unicast on 127.0.0.1, so that nothing leaves this machine by default.

@@ -18,11 +18,6 @@
 
 namespace mdock::transport {
 
-#define MDOCK_DDS_TYPE(T)                                                             \
-  template <>                                                                         \
-  struct DdsType<T> {                                                                 \
-    static constexpr const dds_topic_descriptor_t* descriptor() { return &T##_desc; } \
-  }
 MDOCK_DDS_TYPE(geometry_msgs_msg_dds__Twist_);
 MDOCK_DDS_TYPE(nav_msgs_msg_dds__Odometry_);
 MDOCK_DDS_TYPE(sensor_msgs_msg_dds__Image_);
@@ -34,7 +29,6 @@ MDOCK_DDS_TYPE(mdock_msgs_msg_dds__MotherStatus_);
 MDOCK_DDS_TYPE(mdock_msgs_msg_dds__StationMission_);
 MDOCK_DDS_TYPE(mdock_msgs_msg_dds__StationState_);
 MDOCK_DDS_TYPE(sensor_msgs_msg_dds__LaserScan_);
-#undef MDOCK_DDS_TYPE
 
 // Short names for the wire types.
 namespace wire {

@@ -114,14 +114,6 @@ MissionResult ResultFromStation(const control::StationTaskState& st,
                                 const ChildObservations& seen, std::uint32_t mission_id,
                                 MissionError ended = MissionError::kNone);
 
-// A child alone (Dock of child 0): her single-child machine's end.
-MissionResult ResultFromDocking(const control::MotherTaskState& mother,
-                                const ChildObservations& seen, double time_s,
-                                std::uint32_t mission_id, MissionError ended = MissionError::kNone);
-MissionFeedback FeedbackFromDocking(const control::MotherTaskState& mother,
-                                    const ChildObservations& seen, double time_s,
-                                    std::uint32_t mission_id);
-
 // A result for a goal refused before it began: no children ran; code and message say why.
 MissionResult RefusedResult(MissionError code, const std::string& message);
 

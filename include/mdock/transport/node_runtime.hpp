@@ -3,6 +3,7 @@
 #pragma once
 
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -25,6 +26,11 @@ bool StopRequested();
 using util::SteadySeconds;
 using util::WallSeconds;
 void SleepSeconds(double s);
+
+// A new docking (mission) id, odd, from the system clock and never `previous`, so that
+// long-running robots start afresh on it. The world names a docking with it, the mother a
+// goal's mission.
+std::uint32_t NewDockingId(std::uint32_t previous = 0);
 
 // The domain of ROS_DOMAIN_ID, checked before anything starts; an empty string when it is
 // good, else the one-line problem.

@@ -57,6 +57,8 @@ const TopicInfo* const* AllTopics(int* count);
 // In a team, child id's topics live in its own namespace: child_id 2 turns
 // "child/cmd_vel" into "child_2/cmd_vel" (the mother's are shared).
 std::string TopicName(const TopicInfo& topic, const std::string& ns, std::uint32_t child_id = 0);
+// A ROS name (topic or action, e.g. "mother/retrieve") under an optional namespace.
+std::string NamespacedName(const std::string& name, const std::string& ns);
 template <class T>
 std::string TopicName(const Topic<T>& topic, const std::string& ns, std::uint32_t child_id = 0) {
   return TopicName(topic.info, ns, child_id);
