@@ -141,7 +141,7 @@ void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs
   last_frame_steady_s_ = in.steady_s;
 
   out.command_new = true;
-  if (child_id_ != 0 && in.status_heard && in.status.halted) {
+  if (in.status_heard && in.status.halted) {
     // Her mission was canceled: hold still, the task as it was, until a new docking.
     out.command = control::ChildCommand{};
     last_cause_ = "halted: the mother's mission was canceled";

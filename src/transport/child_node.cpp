@@ -50,7 +50,8 @@ class ChildNode {
         proximity_in_(MakeReader(participant_, topics::kChildProximity, options.ns, id_)) {
     if (!options.camera)
       image_in_.emplace(MakeReader(participant_, topics::kCameraImage, options.ns, id_));
-    if (id_ != 0) status_in_.emplace(MakeReader(participant_, topics::kMotherStatus, options.ns));
+    // A team child hears her grant, waits and release; a child alone only her halt.
+    status_in_.emplace(MakeReader(participant_, topics::kMotherStatus, options.ns));
   }
 
   void Run(ChildNodeReport* report) {

@@ -50,7 +50,9 @@ const char* const kLoopbackConfig =
     "<AllowMulticast>false</AllowMulticast></General>"
     "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</"
     "MaxAutoParticipantIndex>"
-    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery></Domain></CycloneDDS>";
+    "<Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+    "<Internal><WriterLingerDuration>0.2 s</WriterLingerDuration></Internal>"
+    "</Domain></CycloneDDS>";
 
 bool UseLoopbackUnlessConfigured() {
   const char* uri = std::getenv("CYCLONEDDS_URI");

@@ -155,6 +155,49 @@ MissionResult ResultFromStation(const control::StationTaskState& st,
   return res;
 }
 
+MissionResult ResultFromDocking(const control::MotherTaskState& mother,
+                                const ChildObservations& seen, std::uint32_t mission_id,
+                                MissionError ended) {
+  MissionResult res;
+  res.time_s = mother.total_time_s;
+  res.mission_id = mission_id;
+  const ChildObservations::One& o = seen.child[0];
+  ChildOutcome c;
+  c.child_id = 0;
+  c.success = ended == MissionError::kNone && mother.state == control::MotherState::kHolding;
+  c.job = control::ToString(mother.state);
+  const bool ended_here = c.success || mother.state == control::MotherState::kFailed;
+  c.time_s = ended_here ? mother.total_time_s : -1.0;
+  FillEstimate(o, &c);
+  if (!c.success) {
+    c.code = ended != MissionError::kNone ? ended : ErrorForFailure(mother.failure, o.last.failure);
+    c.error_msg = std::string("docking ended in ") + control::ToString(mother.state) + " (" +
+                  ToString(c.code) + ")";
+  }
+  res.code = c.code;
+  res.message = c.code == MissionError::kNone ? "" : ToString(c.code);
+  res.children.push_back(c);
+  return res;
+}
+
+MissionFeedback FeedbackFromDocking(const control::MotherTaskState& mother,
+                                    const ChildObservations& seen, std::uint32_t mission_id) {
+  MissionFeedback f;
+  f.station_state = control::ToString(mother.state);
+  f.elapsed_s = mother.total_time_s;
+  f.mission_id = mission_id;
+  const ChildObservations::One& o = seen.child[0];
+  ChildProgress p;
+  p.child_id = 0;
+  p.job = "to_dock";
+  p.task_state = o.heard ? control::ToString(o.last.child_state) : "";
+  p.queue_position = 0;
+  p.elapsed_s = mother.total_time_s;
+  p.features_age_s = o.heard ? o.age_s : -1.0;
+  f.children.push_back(p);
+  return f;
+}
+
 MissionResult RefusedResult(MissionError code, const std::string& message) {
   MissionResult res;
   res.code = code;

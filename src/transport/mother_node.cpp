@@ -108,7 +108,6 @@ struct TeamSide {
   double yaw_rad = 0.0;
   std::string cause = "mission started";
   std::uint32_t steps = 0;
-  bool halted = false;  // the mission's goal was canceled: all hold still
 };
 
 // Each action's goal as the mission request she plans from (mission_goal.hpp).
@@ -164,7 +163,12 @@ struct ActionSide {
     MissionKind kind = MissionKind::kRetrieve;
     GoalId id{};
     std::uint32_t mission_id = 0;
+    bool single = false;  // a child alone's docking (Dock of child 0)
+    bool begun = false;   // single: her robot took the docking up
+    double accepted_steady_s = 0.0;
   };
+  // A child alone's docking not taken up by then (no platform reading with its id) ends.
+  static constexpr double kTakeUpS = 30.0;
   std::optional<Running> running;
   // A goal accepted in this poll, planned after it.
   std::optional<std::pair<Running, MissionRequest>> arrived;
@@ -228,14 +232,14 @@ class MotherNode {
  private:
   // A team's mission is under way while the world's docking is the mission's.
   bool TeamMode() const {
-    return team_.station &&
+    return team_.station && active_ && active_->docking_id == team_.mission->docking_id &&
            (platform_.docking_id == 0 || platform_.docking_id == team_.mission->docking_id);
   }
 
   void StepOnce(double now) {
     DrainSensors();
     PollActions();
-    if (TeamMode() && team_.halted) {
+    if (halted_) {
       StepHalted();
     } else if (TeamMode()) {
       StepStation(now);
@@ -243,9 +247,16 @@ class MotherNode {
       StepSingle(now);
     }
     UpdateGoal(now);
-    if (team_.mission) {
-      team_.active_out.Write(WireFromMission(*team_.mission, WallSeconds()));
-    }
+    if (MissionUnderWay()) team_.active_out.Write(WireFromMission(*active_, WallSeconds()));
+  }
+
+  // Her mission is announced while it is under way (a world adopts what it hears): its
+  // goal running, or her station on it and not done, and not canceled.
+  bool MissionUnderWay() const {
+    if (!active_ || halted_) return false;
+    if (actions_.running && actions_.running->mission_id == active_->docking_id) return true;
+    return team_.station && team_.mission && team_.mission->docking_id == active_->docking_id &&
+           team_.station->task().state != control::StationState::kDone;
   }
 
   // ---- the actions ----
@@ -308,10 +319,6 @@ class MotherNode {
 
   void BeginGoal(const ActionSide::Running& goal, const MissionRequest& request) {
     MissionPlan plan = PlanMission(request, Knowledge());
-    if (plan.code == MissionError::kNone && plan.single) {
-      plan.code = MissionError::kInvalidGoal;
-      plan.message = "a child alone docks when its world starts the docking (mdock world)";
-    }
     if (plan.code != MissionError::kNone) {
       std::fprintf(stderr, "%s: %s goal %s aborted: %s (%u)\n", log_, ToString(goal.kind),
                    ToString(goal.id).c_str(), plan.message.c_str(),
@@ -323,11 +330,18 @@ class MotherNode {
       return;
     }
     MissionMessage m;
-    m.docking_id = NewDockingId(team_.mission ? team_.mission->docking_id : 0);
+    m.docking_id = NewDockingId(active_ ? active_->docking_id : 0);
     m.mission = plan.mission;
     m.stowed = plan.stowed;
-    TakeUpMission(m);
-    if (!team_.station) {
+    if (plan.single) {
+      // A child alone: her single-child robot takes the docking up when the platform
+      // reading carries its id (the world adopts it from mother/mission/active).
+      active_ = m;
+      halted_ = false;
+    } else {
+      TakeUpMission(m);
+    }
+    if (!plan.single && !team_.station) {
       WithServer(goal.kind, [&](auto& server) {
         server.Execute(goal.id);
         server.Finish(goal.id, GoalEvent::kAbort,
@@ -337,6 +351,8 @@ class MotherNode {
     }
     actions_.running = goal;
     actions_.running->mission_id = m.docking_id;
+    actions_.running->single = plan.single;
+    actions_.running->accepted_steady_s = SteadySeconds();
     actions_.cancel_asked = false;
     actions_.seen = ChildObservations{};
     actions_.last_feedback_s = -1e9;
@@ -349,8 +365,16 @@ class MotherNode {
   void EndGoal(GoalEvent event, MissionError ended) {
     const ActionSide::Running goal = *actions_.running;
     actions_.running.reset();
-    const MissionResult result = ResultFromStation(team_.station->task(), team_.mission->mission,
-                                                   actions_.seen, goal.mission_id, ended);
+    MissionResult result;
+    if (goal.single) {
+      result = ResultFromDocking(robot_.task(), actions_.seen, goal.mission_id, ended);
+    } else if (team_.station && team_.mission && team_.mission->docking_id == goal.mission_id) {
+      result = ResultFromStation(team_.station->task(), team_.mission->mission, actions_.seen,
+                                 goal.mission_id, ended);
+    } else {
+      result = RefusedResult(ended, "another mission took over");  // her records are gone
+      result.mission_id = goal.mission_id;
+    }
     WithServer(goal.kind, [&](auto& server) { server.Finish(goal.id, event, result); });
     std::fprintf(stderr, "%s: %s goal %s %s: %s (%u)\n", log_, ToString(goal.kind),
                  ToString(goal.id).c_str(),
@@ -362,16 +386,20 @@ class MotherNode {
 
   void UpdateGoal(double now) {
     if (!actions_.running) return;
+    if (actions_.cancel_asked) {
+      actions_.cancel_asked = false;
+      halted_ = true;  // every robot holds still from this step on
+      StepHalted();
+      EndGoal(GoalEvent::kCanceled, MissionError::kCanceled);
+      return;
+    }
+    if (actions_.running->single) {
+      UpdateDocking(now);
+      return;
+    }
     if (!team_.station || !team_.mission ||
         team_.mission->docking_id != actions_.running->mission_id) {
       EndGoal(GoalEvent::kAbort, MissionError::kPreempted);  // another mission took over
-      return;
-    }
-    if (actions_.cancel_asked) {
-      actions_.cancel_asked = false;
-      team_.halted = true;  // every robot holds still from this step on
-      StepHalted();
-      EndGoal(GoalEvent::kCanceled, MissionError::kCanceled);
       return;
     }
     const control::StationTaskState& st = team_.station->task();
@@ -382,14 +410,47 @@ class MotherNode {
               MissionError::kNone);
       return;
     }
-    if (now - actions_.last_feedback_s >= 0.2) {
-      actions_.last_feedback_s = now;
-      const MissionFeedback f =
-          FeedbackFromStation(st, team_.mission->mission, actions_.seen,
-                              control::StationStateName(st), actions_.running->mission_id);
-      const GoalId id = actions_.running->id;
-      WithServer(actions_.running->kind, [&](auto& server) { server.PublishFeedback(id, f); });
+    if (FeedbackDue(now)) {
+      PublishFeedback(FeedbackFromStation(st, team_.mission->mission, actions_.seen,
+                                          control::StationStateName(st),
+                                          actions_.running->mission_id));
     }
+  }
+
+  // A child alone's docking: done when her robot holds the child on the raised platform,
+  // failed with her machine; preempted when the platform moves on to another docking.
+  void UpdateDocking(double now) {
+    ActionSide::Running& goal = *actions_.running;
+    const bool on_it = robot_.docking_id() == goal.mission_id;
+    if (!on_it) {
+      if (goal.begun) {
+        EndGoal(GoalEvent::kAbort, MissionError::kPreempted);
+      } else if (now - goal.accepted_steady_s > ActionSide::kTakeUpS) {
+        // Nothing stamps its id on the platform reading (no world, no platform driver).
+        EndGoal(GoalEvent::kAbort, MissionError::kTimeout);
+      }
+      return;
+    }
+    goal.begun = true;
+    const control::MotherState state = robot_.task().state;
+    if (state == control::MotherState::kHolding || state == control::MotherState::kFailed) {
+      EndGoal(state == control::MotherState::kHolding ? GoalEvent::kSucceed : GoalEvent::kAbort,
+              MissionError::kNone);
+      return;
+    }
+    if (FeedbackDue(now))
+      PublishFeedback(FeedbackFromDocking(robot_.task(), actions_.seen, goal.mission_id));
+  }
+
+  bool FeedbackDue(double now) {
+    if (now - actions_.last_feedback_s < 0.2) return false;  // 5 Hz
+    actions_.last_feedback_s = now;
+    return true;
+  }
+
+  void PublishFeedback(const MissionFeedback& f) {
+    const GoalId id = actions_.running->id;
+    WithServer(actions_.running->kind, [&](auto& server) { server.PublishFeedback(id, f); });
   }
 
   // Her mission's goal was canceled: zero turn, the platform held, every child told to
@@ -399,10 +460,11 @@ class MotherNode {
     cmd_vel_.Write(TwistFromMotherOmega(0.0));
     platform_out_.Write(WireFromPlatformCommand(control::PlatformCommand::kHold, stamp_s));
     control::MotherStatus status;
-    status.seq = ++halted_seq_;
+    status.seq = ++single_status_seq_;
     status.stamp_s = stamp_s;
     status.halted = true;
-    status.station_state = static_cast<std::uint8_t>(team_.station->task().state);
+    status.station_state =
+        team_.station ? static_cast<std::uint8_t>(team_.station->task().state) : 0;
     team_.status_out.Write(WireFromMotherStatus(status));
   }
 
@@ -413,10 +475,9 @@ class MotherNode {
     const bool entered_directed =
         m.child_state == control::ChildState::kDirected &&
         (!o.heard || o.last.child_state != control::ChildState::kDirected);
-    if (entered_directed && team_.station) {
-      const control::StationParams& p = team_.station->params();
+    if (entered_directed) {
       const geometry::PoseEstimate pose = geometry::EstimatePose(
-          p.camera, p.mount, m.features.uh_px, m.features.vh_px, m.features.kh);
+          config_.camera, config_.mount(), m.features.uh_px, m.features.vh_px, m.features.kh);
       if (pose.valid) {
         o.directed_estimate = true;
         o.dxe_m = pose.xe_m;
@@ -460,7 +521,8 @@ class MotherNode {
       return;
     }
     team_.steps = 0;
-    team_.halted = false;
+    halted_ = false;
+    active_ = m;
     team_.cause = "mission started";
     have_last_step_ = false;
     for (FeatureInbox& inbox : team_.inboxes) {
@@ -481,6 +543,9 @@ class MotherNode {
         in.message = inbox_.latest;
         in.message_arrival_steady_s = inbox_.latest_arrival_steady_s;
         inbox_.fresh = false;
+        Observe(0, inbox_.latest, inbox_.latest_arrival_steady_s, now);
+      } else if (actions_.seen.child[0].heard) {
+        actions_.seen.child[0].age_s = now - inbox_.latest_arrival_steady_s;
       }
       taken_ = inbox_.taken;
     }
@@ -491,6 +556,12 @@ class MotherNode {
     in.dt_s = robot::StepInterval(have_last_step_, last_step_s_, now, period_s_);
     const robot::MotherOutputs out = robot_.Step(in);
     Handle(out, now);
+    // A child alone hears her status too: only its halt (after a cancel) matters to it.
+    control::MotherStatus status;
+    status.seq = ++single_status_seq_;
+    status.stamp_s = WallSeconds();
+    status.state = robot_.task().state;
+    team_.status_out.Write(WireFromMotherStatus(status));
   }
 
   void StepStation(double now) {
@@ -631,7 +702,12 @@ class MotherNode {
   bool have_last_step_ = false;
   double last_step_s_ = 0.0;
   bool stale_logged_ = false;
-  std::uint32_t halted_seq_ = 0;
+  std::uint32_t single_status_seq_ = 0;
+  // The mission she announces on mother/mission/active (a team's, or a child alone's
+  // docking), and whether its goal was canceled: then every robot holds still until the
+  // next mission.
+  std::optional<MissionMessage> active_;
+  bool halted_ = false;
 };
 
 }  // namespace

@@ -74,7 +74,7 @@ class TeamWorldNode {
         station_state_(tp::MakeReader(participant_, tp::topics::kStationState, node.ns)),
         status_(tp::MakeReader(participant_, tp::topics::kMotherStatus, node.ns)),
         mother_state_(tp::MakeReader(participant_, tp::topics::kMotherTaskState, node.ns)),
-        active_in_(tp::MakeReader(participant_, tp::topics::kActiveMission, node.ns)),
+        active_(participant_, node.ns),
         retrieve_(participant_, tp::NamespacedName(tp::RetrieveAction::kRosName, node.ns)),
         deploy_(participant_, tp::NamespacedName(tp::DeployAction::kRosName, node.ns)),
         world_(std::make_unique<sim::TeamWorld>(config, team,
@@ -94,7 +94,11 @@ class TeamWorldNode {
     e = CheckRobots();
     if (e != WorldNodeEnd::kJudged) return e;
     for (;;) {
-      if (!node_.serve && !StartMission()) return WorldNodeEnd::kNoRobots;
+      if (!node_.serve) {
+        Drain();
+        active_.ForgetAnnounced(&counts_.bad_messages);  // another's under way: not ours
+        if (!StartMission()) return WorldNodeEnd::kNoRobots;
+      }
       if (node_.serve) {
         std::fprintf(stderr, "%s: serving: waiting for a mission (mdock request)\n", log_);
       }
@@ -192,24 +196,17 @@ class TeamWorldNode {
       PublishWaiting();
       tp::SleepSeconds(0.05);
       Drain();
-      while (active_in_.Take(active_msg_.get())) {
-        tp::MissionMessage m;
-        if (!tp::MissionFromWire(*active_msg_, &m)) {
-          ++counts_.bad_messages;
-          continue;
-        }
-        const bool wanted = publish_mission_ ? m.docking_id == docking_id_
-                                             : m.docking_id != 0 && m.docking_id != adopted_id_;
-        if (wanted) {
-          Adopt(m);
-          return WorldNodeEnd::kJudged;
-        }
+      const std::optional<tp::MissionMessage> m =
+          active_.TakeNew(publish_mission_ ? docking_id_ : 0, &counts_.bad_messages);
+      if (m) {
+        Adopt(*m);
+        return WorldNodeEnd::kJudged;
       }
     }
   }
 
   void Adopt(const tp::MissionMessage& m) {
-    docking_id_ = adopted_id_ = m.docking_id;
+    docking_id_ = m.docking_id;
     if (missions_ > 0) counts_ = TransportCounts{};  // each served mission's own
     counts_.docking_id = docking_id_;
     mission_msg_ = m;
@@ -574,12 +571,10 @@ class TeamWorldNode {
   Latest<control::MotherStatus> mother_status_;
   tp::Sample<wire::PlatformCommand> platform_cmd_msg_;
   tp::Sample<wire::StationState> station_msg_;
-  tp::Reader<wire::StationMission> active_in_;
-  tp::Sample<wire::StationMission> active_msg_;
+  io::ActiveMission active_;
   tp::ActionClient<tp::RetrieveAction> retrieve_;
   tp::ActionClient<tp::DeployAction> deploy_;
   bool publish_mission_ = false;
-  std::uint32_t adopted_id_ = 0;
   int missions_ = 0;
   bool canceled_ = false;
   std::unique_ptr<sim::TeamWorld> world_;

@@ -16,6 +16,8 @@
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/dds_types.hpp"
+#include "mdock/transport/team_codec.hpp"
+#include "mdock/transport/topics.hpp"
 #include "mdock/world_node/world_node.hpp"
 
 namespace mdock::world_node::io {
@@ -32,6 +34,45 @@ struct Latest {
 };
 
 using transport::NewDockingId;
+
+// The mission the mother announces on mother/mission/active each step while it is under
+// way (a goal's, or the one a world gave her). A world adopts a mission once; one that
+// starts its own forgets first what is under way already (another client's).
+class ActiveMission {
+ public:
+  ActiveMission(const transport::Participant& p, const std::string& ns)
+      : reader_(transport::MakeReader(p, transport::topics::kActiveMission, ns)) {}
+
+  // Marks every mission announced so far as known (before asking for one of its own).
+  void ForgetAnnounced(std::uint64_t* bad_messages) {
+    while (auto m = Take(bad_messages)) known_id_ = m->docking_id;
+  }
+  // A mission not known before (then known), or none yet. want_id: only that one (0: any).
+  std::optional<transport::MissionMessage> TakeNew(std::uint32_t want_id,
+                                                   std::uint64_t* bad_messages) {
+    while (auto m = Take(bad_messages)) {
+      if (m->docking_id == 0 || m->docking_id == known_id_) continue;
+      if (want_id != 0 && m->docking_id != want_id) continue;
+      known_id_ = m->docking_id;
+      return m;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  std::optional<transport::MissionMessage> Take(std::uint64_t* bad_messages) {
+    while (reader_.Take(sample_.get())) {
+      transport::MissionMessage m;
+      if (transport::MissionFromWire(*sample_, &m)) return m;
+      ++*bad_messages;
+    }
+    return std::nullopt;
+  }
+
+  transport::Reader<transport::wire::StationMission> reader_;
+  transport::Sample<transport::wire::StationMission> sample_;
+  std::uint32_t known_id_ = 0;
+};
 
 // The frame as bgr8 in child_camera, its pixels lent, not copied (DDS serialises them
 // during the write): bgr must outlive the write.

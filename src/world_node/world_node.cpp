@@ -12,6 +12,7 @@
 #include "mdock/control/child_control_law.hpp"
 #include "mdock/sim/docking_world.hpp"
 #include "mdock/sim/run_recorder.hpp"
+#include "mdock/transport/action_client.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/node_runtime.hpp"
 #include "mdock/transport/team_codec.hpp"
@@ -160,15 +161,21 @@ class WorldNode {
         log_(node.log_name.c_str()),
         result_(result),
         io_(participant_, node.ns, node.record),
+        dock_(participant_, tp::NamespacedName(tp::DockAction::kRosName, node.ns)),
+        active_(participant_, node.ns),
+        status_in_(tp::MakeReader(participant_, tp::topics::kMotherStatus, node.ns)),
         world_(config, options, node.record ? &result.record.events : nullptr) {
     if (node.record) recorder_.emplace(config, result.record);
-    // A new docking id, so that long-running robots start afresh on this world.
-    docking_id_ = io::NewDockingId();
-    io_.counts.docking_id = docking_id_;
   }
 
+  // Both robots heard and linked; the docking asked of the mother (her Dock action) and
+  // its id adopted from what she announces; both robots on it; the run; the judgement.
   WorldNodeEnd Run() {
-    const WorldNodeEnd waited = WaitForRobots();
+    const WorldNodeEnd heard = WaitForRobots([this] { return Heard(); });
+    if (heard != WorldNodeEnd::kJudged) return heard;
+    const WorldNodeEnd asked = StartDocking();
+    if (asked != WorldNodeEnd::kJudged) return asked;
+    const WorldNodeEnd waited = WaitForRobots([this] { return Ready(); });
     if (waited != WorldNodeEnd::kJudged) return waited;
     const WorldNodeEnd refused = CheckRobots();
     if (refused != WorldNodeEnd::kJudged) return refused;
@@ -179,22 +186,73 @@ class WorldNode {
   }
 
  private:
-  // Ready: both robots on this docking, and each sees the other on the features link
+  // Heard: both robots' task states, and each sees the other on the features link
   // (volatile: what the child sends before the mother's reader has matched is lost).
-  bool Ready() const {
+  bool Heard() const {
     const auto& c = in_.child_state.value;
     const auto& m = in_.mother_state.value;
-    return c && m && c->peers > 0 && m->peers > 0 && c->docking_id == docking_id_ &&
-           m->docking_id == docking_id_;
+    return c && m && c->peers > 0 && m->peers > 0;
+  }
+  // Ready: heard, and both on this docking.
+  bool Ready() const {
+    return Heard() && in_.child_state.value->docking_id == docking_id_ &&
+           in_.mother_state.value->docking_id == docking_id_;
+  }
+
+  // The docking through the mother's Dock action (child 0, a child alone): she names it
+  // on mother/mission/active, and its id stamps the platform from then on, so that
+  // long-running robots start afresh on it.
+  WorldNodeEnd StartDocking() {
+    const std::string action = "/" + tp::NamespacedName(tp::DockAction::kRosName, node_.ns);
+    if (!dock_.WaitForServer(node_.wait_s)) {
+      std::fprintf(stderr, "%s: no action server %s after %g s (an older `mdock mother`?)\n", log_,
+                   action.c_str(), node_.wait_s);
+      return WorldNodeEnd::kNoRobots;
+    }
+    io_.Drain(in_, nullptr, nullptr);
+    active_.ForgetAnnounced(&in_.bad_messages);  // another's under way: not this docking
+    tp::DockAction::Goal goal{};
+    goal.child_id = 0;
+    const std::optional<bool> accepted = dock_.SendGoal(tp::detail::RandomGoalId(), goal, 5.0);
+    if (!accepted || !*accepted) {
+      std::fprintf(stderr, "%s: the mother %s the goal on %s\n", log_,
+                   accepted ? "rejected" : "did not answer", action.c_str());
+      return WorldNodeEnd::kRobotsRefused;
+    }
+    const double wait_until = tp::SteadySeconds() + node_.wait_s;
+    tp::PlatformReading waiting;
+    for (;;) {
+      if (tp::StopRequested()) {
+        std::fprintf(stderr, "%s: interrupted while waiting for the mother's docking\n", log_);
+        return WorldNodeEnd::kInterruptedWaiting;
+      }
+      if (tp::SteadySeconds() > wait_until) {
+        std::fprintf(stderr,
+                     "%s: the mother accepted the docking but announced none on rt/%s after %g "
+                     "s (her log says why)\n",
+                     log_, tp::TopicName(tp::topics::kActiveMission, node_.ns).c_str(),
+                     node_.wait_s);
+        return WorldNodeEnd::kNoRobots;
+      }
+      if (const auto m = active_.TakeNew(0, &in_.bad_messages)) {
+        docking_id_ = m->docking_id;
+        io_.counts.docking_id = docking_id_;
+        return WorldNodeEnd::kJudged;
+      }
+      io_.PublishPlatform(waiting, tp::WallSeconds());
+      io_.WaitForCommands(0.05);
+      io_.Drain(in_, nullptr, nullptr);
+    }
   }
 
   // The robots announce themselves with their task state; the world publishes the
-  // platform meanwhile, with this docking's id.
-  WorldNodeEnd WaitForRobots() {
+  // platform meanwhile, with this docking's id (0 until it has one).
+  template <class Condition>
+  WorldNodeEnd WaitForRobots(Condition ready) {
     const double wait_until = tp::SteadySeconds() + node_.wait_s;
     tp::PlatformReading waiting;
     waiting.docking_id = docking_id_;
-    while (!Ready()) {
+    while (!ready()) {
       if (tp::StopRequested()) {
         std::fprintf(stderr, "%s: interrupted while waiting for the robots\n", log_);
         return WorldNodeEnd::kInterruptedWaiting;
@@ -277,7 +335,27 @@ class WorldNode {
         io_.Drain(in_, &matcher_, recorder_ ? &*recorder_ : nullptr);
       } while (tp::SteadySeconds() < step_end_s && !tp::StopRequested());
       if (EndStep()) return false;
+      if (MotherHalted()) {
+        std::fprintf(stderr, "%s: docking %u canceled: both robots hold still\n", log_,
+                     docking_id_);
+        canceled_ = true;
+        return false;
+      }
     }
+  }
+
+  // Her status says her docking's goal was canceled.
+  bool MotherHalted() {
+    bool halted = false;
+    while (status_in_.Take(status_msg_.get())) {
+      control::MotherStatus s;
+      if (tp::MotherStatusFromWire(*status_msg_, &s)) {
+        halted = s.halted;
+      } else {
+        ++in_.bad_messages;
+      }
+    }
+    return halted;
   }
 
   void PublishStep() {
@@ -379,10 +457,11 @@ class WorldNode {
     summary.link.sent = child.frames;
     summary.link.delivered = std::min<std::uint64_t>(mother.frames, child.frames);
     summary.link.lost = summary.link.sent - summary.link.delivered;
-    if (interrupted) {
+    if (interrupted || canceled_) {
       summary.success = false;
       summary.failure = sim::RunFailure::kInterrupted;
-      summary.failure_detail = "mdock world stopped by a signal";
+      summary.failure_detail =
+          canceled_ ? "the docking's goal was canceled" : "mdock world stopped by a signal";
       summary.time_s = world_.time_s();
     }
     io_.counts.mother_rejected_messages = mother.rejected;
@@ -399,6 +478,11 @@ class WorldNode {
   WorldNodeResult& result_;
   tp::Participant participant_;
   WorldIo io_;
+  tp::ActionClient<tp::DockAction> dock_;
+  io::ActiveMission active_;
+  tp::Reader<wire::MotherStatus> status_in_;
+  tp::Sample<wire::MotherStatus> status_msg_;
+  bool canceled_ = false;
   sim::DockingWorld world_;
   std::optional<sim::RunRecorder> recorder_;
   FeaturesMatcher matcher_;

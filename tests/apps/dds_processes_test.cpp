@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <string>
 #include <thread>
 
@@ -130,6 +132,16 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
   EXPECT_LE(second["link"]["sent"].get<int>(), second["frames"].get<int>() + 1);
   EXPECT_NE(child.err().find("starting afresh (was docked)"), std::string::npos) << child.err();
   EXPECT_NE(mother.err().find("starting afresh (was holding)"), std::string::npos) << mother.err();
+  // Each world asked for its docking through her Dock action (child 0), and each goal
+  // succeeded when she held the child; the dockings were the ids she named.
+  const std::string log = mother.err();
+  const std::regex done(R"(dock goal [0-9a-f]{32} succeeded: none \(0\))");
+  const auto succeeded = static_cast<std::size_t>(
+      std::distance(std::sregex_iterator(log.begin(), log.end(), done), std::sregex_iterator()));
+  EXPECT_NE(log.find("accepted: mission " + second["transport"]["docking_id"].dump()),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(succeeded, 2u) << log;
 
   child.Signal(SIGINT);
   mother.Signal(SIGTERM);

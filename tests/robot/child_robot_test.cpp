@@ -90,6 +90,26 @@ TEST(ChildRobot, AHaltedTeamChildCommandsZeroAndKeepsItsState) {
   EXPECT_STRNE(child.last_cause(), "halted: the mother's mission was canceled");
 }
 
+TEST(ChildRobot, AHaltedChildAloneCommandsZeroToo) {
+  Fixture f;
+  robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);
+  const vision::ImageView view = ViewOf(f.head_on);
+  robot::ChildInputs in = FrameAt(view, 0);
+  child.Step(in);
+  in = FrameAt(view, 1);
+  ASSERT_GT(child.Step(in).command.v_mps, 0.0);
+  in = FrameAt(view, 2);
+  in.status_heard = true;
+  in.status.halted = true;
+  const robot::ChildOutputs held = child.Step(in);
+  EXPECT_EQ(held.command.v_mps, 0.0);
+  EXPECT_EQ(held.command.omega_radps, 0.0);
+  EXPECT_EQ(held.message.child_state, control::ChildState::kApproaching);
+  in = FrameAt(view, 3);
+  in.status_heard = true;  // her status without the halt: on it goes
+  EXPECT_GT(child.Step(in).command.v_mps, 0.0);
+}
+
 TEST(ChildRobot, TheWatchdogCommandsZeroWhenFramesStop) {
   Fixture f;
   robot::ChildRobot child(f.config, f.calibration, control::DockingMode::kCoordinated);

@@ -110,6 +110,31 @@ TEST(MissionReport, ResultCodesComeFromHerRecordsAndTheChildsOwnCause) {
   EXPECT_STREQ(ToString(MissionError::kCapsuleFull), "capsule_full");
 }
 
+TEST(MissionReport, AChildAlonesDockingSucceedsHoldingAndFailsWithItsCause) {
+  control::MotherTaskState mother;
+  mother.state = control::MotherState::kHolding;
+  mother.total_time_s = 18.5;
+  ChildObservations seen;
+  const MissionResult ok = ResultFromDocking(mother, seen, 7);
+  ASSERT_EQ(ok.children.size(), 1u);
+  EXPECT_TRUE(ok.children[0].success);
+  EXPECT_EQ(ok.code, MissionError::kNone);
+  EXPECT_DOUBLE_EQ(ok.children[0].time_s, 18.5);
+  mother.state = control::MotherState::kFailed;
+  mother.failure = control::FailureCause::kChildFailed;
+  seen.child[0].heard = true;
+  seen.child[0].last.failure = control::FailureCause::kNotFound;
+  const MissionResult failed = ResultFromDocking(mother, seen, 7);
+  EXPECT_FALSE(failed.children[0].success);
+  EXPECT_EQ(failed.code, MissionError::kNotFound);
+  mother.state = control::MotherState::kDirecting;
+  EXPECT_EQ(ResultFromDocking(mother, seen, 7, MissionError::kCanceled).code,
+            MissionError::kCanceled);
+  const MissionFeedback f = FeedbackFromDocking(mother, seen, 7);
+  EXPECT_EQ(f.station_state, "directing");
+  EXPECT_EQ(f.children[0].queue_position, 0);
+}
+
 TEST(MissionReport, QueuePositionsFollowTheRequestsAndTheServedIsZero) {
   control::StationTaskState st;
   st.state = control::StationState::kServing;

@@ -39,7 +39,8 @@ struct ChildInputs {
   WheelOdometry odometry;  // the encoders since the last frame acted on
   PlatformReading platform;
   RangeScan proximity;  // its own ring (clearance from its footprint); beams 0: none
-  // The mother's latest status, once one has come (a child alone needs none).
+  // The mother's latest status, once one has come: a team child's grant, waits and
+  // release; for every child her halt (a canceled mission).
   bool status_heard = false;
   control::MotherStatus status;
 };

@@ -41,7 +41,10 @@ struct DdsType;
   }
 
 // Cyclone's configuration when the user gives none: loopback only, no multicast, the peers
-// found by unicast on 127.0.0.1, so that nothing leaves this machine by default.
+// found by unicast on 127.0.0.1, so that nothing leaves this machine by default. A deleted
+// reliable writer lingers at most 0.2 s for acks (Cyclone's default 1 s, per writer, one
+// after another): a robot whose peer was killed exits in well under a second per writer,
+// and its last zero command is acked explicitly before that (ZeroOnExit).
 extern const char* const kLoopbackConfig;
 
 // Sets CYCLONEDDS_URI to kLoopbackConfig unless the user has set it; call before the first

@@ -114,6 +114,14 @@ MissionResult ResultFromStation(const control::StationTaskState& st,
                                 const ChildObservations& seen, std::uint32_t mission_id,
                                 MissionError ended = MissionError::kNone);
 
+// A child alone (Dock of child 0): her single-child machine's docking, index 0 of seen.
+// Success is her holding the child on the raised platform.
+MissionResult ResultFromDocking(const control::MotherTaskState& mother,
+                                const ChildObservations& seen, std::uint32_t mission_id,
+                                MissionError ended = MissionError::kNone);
+MissionFeedback FeedbackFromDocking(const control::MotherTaskState& mother,
+                                    const ChildObservations& seen, std::uint32_t mission_id);
+
 // A result for a goal refused before it began: no children ran; code and message say why.
 MissionResult RefusedResult(MissionError code, const std::string& message);
 
