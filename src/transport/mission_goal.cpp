@@ -46,6 +46,11 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
       return plan;
     }
   }
+  // Which child is in which capsule decides a team mission; unknown, nothing is planned.
+  if (!known.platform_heard)
+    return Refuse(MissionError::kNoPlatform,
+                  "no reading on rt/platform/state: her capsules are unknown (is the platform "
+                  "driver, or `mdock world`, running?)");
   if (request.target_poses > 0)
     return Refuse(MissionError::kInvalidGoal, "deploy target poses are not supported yet");
   control::GrantPolicy policy = control::GrantPolicy::kFifo;

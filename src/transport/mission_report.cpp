@@ -22,6 +22,7 @@ const char* ToString(MissionError e) {
     case MissionError::kCanceled: return "canceled";
     case MissionError::kBusy: return "busy";
     case MissionError::kInvalidGoal: return "invalid_goal";
+    case MissionError::kNoPlatform: return "no_platform";
     case MissionError::kUnknown: return "unknown";
   }
   return "unknown";

@@ -170,8 +170,13 @@ struct ActionSide {
   // A child alone's docking not taken up by then (no platform reading with its id) ends.
   static constexpr double kTakeUpS = 30.0;
   std::optional<Running> running;
-  // A goal accepted in this poll, planned after it.
+  // A goal accepted and not yet begun. A goal naming a child or a capsule she has not heard
+  // of yet is planned again each step for kDiscoveryGraceS after it arrived: processes
+  // started together discover each other within a second or two, and a request sent at
+  // once should not be refused for that.
+  static constexpr double kDiscoveryGraceS = 3.0;
   std::optional<std::pair<Running, MissionRequest>> arrived;
+  bool arrived_cancel_asked = false;
   bool cancel_asked = false;
   double last_feedback_s = -1e9;
   ChildObservations seen;
@@ -238,7 +243,7 @@ class MotherNode {
 
   void StepOnce(double now) {
     DrainSensors();
-    PollActions();
+    PollActions(now);
     if (halted_) {
       StepHalted();
     } else if (TeamMode()) {
@@ -274,26 +279,67 @@ class MotherNode {
           ActionSide::Running r;
           r.kind = request.kind;
           r.id = id;
+          r.accepted_steady_s = SteadySeconds();
           actions_.arrived = std::make_pair(r, request);
+          actions_.arrived_cancel_asked = false;
           return true;
         },
         [&](const GoalId& id) {
+          if (actions_.arrived && actions_.arrived->first.id == id) {
+            actions_.arrived_cancel_asked = true;
+            return true;
+          }
           const bool ours = actions_.running && actions_.running->id == id;
           if (ours) actions_.cancel_asked = true;
           return ours;
         });
   }
 
-  void PollActions() {
+  void PollActions(double now) {
     PollServer(actions_.retrieve);
     PollServer(actions_.deploy);
     PollServer(actions_.dock);
     PollServer(actions_.undock);
-    if (actions_.arrived) {
-      auto [running, request] = *actions_.arrived;
+    if (!actions_.arrived) return;
+    const auto [goal, request] = *actions_.arrived;
+    if (actions_.arrived_cancel_asked) {
       actions_.arrived.reset();
-      BeginGoal(running, request);
+      WithServer(goal.kind, [&](auto& server) {
+        server.Finish(goal.id, GoalEvent::kCanceled,
+                      RefusedResult(MissionError::kCanceled, "canceled before it began"));
+      });
+      std::fprintf(stderr, "%s: %s goal %s canceled before it began\n", log_, ToString(goal.kind),
+                   ToString(goal.id).c_str());
+      return;
     }
+    MissionPlan plan = PlanMission(request, Knowledge());
+    if (AwaitingDiscovery(plan.code) &&
+        SteadySeconds() - goal.accepted_steady_s < ActionSide::kDiscoveryGraceS) {
+      if (FeedbackDue(now)) PublishDiscoveringFeedback(goal, request);
+      return;  // planned again next step
+    }
+    actions_.arrived.reset();
+    BeginGoal(goal, plan);
+  }
+
+  // While a goal waits for the robots it names: "discovering", its children not heard.
+  void PublishDiscoveringFeedback(const ActionSide::Running& goal, const MissionRequest& request) {
+    MissionFeedback f;
+    f.station_state = "discovering";  // elapsed_s 0: the mission has not begun
+    for (std::uint32_t id : request.child_ids) {
+      ChildProgress c;
+      c.child_id = id;
+      c.job = "-";
+      f.children.push_back(c);
+    }
+    WithServer(goal.kind, [&](auto& server) { server.PublishFeedback(goal.id, f); });
+  }
+
+  // The refusals a robot or a capsule reading not yet discovered may cause.
+  static bool AwaitingDiscovery(MissionError code) {
+    // kCapsuleEmpty: `deploy all` before any stowed child's features writer is matched.
+    return code == MissionError::kUnknownChild || code == MissionError::kCapsuleEmpty ||
+           code == MissionError::kNoPlatform;
   }
 
   MotherKnowledge Knowledge() const {
@@ -301,6 +347,7 @@ class MotherNode {
     for (int i = 0; i < control::kMaxTeamChildren; ++i)
       k.on_network[i] = team_.features_in[i].MatchedWriters() > 0;
     k.single_child_on_network = features_in_.MatchedWriters() > 0;
+    k.platform_heard = platform_heard_;
     k.capsule_child = platform_.capsule_child;
     k.capsules = options_.capsules;
     return k;
@@ -317,8 +364,7 @@ class MotherNode {
     }
   }
 
-  void BeginGoal(const ActionSide::Running& goal, const MissionRequest& request) {
-    MissionPlan plan = PlanMission(request, Knowledge());
+  void BeginGoal(const ActionSide::Running& goal, const MissionPlan& plan) {
     if (plan.code != MissionError::kNone) {
       std::fprintf(stderr, "%s: %s goal %s aborted: %s (%u)\n", log_, ToString(goal.kind),
                    ToString(goal.id).c_str(), plan.message.c_str(),
@@ -352,7 +398,6 @@ class MotherNode {
     actions_.running = goal;
     actions_.running->mission_id = m.docking_id;
     actions_.running->single = plan.single;
-    actions_.running->accepted_steady_s = SteadySeconds();
     actions_.cancel_asked = false;
     actions_.seen = ChildObservations{};
     actions_.last_feedback_s = -1e9;
@@ -490,8 +535,10 @@ class MotherNode {
   }
 
   void DrainSensors() {
-    while (platform_in_.Take(platform_msg_.get()))
+    while (platform_in_.Take(platform_msg_.get())) {
       platform_ = PlatformReadingFromWire(*platform_msg_);
+      platform_heard_ = true;
+    }
     while (proximity_in_.Take(proximity_msg_.get())) {
       if (!RangeScanFromWire(*proximity_msg_, &proximity_)) ++bad_messages_;
     }
@@ -694,6 +741,7 @@ class MotherNode {
   Sample<wire::PlatformState> platform_msg_;
   Sample<wire::LaserScan> proximity_msg_;
   PlatformReading platform_;
+  bool platform_heard_ = false;
   robot::RangeScan proximity_;
   TeamSide team_;
   ActionSide actions_;

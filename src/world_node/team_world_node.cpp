@@ -108,6 +108,7 @@ class TeamWorldNode {
       if (e != WorldNodeEnd::kJudged) return e;
       e = WaitFor([this] { return StationReady(); }, true, "the mother's station");
       if (e != WorldNodeEnd::kJudged) return e;
+      WarnIfCapsulesDisagree();
       last_station_ = station_->station;
       last_station_state_ = sim::StationStateName(last_station_);
       world_->RecordState(0, last_station_state_);
@@ -240,6 +241,23 @@ class TeamWorldNode {
   }
 
   bool StationReady() const { return station_ && station_->docking_id == docking_id_; }
+
+  // The world follows her capsule records (a capsule she empties puts its child on the
+  // platform), so records that start unlike her sensors move children: said, once.
+  void WarnIfCapsulesDisagree() const {
+    const std::vector<sim::TeamChildStart> bodies = world_->Bodies();
+    std::array<std::uint32_t, control::kMaxCapsules> sensed{};
+    for (const sim::TeamChildStart& b : bodies)
+      if (b.capsule >= 0) sensed[b.capsule] = b.id;
+    const auto& recorded = station_->station.capsule_child;
+    for (int k = 0; k < config_.world.station.capsules && k < control::kMaxCapsules; ++k) {
+      if (recorded[k] == sensed[k]) continue;
+      std::fprintf(stderr,
+                   "%s: mission %u: her station records capsule %d holding child %u, her sensors "
+                   "read child %u (0: empty); the world follows her records\n",
+                   log_, docking_id_, k + 1, recorded[k], sensed[k]);
+    }
+  }
 
   template <class Ready>
   // for_station: what is awaited is her station's report of the mission (else the robots).

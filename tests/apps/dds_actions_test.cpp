@@ -160,5 +160,31 @@ TEST(DdsActions, RetrieveDeployRefuseCancelRawClientAndMotherLost) {
   for (auto& c : children) EXPECT_EQ(c->Wait(5.0), std::optional<int>(0)) << c->err();
 }
 
+// Without a platform reading (no world, no platform driver) her capsules are unknown: a
+// retrieve waits the discovery grace, feedback "discovering", then ends no_platform (914)
+// with the topic named.
+TEST(DdsActions, AGoalWaitsForWhatItNamesThenSaysWhatIsMissing) {
+  ::setenv("CYCLONEDDS_URI", "", 1);  // mdock's own loopback default
+  MdockProcess child({"child", "--config", kConfig, "--id", "1"}, kDomain + 1,
+                     LogStem("grace_child1"));
+  MdockProcess mother({"mother", "--config", kConfig}, kDomain + 1, LogStem("grace_mother"));
+  const auto asked_at = std::chrono::steady_clock::now();
+  MdockProcess request({"request", "retrieve", "1", "--json", "--wait", "30"}, kDomain + 1,
+                       LogStem("grace_request"));
+  ASSERT_EQ(request.Wait(30.0), std::optional<int>(1)) << request.err() << mother.err();
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - asked_at).count();
+  const nlohmann::json r = FirstJsonLine(request.out());
+  EXPECT_EQ(r["status"], "aborted") << r.dump();
+  EXPECT_EQ(r["error_code"], 914) << r.dump();
+  EXPECT_NE(request.err().find("discovering"), std::string::npos) << request.err();
+  EXPECT_NE(mother.err().find("rt/platform/state"), std::string::npos) << mother.err();
+  EXPECT_GE(took_s, 3.0);
+  mother.Signal(SIGINT);
+  child.Signal(SIGINT);
+  EXPECT_EQ(mother.Wait(10.0), std::optional<int>(0)) << mother.err();
+  EXPECT_EQ(child.Wait(10.0), std::optional<int>(0)) << child.err();
+}
+
 }  // namespace
 }  // namespace mdock::testing

@@ -12,6 +12,7 @@ namespace {
 MotherKnowledge ThreeChildrenThreeCapsules() {
   MotherKnowledge k;
   k.on_network[0] = k.on_network[1] = k.on_network[2] = true;
+  k.platform_heard = true;
   k.capsules = 3;
   return k;
 }
@@ -74,6 +75,24 @@ TEST(MissionGoal, EachRefusalHasItsCode) {
   EXPECT_EQ(PlanMission(alone, k).code, MissionError::kUnknownChild);
   k.single_child_on_network = true;
   EXPECT_TRUE(PlanMission(alone, k).single);
+}
+
+// Before her first platform reading she cannot tell a full capsule from an empty one: a
+// team mission is refused with its own code, a child alone's docking (no capsule) is not.
+TEST(MissionGoal, NoPlatformReadingRefusesTeamMissionsOnly) {
+  MotherKnowledge k = ThreeChildrenThreeCapsules();
+  k.platform_heard = false;
+  const MissionPlan p = PlanMission(Retrieve({1}), k);
+  EXPECT_EQ(p.code, MissionError::kNoPlatform);
+  EXPECT_NE(p.message.find("rt/platform/state"), std::string::npos) << p.message;
+  EXPECT_STREQ(ToString(p.code), "no_platform");
+  MissionRequest alone;
+  alone.kind = MissionKind::kDock;
+  alone.child_ids = {0};
+  k.single_child_on_network = true;
+  EXPECT_TRUE(PlanMission(alone, k).single);
+  k.platform_heard = true;
+  EXPECT_EQ(PlanMission(Retrieve({1}), k).code, MissionError::kNone);
 }
 
 TEST(MissionReport, ResultCodesComeFromHerRecordsAndTheChildsOwnCause) {

@@ -29,6 +29,7 @@ struct MissionRequest {
 struct MotherKnowledge {
   std::array<bool, control::kMaxTeamChildren> on_network{};  // its features writer matched
   bool single_child_on_network = false;                      // child/features (a child alone)
+  bool platform_heard = false;  // a platform reading arrived: capsule_child is her sensors'
   std::array<std::uint8_t, control::kMaxCapsules> capsule_child{};  // her capsule sensors
   int capsules = 3;
 };

@@ -32,6 +32,7 @@ enum class MissionError : std::uint16_t {
   kCanceled = 911,      // the goal was canceled
   kBusy = 912,          // another goal runs (the new goal is rejected)
   kInvalidGoal = 913,   // a bad policy, a repeated id, no ids, target poses, ...
+  kNoPlatform = 914,    // no platform reading heard: her capsules are unknown
   kUnknown = 999,
 };
 // "none", "unknown_child", "not_found", ... (snake case of the names above).

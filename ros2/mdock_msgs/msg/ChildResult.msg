@@ -1,7 +1,7 @@
 # What became of one child of a mission (an action's result).
 uint8 child_id           # 1..8; 0 a child alone
 bool success
-uint16 error_code        # mdock_msgs/action codes: 0 none, 901..913, 999 (README, "Actions")
+uint16 error_code        # mdock_msgs/action codes: 0 none, 901..914, 999 (README, "Actions")
 string error_msg         # one line; "" on success
 string job               # where it ended: stowed, deployed, failed, to_retrieve, to_deploy, none
 int8 capsule             # the capsule that holds it (0-based); -1 none
