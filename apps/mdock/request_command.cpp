@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "mdock/transport/node_runtime.hpp"
 #include "mdock/transport/request.hpp"
+#include "run_options.hpp"
 
 namespace mdock::app {
 
@@ -48,6 +49,7 @@ void AddRequestCommand(CLI::App& app, int& exit_code) {
   struct Options {
     std::string kind;
     std::vector<std::string> ids;
+    std::vector<std::string> to;
     transport::RequestOptions request;
   };
   auto o = std::make_shared<Options>();
@@ -59,6 +61,10 @@ void AddRequestCommand(CLI::App& app, int& exit_code) {
       "Child ids (1..8, e.g. 1,2 or 1 2) or all; dock/undock: one id (0: a child alone)");
   cmd->add_option("--policy", o->request.policy, "retrieve: fifo, nearest or priority")
       ->check(CLI::IsMember({"fifo", "nearest", "priority"}));
+  cmd->add_option("--to", o->to,
+                  "deploy: X,Y,YAW, where each child parks (m, m, deg in the mother's frame), one "
+                  "per child id in order")
+      ->take_all();
   cmd->add_option("--namespace", o->request.ns, "The mother's --namespace");
   cmd->add_flag("--json", o->request.json, "Print the result as one JSON object");
   cmd->add_option("--timeout", o->request.timeout_s,
@@ -90,6 +96,27 @@ void AddRequestCommand(CLI::App& app, int& exit_code) {
     }
     if (!single && !r.all && r.child_ids.empty()) {
       std::fprintf(stderr, "mdock request: %s: give child ids or all\n", o->kind.c_str());
+      exit_code = 2;
+      return;
+    }
+    if (!o->to.empty() && r.kind != transport::MissionKind::kDeploy) {
+      std::fprintf(stderr, "mdock request: --to is a deploy's only\n");
+      exit_code = 2;
+      return;
+    }
+    for (const std::string& text : o->to) {
+      sim::Pose2 pose;
+      if (!ParsePose(text, pose, error, "--to")) {
+        std::fprintf(stderr, "mdock request: %s\n", error.c_str());
+        exit_code = 2;
+        return;
+      }
+      r.targets.push_back({true, pose.x_m, pose.y_m, pose.yaw_rad});
+    }
+    if (!r.targets.empty() && (r.all || r.targets.size() != r.child_ids.size())) {
+      std::fprintf(stderr, "mdock request: --to: %zu poses for %s (one per child id, in order)\n",
+                   r.targets.size(),
+                   r.all ? "all" : (std::to_string(r.child_ids.size()) + " child ids").c_str());
       exit_code = 2;
       return;
     }

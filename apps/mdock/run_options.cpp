@@ -17,7 +17,8 @@ namespace mdock::app {
 using util::kPi;
 
 // "X,Y,YAW": metres, metres, degrees, in the mother's frame.
-bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
+bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error,
+               const std::string& option) {
   std::vector<std::string> items;
   std::size_t start = 0;
   for (;;) {
@@ -28,7 +29,7 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
     start = comma + 1;
   }
   if (items.size() != 3) {
-    error = "--child: expected X,Y,YAW (m, m, deg), got '" + text + "'";
+    error = option + ": expected X,Y,YAW (m, m, deg), got '" + text + "'";
     return false;
   }
   double v[3];
@@ -36,12 +37,13 @@ bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error) {
     char* end = nullptr;
     v[i] = std::strtod(items[i].c_str(), &end);
     if (items[i].empty() || end != items[i].c_str() + items[i].size() || !std::isfinite(v[i])) {
-      error = "--child: '" + items[i] + "' is not a finite number (expected X,Y,YAW in m, m, deg)";
+      error =
+          option + ": '" + items[i] + "' is not a finite number (expected X,Y,YAW in m, m, deg)";
       return false;
     }
     if (std::fabs(v[i]) > 1e6) {
       error =
-          "--child: " + items[i] + " is out of range (|X|, |Y| in m and |YAW| in deg up to 1e6)";
+          option + ": " + items[i] + " is out of range (|X|, |Y| in m and |YAW| in deg up to 1e6)";
       return false;
     }
   }

@@ -24,7 +24,8 @@ struct RunCommandOptions {
 };
 
 // "X,Y,YAW" (m, m, deg) as --child takes it; false with one line in error otherwise.
-bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error);
+bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error,
+               const std::string& option = "--child");
 
 // --config, --mode, --child, --seed, --profile, --max-time, --json.
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o);

@@ -27,6 +27,15 @@ OdometryPose PreDockWaypoint(const geometry::PoseEstimate& pose, double predock_
   return {py_r, -px_r, std::atan2(-ca, sa)};
 }
 
+OdometryPose ParkGoalInK(const ParkTarget& target_M, double docked_x_M_m, double docked_y_M_m,
+                         const OdometryPose& undocked) {
+  // The child now at X_MK = (docked + undocked); the goal is X_MK^-1 target.
+  const double x_m = docked_x_M_m + undocked.x_m, y_m = docked_y_M_m + undocked.y_m;
+  const double c = std::cos(undocked.yaw_rad), s = std::sin(undocked.yaw_rad);
+  const double dx = target_M.x_m - x_m, dy = target_M.y_m - y_m;
+  return {c * dx + s * dy, -s * dx + c * dy, util::WrapToPi(target_M.yaw_rad - undocked.yaw_rad)};
+}
+
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px) {
   const double omega = g.k_bearing_per_s * geometry::BearingOfIhRad(camera, uh_px);
   return std::clamp(omega, -g.max_omega_radps, g.max_omega_radps);

@@ -48,6 +48,7 @@ const char* ToString(RepositionPhase p) {
     case RepositionPhase::kTurnToGoal: return "turn_to_goal";
     case RepositionPhase::kDriveToGoal: return "drive_to_goal";
     case RepositionPhase::kFaceBenchmark: return "face_benchmark";
+    case RepositionPhase::kTurnToHeading: return "turn_to_heading";
   }
   return "unknown";
 }
@@ -222,9 +223,9 @@ double BearingToGoalRad(const ChildTaskState& n) {
   return std::atan2(n.reposition_goal.y_m - n.odometry.y_m, n.reposition_goal.x_m - n.odometry.x_m);
 }
 double RepositionHeadingErrorRad(const ChildTaskState& n) {
-  const double target = n.reposition_phase == RepositionPhase::kFaceBenchmark
-                            ? n.reposition_goal.yaw_rad
-                            : BearingToGoalRad(n);
+  const bool to_heading = n.reposition_phase == RepositionPhase::kFaceBenchmark ||
+                          n.reposition_phase == RepositionPhase::kTurnToHeading;
+  const double target = to_heading ? n.reposition_goal.yaw_rad : BearingToGoalRad(n);
   return util::WrapToPi(target - n.odometry.yaw_rad);
 }
 
@@ -645,11 +646,23 @@ void StepDirected(const ChildTaskParams& p, const ChildInputs& in, bool stalled,
 // A team child off the platform: to its side by park_lateral_m (a quarter turn, then
 // straight on), the side its ring sees clearer.
 void EnterParking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& step) {
+  ChildTaskState& n = step.next;
+  const OdometryPose undocked = n.odometry;  // since undocking began: K had M's axes then
+  if (n.park_target.given) {
+    Enter(step, ChildState::kParking, "reversed off the platform: parking at its target pose");
+    n.reposition_phase = RepositionPhase::kTurnToGoal;
+    n.reposition_goal = ParkGoalInK(n.park_target, p.docked_x_M_m, p.docked_y_M_m, undocked);
+    n.parking_limit_s =
+        p.timeouts.parking_s +
+        std::hypot(n.reposition_goal.x_m, n.reposition_goal.y_m) / p.gains.reposition_speed_mps +
+        2.0 * util::kPi / p.gains.reposition_turn_radps;
+    return;
+  }
   Enter(step, ChildState::kParking, "reversed off the platform: parking off the entry axis");
   const double side = in.clear_right_m > in.clear_left_m ? -1.0 : 1.0;
-  ChildTaskState& n = step.next;
   n.reposition_phase = RepositionPhase::kTurnToGoal;
   n.reposition_goal = {0.0, side * p.park_lateral_m, side * util::kPi / 2.0};
+  n.parking_limit_s = p.timeouts.parking_s;
 }
 
 // Parking ends undocked: at its place, or short of it when its ring sees something in the
@@ -658,8 +671,15 @@ void StepParking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& ste
   constexpr double kHeadingToleranceRad = 0.03;
   constexpr double kArrivedM = 0.02;
   ChildTaskState& n = step.next;
-  if (Elapsed(n.time_in_state_s, p.timeouts.parking_s)) {
+  if (Elapsed(n.time_in_state_s, n.parking_limit_s)) {
     Enter(step, ChildState::kUndocked, "parking timed out: stopped where it is");
+  } else if (n.reposition_phase == RepositionPhase::kTurnToHeading) {
+    if (in.obstacle_m < p.turn_clearance_m) {
+      Enter(step, ChildState::kUndocked,
+            "undocked: at its target, too near an obstacle to turn to its heading");
+    } else if (std::fabs(RepositionHeadingErrorRad(n)) < kHeadingToleranceRad) {
+      Enter(step, ChildState::kUndocked, "undocked: parked at its target pose");
+    }
   } else if (n.reposition_phase == RepositionPhase::kTurnToGoal) {
     if (in.obstacle_m < p.turn_clearance_m) {
       Enter(step, ChildState::kUndocked,
@@ -672,7 +692,9 @@ void StepParking(const ChildTaskParams& p, const ChildInputs& in, ChildStep& ste
     const double dy = n.reposition_goal.y_m - n.odometry.y_m;
     const bool passed =
         dx * std::cos(n.odometry.yaw_rad) + dy * std::sin(n.odometry.yaw_rad) <= 0.0;
-    if (std::hypot(dx, dy) < kArrivedM || passed) {
+    if ((std::hypot(dx, dy) < kArrivedM || passed) && n.park_target.given) {
+      n.reposition_phase = RepositionPhase::kTurnToHeading;
+    } else if (std::hypot(dx, dy) < kArrivedM || passed) {
       Enter(step, ChildState::kUndocked, "undocked: parked clear of the entry corridor");
     } else if (in.clear_ahead_m < p.team_keep_clear_m) {
       Enter(step, ChildState::kUndocked, "undocked: parked short, something ahead");
@@ -695,6 +717,7 @@ void StepBackingOffOrUndocking(const ChildTaskParams& p, const ChildInputs& in, 
     case ChildState::kDocked:
       if (in.undock_request && in.platform_lowered) {
         Enter(step, ChildState::kUndocking, "undock requested, platform lowered");
+        step.next.park_target = in.park_target;
       }
       break;
     case ChildState::kUndocking:

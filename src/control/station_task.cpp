@@ -133,6 +133,7 @@ StationTaskState StartMission(const StationParams& p, const StationMission& miss
                   std::to_string(c.capsule + 1) + " already");
     } else if (deploy) {
       c.job = ChildJob::kToDeploy;
+      c.park = mission.park[i];
     } else if (retrieve) {
       c.job = ChildJob::kToRetrieve;
       ++to_retrieve;
@@ -290,6 +291,14 @@ int FirstEmptyCapsule(const StationParams& p, const StationTaskState& n) {
   return -1;
 }
 
+// A target in M0 in her frame now, she having turned turned_rad since M0.
+ParkTarget ParkTargetNow(const ParkTarget& t_M0, double turned_rad) {
+  if (!t_M0.given) return t_M0;
+  const double c = std::cos(turned_rad), s = std::sin(turned_rad);
+  return {true, c * t_M0.x_m + s * t_M0.y_m, -s * t_M0.x_m + c * t_M0.y_m,
+          util::WrapToPi(t_M0.yaw_rad - turned_rad)};
+}
+
 // Idle: the next job. Deploys first (they free capsules), then the retrieves.
 void StepIdle(StationStep& step) {
   StationTaskState& n = step.next;
@@ -414,6 +423,7 @@ void StepDeploy(const StationParams& p, const StationInputs& in, StationStep& st
     case StationState::kReleasing: {
       c.release_child_id = n.current;
       const ChildRecord& r = n.children[i];
+      c.release_park = ParkTargetNow(r.park, in.yaw_rad - n.start_yaw_rad);
       const bool heard_now = in.links[i].arrived;
       if (heard_now && r.last.child_state == ChildState::kUndocked) {
         Finish(n, i, ChildJob::kDeployed, FailureCause::kNone);
@@ -422,7 +432,8 @@ void StepDeploy(const StationParams& p, const StationInputs& in, StationStep& st
       } else if (heard_now && r.last.child_state == ChildState::kFailed) {
         Finish(n, i, ChildJob::kFailed, FailureCause::kChildFailed);
         Enter(step, StationState::kIdle, "deploy: child failed backing out");
-      } else if (Elapsed(n.time_in_state_s, p.release_s)) {
+      } else if (Elapsed(n.time_in_state_s, p.release_s) &&
+                 r.last.child_state != ChildState::kParking) {  // off, on its way: its timeout
         Finish(n, i, ChildJob::kFailed, FailureCause::kTimeout);
         Enter(step, StationState::kIdle, "deploy: timeout releasing");
       }
@@ -441,6 +452,10 @@ StationStep StepStation(const StationParams& p, const StationTaskState& s,
   StationTaskState& n = step.next;
   n.time_s += in.dt_s;
   n.time_in_state_s += in.dt_s;
+  if (!n.start_yaw_known) {
+    n.start_yaw_known = true;
+    n.start_yaw_rad = in.yaw_rad;
+  }
   HearChildren(p, in, n);
   StationCommand& c = step.command;
   switch (s.state) {

@@ -128,6 +128,8 @@ void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs
   task_in.platform_lowered = in.platform.lowered;
   task_in.undock_request = in.platform.undock_request || (child_id_ != 0 && in.status_heard &&
                                                           in.status.release_child_id == child_id_);
+  if (child_id_ != 0 && in.status_heard && in.status.release_child_id == child_id_)
+    task_in.park_target = in.status.release_park;
   task_in.held = in.platform.child_held;
   // Alone (id 0) the child is always granted; in a team only when the mother names it.
   task_in.granted = child_id_ == 0 || (in.status_heard && in.status.served_child_id == child_id_);

@@ -85,6 +85,10 @@ control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
   p.turn_clearance_m = std::hypot(t.child_length_m / 2.0, t.child_width_m / 2.0) -
                        std::min(t.child_length_m, t.child_width_m) / 2.0 + 0.015;
   p.standoff_radius_m = GateRadiusM(config) + config.margins.standoff_beyond_gate_m;
+  // Docked: its front short of the body's rear face by the standoff and the stop margin.
+  p.docked_x_M_m = station.rear_x_m - t.benchmark_standoff_m -
+                   config.margins.directed_stop_margin_m - t.child_length_m / 2.0;
+  p.docked_y_M_m = 0.0;
   p.timeouts.total_s = config.max_task_time_s;
   return p;
 }

@@ -85,6 +85,7 @@ StationRobotOutputs StationRobot::Step(const StationRobotInputs& in) {
   status.state = task_.mother.state;
   status.served_child_id = served;
   status.release_child_id = step.command.release_child_id;
+  status.release_park = step.command.release_park;
   status.sweep_blocked = out.sweep_blocked;
   status.station_state = static_cast<std::uint8_t>(task_.state);
   return out;

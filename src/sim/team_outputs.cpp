@@ -95,6 +95,11 @@ nlohmann::json TeamSummaryJson(const TeamOptions& options, const TeamSummary& s)
     cj["final_dxe_cm"] = c.final_dxe_cm;
     cj["final_dalpha_deg"] = c.final_dalpha_deg;
     cj["retries"] = c.retries;
+    if (c.park.given) {
+      cj["park_target"] = {c.park.x_m, c.park.y_m, c.park.yaw_rad / util::kRadPerDeg};
+      cj["park_error_m"] = c.park_error_m;
+      cj["park_yaw_error_deg"] = c.park_yaw_error_deg;
+    }
     children.push_back(cj);
   }
   j["children"] = children;

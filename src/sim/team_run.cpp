@@ -164,8 +164,9 @@ class TeamMission {
     world_.BeginStep(mother_->task());
     for (std::size_t i = 0; i < children_.size(); ++i) StepChild(i);
     const robot::StationRobotOutputs out = StepMother();
-    step_.mother = {out.omega_radps, out.platform, out.platform_capsule,
-                    out.status.release_child_id, out.sweep_blocked};
+    step_.mother = {out.omega_radps,         out.platform,
+                    out.platform_capsule,    out.status.release_child_id,
+                    out.status.release_park, out.sweep_blocked};
     step_.station = &mother_->task();
     return world_.EndStep(step_, observer);
   }

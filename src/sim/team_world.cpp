@@ -63,6 +63,7 @@ struct WorldChild {
   double final_dxe_cm = 0.0, final_dalpha_deg = 0.0;
   bool collided = false;
   std::string collision_detail;
+  control::ParkTarget park;  // latched from her release
   cv::Mat image;
   control::ChildCommand command;  // this step's, for the trajectory
 };
@@ -99,6 +100,7 @@ struct TeamWorld::Impl {
         mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
         children_(options.children.size()) {
     mother_yaw_rad_ = options.mother_yaw_rad;
+    start_yaw_rad_ = options.mother_yaw_rad;
     for (std::size_t i = 0; i < options.children.size(); ++i) {
       WorldChild& c = children_[i];
       c.start = options.children[i];
@@ -160,6 +162,7 @@ struct TeamWorld::Impl {
   std::vector<WorldChild> children_;                                  // in the options' order
   std::array<std::uint32_t, control::kMaxCapsules> capsule_child_{};  // as the world has them
   double mother_yaw_rad_ = 0.0;
+  double start_yaw_rad_ = 0.0;  // M0, her frame as the mission began: park targets' frame
   double mother_omega_radps_ = 0.0;
   double mother_rotation_rad_ = 0.0;
   double platform_position_ = 0.0;
@@ -326,6 +329,14 @@ void TeamWorld::Impl::Transfer(const TeamStepInputs& in) {
   }
   for (WorldChild& c : children_) {
     if (c.carried && in.mother.release_child_id == c.start.id) c.carried = false;
+    if (in.mother.release_child_id == c.start.id && in.mother.release_park.given) {
+      // Hers is in her frame now; back into M0 by how far she has truly turned.
+      const control::ParkTarget& t = in.mother.release_park;
+      const double turned = mother_yaw_rad_ - start_yaw_rad_;
+      const double co = std::cos(turned), si = std::sin(turned);
+      c.park = {true, co * t.x_m - si * t.y_m, si * t.x_m + co * t.y_m,
+                util::WrapToPi(t.yaw_rad + turned)};
+    }
   }
   // The platform goes to the level commanded, keeps its target otherwise.
   const int capsules = config_.world.station.capsules;
@@ -486,6 +497,12 @@ TeamSummary TeamWorld::Impl::Summarise(const control::StationTaskState& st,
     cs.final_dxe_cm = c.final_dxe_cm;
     cs.final_dalpha_deg = c.final_dalpha_deg;
     cs.retries = report.retries + std::max(0, r.serves - 1);
+    if (c.park.given && c.where == Where::kFloor) {
+      const Pose2 X_M0K = Compose(Inverse(Pose2{0.0, 0.0, start_yaw_rad_}), c.drive.X_WB);
+      cs.park = c.park;
+      cs.park_error_m = std::hypot(X_M0K.x_m - c.park.x_m, X_M0K.y_m - c.park.y_m);
+      cs.park_yaw_error_deg = util::WrapToPi(X_M0K.yaw_rad - c.park.yaw_rad) / util::kRadPerDeg;
+    }
     cs.time_s = r.finished_s >= 0.0 ? r.finished_s : end_s_;
     const bool in_mission = options_.mission.retrieve_mask & (1u << (c.start.id - 1)) ||
                             options_.mission.deploy_mask & (1u << (c.start.id - 1));

@@ -1,6 +1,8 @@
 #include "mdock/transport/mission_goal.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 namespace mdock::transport {
 
@@ -24,6 +26,34 @@ MissionPlan Refuse(MissionError code, const std::string& message) {
 }
 
 }  // namespace
+
+std::string ParkTargetProblem(const ParkArea& a, const control::ParkTarget& t) {
+  char buf[160];
+  if (!std::isfinite(t.x_m) || !std::isfinite(t.y_m) || !std::isfinite(t.yaw_rad))
+    return "not a finite pose";
+  const double r = std::hypot(t.x_m, t.y_m);
+  if (r < a.min_radius_m || r > a.max_radius_m) {
+    std::snprintf(buf, sizeof buf, "%.2f m from her centre, not in [%.2f, %.2f] m", r,
+                  a.min_radius_m, a.max_radius_m);
+    return buf;
+  }
+  // The straight path from where it leaves her entry axis, 1 cm at a time.
+  const double dx = t.x_m - a.undock_x_m, dy = t.y_m;
+  const int steps = std::max(1, static_cast<int>(std::hypot(dx, dy) / 0.01));
+  for (int k = 0; k <= steps; ++k) {
+    const double x = a.undock_x_m + dx * k / steps, y = dy * k / steps;
+    const double out_x = std::max({a.footprint_min_x_m - x, x - a.footprint_max_x_m, 0.0});
+    const double out_y = std::max(std::fabs(y) - a.footprint_half_width_m, 0.0);
+    if (std::hypot(out_x, out_y) < a.clearance_m) {
+      std::snprintf(buf, sizeof buf,
+                    "its straight path from the entry passes within %.2f m of her (at %.2f, "
+                    "%.2f m)",
+                    a.clearance_m, x, y);
+      return buf;
+    }
+  }
+  return "";
+}
 
 MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& known) {
   MissionPlan plan;
@@ -51,8 +81,31 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
     return Refuse(MissionError::kNoPlatform,
                   "no reading on rt/platform/state: her capsules are unknown (is the platform "
                   "driver, or `mdock world`, running?)");
-  if (request.target_poses > 0)
-    return Refuse(MissionError::kInvalidGoal, "deploy target poses are not supported yet");
+  const std::vector<control::ParkTarget>& targets = request.target_poses;
+  if (!targets.empty()) {
+    if (request.kind != MissionKind::kDeploy)
+      return Refuse(MissionError::kInvalidGoal, "target_poses: a deploy's only");
+    if (request.all)
+      return Refuse(MissionError::kInvalidGoal,
+                    "target_poses: give the child ids in the poses' order, not all");
+    if (targets.size() != request.child_ids.size())
+      return Refuse(MissionError::kInvalidGoal,
+                    "target_poses: " + std::to_string(targets.size()) + " for " +
+                        std::to_string(request.child_ids.size()) + " child ids");
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      const std::string problem = ParkTargetProblem(known.park_area, targets[i]);
+      if (!problem.empty())
+        return Refuse(MissionError::kInvalidGoal,
+                      "target_poses[" + std::to_string(i) + "]: " + problem);
+      for (std::size_t j = 0; j < i; ++j) {
+        if (std::hypot(targets[i].x_m - targets[j].x_m, targets[i].y_m - targets[j].y_m) <
+            2.0 * known.park_area.clearance_m)
+          return Refuse(MissionError::kInvalidGoal, "target_poses[" + std::to_string(i) +
+                                                        "]: too near target_poses[" +
+                                                        std::to_string(j) + "]");
+      }
+    }
+  }
   control::GrantPolicy policy = control::GrantPolicy::kFifo;
   if (!request.policy.empty() && !control::GrantPolicyFromString(request.policy, &policy))
     return Refuse(MissionError::kInvalidGoal,
@@ -105,6 +158,11 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
     plan.mission.retrieve_mask = mask;
   } else {
     plan.mission.deploy_mask = mask;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      control::ParkTarget t = targets[i];
+      t.given = true;
+      plan.mission.park[ids[i] - 1] = t;
+    }
   }
   return plan;
 }

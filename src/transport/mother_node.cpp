@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <mutex>
@@ -13,7 +14,9 @@
 #include "mdock/geometry/pose_from_features.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
+#include "mdock/robot/robot_config.hpp"
 #include "mdock/robot/station_robot.hpp"
+#include "mdock/robot/team_geometry.hpp"
 #include "mdock/transport/action_server.hpp"
 #include "mdock/transport/codec.hpp"
 #include "mdock/transport/mission_goal.hpp"
@@ -124,12 +127,34 @@ MissionRequest RequestOf(const RetrieveAction::Goal& g) {
   return r;
 }
 
+// Her geometry's park area: outside her gate by the child's half diagonal (she turns after
+// a release), reached from the undock point without coming within that of her footprint.
+ParkArea ParkAreaOf(const robot::RobotConfig& config, const control::Calibration& calibration) {
+  const robot::TeamGeometry& t = config.team;
+  const control::ChildTaskParams child =
+      robot::ChildTaskParamsFor(config, calibration, control::DockingMode::kCoordinated);
+  const double half_diagonal_m = std::hypot(t.child_length_m, t.child_width_m) / 2.0;
+  ParkArea a;
+  a.clearance_m = half_diagonal_m + config.margins.gate_margin_m;
+  a.min_radius_m = robot::GateRadiusM(config) + half_diagonal_m;
+  a.undock_x_m = child.docked_x_M_m - child.undock_distance_m;
+  a.footprint_min_x_m = robot::LayOutStation(t).entrance_x_m;
+  a.footprint_max_x_m = t.mother_body_length_m / 2.0;
+  a.footprint_half_width_m = std::max(t.mother_body_width_m, t.station_entrance_width_m +
+                                                                 2.0 * t.station_wall_thickness_m) /
+                             2.0;
+  return a;
+}
+
 MissionRequest RequestOf(const DeployAction::Goal& g) {
   MissionRequest r;
   r.kind = MissionKind::kDeploy;
   r.child_ids = ChildIds(g.child_ids);
   r.all = g.all;
-  r.target_poses = g.target_poses._length;
+  for (std::uint32_t i = 0; i < g.target_poses._length; ++i) {
+    const auto& p = g.target_poses._buffer[i];
+    r.target_poses.push_back({true, p.x, p.y, p.theta});
+  }
   return r;
 }
 
@@ -350,6 +375,7 @@ class MotherNode {
     k.platform_heard = platform_heard_;
     k.capsule_child = platform_.capsule_child;
     k.capsules = options_.capsules;
+    k.park_area = ParkAreaOf(config_, calibration_);
     return k;
   }
 

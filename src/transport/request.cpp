@@ -183,6 +183,10 @@ int RunRequest(const RequestOptions& o) {
         DeployAction::Goal g{};
         PointChildIds(ids, &g);
         g.all = o.all;
+        std::vector<wire::Pose2D> poses;
+        for (const control::ParkTarget& t : o.targets) poses.push_back({t.x_m, t.y_m, t.yaw_rad});
+        g.target_poses._buffer = poses.data();
+        g.target_poses._length = g.target_poses._maximum = static_cast<std::uint32_t>(poses.size());
         return Run<DeployAction>(o, g);
       }
       case MissionKind::kDock: {

@@ -27,6 +27,10 @@ mdock_msgs_msg_dds__MotherStatus_ WireFromMotherStatus(const control::MotherStat
   w.station_state = s.station_state;
   w.served_child_id = static_cast<uint8_t>(s.served_child_id);
   w.release_child_id = static_cast<uint8_t>(s.release_child_id);
+  w.release_park_given = s.release_park.given;
+  w.release_park.x = s.release_park.x_m;
+  w.release_park.y = s.release_park.y_m;
+  w.release_park.theta = s.release_park.yaw_rad;
   w.sweep_blocked = s.sweep_blocked;
   w.halted = s.halted;
   return w;
@@ -36,6 +40,10 @@ bool MotherStatusFromWire(const mdock_msgs_msg_dds__MotherStatus_& w, control::M
   if (w.mother_state > static_cast<uint8_t>(control::MotherState::kFailed)) return false;
   if (w.station_state > static_cast<uint8_t>(control::StationState::kDone)) return false;
   if (!IdOk(w.served_child_id) || !IdOk(w.release_child_id)) return false;
+  if (w.release_park_given &&
+      !(std::isfinite(w.release_park.x) && std::isfinite(w.release_park.y) &&
+        std::isfinite(w.release_park.theta)))
+    return false;
   control::MotherStatus s;
   s.seq = w.seq;
   s.stamp_s = SecondsFromTime(w.header.stamp);
@@ -43,6 +51,7 @@ bool MotherStatusFromWire(const mdock_msgs_msg_dds__MotherStatus_& w, control::M
   s.station_state = w.station_state;
   s.served_child_id = w.served_child_id;
   s.release_child_id = w.release_child_id;
+  s.release_park = {w.release_park_given, w.release_park.x, w.release_park.y, w.release_park.theta};
   s.sweep_blocked = w.sweep_blocked;
   s.halted = w.halted;
   *out = s;

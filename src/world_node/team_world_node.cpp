@@ -488,6 +488,7 @@ class TeamWorldNode {
     const std::optional<control::MotherStatus> status =
         mother_status_.Fresh(now, node_.command_timeout_s);
     step_.mother.release_child_id = status ? status->release_child_id : 0;
+    step_.mother.release_park = status ? status->release_park : control::ParkTarget{};
     step_.mother.sweep_blocked = status && status->sweep_blocked;
     step_.station = &station_->station;
     RecordStation();

@@ -1,12 +1,14 @@
 // The mother's ROS 2 actions over DDS on loopback, with the team's processes (mdock world
 // --serve --children 3, one mdock child --id i each, mdock mother) and `mdock request`:
-// a retrieve of two children and a deploy of one, with their feedback in order and results
-// whose codes match what the world judged; refusals with their codes; a second goal while
-// one runs rejected; a cancel that halts the team; a client on the raw Cyclone C API written
-// from the public layout only; and the mother killed mid-goal.
+// a retrieve of two children with their feedback in order and results whose codes match
+// what the world judged, and a deploy of one to a target pose whose client is killed; refusals with
+// their codes; a second goal while one runs rejected; a cancel that halts the team; a client on the
+// raw Cyclone C API written from the public layout only; and the mother killed mid-goal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <regex>
 #include <sstream>
@@ -90,14 +92,19 @@ TEST(DdsActions, RetrieveDeployRefuseCancelRawClientAndMotherLost) {
   const std::vector<double> times = ProgressTimes(retrieve->err());
   ASSERT_GE(times.size(), 5u) << retrieve->err();
   for (std::size_t k = 1; k < times.size(); ++k) EXPECT_LE(times[k - 1], times[k]) << k;
-  // 2. Deploy child 3.
-  auto deploy = Request({"deploy", "3", "--json"}, "act_deploy");
-  ASSERT_EQ(deploy->Wait(120.0), std::optional<int>(0)) << deploy->err() << world.err();
-  const nlohmann::json r2 = FirstJsonLine(deploy->out());
-  EXPECT_EQ(r2["status"], "succeeded") << r2.dump();
-  // The world judged both missions as the results say.
+  // 2. Deploy child 3 to a pose behind her left; its client killed once the goal runs:
+  // the mission goes on without it (no client needed), to the world's judgement.
+  auto deploy = Request({"deploy", "3", "--to", "-1.2,0.8,90", "--json"}, "act_deploy");
+  for (int i = 0; i < 100 && deploy->err().find("accepted") == std::string::npos; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_NE(deploy->err().find("accepted"), std::string::npos) << deploy->err();
   std::this_thread::sleep_for(std::chrono::seconds(2));
-  const std::vector<nlohmann::json> judged = JsonLines(world.out());
+  deploy->Signal(SIGKILL);
+  std::vector<nlohmann::json> judged;
+  for (int i = 0; i < 1200 && judged.size() < 2; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    judged = JsonLines(world.out());
+  }
   ASSERT_GE(judged.size(), 2u) << world.out() << world.err();
   for (int id : {1, 2}) {
     const nlohmann::json& c = Child(judged[0], id, "id");
@@ -106,8 +113,13 @@ TEST(DdsActions, RetrieveDeployRefuseCancelRawClientAndMotherLost) {
     EXPECT_EQ(c["capsule"], Child(r1, id, "child_id")["capsule"].get<int>() + 1) << c.dump();
   }
   EXPECT_EQ(judged[0]["mission_id"], r1["mission_id"]);
-  EXPECT_EQ(Child(judged[1], 3, "id")["job"], "deployed") << judged[1].dump();
-  EXPECT_TRUE(Child(r2, 3, "child_id")["success"].get<bool>());
+  const nlohmann::json& deployed = Child(judged[1], 3, "id");
+  EXPECT_EQ(deployed["job"], "deployed") << judged[1].dump();
+  EXPECT_LT(deployed["park_error_m"].get<double>(), 0.10) << deployed.dump();
+  EXPECT_LT(std::abs(deployed["park_yaw_error_deg"].get<double>()), 8.0) << deployed.dump();
+  // Her own word on the goal whose client was gone: it ran to its end.
+  EXPECT_TRUE(std::regex_search(mother->err(), std::regex("deploy goal [0-9a-f]+ succeeded")))
+      << mother->err();
 
   // 3. Refusals, each with its code: no child 5 on the network; child 3 in no capsule.
   auto unknown = Request({"retrieve", "5", "--json"}, "act_unknown");
@@ -184,6 +196,29 @@ TEST(DdsActions, AGoalWaitsForWhatItNamesThenSaysWhatIsMissing) {
   child.Signal(SIGINT);
   EXPECT_EQ(mother.Wait(10.0), std::optional<int>(0)) << mother.err();
   EXPECT_EQ(child.Wait(10.0), std::optional<int>(0)) << child.err();
+}
+
+// Bad arguments: one line naming what is wrong, exit 2, before any goal is sent.
+TEST(DdsActions, RequestRefusesBadArgumentsInOneLine) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"retrieve", "9"}, "child id '9'"},
+      {{"retrieve"}, "give child ids or all"},
+      {{"dock", "1,2"}, "exactly one child id"},
+      {{"deploy", "3", "--to", "1,2"}, "--to: expected X,Y,YAW"},
+      {{"deploy", "3", "--to", "1,inf,0"}, "--to: 'inf' is not a finite number"},
+      {{"deploy", "3,2", "--to", "-1.2,0.8,90"}, "--to: 1 poses for 2 child ids"},
+      {{"deploy", "all", "--to", "-1.2,0.8,90"}, "--to: 1 poses for all"},
+      {{"retrieve", "3", "--to", "-1.2,0.8,90"}, "--to is a deploy's only"},
+  };
+  for (const auto& [args, expected] : cases) {
+    std::vector<std::string> a = {"request"};
+    a.insert(a.end(), args.begin(), args.end());
+    MdockProcess p(a, kDomain + 2, LogStem("bad_request"));
+    ASSERT_EQ(p.Wait(10.0), std::optional<int>(2)) << expected << ": " << p.err();
+    const std::string err = p.err();
+    EXPECT_NE(err.find(expected), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "mdock/util/angles.hpp"
+
 namespace mdock::control {
 namespace {
 
@@ -204,6 +206,19 @@ TEST(ChildControlLaw, UsableFeatures) {
   EXPECT_FALSE(FeaturesUsable(At(NAN, 0, 3)));
   EXPECT_FALSE(FeaturesUsable(At(1, INFINITY, 3)));
   EXPECT_FALSE(FeaturesUsable(At(1, 0, 0)));
+}
+
+TEST(ChildControlLaw, AParkTargetInMIsAGoalInKFromWhereUndockingLeftIt) {
+  // Backed 0.4 m straight out of a dock at x = -0.46: K's origin at (-0.86, 0), M's axes.
+  OdometryPose g = ParkGoalInK({true, -0.86, 1.0, util::kPi / 2.0}, -0.46, 0.0, {-0.4, 0.0, 0.0});
+  EXPECT_NEAR(g.x_m, 0.0, 1e-12);
+  EXPECT_NEAR(g.y_m, 1.0, 1e-12);
+  EXPECT_NEAR(g.yaw_rad, util::kPi / 2.0, 1e-12);
+  // Turned a quarter to the left meanwhile: M's +y is K's +x.
+  g = ParkGoalInK({true, -0.86, 1.0, util::kPi / 2.0}, -0.46, 0.0, {-0.4, 0.0, util::kPi / 2.0});
+  EXPECT_NEAR(g.x_m, 1.0, 1e-12);
+  EXPECT_NEAR(g.y_m, 0.0, 1e-12);
+  EXPECT_NEAR(g.yaw_rad, 0.0, 1e-12);
 }
 
 }  // namespace

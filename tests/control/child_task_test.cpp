@@ -741,6 +741,44 @@ TEST(ChildTaskTeam, ReleasedItParksOffTheEntryAxisOnItsClearerSide) {
   for (const Transition& t : alone.transitions) EXPECT_NE(t.to, ChildState::kParking);
 }
 
+// Released with a target pose (the mother's frame M), it backs out, drives straight to the
+// target and turns to its heading; its true pose in M, integrated here from its own
+// commands from the docked pose, ends at the target.
+TEST(ChildTaskTeam, ReleasedWithATargetPoseItParksThere) {
+  const ParkTarget targets[] = {{true, -1.2, 0.8, util::kPi / 2.0},
+                                {true, -1.0, -1.1, -util::kPi / 4.0},
+                                {true, 0.1, 1.3, 0.0},
+                                {true, -2.5, 0.0, util::kPi}};
+  for (const ParkTarget& target : targets) {
+    Harness h(Params());
+    HoldThenRelease(h);
+    h.base.park_target = target;
+    double x = h.p.docked_x_M_m, y = h.p.docked_y_M_m, yaw = 0.0;  // facing her +x
+    int steps = 0;
+    for (; steps < 20000 && h.s.state != ChildState::kUndocked; ++steps) {
+      const ChildCommand c = h.s.last_command;  // what the harness's odometry integrates
+      const double mid = yaw + 0.5 * c.omega_radps * kDt;
+      x += c.v_mps * kDt * std::cos(mid);
+      y += c.v_mps * kDt * std::sin(mid);
+      yaw += c.omega_radps * kDt;
+      h.Step(Lost());
+      if (h.s.state == ChildState::kUndocking) h.base.park_target = ParkTarget{};  // latched
+    }
+    ASSERT_EQ(h.s.state, ChildState::kUndocked) << target.x_m << ", " << target.y_m;
+    EXPECT_STREQ(h.LastCause(), "undocked: parked at its target pose");
+    // The last step's command moved it too.
+    const double within_m = 0.02 + h.p.gains.reposition_speed_mps * kDt + 1e-6;
+    EXPECT_NEAR(x, target.x_m, within_m) << target.y_m;
+    EXPECT_NEAR(y, target.y_m, within_m) << target.x_m;
+    EXPECT_NEAR(util::WrapToPi(yaw - target.yaw_rad), 0.0, 0.03 + 0.1) << target.x_m;
+    EXPECT_EQ(h.last.command.v_mps, 0.0);
+    EXPECT_EQ(h.last.command.omega_radps, 0.0);
+    bool through_parking = false;
+    for (const Transition& t : h.transitions) through_parking |= t.to == ChildState::kParking;
+    EXPECT_TRUE(through_parking);
+  }
+}
+
 TEST(ChildTaskTeam, ParkingStopsShortOfAnythingInItsWay) {
   // Too near to turn on the spot: it stays on the axis.
   Harness h(Params());

@@ -7,6 +7,7 @@
 
 #include "mdock/sim/calibration_run.hpp"
 #include "mdock/sim/collision.hpp"
+#include "mdock/util/angles.hpp"
 
 namespace mdock::sim {
 namespace {
@@ -105,6 +106,30 @@ TEST(RunTeam, DeploysAChildFromItsCapsuleAndRetrievesAnotherInOneMission) {
   EXPECT_EQ(s.children[0].capsule, -1);
   EXPECT_EQ(s.children[1].job, control::ChildJob::kStowed);
   EXPECT_GE(s.children[1].capsule, 0);
+}
+
+// Two children deployed to target poses in her frame, with the noise of the realistic
+// profile (wheels, encoders): each ends near its target, judged by the world's truth.
+TEST(RunTeam, DeployedToTargetPosesEachChildParksWhereAsked) {
+  TeamOptions o;
+  o.children = {{1, {-1.5, 1.0, 0.0}}, {2, {-1.5, -1.0, 0.0}}};
+  o.children[0].capsule = 0;
+  o.children[1].capsule = 1;
+  o.mission.deploy_mask = 0b11u;
+  o.mission.park[0] = {true, -1.3, 0.9, util::kPi / 2.0};
+  o.mission.park[1] = {true, -1.6, -0.7, -util::kPi};
+  o.seed = 5;
+  const TeamSummary s = RunTeam(World(), Calibration(), o);
+  ASSERT_TRUE(s.success) << s.failure_detail;
+  EXPECT_EQ(s.collisions, 0);
+  for (const TeamChildSummary& c : s.children) {
+    EXPECT_EQ(c.job, control::ChildJob::kDeployed) << c.id;
+    ASSERT_TRUE(c.park.given) << c.id;
+    EXPECT_NEAR(c.park.x_m, o.mission.park[c.id - 1].x_m, 1e-9);  // back in M0
+    // Dead reckoning over about 2 m with the profile's wheel and encoder errors.
+    EXPECT_LT(c.park_error_m, 0.10) << c.id;
+    EXPECT_LT(std::fabs(c.park_yaw_error_deg), 8.0) << c.id;
+  }
 }
 
 TEST(RunTeam, TheSequentialBaselineStartsEachChildAfterTheOneBefore) {

@@ -59,7 +59,7 @@ TEST(MissionGoal, EachRefusalHasItsCode) {
   deploy.kind = MissionKind::kDeploy;
   deploy.child_ids = {1};
   EXPECT_EQ(PlanMission(deploy, k).code, MissionError::kCapsuleEmpty);
-  deploy.target_poses = 1;
+  deploy.target_poses = {control::ParkTarget{true, 0.0, 5.0, 0.0}};  // beyond her reach
   k.capsule_child[0] = 1;
   EXPECT_EQ(PlanMission(deploy, k).code, MissionError::kInvalidGoal);
   // Two capsules full: one left for two children.
@@ -75,6 +75,56 @@ TEST(MissionGoal, EachRefusalHasItsCode) {
   EXPECT_EQ(PlanMission(alone, k).code, MissionError::kUnknownChild);
   k.single_child_on_network = true;
   EXPECT_TRUE(PlanMission(alone, k).single);
+}
+
+// Deploy target poses: one per id, in order, each reachable on a straight line from the
+// entry without coming near her, outside her turn, apart from each other.
+TEST(MissionGoal, DeployTargetPosesGoToTheirChildrenAndUnreachableOnesAreRefused) {
+  MotherKnowledge k = ThreeChildrenThreeCapsules();
+  k.capsule_child[0] = 2;
+  k.capsule_child[1] = 3;
+  MissionRequest d;
+  d.kind = MissionKind::kDeploy;
+  d.child_ids = {3, 2};
+  d.target_poses = {{true, -1.2, 0.8, 1.0}, {true, -1.2, -0.8, -1.0}};
+  MissionPlan p = PlanMission(d, k);
+  ASSERT_EQ(p.code, MissionError::kNone) << p.message;
+  EXPECT_TRUE(p.mission.park[2].given);
+  EXPECT_EQ(p.mission.park[2].y_m, 0.8);  // child 3: the first pose
+  EXPECT_EQ(p.mission.park[1].y_m, -0.8);
+  EXPECT_FALSE(p.mission.park[0].given);
+  auto refused = [&](std::vector<control::ParkTarget> poses, const char* why) {
+    MissionRequest r = d;
+    r.target_poses = std::move(poses);
+    const MissionPlan q = PlanMission(r, k);
+    EXPECT_EQ(q.code, MissionError::kInvalidGoal) << why;
+    EXPECT_NE(q.message.find("target_poses"), std::string::npos) << q.message;
+    return q.message;
+  };
+  refused({{true, -1.2, 0.8, 0.0}}, "one pose for two ids");
+  refused({{true, -1.2, 0.8, 0.0}, {true, -1.2, 0.85, 0.0}}, "too near each other");
+  refused({{true, -1.2, 0.8, 0.0}, {true, -0.3, 0.0, 0.0}}, "inside her");
+  refused({{true, -1.2, 0.8, 0.0}, {true, 5.0, 0.0, 0.0}}, "beyond max_radius_m");
+  refused({{true, -1.2, 0.8, 0.0}, {true, NAN, 0.0, 0.0}}, "not finite");
+  // In front of her: the straight path from the entry runs through her body.
+  const std::string through = refused({{true, -1.2, 0.8, 0.0}, {true, 1.2, 0.0, 0.0}}, "path");
+  EXPECT_NE(through.find("straight path"), std::string::npos) << through;
+  MissionRequest all = d;
+  all.child_ids.clear();
+  all.all = true;
+  EXPECT_EQ(PlanMission(all, k).code, MissionError::kInvalidGoal);
+  MissionRequest retrieve = Retrieve({1});
+  retrieve.target_poses = {{true, -1.2, 0.8, 0.0}};
+  EXPECT_EQ(PlanMission(retrieve, k).code, MissionError::kInvalidGoal);
+}
+
+TEST(MissionGoal, ParkTargetProblemChecksTheWholePath) {
+  const ParkArea a;
+  EXPECT_EQ(ParkTargetProblem(a, {true, -1.5, 0.0, 0.0}), "");   // straight back
+  EXPECT_EQ(ParkTargetProblem(a, {true, -0.9, 1.2, 0.0}), "");   // beside, well out
+  EXPECT_NE(ParkTargetProblem(a, {true, 0.3, 0.85, 0.0}), "");   // grazes her station's corner
+  EXPECT_NE(ParkTargetProblem(a, {true, 0.2, -1.2, 0.0}), "");   // ... on the other side
+  EXPECT_NE(ParkTargetProblem(a, {true, -0.5, -0.5, 0.0}), "");  // inside min_radius_m
 }
 
 // Before her first platform reading she cannot tell a full capsule from an empty one: a

@@ -47,6 +47,25 @@ TEST(TeamCodec, MotherStatusRoundTripAndUnknownValuesAreRefused) {
   EXPECT_EQ(back.served_child_id, 3u) << "a refused message leaves *out untouched";
 }
 
+TEST(TeamCodec, AReleaseCarriesItsParkTargetAndANonFiniteOneIsRefused) {
+  control::MotherStatus s;
+  s.release_child_id = 2;
+  s.release_park = {true, -1.25, 0.75, 1.5};
+  control::MotherStatus back;
+  ASSERT_TRUE(MotherStatusFromWire(WireFromMotherStatus(s), &back));
+  EXPECT_EQ(back.release_child_id, 2u);
+  EXPECT_TRUE(back.release_park.given);
+  EXPECT_EQ(back.release_park.x_m, -1.25);
+  EXPECT_EQ(back.release_park.y_m, 0.75);
+  EXPECT_EQ(back.release_park.yaw_rad, 1.5);
+  auto w = WireFromMotherStatus(s);
+  w.release_park.y = kInf;
+  EXPECT_FALSE(MotherStatusFromWire(w, &back));
+  w.release_park_given = false;  // not given: its pose is not read
+  ASSERT_TRUE(MotherStatusFromWire(w, &back));
+  EXPECT_FALSE(back.release_park.given);
+}
+
 TEST(TeamCodec, MissionRoundTripAndUnknownValuesAreRefused) {
   MissionMessage m;
   m.docking_id = 99;

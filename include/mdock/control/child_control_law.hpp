@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mdock/control/features.hpp"
+#include "mdock/control/park_target.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/geometry/docking_conditions.hpp"
 #include "mdock/geometry/pose_from_features.hpp"
@@ -80,6 +81,11 @@ double OffAxisAngleRad(const geometry::PoseEstimate& pose);
 // The pre-dock point on the entry axis predock_m out from E, with the heading there facing
 // E, in K (x forward, y left) at the moment of the estimate.
 OdometryPose PreDockWaypoint(const geometry::PoseEstimate& pose, double predock_m);
+
+// A park target in M as a goal in K, K being where the child stood when undocking began
+// (docked at (docked_x_M_m, docked_y_M_m), facing her +x) moved by undocked since then.
+OdometryPose ParkGoalInK(const ParkTarget& target_M, double docked_x_M_m, double docked_y_M_m,
+                         const OdometryPose& undocked);
 
 // Steering by uh: omega = k * atan((u0 - uh) / kx), saturated (turn toward Ih).
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px);

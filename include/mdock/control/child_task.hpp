@@ -22,6 +22,7 @@
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/child_control_law.hpp"
 #include "mdock/control/features.hpp"
+#include "mdock/control/park_target.hpp"
 #include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/geometry/docking_conditions.hpp"
@@ -97,6 +98,8 @@ struct ChildInputs {
   // The clearance within 50 deg of its left (+90 deg) and of its right: where to park.
   double clear_left_m = 1e9;
   double clear_right_m = 1e9;
+  // With the release: where the mother asks it to park (in her frame M), if anywhere.
+  ParkTarget park_target;
 };
 
 struct ChildTimeouts {
@@ -162,6 +165,10 @@ struct ChildTaskParams {
   // its ring sees clearer, left on a tie), out of the entry corridor
   // that the next child to be retrieved may need; 0 stays on the axis.
   double park_lateral_m = 0.45;
+  // Where its centre stands in the mother's frame M when docked, facing her +x
+  // (ChildTaskParamsFor: from the station's layout): the origin of a park target's path.
+  double docked_x_M_m = -0.46;
+  double docked_y_M_m = 0.0;
 
   // Collision: commanded |v| >= stall_min_speed_mps for stall_window_s while the odometry
   // moved less than stall_min_ratio of it. stall_window_s = 0 disables the check.
@@ -296,6 +303,7 @@ enum class RepositionPhase : std::uint8_t {
   kTurnToGoal,     // on the spot toward the waypoint
   kDriveToGoal,    // straight to it, heading held
   kFaceBenchmark,  // on the spot to face E
+  kTurnToHeading,  // parking at a target pose: on the spot to its heading
 };
 const char* ToString(RepositionPhase p);
 
@@ -332,7 +340,9 @@ struct ChildTaskState {
   // Repositioning: its phase, and the waypoint in K at the moment the state was entered.
   RepositionPhase reposition_phase = RepositionPhase::kBackOff;
   OdometryPose reposition_goal;
-  OdometryPose odometry;  // integrated wheel odometry since entering the state, in K then
+  OdometryPose odometry;         // integrated wheel odometry since entering the state, in K then
+  ParkTarget park_target;        // latched when undocking began
+  double parking_limit_s = 0.0;  // parking's timeout (longer for a far target)
 };
 
 struct Transition {

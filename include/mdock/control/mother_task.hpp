@@ -58,6 +58,7 @@ struct MotherStatus {
   MotherState state = MotherState::kLinking;
   std::uint32_t served_child_id = 0;   // granted; 0 none
   std::uint32_t release_child_id = 0;  // lowered on the platform: it may back out
+  ParkTarget release_park;             // ... to park there (in her frame), if given
   bool sweep_blocked = false;
   std::uint8_t station_state = 0;  // a team's StationState (station_task.hpp); 0 alone
   bool halted = false;  // her mission was canceled: every child holds still until the next

@@ -65,6 +65,9 @@ struct StationMission {
   std::uint32_t retrieve_mask = 0;
   std::uint32_t deploy_mask = 0;
   GrantPolicy policy = GrantPolicy::kFifo;
+  // Child i + 1's park target when deployed, in her frame as the mission began (M0): she
+  // only turns, so M0 is fixed while her own frame turns with her.
+  std::array<ParkTarget, kMaxTeamChildren> park{};
 };
 
 struct StationParams {
@@ -109,6 +112,7 @@ struct ChildRecord {
   double wait_s = 0.0;           // requesting, not served
   int serves = 0;                // grants so far
   int capsule = -1;
+  ParkTarget park;  // deployed: where it is asked to park
   FailureCause failure = FailureCause::kNone;
   double finished_s = -1.0;  // stowed, deployed or failed at
   // Her yaw (by her encoders) that turns her entry to it, from its last features seen.
@@ -122,6 +126,8 @@ struct StationTaskState {
   StationState state = StationState::kIdle;
   double time_s = 0.0;  // since the mission began
   double time_in_state_s = 0.0;
+  bool start_yaw_known = false;  // her encoders' yaw at the first step: M0's heading
+  double start_yaw_rad = 0.0;
   std::array<ChildRecord, kMaxTeamChildren> children{};
   std::array<std::uint32_t, kMaxCapsules> capsule_child{};  // 0: empty
   GrantPolicy policy = GrantPolicy::kFifo;
@@ -162,6 +168,7 @@ struct StationCommand {
   int transfer_capsule = -1;
   std::uint32_t served_child_id = 0;   // granted: it may come in
   std::uint32_t release_child_id = 0;  // lowered: it may back out
+  ParkTarget release_park;             // ... and park there (her frame now), if given
 };
 
 struct StationTransition {

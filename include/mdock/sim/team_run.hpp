@@ -69,6 +69,10 @@ struct TeamChildSummary {
   double final_dxe_cm = 0.0;  // eq. 8 at its (last) entry into directed
   double final_dalpha_deg = 0.0;
   int retries = 0;
+  // Deployed to a target pose: the target (M) and how far from it the child ended.
+  control::ParkTarget park;
+  double park_error_m = 0.0;
+  double park_yaw_error_deg = 0.0;
 };
 
 struct TeamSummary {

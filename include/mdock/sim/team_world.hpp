@@ -54,6 +54,7 @@ struct TeamMotherCommand {
   control::PlatformCommand platform = control::PlatformCommand::kHold;
   int platform_capsule = -1;  // kRaise goes to this capsule's level (-1: the top)
   std::uint32_t release_child_id = 0;
+  control::ParkTarget release_park;  // where the released child is to park (M), if given
   bool sweep_blocked = false;
 };
 

@@ -52,6 +52,7 @@ using GoalStatusMsg = action_msgs_msg_dds__GoalStatus_;
 using GoalInfo = action_msgs_msg_dds__GoalInfo_;
 using CancelRequest = action_msgs_srv_dds__CancelGoal_Request_;
 using CancelResponse = action_msgs_srv_dds__CancelGoal_Response_;
+using Pose2D = geometry_msgs_msg_dds__Pose2D_;
 }  // namespace wire
 
 // The names of an action's five endpoints on the wire (rcl_action names.c; rmw_cyclonedds

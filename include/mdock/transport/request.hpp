@@ -17,8 +17,9 @@ struct RequestOptions {
   MissionKind kind = MissionKind::kRetrieve;
   std::vector<std::uint32_t> child_ids;  // Dock/Undock: one (0 a child alone)
   bool all = false;
-  std::string policy;           // Retrieve's
-  std::string ns;               // the mother's --namespace
+  std::string policy;                        // Retrieve's
+  std::vector<control::ParkTarget> targets;  // Deploy's target poses (M), in child id order
+  std::string ns;                            // the mother's --namespace
   bool json = false;            // the result as one JSON object on stdout (progress on stderr)
   double timeout_s = 0.0;       // 0: none; else cancel the goal after this long
   double server_wait_s = 10.0;  // for the action server to be there
