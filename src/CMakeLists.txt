@@ -4,6 +4,7 @@ add_library(mdock_core
   vision/colour_rule.cpp
   vision/detector.cpp
   vision/mask_classify.cpp
+  vision/classify_portable.cpp
   geometry/camera.cpp
   geometry/benchmark_projection.cpp
   geometry/docking_conditions.cpp

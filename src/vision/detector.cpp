@@ -293,6 +293,7 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   }
   ws_->params = params;
   ws_->rule = params.colour_rule();
+  ws_->portable_rule = MakePortableRule(ws_->rule);
   ws_->impl = impl;
   ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;
   ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));

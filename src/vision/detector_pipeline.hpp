@@ -8,6 +8,7 @@
 #include <limits>
 #include <vector>
 
+#include "mask_classify.hpp"
 #include "mdock/vision/detector.hpp"
 
 namespace mdock::vision {
@@ -26,6 +27,7 @@ struct CandidateGroup {
 struct Detector::Workspace {
   DetectorParams params;
   ColourRule rule;
+  PortableRule portable_rule;  // the rule as the portable kernel's table
   DetectorImpl impl = DetectorImpl::kFast;
   SimdLevel simd = SimdLevel::kScalar;
 

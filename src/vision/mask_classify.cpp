@@ -81,11 +81,17 @@ inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift, 
 
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
   const ClassifyRowFn kernel = KernelFor(ws.simd);
+  const bool portable = ws.simd == SimdLevel::kScalar;
   const int words = ws.words_per_row;
   for (int v = 0; v < image.height_px; ++v) {
     std::uint64_t* red_row = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     std::uint64_t* green_row = ws.green_bits.data() + static_cast<std::size_t>(v) * words;
-    kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row, green_row);
+    if (portable) {
+      ClassifyRowPortable(image.Row(v), image.width_px, image.format, ws.portable_rule, red_row,
+                          green_row);
+    } else {
+      kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row, green_row);
+    }
     // Zero the words past the row, which the shifted reads touch.
     const int used = (image.width_px + 63) / 64;
     std::fill(red_row + used, red_row + words, 0);

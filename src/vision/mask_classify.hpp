@@ -17,8 +17,25 @@ using ClassifyRowFn = void (*)(const std::uint8_t* row, int width_px, PixelForma
                                const ColourRule& rule, std::uint64_t* red_row,
                                std::uint64_t* green_row);
 
+// The definition, pixel by pixel through DecodePixel and ClassifyPixel: what every other
+// kernel is tested against.
 void ClassifyRowScalar(const std::uint8_t* row, int width_px, PixelFormat format,
                        const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+
+// The portable kernel (classify_portable.cpp), for a core without a SIMD kernel: a rule
+// as a table, built once per detector. A channel c is the main component over the larger
+// m of the other two exactly when c >= min_main[m] (256: never).
+struct PortableRule {
+  std::uint16_t min_main[256];
+};
+PortableRule MakePortableRule(const ColourRule& rule);
+void ClassifyRowPortable(const std::uint8_t* row, int width_px, PixelFormat format,
+                         const PortableRule& rule, std::uint64_t* red_row,
+                         std::uint64_t* green_row);
+// The same with the table built on each call (a ClassifyRowFn, for the tests).
+void ClassifyRowPortableForRule(const std::uint8_t* row, int width_px, PixelFormat format,
+                                const ColourRule& rule, std::uint64_t* red_row,
+                                std::uint64_t* green_row);
 
 // SIMD kernels (src/vision/classify_*.cpp), built on x86-64 only; the caller checks the
 // CPU (DetectCpuSimdLevel, __builtin_cpu_supports) before calling one.

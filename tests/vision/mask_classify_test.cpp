@@ -1,5 +1,5 @@
-// The fast detector's SIMD classification kernels against the scalar rule, bit for bit,
-// and the fast detector at every SIMD level against the reference detector.
+// The fast detector's portable and SIMD classification kernels against the scalar rule, bit
+// for bit, and the fast detector at every SIMD level against the reference detector.
 #include "mask_classify.hpp"
 
 #include <gtest/gtest.h>
@@ -27,9 +27,11 @@ struct Kernel {
   ClassifyRowFn fn;
 };
 
-// Every kernel this CPU can run, scalar excluded.
+// Every kernel this CPU can run but the definition (ClassifyRowScalar): the portable one
+// and the SIMD ones.
 std::vector<Kernel> SimdKernels() {
   std::vector<Kernel> k;
+  k.push_back({"portable", &ClassifyRowPortableForRule});
 #if defined(MDOCK_X86_KERNELS_DECLARED)
   __builtin_cpu_init();
   k.push_back({"sse2", &ClassifyRowSse2});
