@@ -119,6 +119,73 @@ void ClassifyRowPortable(const std::uint8_t* row, int width_px, PixelFormat form
   }
 }
 
+namespace {
+
+// Red only: bit i of the word for one pixel.
+inline std::uint64_t RedBit(const PortableRule& t, int r, int g, int b) {
+  return r >= t.min_main[g > b ? g : b];
+}
+
+// A whole word eight pixels at a time, each eight into a byte by constant shifts (the
+// variable shift of a bit a pixel costs more on most cores); the last word pixel by pixel.
+template <class Pixel>
+inline void ForEachRedWord(int width_px, std::uint64_t* red_row, Pixel red_bit) {
+  const int words = (width_px + 63) / 64;
+  for (int w = 0; w < words; ++w) {
+    const int u0 = 64 * w;
+    const int n = std::min(64, width_px - u0);
+    std::uint64_t red = 0;
+    if (n == 64) {
+      for (int k = 0; k < 64; k += 8) {
+        unsigned byte = 0;
+        for (int j = 0; j < 8; ++j) byte |= static_cast<unsigned>(red_bit(u0 + k + j)) << j;
+        red |= static_cast<std::uint64_t>(byte) << k;
+      }
+    } else {
+      for (int i = 0; i < n; ++i) red |= red_bit(u0 + i) << i;
+    }
+    red_row[w] = red;
+  }
+}
+
+}  // namespace
+
+void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat format,
+                            const PortableRule& t, std::uint64_t* red_row) {
+  switch (format) {
+    case PixelFormat::kRgb888:
+      ForEachRedWord(width_px, red_row, [&](int u) {
+        const std::uint8_t* p = row + 3 * u;
+        return RedBit(t, p[0], p[1], p[2]);
+      });
+      return;
+    case PixelFormat::kBgr888:
+      ForEachRedWord(width_px, red_row, [&](int u) {
+        const std::uint8_t* p = row + 3 * u;
+        return RedBit(t, p[2], p[1], p[0]);
+      });
+      return;
+    case PixelFormat::kRgb565:
+      ForEachRedWord(width_px, red_row, [&](int u) {
+        const int x = row[2 * u] | (row[2 * u + 1] << 8);
+        const int r5 = x >> 11, g6 = (x >> 5) & 63, b5 = x & 31;
+        return RedBit(t, (r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2));
+      });
+      return;
+    case PixelFormat::kYuyv: {
+      const YuvTerms& k = Yuv();
+      ForEachRedWord(width_px, red_row, [&](int u) {
+        const std::uint8_t* pair = row + 4 * (u >> 1);
+        const int y = k.y_term[pair[(u & 1) ? 2 : 0]];
+        return RedBit(t, Clamp255((y + k.v_red[pair[3]]) >> 8),
+                      Clamp255((y + k.u_green[pair[1]] + k.v_green[pair[3]]) >> 8),
+                      Clamp255((y + k.u_blue[pair[1]]) >> 8));
+      });
+      return;
+    }
+  }
+}
+
 void ClassifyRowPortableForRule(const std::uint8_t* row, int width_px, PixelFormat format,
                                 const ColourRule& rule, std::uint64_t* red_row,
                                 std::uint64_t* green_row) {

@@ -236,7 +236,11 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
     FindCandidatesReference(ws, image);
   } else {
     ClassifyIntoMasks(ws, image);
-    FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+    if (ws.simd == SimdLevel::kScalar) {
+      FindCandidatesRedFirst(ws, image);
+    } else {
+      FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+    }
   }
   for (Candidate& c : ws.candidates) {
     c.u += origin_u;
@@ -254,7 +258,8 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   FillFromGroup(ws, ws.chosen, d);
   if (d.ng < ws.params.min_group_size) {
     d.status = DetectStatus::kGroupTooSmall;
-  } else if (ws.impl == DetectorImpl::kReference) {
+  } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
+    // The portable level has no green mask: its traces classify the pixels they read.
     TraceAndFit(ws, PixelQuery{{&image, origin_u, origin_v}, ws.rule}, origin_u, origin_v,
                 origin_u + image.width_px, origin_v + image.height_px, d);
   } else {

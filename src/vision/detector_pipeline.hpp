@@ -184,6 +184,9 @@ int VerticalTraceSkipRows(const DetectorParams& p, double kh);
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image);
 void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px);
+// The portable level's: from the red mask alone (ClassifyIntoMasks fills only it there),
+// green tested at the two pixels of each red pair; the same candidates in the same order.
+void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image);
 
 // Pixels of a view addressed in frame coordinates; what both class queries share.
 struct FramePixels {

@@ -87,8 +87,7 @@ void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
     std::uint64_t* red_row = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     std::uint64_t* green_row = ws.green_bits.data() + static_cast<std::size_t>(v) * words;
     if (portable) {
-      ClassifyRowPortable(image.Row(v), image.width_px, image.format, ws.portable_rule, red_row,
-                          green_row);
+      ClassifyRowRedPortable(image.Row(v), image.width_px, image.format, ws.portable_rule, red_row);
     } else {
       kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row, green_row);
     }
@@ -96,6 +95,32 @@ void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
     const int used = (image.width_px + 63) / 64;
     std::fill(red_row + used, red_row + words, 0);
     std::fill(green_row + used, green_row + words, 0);
+  }
+}
+
+void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
+  const int o = ws.params.check_offset_px;
+  const int words = ws.words_per_row;
+  const int used = (image.width_px + 63) / 64;
+  const int shift_words = o >> 6;
+  const int shift_bits = o & 63;
+  auto green = [&](int u, int v) {
+    const Rgb c = DecodePixel(image, u, v);
+    return ClassifyPixel(c.r, c.g, c.b, ws.rule) == MainComponent::kGreen;
+  };
+  for (int v = 0; v + o < image.height_px; ++v) {
+    const std::uint64_t* r0 = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
+    const std::uint64_t* r1 = r0 + static_cast<std::size_t>(o) * words;
+    for (int w = 0; w < used; ++w) {
+      if (r0[w] == 0) continue;
+      // Red at (u, v) and at (u + o, v + o); zeros past the row as in the mask search.
+      std::uint64_t pass = r0[w] & ShiftedWord(r1, w + shift_words, shift_bits, words);
+      while (pass != 0) {
+        const int u = 64 * w + __builtin_ctzll(pass);
+        pass &= pass - 1;
+        if (green(u + o, v) && green(u, v + o)) ws.AddCandidate(u, v);
+      }
+    }
   }
 }
 

@@ -27,11 +27,23 @@ struct Kernel {
   ClassifyRowFn fn;
 };
 
+// The portable level's red-only kernel, its green from the full portable kernel: so that
+// the harness below checks the red words it writes.
+void RedOnlyPortable(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
+                     std::uint64_t* red_row, std::uint64_t* green_row) {
+  const PortableRule t = MakePortableRule(rule);
+  const int words = (width + 63) / 64;
+  std::vector<std::uint64_t> unused(static_cast<std::size_t>(words));
+  ClassifyRowPortable(row, width, format, t, unused.data(), green_row);
+  ClassifyRowRedPortable(row, width, format, t, red_row);
+}
+
 // Every kernel this CPU can run but the definition (ClassifyRowScalar): the portable one
 // and the SIMD ones.
 std::vector<Kernel> SimdKernels() {
   std::vector<Kernel> k;
   k.push_back({"portable", &ClassifyRowPortableForRule});
+  k.push_back({"portable_red_only", &RedOnlyPortable});
 #if defined(MDOCK_X86_KERNELS_DECLARED)
   __builtin_cpu_init();
   k.push_back({"sse2", &ClassifyRowSse2});
