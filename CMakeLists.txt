@@ -18,12 +18,18 @@ option(MDOCK_BUILD_BENCH "Build the benchmarks" ON)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# No fused multiply-add contraction: aarch64 (and any core with FMA) then rounds every
+# product as x86-64 does, so that a detection and a control step are bit for bit the same
+# on the board as on the host (GCC contracts by default where the target has FMA).
+add_compile_options(-ffp-contract=off)
+
 set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # What a robot's computer links: the core (plain C++17, no dependencies, nothing
 # allocated per frame), the robots, their camera input, their configuration (yaml-cpp) and
 # their transport (Cyclone DDS).
 add_subdirectory(src)
+add_subdirectory(apps/detect)
 add_subdirectory(src/robot)
 add_subdirectory(src/camera)
 if(MDOCK_BUILD_TOOLS OR MDOCK_BUILD_ROBOT)

@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench clean format format-check tidy
+.PHONY: all deps configure build test demo bench embedded clean format format-check tidy
 
 all: build
 
@@ -25,8 +25,12 @@ demo: build
 bench: build
 	@$(BUILD_DIR)/bench/mdock_bench --benchmark_counters_tabular=true
 
+# The child's computer for its boards, tested under emulation (tools/embedded.sh).
+embedded: build
+	@JOBS=$(JOBS) bash tools/embedded.sh $(BUILD_DIR)
+
 clean:
-	@rm -rf $(BUILD_DIR) out
+	@rm -rf $(BUILD_DIR) build-aarch64 out
 
 # The project's formatting (.clang-format); CI runs format-check.
 SOURCES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')

@@ -134,8 +134,8 @@ bool DetectorSanity() {
                  found, positives, max_err, false_found,
                  static_cast<int>(frames.size()) - positives);
     bool agree = true;
-    for (int l = 0; l <= static_cast<int>(vision::DetectCpuSimdLevel()); ++l) {
-      Detector fast(params, DetectorImpl::kFast, static_cast<SimdLevel>(l));
+    for (const SimdLevel level : vision::AvailableSimdLevels()) {
+      Detector fast(params, DetectorImpl::kFast, level);
       for (std::size_t i = 0; i < frames.size(); ++i) {
         const Detection d = fast.Detect(frames[i].view);
         if (!Same(d, ref[i])) {
@@ -143,9 +143,8 @@ bool DetectorSanity() {
           std::fprintf(stderr,
                        "[sanity] MISMATCH fast/%s vs reference on frame %zu: %s (%.2f, %.2f) vs "
                        "%s (%.2f, %.2f)\n",
-                       vision::ToString(static_cast<SimdLevel>(l)), i, vision::ToString(d.status),
-                       d.uh_px, d.vh_px, vision::ToString(ref[i].status), ref[i].uh_px,
-                       ref[i].vh_px);
+                       vision::ToString(level), i, vision::ToString(d.status), d.uh_px, d.vh_px,
+                       vision::ToString(ref[i].status), ref[i].uh_px, ref[i].vh_px);
         }
       }
     }
@@ -349,9 +348,7 @@ void RegisterAll() {
   Configure(benchmark::RegisterBenchmark("BM_MemoryFloor", BM_MemoryFloor, false));
   Configure(benchmark::RegisterBenchmark("BM_MemoryFloor/cold", BM_MemoryFloor, true));
   Configure(benchmark::RegisterBenchmark("BM_ExtractReference", BM_ExtractReference));
-  const int best = static_cast<int>(vision::DetectCpuSimdLevel());
-  for (int l = 0; l <= best; ++l) {
-    const SimdLevel level = static_cast<SimdLevel>(l);
+  for (const SimdLevel level : vision::AvailableSimdLevels()) {
     const std::string name = std::string("BM_ExtractFast/") + vision::ToString(level);
     Configure(benchmark::RegisterBenchmark(name.c_str(), BM_ExtractFast, level, false));
     Configure(benchmark::RegisterBenchmark((name + "/cold").c_str(), BM_ExtractFast, level, true));
@@ -427,8 +424,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   SummaryContext ctx;
-  for (int l = 0; l <= static_cast<int>(mdock::vision::DetectCpuSimdLevel()); ++l) {
-    ctx.simd_levels.push_back(mdock::vision::ToString(static_cast<mdock::vision::SimdLevel>(l)));
+  for (const mdock::vision::SimdLevel level : mdock::vision::AvailableSimdLevels()) {
+    ctx.simd_levels.push_back(mdock::vision::ToString(level));
   }
   ctx.best_level = ctx.simd_levels.back();
   ctx.floor_isa = OrReduceIsa();

@@ -35,6 +35,8 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(vision/classify_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl")
   target_compile_definitions(mdock_core PRIVATE MDOCK_HAVE_X86_KERNELS=1)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+  target_sources(mdock_core PRIVATE vision/classify_neon.cpp)  # Advanced SIMD is baseline
 endif()
 
 install(TARGETS mdock_core EXPORT mdockTargets

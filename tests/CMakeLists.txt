@@ -1,4 +1,15 @@
-find_package(GTest REQUIRED)
+# A cross build (cmake/toolchains/) has no GoogleTest for its target: it builds Debian's
+# googletest sources (/usr/src/googletest) with the cross compiler.
+if(MDOCK_GTEST_FROM_SOURCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${MDOCK_GTEST_FROM_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  if(NOT TARGET GTest::gtest)  # googletest 1.11 on defines them itself
+    add_library(GTest::gtest ALIAS gtest)
+    add_library(GTest::gtest_main ALIAS gtest_main)
+  endif()
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 # mdock_add_test(NAME [SERIAL] SOURCES... [LIBS libs...]): one gtest binary per unit.
@@ -18,6 +29,10 @@ endfunction()
 
 add_subdirectory(vision)
 add_subdirectory(geometry)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME detect.bad_input_is_one_line_and_exit_2
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/detect/bad_input.sh $<TARGET_FILE:mdock_detect>)
+endif()
 add_subdirectory(control)
 add_subdirectory(util)
 if(MDOCK_BUILD_TOOLS)

@@ -12,6 +12,7 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev fastddsgen nftables iproute2
   clang-format clang-tidy
+  g++-aarch64-linux-gnu qemu-user googletest
 )
 
 missing=()

@@ -1,5 +1,6 @@
 #include "mdock/vision/detector.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,7 @@ const char* ToString(SimdLevel level) {
     case SimdLevel::kSse2: return "sse2";
     case SimdLevel::kAvx2: return "avx2";
     case SimdLevel::kAvx512: return "avx512";
+    case SimdLevel::kNeon: return "neon";
   }
   return "unknown";
 }
@@ -292,7 +294,8 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
     for (std::size_t i = 0; i < errors.size(); ++i) message += (i ? "; " : "") + errors[i];
     throw std::invalid_argument(message);
   }
-  if (static_cast<int>(simd) > static_cast<int>(DetectCpuSimdLevel())) {
+  const std::vector<SimdLevel> levels = AvailableSimdLevels();
+  if (std::find(levels.begin(), levels.end(), simd) == levels.end()) {
     throw std::invalid_argument(std::string("SIMD level ") + ToString(simd) +
                                 " is not supported by this CPU or build");
   }

@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
+
+#if defined(__aarch64__)
+#include <asm/hwcap.h>
+#include <sys/auxv.h>
+#endif
 
 #include "detector_pipeline.hpp"
 
@@ -26,7 +32,11 @@ void ClassifyRowScalar(const std::uint8_t* row, int width_px, PixelFormat format
 }
 
 SimdLevel DetectCpuSimdLevel() {
-#if defined(MDOCK_HAVE_X86_KERNELS)
+#if defined(MDOCK_NEON_KERNEL_DECLARED)
+  static const SimdLevel level =
+      (getauxval(AT_HWCAP) & HWCAP_ASIMD) != 0 ? SimdLevel::kNeon : SimdLevel::kScalar;
+  return level;
+#elif defined(MDOCK_HAVE_X86_KERNELS)
   static const SimdLevel level = [] {
     __builtin_cpu_init();
     // __builtin_cpu_supports also checks that the OS saves the AVX / AVX-512 state.
@@ -43,15 +53,30 @@ SimdLevel DetectCpuSimdLevel() {
 #endif
 }
 
+std::vector<SimdLevel> AvailableSimdLevels() {
+  std::vector<SimdLevel> levels = {SimdLevel::kScalar};
+  const SimdLevel best = DetectCpuSimdLevel();
+  if (best == SimdLevel::kNeon) levels.push_back(SimdLevel::kNeon);
+  for (SimdLevel x86 : {SimdLevel::kSse2, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (best != SimdLevel::kNeon && best != SimdLevel::kScalar &&
+        static_cast<int>(x86) <= static_cast<int>(best))
+      levels.push_back(x86);
+  }
+  return levels;
+}
+
 namespace {
 
 // The kernel of a level; the Detector has checked that the CPU supports it.
 ClassifyRowFn KernelFor(SimdLevel level) {
-#if defined(MDOCK_HAVE_X86_KERNELS)
+#if defined(MDOCK_NEON_KERNEL_DECLARED)
+  return level == SimdLevel::kNeon ? &ClassifyRowNeon : &ClassifyRowScalar;
+#elif defined(MDOCK_HAVE_X86_KERNELS)
   switch (level) {
     case SimdLevel::kScalar: return &ClassifyRowScalar;
     case SimdLevel::kSse2: return &ClassifyRowSse2;
     case SimdLevel::kAvx2: return &ClassifyRowAvx2;
+    case SimdLevel::kNeon: return &ClassifyRowScalar;  // not on x86
     case SimdLevel::kAvx512: {
       // VBMI (Ice Lake, Zen 4 on) deinterleaves RGB in fewer steps; F + BW suffice else.
       static const bool vbmi = [] {

@@ -60,6 +60,14 @@ void ClassifyRowAvx512Vbmi(const std::uint8_t* row, int width_px, PixelFormat fo
                            std::uint64_t* green_row);
 #endif
 
+// NEON (aarch64, where Advanced SIMD is part of the base ISA): RGB888/BGR888 16 pixels a
+// block through vld3q_u8, RGB565 8 a block in 16-bit lanes, YUYV 16 through vld4_u8.
+#if defined(__aarch64__) && defined(__ARM_NEON)
+#define MDOCK_NEON_KERNEL_DECLARED 1
+void ClassifyRowNeon(const std::uint8_t* row, int width_px, PixelFormat format,
+                     const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
+#endif
+
 // Helpers of the kernels. Static, so that a copy compiled for AVX2 or AVX-512 in a
 // kernel's file can never stand in for the baseline copy.
 namespace classify_detail {

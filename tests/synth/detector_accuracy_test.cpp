@@ -384,8 +384,8 @@ TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
   const auto& frames = Corpus();
   Detector reference(DetectorParams{}, DetectorImpl::kReference);
   std::vector<Detector> fast;
-  for (int level = 0; level <= static_cast<int>(mdock::vision::DetectCpuSimdLevel()); ++level) {
-    fast.emplace_back(DetectorParams{}, DetectorImpl::kFast, static_cast<SimdLevel>(level));
+  for (const SimdLevel level : mdock::vision::AvailableSimdLevels()) {
+    fast.emplace_back(DetectorParams{}, DetectorImpl::kFast, level);
   }
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const SyntheticFrame& f = frames[i];
@@ -414,8 +414,8 @@ TEST(DetectorAccuracy, ReferenceEqualsFastOnEveryFrame) {
 TEST(DetectorAccuracy, EveryPixelFormatMatchesRgb888) {
   const auto& frames = Corpus();
   std::vector<Detector> detectors;
-  for (int level = 0; level <= static_cast<int>(mdock::vision::DetectCpuSimdLevel()); ++level) {
-    detectors.emplace_back(DetectorParams{}, DetectorImpl::kFast, static_cast<SimdLevel>(level));
+  for (const SimdLevel level : mdock::vision::AvailableSimdLevels()) {
+    detectors.emplace_back(DetectorParams{}, DetectorImpl::kFast, level);
   }
   Detector reference(DetectorParams{}, DetectorImpl::kReference);
   struct Format {

@@ -44,6 +44,9 @@ std::vector<Kernel> SimdKernels() {
   std::vector<Kernel> k;
   k.push_back({"portable", &ClassifyRowPortableForRule});
   k.push_back({"portable_red_only", &RedOnlyPortable});
+#if defined(MDOCK_NEON_KERNEL_DECLARED)
+  if (DetectCpuSimdLevel() == SimdLevel::kNeon) k.push_back({"neon", &ClassifyRowNeon});
+#endif
 #if defined(MDOCK_X86_KERNELS_DECLARED)
   __builtin_cpu_init();
   k.push_back({"sse2", &ClassifyRowSse2});
@@ -172,6 +175,10 @@ TEST(MaskClassify, ThisMachineHasKernels) {
   } else if (__builtin_cpu_supports("avx2")) {
     EXPECT_EQ(DetectCpuSimdLevel(), SimdLevel::kAvx2);
   }
+#endif
+#if defined(MDOCK_NEON_KERNEL_DECLARED)
+  EXPECT_EQ(DetectCpuSimdLevel(), SimdLevel::kNeon);  // Advanced SIMD: aarch64's baseline
+  EXPECT_EQ(AvailableSimdLevels(), (std::vector<SimdLevel>{SimdLevel::kScalar, SimdLevel::kNeon}));
 #endif
   for (const Kernel& k : kernels) std::printf("testing kernel %s\n", k.name);
 }
@@ -456,8 +463,7 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
         Detector reference(params, DetectorImpl::kReference);
         const Detection want = reference.Detect(view);
         found += want.found() ? 1 : 0;
-        for (int l = 0; l <= static_cast<int>(DetectCpuSimdLevel()); ++l) {
-          const SimdLevel level = static_cast<SimdLevel>(l);
+        for (const SimdLevel level : AvailableSimdLevels()) {
           Detector fast(params, DetectorImpl::kFast, level);
           ASSERT_EQ(fast.simd_level(), level);
           const std::string what = std::string(ToString(level)) + " " + ToString(format) + " " +

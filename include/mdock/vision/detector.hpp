@@ -17,10 +17,13 @@ enum class DetectorImpl : std::uint8_t {
 };
 
 // The instruction set the fast detector dispatched to at run time.
-enum class SimdLevel : std::uint8_t { kScalar, kSse2, kAvx2, kAvx512 };
+// kScalar is the portable kernel (any core); the others are x86-64's, or aarch64's NEON.
+enum class SimdLevel : std::uint8_t { kScalar, kSse2, kAvx2, kAvx512, kNeon };
 const char* ToString(SimdLevel level);
 // The best level this CPU supports (and this build was compiled for).
 SimdLevel DetectCpuSimdLevel();
+// Every level this CPU and build can run, the portable one first and the best last.
+std::vector<SimdLevel> AvailableSimdLevels();
 
 struct PointPx {
   float u, v;
@@ -32,7 +35,7 @@ class Detector {
  public:
   // Throws std::invalid_argument listing every invalid parameter.
   explicit Detector(const DetectorParams& params, DetectorImpl impl = DetectorImpl::kFast);
-  // Forces a SIMD level (at most DetectCpuSimdLevel()), for tests and benchmarks.
+  // Forces a SIMD level (one of AvailableSimdLevels()), for tests and benchmarks.
   Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel simd);
   ~Detector();
   Detector(Detector&&) noexcept;

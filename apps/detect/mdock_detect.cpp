@@ -1,0 +1,255 @@
+// mdock-detect: the detector alone, with nothing but the core (no OpenCV, no YAML, no
+// DDS), so that the very same program runs on the host, on an ARM board and under
+// qemu: frames from binary PPM (P6) images or raw frame files, one JSON line each, every
+// number printed to the last bit (%.17g) so that two machines' outputs compare with cmp.
+//
+//   mdock-detect [--as rgb888|bgr888|rgb565|yuyv] [--impl fast|reference] [--portable] IMAGE.ppm
+//   ... mdock-detect --raw FORMAT:WxH FILE ...
+//
+// --as converts each PPM's RGB to that format first (RGB565 by truncation, YUYV by BT.601
+// limited range, the pair's chroma averaged), so one corpus exercises every decoder.
+// Exit 0; 2 with one line on stderr for a bad argument or a bad file.
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "mdock/vision/detector.hpp"
+
+namespace {
+
+using mdock::vision::Detection;
+using mdock::vision::Detector;
+using mdock::vision::DetectorImpl;
+using mdock::vision::DetectorParams;
+using mdock::vision::ImageView;
+using mdock::vision::PixelFormat;
+
+// Files beyond this are refused: no camera frame is that large.
+constexpr std::size_t kMaxFileBytes = 64u << 20;
+
+struct Frame {
+  std::vector<std::uint8_t> bytes;
+  int width_px = 0, height_px = 0;
+  PixelFormat format = PixelFormat::kRgb888;
+};
+
+[[noreturn]] void Fail(const std::string& message) {
+  std::fprintf(stderr, "mdock-detect: %s\n", message.c_str());
+  std::exit(2);
+}
+
+std::vector<std::uint8_t> ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) Fail(path + ": cannot open (" + std::strerror(errno) + ")");
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size < 0 || static_cast<std::size_t>(size) > kMaxFileBytes)
+    Fail(path + ": larger than 64 MiB, or not a regular file");
+  in.seekg(0);
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
+  if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size))
+    Fail(path + ": read error");
+  return bytes;
+}
+
+// A binary PPM: "P6", width, height, maxval 255, one whitespace, then RGB rows.
+Frame ReadPpm(const std::string& path) {
+  const std::vector<std::uint8_t> file = ReadFile(path);
+  std::size_t at = 0;
+  auto token = [&]() {
+    std::string t;
+    while (at < file.size()) {
+      if (file[at] == '#') {
+        while (at < file.size() && file[at] != '\n') ++at;
+      } else if (std::isspace(file[at])) {
+        ++at;
+      } else {
+        break;
+      }
+    }
+    while (at < file.size() && !std::isspace(file[at]) && t.size() < 16) t += char(file[at++]);
+    return t;
+  };
+  if (token() != "P6") Fail(path + ": not a binary PPM (P6)");
+  auto number = [&](const char* what) {
+    const std::string t = token();
+    char* end = nullptr;
+    const long v = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end || v < 1 || v > mdock::vision::kMaxImageSidePx)
+      Fail(path + ": bad " + what + " '" + t + "'");
+    return static_cast<int>(v);
+  };
+  Frame f;
+  f.width_px = number("width");
+  f.height_px = number("height");
+  if (number("maxval") != 255) Fail(path + ": maxval must be 255");
+  ++at;  // the single whitespace before the pixels
+  const std::size_t need = static_cast<std::size_t>(f.width_px) * f.height_px * 3;
+  if (file.size() < at + need)
+    Fail(path + ": " + std::to_string(file.size() - std::min(file.size(), at)) +
+         " bytes of pixels, " + std::to_string(need) + " needed");
+  f.bytes.assign(file.begin() + static_cast<std::ptrdiff_t>(at),
+                 file.begin() + static_cast<std::ptrdiff_t>(at + need));
+  return f;
+}
+
+std::uint8_t Clamp255(int x) { return static_cast<std::uint8_t>(x < 0 ? 0 : (x > 255 ? 255 : x)); }
+
+// RGB888 to another format, pixel by pixel, in integers (the same on every machine).
+Frame Convert(const Frame& rgb, PixelFormat to) {
+  Frame out;
+  out.width_px = rgb.width_px;
+  out.height_px = rgb.height_px;
+  out.format = to;
+  const std::size_t n = static_cast<std::size_t>(rgb.width_px) * rgb.height_px;
+  const std::uint8_t* p = rgb.bytes.data();
+  switch (to) {
+    case PixelFormat::kRgb888: out.bytes = rgb.bytes; break;
+    case PixelFormat::kBgr888:
+      out.bytes.resize(3 * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        out.bytes[3 * i] = p[3 * i + 2];
+        out.bytes[3 * i + 1] = p[3 * i + 1];
+        out.bytes[3 * i + 2] = p[3 * i];
+      }
+      break;
+    case PixelFormat::kRgb565:
+      out.bytes.resize(2 * n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const int x = ((p[3 * i] >> 3) << 11) | ((p[3 * i + 1] >> 2) << 5) | (p[3 * i + 2] >> 3);
+        out.bytes[2 * i] = static_cast<std::uint8_t>(x & 0xFF);
+        out.bytes[2 * i + 1] = static_cast<std::uint8_t>(x >> 8);
+      }
+      break;
+    case PixelFormat::kYuyv: {
+      if (rgb.width_px % 2 != 0) Fail("--as yuyv: the width must be even");
+      out.bytes.resize(2 * n);
+      for (std::size_t i = 0; i < n; i += 2) {
+        int y[2], u = 0, v = 0;
+        for (int k = 0; k < 2; ++k) {
+          const int r = p[3 * (i + k)], g = p[3 * (i + k) + 1], b = p[3 * (i + k) + 2];
+          y[k] = ((66 * r + 129 * g + 25 * b + 128) >> 8) + 16;
+          u += ((-38 * r - 74 * g + 112 * b + 128) >> 8) + 128;
+          v += ((112 * r - 94 * g - 18 * b + 128) >> 8) + 128;
+        }
+        out.bytes[2 * i] = Clamp255(y[0]);
+        out.bytes[2 * i + 1] = Clamp255(u / 2);
+        out.bytes[2 * i + 2] = Clamp255(y[1]);
+        out.bytes[2 * i + 3] = Clamp255(v / 2);
+      }
+      break;
+    }
+  }
+  return out;
+}
+
+void PrintJson(const std::string& file, const Detector& detector, const Detection& d) {
+  std::printf(
+      "{\"file\":\"%s\",\"simd\":\"%s\",\"status\":\"%s\",\"found\":%s,\"uh_px\":%.17g,"
+      "\"vh_px\":%.17g,\"kh\":%.17g,\"su_px\":%d,\"ng\":%d,\"num_candidates\":%d,"
+      "\"num_groups\":%d,\"border_left\":%d,\"border_right\":%d,\"fit_rms_px\":%.17g,"
+      "\"kv\":%.17g,\"kv_measured\":%s,\"vertical_points\":%d,\"vertical_fit_rms_px\":%.17g,"
+      "\"kh_roll_corrected\":%.17g,\"capacity_exceeded\":%s}\n",
+      file.c_str(), mdock::vision::ToString(detector.simd_level()),
+      mdock::vision::ToString(d.status), d.found() ? "true" : "false", d.uh_px, d.vh_px, d.kh,
+      d.su_px, d.ng, d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px,
+      d.kv, d.kv_measured ? "true" : "false", d.vertical_points, d.vertical_fit_rms_px,
+      d.kh_roll_corrected, d.capacity_exceeded ? "true" : "false");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  PixelFormat as = PixelFormat::kRgb888;
+  bool raw = false;
+  PixelFormat raw_format = PixelFormat::kRgb888;
+  int raw_w = 0, raw_h = 0;
+  DetectorImpl impl = DetectorImpl::kFast;
+  bool portable = false;
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) {
+      if (i + 1 >= argc) Fail(std::string(name) + ": needs a value");
+      return std::string(argv[++i]);
+    };
+    if (a == "--as") {
+      const std::string f = value("--as");
+      if (!mdock::vision::PixelFormatFromString(f.c_str(), &as))
+        Fail("--as: '" + f + "' is not rgb888, bgr888, rgb565 or yuyv");
+    } else if (a == "--raw") {
+      const std::string spec = value("--raw");
+      const std::size_t colon = spec.find(':'), x = spec.find('x', colon);
+      char* end = nullptr;
+      const std::string f = spec.substr(0, colon);
+      if (colon == std::string::npos || x == std::string::npos ||
+          !mdock::vision::PixelFormatFromString(f.c_str(), &raw_format))
+        Fail("--raw: expected FORMAT:WxH (e.g. rgb565:640x480), got '" + spec + "'");
+      raw_w = static_cast<int>(std::strtol(spec.c_str() + colon + 1, &end, 10));
+      if (end != spec.c_str() + x) Fail("--raw: bad width in '" + spec + "'");
+      raw_h = static_cast<int>(std::strtol(spec.c_str() + x + 1, &end, 10));
+      if (*end) Fail("--raw: bad height in '" + spec + "'");
+      const ImageView probe =
+          ImageView::Packed(reinterpret_cast<const std::uint8_t*>(""), raw_w, raw_h, raw_format);
+      if (probe.Check() != mdock::vision::ImageViewError::kOk)
+        Fail("--raw: " + spec + ": " + mdock::vision::ToString(probe.Check()));
+      raw = true;
+    } else if (a == "--impl") {
+      const std::string v = value("--impl");
+      if (v == "fast") {
+        impl = DetectorImpl::kFast;
+      } else if (v == "reference") {
+        impl = DetectorImpl::kReference;
+      } else {
+        Fail("--impl: '" + v + "' is not fast or reference");
+      }
+    } else if (a == "--portable") {
+      portable = true;
+    } else if (a == "-h" || a == "--help") {
+      std::printf(
+          "usage: mdock-detect [--as FORMAT] [--impl fast|reference] [--portable] IMAGE.ppm ...\n"
+          "       mdock-detect --raw FORMAT:WxH FILE ...\n"
+          "One JSON line per frame; FORMAT: rgb888, bgr888, rgb565, yuyv; --portable: the\n"
+          "portable kernel instead of the CPU's best SIMD one.\n");
+      return 0;
+    } else if (!a.empty() && a[0] == '-') {
+      Fail("unknown option '" + a + "' (--as, --raw, --impl, --portable, --help)");
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty()) Fail("no frames given (IMAGE.ppm ..., or --raw FORMAT:WxH FILE ...)");
+  Detector detector = portable ? Detector(DetectorParams{}, impl, mdock::vision::SimdLevel::kScalar)
+                               : Detector(DetectorParams{}, impl);
+  for (const std::string& path : files) {
+    Frame f;
+    if (raw) {
+      f.bytes = ReadFile(path);
+      f.width_px = raw_w;
+      f.height_px = raw_h;
+      f.format = raw_format;
+      const std::size_t need =
+          static_cast<std::size_t>(raw_h) *
+          static_cast<std::size_t>(raw_format == PixelFormat::kYuyv
+                                       ? 2 * raw_w
+                                       : mdock::vision::BytesPerPixel(raw_format) * raw_w);
+      if (f.bytes.size() != need)
+        Fail(path + ": " + std::to_string(f.bytes.size()) + " bytes, a " + std::to_string(raw_w) +
+             "x" + std::to_string(raw_h) + " " + mdock::vision::ToString(raw_format) +
+             " frame is " + std::to_string(need));
+    } else {
+      f = Convert(ReadPpm(path), as);
+    }
+    const ImageView view = ImageView::Packed(f.bytes.data(), f.width_px, f.height_px, f.format);
+    PrintJson(path, detector, detector.Detect(view));
+  }
+  return 0;
+}
