@@ -155,19 +155,16 @@ void ClassifyRowNeon(const std::uint8_t* row, int width_px, PixelFormat format,
   const RuleLanes lanes{vdupq_n_u16(static_cast<std::uint16_t>(rule.ratio_q5)),
                         vdupq_n_u16(static_cast<std::uint16_t>(ClampedMinIntensity(rule)))};
   const int row_bytes = RowBytes(format, width_px);
-  if (format == PixelFormat::kYuyv) {
+  if (format == PixelFormat::kYuyv || format == PixelFormat::kRgb565) {  // 128 bytes a word
+    const bool yuyv = format == PixelFormat::kYuyv;
     classify_detail::ForEachWordPadded<128, 16>(
         row, width_px, row_bytes, red_row, green_row,
         [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) {
-          YuyvWord(p, lanes, r, g);
-        });
-    return;
-  }
-  if (format == PixelFormat::kRgb565) {
-    classify_detail::ForEachWordPadded<128, 16>(
-        row, width_px, row_bytes, red_row, green_row,
-        [&](const std::uint8_t* p, std::uint64_t* r, std::uint64_t* g) {
-          Rgb565Word(p, lanes, r, g);
+          if (yuyv) {
+            YuyvWord(p, lanes, r, g);
+          } else {
+            Rgb565Word(p, lanes, r, g);
+          }
         });
     return;
   }
