@@ -34,9 +34,9 @@ frames=("$corpus"/*.ppm)
 equal=0
 compared=0
 mismatch=""
+strip() { sed 's/"simd":"[a-z0-9]*",//'; }  # the kernel's name differs, nothing else may
 for format in rgb888 bgr888 rgb565 yuyv; do
   for kernel in "" --portable; do
-    strip() { sed 's/"simd":"[a-z0-9]*",//'; }
     "$host/apps/detect/mdock-detect" --as "$format" $kernel "${frames[@]}" | strip >"$corpus/host.jsonl"
     "${qemu[@]}" "$build/apps/detect/mdock-detect" --as "$format" $kernel "${frames[@]}" |
       strip >"$corpus/target.jsonl"

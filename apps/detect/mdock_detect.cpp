@@ -101,7 +101,7 @@ Frame ReadPpm(const std::string& path) {
   return f;
 }
 
-std::uint8_t Clamp255(int x) { return static_cast<std::uint8_t>(x < 0 ? 0 : (x > 255 ? 255 : x)); }
+using mdock::vision::image_view_detail::Clamp255;
 
 // RGB888 to another format, pixel by pixel, in integers (the same on every machine).
 Frame Convert(const Frame& rgb, PixelFormat to) {

@@ -55,6 +55,32 @@ std::string ParkTargetProblem(const ParkArea& a, const control::ParkTarget& t) {
   return "";
 }
 
+namespace {
+
+// Why a goal's target poses cannot be used ("" when they can, or there are none).
+std::string TargetPosesProblem(const MissionRequest& request, const ParkArea& area) {
+  const std::vector<control::ParkTarget>& targets = request.target_poses;
+  if (targets.empty()) return "";
+  if (request.kind != MissionKind::kDeploy) return "target_poses: a deploy's only";
+  if (request.all) return "target_poses: give the child ids in the poses' order, not all";
+  if (targets.size() != request.child_ids.size())
+    return "target_poses: " + std::to_string(targets.size()) + " for " +
+           std::to_string(request.child_ids.size()) + " child ids";
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const std::string problem = ParkTargetProblem(area, targets[i]);
+    if (!problem.empty()) return "target_poses[" + std::to_string(i) + "]: " + problem;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (std::hypot(targets[i].x_m - targets[j].x_m, targets[i].y_m - targets[j].y_m) <
+          2.0 * area.clearance_m)
+        return "target_poses[" + std::to_string(i) + "]: too near target_poses[" +
+               std::to_string(j) + "]";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& known) {
   MissionPlan plan;
   plan.stowed.fill(-1);
@@ -82,30 +108,8 @@ MissionPlan PlanMission(const MissionRequest& request, const MotherKnowledge& kn
                   "no reading on rt/platform/state: her capsules are unknown (is the platform "
                   "driver, or `mdock world`, running?)");
   const std::vector<control::ParkTarget>& targets = request.target_poses;
-  if (!targets.empty()) {
-    if (request.kind != MissionKind::kDeploy)
-      return Refuse(MissionError::kInvalidGoal, "target_poses: a deploy's only");
-    if (request.all)
-      return Refuse(MissionError::kInvalidGoal,
-                    "target_poses: give the child ids in the poses' order, not all");
-    if (targets.size() != request.child_ids.size())
-      return Refuse(MissionError::kInvalidGoal,
-                    "target_poses: " + std::to_string(targets.size()) + " for " +
-                        std::to_string(request.child_ids.size()) + " child ids");
-    for (std::size_t i = 0; i < targets.size(); ++i) {
-      const std::string problem = ParkTargetProblem(known.park_area, targets[i]);
-      if (!problem.empty())
-        return Refuse(MissionError::kInvalidGoal,
-                      "target_poses[" + std::to_string(i) + "]: " + problem);
-      for (std::size_t j = 0; j < i; ++j) {
-        if (std::hypot(targets[i].x_m - targets[j].x_m, targets[i].y_m - targets[j].y_m) <
-            2.0 * known.park_area.clearance_m)
-          return Refuse(MissionError::kInvalidGoal, "target_poses[" + std::to_string(i) +
-                                                        "]: too near target_poses[" +
-                                                        std::to_string(j) + "]");
-      }
-    }
-  }
+  const std::string targets_problem = TargetPosesProblem(request, known.park_area);
+  if (!targets_problem.empty()) return Refuse(MissionError::kInvalidGoal, targets_problem);
   control::GrantPolicy policy = control::GrantPolicy::kFifo;
   if (!request.policy.empty() && !control::GrantPolicyFromString(request.policy, &policy))
     return Refuse(MissionError::kInvalidGoal,

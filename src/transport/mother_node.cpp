@@ -213,6 +213,7 @@ class MotherNode {
              control::DockingMode mode, const MotherNodeOptions& options)
       : config_(config),
         calibration_(calibration),
+        park_area_(ParkAreaOf(config, calibration)),
         robot_(config, calibration, mode),
         options_(options),
         log_(options_.log_name.c_str()),
@@ -339,8 +340,8 @@ class MotherNode {
     }
     MissionPlan plan = PlanMission(request, Knowledge());
     if (AwaitingDiscovery(plan.code) &&
-        SteadySeconds() - goal.accepted_steady_s < ActionSide::kDiscoveryGraceS) {
-      if (FeedbackDue(now)) PublishDiscoveringFeedback(goal, request);
+        now - goal.accepted_steady_s < ActionSide::kDiscoveryGraceS) {
+      if (FeedbackDue(now)) PublishFeedback(goal, DiscoveringFeedback(request));
       return;  // planned again next step
     }
     actions_.arrived.reset();
@@ -348,7 +349,7 @@ class MotherNode {
   }
 
   // While a goal waits for the robots it names: "discovering", its children not heard.
-  void PublishDiscoveringFeedback(const ActionSide::Running& goal, const MissionRequest& request) {
+  static MissionFeedback DiscoveringFeedback(const MissionRequest& request) {
     MissionFeedback f;
     f.station_state = "discovering";  // elapsed_s 0: the mission has not begun
     for (std::uint32_t id : request.child_ids) {
@@ -357,7 +358,7 @@ class MotherNode {
       c.job = "-";
       f.children.push_back(c);
     }
-    WithServer(goal.kind, [&](auto& server) { server.PublishFeedback(goal.id, f); });
+    return f;
   }
 
   // The refusals a robot or a capsule reading not yet discovered may cause.
@@ -375,7 +376,7 @@ class MotherNode {
     k.platform_heard = platform_heard_;
     k.capsule_child = platform_.capsule_child;
     k.capsules = options_.capsules;
-    k.park_area = ParkAreaOf(config_, calibration_);
+    k.park_area = park_area_;
     return k;
   }
 
@@ -482,9 +483,10 @@ class MotherNode {
       return;
     }
     if (FeedbackDue(now)) {
-      PublishFeedback(FeedbackFromStation(st, team_.mission->mission, actions_.seen,
-                                          control::StationStateName(st),
-                                          actions_.running->mission_id));
+      PublishFeedback(
+          *actions_.running,
+          FeedbackFromStation(st, team_.mission->mission, actions_.seen,
+                              control::StationStateName(st), actions_.running->mission_id));
     }
   }
 
@@ -510,7 +512,7 @@ class MotherNode {
       return;
     }
     if (FeedbackDue(now))
-      PublishFeedback(FeedbackFromDocking(robot_.task(), actions_.seen, goal.mission_id));
+      PublishFeedback(goal, FeedbackFromDocking(robot_.task(), actions_.seen, goal.mission_id));
   }
 
   bool FeedbackDue(double now) {
@@ -519,9 +521,8 @@ class MotherNode {
     return true;
   }
 
-  void PublishFeedback(const MissionFeedback& f) {
-    const GoalId id = actions_.running->id;
-    WithServer(actions_.running->kind, [&](auto& server) { server.PublishFeedback(id, f); });
+  void PublishFeedback(const ActionSide::Running& goal, const MissionFeedback& f) {
+    WithServer(goal.kind, [&](auto& server) { server.PublishFeedback(goal.id, f); });
   }
 
   // Her mission's goal was canceled: zero turn, the platform held, every child told to
@@ -752,6 +753,7 @@ class MotherNode {
 
   robot::RobotConfig config_;
   control::Calibration calibration_;
+  ParkArea park_area_;  // from her geometry, once
   robot::MotherRobot robot_;
   MotherNodeOptions options_;
   const char* log_;

@@ -1,8 +1,8 @@
-// The portable kernel: plain C++ for any core without one of the SIMD kernels (aarch64
-// before NEON dispatch, Cortex-M7, RISC-V). ClassifyPixel's rule becomes one table
-// lookup and one compare per channel: c is the main component over the larger m of the
-// other two exactly when c >= min_main[m]; the formats decode with shifts and adds (RGB565)
-// or four 256-entry tables (YUYV), per 64-pixel word straight into the masks.
+// The portable kernel: plain C++ for any core without one of the SIMD kernels (Cortex-M7,
+// RISC-V). ClassifyPixel's red test becomes one table lookup and one compare: red is the
+// main component over the larger m of green and blue exactly when r >= min_main[m]; the
+// formats decode with shifts and adds (RGB565) or five 256-entry tables (YUYV), per
+// 64-pixel word straight into the red mask (FindCandidatesRedFirst tests green where needed).
 #include <algorithm>
 
 #include "mask_classify.hpp"
@@ -51,75 +51,7 @@ const YuvTerms& Yuv() {
   return terms;
 }
 
-inline int Clamp255(int x) { return x < 0 ? 0 : (x > 255 ? 255 : x); }
-
-// Bit i of (red, green) for one pixel; red wins a tie as ClassifyPixel's order does.
-struct WordBits {
-  std::uint64_t red = 0, green = 0;
-  inline void Add(const PortableRule& t, int i, int r, int g, int b) {
-    const int gb = g > b ? g : b;
-    const int rb = r > b ? r : b;
-    const std::uint64_t is_red = r >= t.min_main[gb];
-    const std::uint64_t is_green = (g >= t.min_main[rb]) & ~is_red & 1u;
-    red |= is_red << i;
-    green |= is_green << i;
-  }
-};
-
-// Runs pixel(word_bits, i, u) for the width's pixels, 64 to a word.
-template <class Pixel>
-inline void ForEachWord(int width_px, std::uint64_t* red_row, std::uint64_t* green_row,
-                        Pixel pixel) {
-  const int words = (width_px + 63) / 64;
-  for (int w = 0; w < words; ++w) {
-    const int u0 = 64 * w;
-    const int n = std::min(64, width_px - u0);
-    WordBits bits;
-    for (int i = 0; i < n; ++i) pixel(bits, i, u0 + i);
-    red_row[w] = bits.red;
-    green_row[w] = bits.green;
-  }
-}
-
-}  // namespace
-
-void ClassifyRowPortable(const std::uint8_t* row, int width_px, PixelFormat format,
-                         const PortableRule& t, std::uint64_t* red_row, std::uint64_t* green_row) {
-  switch (format) {
-    case PixelFormat::kRgb888:
-      ForEachWord(width_px, red_row, green_row, [&](WordBits& bits, int i, int u) {
-        const std::uint8_t* p = row + 3 * u;
-        bits.Add(t, i, p[0], p[1], p[2]);
-      });
-      return;
-    case PixelFormat::kBgr888:
-      ForEachWord(width_px, red_row, green_row, [&](WordBits& bits, int i, int u) {
-        const std::uint8_t* p = row + 3 * u;
-        bits.Add(t, i, p[2], p[1], p[0]);
-      });
-      return;
-    case PixelFormat::kRgb565:
-      ForEachWord(width_px, red_row, green_row, [&](WordBits& bits, int i, int u) {
-        const int x = row[2 * u] | (row[2 * u + 1] << 8);
-        const int r5 = x >> 11, g6 = (x >> 5) & 63, b5 = x & 31;
-        bits.Add(t, i, (r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2));
-      });
-      return;
-    case PixelFormat::kYuyv: {
-      const YuvTerms& k = Yuv();
-      ForEachWord(width_px, red_row, green_row, [&](WordBits& bits, int i, int u) {
-        const std::uint8_t* pair = row + 4 * (u >> 1);
-        const int y = k.y_term[pair[(u & 1) ? 2 : 0]];
-        bits.Add(t, i, Clamp255((y + k.v_red[pair[3]]) >> 8),
-                 Clamp255((y + k.u_green[pair[1]] + k.v_green[pair[3]]) >> 8),
-                 Clamp255((y + k.u_blue[pair[1]]) >> 8));
-      });
-      return;
-    }
-  }
-}
-
-namespace {
+using image_view_detail::Clamp255;
 
 // Red only: bit i of the word for one pixel.
 inline std::uint64_t RedBit(const PortableRule& t, int r, int g, int b) {
@@ -184,13 +116,6 @@ void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat f
       return;
     }
   }
-}
-
-void ClassifyRowPortableForRule(const std::uint8_t* row, int width_px, PixelFormat format,
-                                const ColourRule& rule, std::uint64_t* red_row,
-                                std::uint64_t* green_row) {
-  const PortableRule t = MakePortableRule(rule);
-  ClassifyRowPortable(row, width_px, format, t, red_row, green_row);
 }
 
 }  // namespace mdock::vision

@@ -129,10 +129,7 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
   const int used = (image.width_px + 63) / 64;
   const int shift_words = o >> 6;
   const int shift_bits = o & 63;
-  auto green = [&](int u, int v) {
-    const Rgb c = DecodePixel(image, u, v);
-    return ClassifyPixel(c.r, c.g, c.b, ws.rule) == MainComponent::kGreen;
-  };
+  const PixelQuery pixels{{&image, 0, 0}, ws.rule};
   for (int v = 0; v + o < image.height_px; ++v) {
     const std::uint64_t* r0 = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     const std::uint64_t* r1 = r0 + static_cast<std::size_t>(o) * words;
@@ -143,7 +140,7 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
       while (pass != 0) {
         const int u = 64 * w + __builtin_ctzll(pass);
         pass &= pass - 1;
-        if (green(u + o, v) && green(u, v + o)) ws.AddCandidate(u, v);
+        if (pixels.Green(u + o, v) && pixels.Green(u, v + o)) ws.AddCandidate(u, v);
       }
     }
   }

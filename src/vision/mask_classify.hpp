@@ -29,16 +29,9 @@ struct PortableRule {
   std::uint16_t min_main[256];
 };
 PortableRule MakePortableRule(const ColourRule& rule);
-void ClassifyRowPortable(const std::uint8_t* row, int width_px, PixelFormat format,
-                         const PortableRule& rule, std::uint64_t* red_row,
-                         std::uint64_t* green_row);
 // Red only (green left to a test of the few pixels that need it, FindCandidatesRedFirst).
 void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat format,
                             const PortableRule& rule, std::uint64_t* red_row);
-// The same with the table built on each call (a ClassifyRowFn, for the tests).
-void ClassifyRowPortableForRule(const std::uint8_t* row, int width_px, PixelFormat format,
-                                const ColourRule& rule, std::uint64_t* red_row,
-                                std::uint64_t* green_row);
 
 // SIMD kernels (src/vision/classify_*.cpp), built on x86-64 only; the caller checks the
 // CPU (DetectCpuSimdLevel, __builtin_cpu_supports) before calling one.

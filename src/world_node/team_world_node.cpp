@@ -242,20 +242,26 @@ class TeamWorldNode {
 
   bool StationReady() const { return station_ && station_->docking_id == docking_id_; }
 
+  // Her capsule sensors' reading of the bodies: the child in each capsule, 0 empty.
+  static std::array<std::uint8_t, control::kMaxCapsules> CapsulesSensed(
+      const std::vector<sim::TeamChildStart>& bodies) {
+    std::array<std::uint8_t, control::kMaxCapsules> sensed{};
+    for (const sim::TeamChildStart& b : bodies)
+      if (b.capsule >= 0) sensed[b.capsule] = static_cast<std::uint8_t>(b.id);
+    return sensed;
+  }
+
   // The world follows her capsule records (a capsule she empties puts its child on the
   // platform), so records that start unlike her sensors move children: said, once.
   void WarnIfCapsulesDisagree() const {
-    const std::vector<sim::TeamChildStart> bodies = world_->Bodies();
-    std::array<std::uint32_t, control::kMaxCapsules> sensed{};
-    for (const sim::TeamChildStart& b : bodies)
-      if (b.capsule >= 0) sensed[b.capsule] = b.id;
+    const auto sensed = CapsulesSensed(world_->Bodies());
     const auto& recorded = station_->station.capsule_child;
     for (int k = 0; k < config_.world.station.capsules && k < control::kMaxCapsules; ++k) {
       if (recorded[k] == sensed[k]) continue;
       std::fprintf(stderr,
                    "%s: mission %u: her station records capsule %d holding child %u, her sensors "
                    "read child %u (0: empty); the world follows her records\n",
-                   log_, docking_id_, k + 1, recorded[k], sensed[k]);
+                   log_, docking_id_, k + 1, recorded[k], static_cast<unsigned>(sensed[k]));
     }
   }
 
@@ -285,8 +291,7 @@ class TeamWorldNode {
     tp::PlatformReading waiting;
     waiting.docking_id = docking_id_;
     const std::vector<sim::TeamChildStart> bodies = world_->Bodies();
-    for (const sim::TeamChildStart& b : bodies)
-      if (b.capsule >= 0) waiting.capsule_child[b.capsule] = static_cast<std::uint8_t>(b.id);
+    waiting.capsule_child = CapsulesSensed(bodies);
     const double stamp_s = tp::WallSeconds();
     mother_platform_.Write(tp::WireFromPlatformReading(waiting, stamp_s));
     for (std::size_t i = 0; i < children_.size(); ++i) {

@@ -27,23 +27,21 @@ struct Kernel {
   ClassifyRowFn fn;
 };
 
-// The portable level's red-only kernel, its green from the full portable kernel: so that
-// the harness below checks the red words it writes.
-void RedOnlyPortable(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
-                     std::uint64_t* red_row, std::uint64_t* green_row) {
-  const PortableRule t = MakePortableRule(rule);
+// The portable level's kernel writes the red mask only (its green is tested pixel by pixel
+// where a red pair needs it): here its red words, green from the definition.
+void PortableRed(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
+                 std::uint64_t* red_row, std::uint64_t* green_row) {
   const int words = (width + 63) / 64;
   std::vector<std::uint64_t> unused(static_cast<std::size_t>(words));
-  ClassifyRowPortable(row, width, format, t, unused.data(), green_row);
-  ClassifyRowRedPortable(row, width, format, t, red_row);
+  ClassifyRowScalar(row, width, format, rule, unused.data(), green_row);
+  ClassifyRowRedPortable(row, width, format, MakePortableRule(rule), red_row);
 }
 
 // Every kernel this CPU can run but the definition (ClassifyRowScalar): the portable one
 // and the SIMD ones.
 std::vector<Kernel> SimdKernels() {
   std::vector<Kernel> k;
-  k.push_back({"portable", &ClassifyRowPortableForRule});
-  k.push_back({"portable_red_only", &RedOnlyPortable});
+  k.push_back({"portable", &PortableRed});
 #if defined(MDOCK_NEON_KERNEL_DECLARED)
   if (DetectCpuSimdLevel() == SimdLevel::kNeon) k.push_back({"neon", &ClassifyRowNeon});
 #endif
