@@ -17,6 +17,8 @@ add_library(mdock_core
   control/mother_control_law.cpp
   control/mother_task.cpp
   control/station_task.cpp
+  util/fail.cpp
+  vision/streaming_detector.cpp
 )
 add_library(mdock::core ALIAS mdock_core)
 set_target_properties(mdock_core PROPERTIES EXPORT_NAME core OUTPUT_NAME mdock_core)

@@ -13,6 +13,7 @@ packages=(
   libfastrtps-dev fastddsgen nftables iproute2
   clang-format clang-tidy
   g++-aarch64-linux-gnu qemu-user googletest
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 
 missing=()

@@ -3,8 +3,13 @@
 // qemu: frames from binary PPM (P6) images or raw frame files, one JSON line each, every
 // number printed to the last bit (%.17g) so that two machines' outputs compare with cmp.
 //
-//   mdock-detect [--as rgb888|bgr888|rgb565|yuyv] [--impl fast|reference] [--portable] IMAGE.ppm
-//   ... mdock-detect --raw FORMAT:WxH FILE ...
+//   mdock-detect [--as rgb888|bgr888|rgb565|yuyv] [--impl fast|reference] [--portable]
+//                [--stream] [--save-raw DIR] IMAGE.ppm ...
+//   mdock-detect --raw FORMAT:WxH [--stream] FILE ...
+//
+// --stream feeds each frame row by row to the streaming detector (what the firmware runs)
+// instead of the whole-frame one; --save-raw also writes each converted frame to
+// DIR/<name>.raw (a corpus of raw frames for a board).
 //
 // --as converts each PPM's RGB to that format first (RGB565 by truncation, YUYV by BT.601
 // limited range, the pair's chroma averaged), so one corpus exercises every decoder.
@@ -18,10 +23,12 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "mdock/vision/detector.hpp"
+#include "mdock/vision/streaming_detector.hpp"
 
 namespace {
 
@@ -151,18 +158,34 @@ Frame Convert(const Frame& rgb, PixelFormat to) {
   return out;
 }
 
-void PrintJson(const std::string& file, const Detector& detector, const Detection& d) {
+void PrintJson(const std::string& file, const char* kernel, const Detection& d) {
   std::printf(
       "{\"file\":\"%s\",\"simd\":\"%s\",\"status\":\"%s\",\"found\":%s,\"uh_px\":%.17g,"
       "\"vh_px\":%.17g,\"kh\":%.17g,\"su_px\":%d,\"ng\":%d,\"num_candidates\":%d,"
       "\"num_groups\":%d,\"border_left\":%d,\"border_right\":%d,\"fit_rms_px\":%.17g,"
       "\"kv\":%.17g,\"kv_measured\":%s,\"vertical_points\":%d,\"vertical_fit_rms_px\":%.17g,"
       "\"kh_roll_corrected\":%.17g,\"capacity_exceeded\":%s}\n",
-      file.c_str(), mdock::vision::ToString(detector.simd_level()),
+      file.c_str(), kernel,
       mdock::vision::ToString(d.status), d.found() ? "true" : "false", d.uh_px, d.vh_px, d.kh,
       d.su_px, d.ng, d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px,
       d.kv, d.kv_measured ? "true" : "false", d.vertical_points, d.vertical_fit_rms_px,
       d.kh_roll_corrected, d.capacity_exceeded ? "true" : "false");
+}
+
+void SaveRaw(const std::string& dir, const std::string& path, const Frame& f) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  name = name.substr(0, name.find_last_of('.')) + ".raw";
+  const std::string out = dir + "/" + name;
+  std::FILE* file = std::fopen(out.c_str(), "wb");
+  if (file == nullptr) Fail("--save-raw: " + out + ": cannot write (" + std::strerror(errno) + ")");
+  const bool ok = std::fwrite(f.bytes.data(), 1, f.bytes.size(), file) == f.bytes.size();
+  if (std::fclose(file) != 0 || !ok) Fail("--save-raw: " + out + ": write error");
+}
+
+// What a board must hold: the most runs and samples any frame needed, against the limits.
+void ReportStreamingPeaks(const mdock::vision::StreamingDetector& s) {
+  std::fprintf(stderr, "mdock-detect: stream %dx%d: peak %d runs, %d samples; memory %zu B\n",
+               s.width_px(), s.height_px(), s.peak_runs(), s.peak_samples(), s.memory().total());
 }
 
 }  // namespace
@@ -173,7 +196,8 @@ int main(int argc, char** argv) {
   PixelFormat raw_format = PixelFormat::kRgb888;
   int raw_w = 0, raw_h = 0;
   DetectorImpl impl = DetectorImpl::kFast;
-  bool portable = false;
+  bool portable = false, stream = false;
+  std::string save_raw_dir;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -213,15 +237,22 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--portable") {
       portable = true;
+    } else if (a == "--stream") {
+      stream = true;
+    } else if (a == "--save-raw") {
+      save_raw_dir = value("--save-raw");
     } else if (a == "-h" || a == "--help") {
       std::printf(
-          "usage: mdock-detect [--as FORMAT] [--impl fast|reference] [--portable] IMAGE.ppm ...\n"
-          "       mdock-detect --raw FORMAT:WxH FILE ...\n"
+          "usage: mdock-detect [--as FORMAT] [--impl fast|reference] [--portable] [--stream]\n"
+          "                    [--save-raw DIR] IMAGE.ppm ...\n"
+          "       mdock-detect --raw FORMAT:WxH [--stream] FILE ...\n"
           "One JSON line per frame; FORMAT: rgb888, bgr888, rgb565, yuyv; --portable: the\n"
-          "portable kernel instead of the CPU's best SIMD one.\n");
+          "portable kernel instead of the CPU's best SIMD one; --stream: the streaming\n"
+          "detector, fed row by row; --save-raw: write each converted frame to DIR/NAME.raw.\n");
       return 0;
     } else if (!a.empty() && a[0] == '-') {
-      Fail("unknown option '" + a + "' (--as, --raw, --impl, --portable, --help)");
+      Fail("unknown option '" + a +
+           "' (--as, --raw, --impl, --portable, --stream, --save-raw, --help)");
     } else {
       files.push_back(a);
     }
@@ -229,6 +260,7 @@ int main(int argc, char** argv) {
   if (files.empty()) Fail("no frames given (IMAGE.ppm ..., or --raw FORMAT:WxH FILE ...)");
   Detector detector = portable ? Detector(DetectorParams{}, impl, mdock::vision::SimdLevel::kScalar)
                                : Detector(DetectorParams{}, impl);
+  std::unique_ptr<mdock::vision::StreamingDetector> streaming;
   for (const std::string& path : files) {
     Frame f;
     if (raw) {
@@ -249,7 +281,20 @@ int main(int argc, char** argv) {
       f = Convert(ReadPpm(path), as);
     }
     const ImageView view = ImageView::Packed(f.bytes.data(), f.width_px, f.height_px, f.format);
-    PrintJson(path, detector, detector.Detect(view));
+    if (!save_raw_dir.empty()) SaveRaw(save_raw_dir, path, f);
+    if (!stream) {
+      PrintJson(path, mdock::vision::ToString(detector.simd_level()), detector.Detect(view));
+      continue;
+    }
+    // One streaming detector per frame size and format, made when it first appears.
+    if (!streaming || streaming->width_px() != f.width_px ||
+        streaming->height_px() != f.height_px || streaming->format() != f.format) {
+      if (streaming) ReportStreamingPeaks(*streaming);
+      streaming = std::make_unique<mdock::vision::StreamingDetector>(
+          DetectorParams{}, f.width_px, f.height_px, f.format);
+    }
+    PrintJson(path, "stream", streaming->Detect(view));
   }
+  if (streaming) ReportStreamingPeaks(*streaming);
   return 0;
 }

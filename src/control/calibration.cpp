@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 
+#include "mdock/util/fail.hpp"
 #include "mdock/util/range_check.hpp"
 
 namespace mdock::control {
@@ -81,7 +81,7 @@ Calibration ModelCalibration(const geometry::CameraIntrinsics& camera,
                              double max_offset_rad, double offset_step_rad) {
   if (!(hgs_length_m > 0.0) || !(matching_distance_m > 0.0) || !(criterion_distance_m > 0.0) ||
       !(offset_step_rad > 0.0) || !(max_offset_rad >= 0.0) || !(max_offset_rad < 1.5)) {
-    throw std::invalid_argument(
+    util::FailInvalidArgument(
         "ModelCalibration: hgs_length_m, matching_distance_m, criterion_distance_m and "
         "offset_step_rad must be positive, max_offset_rad in [0, 1.5)");
   }

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
-#include <stdexcept>
 #include <string>
 
 #include "detector_pipeline.hpp"
+#include "mdock/util/fail.hpp"
 
 namespace mdock::vision {
 
@@ -44,46 +44,34 @@ void Detector::Workspace::Grow(int width_px, int height_px) {
   vertical_points.reserve(static_cast<std::size_t>(capacity_height));  // one point a row
 }
 
-void GroupCandidates(Detector::Workspace& ws) {
-  const std::int64_t radius = ws.params.group_radius_px;
-  ws.groups.clear();
-  for (Candidate& c : ws.candidates) {
-    int best = -1;
-    std::int64_t best_num = 0, best_den = 1;  // distance to the best centroid = num / den
-    for (int g = 0; g < static_cast<int>(ws.groups.size()); ++g) {
-      const CandidateGroup& grp = ws.groups[g];
-      const std::int64_t n = grp.count;
-      const std::int64_t du = std::llabs(c.u * n - grp.sum_u);
-      const std::int64_t dv = std::llabs(c.v * n - grp.sum_v);
-      const std::int64_t num = std::max(du, dv);
-      if (num > radius * n) continue;
-      if (best < 0 || num * best_den < best_num * n) {
-        best = g;
-        best_num = num;
-        best_den = n;
-      }
+void JoinNearestGroup(Detector::Workspace& ws, Candidate& c) {
+  int best = NearestGroup(ws.groups.data(), static_cast<int>(ws.groups.size()), c.u, c.v,
+                          ws.params.group_radius_px);
+  if (best < 0) {
+    if (ws.groups.size() == ws.groups.capacity()) {
+      ws.capacity_exceeded = true;
+      return;
     }
-    if (best < 0) {
-      if (ws.groups.size() == ws.groups.capacity()) {
-        ws.capacity_exceeded = true;
-        continue;
-      }
-      CandidateGroup grp;
-      grp.min_u = grp.max_u = c.u;
-      grp.min_v = grp.max_v = c.v;
-      ws.groups.push_back(grp);
-      best = static_cast<int>(ws.groups.size()) - 1;
-    }
-    c.group = best;
-    CandidateGroup& grp = ws.groups[best];
-    grp.sum_u += c.u;
-    grp.sum_v += c.v;
-    ++grp.count;
-    grp.min_u = std::min(grp.min_u, c.u);
-    grp.max_u = std::max(grp.max_u, c.u);
-    grp.min_v = std::min(grp.min_v, c.v);
-    grp.max_v = std::max(grp.max_v, c.v);
+    CandidateGroup grp;
+    grp.min_u = grp.max_u = c.u;
+    grp.min_v = grp.max_v = c.v;
+    ws.groups.push_back(grp);
+    best = static_cast<int>(ws.groups.size()) - 1;
   }
+  c.group = best;
+  CandidateGroup& grp = ws.groups[best];
+  grp.sum_u += c.u;
+  grp.sum_v += c.v;
+  ++grp.count;
+  grp.min_u = std::min(grp.min_u, c.u);
+  grp.max_u = std::max(grp.max_u, c.u);
+  grp.min_v = std::min(grp.min_v, c.v);
+  grp.max_v = std::max(grp.max_v, c.v);
+}
+
+void GroupCandidates(Detector::Workspace& ws) {
+  ws.groups.clear();
+  for (Candidate& c : ws.candidates) JoinNearestGroup(ws, c);
 }
 
 int ChooseGroup(const Detector::Workspace& ws) {
@@ -94,17 +82,22 @@ int ChooseGroup(const Detector::Workspace& ws) {
   return best;
 }
 
-void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
-  const CandidateGroup& grp = ws.groups[group_index];
-  const double half = 0.5 * ws.params.check_offset_px;
+void FillCentreFromGroup(std::int64_t sum_u, std::int64_t sum_v, int count, int check_offset_px,
+                         Detection& d) {
+  const double half = 0.5 * check_offset_px;
   // The centre of each candidate square, (u + o/2, v + o/2), lies near Ih (NOTES.md):
   // averaging centres rather than corners removes a bias of o/2.
-  d.uh_px = static_cast<double>(grp.sum_u) / grp.count + half;
-  d.vh_px = static_cast<double>(grp.sum_v) / grp.count + half;
+  d.uh_px = static_cast<double>(sum_u) / count + half;
+  d.vh_px = static_cast<double>(sum_v) / count + half;
   // Each passing check is a "sub-team" of four pixel points (section 3.4), and NG counts
   // pixel points: that is what makes eq. 10 read sqrt(4 Duf / TN), the variance of a mean
   // of NG / 4 centres, and how Fig. 3 reaches NG = 120 with at most 64 squares.
-  d.ng = 4 * grp.count;
+  d.ng = 4 * count;
+}
+
+void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
+  const CandidateGroup& grp = ws.groups[group_index];
+  FillCentreFromGroup(grp.sum_u, grp.sum_v, grp.count, ws.params.check_offset_px, d);
   ws.chosen_group.clear();
   for (const Candidate& c : ws.candidates) {
     if (c.group != group_index) continue;
@@ -199,28 +192,6 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
 
 namespace {
 
-template <class ClassQuery>
-void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query, int u_begin, int v_begin,
-                 int u_end, int v_end, Detection& d) {
-  ws.border_points.clear();
-  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
-                              -1, 0, ws.border_points);
-  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
-                               +1, 0, ws.border_points);
-  FitBorder(ws, d);
-  d.kh_roll_corrected = d.kh;
-  if (!d.found()) return;
-  // The vertical border, row by row: the same trace on the transposed frame.
-  const Transposed<ClassQuery> transposed{query};
-  const int skip = VerticalTraceSkipRows(ws.params, d.kh);
-  ws.vertical_points.clear();
-  const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
-                                d.uh_px, -1, skip, ws.vertical_points);
-  const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
-                                d.uh_px, +1, skip, ws.vertical_points);
-  FitVerticalBorder(ws, above, below, d);
-}
-
 // The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
 // Everything after the candidate search works in frame coordinates, so that a window and
 // the full frame do the same arithmetic and agree bit for bit.
@@ -262,15 +233,16 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
     d.status = DetectStatus::kGroupTooSmall;
   } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
     // The portable level has no green mask: its traces classify the pixels they read.
-    TraceAndFit(ws, PixelQuery{{&image, origin_u, origin_v}, ws.rule}, origin_u, origin_v,
+    const PixelQuery query{{&image, origin_u, origin_v}, ws.rule};
+    TraceAndFit(ws, query, Transposed<PixelQuery>{query}, origin_u, origin_v,
                 origin_u + image.width_px, origin_v + image.height_px, d);
   } else {
-    TraceAndFit(ws,
-                MaskQuery{{&image, origin_u, origin_v},
+    const MaskQuery query{{&image, origin_u, origin_v},
                           ws.red_bits.data(),
                           ws.green_bits.data(),
-                          ws.words_per_row},
-                origin_u, origin_v, origin_u + image.width_px, origin_v + image.height_px, d);
+                          ws.words_per_row};
+    TraceAndFit(ws, query, Transposed<MaskQuery>{query}, origin_u, origin_v,
+                origin_u + image.width_px, origin_v + image.height_px, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;
@@ -292,12 +264,12 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   if (!errors.empty()) {
     std::string message = "invalid detector parameters: ";
     for (std::size_t i = 0; i < errors.size(); ++i) message += (i ? "; " : "") + errors[i];
-    throw std::invalid_argument(message);
+    util::FailInvalidArgument(message);
   }
   const std::vector<SimdLevel> levels = AvailableSimdLevels();
   if (std::find(levels.begin(), levels.end(), simd) == levels.end()) {
-    throw std::invalid_argument(std::string("SIMD level ") + ToString(simd) +
-                                " is not supported by this CPU or build");
+    util::FailInvalidArgument(std::string("SIMD level ") + ToString(simd) +
+                              " is not supported by this CPU or build");
   }
   ws_->params = params;
   ws_->rule = params.colour_rule();

@@ -58,6 +58,32 @@ struct Detector::Workspace {
 // (Chebyshev) if within radius, else starts a new group. Integer arithmetic, so the
 // result depends on nothing but the candidate list.
 void GroupCandidates(Detector::Workspace& ws);
+// The group whose centroid lies nearest (u, v) (Chebyshev) and within radius, the first on
+// ties; -1 when none. Integer arithmetic (distance num / den compared by cross products).
+// Group: anything with sum_u, sum_v and count (the streaming detector's are smaller).
+template <class Group>
+int NearestGroup(const Group* groups, int num_groups, std::int64_t u, std::int64_t v,
+                 std::int64_t radius) {
+  int best = -1;
+  std::int64_t best_num = 0, best_den = 1;
+  for (int g = 0; g < num_groups; ++g) {
+    const std::int64_t n = groups[g].count;
+    const std::int64_t du = std::llabs(u * n - groups[g].sum_u);
+    const std::int64_t dv = std::llabs(v * n - groups[g].sum_v);
+    const std::int64_t num = std::max(du, dv);
+    if (num > radius * n) continue;
+    if (best < 0 || num * best_den < best_num * n) {
+      best = g;
+      best_num = num;
+      best_den = n;
+    }
+  }
+  return best;
+}
+
+// One candidate of the raster order into ws.groups (what GroupCandidates does for each),
+// so that a detector fed row by row groups as the whole-frame one does.
+void JoinNearestGroup(Detector::Workspace& ws, Candidate& c);
 
 // Index of the largest group (the first on ties), or -1.
 int ChooseGroup(const Detector::Workspace& ws);
@@ -97,6 +123,35 @@ double RefineBorderRow(const ClassQuery& query, int u, double row, int b, int v_
   return row;
 }
 
+// The centre of the run of passing rows in [v_lo, v_hi] of column u nearest v_pred (the
+// first on ties); false when no row passes. A row v passes when (u, v - b) and (u, v + b)
+// are red and green (dir -1) or green and red (dir +1). A query that keeps its runs
+// instead of pixels (the streaming detector's) overloads this.
+template <class ClassQuery>
+bool NearestRunCentre(const ClassQuery& query, int u, int v_lo, int v_hi, int dir, int b,
+                      double v_pred, double* centre) {
+  double best_dist = std::numeric_limits<double>::infinity();
+  int run_start = -1;
+  for (int v = v_lo; v <= v_hi + 1; ++v) {
+    bool pass = false;
+    if (v <= v_hi) {
+      pass = dir < 0 ? (query.Red(u, v - b) && query.Green(u, v + b))
+                     : (query.Green(u, v - b) && query.Red(u, v + b));
+    }
+    if (pass && run_start < 0) run_start = v;
+    if (!pass && run_start >= 0) {
+      const double run_centre = 0.5 * (run_start + v - 1);
+      const double dist = std::fabs(run_centre - v_pred);
+      if (dist < best_dist) {
+        best_dist = dist;
+        *centre = run_centre;
+      }
+      run_start = -1;
+    }
+  }
+  return best_dist < std::numeric_limits<double>::infinity();
+}
+
 // Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column, inside
 // [u_begin, u_end) x [v_begin, v_end) in frame coordinates, starting skip_steps columns
 // out from Ih, and appends the lateral border points (u, v) to out (as query.ToPoint(u, v)).
@@ -118,26 +173,7 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
     const int v_lo = std::max(v_begin + b, centre - w);
     const int v_hi = std::min(v_end - 1 - b, centre + w);
     double best = 0.0;
-    double best_dist = std::numeric_limits<double>::infinity();
-    int run_start = -1;
-    for (int v = v_lo; v <= v_hi + 1; ++v) {
-      bool pass = false;
-      if (v <= v_hi) {
-        pass = dir < 0 ? (query.Red(u, v - b) && query.Green(u, v + b))
-                       : (query.Green(u, v - b) && query.Red(u, v + b));
-      }
-      if (pass && run_start < 0) run_start = v;
-      if (!pass && run_start >= 0) {
-        const double run_centre = 0.5 * (run_start + v - 1);
-        const double dist = std::fabs(run_centre - v_pred);
-        if (dist < best_dist) {
-          best_dist = dist;
-          best = run_centre;
-        }
-        run_start = -1;
-      }
-    }
-    if (best_dist < std::numeric_limits<double>::infinity()) {
+    if (NearestRunCentre(query, u, v_lo, v_hi, dir, b, v_pred, &best)) {
       best = RefineBorderRow(query, u, best, b, v_begin, v_end);
       if (out.size() < out.capacity()) {
         out.push_back(query.ToPoint(static_cast<float>(u), static_cast<float>(best)));
@@ -156,6 +192,9 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
 
 // Fills uh, vh, ng and the chosen group's points from the chosen group.
 void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d);
+// Its uh, vh and ng alone.
+void FillCentreFromGroup(std::int64_t sum_u, std::int64_t sum_v, int count, int check_offset_px,
+                         Detection& d);
 
 // Least-squares line through points read as (along, across): (u, v), or (v, u) when
 // `transposed`; across = mean_across + slope (along - mean_along), with the RMS of the
@@ -233,5 +272,29 @@ struct Transposed {
   int RedMinusGreen(int a, int b) const { return query.RedMinusGreen(b, a); }
   static PointPx ToPoint(float a, float b) { return PointPx{b, a}; }
 };
+
+// H_GS traced both ways from Ih and fitted, then (when found) the vertical border: the
+// same trace on `transposed`, the query with u and v swapped.
+template <class ClassQuery, class TransposedQuery>
+void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query,
+                 const TransposedQuery& transposed, int u_begin, int v_begin, int u_end,
+                 int v_end, Detection& d) {
+  ws.border_points.clear();
+  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
+                              -1, 0, ws.border_points);
+  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
+                               +1, 0, ws.border_points);
+  FitBorder(ws, d);
+  d.kh_roll_corrected = d.kh;
+  if (!d.found()) return;
+  // The vertical border, row by row: the same trace on the transposed frame.
+  const int skip = VerticalTraceSkipRows(ws.params, d.kh);
+  ws.vertical_points.clear();
+  const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
+                                d.uh_px, -1, skip, ws.vertical_points);
+  const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
+                                d.uh_px, +1, skip, ws.vertical_points);
+  FitVerticalBorder(ws, above, below, d);
+}
 
 }  // namespace mdock::vision

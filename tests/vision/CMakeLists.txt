@@ -4,3 +4,4 @@ mdock_add_test(detector_params_test SOURCES detector_params_test.cpp LIBS mdock:
 mdock_add_test(detector_test SOURCES detector_test.cpp LIBS mdock::core)
 mdock_add_test(mask_classify_test SOURCES mask_classify_test.cpp LIBS mdock::core)
 target_include_directories(mask_classify_test PRIVATE ${PROJECT_SOURCE_DIR}/src/vision)
+mdock_add_test(streaming_detector_test SOURCES streaming_detector_test.cpp LIBS mdock::core)

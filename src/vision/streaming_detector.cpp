@@ -1,0 +1,569 @@
+#include "mdock/vision/streaming_detector.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "detector_pipeline.hpp"
+#include "mdock/util/fail.hpp"
+
+namespace mdock::vision {
+
+namespace {
+
+// A run of consecutive rows (H_GS, one column) or columns (the vertical border, one row)
+// where the border test passes, with the R - G values at [first, first + count) along
+// the same column (row): what RefineBorderRow reads for any centre the trace may pick.
+struct Run {
+  std::int16_t start, end;  // inclusive
+  std::int16_t next;        // the column's next run (H runs; newest first), -1 at the end
+  std::uint16_t packed;     // bit 15: dir +1 (green before red along the search), else -1;
+                            // bits 0-14: where its samples start in the pool
+  int dir() const { return (packed & 0x8000u) ? +1 : -1; }
+  int offset() const { return packed & 0x7FFF; }
+};
+// The R - G samples a run keeps: along its column (row), [start - b - 1, end + b + 1]
+// inside the frame, what RefineBorderRow reads for any centre the trace may pick.
+inline int SamplesFirst(const Run& r, int b) { return std::max(0, r.start - b - 1); }
+inline int SamplesLast(const Run& r, int b, int size) { return std::min(size - 1, r.end + b + 1); }
+
+// A candidate group without the bounds that only tracking reads: sums fit 32 bits because
+// Validate() bounds width * max_candidates.
+struct StreamGroup {
+  std::int32_t sum_u = 0, sum_v = 0, count = 0;
+};
+
+using Word = std::uint32_t;
+constexpr int kWordBits = 32;
+
+// Bit u of a row of words.
+inline bool TestBit(const Word* row, int u) { return (row[u / kWordBits] >> (u % kWordBits)) & 1u; }
+
+// Word k of a bit row shifted so that bit i of the result is bit (32 k + i + shift) of the
+// row (0 past the row's words); shift >= 0.
+inline Word ShiftedWord(const Word* row, int words, int k, int shift) {
+  const int w = k + shift / kWordBits, s = shift % kWordBits;
+  const Word lo = w < words ? row[w] : 0u;
+  if (s == 0) return lo;
+  const Word hi = w + 1 < words ? row[w + 1] : 0u;
+  return (lo >> s) | (hi << (kWordBits - s));
+}
+// Bit i of the result is bit (32 k + i - shift) of the row (0 before the row); shift >= 0.
+inline Word ShiftedWordBack(const Word* row, int k, int shift) {
+  const int w = k - shift / kWordBits, s = shift % kWordBits;
+  const Word hi = w >= 0 ? row[w] : 0u;
+  if (s == 0) return hi;
+  const Word lo = w - 1 >= 0 ? row[w - 1] : 0u;
+  return (hi << s) | (lo >> (kWordBits - s));
+}
+
+// Bits [lo, hi) of word k set (the columns a test is defined for).
+inline Word RangeMask(int k, int lo, int hi) {
+  const int base = k * kWordBits;
+  Word m = ~0u;
+  if (lo > base) m = lo - base >= kWordBits ? 0u : m & (~0u << (lo - base));
+  if (hi < base + kWordBits) m = hi <= base ? 0u : m & (~0u >> (kWordBits - (hi - base)));
+  return m;
+}
+
+inline int CountTrailingZeros(Word x) { return __builtin_ctz(x); }
+
+}  // namespace
+
+struct StreamingDetector::State {
+  Detector::Workspace ws;  // params, rule, border points (no masks, no groups)
+  std::vector<StreamGroup> groups;  // capacity params.max_groups
+  int width = 0, height = 0;
+  PixelFormat format = PixelFormat::kRgb565;
+  StreamingLimits limits;
+  int words = 0;       // per bit row
+  int class_rows = 0;  // red/green bit rows kept
+  int band_rows = 0;   // R - G rows kept
+  std::vector<Word> red, green;       // class_rows x words
+  std::vector<std::int16_t> rg;       // band_rows x width
+  std::vector<Word> prev_pass[2];     // the last pass row's H tests (dir -1, +1)
+  std::vector<std::int16_t> open[2];  // start row of each column's open H run
+  std::vector<Run> runs;              // H runs then V runs, in arrival order
+  std::vector<std::int16_t> samples;
+  std::vector<std::int16_t> column_head;  // newest H run of each column, -1: none
+  std::vector<std::int16_t> row_first, row_end;        // V runs of row v: [first, end)
+  int max_runs = 0;
+  std::size_t sample_capacity = 0;
+  std::vector<Word> scratch[2];
+  int next_row = 0;
+  int num_candidates = 0;
+  int peak_runs = 0, peak_samples = 0;
+  bool capacity_exceeded = false;
+
+  void ClassifyRow(const std::uint8_t* row, Word* red_row, Word* green_row, std::int16_t* rg_row);
+  void FindCandidates(int v);
+  void JoinGroup(int u, int v);
+  void TrackColumnRuns(int v);
+  void FindRowRuns(int v);
+  void CloseColumnRun(int dir, int u, int start, int end);
+  bool AddRun(int start, int end, int dir, const std::int16_t* values, int count);
+  Word* RedRow(int v) { return red.data() + static_cast<std::size_t>(v % class_rows) * words; }
+  Word* GreenRow(int v) {
+    return green.data() + static_cast<std::size_t>(v % class_rows) * words;
+  }
+  std::int16_t* RgRow(int v) {
+    return rg.data() + static_cast<std::size_t>(v % band_rows) * width;
+  }
+};
+
+namespace {
+
+// The border traces' view of the kept runs: H_GS column by column (HRunQuery), the
+// vertical border row by row already transposed (VRunQuery: along = v, across = u), as
+// TraceBorder expects of Transposed<PixelQuery>.
+struct HRunQuery {
+  const StreamingDetector::State* s;
+  int RedMinusGreen(int u, int v) const {
+    const int b = s->ws.params.border_offset_px;
+    for (int i = s->column_head[u]; i >= 0; i = s->runs[i].next) {
+      const Run& r = s->runs[i];
+      const int first = SamplesFirst(r, b);
+      if (v >= first && v <= SamplesLast(r, b, s->height)) return s->samples[r.offset() + v - first];
+    }
+    return 0;  // not reached: a chosen run's samples cover every row its refinement reads
+  }
+  static PointPx ToPoint(float u, float v) { return PointPx{u, v}; }
+};
+
+struct VRunQuery {
+  const StreamingDetector::State* s;
+  int RedMinusGreen(int v, int u) const {
+    const int b = s->ws.params.border_offset_px;
+    for (int i = s->row_first[v]; i < s->row_end[v]; ++i) {
+      const Run& r = s->runs[i];
+      const int first = SamplesFirst(r, b);
+      if (u >= first && u <= SamplesLast(r, b, s->width)) return s->samples[r.offset() + u - first];
+    }
+    return 0;
+  }
+  static PointPx ToPoint(float v, float u) { return PointPx{u, v}; }
+};
+
+// NearestRunCentre on kept runs: a run clipped to [lo, hi] is exactly the run of passing
+// rows the pixel scan would find there (runs of one test never touch). The runs come
+// newest first, so `<=` keeps the pixel scan's choice on ties: the first, lowest centre.
+template <class NextRun>
+bool NearestInRuns(const StreamingDetector::State& s, int first, NextRun next, int lo, int hi,
+                   int dir, double v_pred, double* centre) {
+  double best_dist = std::numeric_limits<double>::infinity();
+  for (int i = first; i >= 0; i = next(i)) {
+    const Run& r = s.runs[i];
+    if (r.dir() != dir) continue;
+    const int a = std::max<int>(r.start, lo), b = std::min<int>(r.end, hi);
+    if (a > b) continue;
+    const double run_centre = 0.5 * (a + b);
+    const double dist = std::fabs(run_centre - v_pred);
+    if (dist <= best_dist) {
+      best_dist = dist;
+      *centre = run_centre;
+    }
+  }
+  return best_dist < std::numeric_limits<double>::infinity();
+}
+
+bool NearestRunCentre(const HRunQuery& q, int u, int v_lo, int v_hi, int dir, int /*b*/,
+                      double v_pred, double* centre) {
+  const StreamingDetector::State& s = *q.s;
+  return NearestInRuns(
+      s, s.column_head[u], [&s](int i) { return static_cast<int>(s.runs[i].next); }, v_lo, v_hi,
+      dir, v_pred, centre);
+}
+
+bool NearestRunCentre(const VRunQuery& q, int v, int u_lo, int u_hi, int dir, int /*b*/,
+                      double u_pred, double* centre) {
+  const int first = q.s->row_first[v];
+  const int last = q.s->row_end[v] - 1;  // the row's runs, newest first
+  return NearestInRuns(
+      *q.s, last >= first ? last : -1, [first](int i) { return i > first ? i - 1 : -1; }, u_lo,
+      u_hi, dir, u_pred, centre);
+}
+
+template <PixelFormat kFormat>
+inline Rgb DecodeAt(const std::uint8_t* row, int u) {
+  if constexpr (kFormat == PixelFormat::kRgb888) {
+    return Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
+  } else if constexpr (kFormat == PixelFormat::kBgr888) {
+    return Rgb{row[3 * u + 2], row[3 * u + 1], row[3 * u]};
+  } else if constexpr (kFormat == PixelFormat::kRgb565) {
+    const int x = row[2 * u] | (row[2 * u + 1] << 8);
+    const int r5 = (x >> 11) & 31, g6 = (x >> 5) & 63, b5 = x & 31;
+    return Rgb{static_cast<std::uint8_t>((r5 << 3) | (r5 >> 2)),
+               static_cast<std::uint8_t>((g6 << 2) | (g6 >> 4)),
+               static_cast<std::uint8_t>((b5 << 3) | (b5 >> 2))};
+  } else {
+    const std::uint8_t* pair = row + 4 * (u / 2);
+    return image_view_detail::YuvToRgb(pair[(u & 1) ? 2 : 0], pair[1], pair[3]);
+  }
+}
+
+// Red and green bits and R - G of one row; red and green as ClassifyPixel says (the two
+// exclude each other), through the portable rule's table.
+template <PixelFormat kFormat>
+void ClassifyRowAs(const std::uint8_t* row, int width, const PortableRule& t, Word* red_row,
+                   Word* green_row, std::int16_t* rg_row) {
+  for (int k = 0; k * kWordBits < width; ++k) {
+    Word red_word = 0, green_word = 0;
+    const int n = std::min(kWordBits, width - k * kWordBits);
+    for (int i = 0; i < n; ++i) {
+      const int u = k * kWordBits + i;
+      const Rgb c = DecodeAt<kFormat>(row, u);
+      const int r = c.r, g = c.g, b = c.b;
+      red_word |= static_cast<Word>(r >= t.min_main[g > b ? g : b]) << i;
+      green_word |= static_cast<Word>(g >= t.min_main[r > b ? r : b]) << i;
+      rg_row[u] = static_cast<std::int16_t>(r - g);
+    }
+    red_row[k] = red_word;
+    green_row[k] = green_word;
+  }
+}
+
+}  // namespace
+
+void StreamingDetector::State::ClassifyRow(const std::uint8_t* row, Word* red_row,
+                                           Word* green_row, std::int16_t* rg_row) {
+  const PortableRule& t = ws.portable_rule;
+  std::fill(red_row, red_row + words, 0u);
+  std::fill(green_row, green_row + words, 0u);
+  switch (format) {
+    case PixelFormat::kRgb888:
+      return ClassifyRowAs<PixelFormat::kRgb888>(row, width, t, red_row, green_row, rg_row);
+    case PixelFormat::kBgr888:
+      return ClassifyRowAs<PixelFormat::kBgr888>(row, width, t, red_row, green_row, rg_row);
+    case PixelFormat::kRgb565:
+      return ClassifyRowAs<PixelFormat::kRgb565>(row, width, t, red_row, green_row, rg_row);
+    case PixelFormat::kYuyv:
+      return ClassifyRowAs<PixelFormat::kYuyv>(row, width, t, red_row, green_row, rg_row);
+  }
+}
+
+// Section 3.1's check with row v as the upper pair, row v + o (just classified) as the
+// lower: red (u, v), green (u + o, v), red (u + o, v + o), green (u, v + o), in raster
+// order straight into the groups.
+void StreamingDetector::State::FindCandidates(int v) {
+  const int o = ws.params.check_offset_px;
+  const Word* red_top = RedRow(v);
+  const Word* green_top = GreenRow(v);
+  const Word* red_bottom = RedRow(v + o);
+  const Word* green_bottom = GreenRow(v + o);
+  for (int k = 0; k < words; ++k) {
+    Word pass = red_top[k] & ShiftedWord(green_top, words, k, o) &
+                ShiftedWord(red_bottom, words, k, o) & green_bottom[k] &
+                RangeMask(k, 0, width - o);
+    while (pass != 0u) {
+      const int u = k * kWordBits + CountTrailingZeros(pass);
+      pass &= pass - 1u;
+      if (num_candidates >= ws.params.max_candidates) {
+        capacity_exceeded = true;
+        continue;
+      }
+      ++num_candidates;
+      JoinGroup(u, v);
+    }
+  }
+}
+
+// As JoinNearestGroup: the nearest group within the radius, else a new one.
+void StreamingDetector::State::JoinGroup(int u, int v) {
+  int best = NearestGroup(groups.data(), static_cast<int>(groups.size()), u, v,
+                          ws.params.group_radius_px);
+  if (best < 0) {
+    if (static_cast<int>(groups.size()) >= ws.params.max_groups) {
+      capacity_exceeded = true;
+      return;
+    }
+    groups.push_back(StreamGroup{});
+    best = static_cast<int>(groups.size()) - 1;
+  }
+  StreamGroup& g = groups[best];
+  g.sum_u += u;
+  g.sum_v += v;
+  ++g.count;
+}
+
+bool StreamingDetector::State::AddRun(int start, int end, int dir, const std::int16_t* values,
+                                      int count) {
+  if (static_cast<int>(runs.size()) >= max_runs || samples.size() + count > sample_capacity) {
+    capacity_exceeded = true;
+    return false;
+  }
+  const auto offset = static_cast<std::uint16_t>(samples.size());
+  samples.insert(samples.end(), values, values + count);
+  runs.push_back(Run{static_cast<std::int16_t>(start), static_cast<std::int16_t>(end), -1,
+                     static_cast<std::uint16_t>(offset | (dir > 0 ? 0x8000u : 0u))});
+  return true;
+}
+
+// A run of rows [start, end] of column u ended: keep it with its samples (all still in
+// the band) at the head of the column's list.
+void StreamingDetector::State::CloseColumnRun(int dir, int u, int start, int end) {
+  const int b = ws.params.border_offset_px;
+  const int first = std::max(0, start - b - 1);
+  const int last = std::min(height - 1, end + b + 1);
+  std::int16_t column[4 * 32 + 2];  // a run is at most 2 b rows long, b <= 32
+  for (int v = first; v <= last; ++v) column[v - first] = RgRow(v)[u];
+  if (!AddRun(start, end, dir, column, last - first + 1)) return;
+  runs.back().next = column_head[u];
+  column_head[u] = static_cast<std::int16_t>(runs.size() - 1);
+}
+
+// The lateral border test at pass row v (rows v - b and v + b are in): a column passes
+// for dir -1 when (u, v - b) is red and (u, v + b) green, for +1 the other way round.
+void StreamingDetector::State::TrackColumnRuns(int v) {
+  const int b = ws.params.border_offset_px;
+  const Word* red_top = RedRow(v - b);
+  const Word* green_top = GreenRow(v - b);
+  const Word* red_bottom = RedRow(v + b);
+  const Word* green_bottom = GreenRow(v + b);
+  for (int side = 0; side < 2; ++side) {
+    const int dir = side == 0 ? -1 : +1;
+    Word* prev = prev_pass[side].data();
+    for (int k = 0; k < words; ++k) {
+      const Word pass = side == 0 ? red_top[k] & green_bottom[k] : green_top[k] & red_bottom[k];
+      Word ended = prev[k] & ~pass, started = pass & ~prev[k];
+      while (ended != 0u) {
+        const int u = k * kWordBits + CountTrailingZeros(ended);
+        ended &= ended - 1u;
+        CloseColumnRun(dir, u, open[side][u], v - 1);
+      }
+      while (started != 0u) {
+        const int u = k * kWordBits + CountTrailingZeros(started);
+        started &= started - 1u;
+        open[side][u] = static_cast<std::int16_t>(v);
+      }
+      prev[k] = pass;
+    }
+  }
+}
+
+// The vertical border's test along row v: a column u in [b, width - b) passes for dir -1
+// (above Ih) when (u - b, v) is red and (u + b, v) green, for +1 the other way round.
+void StreamingDetector::State::FindRowRuns(int v) {
+  const int b = ws.params.border_offset_px;
+  const Word* red_row = RedRow(v);
+  const Word* green_row = GreenRow(v);
+  const std::int16_t* rg_row = RgRow(v);
+  row_first[v] = static_cast<std::int16_t>(runs.size());
+  for (int side = 0; side < 2; ++side) {
+    const int dir = side == 0 ? -1 : +1;
+    Word* pass = scratch[side].data();
+    for (int k = 0; k < words; ++k) {
+      const Word before_red = ShiftedWordBack(red_row, k, b);  // bit u: pixel u - b
+      const Word before_green = ShiftedWordBack(green_row, k, b);
+      const Word after_red = ShiftedWord(red_row, words, k, b);  // bit u: pixel u + b
+      const Word after_green = ShiftedWord(green_row, words, k, b);
+      pass[k] = (side == 0 ? before_red & after_green : before_green & after_red) &
+                RangeMask(k, b, width - b);
+    }
+    for (int k = 0; k < words; ++k) {
+      while (pass[k] != 0u) {
+        const int start = k * kWordBits + CountTrailingZeros(pass[k]);
+        int end = start;
+        while (end + 1 < width && TestBit(pass, end + 1)) ++end;
+        for (int u = start; u <= end; ++u) pass[u / kWordBits] &= ~(Word{1} << (u % kWordBits));
+        const int first = std::max(0, start - b - 1);
+        const int last = std::min(width - 1, end + b + 1);
+        AddRun(start, end, dir, rg_row + first, last - first + 1);
+      }
+    }
+  }
+  row_end[v] = static_cast<std::int16_t>(runs.size());
+}
+
+std::vector<std::string> StreamingDetector::Validate(const DetectorParams& params, int width_px,
+                                                     int height_px, PixelFormat format,
+                                                     const StreamingLimits& limits) {
+  std::vector<std::string> e = params.Validate();
+  for (const std::string& p : limits.Validate()) e.push_back("limits." + p);
+  if (!(width_px >= 1 && width_px <= 8192 && height_px >= 1 && height_px <= 8192)) {
+    e.push_back("frame size: width and height must be within [1, 8192] px (int16 coordinates)");
+  }
+  if (format == PixelFormat::kYuyv && width_px % 2 != 0) {
+    e.push_back("frame size: a YUYV frame's width must be even");
+  }
+  if (e.empty() && static_cast<long long>(std::max(width_px, height_px)) * params.max_candidates >=
+                       (1LL << 31)) {
+    e.push_back("max_candidates: its coordinate sums (frame side x max_candidates) exceed 32 bits");
+  }
+  if (e.empty() && Capacities(params, width_px, height_px, limits).samples > 32767) {
+    e.push_back("limits: the runs' R - G samples (max_samples) must stay within 32767");
+  }
+  return e;
+}
+
+StreamingCapacities StreamingDetector::Capacities(const DetectorParams& params, int width_px,
+                                                  int height_px, const StreamingLimits& limits) {
+  StreamingCapacities c;
+  // A clean benchmark across the whole frame gives a run per column and per row.
+  c.runs = limits.max_runs > 0 ? limits.max_runs : width_px + height_px;
+  // A run is at most 2 b long (a sharp border's are) and keeps 2 b + 2 samples more.
+  c.samples = limits.max_samples > 0 ? limits.max_samples
+                                     : c.runs * (4 * params.border_offset_px + 2);
+  return c;
+}
+
+StreamingMemory StreamingDetector::MemoryFor(const DetectorParams& params, int width_px,
+                                             int height_px, const StreamingLimits& limits) {
+  const std::size_t words = static_cast<std::size_t>(width_px + kWordBits - 1) / kWordBits;
+  const std::size_t class_rows =
+      static_cast<std::size_t>(std::max(params.check_offset_px, 2 * params.border_offset_px) + 1);
+  const std::size_t band_rows = static_cast<std::size_t>(4 * params.border_offset_px + 2);
+  const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
+  StreamingMemory m;
+  m.band = 2 * class_rows * words * sizeof(Word) + band_rows * width_px * sizeof(std::int16_t) +
+           4 * words * sizeof(Word);
+  m.runs = cap.runs * sizeof(Run) + cap.samples * sizeof(std::int16_t) +
+           (3 * static_cast<std::size_t>(width_px) + 2 * height_px) * sizeof(std::int16_t);
+  m.groups = params.max_groups * sizeof(StreamGroup);
+  m.points = (static_cast<std::size_t>(width_px) + height_px) * sizeof(PointPx);
+  return m;
+}
+
+StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px, int height_px,
+                                     PixelFormat format, const StreamingLimits& limits)
+    : s_(std::make_unique<State>()) {
+  const std::vector<std::string> problems =
+      Validate(params, width_px, height_px, format, limits);
+  if (!problems.empty()) {
+    std::string message = "streaming detector: ";
+    for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
+    util::FailInvalidArgument(message);
+  }
+  State& s = *s_;
+  s.ws.params = params;
+  s.ws.rule = params.colour_rule();
+  s.ws.portable_rule = MakePortableRule(s.ws.rule);
+  s.ws.impl = DetectorImpl::kReference;
+  s.width = width_px;
+  s.height = height_px;
+  s.format = format;
+  s.limits = limits;
+  s.words = (width_px + kWordBits - 1) / kWordBits;
+  s.class_rows = std::max(params.check_offset_px, 2 * params.border_offset_px) + 1;
+  // The H runs' samples reach 2 b + 1 rows before a run (at most 2 b long) and b + 1 after.
+  s.band_rows = 4 * params.border_offset_px + 2;
+  s.red.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
+  s.green.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
+  s.rg.assign(static_cast<std::size_t>(s.band_rows) * width_px, 0);
+  for (int side = 0; side < 2; ++side) {
+    s.prev_pass[side].assign(s.words, 0u);
+    s.open[side].assign(width_px, 0);
+    s.scratch[side].assign(s.words, 0u);
+  }
+  const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
+  s.max_runs = cap.runs;
+  s.sample_capacity = static_cast<std::size_t>(cap.samples);
+  s.runs.reserve(static_cast<std::size_t>(cap.runs));
+  s.samples.reserve(s.sample_capacity);
+  s.column_head.assign(width_px, -1);
+  s.row_first.assign(height_px, 0);
+  s.row_end.assign(height_px, 0);
+  s.groups.reserve(static_cast<std::size_t>(params.max_groups));
+  s.ws.border_points.reserve(static_cast<std::size_t>(width_px));
+  s.ws.vertical_points.reserve(static_cast<std::size_t>(height_px));
+  BeginFrame();
+}
+
+StreamingDetector::~StreamingDetector() = default;
+StreamingDetector::StreamingDetector(StreamingDetector&&) noexcept = default;
+StreamingDetector& StreamingDetector::operator=(StreamingDetector&&) noexcept = default;
+
+void StreamingDetector::BeginFrame() {
+  State& s = *s_;
+  s.next_row = 0;
+  s.num_candidates = 0;
+  s.capacity_exceeded = false;
+  s.groups.clear();
+  s.runs.clear();
+  s.samples.clear();
+  std::fill(s.column_head.begin(), s.column_head.end(), -1);
+  std::fill(s.row_first.begin(), s.row_first.end(), 0);
+  std::fill(s.row_end.begin(), s.row_end.end(), 0);
+  for (auto& p : s.prev_pass) std::fill(p.begin(), p.end(), 0u);
+}
+
+void StreamingDetector::PushRow(const std::uint8_t* row) {
+  State& s = *s_;
+  if (s.next_row >= s.height) {
+    ++s.next_row;  // counted, so that EndFrame reports the frame as invalid
+    return;
+  }
+  const int r = s.next_row++;
+  s.ClassifyRow(row, s.RedRow(r), s.GreenRow(r), s.RgRow(r));
+  const int o = s.ws.params.check_offset_px, b = s.ws.params.border_offset_px;
+  if (r - o >= 0) s.FindCandidates(r - o);
+  if (r - 2 * b >= 0) s.TrackColumnRuns(r - b);
+  s.FindRowRuns(r);
+}
+
+Detection StreamingDetector::EndFrame() {
+  State& s = *s_;
+  Detection d;
+  if (s.next_row != s.height) {
+    d.status = DetectStatus::kInvalidImage;
+    BeginFrame();
+    return d;
+  }
+  // Runs still open end at the last row the test is defined for.
+  const int b = s.ws.params.border_offset_px;
+  const int last_pass_row = s.height - 1 - b;
+  if (last_pass_row >= b) {
+    for (int side = 0; side < 2; ++side) {
+      for (int k = 0; k < s.words; ++k) {
+        Word open = s.prev_pass[side][k];
+        while (open != 0u) {
+          const int u = k * kWordBits + CountTrailingZeros(open);
+          open &= open - 1u;
+          s.CloseColumnRun(side == 0 ? -1 : +1, u, s.open[side][u], last_pass_row);
+        }
+      }
+    }
+  }
+  s.peak_runs = std::max(s.peak_runs, static_cast<int>(s.runs.size()));
+  s.peak_samples = std::max(s.peak_samples, static_cast<int>(s.samples.size()));
+  d.num_candidates = s.num_candidates;
+  if (s.num_candidates == 0) {
+    d.status = DetectStatus::kNoCandidates;
+  } else {
+    d.num_groups = static_cast<int>(s.groups.size());
+    int chosen = 0;  // the largest, the first on ties (ChooseGroup)
+    for (int g = 1; g < d.num_groups; ++g) {
+      if (s.groups[g].count > s.groups[chosen].count) chosen = g;
+    }
+    const StreamGroup& g = s.groups[chosen];
+    FillCentreFromGroup(g.sum_u, g.sum_v, g.count, s.ws.params.check_offset_px, d);
+    if (d.ng < s.ws.params.min_group_size) {
+      d.status = DetectStatus::kGroupTooSmall;
+    } else {
+      TraceAndFit(s.ws, HRunQuery{&s}, VRunQuery{&s}, 0, 0, s.width, s.height, d);
+    }
+  }
+  d.capacity_exceeded = s.capacity_exceeded;
+  return d;
+}
+
+Detection StreamingDetector::Detect(const ImageView& image) {
+  if (image.Check() != ImageViewError::kOk || image.width_px != s_->width ||
+      image.height_px != s_->height || image.format != s_->format) {
+    Detection d;
+    d.status = DetectStatus::kInvalidImage;
+    return d;
+  }
+  BeginFrame();
+  for (int v = 0; v < image.height_px; ++v) PushRow(image.Row(v));
+  return EndFrame();
+}
+
+int StreamingDetector::width_px() const { return s_->width; }
+int StreamingDetector::height_px() const { return s_->height; }
+PixelFormat StreamingDetector::format() const { return s_->format; }
+StreamingMemory StreamingDetector::memory() const {
+  return MemoryFor(s_->ws.params, s_->width, s_->height, s_->limits);
+}
+int StreamingDetector::peak_runs() const { return s_->peak_runs; }
+int StreamingDetector::peak_samples() const { return s_->peak_samples; }
+
+}  // namespace mdock::vision
