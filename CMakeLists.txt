@@ -25,6 +25,16 @@ add_compile_options(-ffp-contract=off)
 
 set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# A bare-metal target (cmake/toolchains/arm-none-eabi-cortex-m7.cmake): the core and the
+# child's firmware, nothing that needs an operating system.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set(CMAKE_POSITION_INDEPENDENT_CODE OFF)  # one image at a fixed address: no GOT
+  add_subdirectory(src)
+  add_subdirectory(src/robot)
+  add_subdirectory(firmware/m7)
+  return()
+endif()
+
 # What a robot's computer links: the core (plain C++17, no dependencies, nothing
 # allocated per frame), the robots, their camera input, their configuration (yaml-cpp) and
 # their transport (Cyclone DDS).

@@ -1,6 +1,7 @@
 # mdock::core - vision and geometry; what runs on the child's own board.
 add_library(mdock_core
   vision/image_view.cpp
+  vision/frame_spec.cpp
   vision/colour_rule.cpp
   vision/detector.cpp
   vision/mask_classify.cpp

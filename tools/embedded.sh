@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # make embedded: the child's computer built for the boards it is meant for, tested under
-# emulation. Today: aarch64 Linux (g++-aarch64-linux-gnu, NEON kernel): the core's tests
-# under qemu-aarch64, and mdock-detect on a synthetic corpus (mdock synth, every pixel
-# format, the best and the portable kernel) compared with the host's output, byte for byte
-# but the kernel's name. Prints one table row per target. Emulation proves correctness,
-# not speed: no timing is reported from it.
+# emulation, one table row per target:
+#  - aarch64 Linux (g++-aarch64-linux-gnu, NEON kernel): the core's tests under qemu-aarch64,
+#    and mdock-detect on a synthetic corpus (mdock synth, every pixel format, the best and
+#    the portable kernel) compared with the host's output, byte for byte but the kernel's name;
+#  - Cortex-M7 bare metal (arm-none-eabi, newlib-nano, no exceptions or RTTI): the firmware
+#    mdock_child_m7.elf under qemu-system-arm -M mps2-an500 -icount shift=0 on the same corpus
+#    as raw RGB565 and YUYV frames, streaming, against `mdock features --raw ... --json` on the
+#    host (every key but time_us); its link check must refuse two deliberately bad images;
+#    flash, RAM and stack from the image and the run; instructions per pixel from SysTick.
+# Emulation proves correctness and instruction counts, not cycles or speed on silicon.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 host=${1:-build}
@@ -55,12 +60,86 @@ kernels=$(cd "$build" && "${qemu[@]}" tests/vision/mask_classify_test \
   --gtest_filter='MaskClassify.ThisMachineHasKernels' 2>/dev/null |
   sed -n 's/^testing kernel //p' | paste -sd, -)
 
+
+# 3. The Cortex-M7 firmware.
+m7=${EMBEDDED_M7_BUILD_DIR:-build-m7}
+cmake -S . -B "$m7" -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/arm-none-eabi-cortex-m7.cmake \
+  -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$m7" -j "$jobs" | grep -E "firmware_link_check" || true
+elf="$PWD/$m7/firmware/m7/mdock_child_m7.elf"
+[ -f "$elf" ] || { echo "make embedded: the firmware did not build" >&2; exit 1; }
+# The link check on two deliberately bad images: each must be refused.
+cmake --build "$m7" -j "$jobs" --target link_check_bad_heap link_check_bad_throw >/dev/null
+refused=0
+python3 tools/firmware_link_check.py "$m7/firmware/m7/link_check_bad_heap.elf" --root ProcessRow \
+  2>/dev/null || refused=$((refused + 1))
+python3 tools/firmware_link_check.py "$m7/firmware/m7/link_check_bad_throw.elf" 2>/dev/null ||
+  refused=$((refused + 1))
+qemu_m7=(qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none
+  -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf")
+strip_time() { sed 's/,"time_us":[-0-9.e+]*//'; }
+m7_equal=0
+m7_compared=0
+m7_mismatch=""
+vga_instructions=0
+vga_pixels=0
+stack_bytes=0
+heap_bytes=0
+for format in rgb565 yuyv; do
+  raw="$corpus/raw_$format"
+  mkdir -p "$raw"
+  "$host/apps/detect/mdock-detect" --as "$format" --save-raw "$raw" "${frames[@]}" >/dev/null
+  # The corpus has three frame sizes; one run of each (the firmware's --raw is one size).
+  for size in $(cd "$raw" && for f in *.raw; do stat -c %s "$f"; done | sort -u); do
+    case $size in 614400) wh=640x480 ;; 153600) wh=320x240 ;; 960000) wh=800x600 ;; *) continue ;; esac
+    names=$(cd "$raw" && for f in *.raw; do [ "$(stat -c %s "$f")" = "$size" ] && echo "$f"; done | paste -sd ' ')
+    (cd "$raw" && "$OLDPWD/$host/apps/mdock/mdock" features --raw "$format:$wh" $names --json) |
+      strip_time >"$raw/host_$wh.jsonl"
+    (cd "$raw" && "${qemu_m7[@]}" -append "--raw $format:$wh $names --json") \
+      2>"$raw/m7_$wh.err" | strip_time >"$raw/m7_$wh.jsonl" || {
+      cat "$raw/m7_$wh.err" >&2
+      echo "make embedded: the firmware failed on $format:$wh" >&2
+      exit 1
+    }
+    n=$(wc -l <"$raw/host_$wh.jsonl")
+    same=$(paste -d '\n' "$raw/host_$wh.jsonl" "$raw/m7_$wh.jsonl" |
+      awk 'NR % 2 == 1 {a = $0} NR % 2 == 0 && a == $0 {n++} END {print n + 0}')
+    m7_equal=$((m7_equal + same))
+    m7_compared=$((m7_compared + n))
+    [ "$same" -eq "$n" ] || m7_mismatch+=" $format:$wh"
+    summary=$(grep "summary" "$raw/m7_$wh.err")
+    value() { sed -E "s/.* $1=([0-9]+).*/\1/" <<<"$summary"; }
+    [ "$(value stack_bytes)" -gt "$stack_bytes" ] && stack_bytes=$(value stack_bytes)
+    [ "$(value heap_bytes)" -gt "$heap_bytes" ] && heap_bytes=$(value heap_bytes)
+    if [ "$format:$wh" = "rgb565:640x480" ]; then
+      vga_instructions=$(value instructions)
+      vga_pixels=$(value pixels)
+    fi
+  done
+done
+sizes=$(arm-none-eabi-size -A "$elf")
+section() { awk -v s="$1" '$1 == s {print $2 + 0}' <<<"$sizes"; }
+flash=$(($(section .text) + $(section .ARM.exidx) + $(section .data)))
+static_ram=$(($(section .data) + $(section .bss)))
+static_stack=$(python3 tools/stack_budget.py "$elf" --ci-dir "$m7" --root FirmwareMain \
+  --interrupt SysTickHandler 2>/dev/null | sed -E 's/.*worst_stack_bytes=([0-9]+).*/\1/')
+ipp=$(awk -v i="$vga_instructions" -v p="$vga_pixels" 'BEGIN {printf "%.1f", p ? i / p : 0}')
+
 printf '\n%-26s %-13s %-24s %-18s %s\n' "target" "tests passed" "detections = host's" \
   "core .text (B)" "kernels tested bit for bit"
 printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - failed))/$total" \
   "$equal/$compared ($found found)" "$text" "$kernels"
 printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
+printf '\n%-26s %-14s %-21s %-11s %-22s %-20s %s\n' "target" "link checks" "frames = host's" \
+  "flash (B)" "RAM (B)" "stack (B)" "instructions/pixel"
+printf '%-26s %-14s %-21s %-11s %-22s %-20s %s\n' "Cortex-M7 (qemu mps2-an500)" \
+  "$refused/2 refused" "$m7_equal/$m7_compared" "$flash" \
+  "$((static_ram + heap_bytes)) ($heap_bytes heap)" "$stack_bytes used, $static_stack max" \
+  "$ipp (VGA RGB565)"
+printf '(streaming, no frame buffer; RGB565 and YUYV, every frame size of the corpus; RAM: .data + .bss\n'
+printf ' + what start-up allocated; stack: painted high-water mark, and the static worst path;\n'
+printf ' instructions: SysTick ticks x 40 under -icount shift=0, around the detector only)\n'
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true
   echo "make embedded: aarch64 tests failed (log: $log)" >&2
@@ -68,5 +147,13 @@ if [ "$status" -ne 0 ]; then
 fi
 if [ -n "$mismatch" ]; then
   echo "make embedded: aarch64 detections differ from the host's for:$mismatch" >&2
+  exit 1
+fi
+if [ "$refused" -ne 2 ]; then
+  echo "make embedded: the firmware link check accepted a deliberately bad image" >&2
+  exit 1
+fi
+if [ -n "$m7_mismatch" ]; then
+  echo "make embedded: the firmware's detections differ from the host's for:$m7_mismatch" >&2
   exit 1
 fi

@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "mdock/vision/detector.hpp"
+#include "mdock/vision/frame_spec.hpp"
 #include "mdock/vision/streaming_detector.hpp"
 
 namespace {
@@ -211,20 +212,12 @@ int main(int argc, char** argv) {
         Fail("--as: '" + f + "' is not rgb888, bgr888, rgb565 or yuyv");
     } else if (a == "--raw") {
       const std::string spec = value("--raw");
-      const std::size_t colon = spec.find(':'), x = spec.find('x', colon);
-      char* end = nullptr;
-      const std::string f = spec.substr(0, colon);
-      if (colon == std::string::npos || x == std::string::npos ||
-          !mdock::vision::PixelFormatFromString(f.c_str(), &raw_format))
-        Fail("--raw: expected FORMAT:WxH (e.g. rgb565:640x480), got '" + spec + "'");
-      raw_w = static_cast<int>(std::strtol(spec.c_str() + colon + 1, &end, 10));
-      if (end != spec.c_str() + x) Fail("--raw: bad width in '" + spec + "'");
-      raw_h = static_cast<int>(std::strtol(spec.c_str() + x + 1, &end, 10));
-      if (*end) Fail("--raw: bad height in '" + spec + "'");
-      const ImageView probe =
-          ImageView::Packed(reinterpret_cast<const std::uint8_t*>(""), raw_w, raw_h, raw_format);
-      if (probe.Check() != mdock::vision::ImageViewError::kOk)
-        Fail("--raw: " + spec + ": " + mdock::vision::ToString(probe.Check()));
+      mdock::vision::FrameSpec fs;
+      const std::string problem = mdock::vision::ParseFrameSpec(spec.c_str(), &fs);
+      if (!problem.empty()) Fail("--raw: " + problem);
+      raw_format = fs.format;
+      raw_w = fs.width_px;
+      raw_h = fs.height_px;
       raw = true;
     } else if (a == "--impl") {
       const std::string v = value("--impl");

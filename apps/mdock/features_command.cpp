@@ -1,6 +1,7 @@
 // mdock features: the image features (uh, kh, su) of every image or video frame given.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "mdock/io/overlay.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/vision/detector.hpp"
+#include "mdock/vision/frame_spec.hpp"
 #include "out_dir.hpp"
 
 namespace mdock::app {
@@ -26,6 +28,7 @@ namespace {
 struct FeaturesOptions {
   std::vector<std::string> paths;
   std::string frames_path, frame_format = "yuyv";  // a file of raw frames
+  std::string raw_spec;  // FORMAT:WxH: each PATH is one raw frame of it
   std::string config_path;
   std::string overlay_dir;
   std::string impl = "fast";
@@ -163,6 +166,45 @@ int ForEachRawFrame(
   }
 }
 
+// Each path one raw frame of the --raw size and format (what a board's camera delivers,
+// and what the Cortex-M7 firmware reads): 2 on the first file that is not such a frame.
+int ForEachRawFile(const FeaturesOptions& opt, FrameProcessor& processor) {
+  vision::FrameSpec spec;
+  const std::string problem = vision::ParseFrameSpec(opt.raw_spec.c_str(), &spec);
+  if (!problem.empty()) {
+    std::cerr << "mdock features: --raw: " << problem << "\n";
+    return 2;
+  }
+  processor.PrintHeader();
+  bool ok = true;
+  std::vector<std::uint8_t> bytes(spec.FrameBytes());
+  for (const std::string& path : opt.paths) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!in || ec || !std::filesystem::is_regular_file(path)) {
+      std::cerr << "mdock features: " << path << ": cannot open\n";
+      return 2;
+    }
+    if (size != spec.FrameBytes()) {
+      std::cerr << "mdock features: " << path << ": " << size << " bytes, a " << opt.raw_spec
+                << " frame is " << spec.FrameBytes() << "\n";
+      return 2;
+    }
+    if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
+      std::cerr << "mdock features: " << path << ": read error\n";
+      return 2;
+    }
+    io::FrameRef ref;
+    ref.file = path;
+    ok = processor.Process(
+             ref, vision::ImageView::Packed(bytes.data(), spec.width_px, spec.height_px,
+                                            spec.format)) &&
+         ok;
+  }
+  return ok ? 0 : 1;
+}
+
 int Run(const FeaturesOptions& opt) {
   const auto cfg = LoadConfigOrReport(opt.config_path, "features");
   if (!cfg) return 2;
@@ -172,6 +214,13 @@ int Run(const FeaturesOptions& opt) {
   }
   if (!PrepareOutDir(opt.overlay_dir, "mdock features", "--overlay")) return 2;
   FrameProcessor processor(opt, *cfg);
+  if (!opt.raw_spec.empty()) {
+    if (!opt.frames_path.empty()) {
+      std::cerr << "mdock features: give --raw FORMAT:WxH FILE... or --frames FILE, not both\n";
+      return 2;
+    }
+    return ForEachRawFile(opt, processor);
+  }
   if (!opt.frames_path.empty()) {
     return ForEachRawFrame(
         opt, *cfg, [&] { processor.PrintHeader(); },
@@ -206,6 +255,10 @@ void AddFeaturesCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--frame-format", opt->frame_format,
                   "Pixel format of --frames: yuyv, rgb565, rgb888, bgr888")
       ->check(CLI::IsMember({"yuyv", "rgb565", "rgb888", "bgr888"}));
+  cmd->add_option("--raw", opt->raw_spec,
+                  "Each PATH is one raw frame of this format and size, FORMAT:WxH (rgb565 "
+                  "little-endian, yuyv, rgb888, bgr888; packed rows), e.g. rgb565:640x480: what "
+                  "the Cortex-M7 firmware reads");
   cmd->add_flag("--json", opt->json, "One JSON object per image or frame (JSON Lines)");
   cmd->add_option("--overlay", opt->overlay_dir,
                   "Write each frame with the chosen group, border points and fitted line drawn");

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "mdock/util/fail.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/util/range_check.hpp"
 
@@ -17,7 +17,7 @@ const RobotConfig& Checked(const RobotConfig& config, const control::ChildTaskPa
   std::vector<std::string> problems = config.Validate();
   for (const std::string& p : params.Validate()) problems.push_back("child task: " + p);
   if (!problems.empty())
-    throw std::invalid_argument("child robot: " + util::JoinProblems(problems));
+    util::FailInvalidArgument("child robot: " + util::JoinProblems(problems));
   return config;
 }
 

@@ -1,9 +1,9 @@
 #include "mdock/robot/mother_robot.hpp"
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "mdock/util/fail.hpp"
 #include "mdock/util/range_check.hpp"
 
 namespace mdock::robot {
@@ -17,7 +17,7 @@ control::MotherTaskParams CheckedParams(const RobotConfig& config,
   std::vector<std::string> problems;
   for (const std::string& p : params.Validate()) problems.push_back("mother task: " + p);
   if (!problems.empty())
-    throw std::invalid_argument("mother robot: " + util::JoinProblems(problems));
+    util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
   return params;
 }
 

@@ -1,7 +1,7 @@
 #include "mdock/robot/station_robot.hpp"
 
-#include <stdexcept>
 
+#include "mdock/util/fail.hpp"
 #include "mdock/util/range_check.hpp"
 
 namespace mdock::robot {
@@ -24,7 +24,7 @@ control::StationParams ParamsFor(const RobotConfig& config, const control::Calib
   std::vector<std::string> problems;
   for (const std::string& e : p.Validate()) problems.push_back("station: " + e);
   if (!problems.empty())
-    throw std::invalid_argument("mother robot: " + util::JoinProblems(problems));
+    util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
   return p;
 }
 
@@ -38,7 +38,7 @@ StationRobot::StationRobot(const RobotConfig& config, const control::Calibration
       sweep_limit_m_(SweepRadiusM(config) + config.margins.sweep_clearance_m) {
   std::vector<std::string> problems;
   task_ = control::StartMission(params_, mission, stowed, &problems);
-  if (!problems.empty()) throw std::invalid_argument(util::JoinProblems(problems));
+  if (!problems.empty()) util::FailInvalidArgument(util::JoinProblems(problems));
 }
 
 StationRobotOutputs StationRobot::Step(const StationRobotInputs& in) {

@@ -105,69 +105,6 @@ void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
   }
 }
 
-LineFit FitLine(const std::vector<PointPx>& pts, bool transposed) {
-  const auto along = [transposed](const PointPx& p) { return transposed ? p.v : p.u; };
-  const auto across = [transposed](const PointPx& p) { return transposed ? p.u : p.v; };
-  const double n = static_cast<double>(pts.size());
-  LineFit fit;
-  for (const PointPx& p : pts) {
-    fit.mean_along += along(p);
-    fit.mean_across += across(p);
-  }
-  fit.mean_along /= n;
-  fit.mean_across /= n;
-  double s_xy = 0.0, s_xx = 0.0;
-  for (const PointPx& p : pts) {
-    s_xy += (along(p) - fit.mean_along) * (across(p) - fit.mean_across);
-    s_xx += (along(p) - fit.mean_along) * (along(p) - fit.mean_along);
-  }
-  fit.slope = s_xy / s_xx;
-  double sq = 0.0;
-  for (const PointPx& p : pts) {
-    const double r = across(p) - (fit.mean_across + fit.slope * (along(p) - fit.mean_along));
-    sq += r * r;
-  }
-  fit.rms_px = std::sqrt(sq / n);
-  return fit;
-}
-
-void FitBorder(Detector::Workspace& ws, Detection& d) {
-  const auto& pts = ws.border_points;
-  if (d.border_left < ws.params.min_border_points_per_side ||
-      d.border_right < ws.params.min_border_points_per_side) {
-    d.status = DetectStatus::kTooFewBorderPoints;
-    return;
-  }
-  const auto [min_it, max_it] = std::minmax_element(
-      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
-  const LineFit fit = FitLine(pts, /*transposed=*/false);
-  d.kh = fit.slope;  // eq. 5
-  d.fit_rms_px = fit.rms_px;
-  d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
-  d.status = d.fit_rms_px <= ws.params.max_fit_rms_px ? DetectStatus::kFound
-                                                      : DetectStatus::kPoorBorderFit;
-}
-
-void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d) {
-  d.vertical_points = above + below;
-  d.kv = 0.0;
-  d.kv_measured = false;
-  d.vertical_fit_rms_px = 0.0;
-  if (above >= ws.params.min_border_points_per_side &&
-      below >= ws.params.min_border_points_per_side) {
-    const LineFit fit = FitLine(ws.vertical_points, /*transposed=*/true);
-    d.vertical_fit_rms_px = fit.rms_px;
-    if (fit.rms_px <= ws.params.max_fit_rms_px) {
-      d.kv = fit.slope;
-      d.kv_measured = true;
-    }
-  }
-  // tan(atan(kh) + atan(kv)): a camera roll r adds r to atan(kh) and -r to atan(kv)
-  // (DetectorAccuracy.RollCorrectedSlopeIsInvariantToCameraRoll); (kh + kv) / (1 - kh kv)
-  // is exactly kh when kv = 0.
-  d.kh_roll_corrected = (d.kh + d.kv) / (1.0 - d.kh * d.kv);
-}
-
 int VerticalTraceSkipRows(const DetectorParams& p, double kh) {
   const int reach_px = p.border_search_rows + p.border_offset_px + 1;
   return p.border_offset_px + static_cast<int>(std::ceil(std::fabs(kh) * reach_px));
@@ -234,15 +171,17 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
     // The portable level has no green mask: its traces classify the pixels they read.
     const PixelQuery query{{&image, origin_u, origin_v}, ws.rule};
-    TraceAndFit(ws, query, Transposed<PixelQuery>{query}, origin_u, origin_v,
-                origin_u + image.width_px, origin_v + image.height_px, d);
+    TraceAndFit(ws.params, query, Transposed<PixelQuery>{query}, ws.border_points,
+                ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
+                origin_v + image.height_px, d);
   } else {
     const MaskQuery query{{&image, origin_u, origin_v},
                           ws.red_bits.data(),
                           ws.green_bits.data(),
                           ws.words_per_row};
-    TraceAndFit(ws, query, Transposed<MaskQuery>{query}, origin_u, origin_v,
-                origin_u + image.width_px, origin_v + image.height_px, d);
+    TraceAndFit(ws.params, query, Transposed<MaskQuery>{query}, ws.border_points,
+                ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
+                origin_v + image.height_px, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;

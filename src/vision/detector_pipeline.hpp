@@ -158,10 +158,10 @@ bool NearestRunCentre(const ClassQuery& query, int u, int v_lo, int v_hi, int di
 // `query` answers Red(u, v), Green(u, v) and RedMinusGreen(u, v). Returns how many points
 // it appended. On a Transposed query (u and v swapped throughout) it traces the vertical
 // border row by row instead: dir -1 up (red left of it), +1 down (green left).
-template <class ClassQuery>
+template <class ClassQuery, class Points>
 int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, int v_end,
                 const DetectorParams& p, double uh, double vh, int dir, int skip_steps,
-                std::vector<PointPx>& out) {
+                Points& out) {
   const int b = p.border_offset_px;
   const int w = p.border_search_rows;
   int u = static_cast<int>(std::floor(uh)) + (dir < 0 ? -skip_steps : 1 + skip_steps);
@@ -204,15 +204,74 @@ struct LineFit {
   double slope = 0.0;
   double rms_px = 0.0;
 };
-LineFit FitLine(const std::vector<PointPx>& pts, bool transposed);
+template <class Points>
+LineFit FitLine(const Points& pts, bool transposed) {
+  const auto along = [transposed](const PointPx& p) { return transposed ? p.v : p.u; };
+  const auto across = [transposed](const PointPx& p) { return transposed ? p.u : p.v; };
+  const double n = static_cast<double>(pts.size());
+  LineFit fit;
+  for (const PointPx& p : pts) {
+    fit.mean_along += along(p);
+    fit.mean_across += across(p);
+  }
+  fit.mean_along /= n;
+  fit.mean_across /= n;
+  double s_xy = 0.0, s_xx = 0.0;
+  for (const PointPx& p : pts) {
+    s_xy += (along(p) - fit.mean_along) * (across(p) - fit.mean_across);
+    s_xx += (along(p) - fit.mean_along) * (along(p) - fit.mean_along);
+  }
+  fit.slope = s_xy / s_xx;
+  double sq = 0.0;
+  for (const PointPx& p : pts) {
+    const double r = across(p) - (fit.mean_across + fit.slope * (along(p) - fit.mean_along));
+    sq += r * r;
+  }
+  fit.rms_px = std::sqrt(sq / n);
+  return fit;
+}
 
-// Fits kh (eq. 5) and su from ws.border_points; sets the status.
-void FitBorder(Detector::Workspace& ws, Detection& d);
+// Fits kh (eq. 5) and su from the lateral border points; sets the status.
+template <class Points>
+void FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
+  if (d.border_left < params.min_border_points_per_side ||
+      d.border_right < params.min_border_points_per_side) {
+    d.status = DetectStatus::kTooFewBorderPoints;
+    return;
+  }
+  const auto [min_it, max_it] = std::minmax_element(
+      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
+  const LineFit fit = FitLine(pts, /*transposed=*/false);
+  d.kh = fit.slope;  // eq. 5
+  d.fit_rms_px = fit.rms_px;
+  d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
+  d.status = d.fit_rms_px <= params.max_fit_rms_px ? DetectStatus::kFound
+                                                   : DetectStatus::kPoorBorderFit;
+}
 
-// Fits kv from ws.vertical_points (above, below: how many of them lie on each side of Ih)
-// and sets kh_roll_corrected; leaves kv 0, so kh_roll_corrected = kh, when the vertical
-// border was not seen on both sides or does not fit one line.
-void FitVerticalBorder(Detector::Workspace& ws, int above, int below, Detection& d);
+// Fits kv from the vertical border's points (above, below: how many of them lie on each
+// side of Ih) and sets kh_roll_corrected; leaves kv 0, so kh_roll_corrected = kh, when the
+// vertical border was not seen on both sides or does not fit one line.
+template <class Points>
+void FitVerticalBorder(const DetectorParams& params, const Points& pts, int above, int below,
+                       Detection& d) {
+  d.vertical_points = above + below;
+  d.kv = 0.0;
+  d.kv_measured = false;
+  d.vertical_fit_rms_px = 0.0;
+  if (above >= params.min_border_points_per_side && below >= params.min_border_points_per_side) {
+    const LineFit fit = FitLine(pts, /*transposed=*/true);
+    d.vertical_fit_rms_px = fit.rms_px;
+    if (fit.rms_px <= params.max_fit_rms_px) {
+      d.kv = fit.slope;
+      d.kv_measured = true;
+    }
+  }
+  // tan(atan(kh) + atan(kv)): a camera roll r adds r to atan(kh) and -r to atan(kv)
+  // (DetectorAccuracy.RollCorrectedSlopeIsInvariantToCameraRoll); (kh + kv) / (1 - kh kv)
+  // is exactly kh when kv = 0.
+  d.kh_roll_corrected = (d.kh + d.kv) / (1.0 - d.kh * d.kv);
+}
 
 // Rows next to H_GS that the vertical trace skips: where the pixels it reads,
 // up to border_search_rows + border_offset_px + 1 columns either side of the vertical
@@ -274,27 +333,29 @@ struct Transposed {
 };
 
 // H_GS traced both ways from Ih and fitted, then (when found) the vertical border: the
-// same trace on `transposed`, the query with u and v swapped.
-template <class ClassQuery, class TransposedQuery>
-void TraceAndFit(Detector::Workspace& ws, const ClassQuery& query,
-                 const TransposedQuery& transposed, int u_begin, int v_begin, int u_end,
-                 int v_end, Detection& d) {
-  ws.border_points.clear();
-  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
-                              -1, 0, ws.border_points);
-  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, ws.params, d.uh_px, d.vh_px,
-                               +1, 0, ws.border_points);
-  FitBorder(ws, d);
+// same trace on `transposed`, the query with u and v swapped. Points: std::vector or
+// util::FixedVector of PointPx, with room reserved (a trace never grows it).
+template <class ClassQuery, class TransposedQuery, class Points>
+void TraceAndFit(const DetectorParams& params, const ClassQuery& query,
+                 const TransposedQuery& transposed, Points& border_points,
+                 Points& vertical_points, int u_begin, int v_begin, int u_end, int v_end,
+                 Detection& d) {
+  border_points.clear();
+  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px,
+                              -1, 0, border_points);
+  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px,
+                               +1, 0, border_points);
+  FitBorder(params, border_points, d);
   d.kh_roll_corrected = d.kh;
   if (!d.found()) return;
   // The vertical border, row by row: the same trace on the transposed frame.
-  const int skip = VerticalTraceSkipRows(ws.params, d.kh);
-  ws.vertical_points.clear();
-  const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
-                                d.uh_px, -1, skip, ws.vertical_points);
-  const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, ws.params, d.vh_px,
-                                d.uh_px, +1, skip, ws.vertical_points);
-  FitVerticalBorder(ws, above, below, d);
+  const int skip = VerticalTraceSkipRows(params, d.kh);
+  vertical_points.clear();
+  const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, params, d.vh_px,
+                                d.uh_px, -1, skip, vertical_points);
+  const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, params, d.vh_px,
+                                d.uh_px, +1, skip, vertical_points);
+  FitVerticalBorder(params, vertical_points, above, below, d);
 }
 
 }  // namespace mdock::vision

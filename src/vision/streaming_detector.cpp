@@ -5,6 +5,7 @@
 
 #include "detector_pipeline.hpp"
 #include "mdock/util/fail.hpp"
+#include "mdock/util/fixed_vector.hpp"
 
 namespace mdock::vision {
 
@@ -70,8 +71,11 @@ inline int CountTrailingZeros(Word x) { return __builtin_ctz(x); }
 }  // namespace
 
 struct StreamingDetector::State {
-  Detector::Workspace ws;  // params, rule, border points (no masks, no groups)
-  std::vector<StreamGroup> groups;  // capacity params.max_groups
+  // Everything a frame fills has its capacity fixed here (util::FixedVector): nothing per
+  // frame can allocate.
+  Detector::Workspace ws;  // params and rules only
+  util::FixedVector<StreamGroup> groups;  // params.max_groups
+  util::FixedVector<PointPx> border_points, vertical_points;
   int width = 0, height = 0;
   PixelFormat format = PixelFormat::kRgb565;
   StreamingLimits limits;
@@ -82,8 +86,8 @@ struct StreamingDetector::State {
   std::vector<std::int16_t> rg;       // band_rows x width
   std::vector<Word> prev_pass[2];     // the last pass row's H tests (dir -1, +1)
   std::vector<std::int16_t> open[2];  // start row of each column's open H run
-  std::vector<Run> runs;              // H runs then V runs, in arrival order
-  std::vector<std::int16_t> samples;
+  util::FixedVector<Run> runs;  // H and V runs, in arrival order
+  util::FixedVector<std::int16_t> samples;
   std::vector<std::int16_t> column_head;  // newest H run of each column, -1: none
   std::vector<std::int16_t> row_first, row_end;        // V runs of row v: [first, end)
   int max_runs = 0;
@@ -276,7 +280,7 @@ void StreamingDetector::State::JoinGroup(int u, int v) {
       return;
     }
     groups.push_back(StreamGroup{});
-    best = static_cast<int>(groups.size()) - 1;
+    best = static_cast<int>(groups.size()) - 1;  // room checked above
   }
   StreamGroup& g = groups[best];
   g.sum_u += u;
@@ -291,7 +295,7 @@ bool StreamingDetector::State::AddRun(int start, int end, int dir, const std::in
     return false;
   }
   const auto offset = static_cast<std::uint16_t>(samples.size());
-  samples.insert(samples.end(), values, values + count);
+  for (int i = 0; i < count; ++i) samples.push_back(values[i]);
   runs.push_back(Run{static_cast<std::int16_t>(start), static_cast<std::int16_t>(end), -1,
                      static_cast<std::uint16_t>(offset | (dir > 0 ? 0x8000u : 0u))});
   return true;
@@ -456,14 +460,14 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
   s.max_runs = cap.runs;
   s.sample_capacity = static_cast<std::size_t>(cap.samples);
-  s.runs.reserve(static_cast<std::size_t>(cap.runs));
-  s.samples.reserve(s.sample_capacity);
+  s.runs.Reserve(static_cast<std::size_t>(cap.runs));
+  s.samples.Reserve(s.sample_capacity);
   s.column_head.assign(width_px, -1);
   s.row_first.assign(height_px, 0);
   s.row_end.assign(height_px, 0);
-  s.groups.reserve(static_cast<std::size_t>(params.max_groups));
-  s.ws.border_points.reserve(static_cast<std::size_t>(width_px));
-  s.ws.vertical_points.reserve(static_cast<std::size_t>(height_px));
+  s.groups.Reserve(static_cast<std::size_t>(params.max_groups));
+  s.border_points.Reserve(static_cast<std::size_t>(width_px));  // one point a column
+  s.vertical_points.Reserve(static_cast<std::size_t>(height_px));  // one point a row
   BeginFrame();
 }
 
@@ -538,7 +542,8 @@ Detection StreamingDetector::EndFrame() {
     if (d.ng < s.ws.params.min_group_size) {
       d.status = DetectStatus::kGroupTooSmall;
     } else {
-      TraceAndFit(s.ws, HRunQuery{&s}, VRunQuery{&s}, 0, 0, s.width, s.height, d);
+      TraceAndFit(s.ws.params, HRunQuery{&s}, VRunQuery{&s}, s.border_points, s.vertical_points,
+                  0, 0, s.width, s.height, d);
     }
   }
   d.capacity_exceeded = s.capacity_exceeded;

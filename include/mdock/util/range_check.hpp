@@ -2,7 +2,7 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -18,10 +18,15 @@ inline void CheckRange(std::vector<std::string>& problems, const std::string& fi
   const bool low_ok = low == Bound::kOpen ? value > lo : value >= lo;
   const bool high_ok = high == Bound::kOpen ? value < hi : value <= hi;
   if (std::isfinite(value) && low_ok && high_ok) return;
-  std::ostringstream msg;
-  msg << field << ": must be in " << (low == Bound::kOpen ? "(" : "[") << lo << ", " << hi
-      << (high == Bound::kOpen ? ")" : "]") << ", got " << value;
-  problems.push_back(msg.str());
+  // %g is what an ostream writes for a double by default; snprintf needs no iostreams (a
+  // firmware image without them is a tenth of the size).
+  const auto g = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", x);
+    return std::string(buf);
+  };
+  problems.push_back(field + ": must be in " + (low == Bound::kOpen ? "(" : "[") + g(lo) + ", " +
+                     g(hi) + (high == Bound::kOpen ? ")" : "]") + ", got " + g(value));
 }
 
 // The problems on one line, "; "-separated, for a message that names them all.

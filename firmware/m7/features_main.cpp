@@ -1,0 +1,283 @@
+// mdock_child_m7: the child's vision on a Cortex-M7, without a frame buffer. Each frame is
+// read a row at a time (semihosting here, a camera's DMA on a board) into the streaming
+// detector, and printed as `mdock features --raw FORMAT:WxH FILE... --json` prints it on
+// the host: the same keys, the same numbers (time_us is this board's own).
+//
+//   qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native
+//     -kernel mdock_child_m7.elf -append "--raw rgb565:640x480 a.raw b.raw --json"
+//
+// Exit 0; 2 with one line on stderr for a bad argument or frame file. On stderr at the
+// end, one summary line: frames, pixels, the detector's SysTick ticks (instructions under
+// -icount shift=0: ticks x 40), the stack's high-water mark and what start-up allocated.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/detail/conversions/to_chars.hpp>
+#include <string>
+#include <vector>
+
+#include "board.hpp"
+#include "mdock/config/system_config.hpp"
+#include "mdock/control/features.hpp"
+#include "mdock/geometry/camera.hpp"
+#include "mdock/util/angles.hpp"
+#include "mdock/util/fail.hpp"
+#include "mdock/vision/frame_spec.hpp"
+#include "mdock/vision/streaming_detector.hpp"
+#include "semihosting.hpp"
+
+namespace mdock::firmware {
+namespace {
+
+constexpr int kMaxArgs = 512;
+char g_command_line[16384];
+
+// newlib-nano's printf has no 64-bit conversions: decimal digits by hand.
+const char* FormatInt(long long v, char (&buf)[24]) {
+  char* p = buf + sizeof buf;
+  *--p = '\0';
+  unsigned long long u = v < 0 ? 0ull - static_cast<unsigned long long>(v) : v;
+  do {
+    *--p = static_cast<char>('0' + u % 10);
+    u /= 10;
+  } while (u != 0);
+  if (v < 0) *--p = '-';
+  return p;
+}
+
+// One JSON object, as nlohmann::ordered_json::dump() writes it: no spaces, strings
+// escaped as it escapes them, doubles as its shortest round-trip form (its to_chars).
+class JsonLine {
+ public:
+  void Key(const char* key) {
+    Put(first_ ? "{\"" : ",\"");
+    first_ = false;
+    Put(key);
+    Put("\":");
+  }
+  void String(const char* s) {
+    Put("\"");
+    for (const char* p = s; *p != '\0'; ++p) {
+      const unsigned char c = static_cast<unsigned char>(*p);
+      char esc[8] = {0};
+      switch (c) {
+        case '"': Put("\\\""); continue;
+        case '\\': Put("\\\\"); continue;
+        case '\b': Put("\\b"); continue;
+        case '\f': Put("\\f"); continue;
+        case '\n': Put("\\n"); continue;
+        case '\r': Put("\\r"); continue;
+        case '\t': Put("\\t"); continue;
+        default:
+          if (c < 0x20) {
+            std::snprintf(esc, sizeof esc, "\\u%04x", c);
+          } else {
+            esc[0] = static_cast<char>(c);
+          }
+          Put(esc);
+      }
+    }
+    Put("\"");
+  }
+  void Int(long long v) {
+    char buf[24];
+    Put(FormatInt(v, buf));
+  }
+  void Bool(bool v) { Put(v ? "true" : "false"); }
+  void Null() { Put("null"); }
+  void Double(double v) {
+    if (!std::isfinite(v)) return Null();
+    char buf[64];
+    char* end = nlohmann::detail::to_chars(buf, buf + sizeof buf, v);
+    *end = '\0';
+    Put(buf);
+  }
+  // The line, with "}\n", for the console.
+  const char* Finish(std::size_t* size) {
+    Put("}\n");
+    *size = size_;
+    return buf_;
+  }
+
+ private:
+  void Put(const char* s) {
+    const std::size_t n = std::strlen(s);
+    if (size_ + n + 1 >= sizeof buf_) return;  // a file name too long for one line: cut
+    std::memcpy(buf_ + size_, s, n);
+    size_ += n;
+    buf_[size_] = '\0';
+  }
+  char buf_[1024];
+  std::size_t size_ = 0;
+  bool first_ = true;
+};
+
+void PrintDetection(const char* file, const vision::Detection& d, const control::Features& f,
+                    double time_us) {
+  JsonLine j;
+  j.Key("file"), j.String(file);
+  j.Key("frame"), j.Int(0);
+  j.Key("found"), j.Bool(d.found());
+  if (d.found()) {
+    j.Key("uh"), j.Double(d.uh_px);
+    j.Key("vh"), j.Double(d.vh_px);
+    j.Key("kh"), j.Double(d.kh);
+    j.Key("su"), j.Int(d.su_px);
+    j.Key("kh_corrected"), j.Double(f.kh);
+  } else {
+    for (const char* key : {"uh", "vh", "kh", "su", "kh_corrected"}) j.Key(key), j.Null();
+  }
+  j.Key("ng"), j.Int(d.ng);
+  j.Key("status"), j.String(vision::ToString(d.status));
+  j.Key("groups"), j.Int(d.num_groups);
+  j.Key("border_left"), j.Int(d.border_left);
+  j.Key("border_right"), j.Int(d.border_right);
+  j.Key("fit_rms_px"), j.Double(d.fit_rms_px);
+  j.Key("tracked"), j.Bool(d.tracked);
+  j.Key("time_us"), j.Double(time_us);
+  std::size_t size = 0;
+  const char* line = j.Finish(&size);
+  semihosting::WriteOut(line, size);
+}
+
+struct Options {
+  bool have_raw = false;
+  vision::PixelFormat format = vision::PixelFormat::kRgb565;
+  int width_px = 0, height_px = 0;
+  std::vector<const char*> files;
+};
+
+[[noreturn]] void FailWith(const std::string& message) { Fail(message.c_str()); }
+
+// FORMAT:WxH, as mdock features --raw reads it.
+void ParseRaw(const char* spec, Options& opt) {
+  vision::FrameSpec fs;
+  const std::string problem = vision::ParseFrameSpec(spec, &fs);
+  if (!problem.empty()) FailWith("--raw: " + problem);
+  opt.format = fs.format;
+  opt.width_px = fs.width_px;
+  opt.height_px = fs.height_px;
+  opt.have_raw = true;
+}
+
+Options ParseArguments(int argc, char** argv) {
+  Options opt;
+  for (int i = 0; i < argc; ++i) {
+    const char* a = argv[i];
+    if (std::strcmp(a, "--raw") == 0) {
+      if (++i >= argc) Fail("--raw: needs FORMAT:WxH");
+      ParseRaw(argv[i], opt);
+    } else if (std::strcmp(a, "--json") == 0) {
+      // JSON lines are the firmware's only output.
+    } else if (a[0] == '-') {
+      FailWith(std::string("unknown option '") + a + "' (--raw FORMAT:WxH FILE... --json)");
+    } else {
+      opt.files.push_back(a);
+    }
+  }
+  if (!opt.have_raw || opt.files.empty()) {
+    Fail("give --raw FORMAT:WxH FILE... (e.g. --raw rgb565:640x480 a.raw --json)");
+  }
+  return opt;
+}
+
+// The semihosting command line as argv; QEMU puts the image's name first.
+int SplitCommandLine(char* line, char** argv) {
+  int argc = 0;
+  for (char* p = line; *p != '\0' && argc < kMaxArgs;) {
+    while (*p == ' ') *p++ = '\0';
+    if (*p == '\0') break;
+    argv[argc++] = p;
+    while (*p != '\0' && *p != ' ') ++p;
+  }
+  return argc;
+}
+
+int RunFeatures(const Options& opt) {
+  const std::vector<std::string> problems = vision::StreamingDetector::Validate(
+      vision::DetectorParams{}, opt.width_px, opt.height_px, opt.format, {});
+  if (!problems.empty()) FailWith("--raw: " + problems.front());
+  vision::StreamingDetector detector(vision::DetectorParams{}, opt.width_px, opt.height_px,
+                                     opt.format);
+  // The host's defaults (Table 1): what `mdock features` uses without --config.
+  const config::CameraConfig camera_config;
+  const geometry::CameraIntrinsics camera = geometry::IntrinsicsFromDiagonalFov(
+      camera_config.width_px, camera_config.height_px,
+      camera_config.fov_diagonal_deg * util::kRadPerDeg);
+  const double tilt_rad = camera_config.tilt_deg * util::kRadPerDeg;
+  const std::size_t row_bytes =
+      static_cast<std::size_t>(opt.width_px) * vision::BytesPerPixel(opt.format);
+  std::vector<std::uint8_t> row(row_bytes);  // one row: what the camera's DMA would fill
+  SealHeap();
+
+  std::uint64_t detector_ticks = 0;
+  std::uint64_t pixels = 0;
+  for (const char* file : opt.files) {
+    const int handle = semihosting::OpenRead(file);
+    if (handle < 0) FailWith(std::string(file) + ": cannot open");
+    const long need = static_cast<long>(row_bytes) * opt.height_px;
+    const long length = semihosting::FileLength(handle);
+    if (length != need) {
+      char message[256];
+      std::snprintf(message, sizeof message, "%s: %ld bytes, a %dx%d %s frame is %ld", file,
+                    length, opt.width_px, opt.height_px, vision::ToString(opt.format), need);
+      Fail(message);
+    }
+    std::uint64_t frame_ticks = 0;
+    std::uint64_t t0 = Ticks();
+    detector.BeginFrame();
+    frame_ticks += Ticks() - t0;
+    for (int v = 0; v < opt.height_px; ++v) {
+      if (semihosting::Read(handle, row.data(), row_bytes) != static_cast<long>(row_bytes)) {
+        FailWith(std::string(file) + ": read error");
+      }
+      t0 = Ticks();
+      detector.PushRow(row.data());
+      frame_ticks += Ticks() - t0;
+    }
+    t0 = Ticks();
+    const vision::Detection d = detector.EndFrame();
+    const control::Features f = control::FeaturesFromDetection(d, camera, tilt_rad);
+    frame_ticks += Ticks() - t0;
+    semihosting::Close(handle);
+    detector_ticks += frame_ticks;
+    pixels += static_cast<std::uint64_t>(opt.width_px) * opt.height_px;
+    PrintDetection(file, d, f, 1e6 * static_cast<double>(frame_ticks) / kTicksPerSecond);
+  }
+  char summary[400] = "mdock_child_m7: summary";
+  const auto field = [&summary](const char* name, long long value) {
+    char digits[24];
+    std::strncat(summary, " ", sizeof summary - std::strlen(summary) - 1);
+    std::strncat(summary, name, sizeof summary - std::strlen(summary) - 1);
+    std::strncat(summary, "=", sizeof summary - std::strlen(summary) - 1);
+    std::strncat(summary, FormatInt(value, digits), sizeof summary - std::strlen(summary) - 1);
+  };
+  field("frames", static_cast<long long>(opt.files.size()));
+  field("pixels", static_cast<long long>(pixels));
+  field("ticks", static_cast<long long>(detector_ticks));
+  field("instructions", static_cast<long long>(detector_ticks * kInstructionsPerTick));
+  field("stack_bytes", static_cast<long long>(StackUsedBytes()));
+  field("heap_bytes", static_cast<long long>(HeapUsedBytes()));
+  field("detector_bytes", static_cast<long long>(detector.memory().total()));
+  field("peak_runs", detector.peak_runs());
+  std::strncat(summary, "\n", sizeof summary - std::strlen(summary) - 1);
+  semihosting::WriteErr(summary);
+  return 0;
+}
+
+}  // namespace
+}  // namespace mdock::firmware
+
+extern "C" int FirmwareMain() {
+  using namespace mdock::firmware;
+  mdock::util::SetFatalHandler([](const char* message) { Fail(message); });
+  static char* argv[kMaxArgs];
+  if (!semihosting::CommandLine(g_command_line, sizeof g_command_line)) {
+    Fail("no command line (run under qemu-system-arm -semihosting-config enable=on ... -append ARGS)");
+  }
+  const int argc = SplitCommandLine(g_command_line, argv);
+  // argv[0] is the image's name when QEMU gives it (-kernel FILE -append ARGS).
+  const int first = argc > 0 && std::strstr(argv[0], ".elf") != nullptr ? 1 : 0;
+  const Options opt = ParseArguments(argc - first, argv + first);
+  return RunFeatures(opt);
+}
