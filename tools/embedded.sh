@@ -77,8 +77,8 @@ python3 tools/firmware_link_check.py "$m7/firmware/m7/link_check_bad_throw.elf" 
   refused=$((refused + 1))
 qemu_m7=(qemu-system-arm -M mps2-an500 -nographic -monitor none -serial none
   -semihosting-config enable=on,target=native -icount shift=0 -kernel "$elf")
-strip_time() { sed 's/,"time_us":[-0-9.e+]*//'; }
 m7_equal=0
+m7_close=0
 m7_compared=0
 m7_mismatch=""
 vga_instructions=0
@@ -92,21 +92,26 @@ for format in rgb565 yuyv; do
   # The corpus has three frame sizes; one run of each (the firmware's --raw is one size).
   for size in $(cd "$raw" && for f in *.raw; do stat -c %s "$f"; done | sort -u); do
     case $size in 614400) wh=640x480 ;; 153600) wh=320x240 ;; 960000) wh=800x600 ;; *) continue ;; esac
-    names=$(cd "$raw" && for f in *.raw; do [ "$(stat -c %s "$f")" = "$size" ] && echo "$f"; done | paste -sd ' ')
-    (cd "$raw" && "$OLDPWD/$host/apps/mdock/mdock" features --raw "$format:$wh" $names --json) |
-      strip_time >"$raw/host_$wh.jsonl"
+    names=$(cd "$raw" && for f in *.raw; do
+      if [ "$(stat -c %s "$f")" = "$size" ]; then echo "$f"; fi
+    done | paste -sd ' ')
+    (cd "$raw" && "$OLDPWD/$host/apps/mdock/mdock" features --raw "$format:$wh" $names --json) \
+      >"$raw/host_$wh.jsonl"
     (cd "$raw" && "${qemu_m7[@]}" -append "--raw $format:$wh $names --json") \
-      2>"$raw/m7_$wh.err" | strip_time >"$raw/m7_$wh.jsonl" || {
+      2>"$raw/m7_$wh.err" >"$raw/m7_$wh.jsonl" || {
       cat "$raw/m7_$wh.err" >&2
       echo "make embedded: the firmware failed on $format:$wh" >&2
       exit 1
     }
-    n=$(wc -l <"$raw/host_$wh.jsonl")
-    same=$(paste -d '\n' "$raw/host_$wh.jsonl" "$raw/m7_$wh.jsonl" |
-      awk 'NR % 2 == 1 {a = $0} NR % 2 == 0 && a == $0 {n++} END {print n + 0}')
-    m7_equal=$((m7_equal + same))
-    m7_compared=$((m7_compared + n))
-    [ "$same" -eq "$n" ] || m7_mismatch+=" $format:$wh"
+    # Every key but time_us (each machine's own); kh_corrected goes through atan and tan,
+    # where newlib's libm and glibc's may differ in the last bit.
+    result=$(python3 tools/compare_jsonl.py "$raw/host_$wh.jsonl" "$raw/m7_$wh.jsonl" \
+      --ignore time_us --close kh_corrected=1e-12) || m7_mismatch+=" $format:$wh"
+    read -r e c d t < <(sed -E 's/equal=([0-9]+) close=([0-9]+) differ=([0-9]+) of ([0-9]+).*/\1 \2 \3 \4/' <<<"$result")
+    m7_equal=$((m7_equal + e))
+    m7_close=$((m7_close + c))
+    m7_compared=$((m7_compared + t))
+    [ "$d" -eq 0 ] || echo "$result" >&2
     summary=$(grep "summary" "$raw/m7_$wh.err")
     value() { sed -E "s/.* $1=([0-9]+).*/\1/" <<<"$summary"; }
     [ "$(value stack_bytes)" -gt "$stack_bytes" ] && stack_bytes=$(value stack_bytes)
@@ -117,6 +122,24 @@ for format in rgb565 yuyv; do
     fi
   done
 done
+# Bad input to the firmware: one line on stderr and exit code 2 from qemu, each.
+bad_ok=0
+bad_dir="$corpus/bad"
+mkdir -p "$bad_dir"
+head -c 1000 "$corpus/raw_rgb565/frame_0000.raw" >"$bad_dir/short.raw"
+cp "$corpus/raw_rgb565/frame_0000.raw" "$bad_dir/vga.raw"
+for args in "--raw rgb565:640x480 missing.raw" "--raw rgb565:640x480 short.raw" \
+  "--raw rgb565:320x240 vga.raw" "--raw rgb566:640x480 vga.raw" "--raw rgb565:640x480"; do
+  rc=0
+  (cd "$bad_dir" && "${qemu_m7[@]}" -append "$args") >/dev/null 2>"$bad_dir/err" || rc=$?
+  if [ "$rc" -eq 2 ] && [ "$(wc -l <"$bad_dir/err")" -eq 1 ]; then
+    bad_ok=$((bad_ok + 1))
+  else
+    echo "make embedded: firmware given '$args': exit $rc, stderr:" >&2
+    cat "$bad_dir/err" >&2
+  fi
+done
+
 sizes=$(arm-none-eabi-size -A "$elf")
 section() { awk -v s="$1" '$1 == s {print $2 + 0}' <<<"$sizes"; }
 flash=$(($(section .text) + $(section .ARM.exidx) + $(section .data)))
@@ -131,15 +154,16 @@ printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - fa
   "$equal/$compared ($found found)" "$text" "$kernels"
 printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
-printf '\n%-26s %-14s %-21s %-11s %-22s %-20s %s\n' "target" "link checks" "frames = host's" \
+printf '\n%-26s %-14s %-10s %-21s %-11s %-22s %-20s %s\n' "target" "link checks" "bad input" "frames = host's" \
   "flash (B)" "RAM (B)" "stack (B)" "instructions/pixel"
-printf '%-26s %-14s %-21s %-11s %-22s %-20s %s\n' "Cortex-M7 (qemu mps2-an500)" \
-  "$refused/2 refused" "$m7_equal/$m7_compared" "$flash" \
+printf '%-26s %-14s %-10s %-21s %-11s %-22s %-20s %s\n' "Cortex-M7 (qemu mps2-an500)" \
+  "$refused/2 refused" "$bad_ok/5 exit 2" "$((m7_equal + m7_close))/$m7_compared ($m7_close ~)" "$flash" \
   "$((static_ram + heap_bytes)) ($heap_bytes heap)" "$stack_bytes used, $static_stack max" \
   "$ipp (VGA RGB565)"
-printf '(streaming, no frame buffer; RGB565 and YUYV, every frame size of the corpus; RAM: .data + .bss\n'
-printf ' + what start-up allocated; stack: painted high-water mark, and the static worst path;\n'
-printf ' instructions: SysTick ticks x 40 under -icount shift=0, around the detector only)\n'
+printf '(streaming, no frame buffer; RGB565 and YUYV, every frame size of the corpus; equal in every\n'
+printf ' key but time_us, "~": kh_corrected within 1e-12 (libm); RAM: .data + .bss + what start-up\n'
+printf ' allocated; stack: painted high-water mark, and the static worst path; instructions:\n'
+printf ' SysTick ticks x 40 under -icount shift=0, around the detector only)\n'
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true
   echo "make embedded: aarch64 tests failed (log: $log)" >&2
@@ -151,6 +175,10 @@ if [ -n "$mismatch" ]; then
 fi
 if [ "$refused" -ne 2 ]; then
   echo "make embedded: the firmware link check accepted a deliberately bad image" >&2
+  exit 1
+fi
+if [ "$bad_ok" -ne 5 ]; then
+  echo "make embedded: the firmware did not refuse bad input with one line and exit 2" >&2
   exit 1
 fi
 if [ -n "$m7_mismatch" ]; then

@@ -147,7 +147,15 @@ struct Options {
   std::vector<const char*> files;
 };
 
+// Start-up only: a std::string allocates.
 [[noreturn]] void FailWith(const std::string& message) { Fail(message.c_str()); }
+
+// After start-up: "FILE: what", formatted on the stack.
+[[noreturn]] void FailFile(const char* file, const char* what) {
+  char message[512];
+  std::snprintf(message, sizeof message, "%s: %s", file, what);
+  Fail(message);
+}
 
 // FORMAT:WxH, as mdock features --raw reads it.
 void ParseRaw(const char* spec, Options& opt) {
@@ -214,7 +222,7 @@ int RunFeatures(const Options& opt) {
   std::uint64_t pixels = 0;
   for (const char* file : opt.files) {
     const int handle = semihosting::OpenRead(file);
-    if (handle < 0) FailWith(std::string(file) + ": cannot open");
+    if (handle < 0) FailFile(file, "cannot open");
     const long need = static_cast<long>(row_bytes) * opt.height_px;
     const long length = semihosting::FileLength(handle);
     if (length != need) {
@@ -229,7 +237,7 @@ int RunFeatures(const Options& opt) {
     frame_ticks += Ticks() - t0;
     for (int v = 0; v < opt.height_px; ++v) {
       if (semihosting::Read(handle, row.data(), row_bytes) != static_cast<long>(row_bytes)) {
-        FailWith(std::string(file) + ": read error");
+        FailFile(file, "read error");
       }
       t0 = Ticks();
       detector.PushRow(row.data());
