@@ -82,6 +82,8 @@ m7_close=0
 m7_compared=0
 m7_mismatch=""
 vga_instructions=0
+vga_detector=0
+qvga_detector=0
 vga_pixels=0
 stack_bytes=0
 heap_bytes=0
@@ -95,7 +97,8 @@ for format in rgb565 yuyv; do
     names=$(cd "$raw" && for f in *.raw; do
       if [ "$(stat -c %s "$f")" = "$size" ]; then echo "$f"; fi
     done | paste -sd ' ')
-    (cd "$raw" && "$OLDPWD/$host/apps/mdock/mdock" features --raw "$format:$wh" $names --json) \
+    (cd "$raw" && "$OLDPWD/$host/apps/mdock/mdock" features --config "$OLDPWD/config/child-m7.yaml" \
+      --raw "$format:$wh" $names --json) \
       >"$raw/host_$wh.jsonl"
     (cd "$raw" && "${qemu_m7[@]}" -append "--raw $format:$wh $names --json") \
       2>"$raw/m7_$wh.err" >"$raw/m7_$wh.jsonl" || {
@@ -119,7 +122,9 @@ for format in rgb565 yuyv; do
     if [ "$format:$wh" = "rgb565:640x480" ]; then
       vga_instructions=$(value instructions)
       vga_pixels=$(value pixels)
+      vga_detector=$(value detector_bytes)
     fi
+    [ "$format:$wh" = "rgb565:320x240" ] && qvga_detector=$(value detector_bytes)
   done
 done
 # Bad input to the firmware: one line on stderr and exit code 2 from qemu, each.
@@ -154,16 +159,21 @@ printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - fa
   "$equal/$compared ($found found)" "$text" "$kernels"
 printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
-printf '\n%-26s %-14s %-10s %-21s %-11s %-22s %-20s %s\n' "target" "link checks" "bad input" "frames = host's" \
-  "flash (B)" "RAM (B)" "stack (B)" "instructions/pixel"
-printf '%-26s %-14s %-10s %-21s %-11s %-22s %-20s %s\n' "Cortex-M7 (qemu mps2-an500)" \
-  "$refused/2 refused" "$bad_ok/5 exit 2" "$((m7_equal + m7_close))/$m7_compared ($m7_close ~)" "$flash" \
-  "$((static_ram + heap_bytes)) ($heap_bytes heap)" "$stack_bytes used, $static_stack max" \
-  "$ipp (VGA RGB565)"
-printf '(streaming, no frame buffer; RGB565 and YUYV, every frame size of the corpus; equal in every\n'
-printf ' key but time_us, "~": kh_corrected within 1e-12 (libm); RAM: .data + .bss + what start-up\n'
-printf ' allocated; stack: painted high-water mark, and the static worst path; instructions:\n'
-printf ' SysTick ticks x 40 under -icount shift=0, around the detector only)\n'
+printf '\n%-28s %-12s %-10s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "target" "link checks" \
+  "bad input" "frames = host" "flash (B)" "static RAM" "detector VGA" "detector QVGA" "stack (B)" \
+  "instructions/pixel"
+printf '%-28s %-12s %-10s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "Cortex-M7 (qemu mps2-an500)" \
+  "$refused/2 bad" "$bad_ok/5" "$((m7_equal + m7_close))/$m7_compared" "$flash" "$static_ram" \
+  "$((vga_detector + stack_bytes))" "$((qvga_detector + stack_bytes))" \
+  "$stack_bytes ($static_stack)" "$ipp (VGA RGB565)"
+printf '(the firmware streams each frame row by row, no frame buffer, RGB565 and YUYV at every frame\n'
+printf ' size of the corpus, against mdock features --config config/child-m7.yaml --raw on the host,\n'
+printf ' every key but time_us; %d of them kh_corrected within 1e-12 (newlib and glibc libm). Link\n' "$m7_close"
+printf ' checks: deliberately bad images refused. Static RAM: .data + .bss of the firmware (its\n'
+printf ' command-line buffer included). Detector: its state and row band + the stack. Stack: painted\n'
+printf ' high-water mark (static worst path). Instructions: SysTick ticks x 40 under -icount shift=0\n'
+printf ' around the detector, over the corpus'"'"'s VGA RGB565 frames; not cycles on silicon)\n'
+
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true
   echo "make embedded: aarch64 tests failed (log: $log)" >&2

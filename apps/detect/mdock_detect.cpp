@@ -166,11 +166,10 @@ void PrintJson(const std::string& file, const char* kernel, const Detection& d) 
       "\"num_groups\":%d,\"border_left\":%d,\"border_right\":%d,\"fit_rms_px\":%.17g,"
       "\"kv\":%.17g,\"kv_measured\":%s,\"vertical_points\":%d,\"vertical_fit_rms_px\":%.17g,"
       "\"kh_roll_corrected\":%.17g,\"capacity_exceeded\":%s}\n",
-      file.c_str(), kernel,
-      mdock::vision::ToString(d.status), d.found() ? "true" : "false", d.uh_px, d.vh_px, d.kh,
-      d.su_px, d.ng, d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px,
-      d.kv, d.kv_measured ? "true" : "false", d.vertical_points, d.vertical_fit_rms_px,
-      d.kh_roll_corrected, d.capacity_exceeded ? "true" : "false");
+      file.c_str(), kernel, mdock::vision::ToString(d.status), d.found() ? "true" : "false",
+      d.uh_px, d.vh_px, d.kh, d.su_px, d.ng, d.num_candidates, d.num_groups, d.border_left,
+      d.border_right, d.fit_rms_px, d.kv, d.kv_measured ? "true" : "false", d.vertical_points,
+      d.vertical_fit_rms_px, d.kh_roll_corrected, d.capacity_exceeded ? "true" : "false");
 }
 
 void SaveRaw(const std::string& dir, const std::string& path, const Frame& f) {
@@ -283,8 +282,8 @@ int main(int argc, char** argv) {
     if (!streaming || streaming->width_px() != f.width_px ||
         streaming->height_px() != f.height_px || streaming->format() != f.format) {
       if (streaming) ReportStreamingPeaks(*streaming);
-      streaming = std::make_unique<mdock::vision::StreamingDetector>(
-          DetectorParams{}, f.width_px, f.height_px, f.format);
+      streaming = std::make_unique<mdock::vision::StreamingDetector>(DetectorParams{}, f.width_px,
+                                                                     f.height_px, f.format);
     }
     PrintJson(path, "stream", streaming->Detect(view));
   }

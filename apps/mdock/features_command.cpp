@@ -28,7 +28,7 @@ namespace {
 struct FeaturesOptions {
   std::vector<std::string> paths;
   std::string frames_path, frame_format = "yuyv";  // a file of raw frames
-  std::string raw_spec;  // FORMAT:WxH: each PATH is one raw frame of it
+  std::string raw_spec;                            // FORMAT:WxH: each PATH is one raw frame of it
   std::string config_path;
   std::string overlay_dir;
   std::string impl = "fast";
@@ -197,9 +197,8 @@ int ForEachRawFile(const FeaturesOptions& opt, FrameProcessor& processor) {
     }
     io::FrameRef ref;
     ref.file = path;
-    ok = processor.Process(
-             ref, vision::ImageView::Packed(bytes.data(), spec.width_px, spec.height_px,
-                                            spec.format)) &&
+    ok = processor.Process(ref, vision::ImageView::Packed(bytes.data(), spec.width_px,
+                                                          spec.height_px, spec.format)) &&
          ok;
   }
   return ok ? 0 : 1;

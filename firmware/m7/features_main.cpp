@@ -6,6 +6,9 @@
 //   qemu-system-arm -M mps2-an500 -nographic -semihosting-config enable=on,target=native
 //     -kernel mdock_child_m7.elf -append "--raw rgb565:640x480 a.raw b.raw --json"
 //
+// Its detector's parameters are config/child-m7.yaml's, built in: the host gives the same
+// lines with `mdock features --config config/child-m7.yaml --raw ... --json`.
+//
 // Exit 0; 2 with one line on stderr for a bad argument or frame file. On stderr at the
 // end, one summary line: frames, pixels, the detector's SysTick ticks (instructions under
 // -icount shift=0: ticks x 40), the stack's high-water mark and what start-up allocated.
@@ -30,7 +33,7 @@ namespace mdock::firmware {
 namespace {
 
 constexpr int kMaxArgs = 512;
-char g_command_line[16384];
+char g_command_line[8192];  // the semihosting command line (file names)
 
 // newlib-nano's printf has no 64-bit conversions: decimal digits by hand.
 const char* FormatInt(long long v, char (&buf)[24]) {
@@ -201,21 +204,27 @@ int SplitCommandLine(char* line, char** argv) {
   return argc;
 }
 
+// config/child-m7.yaml: Table 1 with room for 64 candidate groups (the RAM budget).
+vision::DetectorParams ChildDetectorParams() {
+  vision::DetectorParams p;
+  p.max_groups = 64;
+  return p;
+}
+
 int RunFeatures(const Options& opt) {
-  const std::vector<std::string> problems = vision::StreamingDetector::Validate(
-      vision::DetectorParams{}, opt.width_px, opt.height_px, opt.format, {});
+  const vision::DetectorParams params = ChildDetectorParams();
+  const std::vector<std::string> problems =
+      vision::StreamingDetector::Validate(params, opt.width_px, opt.height_px, opt.format, {});
   if (!problems.empty()) FailWith("--raw: " + problems.front());
-  vision::StreamingDetector detector(vision::DetectorParams{}, opt.width_px, opt.height_px,
-                                     opt.format);
+  vision::StreamingDetector detector(params, opt.width_px, opt.height_px, opt.format);
   // The host's defaults (Table 1): what `mdock features` uses without --config.
   const config::CameraConfig camera_config;
-  const geometry::CameraIntrinsics camera = geometry::IntrinsicsFromDiagonalFov(
-      camera_config.width_px, camera_config.height_px,
-      camera_config.fov_diagonal_deg * util::kRadPerDeg);
+  const geometry::CameraIntrinsics camera =
+      geometry::IntrinsicsFromDiagonalFov(camera_config.width_px, camera_config.height_px,
+                                          camera_config.fov_diagonal_deg * util::kRadPerDeg);
   const double tilt_rad = camera_config.tilt_deg * util::kRadPerDeg;
   const std::size_t row_bytes =
       static_cast<std::size_t>(opt.width_px) * vision::BytesPerPixel(opt.format);
-  std::vector<std::uint8_t> row(row_bytes);  // one row: what the camera's DMA would fill
   SealHeap();
 
   std::uint64_t detector_ticks = 0;
@@ -227,8 +236,8 @@ int RunFeatures(const Options& opt) {
     const long length = semihosting::FileLength(handle);
     if (length != need) {
       char message[256];
-      std::snprintf(message, sizeof message, "%s: %ld bytes, a %dx%d %s frame is %ld", file,
-                    length, opt.width_px, opt.height_px, vision::ToString(opt.format), need);
+      std::snprintf(message, sizeof message, "%s: %ld bytes, a %dx%d %s frame is %ld", file, length,
+                    opt.width_px, opt.height_px, vision::ToString(opt.format), need);
       Fail(message);
     }
     std::uint64_t frame_ticks = 0;
@@ -236,11 +245,13 @@ int RunFeatures(const Options& opt) {
     detector.BeginFrame();
     frame_ticks += Ticks() - t0;
     for (int v = 0; v < opt.height_px; ++v) {
-      if (semihosting::Read(handle, row.data(), row_bytes) != static_cast<long>(row_bytes)) {
+      // Straight into the detector's band, as a camera's DMA would write the row.
+      if (semihosting::Read(handle, detector.RowBuffer(), row_bytes) !=
+          static_cast<long>(row_bytes)) {
         FailFile(file, "read error");
       }
       t0 = Ticks();
-      detector.PushRow(row.data());
+      detector.CommitRow();
       frame_ticks += Ticks() - t0;
     }
     t0 = Ticks();
@@ -281,7 +292,9 @@ extern "C" int FirmwareMain() {
   mdock::util::SetFatalHandler([](const char* message) { Fail(message); });
   static char* argv[kMaxArgs];
   if (!semihosting::CommandLine(g_command_line, sizeof g_command_line)) {
-    Fail("no command line (run under qemu-system-arm -semihosting-config enable=on ... -append ARGS)");
+    Fail(
+        "no command line (run under qemu-system-arm -semihosting-config enable=on ... -append "
+        "ARGS)");
   }
   const int argc = SplitCommandLine(g_command_line, argv);
   // argv[0] is the image's name when QEMU gives it (-kernel FILE -append ARGS).

@@ -45,7 +45,10 @@ __attribute__((section(".vectors"), used)) void (*const g_vectors[16])() = {
     FaultHandler,  // MemManage
     FaultHandler,  // BusFault
     FaultHandler,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
     FaultHandler,  // SVCall
     FaultHandler,  // DebugMonitor
     nullptr,
@@ -56,7 +59,8 @@ __attribute__((section(".vectors"), used)) void (*const g_vectors[16])() = {
 extern "C" void SysTickHandler() { g_tick_wraps = g_tick_wraps + 1; }
 
 extern "C" void FaultHandler() {
-  mdock::firmware::semihosting::WriteErr("mdock_child_m7: fault (bad memory access or instruction)\n");
+  mdock::firmware::semihosting::WriteErr(
+      "mdock_child_m7: fault (bad memory access or instruction)\n");
   mdock::firmware::semihosting::Exit(4);
 }
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "mdock/util/fail.hpp"
 #include "mdock/util/angles.hpp"
+#include "mdock/util/fail.hpp"
 #include "mdock/util/range_check.hpp"
 
 namespace mdock::robot {
@@ -16,8 +16,7 @@ namespace {
 const RobotConfig& Checked(const RobotConfig& config, const control::ChildTaskParams& params) {
   std::vector<std::string> problems = config.Validate();
   for (const std::string& p : params.Validate()) problems.push_back("child task: " + p);
-  if (!problems.empty())
-    util::FailInvalidArgument("child robot: " + util::JoinProblems(problems));
+  if (!problems.empty()) util::FailInvalidArgument("child robot: " + util::JoinProblems(problems));
   return config;
 }
 

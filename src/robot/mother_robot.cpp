@@ -16,8 +16,7 @@ control::MotherTaskParams CheckedParams(const RobotConfig& config,
   control::MotherTaskParams params = MotherTaskParamsFor(config, calibration, mode);
   std::vector<std::string> problems;
   for (const std::string& p : params.Validate()) problems.push_back("mother task: " + p);
-  if (!problems.empty())
-    util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
+  if (!problems.empty()) util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
   return params;
 }
 

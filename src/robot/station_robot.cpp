@@ -1,6 +1,5 @@
 #include "mdock/robot/station_robot.hpp"
 
-
 #include "mdock/util/fail.hpp"
 #include "mdock/util/range_check.hpp"
 
@@ -23,8 +22,7 @@ control::StationParams ParamsFor(const RobotConfig& config, const control::Calib
   p.lost_s = station.lost_s;
   std::vector<std::string> problems;
   for (const std::string& e : p.Validate()) problems.push_back("station: " + e);
-  if (!problems.empty())
-    util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
+  if (!problems.empty()) util::FailInvalidArgument("mother robot: " + util::JoinProblems(problems));
   return p;
 }
 

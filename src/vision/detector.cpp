@@ -175,10 +175,8 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
                 ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
                 origin_v + image.height_px, d);
   } else {
-    const MaskQuery query{{&image, origin_u, origin_v},
-                          ws.red_bits.data(),
-                          ws.green_bits.data(),
-                          ws.words_per_row};
+    const MaskQuery query{
+        {&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row};
     TraceAndFit(ws.params, query, Transposed<MaskQuery>{query}, ws.border_points,
                 ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
                 origin_v + image.height_px, d);

@@ -245,8 +245,8 @@ void FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
   d.kh = fit.slope;  // eq. 5
   d.fit_rms_px = fit.rms_px;
   d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
-  d.status = d.fit_rms_px <= params.max_fit_rms_px ? DetectStatus::kFound
-                                                   : DetectStatus::kPoorBorderFit;
+  d.status =
+      d.fit_rms_px <= params.max_fit_rms_px ? DetectStatus::kFound : DetectStatus::kPoorBorderFit;
 }
 
 // Fits kv from the vertical border's points (above, below: how many of them lie on each
@@ -337,14 +337,13 @@ struct Transposed {
 // util::FixedVector of PointPx, with room reserved (a trace never grows it).
 template <class ClassQuery, class TransposedQuery, class Points>
 void TraceAndFit(const DetectorParams& params, const ClassQuery& query,
-                 const TransposedQuery& transposed, Points& border_points,
-                 Points& vertical_points, int u_begin, int v_begin, int u_end, int v_end,
-                 Detection& d) {
+                 const TransposedQuery& transposed, Points& border_points, Points& vertical_points,
+                 int u_begin, int v_begin, int u_end, int v_end, Detection& d) {
   border_points.clear();
-  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px,
-                              -1, 0, border_points);
-  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px,
-                               +1, 0, border_points);
+  d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, -1,
+                              0, border_points);
+  d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, +1,
+                               0, border_points);
   FitBorder(params, border_points, d);
   d.kh_roll_corrected = d.kh;
   if (!d.found()) return;

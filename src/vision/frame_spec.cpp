@@ -6,8 +6,8 @@
 namespace mdock::vision {
 
 std::string ParseFrameSpec(const char* spec, FrameSpec* out) {
-  const std::string bad = std::string("expected FORMAT:WxH (e.g. rgb565:640x480), got '") + spec +
-                          "'";
+  const std::string bad =
+      std::string("expected FORMAT:WxH (e.g. rgb565:640x480), got '") + spec + "'";
   const char* colon = std::strchr(spec, ':');
   if (colon == nullptr) return bad;
   FrameSpec f;

@@ -12,8 +12,7 @@ namespace mdock::vision {
 namespace {
 
 // A run of consecutive rows (H_GS, one column) or columns (the vertical border, one row)
-// where the border test passes, with the R - G values at [first, first + count) along
-// the same column (row): what RefineBorderRow reads for any centre the trace may pick.
+// where the border test passes.
 struct Run {
   std::int16_t start, end;  // inclusive
   std::int16_t next;        // the column's next run (H runs; newest first), -1 at the end
@@ -57,13 +56,25 @@ inline Word ShiftedWordBack(const Word* row, int k, int shift) {
   return (hi << s) | (lo >> (kWordBits - s));
 }
 
-// Bits [lo, hi) of word k set (the columns a test is defined for).
-inline Word RangeMask(int k, int lo, int hi) {
-  const int base = k * kWordBits;
-  Word m = ~0u;
-  if (lo > base) m = lo - base >= kWordBits ? 0u : m & (~0u << (lo - base));
-  if (hi < base + kWordBits) m = hi <= base ? 0u : m & (~0u >> (kWordBits - (hi - base)));
-  return m;
+// A whole bit row shifted: bit u of out is bit u + shift (Forward) or u - shift (Back) of
+// row, zero where that lies outside it; the tests need no mask for the frame's edges.
+void ShiftRowForward(const Word* row, int words, int shift, Word* out) {
+  const int s = shift % kWordBits;
+  if (shift >= kWordBits || s == 0) {
+    for (int k = 0; k < words; ++k) out[k] = ShiftedWord(row, words, k, shift);
+    return;
+  }
+  for (int k = 0; k + 1 < words; ++k) out[k] = (row[k] >> s) | (row[k + 1] << (kWordBits - s));
+  out[words - 1] = row[words - 1] >> s;
+}
+void ShiftRowBack(const Word* row, int words, int shift, Word* out) {
+  const int s = shift % kWordBits;
+  if (shift >= kWordBits || s == 0) {
+    for (int k = 0; k < words; ++k) out[k] = ShiftedWordBack(row, k, shift);
+    return;
+  }
+  out[0] = row[0] << s;
+  for (int k = 1; k < words; ++k) out[k] = (row[k] << s) | (row[k - 1] >> (kWordBits - s));
 }
 
 inline int CountTrailingZeros(Word x) { return __builtin_ctz(x); }
@@ -73,7 +84,7 @@ inline int CountTrailingZeros(Word x) { return __builtin_ctz(x); }
 struct StreamingDetector::State {
   // Everything a frame fills has its capacity fixed here (util::FixedVector): nothing per
   // frame can allocate.
-  Detector::Workspace ws;  // params and rules only
+  Detector::Workspace ws;                 // params and rules only
   util::FixedVector<StreamGroup> groups;  // params.max_groups
   util::FixedVector<PointPx> border_points, vertical_points;
   int width = 0, height = 0;
@@ -81,36 +92,46 @@ struct StreamingDetector::State {
   StreamingLimits limits;
   int words = 0;       // per bit row
   int class_rows = 0;  // red/green bit rows kept
-  int band_rows = 0;   // R - G rows kept
-  std::vector<Word> red, green;       // class_rows x words
-  std::vector<std::int16_t> rg;       // band_rows x width
+  int band_rows = 0;   // pixel rows kept (the band)
+  std::size_t row_bytes = 0;
+  std::vector<Word> red, green;  // class_rows x words
+  // Whether a kept bit row has any red (bit 0) or green (bit 1): most rows have no
+  // benchmark, and their tests are skipped.
+  std::vector<std::uint8_t> colours;   // class_rows
+  bool open_runs[2] = {false, false};  // any H run open (prev_pass not all zero)
+  std::vector<std::uint8_t> band;      // band_rows x row_bytes: row v in slot v % band_rows
+  // RGB565's classes, 2 bits a pixel value: the default rule's in flash, another rule's
+  // built at start-up.
+  const std::uint32_t* rgb565_classes = nullptr;
+  std::unique_ptr<std::uint32_t[]> own_rgb565_classes;
   std::vector<Word> prev_pass[2];     // the last pass row's H tests (dir -1, +1)
   std::vector<std::int16_t> open[2];  // start row of each column's open H run
-  util::FixedVector<Run> runs;  // H and V runs, in arrival order
+  util::FixedVector<Run> runs;        // H and V runs, in arrival order
   util::FixedVector<std::int16_t> samples;
-  std::vector<std::int16_t> column_head;  // newest H run of each column, -1: none
-  std::vector<std::int16_t> row_first, row_end;        // V runs of row v: [first, end)
+  std::vector<std::int16_t> column_head;         // newest H run of each column, -1: none
+  std::vector<std::int16_t> row_first, row_end;  // V runs of row v: [first, end)
   int max_runs = 0;
   std::size_t sample_capacity = 0;
   std::vector<Word> scratch[2];
+  std::vector<Word> shifted[4];  // a row's bits shifted (the tests' neighbours)
   int next_row = 0;
   int num_candidates = 0;
   int peak_runs = 0, peak_samples = 0;
   bool capacity_exceeded = false;
 
-  void ClassifyRow(const std::uint8_t* row, Word* red_row, Word* green_row, std::int16_t* rg_row);
+  void ClassifyRow(const std::uint8_t* row, Word* red_row, Word* green_row);
+  int RedMinusGreen(const std::uint8_t* row, int u) const;
   void FindCandidates(int v);
   void JoinGroup(int u, int v);
   void TrackColumnRuns(int v);
   void FindRowRuns(int v);
   void CloseColumnRun(int dir, int u, int start, int end);
   bool AddRun(int start, int end, int dir, const std::int16_t* values, int count);
+  int Colours(int v) const { return colours[v % class_rows]; }
   Word* RedRow(int v) { return red.data() + static_cast<std::size_t>(v % class_rows) * words; }
-  Word* GreenRow(int v) {
-    return green.data() + static_cast<std::size_t>(v % class_rows) * words;
-  }
-  std::int16_t* RgRow(int v) {
-    return rg.data() + static_cast<std::size_t>(v % band_rows) * width;
+  Word* GreenRow(int v) { return green.data() + static_cast<std::size_t>(v % class_rows) * words; }
+  std::uint8_t* BandRow(int v) {
+    return band.data() + static_cast<std::size_t>(v % band_rows) * row_bytes;
   }
 };
 
@@ -126,7 +147,8 @@ struct HRunQuery {
     for (int i = s->column_head[u]; i >= 0; i = s->runs[i].next) {
       const Run& r = s->runs[i];
       const int first = SamplesFirst(r, b);
-      if (v >= first && v <= SamplesLast(r, b, s->height)) return s->samples[r.offset() + v - first];
+      if (v >= first && v <= SamplesLast(r, b, s->height))
+        return s->samples[r.offset() + v - first];
     }
     return 0;  // not reached: a chosen run's samples cover every row its refinement reads
   }
@@ -204,44 +226,145 @@ inline Rgb DecodeAt(const std::uint8_t* row, int u) {
   }
 }
 
-// Red and green bits and R - G of one row; red and green as ClassifyPixel says (the two
-// exclude each other), through the portable rule's table.
+// Red and green bits of one row, as ClassifyPixel says (the two exclude each other),
+// through the portable rule's table.
 template <PixelFormat kFormat>
 void ClassifyRowAs(const std::uint8_t* row, int width, const PortableRule& t, Word* red_row,
-                   Word* green_row, std::int16_t* rg_row) {
+                   Word* green_row) {
   for (int k = 0; k * kWordBits < width; ++k) {
     Word red_word = 0, green_word = 0;
     const int n = std::min(kWordBits, width - k * kWordBits);
     for (int i = 0; i < n; ++i) {
-      const int u = k * kWordBits + i;
-      const Rgb c = DecodeAt<kFormat>(row, u);
+      const Rgb c = DecodeAt<kFormat>(row, k * kWordBits + i);
       const int r = c.r, g = c.g, b = c.b;
       red_word |= static_cast<Word>(r >= t.min_main[g > b ? g : b]) << i;
       green_word |= static_cast<Word>(g >= t.min_main[r > b ? r : b]) << i;
-      rg_row[u] = static_cast<std::int16_t>(r - g);
     }
     red_row[k] = red_word;
     green_row[k] = green_word;
   }
 }
 
+constexpr bool kLittleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
+
+// RGB565 by one look-up a pixel: the 2 bits of its 16-bit value's class.
+// Bits 0-1 of the class word rotated right by 2 (x mod 16): the class of value x. The
+// rotation's count is taken mod 32 (a core's rotate by register does that itself).
+inline std::uint32_t ClassOf(const std::uint32_t* classes, unsigned x) {
+  const std::uint32_t w = classes[x >> 4];
+  const unsigned s = (x << 1) & 31u;
+  return (w >> s) | (w << ((32u - s) & 31u));
+}
+
+// 32 pixels of RGB565 into a red and a green word, pixel i at bit i.
+inline void ClassifyWordRgb565(const std::uint16_t* p, const std::uint32_t* classes, Word* red,
+                               Word* green) {
+  Word red_word = 0, green_word = 0;
+#if defined(__thumb2__)
+  // Thumb-2 (Cortex-M3/M4/M7): rotate by register takes its count mod 32 itself, and each
+  // class bit is shifted in from the top through the carry (lsrs, rrx): nine instructions
+  // a pixel with the load and the look-up. The same bits as the loop below (make embedded
+  // compares the firmware's detections with the host's).
+#pragma GCC unroll 16  // 16: fewer loop steps; 32 runs out of registers
+  for (int i = 0; i < kWordBits; ++i) {
+    const std::uint32_t x = p[i];
+    const std::uint32_t w = classes[x >> 4];
+    std::uint32_t c, t;
+    asm("ror %[c], %[w], %[s]\n\t"
+        "lsrs %[t], %[c], #1\n\t"
+        "rrx %[r], %[r]\n\t"
+        "lsrs %[t], %[c], #2\n\t"
+        "rrx %[g], %[g]"
+        : [c] "=&r"(c), [t] "=&r"(t), [r] "+r"(red_word), [g] "+r"(green_word)
+        : [w] "r"(w), [s] "r"(x << 1)
+        : "cc");
+  }
+#else
+  for (int i = 0; i < kWordBits; ++i) {
+    const std::uint32_t c = ClassOf(classes, p[i]);
+    red_word |= (c & 1u) << i;
+    green_word |= ((c >> 1) & 1u) << i;
+  }
+#endif
+  *red = red_word;
+  *green = green_word;
+}
+
+void ClassifyRowRgb565(const std::uint8_t* row, int width, const std::uint32_t* classes,
+                       Word* red_row, Word* green_row) {
+  const int full_words = kLittleEndian ? width / kWordBits : 0;
+  const auto* pixels = reinterpret_cast<const std::uint16_t*>(row);  // 2-byte aligned rows
+  for (int k = 0; k < full_words; ++k) {
+    ClassifyWordRgb565(pixels + k * kWordBits, classes, &red_row[k], &green_row[k]);
+  }
+  if (full_words * kWordBits < width) {
+    Word red_word = 0, green_word = 0;
+    const std::uint8_t* p = row + 2 * full_words * kWordBits;
+    for (int i = 0; i < width - full_words * kWordBits; ++i, p += 2) {
+      const std::uint32_t c = ClassOf(classes, p[0] | (p[1] << 8));
+      red_word |= static_cast<Word>(c & 1u) << i;
+      green_word |= static_cast<Word>((c >> 1) & 1u) << i;
+    }
+    red_row[full_words] = red_word;
+    green_row[full_words] = green_word;
+  }
+}
+
+// The class of every RGB565 value under a rule, 2 bits each (1 red, 2 green): 16 KiB.
+struct Rgb565Classes {
+  std::uint32_t words[65536 / 16];
+};
+constexpr void FillRgb565Classes(const ColourRule& rule, std::uint32_t* words) {
+  for (int w = 0; w < 65536 / 16; ++w) words[w] = 0;
+  for (int x = 0; x < 65536; ++x) {
+    const int r5 = (x >> 11) & 31, g6 = (x >> 5) & 63, b5 = x & 31;
+    const MainComponent c =
+        ClassifyPixel((r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2), rule);
+    const std::uint32_t bits =
+        c == MainComponent::kRed ? 1u : (c == MainComponent::kGreen ? 2u : 0u);
+    words[x >> 4] |= bits << ((x & 15) * 2);
+  }
+}
+constexpr Rgb565Classes MakeRgb565Classes(const ColourRule& rule) {
+  Rgb565Classes t{};
+  FillRgb565Classes(rule, t.words);
+  return t;
+}
+// The default rule's (DetectorParams{}), computed by the compiler: flash, not RAM, on a board.
+constexpr ColourRule kDefaultRule{};
+constexpr Rgb565Classes kDefaultRgb565Classes = MakeRgb565Classes(kDefaultRule);
+
+bool IsDefaultRule(const ColourRule& rule) {
+  return rule.ratio_q5 == kDefaultRule.ratio_q5 && rule.min_intensity == kDefaultRule.min_intensity;
+}
+
 }  // namespace
 
 void StreamingDetector::State::ClassifyRow(const std::uint8_t* row, Word* red_row,
-                                           Word* green_row, std::int16_t* rg_row) {
+                                           Word* green_row) {
   const PortableRule& t = ws.portable_rule;
-  std::fill(red_row, red_row + words, 0u);
-  std::fill(green_row, green_row + words, 0u);
-  switch (format) {
+  switch (format) {  // each writes every word of the two rows
     case PixelFormat::kRgb888:
-      return ClassifyRowAs<PixelFormat::kRgb888>(row, width, t, red_row, green_row, rg_row);
+      return ClassifyRowAs<PixelFormat::kRgb888>(row, width, t, red_row, green_row);
     case PixelFormat::kBgr888:
-      return ClassifyRowAs<PixelFormat::kBgr888>(row, width, t, red_row, green_row, rg_row);
+      return ClassifyRowAs<PixelFormat::kBgr888>(row, width, t, red_row, green_row);
     case PixelFormat::kRgb565:
-      return ClassifyRowAs<PixelFormat::kRgb565>(row, width, t, red_row, green_row, rg_row);
+      return ClassifyRowRgb565(row, width, rgb565_classes, red_row, green_row);
     case PixelFormat::kYuyv:
-      return ClassifyRowAs<PixelFormat::kYuyv>(row, width, t, red_row, green_row, rg_row);
+      return ClassifyRowAs<PixelFormat::kYuyv>(row, width, t, red_row, green_row);
   }
+}
+
+// R - G of one pixel of a kept row: only where a run keeps its samples.
+int StreamingDetector::State::RedMinusGreen(const std::uint8_t* row, int u) const {
+  Rgb c{0, 0, 0};
+  switch (format) {
+    case PixelFormat::kRgb888: c = DecodeAt<PixelFormat::kRgb888>(row, u); break;
+    case PixelFormat::kBgr888: c = DecodeAt<PixelFormat::kBgr888>(row, u); break;
+    case PixelFormat::kRgb565: c = DecodeAt<PixelFormat::kRgb565>(row, u); break;
+    case PixelFormat::kYuyv: c = DecodeAt<PixelFormat::kYuyv>(row, u); break;
+  }
+  return c.r - c.g;
 }
 
 // Section 3.1's check with row v as the upper pair, row v + o (just classified) as the
@@ -249,14 +372,17 @@ void StreamingDetector::State::ClassifyRow(const std::uint8_t* row, Word* red_ro
 // order straight into the groups.
 void StreamingDetector::State::FindCandidates(int v) {
   const int o = ws.params.check_offset_px;
+  if ((Colours(v) & Colours(v + o)) != 3) return;  // red and green in both rows, or none pass
   const Word* red_top = RedRow(v);
   const Word* green_top = GreenRow(v);
   const Word* red_bottom = RedRow(v + o);
   const Word* green_bottom = GreenRow(v + o);
+  Word* green_right = shifted[0].data();  // bit u: pixel u + o
+  Word* red_right = shifted[1].data();
+  ShiftRowForward(green_top, words, o, green_right);
+  ShiftRowForward(red_bottom, words, o, red_right);
   for (int k = 0; k < words; ++k) {
-    Word pass = red_top[k] & ShiftedWord(green_top, words, k, o) &
-                ShiftedWord(red_bottom, words, k, o) & green_bottom[k] &
-                RangeMask(k, 0, width - o);
+    Word pass = red_top[k] & green_right[k] & red_right[k] & green_bottom[k];
     while (pass != 0u) {
       const int u = k * kWordBits + CountTrailingZeros(pass);
       pass &= pass - 1u;
@@ -272,8 +398,8 @@ void StreamingDetector::State::FindCandidates(int v) {
 
 // As JoinNearestGroup: the nearest group within the radius, else a new one.
 void StreamingDetector::State::JoinGroup(int u, int v) {
-  int best = NearestGroup(groups.data(), static_cast<int>(groups.size()), u, v,
-                          ws.params.group_radius_px);
+  int best =
+      NearestGroup(groups.data(), static_cast<int>(groups.size()), u, v, ws.params.group_radius_px);
   if (best < 0) {
     if (static_cast<int>(groups.size()) >= ws.params.max_groups) {
       capacity_exceeded = true;
@@ -308,7 +434,9 @@ void StreamingDetector::State::CloseColumnRun(int dir, int u, int start, int end
   const int first = std::max(0, start - b - 1);
   const int last = std::min(height - 1, end + b + 1);
   std::int16_t column[4 * 32 + 2];  // a run is at most 2 b rows long, b <= 32
-  for (int v = first; v <= last; ++v) column[v - first] = RgRow(v)[u];
+  for (int v = first; v <= last; ++v) {
+    column[v - first] = static_cast<std::int16_t>(RedMinusGreen(BandRow(v), u));
+  }
   if (!AddRun(start, end, dir, column, last - first + 1)) return;
   runs.back().next = column_head[u];
   column_head[u] = static_cast<std::int16_t>(runs.size() - 1);
@@ -318,15 +446,22 @@ void StreamingDetector::State::CloseColumnRun(int dir, int u, int start, int end
 // for dir -1 when (u, v - b) is red and (u, v + b) green, for +1 the other way round.
 void StreamingDetector::State::TrackColumnRuns(int v) {
   const int b = ws.params.border_offset_px;
+  const int top = Colours(v - b), bottom = Colours(v + b);
+  const bool may_pass[2] = {(top & 1) && (bottom & 2), (top & 2) && (bottom & 1)};
   const Word* red_top = RedRow(v - b);
   const Word* green_top = GreenRow(v - b);
   const Word* red_bottom = RedRow(v + b);
   const Word* green_bottom = GreenRow(v + b);
   for (int side = 0; side < 2; ++side) {
+    if (!may_pass[side] && !open_runs[side]) continue;  // nothing starts, nothing ends
     const int dir = side == 0 ? -1 : +1;
     Word* prev = prev_pass[side].data();
+    Word any = 0;
     for (int k = 0; k < words; ++k) {
-      const Word pass = side == 0 ? red_top[k] & green_bottom[k] : green_top[k] & red_bottom[k];
+      const Word pass = !may_pass[side] ? 0u
+                        : side == 0     ? red_top[k] & green_bottom[k]
+                                        : green_top[k] & red_bottom[k];
+      any |= pass;
       Word ended = prev[k] & ~pass, started = pass & ~prev[k];
       while (ended != 0u) {
         const int u = k * kWordBits + CountTrailingZeros(ended);
@@ -340,6 +475,7 @@ void StreamingDetector::State::TrackColumnRuns(int v) {
       }
       prev[k] = pass;
     }
+    open_runs[side] = any != 0u;
   }
 }
 
@@ -349,19 +485,25 @@ void StreamingDetector::State::FindRowRuns(int v) {
   const int b = ws.params.border_offset_px;
   const Word* red_row = RedRow(v);
   const Word* green_row = GreenRow(v);
-  const std::int16_t* rg_row = RgRow(v);
+  const std::uint8_t* pixels = BandRow(v);
   row_first[v] = static_cast<std::int16_t>(runs.size());
+  row_end[v] = row_first[v];
+  if (Colours(v) != 3) return;           // a row without both colours has no vertical border
+  Word* red_before = shifted[0].data();  // bit u: pixel u - b
+  Word* green_before = shifted[1].data();
+  Word* red_after = shifted[2].data();  // bit u: pixel u + b
+  Word* green_after = shifted[3].data();
+  ShiftRowBack(red_row, words, b, red_before);
+  ShiftRowBack(green_row, words, b, green_before);
+  ShiftRowForward(red_row, words, b, red_after);
+  ShiftRowForward(green_row, words, b, green_after);
+  for (int k = 0; k < words; ++k) {
+    scratch[0][k] = red_before[k] & green_after[k];
+    scratch[1][k] = green_before[k] & red_after[k];
+  }
   for (int side = 0; side < 2; ++side) {
     const int dir = side == 0 ? -1 : +1;
     Word* pass = scratch[side].data();
-    for (int k = 0; k < words; ++k) {
-      const Word before_red = ShiftedWordBack(red_row, k, b);  // bit u: pixel u - b
-      const Word before_green = ShiftedWordBack(green_row, k, b);
-      const Word after_red = ShiftedWord(red_row, words, k, b);  // bit u: pixel u + b
-      const Word after_green = ShiftedWord(green_row, words, k, b);
-      pass[k] = (side == 0 ? before_red & after_green : before_green & after_red) &
-                RangeMask(k, b, width - b);
-    }
     for (int k = 0; k < words; ++k) {
       while (pass[k] != 0u) {
         const int start = k * kWordBits + CountTrailingZeros(pass[k]);
@@ -370,7 +512,11 @@ void StreamingDetector::State::FindRowRuns(int v) {
         for (int u = start; u <= end; ++u) pass[u / kWordBits] &= ~(Word{1} << (u % kWordBits));
         const int first = std::max(0, start - b - 1);
         const int last = std::min(width - 1, end + b + 1);
-        AddRun(start, end, dir, rg_row + first, last - first + 1);
+        std::int16_t values[4 * 32 + 2];  // a run is at most 2 b long, b <= 32
+        for (int x = first; x <= last; ++x) {
+          values[x - first] = static_cast<std::int16_t>(RedMinusGreen(pixels, x));
+        }
+        AddRun(start, end, dir, values, last - first + 1);
       }
     }
   }
@@ -404,21 +550,27 @@ StreamingCapacities StreamingDetector::Capacities(const DetectorParams& params, 
   // A clean benchmark across the whole frame gives a run per column and per row.
   c.runs = limits.max_runs > 0 ? limits.max_runs : width_px + height_px;
   // A run is at most 2 b long (a sharp border's are) and keeps 2 b + 2 samples more.
-  c.samples = limits.max_samples > 0 ? limits.max_samples
-                                     : c.runs * (4 * params.border_offset_px + 2);
+  c.samples =
+      limits.max_samples > 0 ? limits.max_samples : c.runs * (4 * params.border_offset_px + 2);
   return c;
 }
 
 StreamingMemory StreamingDetector::MemoryFor(const DetectorParams& params, int width_px,
-                                             int height_px, const StreamingLimits& limits) {
+                                             int height_px, PixelFormat format,
+                                             const StreamingLimits& limits) {
   const std::size_t words = static_cast<std::size_t>(width_px + kWordBits - 1) / kWordBits;
   const std::size_t class_rows =
       static_cast<std::size_t>(std::max(params.check_offset_px, 2 * params.border_offset_px) + 1);
   const std::size_t band_rows = static_cast<std::size_t>(4 * params.border_offset_px + 2);
   const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
   StreamingMemory m;
-  m.band = 2 * class_rows * words * sizeof(Word) + band_rows * width_px * sizeof(std::int16_t) +
-           4 * words * sizeof(Word);
+  m.band = 2 * class_rows * words * sizeof(Word) +
+           band_rows * static_cast<std::size_t>(width_px) * BytesPerPixel(format) +
+           8 * words * sizeof(Word) + class_rows;
+  // Another colour rule than the default keeps its RGB565 classes in RAM.
+  if (format == PixelFormat::kRgb565 && !IsDefaultRule(params.colour_rule())) {
+    m.band += sizeof(Rgb565Classes);
+  }
   m.runs = cap.runs * sizeof(Run) + cap.samples * sizeof(std::int16_t) +
            (3 * static_cast<std::size_t>(width_px) + 2 * height_px) * sizeof(std::int16_t);
   m.groups = params.max_groups * sizeof(StreamGroup);
@@ -429,8 +581,7 @@ StreamingMemory StreamingDetector::MemoryFor(const DetectorParams& params, int w
 StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px, int height_px,
                                      PixelFormat format, const StreamingLimits& limits)
     : s_(std::make_unique<State>()) {
-  const std::vector<std::string> problems =
-      Validate(params, width_px, height_px, format, limits);
+  const std::vector<std::string> problems = Validate(params, width_px, height_px, format, limits);
   if (!problems.empty()) {
     std::string message = "streaming detector: ";
     for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "; " : "") + problems[i];
@@ -450,13 +601,23 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   // The H runs' samples reach 2 b + 1 rows before a run (at most 2 b long) and b + 1 after.
   s.band_rows = 4 * params.border_offset_px + 2;
   s.red.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
+  s.colours.assign(static_cast<std::size_t>(s.class_rows), 0);
   s.green.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
-  s.rg.assign(static_cast<std::size_t>(s.band_rows) * width_px, 0);
+  s.row_bytes = static_cast<std::size_t>(width_px) * BytesPerPixel(format);
+  s.band.assign(static_cast<std::size_t>(s.band_rows) * s.row_bytes, 0);
+  if (IsDefaultRule(s.ws.rule)) {
+    s.rgb565_classes = kDefaultRgb565Classes.words;
+  } else if (format == PixelFormat::kRgb565) {
+    s.own_rgb565_classes = std::make_unique<std::uint32_t[]>(65536 / 16);
+    FillRgb565Classes(s.ws.rule, s.own_rgb565_classes.get());
+    s.rgb565_classes = s.own_rgb565_classes.get();
+  }
   for (int side = 0; side < 2; ++side) {
     s.prev_pass[side].assign(s.words, 0u);
     s.open[side].assign(width_px, 0);
     s.scratch[side].assign(s.words, 0u);
   }
+  for (auto& w : s.shifted) w.assign(s.words, 0u);
   const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
   s.max_runs = cap.runs;
   s.sample_capacity = static_cast<std::size_t>(cap.samples);
@@ -466,7 +627,7 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   s.row_first.assign(height_px, 0);
   s.row_end.assign(height_px, 0);
   s.groups.Reserve(static_cast<std::size_t>(params.max_groups));
-  s.border_points.Reserve(static_cast<std::size_t>(width_px));  // one point a column
+  s.border_points.Reserve(static_cast<std::size_t>(width_px));     // one point a column
   s.vertical_points.Reserve(static_cast<std::size_t>(height_px));  // one point a row
   BeginFrame();
 }
@@ -487,20 +648,34 @@ void StreamingDetector::BeginFrame() {
   std::fill(s.row_first.begin(), s.row_first.end(), 0);
   std::fill(s.row_end.begin(), s.row_end.end(), 0);
   for (auto& p : s.prev_pass) std::fill(p.begin(), p.end(), 0u);
+  s.open_runs[0] = s.open_runs[1] = false;
 }
 
-void StreamingDetector::PushRow(const std::uint8_t* row) {
+std::uint8_t* StreamingDetector::RowBuffer() { return s_->BandRow(s_->next_row); }
+
+void StreamingDetector::CommitRow() {
   State& s = *s_;
   if (s.next_row >= s.height) {
     ++s.next_row;  // counted, so that EndFrame reports the frame as invalid
     return;
   }
   const int r = s.next_row++;
-  s.ClassifyRow(row, s.RedRow(r), s.GreenRow(r), s.RgRow(r));
+  Word* red_row = s.RedRow(r);
+  Word* green_row = s.GreenRow(r);
+  s.ClassifyRow(s.BandRow(r), red_row, green_row);
+  Word any_red = 0, any_green = 0;
+  for (int k = 0; k < s.words; ++k) any_red |= red_row[k], any_green |= green_row[k];
+  s.colours[r % s.class_rows] =
+      static_cast<std::uint8_t>((any_red != 0u ? 1 : 0) | (any_green != 0u ? 2 : 0));
   const int o = s.ws.params.check_offset_px, b = s.ws.params.border_offset_px;
   if (r - o >= 0) s.FindCandidates(r - o);
   if (r - 2 * b >= 0) s.TrackColumnRuns(r - b);
   s.FindRowRuns(r);
+}
+
+void StreamingDetector::PushRow(const std::uint8_t* row) {
+  if (s_->next_row < s_->height) std::memcpy(RowBuffer(), row, s_->row_bytes);
+  CommitRow();
 }
 
 Detection StreamingDetector::EndFrame() {
@@ -542,8 +717,8 @@ Detection StreamingDetector::EndFrame() {
     if (d.ng < s.ws.params.min_group_size) {
       d.status = DetectStatus::kGroupTooSmall;
     } else {
-      TraceAndFit(s.ws.params, HRunQuery{&s}, VRunQuery{&s}, s.border_points, s.vertical_points,
-                  0, 0, s.width, s.height, d);
+      TraceAndFit(s.ws.params, HRunQuery{&s}, VRunQuery{&s}, s.border_points, s.vertical_points, 0,
+                  0, s.width, s.height, d);
     }
   }
   d.capacity_exceeded = s.capacity_exceeded;
@@ -566,7 +741,7 @@ int StreamingDetector::width_px() const { return s_->width; }
 int StreamingDetector::height_px() const { return s_->height; }
 PixelFormat StreamingDetector::format() const { return s_->format; }
 StreamingMemory StreamingDetector::memory() const {
-  return MemoryFor(s_->ws.params, s_->width, s_->height, s_->limits);
+  return MemoryFor(s_->ws.params, s_->width, s_->height, s_->format, s_->limits);
 }
 int StreamingDetector::peak_runs() const { return s_->peak_runs; }
 int StreamingDetector::peak_samples() const { return s_->peak_samples; }

@@ -80,12 +80,8 @@ std::vector<std::uint8_t> Encode(const Scene& s, PixelFormat format) {
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint8_t r = s.rgb[3 * i], g = s.rgb[3 * i + 1], b = s.rgb[3 * i + 2];
     switch (format) {
-      case PixelFormat::kRgb888:
-        out[3 * i] = r, out[3 * i + 1] = g, out[3 * i + 2] = b;
-        break;
-      case PixelFormat::kBgr888:
-        out[3 * i] = b, out[3 * i + 1] = g, out[3 * i + 2] = r;
-        break;
+      case PixelFormat::kRgb888: out[3 * i] = r, out[3 * i + 1] = g, out[3 * i + 2] = b; break;
+      case PixelFormat::kBgr888: out[3 * i] = b, out[3 * i + 1] = g, out[3 * i + 2] = r; break;
       case PixelFormat::kRgb565: {
         const int x = ((r >> 3) << 11) | ((g >> 2) << 5) | (b >> 3);
         out[2 * i] = static_cast<std::uint8_t>(x & 0xff);
@@ -145,7 +141,8 @@ TEST_P(StreamingMatchesDetector, OnRandomScenesBitForBit) {
     streaming.BeginFrame();
     for (int v = 0; v < height; ++v) streaming.PushRow(view.Row(v));
     const Detection s = streaming.EndFrame();
-    ASSERT_FALSE(s.capacity_exceeded) << streaming.peak_runs() << " runs, " << streaming.peak_samples() << " samples";
+    ASSERT_FALSE(s.capacity_exceeded)
+        << streaming.peak_runs() << " runs, " << streaming.peak_samples() << " samples";
     const Detection r = reference.Detect(view);
     ExpectSame(s, r);
     ExpectSame(s, fast.Detect(view));
@@ -159,6 +156,44 @@ INSTANTIATE_TEST_SUITE_P(AllFormats, StreamingMatchesDetector,
                          ::testing::Values(PixelFormat::kRgb888, PixelFormat::kBgr888,
                                            PixelFormat::kRgb565, PixelFormat::kYuyv),
                          [](const auto& info) { return std::string(ToString(info.param)); });
+
+TEST(StreamingDetector, AnotherColourRuleClassifiesRgb565AsTheReference) {
+  // Not the default rule: its RGB565 table is built at start-up, not taken from flash.
+  DetectorParams params;
+  params.dominance_ratio = 1.3;
+  params.min_intensity = 25;
+  Detector reference(params, DetectorImpl::kReference);
+  StreamingDetector streaming(params, 640, 480, PixelFormat::kRgb565);
+  EXPECT_GT(
+      streaming.memory().band,
+      StreamingDetector::MemoryFor(DetectorParams{}, 640, 480, PixelFormat::kRgb565, {}).band);
+  int found = 0;
+  for (std::uint32_t seed = 500; seed < 520; ++seed) {
+    SCOPED_TRACE(testing::Message() << "seed " << seed);
+    const Scene scene = RandomScene(seed, 640, 480);
+    const std::vector<std::uint8_t> bytes = Encode(scene, PixelFormat::kRgb565);
+    const ImageView view = ImageView::Packed(bytes.data(), 640, 480, PixelFormat::kRgb565);
+    const Detection s = streaming.Detect(view);
+    ExpectSame(s, reference.Detect(view));
+    found += s.found();
+  }
+  EXPECT_GE(found, 10);
+}
+
+TEST(StreamingDetector, RowsWrittenInPlaceEqualRowsPushed) {
+  // The zero-copy path (a DMA writes into RowBuffer()) against PushRow.
+  const Scene scene = RandomScene(11, 640, 480);
+  const std::vector<std::uint8_t> bytes = Encode(scene, PixelFormat::kYuyv);
+  const ImageView view = ImageView::Packed(bytes.data(), 640, 480, PixelFormat::kYuyv);
+  StreamingDetector streaming(DetectorParams{}, 640, 480, PixelFormat::kYuyv);
+  const Detection pushed = streaming.Detect(view);
+  streaming.BeginFrame();
+  for (int v = 0; v < 480; ++v) {
+    std::copy(view.Row(v), view.Row(v) + 640 * 2, streaming.RowBuffer());
+    streaming.CommitRow();
+  }
+  ExpectSame(streaming.EndFrame(), pushed);
+}
 
 TEST(StreamingDetector, AFrameIsReusedAndRepeatsItsAnswer) {
   const Scene scene = RandomScene(7, 640, 480);
@@ -221,8 +256,10 @@ TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
 TEST(StreamingDetector, MemoryGrowsWithTheSidesNotTheArea) {
   // No frame buffer: doubling both sides (four times the pixels) about doubles the memory.
   const DetectorParams params;
-  const std::size_t vga = StreamingDetector::MemoryFor(params, 640, 480, {}).total();
-  const std::size_t twice = StreamingDetector::MemoryFor(params, 1280, 960, {}).total();
+  const std::size_t vga =
+      StreamingDetector::MemoryFor(params, 640, 480, PixelFormat::kRgb565, {}).total();
+  const std::size_t twice =
+      StreamingDetector::MemoryFor(params, 1280, 960, PixelFormat::kRgb565, {}).total();
   EXPECT_LT(twice, 2 * vga);
   EXPECT_LT(vga, 640u * 480u * 2u / 8u);  // under an eighth of one VGA RGB565 frame
   EXPECT_EQ(StreamingDetector(params, 640, 480, PixelFormat::kRgb565).memory().total(), vga);

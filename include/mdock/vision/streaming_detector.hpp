@@ -1,10 +1,11 @@
 // The benchmark detector fed one row at a time, as a camera's DMA delivers a frame, for a
 // child whose computer has no room for a frame buffer (a Cortex-M7 with a few hundred KiB
-// of SRAM). It keeps a band of 4 b + 2 rows (b = border_offset_px) of R - G values, the
-// last check_offset_px + 1 rows as red and green bits, and what the border traces need of
-// the rest: the runs of rows (and columns) where the lateral (vertical) border test
-// passes, each with the R - G values its sub-pixel refinement reads. At the frame's end it
-// groups, traces and fits exactly as Detector does, on those runs instead of pixels.
+// of SRAM). It keeps a band of the last 4 b + 2 rows (b = border_offset_px) of pixels,
+// the last check_offset_px + 1 rows as red and green bits, and what the border traces need
+// of the rest: the runs of rows (and columns) where the lateral (vertical) border test
+// passes, each with the R - G values its sub-pixel refinement reads. RGB565 classifies by
+// one look-up of a 16 KiB table a pixel (in flash for the default colour rule). At the frame's end
+// it groups, traces and fits exactly as Detector does, on those runs instead of pixels.
 //
 // Same answer as Detector, bit for bit, whenever capacity_exceeded is false (the tests
 // compare them frame by frame); no extra latency: a frame's result is ready when its last
@@ -61,24 +62,29 @@ class StreamingDetector {
   static std::vector<std::string> Validate(const DetectorParams& params, int width_px,
                                            int height_px, PixelFormat format,
                                            const StreamingLimits& limits);
-  static StreamingCapacities Capacities(const DetectorParams& params, int width_px,
-                                        int height_px, const StreamingLimits& limits);
+  static StreamingCapacities Capacities(const DetectorParams& params, int width_px, int height_px,
+                                        const StreamingLimits& limits);
   // What the constructor would allocate for these (valid) arguments.
   static StreamingMemory MemoryFor(const DetectorParams& params, int width_px, int height_px,
-                                   const StreamingLimits& limits);
+                                   PixelFormat format, const StreamingLimits& limits);
 
   // Fails (util::FailInvalidArgument) listing every problem Validate() finds.
-  StreamingDetector(const DetectorParams& params, int width_px, int height_px,
-                    PixelFormat format, const StreamingLimits& limits = {});
+  StreamingDetector(const DetectorParams& params, int width_px, int height_px, PixelFormat format,
+                    const StreamingLimits& limits = {});
   ~StreamingDetector();
   StreamingDetector(StreamingDetector&&) noexcept;
   StreamingDetector& operator=(StreamingDetector&&) noexcept;
 
   // Starts a frame; its rows then come in order, top first.
   void BeginFrame();
-  // One row: width_px pixels of the format, packed (width * BytesPerPixel bytes).
-  // Rows beyond the frame's height are ignored (EndFrame reports kInvalidImage).
+  // One row: width_px pixels of the format, packed (width * BytesPerPixel bytes), copied
+  // into the band. Rows beyond the frame's height are ignored (EndFrame reports
+  // kInvalidImage).
   void PushRow(const std::uint8_t* row);
+  // Without the copy: where the next row goes (a camera's DMA, or a file read, writes it
+  // there), then CommitRow() to take it.
+  std::uint8_t* RowBuffer();
+  void CommitRow();
   // The frame's detection (time_us 0: the caller times what it feeds). kInvalidImage when
   // the frame did not get exactly height_px rows.
   Detection EndFrame();
