@@ -29,6 +29,10 @@ set(MDOCK_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conv
 # child's firmware, nothing that needs an operating system.
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set(CMAKE_POSITION_INDEPENDENT_CODE OFF)  # one image at a fixed address: no GOT
+  set(MDOCK_FULL_FRAME_DETECTOR OFF CACHE BOOL "" FORCE)  # the firmware streams its frames
+  # Flash is the budget: optimise for size, and for speed only the per-pixel code
+  # (src/CMakeLists.txt).
+  string(REPLACE "-O3" "-Os" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
   add_subdirectory(src)
   add_subdirectory(src/robot)
   add_subdirectory(firmware/m7)

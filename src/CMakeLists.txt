@@ -42,6 +42,11 @@ elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
   target_sources(mdock_core PRIVATE vision/classify_neon.cpp)  # Advanced SIMD is baseline
 endif()
 
+# A bare-metal build optimises for size (flash), but the streaming detector for speed.
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+  set_source_files_properties(vision/streaming_detector.cpp PROPERTIES COMPILE_OPTIONS -O3)
+endif()
+
 install(TARGETS mdock_core EXPORT mdockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -33,9 +33,9 @@ def main():
             va, vb = ja.get(k), jb.get(k)
             if va == vb and type(va) == type(vb):
                 continue
-            if k in close and isinstance(va, float) and isinstance(vb, float) and \
-                    abs(va - vb) <= close[k]:
-                within = True
+            numbers = all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in (va, vb))
+            if k in close and numbers and abs(va - vb) <= close[k]:
+                within = within or va != vb
                 continue
             bad.append(f"{k}: {va!r} vs {vb!r}")
         if bad:

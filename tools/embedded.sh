@@ -127,6 +127,24 @@ for format in rgb565 yuyv; do
     [ "$format:$wh" = "rgb565:320x240" ] && qvga_detector=$(value detector_bytes)
   done
 done
+# The child's whole computer: the VGA RGB565 frames, 15 a second, through the child robot
+# (task machine, control laws) fed the streaming detector's detections, against
+# mdock-detect --child on the host (whole frames): the same states and transitions at the
+# same frames, wheel commands within 1e-9.
+raw="$corpus/raw_rgb565"
+names=$(cd "$raw" && for f in *.raw; do
+  if [ "$(stat -c %s "$f")" = 614400 ]; then echo "$f"; fi
+done | paste -sd ' ')
+(cd "$raw" && "$OLDPWD/$host/apps/detect/mdock-detect" --child --raw rgb565:640x480 $names) \
+  >"$raw/host_child.jsonl"
+(cd "$raw" && "${qemu_m7[@]}" -append "--raw rgb565:640x480 $names --child") \
+  >"$raw/m7_child.jsonl" 2>"$raw/m7_child.err" || { cat "$raw/m7_child.err" >&2; exit 1; }
+child_result=$(python3 tools/compare_jsonl.py "$raw/host_child.jsonl" "$raw/m7_child.jsonl" \
+  --close v_mps=1e-9 --close omega_radps=1e-9) || m7_mismatch+=" --child"
+read -r ce cc cd ct < <(sed -E 's/equal=([0-9]+) close=([0-9]+) differ=([0-9]+) of ([0-9]+).*/\1 \2 \3 \4/' <<<"$child_result")
+[ "$cd" -eq 0 ] || echo "$child_result" >&2
+transitions=$(grep -vc '"transition":""' "$raw/host_child.jsonl" || true)
+
 # Bad input to the firmware: one line on stderr and exit code 2 from qemu, each.
 bad_ok=0
 bad_dir="$corpus/bad"
@@ -151,6 +169,10 @@ flash=$(($(section .text) + $(section .ARM.exidx) + $(section .data)))
 static_ram=$(($(section .data) + $(section .bss)))
 static_stack=$(python3 tools/stack_budget.py "$elf" --ci-dir "$m7" --root FirmwareMain \
   --interrupt SysTickHandler 2>/dev/null | sed -E 's/.*worst_stack_bytes=([0-9]+).*/\1/')
+# The detector's own worst stack (its per-frame functions, with an interrupt on top).
+detector_stack=$(python3 tools/stack_budget.py "$elf" --ci-dir "$m7" \
+  --root mdock::vision::StreamingDetector::CommitRow --root mdock::vision::StreamingDetector::EndFrame \
+  --interrupt SysTickHandler 2>/dev/null | sed -E 's/.*worst_stack_bytes=([0-9]+).*/\1/' | sort -n | tail -1)
 ipp=$(awk -v i="$vga_instructions" -v p="$vga_pixels" 'BEGIN {printf "%.1f", p ? i / p : 0}')
 
 printf '\n%-26s %-13s %-24s %-18s %s\n' "target" "tests passed" "detections = host's" \
@@ -159,20 +181,25 @@ printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - fa
   "$equal/$compared ($found found)" "$text" "$kernels"
 printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
-printf '\n%-28s %-12s %-10s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "target" "link checks" \
-  "bad input" "frames = host" "flash (B)" "static RAM" "detector VGA" "detector QVGA" "stack (B)" \
-  "instructions/pixel"
-printf '%-28s %-12s %-10s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "Cortex-M7 (qemu mps2-an500)" \
-  "$refused/2 bad" "$bad_ok/5" "$((m7_equal + m7_close))/$m7_compared" "$flash" "$static_ram" \
-  "$((vga_detector + stack_bytes))" "$((qvga_detector + stack_bytes))" \
+printf '\n%-28s %-12s %-10s %-15s %-14s %-10s %-10s %-13s %-13s %-16s %s\n' "target" \
+  "link checks" "bad input" "frames = host" "child = host" "flash (B)" "static RAM" \
+  "detector VGA" "detector QVGA" "stack (B)" "instructions/pixel"
+printf '%-28s %-12s %-10s %-15s %-14s %-10s %-10s %-13s %-13s %-16s %s\n' "Cortex-M7 (qemu mps2-an500)" \
+  "$refused/2 bad" "$bad_ok/5" "$((m7_equal + m7_close))/$m7_compared" "$((ce + cc))/$ct ($transitions tr)" \
+  "$flash" "$static_ram" \
+  "$((vga_detector + detector_stack))" "$((qvga_detector + detector_stack))" \
   "$stack_bytes ($static_stack)" "$ipp (VGA RGB565)"
 printf '(the firmware streams each frame row by row, no frame buffer, RGB565 and YUYV at every frame\n'
 printf ' size of the corpus, against mdock features --config config/child-m7.yaml --raw on the host,\n'
-printf ' every key but time_us; %d of them kh_corrected within 1e-12 (newlib and glibc libm). Link\n' "$m7_close"
+printf ' every key but time_us; %d of them kh_corrected within 1e-12 (newlib and glibc libm). Child:\n' "$m7_close"
+printf ' the VGA frames as a 15 Hz sequence through the child robot, against mdock-detect --child:\n'
+printf ' states and transitions (tr) equal at every frame, wheel commands within 1e-9. Link\n'
 printf ' checks: deliberately bad images refused. Static RAM: .data + .bss of the firmware (its\n'
-printf ' command-line buffer included). Detector: its state and row band + the stack. Stack: painted\n'
-printf ' high-water mark (static worst path). Instructions: SysTick ticks x 40 under -icount shift=0\n'
-printf ' around the detector, over the corpus'"'"'s VGA RGB565 frames; not cycles on silicon)\n'
+printf ' command-line buffer included). Detector: its state and row band + its worst stack (%d B,\n' "$detector_stack"
+printf ' static). Stack: the whole firmware'"'"'s, painted high-water mark (static worst path). Flash:\n'
+printf ' the whole child (detector, task machine, control laws). Instructions: SysTick ticks x 40\n'
+printf ' under -icount shift=0
+printf ' around the detector,\n over the corpus'"'"'s VGA RGB565 frames; not cycles on silicon)\n'
 
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true

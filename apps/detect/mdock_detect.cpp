@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "mdock/robot/board_child.hpp"
+#include "mdock/robot/child_robot.hpp"
 #include "mdock/vision/detector.hpp"
 #include "mdock/vision/frame_spec.hpp"
 #include "mdock/vision/streaming_detector.hpp"
@@ -182,6 +184,22 @@ void SaveRaw(const std::string& dir, const std::string& path, const Frame& f) {
   if (std::fclose(file) != 0 || !ok) Fail("--save-raw: " + out + ": write error");
 }
 
+// Frame k at 15 Hz through the child robot (the board's child, whole), one JSON line: what
+// the firmware's --child prints for the same frames.
+void StepChild(mdock::robot::ChildRobot& child, const std::string& file, std::uint32_t k,
+               const ImageView& view) {
+  mdock::robot::ChildInputs in;
+  in.frame = &view;
+  in.frame_stamp_s = in.stamp_clock_s = in.steady_s = k / 15.0;
+  const mdock::robot::ChildOutputs out = child.Step(in);
+  std::printf(
+      "{\"file\":\"%s\",\"frame\":%u,\"use\":\"%s\",\"found\":%s,\"state\":\"%s\","
+      "\"transition\":\"%s\",\"v_mps\":%.17g,\"omega_radps\":%.17g}\n",
+      file.c_str(), k, mdock::robot::ToString(out.frame), out.measured.found ? "true" : "false",
+      mdock::control::ToString(child.task().state), out.transitioned ? out.transition.cause : "",
+      out.command.v_mps, out.command.omega_radps);
+}
+
 // What a board must hold: the most runs and samples any frame needed, against the limits.
 void ReportStreamingPeaks(const mdock::vision::StreamingDetector& s) {
   std::fprintf(stderr, "mdock-detect: stream %dx%d: peak %d runs, %d samples; memory %zu B\n",
@@ -196,7 +214,7 @@ int main(int argc, char** argv) {
   PixelFormat raw_format = PixelFormat::kRgb888;
   int raw_w = 0, raw_h = 0;
   DetectorImpl impl = DetectorImpl::kFast;
-  bool portable = false, stream = false;
+  bool portable = false, stream = false, child = false;
   std::string save_raw_dir;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
@@ -231,6 +249,8 @@ int main(int argc, char** argv) {
       portable = true;
     } else if (a == "--stream") {
       stream = true;
+    } else if (a == "--child") {
+      child = true;
     } else if (a == "--save-raw") {
       save_raw_dir = value("--save-raw");
     } else if (a == "-h" || a == "--help") {
@@ -240,11 +260,13 @@ int main(int argc, char** argv) {
           "       mdock-detect --raw FORMAT:WxH [--stream] FILE ...\n"
           "One JSON line per frame; FORMAT: rgb888, bgr888, rgb565, yuyv; --portable: the\n"
           "portable kernel instead of the CPU's best SIMD one; --stream: the streaming\n"
-          "detector, fed row by row; --save-raw: write each converted frame to DIR/NAME.raw.\n");
+          "detector, fed row by row; --save-raw: write each converted frame to DIR/NAME.raw;\n"
+          "--child: the frames, 15 a second, through the board's child robot (its task\n"
+          "machine and control laws; config/child-m7.yaml's detector), one line each.\n");
       return 0;
     } else if (!a.empty() && a[0] == '-') {
       Fail("unknown option '" + a +
-           "' (--as, --raw, --impl, --portable, --stream, --save-raw, --help)");
+           "' (--as, --raw, --impl, --portable, --stream, --save-raw, --child, --help)");
     } else {
       files.push_back(a);
     }
@@ -253,6 +275,13 @@ int main(int argc, char** argv) {
   Detector detector = portable ? Detector(DetectorParams{}, impl, mdock::vision::SimdLevel::kScalar)
                                : Detector(DetectorParams{}, impl);
   std::unique_ptr<mdock::vision::StreamingDetector> streaming;
+  std::unique_ptr<mdock::robot::ChildRobot> child_robot;
+  if (child) {
+    child_robot = std::make_unique<mdock::robot::ChildRobot>(
+        mdock::robot::BoardChildConfig(), mdock::robot::BoardChildCalibration(),
+        mdock::control::DockingMode::kCoordinated);
+  }
+  std::uint32_t frame_index = 0;
   for (const std::string& path : files) {
     Frame f;
     if (raw) {
@@ -274,6 +303,10 @@ int main(int argc, char** argv) {
     }
     const ImageView view = ImageView::Packed(f.bytes.data(), f.width_px, f.height_px, f.format);
     if (!save_raw_dir.empty()) SaveRaw(save_raw_dir, path, f);
+    if (child_robot) {
+      StepChild(*child_robot, path, frame_index++, view);
+      continue;
+    }
     if (!stream) {
       PrintJson(path, mdock::vision::ToString(detector.simd_level()), detector.Detect(view));
       continue;

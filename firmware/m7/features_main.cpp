@@ -15,14 +15,18 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <nlohmann/detail/conversions/to_chars.hpp>
 #include <string>
 #include <vector>
 
 #include "board.hpp"
 #include "mdock/config/system_config.hpp"
+#include "mdock/control/child_task.hpp"
 #include "mdock/control/features.hpp"
 #include "mdock/geometry/camera.hpp"
+#include "mdock/robot/board_child.hpp"
+#include "mdock/robot/child_robot.hpp"
 #include "mdock/util/angles.hpp"
 #include "mdock/util/fail.hpp"
 #include "mdock/vision/frame_spec.hpp"
@@ -147,6 +151,7 @@ struct Options {
   bool have_raw = false;
   vision::PixelFormat format = vision::PixelFormat::kRgb565;
   int width_px = 0, height_px = 0;
+  bool child = false;  // the child's whole computer on the frames, not the detector alone
   std::vector<const char*> files;
 };
 
@@ -158,6 +163,30 @@ struct Options {
   char message[512];
   std::snprintf(message, sizeof message, "%s: %s", file, what);
   Fail(message);
+}
+
+// Frame k at 15 Hz through the child robot; one line of what it did, with the keys of
+// mdock-detect --child.
+void StepChild(robot::ChildRobot& child, const char* file, std::uint32_t k,
+               const vision::Detection& d, const Options& opt) {
+  robot::ChildInputs in;
+  in.detection = &d;
+  in.detection_width_px = opt.width_px;
+  in.detection_height_px = opt.height_px;
+  in.frame_stamp_s = in.stamp_clock_s = in.steady_s = k / 15.0;
+  const robot::ChildOutputs out = child.Step(in);
+  JsonLine j;
+  j.Key("file"), j.String(file);
+  j.Key("frame"), j.Int(k);
+  j.Key("use"), j.String(robot::ToString(out.frame));
+  j.Key("found"), j.Bool(out.measured.found);
+  j.Key("state"), j.String(control::ToString(child.task().state));
+  j.Key("transition"), j.String(out.transitioned ? out.transition.cause : "");
+  j.Key("v_mps"), j.Double(out.command.v_mps);
+  j.Key("omega_radps"), j.Double(out.command.omega_radps);
+  std::size_t size = 0;
+  const char* line = j.Finish(&size);
+  semihosting::WriteOut(line, size);
 }
 
 // FORMAT:WxH, as mdock features --raw reads it.
@@ -178,6 +207,8 @@ Options ParseArguments(int argc, char** argv) {
     if (std::strcmp(a, "--raw") == 0) {
       if (++i >= argc) Fail("--raw: needs FORMAT:WxH");
       ParseRaw(argv[i], opt);
+    } else if (std::strcmp(a, "--child") == 0) {
+      opt.child = true;
     } else if (std::strcmp(a, "--json") == 0) {
       // JSON lines are the firmware's only output.
     } else if (a[0] == '-') {
@@ -204,15 +235,8 @@ int SplitCommandLine(char* line, char** argv) {
   return argc;
 }
 
-// config/child-m7.yaml: Table 1 with room for 64 candidate groups (the RAM budget).
-vision::DetectorParams ChildDetectorParams() {
-  vision::DetectorParams p;
-  p.max_groups = 64;
-  return p;
-}
-
 int RunFeatures(const Options& opt) {
-  const vision::DetectorParams params = ChildDetectorParams();
+  const vision::DetectorParams params = robot::BoardDetectorParams();
   const std::vector<std::string> problems =
       vision::StreamingDetector::Validate(params, opt.width_px, opt.height_px, opt.format, {});
   if (!problems.empty()) FailWith("--raw: " + problems.front());
@@ -223,12 +247,22 @@ int RunFeatures(const Options& opt) {
       geometry::IntrinsicsFromDiagonalFov(camera_config.width_px, camera_config.height_px,
                                           camera_config.fov_diagonal_deg * util::kRadPerDeg);
   const double tilt_rad = camera_config.tilt_deg * util::kRadPerDeg;
+  // --child: the frames, 15 a second, through the child robot (its task machine and control
+  // laws), fed the streaming detector's detections; Table 1's robot and its model
+  // calibration, as mdock-detect --child on the host.
+  std::unique_ptr<robot::ChildRobot> child;  // start-up's heap, not the stack (8 KiB of it)
+  if (opt.child) {
+    child = std::make_unique<robot::ChildRobot>(
+        robot::BoardChildConfig(), robot::BoardChildCalibration(),
+        control::DockingMode::kCoordinated, robot::FrameSource::kDetections);
+  }
   const std::size_t row_bytes =
       static_cast<std::size_t>(opt.width_px) * vision::BytesPerPixel(opt.format);
   SealHeap();
 
   std::uint64_t detector_ticks = 0;
   std::uint64_t pixels = 0;
+  std::uint32_t frame_index = 0;
   for (const char* file : opt.files) {
     const int handle = semihosting::OpenRead(file);
     if (handle < 0) FailFile(file, "cannot open");
@@ -261,7 +295,11 @@ int RunFeatures(const Options& opt) {
     semihosting::Close(handle);
     detector_ticks += frame_ticks;
     pixels += static_cast<std::uint64_t>(opt.width_px) * opt.height_px;
-    PrintDetection(file, d, f, 1e6 * static_cast<double>(frame_ticks) / kTicksPerSecond);
+    if (child) {
+      StepChild(*child, file, frame_index++, d, opt);
+    } else {
+      PrintDetection(file, d, f, 1e6 * static_cast<double>(frame_ticks) / kTicksPerSecond);
+    }
   }
   char summary[400] = "mdock_child_m7: summary";
   const auto field = [&summary](const char* name, long long value) {

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <new>
 
+#include <sys/time.h>
+
 #include "board.hpp"
 #include "semihosting.hpp"
 
@@ -100,6 +102,16 @@ int _write(int fd, const char* buf, int n) {
   if (fd == 1) mdock::firmware::semihosting::WriteOut(buf, static_cast<std::size_t>(n));
   if (fd == 2) mdock::firmware::semihosting::WriteErr(buf, static_cast<std::size_t>(n));
   return fd == 1 || fd == 2 ? n : -1;
+}
+// The C++ clocks (steady_clock, the detector's time_us) run on SysTick.
+int _gettimeofday(struct timeval* tv, void*) {
+  const std::uint64_t ticks = mdock::firmware::Ticks();
+  if (tv != nullptr) {
+    tv->tv_sec = static_cast<time_t>(ticks / mdock::firmware::kTicksPerSecond);
+    tv->tv_usec = static_cast<suseconds_t>((ticks % mdock::firmware::kTicksPerSecond) * 1000000 /
+                                           mdock::firmware::kTicksPerSecond);
+  }
+  return 0;
 }
 int _read(int, char*, int) { return -1; }
 int _close(int) { return -1; }

@@ -37,12 +37,12 @@ double StepInterval(bool have_last, double last_stamp_s, double stamp_s, double 
 }
 
 ChildRobot::ChildRobot(const RobotConfig& config, const control::Calibration& calibration,
-                       control::DockingMode mode)
+                       control::DockingMode mode, FrameSource source)
     : params_(ChildTaskParamsFor(config, calibration, mode)),
       input_timeout_s_(Checked(config, params_).input_timeout_s),
       nominal_period_s_(1.0 / config.camera_rate_hz),
       latency_frames_(config.pipeline_latency_frames),
-      perception_(config.detector, config.camera, config.tilt_rad),
+      perception_(config.detector, config.camera, config.tilt_rad, source == FrameSource::kPixels),
       child_id_(static_cast<std::uint32_t>(config.child_id)),
       priority_(config.child_priority) {}
 
@@ -57,8 +57,9 @@ void ChildRobot::StartAfresh(std::uint32_t docking_id) {
 }
 
 FrameUse ChildRobot::Admit(const ChildInputs& in) const {
-  const vision::ImageView& f = *in.frame;
-  if (f.width_px != params_.camera.width_px || f.height_px != params_.camera.height_px) {
+  const int width = in.frame ? in.frame->width_px : in.detection_width_px;
+  const int height = in.frame ? in.frame->height_px : in.detection_height_px;
+  if (width != params_.camera.width_px || height != params_.camera.height_px) {
     return FrameUse::kWrongSize;
   }
   // Late (sent twice, or overtaken) or a backlog: steering by it would steer by the past.
@@ -181,7 +182,7 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
     have_steady_ = true;
     last_frame_steady_s_ = in.steady_s;
   }
-  out.frame = in.frame ? Admit(in) : FrameUse::kNone;
+  out.frame = in.frame || in.detection ? Admit(in) : FrameUse::kNone;
   if (out.frame == FrameUse::kWrongSize) ++counts_.frames_wrong_size;
   if (out.frame == FrameUse::kLate) ++counts_.frames_late;
   if (out.frame != FrameUse::kActed) {
@@ -191,7 +192,8 @@ ChildOutputs ChildRobot::Step(const ChildInputs& in) {
     out.command_new = out.watchdog;
     return out;
   }
-  const Measurement measured = perception_.Track(*in.frame);
+  const Measurement measured =
+      in.frame ? perception_.Track(*in.frame) : perception_.Detected(*in.detection);
   out.detection = measured.detection;
   out.measured = measured.features;
   detect_ms_.Add(out.detection.time_us / 1000.0);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "count_allocations.hpp"
+#include "mdock/vision/streaming_detector.hpp"
 
 #include "frames.hpp"
 
@@ -51,6 +52,53 @@ TEST(ChildRobot, ActsOnEachFrameAndSendsItsFeatures) {
   EXPECT_EQ(child.counts().steps, 2u);
   EXPECT_EQ(child.counts().frames_found, 2u);
   EXPECT_GT(child.DetectionTimeMs(0.5), 0.0);
+}
+
+// A board without a frame buffer: its camera streams rows into a StreamingDetector and the
+// child robot is given the detections. Step by step it does what the child given the
+// frames does (the same state, message and command), and it holds no detector.
+TEST(ChildRobot, GivenAStreamingDetectorsDetectionsItActsAsOnTheFrames) {
+  Fixture f;
+  robot::ChildRobot on_frames(f.config, f.calibration, control::DockingMode::kCoordinated);
+  robot::ChildRobot on_detections(f.config, f.calibration, control::DockingMode::kCoordinated,
+                                  robot::FrameSource::kDetections);
+  const cv::Mat near = RenderChildView(f.world, 0.45, 10.0);
+  const cv::Mat far = RenderChildView(f.world, 0.9, -15.0);
+  const cv::Mat* sequence[] = {&f.head_on, &f.head_on, &near, &f.away, &far, &far, &near};
+  vision::StreamingDetector streaming(f.config.detector, f.head_on.cols, f.head_on.rows,
+                                      vision::PixelFormat::kBgr888);
+  int k = 0;
+  for (const cv::Mat* image : sequence) {
+    SCOPED_TRACE(::testing::Message() << "frame " << k);
+    const vision::ImageView view = ViewOf(*image);
+    const vision::Detection detection = streaming.Detect(view);
+    robot::ChildInputs with_detection = FrameAt(view, k);
+    with_detection.frame = nullptr;
+    with_detection.detection = &detection;
+    with_detection.detection_width_px = view.width_px;
+    with_detection.detection_height_px = view.height_px;
+    const robot::ChildOutputs a = on_frames.Step(FrameAt(view, k));
+    const robot::ChildOutputs b = on_detections.Step(with_detection);
+    EXPECT_EQ(b.frame, a.frame);
+    EXPECT_EQ(b.measured.found, a.measured.found);
+    EXPECT_EQ(b.measured.uh_px, a.measured.uh_px);
+    EXPECT_EQ(b.measured.kh, a.measured.kh);
+    EXPECT_EQ(b.command.v_mps, a.command.v_mps);
+    EXPECT_EQ(b.command.omega_radps, a.command.omega_radps);
+    EXPECT_EQ(b.message.child_state, a.message.child_state);
+    EXPECT_EQ(on_detections.task().state, on_frames.task().state);
+    ++k;
+  }
+  EXPECT_EQ(on_detections.counts().frames_found, on_frames.counts().frames_found);
+  EXPECT_GE(on_frames.counts().frames_found, 5u);
+  // A wrong size is refused from the size it is given, as from a frame's.
+  vision::Detection d;
+  robot::ChildInputs wrong = FrameAt(ViewOf(f.head_on), k);
+  wrong.frame = nullptr;
+  wrong.detection = &d;
+  wrong.detection_width_px = 320;
+  wrong.detection_height_px = 240;
+  EXPECT_EQ(on_detections.Step(wrong).frame, robot::FrameUse::kWrongSize);
 }
 
 // A team child whose mother's mission was canceled (MotherStatus.halted) holds still with

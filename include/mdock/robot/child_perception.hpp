@@ -4,6 +4,8 @@
 // single frames.
 #pragma once
 
+#include <optional>
+
 #include "mdock/control/features.hpp"
 #include "mdock/geometry/camera.hpp"
 #include "mdock/vision/detection.hpp"
@@ -21,24 +23,28 @@ struct Measurement {
 class ChildPerception {
  public:
   // Throws std::invalid_argument for bad detector parameters. Reserves the detector's
-  // memory for frames of the camera's size: nothing is allocated per frame.
+  // memory for frames of the camera's size: nothing is allocated per frame. Without
+  // own_detector it only turns detections made elsewhere into features (Detected).
   ChildPerception(const vision::DetectorParams& detector, const geometry::CameraIntrinsics& camera,
-                  double tilt_rad);
+                  double tilt_rad, bool own_detector = true);
 
   // The whole frame, independent of earlier frames.
   Measurement Measure(const vision::ImageView& frame);
   // Around the last frame's benchmark when it was found (falling back to the whole frame).
   Measurement Track(const vision::ImageView& frame);
+  // A detection made outside (a streaming detector), as Track would have given it.
+  Measurement Detected(const vision::Detection& detection);
   // Forget the last frame (a new docking).
   void Reset() { tracking_ = false; }
 
-  const vision::Detector& detector() const { return detector_; }
+  // Only with own_detector.
+  const vision::Detector& detector() const { return *detector_; }
   const geometry::CameraIntrinsics& camera() const { return camera_; }
 
  private:
   Measurement Features(const vision::Detection& detection) const;
 
-  vision::Detector detector_;
+  std::optional<vision::Detector> detector_;
   geometry::CameraIntrinsics camera_;
   double tilt_rad_;
   vision::Detection previous_;

@@ -30,6 +30,10 @@ namespace mdock::robot {
 struct ChildInputs {
   // A new camera frame, or null when none has come since the last step.
   const vision::ImageView* frame = nullptr;
+  // Or, with no frame buffer (a board whose camera streams rows into a
+  // vision::StreamingDetector): that frame's detection and its size, used when frame is null.
+  const vision::Detection* detection = nullptr;
+  int detection_width_px = 0, detection_height_px = 0;
   double frame_stamp_s = 0.0;  // when it was captured, on the stamp clock
   double stamp_clock_s = 0.0;  // now, on the stamp clock (to tell a backlog)
   double steady_s = 0.0;       // now, on a monotonic clock (the watchdog)
@@ -84,6 +88,10 @@ struct ChildCounts {
   std::uint64_t frames_wrong_size = 0, frames_late = 0;  // lifetime
 };
 
+// What the child robot is given each step: camera frames to detect in, or the detections
+// of a detector outside it (streaming, on a board without a frame buffer).
+enum class FrameSource : std::uint8_t { kPixels, kDetections };
+
 // The sizes of the fixed buffers: the latency pipeline's depth and the detection-time window.
 inline constexpr int kMaxPipelineLatencyFrames = 8;
 inline constexpr std::size_t kDetectionTimeWindow = 1024;
@@ -91,9 +99,10 @@ inline constexpr std::size_t kDetectionTimeWindow = 1024;
 class ChildRobot {
  public:
   // Throws std::invalid_argument naming every bad parameter (the configuration's or the
-  // task machine's with this calibration).
+  // task machine's with this calibration). kDetections: it is given detections, not
+  // frames (ChildInputs::detection), and holds no detector of its own.
   ChildRobot(const RobotConfig& config, const control::Calibration& calibration,
-             control::DockingMode mode);
+             control::DockingMode mode, FrameSource source = FrameSource::kPixels);
 
   ChildOutputs Step(const ChildInputs& in);
 
