@@ -145,6 +145,20 @@ read -r ce cc cd ct < <(sed -E 's/equal=([0-9]+) close=([0-9]+) differ=([0-9]+) 
 [ "$cd" -eq 0 ] || echo "$child_result" >&2
 transitions=$(grep -vc '"transition":""' "$raw/host_child.jsonl" || true)
 
+# A recorded docking (mdock simulate --record-frames: the child's frames, inputs, outputs
+# and configuration) replayed through the firmware's child robot: the same states and
+# transitions at the same steps, wheel commands within 1e-9.
+replay_out="$corpus/docking"
+rm -rf "$replay_out"
+"$host/apps/mdock/mdock" simulate --out "$replay_out" --record-frames --seed 3 >/dev/null
+(cd "$replay_out" && "${qemu_m7[@]}" -append "--replay replay") >"$replay_out/m7_outputs.txt" \
+  2>"$replay_out/m7.err" || { cat "$replay_out/m7.err" >&2; exit 1; }
+replay_result=$(python3 tools/compare_replay.py "$replay_out/replay/outputs.txt" \
+  "$replay_out/m7_outputs.txt") || m7_mismatch+=" --replay"
+read -r r_steps r_transitions r_same < <(sed -E 's/steps=([0-9]+) transitions=([0-9]+) same=([0-9]+).*/\1 \2 \3/' <<<"$replay_result")
+grep -q "steps=$r_same " <<<"$replay_result" || echo "$replay_result" >&2
+rm -rf "$replay_out/replay/frames"  # 250 MB of raw frames
+
 # Bad input to the firmware: one line on stderr and exit code 2 from qemu, each.
 bad_ok=0
 bad_dir="$corpus/bad"
@@ -152,7 +166,8 @@ mkdir -p "$bad_dir"
 head -c 1000 "$corpus/raw_rgb565/frame_0000.raw" >"$bad_dir/short.raw"
 cp "$corpus/raw_rgb565/frame_0000.raw" "$bad_dir/vga.raw"
 for args in "--raw rgb565:640x480 missing.raw" "--raw rgb565:640x480 short.raw" \
-  "--raw rgb565:320x240 vga.raw" "--raw rgb566:640x480 vga.raw" "--raw rgb565:640x480"; do
+  "--raw rgb565:320x240 vga.raw" "--raw rgb566:640x480 vga.raw" "--raw rgb565:640x480" \
+  "--replay missing"; do
   rc=0
   (cd "$bad_dir" && "${qemu_m7[@]}" -append "$args") >/dev/null 2>"$bad_dir/err" || rc=$?
   if [ "$rc" -eq 2 ] && [ "$(wc -l <"$bad_dir/err")" -eq 1 ]; then
@@ -181,11 +196,12 @@ printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - fa
   "$equal/$compared ($found found)" "$text" "$kernels"
 printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
-printf '\n%-28s %-12s %-10s %-15s %-14s %-10s %-10s %-13s %-13s %-16s %s\n' "target" \
-  "link checks" "bad input" "frames = host" "child = host" "flash (B)" "static RAM" \
-  "detector VGA" "detector QVGA" "stack (B)" "instructions/pixel"
-printf '%-28s %-12s %-10s %-15s %-14s %-10s %-10s %-13s %-13s %-16s %s\n' "Cortex-M7 (qemu mps2-an500)" \
-  "$refused/2 bad" "$bad_ok/5" "$((m7_equal + m7_close))/$m7_compared" "$((ce + cc))/$ct ($transitions tr)" \
+printf '\n%-28s %-12s %-10s %-15s %-14s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "target" \
+  "link checks" "bad input" "frames = host" "child = host" "replay = host" "flash (B)" \
+  "static RAM" "detector VGA" "detector QVGA" "stack (B)" "instructions/pixel"
+printf '%-28s %-12s %-10s %-15s %-14s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "Cortex-M7 (qemu mps2-an500)" \
+  "$refused/2 bad" "$bad_ok/6" "$((m7_equal + m7_close))/$m7_compared" "$((ce + cc))/$ct ($transitions tr)" \
+  "$r_same/$r_steps ($r_transitions tr)" \
   "$flash" "$static_ram" \
   "$((vga_detector + detector_stack))" "$((qvga_detector + detector_stack))" \
   "$stack_bytes ($static_stack)" "$ipp (VGA RGB565)"
@@ -193,13 +209,15 @@ printf '(the firmware streams each frame row by row, no frame buffer, RGB565 and
 printf ' size of the corpus, against mdock features --config config/child-m7.yaml --raw on the host,\n'
 printf ' every key but time_us; %d of them kh_corrected within 1e-12 (newlib and glibc libm). Child:\n' "$m7_close"
 printf ' the VGA frames as a 15 Hz sequence through the child robot, against mdock-detect --child:\n'
-printf ' states and transitions (tr) equal at every frame, wheel commands within 1e-9. Link\n'
+printf ' states and transitions (tr) equal at every frame, wheel commands within 1e-9. Replay: a\n'
+printf ' docking recorded by mdock simulate --record-frames --seed 3, replayed through the child\n'
+printf ' robot on the board (frames streamed), against the recording, as for child. Link\n'
 printf ' checks: deliberately bad images refused. Static RAM: .data + .bss of the firmware (its\n'
 printf ' command-line buffer included). Detector: its state and row band + its worst stack (%d B,\n' "$detector_stack"
 printf ' static). Stack: the whole firmware'"'"'s, painted high-water mark (static worst path). Flash:\n'
 printf ' the whole child (detector, task machine, control laws). Instructions: SysTick ticks x 40\n'
-printf ' under -icount shift=0
-printf ' around the detector,\n over the corpus'"'"'s VGA RGB565 frames; not cycles on silicon)\n'
+printf ' under -icount shift=0 around the detector, over the corpus'"'"'s VGA RGB565 frames;\n'
+printf ' not cycles on silicon)\n'
 
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true
@@ -214,7 +232,7 @@ if [ "$refused" -ne 2 ]; then
   echo "make embedded: the firmware link check accepted a deliberately bad image" >&2
   exit 1
 fi
-if [ "$bad_ok" -ne 5 ]; then
+if [ "$bad_ok" -ne 6 ]; then
   echo "make embedded: the firmware did not refuse bad input with one line and exit 2" >&2
   exit 1
 fi

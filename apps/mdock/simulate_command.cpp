@@ -17,6 +17,7 @@ struct SimulateOptions {
   RunCommandOptions run;
   std::string calibration, out, video;
   bool undock = false;
+  bool record_frames = false;
 };
 
 int Simulate(const SimulateOptions& o) {
@@ -25,6 +26,11 @@ int Simulate(const SimulateOptions& o) {
       run ? LoadCalibrationOrReport(run->world, o.run.config, o.calibration, "simulate")
           : std::nullopt;
   if (!run || !calibration || !PrepareOutDir(o.out, "mdock simulate")) return 2;
+  if (o.record_frames && o.out.empty()) {
+    std::cerr << "mdock simulate: --record-frames needs --out DIR\n";
+    return 2;
+  }
+  if (o.record_frames) run->options.replay_dir = (std::filesystem::path(o.out) / "replay").string();
   run->options.undock = o.undock;
   sim::RunVideo video(run->world);
   if (!o.video.empty() && !video.Open(o.video)) {
@@ -65,6 +71,10 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--video", o->video,
                   "Write the camera view beside a top-down view (.mp4 or .avi)");
   cmd->add_flag("--undock", o->undock, "After docking, lower the platform and reverse out");
+  cmd->add_flag("--record-frames", o->record_frames,
+                "Also write OUT/replay: the child's camera frames (raw BGR888), its inputs and "
+                "outputs each step, and its configuration, to replay it elsewhere (the "
+                "Cortex-M7 firmware's --replay)");
   cmd->callback([o, &exit_code] { exit_code = Simulate(*o); });
 }
 

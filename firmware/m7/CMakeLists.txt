@@ -44,9 +44,10 @@ function(mdock_firmware name)
     VERBATIM)
 endfunction()
 
-mdock_firmware(mdock_child_m7 SOURCES features_main.cpp LIBS mdock::robot mdock::core
+mdock_firmware(mdock_child_m7 SOURCES features_main.cpp replay.cpp LIBS mdock::robot mdock::core
   ROOTS "mdock::vision::StreamingDetector::CommitRow" "mdock::vision::StreamingDetector::RowBuffer"
         "mdock::vision::StreamingDetector::EndFrame" "mdock::robot::ChildRobot::Step"
+        "mdock::robot::ParseReplayInputs" "mdock::robot::FormatReplayOutputs"
         "mdock::vision::StreamingDetector::BeginFrame" "mdock::control::FeaturesFromDetection")
 # nlohmann/json's number formatting (header only, arch-independent), as the host's dump()
 # writes numbers: its directory alone, linked in (the host's /usr/include would shadow

@@ -31,6 +31,7 @@
 #include "mdock/util/fail.hpp"
 #include "mdock/vision/frame_spec.hpp"
 #include "mdock/vision/streaming_detector.hpp"
+#include "replay.hpp"
 #include "semihosting.hpp"
 
 namespace mdock::firmware {
@@ -152,6 +153,7 @@ struct Options {
   vision::PixelFormat format = vision::PixelFormat::kRgb565;
   int width_px = 0, height_px = 0;
   bool child = false;  // the child's whole computer on the frames, not the detector alone
+  const char* replay_dir = nullptr;
   std::vector<const char*> files;
 };
 
@@ -207,6 +209,9 @@ Options ParseArguments(int argc, char** argv) {
     if (std::strcmp(a, "--raw") == 0) {
       if (++i >= argc) Fail("--raw: needs FORMAT:WxH");
       ParseRaw(argv[i], opt);
+    } else if (std::strcmp(a, "--replay") == 0) {
+      if (++i >= argc) Fail("--replay: needs DIR (mdock simulate --out DIR --record-frames)");
+      opt.replay_dir = argv[i];
     } else if (std::strcmp(a, "--child") == 0) {
       opt.child = true;
     } else if (std::strcmp(a, "--json") == 0) {
@@ -217,8 +222,8 @@ Options ParseArguments(int argc, char** argv) {
       opt.files.push_back(a);
     }
   }
-  if (!opt.have_raw || opt.files.empty()) {
-    Fail("give --raw FORMAT:WxH FILE... (e.g. --raw rgb565:640x480 a.raw --json)");
+  if (opt.replay_dir == nullptr && (!opt.have_raw || opt.files.empty())) {
+    Fail("give --raw FORMAT:WxH FILE... (e.g. --raw rgb565:640x480 a.raw --json), or --replay DIR");
   }
   return opt;
 }
@@ -338,5 +343,6 @@ extern "C" int FirmwareMain() {
   // argv[0] is the image's name when QEMU gives it (-kernel FILE -append ARGS).
   const int first = argc > 0 && std::strstr(argv[0], ".elf") != nullptr ? 1 : 0;
   const Options opt = ParseArguments(argc - first, argv + first);
+  if (opt.replay_dir != nullptr) return RunReplay(opt.replay_dir);
   return RunFeatures(opt);
 }

@@ -7,6 +7,7 @@ add_library(mdock_robot
   robot_config.cpp
   child_perception.cpp
   child_robot.cpp
+  child_replay.cpp
   mother_robot.cpp
   station_robot.cpp
 )

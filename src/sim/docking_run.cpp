@@ -2,8 +2,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
+#include "mdock/robot/child_replay.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/robot/mother_robot.hpp"
 #include "mdock/sim/collision.hpp"
@@ -124,6 +129,76 @@ robot::RobotConfig SimulatedRobotConfig(const WorldConfig& config, const Docking
 
 namespace {
 
+// What the child had and did, step by step, for robot/child_replay.hpp: its frames as
+// raw files, its inputs and outputs as lines, its configuration once.
+class ChildReplayRecorder {
+ public:
+  ChildReplayRecorder(const std::string& dir, const robot::RobotConfig& config,
+                      const control::Calibration& calibration, control::DockingMode mode)
+      : dir_(dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir_ / "frames", ec);
+    if (ec) throw std::runtime_error(dir + ": cannot create (" + ec.message() + ")");
+    robot::ReplayRobot robot;
+    robot.config = config;
+    robot.calibration = calibration;
+    robot.mode = mode;
+    robot.frame_format = vision::PixelFormat::kBgr888;
+    const std::string text = robot::FormatReplayRobot(robot);
+    File(dir_ / "robot.txt").Write(text.data(), text.size());
+    inputs_ = File(dir_ / "inputs.txt");
+    outputs_ = File(dir_ / "outputs.txt");
+  }
+
+  void Step(const robot::ChildInputs& in, const vision::ImageView& frame,
+            const robot::ChildOutputs& out, control::ChildState state) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06u.raw", step_);
+    File f(dir_ / "frames" / name);
+    for (int v = 0; v < frame.height_px; ++v) {
+      f.Write(frame.Row(v), static_cast<std::size_t>(frame.width_px) * 3);
+    }
+    char line[2048];
+    int n = robot::FormatReplayInputs(line, sizeof line, step_, true, in);
+    if (n < 0) throw std::runtime_error("replay: an input line longer than 2 KiB");
+    inputs_.Write(line, static_cast<std::size_t>(n));
+    n = robot::FormatReplayOutputs(line, sizeof line, step_, out, state);
+    outputs_.Write(line, static_cast<std::size_t>(n));
+    ++step_;
+  }
+
+ private:
+  // A file written whole or the run fails naming it.
+  class File {
+   public:
+    File() = default;
+    explicit File(const std::filesystem::path& path)
+        : path_(path.string()), f_(std::fopen(path_.c_str(), "wb")) {
+      if (f_ == nullptr) throw std::runtime_error(path_ + ": cannot write");
+    }
+    File(File&& o) noexcept : path_(std::move(o.path_)), f_(o.f_) { o.f_ = nullptr; }
+    File& operator=(File&& o) noexcept {
+      std::swap(path_, o.path_);
+      std::swap(f_, o.f_);
+      return *this;
+    }
+    ~File() {
+      if (f_ != nullptr) std::fclose(f_);
+    }
+    void Write(const void* data, std::size_t size) {
+      if (std::fwrite(data, 1, size, f_) != size) throw std::runtime_error(path_ + ": write error");
+    }
+
+   private:
+    std::string path_;
+    std::FILE* f_ = nullptr;
+  };
+
+  std::filesystem::path dir_;
+  File inputs_, outputs_;
+  std::uint32_t step_ = 0;
+};
+
 // The two robots of one run in the simulator's loop: the same ChildRobot and MotherRobot
 // as their processes run, on the simulator's clocks, the features over the lossy link.
 class SimulatedTeam {
@@ -140,6 +215,9 @@ class SimulatedTeam {
                      world.profile().link_delay_max_ms / 1000.0,
                      util::MixSeed(options.seed, kStatusLinkStream)) {
     if (record) recorder_.emplace(config, *record);
+    if (!options.replay_dir.empty()) {
+      replay_.emplace(options.replay_dir, robot_config_, calibration, options.mode);
+    }
   }
 
   // One control step of both robots on this step's frame and sensors. True when the run is
@@ -198,6 +276,7 @@ class SimulatedTeam {
     in.status_heard = status_heard_;
     in.status = status_;
     const robot::ChildOutputs out = child_.Step(in);
+    if (replay_) replay_->Step(in, view, out, child_.task().state);
     RunSummary& summary = world_.summary();
     ++summary.frames;
     if (out.measured.found) ++summary.frames_found;
@@ -241,6 +320,7 @@ class SimulatedTeam {
   bool status_heard_ = false;
   control::MotherStatus status_;
   std::optional<RunRecorder> recorder_;
+  std::optional<ChildReplayRecorder> replay_;
 };
 
 }  // namespace

@@ -35,6 +35,9 @@ struct RunOptions {
   double max_time_s = 0.0;  // 0: the configuration's simulation.max_time_s
   bool undock = false;      // after docking, lower the platform and reverse out
   std::vector<Interference> interferences;
+  // Record the child's frames, inputs and outputs here for a replay elsewhere
+  // (robot/child_replay.hpp); empty: none.
+  std::string replay_dir;
 };
 
 // One row per control step.
