@@ -33,8 +33,9 @@ total=$(sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\2/' <<<"$summary")
 # 2. The same detections as the host's, frame by frame.
 corpus="$build/corpus"
 rm -rf "$corpus"
-"$host/apps/mdock/mdock" synth --out "$corpus" --positives 60 --negatives 10 --decoys 10 \
-  --seed 12 --format ppm >/dev/null
+# The accuracy test's corpus (tests/synth/detector_accuracy_test.cpp), losslessly.
+"$host/apps/mdock/mdock" synth --out "$corpus" --positives 320 --negatives 40 --decoys 60 \
+  --max-border-tilt 20 --seed 2024 --format ppm >/dev/null
 frames=("$corpus"/*.ppm)
 equal=0
 compared=0
@@ -126,6 +127,7 @@ for format in rgb565 yuyv; do
     fi
     [ "$format:$wh" = "rgb565:320x240" ] && qvga_detector=$(value detector_bytes)
   done
+  [ "$format" = rgb565 ] || rm -f "$raw"/*.raw  # a quarter of a GB; RGB565's serve below
 done
 # The child's whole computer: the VGA RGB565 frames, 15 a second, through the child robot
 # (task machine, control laws) fed the streaming detector's detections, against
@@ -218,6 +220,8 @@ printf ' static). Stack: the whole firmware'"'"'s, painted high-water mark (stat
 printf ' the whole child (detector, task machine, control laws). Instructions: SysTick ticks x 40\n'
 printf ' under -icount shift=0 around the detector, over the corpus'"'"'s VGA RGB565 frames;\n'
 printf ' not cycles on silicon)\n'
+
+rm -rf "$corpus"/raw_* "$bad_dir"  # the raw copies of the corpus
 
 if [ "$status" -ne 0 ]; then
   grep -E "^\s+[0-9]+ - .*\(Failed\)" "$log" || true

@@ -20,6 +20,7 @@ struct SynthOptions {
   std::string out_dir;
   int positives = 8, negatives = 1, decoys = 1;
   std::uint64_t seed = 2024;
+  double max_border_tilt_deg = 90;
   std::string format = "png";
 };
 
@@ -69,6 +70,7 @@ int Run(const SynthOptions& opt) {
   corpus.negatives = opt.negatives;
   corpus.decoys = opt.decoys;
   corpus.seed = opt.seed;
+  corpus.max_border_tilt_deg = opt.max_border_tilt_deg;
   const std::vector<synth::SceneSpec> specs = synth::MakeCorpus(corpus);
   const std::string truth_path = (std::filesystem::path(opt.out_dir) / "truth.csv").string();
   std::ofstream truth(truth_path);
@@ -113,6 +115,11 @@ void AddSynthCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--decoys", opt->decoys, "Frames with a red/green pattern that is not it")
       ->check(CLI::Range(0, 100000));
   cmd->add_option("--seed", opt->seed, "Seed of the corpus")->check(SeedCheck());
+  cmd->add_option("--max-border-tilt", opt->max_border_tilt_deg,
+                  "Positives whose imaged borders tilt at most this much, degrees (90: any); "
+                  "the accuracy test's corpus: --positives 320 --negatives 40 --decoys 60 "
+                  "--max-border-tilt 20 (seed 2024)")
+      ->check(CLI::Range(0.0, 90.0));
   cmd->add_option("--format", opt->format, "Image format")
       ->check(CLI::IsMember({"png", "jpg", "bmp", "ppm"}));
   cmd->callback([opt, &exit_code] { exit_code = Run(*opt); });
