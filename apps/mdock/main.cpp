@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
   CLI::App app{"mdock: coordinated docking of a marsupial robot team from embedded vision"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "mdock " MDOCK_VERSION);
+  // Every option's default in --help ("[1]"), inherited by the subcommands made below.
+  app.option_defaults()->always_capture_default();
   int exit_code = 0;
   mdock::app::AddFeaturesCommand(app, exit_code);
   mdock::app::AddPrecisionCommand(app, exit_code);

@@ -1,5 +1,5 @@
-// mdock itself: its version, a mistyped command named with the nearest one, and seeds
-// that are not a 64-bit count refused rather than wrapped.
+// mdock itself: its version, every option's default in --help, a mistyped command named
+// with the nearest one, and seeds that are not a 64-bit count refused rather than wrapped.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -13,6 +13,17 @@ TEST(Mdock, PrintsItsVersion) {
   const CliResult r = RunMdock("--version");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "mdock 0.1.0\n");
+}
+
+TEST(Mdock, HelpShowsEachOptionsDefault) {
+  const CliResult synth = RunMdock("synth --help");
+  EXPECT_EQ(synth.exit_code, 0) << synth.err;
+  EXPECT_NE(synth.out.find("--seed UINT:in [0, 2^64 - 1]=2024"), std::string::npos) << synth.out;
+  EXPECT_NE(synth.out.find("--positives INT:INT in [0 - 100000]=8"), std::string::npos);
+  const CliResult simulate = RunMdock("simulate --help");
+  EXPECT_NE(simulate.out.find("--profile TEXT=realistic"), std::string::npos) << simulate.out;
+  EXPECT_NE(simulate.out.find("--mode TEXT:{coordinated,independent}=coordinated"),
+            std::string::npos);
 }
 
 TEST(Mdock, NamesAnUnknownCommandAndTheNearestOne) {
