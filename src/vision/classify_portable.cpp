@@ -1,7 +1,7 @@
 // The portable kernel: plain C++ for any core without one of the SIMD kernels (Cortex-M7,
 // RISC-V). ClassifyPixel's red test becomes one table lookup and one compare: red is the
 // main component over the larger m of green and blue exactly when r >= min_main[m]; the
-// formats decode with shifts and adds (RGB565) or five 256-entry tables (YUYV), per
+// formats decode by DecodeRowPixel (RGB, RGB565) or five 256-entry tables (YUYV), per
 // 64-pixel word straight into the red mask (FindCandidatesRedFirst tests green where needed).
 #include <algorithm>
 
@@ -57,6 +57,9 @@ using image_view_detail::Clamp255;
 inline std::uint64_t RedBit(const PortableRule& t, int r, int g, int b) {
   return r >= t.min_main[g > b ? g : b];
 }
+inline std::uint64_t RedBit(const PortableRule& t, const Rgb& c) {
+  return RedBit(t, c.r, c.g, c.b);
+}
 
 // A whole word eight pixels at a time, each eight into a byte by constant shifts (the
 // variable shift of a bit a pixel costs more on most cores); the last word pixel by pixel.
@@ -87,21 +90,17 @@ void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat f
   switch (format) {
     case PixelFormat::kRgb888:
       ForEachRedWord(width_px, red_row, [&](int u) {
-        const std::uint8_t* p = row + 3 * u;
-        return RedBit(t, p[0], p[1], p[2]);
+        return RedBit(t, DecodeRowPixel<PixelFormat::kRgb888>(row, u));
       });
       return;
     case PixelFormat::kBgr888:
       ForEachRedWord(width_px, red_row, [&](int u) {
-        const std::uint8_t* p = row + 3 * u;
-        return RedBit(t, p[2], p[1], p[0]);
+        return RedBit(t, DecodeRowPixel<PixelFormat::kBgr888>(row, u));
       });
       return;
     case PixelFormat::kRgb565:
       ForEachRedWord(width_px, red_row, [&](int u) {
-        const int x = row[2 * u] | (row[2 * u + 1] << 8);
-        const int r5 = x >> 11, g6 = (x >> 5) & 63, b5 = x & 31;
-        return RedBit(t, (r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2));
+        return RedBit(t, DecodeRowPixel<PixelFormat::kRgb565>(row, u));
       });
       return;
     case PixelFormat::kYuyv: {

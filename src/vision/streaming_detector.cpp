@@ -208,24 +208,6 @@ bool NearestRunCentre(const VRunQuery& q, int v, int u_lo, int u_hi, int dir, in
       u_hi, dir, u_pred, centre);
 }
 
-template <PixelFormat kFormat>
-inline Rgb DecodeAt(const std::uint8_t* row, int u) {
-  if constexpr (kFormat == PixelFormat::kRgb888) {
-    return Rgb{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
-  } else if constexpr (kFormat == PixelFormat::kBgr888) {
-    return Rgb{row[3 * u + 2], row[3 * u + 1], row[3 * u]};
-  } else if constexpr (kFormat == PixelFormat::kRgb565) {
-    const int x = row[2 * u] | (row[2 * u + 1] << 8);
-    const int r5 = (x >> 11) & 31, g6 = (x >> 5) & 63, b5 = x & 31;
-    return Rgb{static_cast<std::uint8_t>((r5 << 3) | (r5 >> 2)),
-               static_cast<std::uint8_t>((g6 << 2) | (g6 >> 4)),
-               static_cast<std::uint8_t>((b5 << 3) | (b5 >> 2))};
-  } else {
-    const std::uint8_t* pair = row + 4 * (u / 2);
-    return image_view_detail::YuvToRgb(pair[(u & 1) ? 2 : 0], pair[1], pair[3]);
-  }
-}
-
 // Red and green bits of one row, as ClassifyPixel says (the two exclude each other),
 // through the portable rule's table.
 template <PixelFormat kFormat>
@@ -235,7 +217,7 @@ void ClassifyRowAs(const std::uint8_t* row, int width, const PortableRule& t, Wo
     Word red_word = 0, green_word = 0;
     const int n = std::min(kWordBits, width - k * kWordBits);
     for (int i = 0; i < n; ++i) {
-      const Rgb c = DecodeAt<kFormat>(row, k * kWordBits + i);
+      const Rgb c = DecodeRowPixel<kFormat>(row, k * kWordBits + i);
       const int r = c.r, g = c.g, b = c.b;
       red_word |= static_cast<Word>(r >= t.min_main[g > b ? g : b]) << i;
       green_word |= static_cast<Word>(g >= t.min_main[r > b ? r : b]) << i;
@@ -317,9 +299,10 @@ struct Rgb565Classes {
 constexpr void FillRgb565Classes(const ColourRule& rule, std::uint32_t* words) {
   for (int w = 0; w < 65536 / 16; ++w) words[w] = 0;
   for (int x = 0; x < 65536; ++x) {
-    const int r5 = (x >> 11) & 31, g6 = (x >> 5) & 63, b5 = x & 31;
-    const MainComponent c =
-        ClassifyPixel((r5 << 3) | (r5 >> 2), (g6 << 2) | (g6 >> 4), (b5 << 3) | (b5 >> 2), rule);
+    const std::uint8_t pixel[2] = {static_cast<std::uint8_t>(x & 0xFF),
+                                   static_cast<std::uint8_t>(x >> 8)};
+    const Rgb rgb = DecodeRowPixel<PixelFormat::kRgb565>(pixel, 0);
+    const MainComponent c = ClassifyPixel(rgb.r, rgb.g, rgb.b, rule);
     const std::uint32_t bits =
         c == MainComponent::kRed ? 1u : (c == MainComponent::kGreen ? 2u : 0u);
     words[x >> 4] |= bits << ((x & 15) * 2);
@@ -333,6 +316,16 @@ constexpr Rgb565Classes MakeRgb565Classes(const ColourRule& rule) {
 // The default rule's (DetectorParams{}), computed by the compiler: flash, not RAM, on a board.
 constexpr ColourRule kDefaultRule{};
 constexpr Rgb565Classes kDefaultRgb565Classes = MakeRgb565Classes(kDefaultRule);
+
+// The bit rows kept: the candidate check reaches check_offset_px rows back, the lateral
+// border test 2 b.
+int ClassRows(const DetectorParams& p) {
+  return std::max(p.check_offset_px, 2 * p.border_offset_px) + 1;
+}
+// The pixel rows kept: the H runs' samples reach 2 b + 1 rows before a run (at most 2 b
+// long) and b + 1 after it.
+int BandRows(const DetectorParams& p) { return 4 * p.border_offset_px + 2; }
+int WordsPerRow(int width_px) { return (width_px + kWordBits - 1) / kWordBits; }
 
 bool IsDefaultRule(const ColourRule& rule) {
   return rule.ratio_q5 == kDefaultRule.ratio_q5 && rule.min_intensity == kDefaultRule.min_intensity;
@@ -357,13 +350,7 @@ void StreamingDetector::State::ClassifyRow(const std::uint8_t* row, Word* red_ro
 
 // R - G of one pixel of a kept row: only where a run keeps its samples.
 int StreamingDetector::State::RedMinusGreen(const std::uint8_t* row, int u) const {
-  Rgb c{0, 0, 0};
-  switch (format) {
-    case PixelFormat::kRgb888: c = DecodeAt<PixelFormat::kRgb888>(row, u); break;
-    case PixelFormat::kBgr888: c = DecodeAt<PixelFormat::kBgr888>(row, u); break;
-    case PixelFormat::kRgb565: c = DecodeAt<PixelFormat::kRgb565>(row, u); break;
-    case PixelFormat::kYuyv: c = DecodeAt<PixelFormat::kYuyv>(row, u); break;
-  }
+  const Rgb c = DecodeRowPixel(row, u, format);
   return c.r - c.g;
 }
 
@@ -558,10 +545,9 @@ StreamingCapacities StreamingDetector::Capacities(const DetectorParams& params, 
 StreamingMemory StreamingDetector::MemoryFor(const DetectorParams& params, int width_px,
                                              int height_px, PixelFormat format,
                                              const StreamingLimits& limits) {
-  const std::size_t words = static_cast<std::size_t>(width_px + kWordBits - 1) / kWordBits;
-  const std::size_t class_rows =
-      static_cast<std::size_t>(std::max(params.check_offset_px, 2 * params.border_offset_px) + 1);
-  const std::size_t band_rows = static_cast<std::size_t>(4 * params.border_offset_px + 2);
+  const std::size_t words = static_cast<std::size_t>(WordsPerRow(width_px));
+  const std::size_t class_rows = static_cast<std::size_t>(ClassRows(params));
+  const std::size_t band_rows = static_cast<std::size_t>(BandRows(params));
   const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
   StreamingMemory m;
   m.band = 2 * class_rows * words * sizeof(Word) +
@@ -596,10 +582,9 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   s.height = height_px;
   s.format = format;
   s.limits = limits;
-  s.words = (width_px + kWordBits - 1) / kWordBits;
-  s.class_rows = std::max(params.check_offset_px, 2 * params.border_offset_px) + 1;
-  // The H runs' samples reach 2 b + 1 rows before a run (at most 2 b long) and b + 1 after.
-  s.band_rows = 4 * params.border_offset_px + 2;
+  s.words = WordsPerRow(width_px);
+  s.class_rows = ClassRows(params);
+  s.band_rows = BandRows(params);
   s.red.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
   s.colours.assign(static_cast<std::size_t>(s.class_rows), 0);
   s.green.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);

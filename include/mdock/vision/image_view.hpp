@@ -73,37 +73,48 @@ inline Rgb YuvToRgb(int y, int u, int v) {
 }
 }  // namespace image_view_detail
 
-// Decodes pixel (u, v) to 8-bit RGB; this is the one definition of each format's
-// colours, shared by every implementation so that they agree bit for bit. Inline: the
-// border traces call it for a few pixels per point, where a call costs more than the read.
-// (The AVX2 / AVX-512 kernel files must not call it: their copy of an inline function
+// Decodes pixel u of a row of the format to 8-bit RGB; this is the one definition of each
+// format's colours, shared by every implementation so that they agree bit for bit. Inline:
+// the border traces call it for a few pixels per point, where a call costs more than the
+// read; a template for the loops that know their format (constexpr but for YUYV, so that
+// tables can be built from it at compile time).
+// (The AVX2 / AVX-512 kernel files must not call these: their copy of an inline function
 // could stand in for the baseline one.)
-inline Rgb DecodePixel(const ImageView& image, int u, int v) {
-  const std::uint8_t* row = image.Row(v);
-  switch (image.format) {
-    case PixelFormat::kRgb888: {
-      const std::uint8_t* p = row + 3 * u;
-      return Rgb{p[0], p[1], p[2]};
-    }
-    case PixelFormat::kBgr888: {
-      const std::uint8_t* p = row + 3 * u;
-      return Rgb{p[2], p[1], p[0]};
-    }
-    case PixelFormat::kRgb565: {
-      const int x = row[2 * u] | (row[2 * u + 1] << 8);
-      const int r5 = (x >> 11) & 31;
-      const int g6 = (x >> 5) & 63;
-      const int b5 = x & 31;
-      return Rgb{static_cast<std::uint8_t>((r5 << 3) | (r5 >> 2)),
-                 static_cast<std::uint8_t>((g6 << 2) | (g6 >> 4)),
-                 static_cast<std::uint8_t>((b5 << 3) | (b5 >> 2))};
-    }
-    case PixelFormat::kYuyv: {
-      const std::uint8_t* pair = row + 4 * (u / 2);
-      return image_view_detail::YuvToRgb(pair[(u & 1) ? 2 : 0], pair[1], pair[3]);
-    }
+template <PixelFormat kFormat>
+constexpr Rgb DecodeRowPixel(const std::uint8_t* row, int u) {
+  if constexpr (kFormat == PixelFormat::kRgb888) {
+    const std::uint8_t* p = row + 3 * u;
+    return Rgb{p[0], p[1], p[2]};
+  } else if constexpr (kFormat == PixelFormat::kBgr888) {
+    const std::uint8_t* p = row + 3 * u;
+    return Rgb{p[2], p[1], p[0]};
+  } else if constexpr (kFormat == PixelFormat::kRgb565) {
+    const int x = row[2 * u] | (row[2 * u + 1] << 8);
+    const int r5 = (x >> 11) & 31;
+    const int g6 = (x >> 5) & 63;
+    const int b5 = x & 31;
+    return Rgb{static_cast<std::uint8_t>((r5 << 3) | (r5 >> 2)),
+               static_cast<std::uint8_t>((g6 << 2) | (g6 >> 4)),
+               static_cast<std::uint8_t>((b5 << 3) | (b5 >> 2))};
+  } else {
+    const std::uint8_t* pair = row + 4 * (u / 2);
+    return image_view_detail::YuvToRgb(pair[(u & 1) ? 2 : 0], pair[1], pair[3]);
+  }
+}
+
+inline Rgb DecodeRowPixel(const std::uint8_t* row, int u, PixelFormat format) {
+  switch (format) {
+    case PixelFormat::kRgb888: return DecodeRowPixel<PixelFormat::kRgb888>(row, u);
+    case PixelFormat::kBgr888: return DecodeRowPixel<PixelFormat::kBgr888>(row, u);
+    case PixelFormat::kRgb565: return DecodeRowPixel<PixelFormat::kRgb565>(row, u);
+    case PixelFormat::kYuyv: return DecodeRowPixel<PixelFormat::kYuyv>(row, u);
   }
   return Rgb{0, 0, 0};
+}
+
+// Pixel (u, v) of a view.
+inline Rgb DecodePixel(const ImageView& image, int u, int v) {
+  return DecodeRowPixel(image.Row(v), u, image.format);
 }
 
 // Converts a whole frame to tightly packed RGB888 (dst holds width * height * 3 bytes).
