@@ -206,17 +206,31 @@ void ReportStreamingPeaks(const mdock::vision::StreamingDetector& s) {
                s.width_px(), s.height_px(), s.peak_runs(), s.peak_samples(), s.memory().total());
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+struct Options {
   PixelFormat as = PixelFormat::kRgb888;
   bool raw = false;
-  PixelFormat raw_format = PixelFormat::kRgb888;
-  int raw_w = 0, raw_h = 0;
+  mdock::vision::FrameSpec raw_spec;  // with --raw
   DetectorImpl impl = DetectorImpl::kFast;
   bool portable = false, stream = false, child = false;
   std::string save_raw_dir;
   std::vector<std::string> files;
+};
+
+void PrintUsage() {
+  std::printf(
+      "usage: mdock-detect [--as FORMAT] [--impl fast|reference] [--portable] [--stream]\n"
+      "                    [--save-raw DIR] IMAGE.ppm ...\n"
+      "       mdock-detect --raw FORMAT:WxH [--stream] FILE ...\n"
+      "One JSON line per frame; FORMAT: rgb888, bgr888, rgb565, yuyv; --portable: the\n"
+      "portable kernel instead of the CPU's best SIMD one; --stream: the streaming\n"
+      "detector, fed row by row; --save-raw: write each converted frame to DIR/NAME.raw;\n"
+      "--child: the frames, 15 a second, through the board's child robot (its task\n"
+      "machine and control laws; config/child-m7.yaml's detector), one line each.\n");
+}
+
+// The command line; a bad one ends the program (Fail), --help with exit 0.
+Options ParseArguments(int argc, char** argv) {
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) {
@@ -225,89 +239,84 @@ int main(int argc, char** argv) {
     };
     if (a == "--as") {
       const std::string f = value("--as");
-      if (!mdock::vision::PixelFormatFromString(f.c_str(), &as))
+      if (!mdock::vision::PixelFormatFromString(f.c_str(), &o.as))
         Fail("--as: '" + f + "' is not rgb888, bgr888, rgb565 or yuyv");
     } else if (a == "--raw") {
       const std::string spec = value("--raw");
-      mdock::vision::FrameSpec fs;
-      const std::string problem = mdock::vision::ParseFrameSpec(spec.c_str(), &fs);
+      const std::string problem = mdock::vision::ParseFrameSpec(spec.c_str(), &o.raw_spec);
       if (!problem.empty()) Fail("--raw: " + problem);
-      raw_format = fs.format;
-      raw_w = fs.width_px;
-      raw_h = fs.height_px;
-      raw = true;
+      o.raw = true;
     } else if (a == "--impl") {
       const std::string v = value("--impl");
       if (v == "fast") {
-        impl = DetectorImpl::kFast;
+        o.impl = DetectorImpl::kFast;
       } else if (v == "reference") {
-        impl = DetectorImpl::kReference;
+        o.impl = DetectorImpl::kReference;
       } else {
         Fail("--impl: '" + v + "' is not fast or reference");
       }
     } else if (a == "--portable") {
-      portable = true;
+      o.portable = true;
     } else if (a == "--stream") {
-      stream = true;
+      o.stream = true;
     } else if (a == "--child") {
-      child = true;
+      o.child = true;
     } else if (a == "--save-raw") {
-      save_raw_dir = value("--save-raw");
+      o.save_raw_dir = value("--save-raw");
     } else if (a == "-h" || a == "--help") {
-      std::printf(
-          "usage: mdock-detect [--as FORMAT] [--impl fast|reference] [--portable] [--stream]\n"
-          "                    [--save-raw DIR] IMAGE.ppm ...\n"
-          "       mdock-detect --raw FORMAT:WxH [--stream] FILE ...\n"
-          "One JSON line per frame; FORMAT: rgb888, bgr888, rgb565, yuyv; --portable: the\n"
-          "portable kernel instead of the CPU's best SIMD one; --stream: the streaming\n"
-          "detector, fed row by row; --save-raw: write each converted frame to DIR/NAME.raw;\n"
-          "--child: the frames, 15 a second, through the board's child robot (its task\n"
-          "machine and control laws; config/child-m7.yaml's detector), one line each.\n");
-      return 0;
+      PrintUsage();
+      std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
       Fail("unknown option '" + a +
            "' (--as, --raw, --impl, --portable, --stream, --save-raw, --child, --help)");
     } else {
-      files.push_back(a);
+      o.files.push_back(a);
     }
   }
-  if (files.empty()) Fail("no frames given (IMAGE.ppm ..., or --raw FORMAT:WxH FILE ...)");
-  Detector detector = portable ? Detector(DetectorParams{}, impl, mdock::vision::SimdLevel::kScalar)
-                               : Detector(DetectorParams{}, impl);
+  if (o.files.empty()) Fail("no frames given (IMAGE.ppm ..., or --raw FORMAT:WxH FILE ...)");
+  return o;
+}
+
+// One frame: a raw file of the --raw size, or a PPM converted to --as.
+Frame LoadFrame(const std::string& path, const Options& o) {
+  if (!o.raw) return Convert(ReadPpm(path), o.as);
+  Frame f;
+  f.bytes = ReadFile(path);
+  f.width_px = o.raw_spec.width_px;
+  f.height_px = o.raw_spec.height_px;
+  f.format = o.raw_spec.format;
+  const std::size_t need = o.raw_spec.FrameBytes();
+  if (f.bytes.size() != need)
+    Fail(path + ": " + std::to_string(f.bytes.size()) + " bytes, a " + std::to_string(f.width_px) +
+         "x" + std::to_string(f.height_px) + " " + mdock::vision::ToString(f.format) +
+         " frame is " + std::to_string(need));
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = ParseArguments(argc, argv);
+  Detector detector = o.portable
+                          ? Detector(DetectorParams{}, o.impl, mdock::vision::SimdLevel::kScalar)
+                          : Detector(DetectorParams{}, o.impl);
   std::unique_ptr<mdock::vision::StreamingDetector> streaming;
   std::unique_ptr<mdock::robot::ChildRobot> child_robot;
-  if (child) {
+  if (o.child) {
     child_robot = std::make_unique<mdock::robot::ChildRobot>(
         mdock::robot::BoardChildConfig(), mdock::robot::BoardChildCalibration(),
         mdock::control::DockingMode::kCoordinated);
   }
   std::uint32_t frame_index = 0;
-  for (const std::string& path : files) {
-    Frame f;
-    if (raw) {
-      f.bytes = ReadFile(path);
-      f.width_px = raw_w;
-      f.height_px = raw_h;
-      f.format = raw_format;
-      const std::size_t need =
-          static_cast<std::size_t>(raw_h) *
-          static_cast<std::size_t>(raw_format == PixelFormat::kYuyv
-                                       ? 2 * raw_w
-                                       : mdock::vision::BytesPerPixel(raw_format) * raw_w);
-      if (f.bytes.size() != need)
-        Fail(path + ": " + std::to_string(f.bytes.size()) + " bytes, a " + std::to_string(raw_w) +
-             "x" + std::to_string(raw_h) + " " + mdock::vision::ToString(raw_format) +
-             " frame is " + std::to_string(need));
-    } else {
-      f = Convert(ReadPpm(path), as);
-    }
+  for (const std::string& path : o.files) {
+    const Frame f = LoadFrame(path, o);
     const ImageView view = ImageView::Packed(f.bytes.data(), f.width_px, f.height_px, f.format);
-    if (!save_raw_dir.empty()) SaveRaw(save_raw_dir, path, f);
+    if (!o.save_raw_dir.empty()) SaveRaw(o.save_raw_dir, path, f);
     if (child_robot) {
       StepChild(*child_robot, path, frame_index++, view);
       continue;
     }
-    if (!stream) {
+    if (!o.stream) {
       PrintJson(path, mdock::vision::ToString(detector.simd_level()), detector.Detect(view));
       continue;
     }
