@@ -44,7 +44,7 @@ function(mdock_firmware name)
     VERBATIM)
 endfunction()
 
-mdock_firmware(mdock_child_m7 SOURCES features_main.cpp replay.cpp LIBS mdock::robot mdock::core
+mdock_firmware(mdock_child_m7 SOURCES features_main.cpp replay.cpp frame_file.cpp LIBS mdock::robot mdock::core
   ROOTS "mdock::vision::StreamingDetector::CommitRow" "mdock::vision::StreamingDetector::RowBuffer"
         "mdock::vision::StreamingDetector::EndFrame" "mdock::robot::ChildRobot::Step"
         "mdock::robot::ParseReplayInputs" "mdock::robot::FormatReplayOutputs"

@@ -25,5 +25,7 @@ std::size_t HeapUsedBytes();
 
 // Bad input or configuration: one line on stderr, exit code 2.
 [[noreturn]] void Fail(const char* message);
+// The same for a file: "PATH: what", formatted on the stack (no heap after start-up).
+[[noreturn]] void FailAt(const char* path, const char* what);
 
 }  // namespace mdock::firmware

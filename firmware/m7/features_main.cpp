@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "board.hpp"
+#include "frame_file.hpp"
 #include "mdock/config/system_config.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/features.hpp"
@@ -160,13 +161,6 @@ struct Options {
 // Start-up only: a std::string allocates.
 [[noreturn]] void FailWith(const std::string& message) { Fail(message.c_str()); }
 
-// After start-up: "FILE: what", formatted on the stack.
-[[noreturn]] void FailFile(const char* file, const char* what) {
-  char message[512];
-  std::snprintf(message, sizeof message, "%s: %s", file, what);
-  Fail(message);
-}
-
 // Frame k at 15 Hz through the child robot; one line of what it did, with the keys of
 // mdock-detect --child.
 void StepChild(robot::ChildRobot& child, const char* file, std::uint32_t k,
@@ -261,43 +255,15 @@ int RunFeatures(const Options& opt) {
         robot::BoardChildConfig(), robot::BoardChildCalibration(),
         control::DockingMode::kCoordinated, robot::FrameSource::kDetections);
   }
-  const std::size_t row_bytes =
-      static_cast<std::size_t>(opt.width_px) * vision::BytesPerPixel(opt.format);
   SealHeap();
 
   std::uint64_t detector_ticks = 0;
   std::uint64_t pixels = 0;
   std::uint32_t frame_index = 0;
   for (const char* file : opt.files) {
-    const int handle = semihosting::OpenRead(file);
-    if (handle < 0) FailFile(file, "cannot open");
-    const long need = static_cast<long>(row_bytes) * opt.height_px;
-    const long length = semihosting::FileLength(handle);
-    if (length != need) {
-      char message[256];
-      std::snprintf(message, sizeof message, "%s: %ld bytes, a %dx%d %s frame is %ld", file, length,
-                    opt.width_px, opt.height_px, vision::ToString(opt.format), need);
-      Fail(message);
-    }
     std::uint64_t frame_ticks = 0;
-    std::uint64_t t0 = Ticks();
-    detector.BeginFrame();
-    frame_ticks += Ticks() - t0;
-    for (int v = 0; v < opt.height_px; ++v) {
-      // Straight into the detector's band, as a camera's DMA would write the row.
-      if (semihosting::Read(handle, detector.RowBuffer(), row_bytes) !=
-          static_cast<long>(row_bytes)) {
-        FailFile(file, "read error");
-      }
-      t0 = Ticks();
-      detector.CommitRow();
-      frame_ticks += Ticks() - t0;
-    }
-    t0 = Ticks();
-    const vision::Detection d = detector.EndFrame();
+    const vision::Detection d = StreamFrameFile(file, detector, &frame_ticks);
     const control::Features f = control::FeaturesFromDetection(d, camera, tilt_rad);
-    frame_ticks += Ticks() - t0;
-    semihosting::Close(handle);
     detector_ticks += frame_ticks;
     pixels += static_cast<std::uint64_t>(opt.width_px) * opt.height_px;
     if (child) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "board.hpp"
+#include "frame_file.hpp"
 #include "mdock/robot/child_replay.hpp"
 #include "mdock/robot/child_robot.hpp"
 #include "mdock/vision/streaming_detector.hpp"
@@ -15,17 +16,11 @@ namespace mdock::firmware {
 
 namespace {
 
-[[noreturn]] void FailPath(const char* path, const char* what) {
-  char message[512];
-  std::snprintf(message, sizeof message, "%s: %s", path, what);
-  Fail(message);
-}
-
 // Lines of a host file, read through semihosting into a fixed buffer.
 class LineReader {
  public:
   LineReader(const char* path) : path_(path), handle_(semihosting::OpenRead(path)) {
-    if (handle_ < 0) FailPath(path, "cannot open");
+    if (handle_ < 0) FailAt(path, "cannot open");
   }
   ~LineReader() { semihosting::Close(handle_); }
   // The next line, NUL-terminated (without its newline); null at the end.
@@ -43,9 +38,9 @@ class LineReader {
         end_ -= begin_;
         begin_ = 0;
       }
-      if (end_ == sizeof buf_ - 1) FailPath(path_, "a line longer than 4 KiB");
+      if (end_ == sizeof buf_ - 1) FailAt(path_, "a line longer than 4 KiB");
       const long n = semihosting::Read(handle_, buf_ + end_, sizeof buf_ - 1 - end_);
-      if (n < 0) FailPath(path_, "read error");
+      if (n < 0) FailAt(path_, "read error");
       if (n == 0) {
         if (end_ == begin_) return nullptr;
         buf_[end_] = '\0';  // a last line without its newline
@@ -67,11 +62,11 @@ class LineReader {
 // A whole (small) host file, at start-up.
 std::string ReadWhole(const char* path) {
   const int h = semihosting::OpenRead(path);
-  if (h < 0) FailPath(path, "cannot open");
+  if (h < 0) FailAt(path, "cannot open");
   const long n = semihosting::FileLength(h);
-  if (n < 0 || n > (1 << 20)) FailPath(path, "not a file of at most 1 MiB");
+  if (n < 0 || n > (1 << 20)) FailAt(path, "not a file of at most 1 MiB");
   std::string text(static_cast<std::size_t>(n), '\0');
-  if (n > 0 && semihosting::Read(h, text.data(), text.size()) != n) FailPath(path, "read error");
+  if (n > 0 && semihosting::Read(h, text.data(), text.size()) != n) FailAt(path, "read error");
   semihosting::Close(h);
   return text;
 }
@@ -83,7 +78,7 @@ int RunReplay(const char* dir) {
   std::snprintf(path, sizeof path, "%s/robot.txt", dir);
   robot::ReplayRobot recorded;
   const std::string problem = robot::ParseReplayRobot(ReadWhole(path), &recorded);
-  if (!problem.empty()) FailPath(dir, problem.c_str());
+  if (!problem.empty()) FailAt(dir, problem.c_str());
   const int width = recorded.config.camera.width_px, height = recorded.config.camera.height_px;
   const auto child = std::make_unique<robot::ChildRobot>(
       recorded.config, recorded.calibration, recorded.mode, robot::FrameSource::kDetections);
@@ -91,8 +86,6 @@ int RunReplay(const char* dir) {
                                      recorded.frame_format);
   std::snprintf(path, sizeof path, "%s/inputs.txt", dir);
   const auto inputs = std::make_unique<LineReader>(path);  // its 4 KiB buffer off the stack
-  const std::size_t row_bytes =
-      static_cast<std::size_t>(width) * vision::BytesPerPixel(recorded.frame_format);
   SealHeap();
 
   std::uint64_t detector_ticks = 0, frames = 0;
@@ -106,33 +99,14 @@ int RunReplay(const char* dir) {
       char what[64];
       std::snprintf(what, sizeof what, "line %lu is not a step's inputs",
                     static_cast<unsigned long>(line_number));
-      FailPath(path, what);
+      FailAt(path, what);
     }
     vision::Detection detection;
     if (has_frame) {
       char frame_path[600];
       std::snprintf(frame_path, sizeof frame_path, "%s/frames/%06lu.raw", dir,
                     static_cast<unsigned long>(step));
-      const int h = semihosting::OpenRead(frame_path);
-      if (h < 0) FailPath(frame_path, "cannot open");
-      if (semihosting::FileLength(h) != static_cast<long>(row_bytes) * height) {
-        FailPath(frame_path, "not a frame of the recorded camera's size and format");
-      }
-      std::uint64_t t0 = Ticks();
-      detector.BeginFrame();
-      detector_ticks += Ticks() - t0;
-      for (int v = 0; v < height; ++v) {
-        if (semihosting::Read(h, detector.RowBuffer(), row_bytes) != static_cast<long>(row_bytes)) {
-          FailPath(frame_path, "read error");
-        }
-        t0 = Ticks();
-        detector.CommitRow();
-        detector_ticks += Ticks() - t0;
-      }
-      t0 = Ticks();
-      detection = detector.EndFrame();
-      detector_ticks += Ticks() - t0;
-      semihosting::Close(h);
+      detection = StreamFrameFile(frame_path, detector, &detector_ticks);
       in.detection = &detection;
       in.detection_width_px = width;
       in.detection_height_px = height;

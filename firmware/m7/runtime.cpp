@@ -44,6 +44,12 @@ void Fail(const char* message) {
   semihosting::Exit(2);
 }
 
+void FailAt(const char* path, const char* what) {
+  char message[512];
+  std::snprintf(message, sizeof message, "%s: %s", path, what);
+  Fail(message);
+}
+
 }  // namespace mdock::firmware
 
 extern "C" {
