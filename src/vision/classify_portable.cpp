@@ -1,9 +1,13 @@
 // The portable kernel: plain C++ for any core without one of the SIMD kernels (Cortex-M7,
 // RISC-V). ClassifyPixel's red test becomes one table lookup and one compare: red is the
 // main component over the larger m of green and blue exactly when r >= min_main[m]; the
-// formats decode by DecodeRowPixel (RGB, RGB565) or five 256-entry tables (YUYV), per
-// 64-pixel word straight into the red mask (FindCandidatesRedFirst tests green where needed).
+// formats decode by DecodeRowPixel (RGB565) or five 256-entry tables (YUYV); RGB and BGR
+// look their two other channels up as one 16-bit index (MakeRedPairOffsets). Per 64-pixel
+// word straight into the red mask (FindCandidatesRedFirst tests green where needed), a
+// pixel's bit added in from bit 8 of a sum: 6 operations a pixel for RGB and BGR on x86.
 #include <algorithm>
+#include <cstddef>
+#include <vector>
 
 #include "mask_classify.hpp"
 
@@ -53,16 +57,21 @@ const YuvTerms& Yuv() {
 
 using image_view_detail::Clamp255;
 
-// Red only: bit i of the word for one pixel.
+// Red, as bit 8 of r + (256 - min_main[m]) (at most 255 + 255): no compare and set.
 inline std::uint64_t RedBit(const PortableRule& t, int r, int g, int b) {
-  return r >= t.min_main[g > b ? g : b];
+  return static_cast<unsigned>(r + 256 - t.min_main[g > b ? g : b]) >> 8;
 }
 inline std::uint64_t RedBit(const PortableRule& t, const Rgb& c) {
   return RedBit(t, c.r, c.g, c.b);
 }
+// RGB and BGR: the two other channels' bytes as one 16-bit look-up (MakeRedPairOffsets).
+inline std::uint64_t RedBitByPair(const std::uint8_t* pair_offsets, const std::uint8_t* pair,
+                                  int r) {
+  return static_cast<unsigned>(r + pair_offsets[pair[0] | pair[1] << 8]) >> 8;
+}
 
-// A whole word eight pixels at a time, each eight into a byte by constant shifts (the
-// variable shift of a bit a pixel costs more on most cores); the last word pixel by pixel.
+// A word of 64 pixels, last pixel first: each step doubles the word and adds the pixel's
+// bit (one shift-and-add, no variable shift).
 template <class Pixel>
 inline void ForEachRedWord(int width_px, std::uint64_t* red_row, Pixel red_bit) {
   const int words = (width_px + 63) / 64;
@@ -71,13 +80,10 @@ inline void ForEachRedWord(int width_px, std::uint64_t* red_row, Pixel red_bit) 
     const int n = std::min(64, width_px - u0);
     std::uint64_t red = 0;
     if (n == 64) {
-      for (int k = 0; k < 64; k += 8) {
-        unsigned byte = 0;
-        for (int j = 0; j < 8; ++j) byte |= static_cast<unsigned>(red_bit(u0 + k + j)) << j;
-        red |= static_cast<std::uint64_t>(byte) << k;
-      }
-    } else {
-      for (int i = 0; i < n; ++i) red |= red_bit(u0 + i) << i;
+#pragma GCC unroll 16
+      for (int i = 63; i >= 0; --i) red = red + red + red_bit(u0 + i);
+    } else {  // the row's last word
+      for (int i = n - 1; i >= 0; --i) red = red + red + red_bit(u0 + i);
     }
     red_row[w] = red;
   }
@@ -85,15 +91,42 @@ inline void ForEachRedWord(int width_px, std::uint64_t* red_row, Pixel red_bit) 
 
 }  // namespace
 
+std::vector<std::uint8_t> MakeRedPairOffsets(const PortableRule& t) {
+  std::vector<std::uint8_t> offsets(65536);
+  for (int hi = 0; hi < 256; ++hi) {
+    for (int lo = 0; lo < 256; ++lo) {
+      // min_main is in [1, 256]: 32 c > ratio_q5 * m needs c >= 1 even for m = 0.
+      offsets[static_cast<std::size_t>(lo | hi << 8)] =
+          static_cast<std::uint8_t>(256 - t.min_main[std::max(lo, hi)]);
+    }
+  }
+  return offsets;
+}
+
 void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat format,
-                            const PortableRule& t, std::uint64_t* red_row) {
+                            const PortableRule& t, const std::uint8_t* pair_offsets,
+                            std::uint64_t* red_row) {
   switch (format) {
     case PixelFormat::kRgb888:
+      if (pair_offsets != nullptr) {
+        ForEachRedWord(width_px, red_row, [&](int u) {
+          const std::uint8_t* p = row + 3 * u;
+          return RedBitByPair(pair_offsets, p + 1, p[0]);
+        });
+        return;
+      }
       ForEachRedWord(width_px, red_row, [&](int u) {
         return RedBit(t, DecodeRowPixel<PixelFormat::kRgb888>(row, u));
       });
       return;
     case PixelFormat::kBgr888:
+      if (pair_offsets != nullptr) {
+        ForEachRedWord(width_px, red_row, [&](int u) {
+          const std::uint8_t* p = row + 3 * u;
+          return RedBitByPair(pair_offsets, p, p[2]);
+        });
+        return;
+      }
       ForEachRedWord(width_px, red_row, [&](int u) {
         return RedBit(t, DecodeRowPixel<PixelFormat::kBgr888>(row, u));
       });

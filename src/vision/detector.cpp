@@ -213,6 +213,9 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   ws_->portable_rule = MakePortableRule(ws_->rule);
   ws_->impl = impl;
   ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;
+  if (impl == DetectorImpl::kFast && simd == SimdLevel::kScalar) {
+    ws_->red_pair_offsets = MakeRedPairOffsets(ws_->portable_rule);
+  }
   ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));
   ws_->groups.reserve(static_cast<std::size_t>(params.max_groups));
   ws_->chosen_group.reserve(static_cast<std::size_t>(params.max_candidates));

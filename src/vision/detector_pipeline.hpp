@@ -27,7 +27,8 @@ struct CandidateGroup {
 struct Detector::Workspace {
   DetectorParams params;
   ColourRule rule;
-  PortableRule portable_rule;  // the rule as the portable kernel's table
+  PortableRule portable_rule;                  // the rule as the portable kernel's table
+  std::vector<std::uint8_t> red_pair_offsets;  // the portable kernel's RGB/BGR table (64 KiB)
   DetectorImpl impl = DetectorImpl::kFast;
   SimdLevel simd = SimdLevel::kScalar;
 

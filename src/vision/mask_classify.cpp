@@ -107,12 +107,15 @@ inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift, 
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
   const ClassifyRowFn kernel = KernelFor(ws.simd);
   const bool portable = ws.simd == SimdLevel::kScalar;
+  const std::uint8_t* pair_offsets =
+      ws.red_pair_offsets.empty() ? nullptr : ws.red_pair_offsets.data();
   const int words = ws.words_per_row;
   for (int v = 0; v < image.height_px; ++v) {
     std::uint64_t* red_row = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     std::uint64_t* green_row = ws.green_bits.data() + static_cast<std::size_t>(v) * words;
     if (portable) {
-      ClassifyRowRedPortable(image.Row(v), image.width_px, image.format, ws.portable_rule, red_row);
+      ClassifyRowRedPortable(image.Row(v), image.width_px, image.format, ws.portable_rule,
+                             pair_offsets, red_row);
     } else {
       kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row, green_row);
     }

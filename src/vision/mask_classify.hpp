@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <vector>
 
 #include "mdock/vision/colour_rule.hpp"
 #include "mdock/vision/image_view.hpp"
@@ -29,9 +30,16 @@ struct PortableRule {
   std::uint16_t min_main[256];
 };
 PortableRule MakePortableRule(const ColourRule& rule);
+// RGB and BGR's red test by one look-up of the two channels that are not red, which lie
+// side by side in memory (B G in BGR, G B in RGB; the test is symmetric in them): a pixel
+// is red exactly when bit 8 of r + offsets[lo | hi << 8] is set, the offset being
+// 256 - min_main[max(lo, hi)]. 64 KiB, made once by a detector that runs this kernel.
+std::vector<std::uint8_t> MakeRedPairOffsets(const PortableRule& rule);
 // Red only (green left to a test of the few pixels that need it, FindCandidatesRedFirst).
+// pair_offsets: MakeRedPairOffsets(rule), or null (RGB and BGR then go by min_main).
 void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat format,
-                            const PortableRule& rule, std::uint64_t* red_row);
+                            const PortableRule& rule, const std::uint8_t* pair_offsets,
+                            std::uint64_t* red_row);
 
 // SIMD kernels (src/vision/classify_*.cpp), built on x86-64 only; the caller checks the
 // CPU (DetectCpuSimdLevel, __builtin_cpu_supports) before calling one.

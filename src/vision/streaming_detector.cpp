@@ -1,6 +1,7 @@
 #include "mdock/vision/streaming_detector.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "detector_pipeline.hpp"
@@ -25,6 +26,42 @@ struct Run {
 // inside the frame, what RefineBorderRow reads for any centre the trace may pick.
 inline int SamplesFirst(const Run& r, int b) { return std::max(0, r.start - b - 1); }
 inline int SamplesLast(const Run& r, int b, int size) { return std::min(size - 1, r.end + b + 1); }
+
+// The runs' R - G samples, 9 bits each (R - G is within [-255, 255]): a byte and a bit,
+// not an int16, which at QVGA is 4.9 KB of the detector's RAM.
+class SamplePool {
+ public:
+  static std::size_t BytesFor(std::size_t capacity) {
+    return capacity + (capacity + 31) / 32 * sizeof(std::uint32_t);
+  }
+  void Reserve(std::size_t capacity) {
+    low_ = std::make_unique<std::uint8_t[]>(capacity);
+    high_ = std::make_unique<std::uint32_t[]>((capacity + 31) / 32);
+    capacity_ = capacity;
+    size_ = 0;
+  }
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+  void clear() { size_ = 0; }
+  // The caller keeps within capacity() (AddRun checks a run's samples at once).
+  void push_back(int value) {
+    const auto x = static_cast<unsigned>(value + 255);
+    low_[size_] = static_cast<std::uint8_t>(x);
+    std::uint32_t& word = high_[size_ / 32];
+    const std::uint32_t bit = std::uint32_t{1} << (size_ % 32);
+    word = (x & 0x100u) != 0u ? (word | bit) : (word & ~bit);
+    ++size_;
+  }
+  int operator[](std::size_t i) const {
+    const unsigned high = (high_[i / 32] >> (i % 32)) & 1u;
+    return static_cast<int>(low_[i] | (high << 8)) - 255;
+  }
+
+ private:
+  std::unique_ptr<std::uint8_t[]> low_;
+  std::unique_ptr<std::uint32_t[]> high_;
+  std::size_t capacity_ = 0, size_ = 0;
+};
 
 // A candidate group without the bounds that only tracking reads: sums fit 32 bits because
 // Validate() bounds width * max_candidates.
@@ -86,6 +123,8 @@ struct StreamingDetector::State {
   // frame can allocate.
   Detector::Workspace ws;                 // params and rules only
   util::FixedVector<StreamGroup> groups;  // params.max_groups
+  // The border points live in the band's storage: the fits run at the frame's end, when
+  // no row is kept any more (a camera's next frame goes in after EndFrame returns).
   util::FixedVector<PointPx> border_points, vertical_points;
   int width = 0, height = 0;
   PixelFormat format = PixelFormat::kRgb565;
@@ -99,7 +138,7 @@ struct StreamingDetector::State {
   // benchmark, and their tests are skipped.
   std::vector<std::uint8_t> colours;   // class_rows
   bool open_runs[2] = {false, false};  // any H run open (prev_pass not all zero)
-  std::vector<std::uint8_t> band;      // band_rows x row_bytes: row v in slot v % band_rows
+  std::unique_ptr<std::byte[]> band;   // band_rows x row_bytes: row v in slot v % band_rows
   // RGB565's classes, 2 bits a pixel value: the default rule's in flash, another rule's
   // built at start-up.
   const std::uint32_t* rgb565_classes = nullptr;
@@ -107,7 +146,7 @@ struct StreamingDetector::State {
   std::vector<Word> prev_pass[2];     // the last pass row's H tests (dir -1, +1)
   std::vector<std::int16_t> open[2];  // start row of each column's open H run
   util::FixedVector<Run> runs;        // H and V runs, in arrival order
-  util::FixedVector<std::int16_t> samples;
+  SamplePool samples;
   std::vector<std::int16_t> column_head;         // newest H run of each column, -1: none
   std::vector<std::int16_t> row_first, row_end;  // V runs of row v: [first, end)
   int max_runs = 0;
@@ -131,7 +170,8 @@ struct StreamingDetector::State {
   Word* RedRow(int v) { return red.data() + static_cast<std::size_t>(v % class_rows) * words; }
   Word* GreenRow(int v) { return green.data() + static_cast<std::size_t>(v % class_rows) * words; }
   std::uint8_t* BandRow(int v) {
-    return band.data() + static_cast<std::size_t>(v % band_rows) * row_bytes;
+    return reinterpret_cast<std::uint8_t*>(band.get()) +
+           static_cast<std::size_t>(v % band_rows) * row_bytes;
   }
 };
 
@@ -326,6 +366,13 @@ int ClassRows(const DetectorParams& p) {
 // long) and b + 1 after it.
 int BandRows(const DetectorParams& p) { return 4 * p.border_offset_px + 2; }
 int WordsPerRow(int width_px) { return (width_px + kWordBits - 1) / kWordBits; }
+// The band's storage: its pixel rows while a frame comes in, then the border points.
+std::size_t BandBytes(const DetectorParams& p, int width_px, int height_px, PixelFormat format) {
+  const std::size_t rows = static_cast<std::size_t>(BandRows(p)) *
+                           static_cast<std::size_t>(width_px) * BytesPerPixel(format);
+  const std::size_t points = static_cast<std::size_t>(width_px + height_px) * sizeof(PointPx);
+  return std::max(rows, points);
+}
 
 bool IsDefaultRule(const ColourRule& rule) {
   return rule.ratio_q5 == kDefaultRule.ratio_q5 && rule.min_intensity == kDefaultRule.min_intensity;
@@ -547,20 +594,17 @@ StreamingMemory StreamingDetector::MemoryFor(const DetectorParams& params, int w
                                              const StreamingLimits& limits) {
   const std::size_t words = static_cast<std::size_t>(WordsPerRow(width_px));
   const std::size_t class_rows = static_cast<std::size_t>(ClassRows(params));
-  const std::size_t band_rows = static_cast<std::size_t>(BandRows(params));
   const StreamingCapacities cap = Capacities(params, width_px, height_px, limits);
   StreamingMemory m;
-  m.band = 2 * class_rows * words * sizeof(Word) +
-           band_rows * static_cast<std::size_t>(width_px) * BytesPerPixel(format) +
+  m.band = 2 * class_rows * words * sizeof(Word) + BandBytes(params, width_px, height_px, format) +
            8 * words * sizeof(Word) + class_rows;
   // Another colour rule than the default keeps its RGB565 classes in RAM.
   if (format == PixelFormat::kRgb565 && !IsDefaultRule(params.colour_rule())) {
     m.band += sizeof(Rgb565Classes);
   }
-  m.runs = cap.runs * sizeof(Run) + cap.samples * sizeof(std::int16_t) +
+  m.runs = cap.runs * sizeof(Run) + SamplePool::BytesFor(static_cast<std::size_t>(cap.samples)) +
            (3 * static_cast<std::size_t>(width_px) + 2 * height_px) * sizeof(std::int16_t);
   m.groups = params.max_groups * sizeof(StreamGroup);
-  m.points = (static_cast<std::size_t>(width_px) + height_px) * sizeof(PointPx);
   return m;
 }
 
@@ -589,7 +633,7 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   s.colours.assign(static_cast<std::size_t>(s.class_rows), 0);
   s.green.assign(static_cast<std::size_t>(s.class_rows) * s.words, 0u);
   s.row_bytes = static_cast<std::size_t>(width_px) * BytesPerPixel(format);
-  s.band.assign(static_cast<std::size_t>(s.band_rows) * s.row_bytes, 0);
+  s.band = std::make_unique<std::byte[]>(BandBytes(params, width_px, height_px, format));
   if (IsDefaultRule(s.ws.rule)) {
     s.rgb565_classes = kDefaultRgb565Classes.words;
   } else if (format == PixelFormat::kRgb565) {
@@ -612,8 +656,10 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   s.row_first.assign(height_px, 0);
   s.row_end.assign(height_px, 0);
   s.groups.Reserve(static_cast<std::size_t>(params.max_groups));
-  s.border_points.Reserve(static_cast<std::size_t>(width_px));     // one point a column
-  s.vertical_points.Reserve(static_cast<std::size_t>(height_px));  // one point a row
+  // One point a column, one a row; new[]'s storage is aligned for any scalar type.
+  auto* points = reinterpret_cast<PointPx*>(s.band.get());
+  s.border_points.Use(points, static_cast<std::size_t>(width_px));
+  s.vertical_points.Use(points + width_px, static_cast<std::size_t>(height_px));
   BeginFrame();
 }
 

@@ -8,8 +8,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #if defined(__unix__)
@@ -28,13 +30,34 @@ struct Kernel {
 };
 
 // The portable level's kernel writes the red mask only (its green is tested pixel by pixel
-// where a red pair needs it): here its red words, green from the definition.
-void PortableRed(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
-                 std::uint64_t* red_row, std::uint64_t* green_row) {
+// where a red pair needs it): here its red words, green from the definition; with the
+// RGB/BGR pair table a detector gives it, and without (min_main alone).
+void PortableRedAs(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
+                   std::uint64_t* red_row, std::uint64_t* green_row, bool pair_table) {
   const int words = (width + 63) / 64;
   std::vector<std::uint64_t> unused(static_cast<std::size_t>(words));
   ClassifyRowScalar(row, width, format, rule, unused.data(), green_row);
-  ClassifyRowRedPortable(row, width, format, MakePortableRule(rule), red_row);
+  // A detector makes its tables once; here once per rule (64 KiB each, slow under qemu).
+  static std::map<std::pair<int, int>, std::pair<PortableRule, std::vector<std::uint8_t>>> tables;
+  auto it = tables.find({rule.ratio_q5, rule.min_intensity});
+  if (it == tables.end()) {
+    const PortableRule table = MakePortableRule(rule);
+    it = tables
+             .emplace(std::make_pair(rule.ratio_q5, rule.min_intensity),
+                      std::make_pair(table, MakeRedPairOffsets(table)))
+             .first;
+  }
+  ClassifyRowRedPortable(row, width, format, it->second.first,
+                         pair_table ? it->second.second.data() : nullptr, red_row);
+}
+void PortableRed(const std::uint8_t* row, int width, PixelFormat format, const ColourRule& rule,
+                 std::uint64_t* red_row, std::uint64_t* green_row) {
+  PortableRedAs(row, width, format, rule, red_row, green_row, true);
+}
+void PortableRedByMinMain(const std::uint8_t* row, int width, PixelFormat format,
+                          const ColourRule& rule, std::uint64_t* red_row,
+                          std::uint64_t* green_row) {
+  PortableRedAs(row, width, format, rule, red_row, green_row, false);
 }
 
 // Every kernel this CPU can run but the definition (ClassifyRowScalar): the portable one
@@ -42,6 +65,7 @@ void PortableRed(const std::uint8_t* row, int width, PixelFormat format, const C
 std::vector<Kernel> SimdKernels() {
   std::vector<Kernel> k;
   k.push_back({"portable", &PortableRed});
+  k.push_back({"portable (min_main)", &PortableRedByMinMain});
 #if defined(MDOCK_NEON_KERNEL_DECLARED)
   if (DetectCpuSimdLevel() == SimdLevel::kNeon) k.push_back({"neon", &ClassifyRowNeon});
 #endif

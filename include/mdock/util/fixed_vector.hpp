@@ -5,15 +5,36 @@
 
 #include <cstddef>
 #include <memory>
+#include <utility>
 
 namespace mdock::util {
 
 template <class T>
 class FixedVector {
  public:
+  FixedVector() = default;
+  FixedVector(FixedVector&& other) noexcept { *this = std::move(other); }
+  FixedVector& operator=(FixedVector&& other) noexcept {
+    owned_ = std::move(other.owned_);
+    data_ = std::exchange(other.data_, nullptr);
+    capacity_ = std::exchange(other.capacity_, 0);
+    size_ = std::exchange(other.size_, 0);
+    return *this;
+  }
+
   // Allocates room for `capacity` elements, and empties it: start-up only.
   void Reserve(std::size_t capacity) {
-    data_ = std::make_unique<T[]>(capacity);
+    owned_ = std::make_unique<T[]>(capacity);
+    data_ = owned_.get();
+    capacity_ = capacity;
+    size_ = 0;
+  }
+  // Uses `capacity` elements of storage owned elsewhere (it must outlive this vector and
+  // hold nothing else while this one is in use), and empties it: two buffers that are
+  // never needed at once can share memory.
+  void Use(T* storage, std::size_t capacity) {
+    owned_.reset();
+    data_ = storage;
     capacity_ = capacity;
     size_ = 0;
   }
@@ -30,15 +51,16 @@ class FixedVector {
   T& operator[](std::size_t i) { return data_[i]; }
   const T& operator[](std::size_t i) const { return data_[i]; }
   T& back() { return data_[size_ - 1]; }
-  T* data() { return data_.get(); }
-  const T* data() const { return data_.get(); }
-  T* begin() { return data_.get(); }
-  T* end() { return data_.get() + size_; }
-  const T* begin() const { return data_.get(); }
-  const T* end() const { return data_.get() + size_; }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  T* begin() { return data_; }
+  T* end() { return data_ + size_; }
+  const T* begin() const { return data_; }
+  const T* end() const { return data_ + size_; }
 
  private:
-  std::unique_ptr<T[]> data_;
+  std::unique_ptr<T[]> owned_;
+  T* data_ = nullptr;
   std::size_t capacity_ = 0, size_ = 0;
 };
 

@@ -48,11 +48,12 @@ struct StreamingCapacities {
 
 // Where the working memory goes, in bytes (what the firmware's RAM budget counts).
 struct StreamingMemory {
-  std::size_t band = 0;    // R - G rows and red/green bit rows
-  std::size_t runs = 0;    // run records, their samples and the per-column/row indices
+  // Pixel rows and red/green bit rows; the pixel rows' storage holds the line fits'
+  // border points at the frame's end (it is the larger of the two).
+  std::size_t band = 0;
+  std::size_t runs = 0;    // run records, their 9-bit samples and the per-column/row indices
   std::size_t groups = 0;  // candidate groups (max_groups)
-  std::size_t points = 0;  // border points for the line fits
-  std::size_t total() const { return band + runs + groups + points; }
+  std::size_t total() const { return band + runs + groups; }
 };
 
 class StreamingDetector {
