@@ -14,6 +14,9 @@ packages=(
   clang-format clang-tidy
   g++-aarch64-linux-gnu qemu-user googletest
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
+  # The aarch64 build's yaml-cpp (mdock::config under qemu-aarch64): the arm64 runtime only,
+  # with the host's headers (the same 0.7.0); libyaml-cpp-dev:arm64 conflicts with the host's.
+  libyaml-cpp0.7:arm64
 )
 
 missing=()
@@ -26,5 +29,7 @@ echo "install-deps: installing ${missing[*]}" >&2
 sudo_cmd=()
 [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
 export DEBIAN_FRONTEND=noninteractive
+# arm64 packages come from Debian's arm64 archive (multiarch); the update below reads it.
+dpkg --print-foreign-architectures | grep -qx arm64 || "${sudo_cmd[@]}" dpkg --add-architecture arm64
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
