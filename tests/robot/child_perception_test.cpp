@@ -4,17 +4,16 @@
 
 #include <cmath>
 
-#include "frames.hpp"
+#include "fixtures.hpp"
 #include "mdock/geometry/benchmark_projection.hpp"
 
 namespace mdock::testing {
 namespace {
 
 TEST(ChildPerception, MeasuresTheBenchmarkAsTheModelPredictsAndTracksIt) {
-  const sim::WorldConfig world = sim::WorldConfig::Defaults();
-  const robot::RobotConfig config = world.robot();
+  const robot::RobotConfig config = DefaultRobotConfig();
   robot::ChildPerception perception(config.detector, config.camera, config.tilt_rad);
-  const cv::Mat head_on = RenderChildView(world, 0.45, 0.0);
+  const Frame head_on = ChildView(0.45, 0.0);
   const robot::Measurement m = perception.Measure(ViewOf(head_on));
   ASSERT_TRUE(m.features.found);
   EXPECT_GE(m.detection.ng, config.detector.min_group_size);
@@ -35,7 +34,7 @@ TEST(ChildPerception, MeasuresTheBenchmarkAsTheModelPredictsAndTracksIt) {
   EXPECT_EQ(second.features.kh, first.features.kh);
 
   // Turned away: nothing found, and tracking starts over.
-  const cv::Mat away = RenderChildView(world, 0.45, 0.0, true);
+  const Frame away = ChildView(0.45, 0.0, true);
   EXPECT_FALSE(perception.Track(ViewOf(away)).features.found);
   EXPECT_FALSE(perception.Track(ViewOf(head_on)).detection.tracked);
 }

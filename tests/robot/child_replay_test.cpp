@@ -15,9 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "mdock/sim/calibration_run.hpp"
-#include "mdock/sim/docking_run.hpp"
-#include "mdock/sim/world_config.hpp"
+#include "fixtures.hpp"
 
 namespace mdock::robot {
 namespace {
@@ -104,19 +102,12 @@ TEST(ChildReplay, TheRobotReadsBackAndABadFileNamesTheKey) {
   EXPECT_EQ(ParseReplayRobot(bad, &back), "robot.txt: 'child_id' is not a value");
 }
 
-// The whole loop on the host: a docking recorded by the simulator, replayed through a
-// child robot given its frames (as the firmware does with its streamed detections).
+// The whole loop: a docking recorded by the simulator (on the host, for a board's build),
+// replayed through a child robot given its frames (as the firmware does with its streamed
+// detections): every step's output line the same, to the last bit of each command.
 TEST(ChildReplay, ARecordedDockingReplaysToTheSameOutputs) {
-  const auto dir = std::filesystem::temp_directory_path() / "mdock_child_replay_test";
-  std::filesystem::remove_all(dir);
-  const sim::WorldConfig world = sim::WorldConfig::Defaults();
-  const control::Calibration calibration = sim::CalibrateInSimulation(world).calibration;
-  sim::RunOptions options;
-  options.child_start_M = {-0.55, 0.35, -0.6};
-  options.seed = 11;
-  options.max_time_s = 6.0;
-  options.replay_dir = dir.string();
-  sim::RunDocking(world, calibration, options, nullptr, {});
+  const testing::RecordedDocking docking;
+  const std::filesystem::path dir = docking.dir();
 
   std::ifstream robot_file(dir / "robot.txt");
   std::stringstream robot_text;
@@ -152,7 +143,6 @@ TEST(ChildReplay, ARecordedDockingReplaysToTheSameOutputs) {
   }
   EXPECT_GT(steps, 60);
   EXPECT_GE(transitions, 1);  // it got somewhere: C1 at least
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

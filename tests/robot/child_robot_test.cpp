@@ -3,9 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "count_allocations.hpp"
+#include "fixtures.hpp"
 #include "mdock/vision/streaming_detector.hpp"
-
-#include "frames.hpp"
 
 namespace mdock::testing {
 namespace {
@@ -13,11 +12,10 @@ namespace {
 constexpr double kPeriod = 1.0 / 15.0;
 
 struct Fixture {
-  sim::WorldConfig world = sim::WorldConfig::Defaults();
-  robot::RobotConfig config = world.robot();
-  control::Calibration calibration = sim::CalibrateInSimulation(world).calibration;
-  cv::Mat head_on = RenderChildView(world, 0.6, 0.0);
-  cv::Mat away = RenderChildView(world, 0.6, 0.0, true);
+  robot::RobotConfig config = DefaultRobotConfig();
+  control::Calibration calibration = SimulatedCalibration();
+  Frame head_on = ChildView(0.6, 0.0);
+  Frame away = ChildView(0.6, 0.0, true);
 };
 
 // A frame at step k of a camera running at 15 Hz, acted on at once.
@@ -62,13 +60,13 @@ TEST(ChildRobot, GivenAStreamingDetectorsDetectionsItActsAsOnTheFrames) {
   robot::ChildRobot on_frames(f.config, f.calibration, control::DockingMode::kCoordinated);
   robot::ChildRobot on_detections(f.config, f.calibration, control::DockingMode::kCoordinated,
                                   robot::FrameSource::kDetections);
-  const cv::Mat near = RenderChildView(f.world, 0.45, 10.0);
-  const cv::Mat far = RenderChildView(f.world, 0.9, -15.0);
-  const cv::Mat* sequence[] = {&f.head_on, &f.head_on, &near, &f.away, &far, &far, &near};
-  vision::StreamingDetector streaming(f.config.detector, f.head_on.cols, f.head_on.rows,
+  const Frame near = ChildView(0.45, 10.0);
+  const Frame far = ChildView(0.9, -15.0);
+  const Frame* sequence[] = {&f.head_on, &f.head_on, &near, &f.away, &far, &far, &near};
+  vision::StreamingDetector streaming(f.config.detector, f.head_on.width_px, f.head_on.height_px,
                                       vision::PixelFormat::kBgr888);
   int k = 0;
-  for (const cv::Mat* image : sequence) {
+  for (const Frame* image : sequence) {
     SCOPED_TRACE(::testing::Message() << "frame " << k);
     const vision::ImageView view = ViewOf(*image);
     const vision::Detection detection = streaming.Detect(view);
@@ -200,7 +198,7 @@ TEST(ChildRobot, LateBackloggedAndWrongSizedFramesAreNotActedOn) {
   robot::ChildInputs backlog = FrameAt(view, 5);
   backlog.stamp_clock_s += 0.5;  // arrived half a second after its capture
   EXPECT_EQ(child.Step(backlog).frame, robot::FrameUse::kLate);
-  cv::Mat small(240, 320, CV_8UC3, cv::Scalar(0, 0, 0));
+  const Frame small = BlackFrame(320, 240);
   const vision::ImageView small_view = ViewOf(small);
   EXPECT_EQ(child.Step(FrameAt(small_view, 6)).frame, robot::FrameUse::kWrongSize);
   EXPECT_EQ(child.counts().frames_late, 3u);

@@ -3,8 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "count_allocations.hpp"
-
-#include "mdock/sim/world_config.hpp"
+#include "fixtures.hpp"
 
 namespace mdock::testing {
 namespace {
@@ -12,7 +11,7 @@ namespace {
 constexpr double kPeriod = 1.0 / 15.0;
 
 struct Fixture {
-  robot::RobotConfig config = sim::WorldConfig::Defaults().robot();
+  robot::RobotConfig config = DefaultRobotConfig();
   control::Calibration calibration =
       control::ModelCalibration(config.camera, config.mount(), config.team.benchmark_width_m, 0.45,
                                 config.criterion_distance_m);

@@ -4,8 +4,7 @@
 
 #include <cmath>
 
-#include "mdock/sim/world.hpp"
-#include "mdock/sim/world_config.hpp"
+#include "fixtures.hpp"
 
 namespace mdock::testing {
 namespace {
@@ -16,7 +15,7 @@ control::Calibration DefaultCalibration(const robot::RobotConfig& c) {
 }
 
 TEST(RobotConfig, TheGateIsTheStationsSweepPlusItsMargin) {
-  const robot::RobotConfig c = sim::WorldConfig::Defaults().robot();
+  const robot::RobotConfig c = DefaultRobotConfig();
   // The entrance's outer corners, in the mother's frame: x = -(0.30 + 0.26), y = +-(0.095 + 0.02).
   const double sweep_m = std::hypot(0.56, 0.115);
   EXPECT_NEAR(robot::SweepRadiusM(c), sweep_m, 1e-12);
@@ -33,13 +32,13 @@ TEST(RobotConfig, TheGateIsTheStationsSweepPlusItsMargin) {
   // A child that far from her body (clear_range_m) is outside the gate's band.
   EXPECT_NEAR(p.clear_range_m + 0.25, p.gains.gate_radius_m - p.gains.gate_band_m, 1e-12);
   // The simulator lays the station out with the same function: Ih on the plate.
-  const sim::MotherParts parts = sim::BuildMotherParts(sim::WorldConfig::Defaults().world);
-  EXPECT_EQ(robot::LayOutStation(c.team).ih_x_m, parts.ih_x_m);
-  EXPECT_EQ(robot::LayOutStation(c.team).entrance_x_m, parts.entrance_x_m);
+  const StationLayout simulated = SimulatedStation();
+  EXPECT_EQ(robot::LayOutStation(c.team).ih_x_m, simulated.ih_x_m);
+  EXPECT_EQ(robot::LayOutStation(c.team).entrance_x_m, simulated.entrance_x_m);
 }
 
 TEST(RobotConfig, TaskParamsFollowFromTheBodiesMarginsAndCalibration) {
-  const robot::RobotConfig c = sim::WorldConfig::Defaults().robot();
+  const robot::RobotConfig c = DefaultRobotConfig();
   const control::Calibration cal = DefaultCalibration(c);
   const control::ChildTaskParams child =
       robot::ChildTaskParamsFor(c, cal, control::DockingMode::kIndependent);
