@@ -15,6 +15,7 @@ option(MDOCK_BUILD_ROBOT "Build the robots' own programs mdock-child and mdock-m
 option(MDOCK_BUILD_CONFIG "Build the configuration (mdock::config, yaml-cpp) without the tools or the robots' programs (a board's build)" OFF)
 option(MDOCK_BUILD_TESTS "Build the tests" ON)
 option(MDOCK_BUILD_BENCH "Build the benchmarks" ON)
+option(MDOCK_BUILD_FUZZ "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -99,6 +100,10 @@ endif()
 if(MDOCK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets, and in every test build their corpora replayed as tests.
+if(MDOCK_BUILD_FUZZ OR (MDOCK_BUILD_TESTS AND NOT CMAKE_CROSSCOMPILING))
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(MDOCK_BUILD_BENCH AND MDOCK_BUILD_TOOLS)

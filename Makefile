@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench embedded clean format format-check tidy
+.PHONY: all deps configure build test demo bench embedded fuzz clean format format-check tidy
 
 all: build
 
@@ -29,8 +29,13 @@ bench: build
 embedded: build
 	@JOBS=$(JOBS) bash tools/embedded.sh $(BUILD_DIR)
 
+# libFuzzer on every fuzz target (tests/fuzz), SECONDS each (tools/fuzz.sh).
+SECONDS ?= 60
+fuzz: deps
+	@JOBS=$(JOBS) bash tools/fuzz.sh $(SECONDS)
+
 clean:
-	@rm -rf $(BUILD_DIR) build-aarch64 out
+	@rm -rf $(BUILD_DIR) build-aarch64 build-fuzz out
 
 # The project's formatting (.clang-format); CI runs format-check.
 SOURCES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')

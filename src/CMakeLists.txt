@@ -46,6 +46,12 @@ endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set_source_files_properties(vision/streaming_detector.cpp PROPERTIES COMPILE_OPTIONS -O3)
 endif()
+# Its RGB565 class table is computed at compile time: 65536 pixels, beyond clang's default
+# constexpr step limit (gcc has none so low).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_property(SOURCE vision/streaming_detector.cpp APPEND PROPERTY COMPILE_OPTIONS
+    -fconstexpr-steps=100000000)
+endif()
 
 install(TARGETS mdock_core EXPORT mdockTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,7 +11,7 @@ packages=(
   python3-matplotlib python3-numpy
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev fastddsgen nftables iproute2
-  clang-format clang-tidy
+  clang-format clang-tidy clang libclang-rt-14-dev
   g++-aarch64-linux-gnu qemu-user googletest
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
   # The aarch64 build's yaml-cpp (mdock::config under qemu-aarch64): the arm64 runtime only,

@@ -276,6 +276,11 @@ LoadedImage LoadImageFile(const std::string& path) {
   }
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                   std::istreambuf_iterator<char>());
+  return DecodeImageBytes(bytes, path);
+}
+
+LoadedImage DecodeImageBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+  LoadedImage out;
   if (bytes.empty()) {
     out.error = path + ": empty file";
     return out;

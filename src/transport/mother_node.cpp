@@ -327,7 +327,9 @@ class MotherNode {
     PollServer(actions_.dock);
     PollServer(actions_.undock);
     if (!actions_.arrived) return;
-    const auto [goal, request] = *actions_.arrived;
+    // Copies, not a structured binding: C++17 lambdas cannot capture those (clang refuses).
+    const ActionSide::Running goal = actions_.arrived->first;
+    const MissionRequest request = actions_.arrived->second;
     if (actions_.arrived_cancel_asked) {
       actions_.arrived.reset();
       WithServer(goal.kind, [&](auto& server) {

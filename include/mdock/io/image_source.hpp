@@ -2,6 +2,7 @@
 // be bad reported as one line naming the file.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -27,6 +28,8 @@ struct LoadedImage {
 // Reads PNG, JPEG, BMP or PPM/PGM. Checks the file exists and is not empty, that PNG and
 // JPEG files are complete (IEND, EOI), the size from the header, then decodes.
 LoadedImage LoadImageFile(const std::string& path);
+// The same checks and decoding on a file's bytes already read; `path` names it in errors.
+LoadedImage DecodeImageBytes(const std::vector<std::uint8_t>& bytes, const std::string& path);
 
 bool IsImagePath(const std::string& path);
 bool IsVideoPath(const std::string& path);

@@ -1,0 +1,104 @@
+// Fuzz target: the detector on any frame. The first bytes choose the pixel format, the size
+// (1-128 px a side), the row padding, a bottom-up (negative) stride and a previous detection
+// for tracking (any doubles: NaN, infinities, 2^31 and beyond); the rest are the pixels,
+// repeated to fill the frame. Checked beyond "no crash, no sanitizer report":
+//  - the reference detector and the fast one at every SIMD level this CPU has agree on
+//    every field (time_us aside);
+//  - the streaming detector, fed the same rows, agrees whenever its capacities hold;
+//  - tracking around any previous detection gives the full search's answer (at the best
+//    SIMD level: the window's arithmetic is the same at every level).
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "fuzz_input.hpp"
+#include "mdock/vision/detector.hpp"
+#include "mdock/vision/streaming_detector.hpp"
+
+namespace {
+
+using namespace mdock::vision;
+using mdock::fuzz::Check;
+using mdock::fuzz::FuzzInput;
+
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Every field a caller reads, but the wall time and whether the window held it.
+bool SameResult(const Detection& a, const Detection& b) {
+  return a.status == b.status && SameBits(a.uh_px, b.uh_px) && SameBits(a.vh_px, b.vh_px) &&
+         SameBits(a.kh, b.kh) && a.su_px == b.su_px && a.ng == b.ng &&
+         a.num_candidates == b.num_candidates && a.num_groups == b.num_groups &&
+         a.border_left == b.border_left && a.border_right == b.border_right &&
+         SameBits(a.fit_rms_px, b.fit_rms_px) && SameBits(a.kv, b.kv) &&
+         a.kv_measured == b.kv_measured && a.vertical_points == b.vertical_points &&
+         SameBits(a.vertical_fit_rms_px, b.vertical_fit_rms_px) &&
+         SameBits(a.kh_roll_corrected, b.kh_roll_corrected) &&
+         a.capacity_exceeded == b.capacity_exceeded;
+}
+
+struct Detectors {
+  Detector reference{DetectorParams{}, DetectorImpl::kReference};
+  std::vector<std::unique_ptr<Detector>> fast;
+  Detectors() {
+    for (SimdLevel level : AvailableSimdLevels()) {
+      fast.push_back(std::make_unique<Detector>(DetectorParams{}, DetectorImpl::kFast, level));
+    }
+  }
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static Detectors detectors;  // made once: a detector reuses its memory frame to frame
+  FuzzInput in(data, size);
+  const auto format = static_cast<PixelFormat>(in.Byte() % 4);
+  const int width = 1 + in.Byte() % 128;
+  const int height = 1 + in.Byte() % 128;
+  const std::uint8_t layout = in.Byte();
+  const int padding = layout % 16;
+  const bool bottom_up = (layout & 0x80) != 0;
+  Detection previous;
+  previous.status = (in.Byte() & 1) != 0 ? DetectStatus::kFound : DetectStatus::kNoCandidates;
+  previous.uh_px = in.Number(256);
+  previous.vh_px = in.Number(256);
+  previous.kh = in.Number(2);
+  previous.su_px = static_cast<int>(in.U32());
+  previous.kh_roll_corrected = in.Number(2);
+
+  const std::ptrdiff_t row_bytes = static_cast<std::ptrdiff_t>(width) * BytesPerPixel(format);
+  const std::ptrdiff_t stride = row_bytes + padding;
+  std::vector<std::uint8_t> frame(static_cast<std::size_t>(stride * height));
+  const std::uint8_t* pixels = in.rest();
+  const std::size_t n = in.rest_size();
+  for (std::size_t i = 0; i < frame.size() && n > 0; ++i) frame[i] = pixels[i % n];
+  ImageView view = ImageView::Packed(frame.data(), width, height, format);
+  view.stride_bytes = stride;
+  if (bottom_up) {  // the last row first in memory (a BMP's rows): the view must refuse it
+    view.data = frame.data() + (height - 1) * stride;
+    view.stride_bytes = -stride;
+  }
+
+  const Detection expected = detectors.reference.Detect(view);
+  for (const auto& fast : detectors.fast) {
+    Check(SameResult(fast->Detect(view), expected), "fast detector differs from the reference");
+  }
+  // The window's arithmetic is the same at every level: the best one's.
+  Check(SameResult(detectors.fast.back()->DetectTracked(view, previous), expected),
+        "tracked detection differs from the full search");
+  if (view.Check() == ImageViewError::kOk &&
+      StreamingDetector::Validate(DetectorParams{}, width, height, format, {}).empty()) {
+    StreamingDetector streaming(DetectorParams{}, width, height, format);
+    streaming.BeginFrame();
+    for (int v = 0; v < height; ++v) streaming.PushRow(view.Row(v));
+    const Detection streamed = streaming.EndFrame();
+    if (!streamed.capacity_exceeded && !expected.capacity_exceeded) {
+      Check(SameResult(streamed, expected), "streaming detector differs from the full frame");
+    }
+  } else {
+    Check(expected.status == DetectStatus::kInvalidImage || view.Check() == ImageViewError::kOk,
+          "an invalid view was not refused");
+  }
+  return 0;
+}
