@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # make embedded: the child's computer built for the boards it is meant for, tested under
 # emulation, one table row per target:
-#  - aarch64 Linux (g++-aarch64-linux-gnu, NEON kernel): the core's tests under qemu-aarch64,
-#    and mdock-detect on a synthetic corpus (mdock synth, every pixel format, the best and
-#    the portable kernel) compared with the host's output, byte for byte but the kernel's name;
+#  - aarch64 Linux (g++-aarch64-linux-gnu, NEON kernel): the tests of the core, the
+#    configuration (yaml-cpp) and the robots under qemu-aarch64 (the robots' on fixtures the
+#    host's simulator wrote: frames, configuration, calibration, a recorded docking), and
+#    mdock-detect on a synthetic corpus (mdock synth, every pixel format, the best and the
+#    portable kernel) compared with the host's output, byte for byte but the kernel's name;
 #  - Cortex-M7 bare metal (arm-none-eabi, newlib-nano, no exceptions or RTTI): the firmware
 #    mdock_child_m7.elf under qemu-system-arm -M mps2-an500 -icount shift=0 on the same corpus
 #    as raw RGB565 and YUYV frames, streaming, against `mdock features --raw ... --json` on the
@@ -15,20 +17,35 @@ cd "$(dirname "$0")/.."
 host=${1:-build}
 jobs=${JOBS:-$(nproc)}
 build=${EMBEDDED_BUILD_DIR:-build-aarch64}
-qemu=(qemu-aarch64 -L /usr/aarch64-linux-gnu)
+# As the toolchain's emulator: its own C and C++ libraries first, then Debian's arm64 ones.
+qemu=(qemu-aarch64 -L /usr/aarch64-linux-gnu
+  -E LD_LIBRARY_PATH=/usr/aarch64-linux-gnu/lib:/usr/lib/aarch64-linux-gnu)
 
+# The robot tests' fixtures, from the host's simulator (tests/robot/fixtures.hpp): the
+# aarch64 build has no simulator (OpenCV for arm64 conflicts with the host's).
+fixtures=$(realpath -m "$build")/robot-fixtures
+writer="$host/tests/robot/write_robot_fixtures"
+[ -x "$writer" ] || { echo "make embedded: no $writer (the host build's tests)" >&2; exit 1; }
+"$writer" "$fixtures"
 cmake -S . -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/toolchains/aarch64-linux-gnu.cmake \
   -DCMAKE_BUILD_TYPE=Release -DMDOCK_BUILD_TOOLS=OFF -DMDOCK_BUILD_ROBOT=OFF \
+  -DMDOCK_BUILD_CONFIG=ON -DMDOCK_ROBOT_TEST_FIXTURES="$fixtures" \
   -DMDOCK_BUILD_BENCH=OFF -DMDOCK_GTEST_FROM_SOURCE=/usr/src/googletest >/dev/null
 cmake --build "$build" -j "$jobs"
 
-# 1. The core's tests under qemu.
+# 1. The tests of the core, the configuration and the robots under qemu.
 log="$build/embedded-ctest.log"
 status=0
 (cd "$build" && ctest --output-on-failure -j "$jobs") >"$log" 2>&1 || status=$?
 summary=$(grep -E "tests passed, [0-9]+ tests failed out of [0-9]+" "$log" | tail -1)
 failed=$(sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\1/' <<<"$summary")
 total=$(sed -E 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\2/' <<<"$summary")
+# Each part's share of them (the tests of tests/config and tests/robot; the core's the rest).
+count() { (cd "$build/tests/$1" && ctest -N) | sed -nE 's/^Total Tests: ([0-9]+)$/\1/p'; }
+config_tests=$(count config)
+robot_tests=$(count robot)
+[ "$config_tests" -gt 0 ] && [ "$robot_tests" -gt 0 ] ||
+  { echo "make embedded: no config or robot tests in $build" >&2; exit 1; }
 
 # 2. The same detections as the host's, frame by frame.
 corpus="$build/corpus"
@@ -192,11 +209,15 @@ detector_stack=$(python3 tools/stack_budget.py "$elf" --ci-dir "$m7" \
   --interrupt SysTickHandler 2>/dev/null | sed -E 's/.*worst_stack_bytes=([0-9]+).*/\1/' | sort -n | tail -1)
 ipp=$(awk -v i="$vga_instructions" -v p="$vga_pixels" 'BEGIN {printf "%.1f", p ? i / p : 0}')
 
-printf '\n%-26s %-13s %-24s %-18s %s\n' "target" "tests passed" "detections = host's" \
-  "core .text (B)" "kernels tested bit for bit"
-printf '%-26s %-13s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - failed))/$total" \
+printf '\n%-26s %-24s %-24s %-18s %s\n' "target" "tests core+config+robot" \
+  "detections = host's" "core .text (B)" "kernels tested bit for bit"
+printf '%-26s %-24s %-24s %-18s %s\n' "aarch64 Linux (qemu-user)" "$((total - failed))/$total" \
   "$equal/$compared ($found found)" "$text" "$kernels"
-printf '(%d frames x 4 formats x best and portable kernel; the host: %s)\n' "${#frames[@]}" \
+printf '(tests: the core %d, the configuration %d, the robots %d on the host simulator'"'"'s\n' \
+  "$((total - config_tests - robot_tests))" "$config_tests" "$robot_tests"
+printf ' frames, configuration, calibration and recorded docking; detections: %d frames x 4\n' \
+  "${#frames[@]}"
+printf ' formats x best and portable kernel; the host: %s)\n' \
   "$("$host/apps/detect/mdock-detect" "${frames[0]}" | sed -E 's/.*"simd":"([a-z0-9]*)".*/\1/')"
 printf '\n%-28s %-12s %-10s %-15s %-14s %-15s %-10s %-10s %-13s %-13s %-16s %s\n' "target" \
   "link checks" "bad input" "frames = host" "child = host" "replay = host" "flash (B)" \
