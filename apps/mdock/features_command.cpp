@@ -205,8 +205,9 @@ int ForEachRawFile(const FeaturesOptions& opt, FrameProcessor& processor) {
 }
 
 int Run(const FeaturesOptions& opt) {
-  const auto cfg = LoadConfigOrReport(opt.config_path, "features");
-  if (!cfg) return 2;
+  const auto loaded = LoadConfigOrReport(opt.config_path, "features");
+  if (!loaded) return 2;
+  const config::SystemConfig* cfg = &loaded->system;
   if (opt.paths.empty() == opt.frames_path.empty()) {
     std::cerr << "mdock features: give PATH... or --frames FILE\n";
     return 2;

@@ -67,14 +67,14 @@ void PrintText(const geometry::PrecisionReport& r, const std::string& config_pat
 }
 
 int Precision(const PrecisionOptions& o) {
-  auto cfg = LoadConfigOrReport(o.config, "precision");
-  if (!cfg) return 2;
+  auto loaded = LoadConfigOrReport(o.config, "precision");
+  if (!loaded) return 2;
+  config::SystemConfig* cfg = &loaded->system;
   // seu as docking uses it: --calibration, else a world file's simulation.calibration_file,
   // else the configuration's (Table 1's) docking.criterion_su_px.
   CriterionSource source;
   source.calibration = o.calibration;
-  if (source.calibration.empty() && !o.config.empty() && config::IsWorldFile(o.config))
-    source.calibration = sim::LoadWorldConfig(o.config).CalibrationPath();
+  if (source.calibration.empty()) source.calibration = loaded->world_calibration;
   if (!source.calibration.empty()) {
     try {
       const config::CalibrationFile file = config::LoadCalibrationFile(source.calibration);

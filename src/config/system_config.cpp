@@ -54,7 +54,10 @@ geometry::PrecisionInputs SystemConfig::precision_inputs() const {
 }
 
 SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node root = LoadYamlDocument(yaml_text, source_name);
+  return ParseSystemDocument(LoadYamlDocument(yaml_text, source_name), source_name);
+}
+
+SystemConfig ParseSystemDocument(const YAML::Node& root, const std::string& source_name) {
   SystemConfig c;
   std::vector<std::string> problems;
   SystemFile file{c};
@@ -67,7 +70,10 @@ SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& 
 }
 
 bool IsWorldFile(const std::string& path) {
-  const YAML::Node root = LoadYamlDocument(ReadTextFile(path), path);
+  return IsWorldDocument(LoadYamlDocument(ReadTextFile(path), path));
+}
+
+bool IsWorldDocument(const YAML::Node& root) {
   if (!root.IsMap()) return false;
   for (const char* section : {"world", "simulation", "profiles", "control", "calibration"}) {
     if (root[section]) return true;

@@ -90,6 +90,11 @@ WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& so
   return config::ParseWorldFile<WorldConfig>(yaml_text, source_name, source_dir);
 }
 
+WorldConfig ParseWorldDocument(const YAML::Node& root, const std::string& source_name,
+                               const std::string& source_dir) {
+  return config::ParseWorldDocument<WorldConfig>(root, source_name, source_dir);
+}
+
 WorldConfig LoadWorldConfig(const std::string& path) {
   return ParseWorldConfig(config::ReadTextFile(path), path, config::DirectoryOf(path));
 }

@@ -13,6 +13,10 @@
 #include "mdock/util/fields.hpp"
 #include "mdock/vision/detector_params.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace mdock::config {
 
 struct CameraConfig {
@@ -95,10 +99,13 @@ struct SystemConfig {
 // Missing keys keep their defaults; unknown keys are errors (they are usually typos).
 SystemConfig LoadSystemConfig(const std::string& path);
 SystemConfig ParseSystemConfig(const std::string& yaml_text, const std::string& source_name);
+// The same from a document already parsed (LoadYamlDocument): a large file is parsed once.
+SystemConfig ParseSystemDocument(const YAML::Node& root, const std::string& source_name);
 
 // True when the file holds a world file's own sections (world, simulation, profiles,
 // control, calibration): it is then validated as a world file, whatever command reads it.
 // Throws ConfigError when it cannot be read or parsed.
 bool IsWorldFile(const std::string& path);
+bool IsWorldDocument(const YAML::Node& root);
 
 }  // namespace mdock::config

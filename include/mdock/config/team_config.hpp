@@ -72,9 +72,8 @@ void CheckWorldFileKeys(const YAML::Node& root, std::vector<std::string>& proble
 // the file's values over them, be and bc from the paper's geometry, then every problem,
 // the file's and the values', in one ConfigError naming the file.
 template <class Config>
-Config ParseWorldFile(const std::string& yaml_text, const std::string& source_name,
-                      const std::string& source_dir) {
-  const YAML::Node root = LoadYamlDocument(yaml_text, source_name);
+Config ParseWorldDocument(const YAML::Node& root, const std::string& source_name,
+                          const std::string& source_dir) {
   Config c = Config::Defaults();
   c.source_dir = source_dir;
   std::vector<std::string> problems;
@@ -86,6 +85,12 @@ Config ParseWorldFile(const std::string& yaml_text, const std::string& source_na
   for (std::string& q : c.Validate()) problems.push_back(std::move(q));
   if (!problems.empty()) throw ConfigError(source_name, problems);
   return c;
+}
+template <class Config>
+Config ParseWorldFile(const std::string& yaml_text, const std::string& source_name,
+                      const std::string& source_dir) {
+  return ParseWorldDocument<Config>(LoadYamlDocument(yaml_text, source_name), source_name,
+                                    source_dir);
 }
 
 struct TeamConfig {

@@ -91,6 +91,9 @@ struct WorldConfig {
 WorldConfig LoadWorldConfig(const std::string& path);
 WorldConfig ParseWorldConfig(const std::string& yaml_text, const std::string& source_name,
                              const std::string& source_dir);
+// From a document already parsed (config::LoadYamlDocument): a large file is parsed once.
+WorldConfig ParseWorldDocument(const YAML::Node& root, const std::string& source_name,
+                               const std::string& source_dir);
 
 // The effective configuration as a world file (defaults included, the calibration file's
 // path resolved) that loads back to the same values.
