@@ -46,6 +46,12 @@ endif()
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   set_source_files_properties(vision/streaming_detector.cpp PROPERTIES COMPILE_OPTIONS -O3)
 endif()
+# Fuzzing: the detector's per-pixel loops without libFuzzer's comparison tracing, which
+# took two thirds of every run (pixel thresholds are no magic values for it to solve); the
+# edges are still counted, and every other module keeps it.
+if(MDOCK_BUILD_FUZZ)
+  target_compile_options(mdock_core PRIVATE -fno-sanitize-coverage=trace-cmp)
+endif()
 # Its RGB565 class table is computed at compile time: 65536 pixels, beyond clang's default
 # constexpr step limit (gcc has none so low).
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include "mdock/util/printable.hpp"
+
 namespace mdock::config {
 
 namespace {
@@ -37,8 +39,20 @@ void FindRepeatedKeys(const YAML::Node& node, const std::string& path,
 
 }  // namespace
 
+namespace {
+// The file's own text (keys, values) goes into the problems: one line whatever it holds.
+std::vector<std::string> PrintableProblems(const std::vector<std::string>& problems) {
+  std::vector<std::string> out;
+  out.reserve(problems.size());
+  for (const std::string& p : problems) out.push_back(util::Printable(p));
+  return out;
+}
+}  // namespace
+
 ConfigError::ConfigError(const std::string& source, const std::vector<std::string>& problems)
-    : std::runtime_error(source + ": " + util::JoinProblems(problems)), problems_(problems) {}
+    : std::runtime_error(util::Printable(source) + ": " +
+                         util::JoinProblems(PrintableProblems(problems))),
+      problems_(PrintableProblems(problems)) {}
 
 YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& source_name) {
   YAML::Node root;

@@ -17,6 +17,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "mdock/util/printable.hpp"
+
 namespace mdock::io {
 
 namespace fs = std::filesystem;
@@ -258,7 +260,10 @@ bool IsVideoPath(const std::string& path) {
   return std::any_of(std::begin(kExt), std::end(kExt), [&](const char* e) { return ext == e; });
 }
 
-LoadedImage LoadImageFile(const std::string& path) {
+namespace {
+LoadedImage DecodeBytes(const std::vector<std::uint8_t>& bytes, const std::string& path);
+
+LoadedImage ReadAndDecode(const std::string& path) {
   LoadedImage out;
   std::error_code ec;
   if (!fs::exists(path, ec)) {
@@ -276,10 +281,10 @@ LoadedImage LoadImageFile(const std::string& path) {
   }
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
                                   std::istreambuf_iterator<char>());
-  return DecodeImageBytes(bytes, path);
+  return DecodeBytes(bytes, path);
 }
 
-LoadedImage DecodeImageBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+LoadedImage DecodeBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
   LoadedImage out;
   if (bytes.empty()) {
     out.error = path + ": empty file";
@@ -326,6 +331,21 @@ LoadedImage DecodeImageBytes(const std::vector<std::uint8_t>& bytes, const std::
     out.bgr.release();
     out.error = path + ": cannot decode the " + h.kind + " data (corrupt file)";
   }
+  return out;
+}
+}  // namespace
+
+// The file's own bytes (a chunk type) and its name go into the error: one line whatever
+// they hold.
+LoadedImage LoadImageFile(const std::string& path) {
+  LoadedImage out = ReadAndDecode(path);
+  out.error = util::Printable(out.error);
+  return out;
+}
+
+LoadedImage DecodeImageBytes(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+  LoadedImage out = DecodeBytes(bytes, path);
+  out.error = util::Printable(out.error);
   return out;
 }
 

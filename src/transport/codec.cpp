@@ -89,6 +89,11 @@ bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
   if (w.child_state > static_cast<uint8_t>(control::ChildState::kFailed)) return false;
   if (w.child_id > control::kMaxTeamChildren) return false;
   if (w.failure > static_cast<uint8_t>(control::FailureCause::kChildFailed)) return false;
+  // A child never sends NaN or infinity; one on the wire would reach the mother's turn.
+  if (!std::isfinite(w.uh_px) || !std::isfinite(w.vh_px) || !std::isfinite(w.kh) ||
+      !std::isfinite(w.su_px)) {
+    return false;
+  }
   control::FeatureMessage m;
   m.seq = w.seq;
   m.capture_time_s = SecondsFromTime(w.header.stamp);

@@ -101,6 +101,20 @@ TEST(YamlArchive, ARepeatedKeyIsAnErrorNamingTheKeyAndBothLines) {
   EXPECT_NO_THROW(LoadYamlDocument("a: {b: 1}\nc: {b: 1}\n", "w.yaml"));
 }
 
+// Found by fuzzing (tests/fuzz/corpus/config): a quoted key or value holding a newline
+// was echoed into the error, which then took two lines.
+TEST(YamlArchive, AnErrorIsOneLineWhateverTheFileHolds) {
+  try {
+    ParseSystemConfig("camera:\n  \"tilt\\ndeg\": 15\n  width_px: \"6\\r4\\x01\"\n", "w.yaml");
+    FAIL() << "an unknown key was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find_first_of("\n\r\x01"), std::string::npos) << what;
+    EXPECT_NE(what.find("camera.tilt\\ndeg: unknown key"), std::string::npos) << what;
+    EXPECT_NE(what.find("6\\r4\\x01"), std::string::npos) << what;
+  }
+}
+
 TEST(YamlArchive, WhatIsWrittenReadsBackToTheSameValues) {
   Sample s;
   s.ratio = 1.0 / 3.0;

@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       default: CalibrationFile(text); break;
     }
   } catch (const mdock::config::ConfigError& e) {
-    Check(std::string(e.what()).find('\n') == std::string::npos, "a config error of two lines");
+    mdock::fuzz::CheckOneLine(e.what(), "a config error of two lines");
   }
   return 0;
 }

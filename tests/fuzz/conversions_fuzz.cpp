@@ -2,7 +2,7 @@
 // any doubles (NaN, infinities, 2^31 s and beyond, negative times). Checked: stamps are
 // well formed (nanoseconds below 1e9) and ordered as the times are, up to 2106; a stamp
 // read back is within a nanosecond; headings wrap into (-pi, pi]; an odometry increment
-// from finite poses is finite and its turn wrapped.
+// between poses within 1e12 m is finite and its turn wrapped.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -45,10 +45,10 @@ void Odometry(const PlanarOdometry& from, const PlanarOdometry& to, double qx, d
   const PlanarOdometry read = OdometryFromWire(w);
   double distance_m = 0.0, yaw_rad = 0.0;
   OdometryIncrement(from, read, &distance_m, &yaw_rad);
-  const bool finite = std::isfinite(from.x_m) && std::isfinite(from.y_m) &&
-                      std::isfinite(from.yaw_rad) && std::isfinite(read.x_m) &&
-                      std::isfinite(read.y_m) && std::isfinite(read.yaw_rad);
-  if (finite) {
+  // Within 1e12 m and rad: beyond that even a difference of two poses may overflow.
+  const auto plausible = [](double x) { return std::fabs(x) <= 1e12; };
+  if (plausible(from.x_m) && plausible(from.y_m) && plausible(from.yaw_rad) &&
+      plausible(read.x_m) && plausible(read.y_m) && std::isfinite(read.yaw_rad)) {
     Check(std::isfinite(distance_m), "an increment between finite poses is not finite");
     Check(yaw_rad > -mdock::util::kPi && yaw_rad <= mdock::util::kPi, "a turn not wrapped");
   }

@@ -7,6 +7,7 @@
 //  - the streaming detector, fed the same rows, agrees whenever its capacities hold;
 //  - tracking around any previous detection gives the full search's answer (at the best
 //    SIMD level: the window's arithmetic is the same at every level).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -70,9 +71,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::ptrdiff_t row_bytes = static_cast<std::ptrdiff_t>(width) * BytesPerPixel(format);
   const std::ptrdiff_t stride = row_bytes + padding;
   std::vector<std::uint8_t> frame(static_cast<std::size_t>(stride * height));
-  const std::uint8_t* pixels = in.rest();
-  const std::size_t n = in.rest_size();
-  for (std::size_t i = 0; i < frame.size() && n > 0; ++i) frame[i] = pixels[i % n];
+  // The pixels, then copies of them until the frame is full (by doubling: few copies).
+  const std::size_t n = std::min(in.rest_size(), frame.size());
+  if (n > 0) {
+    std::memcpy(frame.data(), in.rest(), n);
+    for (std::size_t filled = n; filled < frame.size(); filled *= 2) {
+      std::memcpy(frame.data() + filled, frame.data(), std::min(filled, frame.size() - filled));
+    }
+  }
   ImageView view = ImageView::Packed(frame.data(), width, height, format);
   view.stride_bytes = stride;
   if (bottom_up) {  // the last row first in memory (a BMP's rows): the view must refuse it

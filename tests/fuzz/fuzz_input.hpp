@@ -19,6 +19,15 @@ namespace mdock::fuzz {
 inline void Check(bool ok, const char* what) {
   if (!ok) Fail(what);
 }
+// A message a user reads must be one line: else it fails, printing the message escaped.
+inline void CheckOneLine(const std::string& message, const char* what) {
+  if (message.find_first_of("\n\r") == std::string::npos) return;
+  std::string escaped;
+  for (char c : message)
+    escaped += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+  std::fprintf(stderr, "fuzz: %s: %s\n", what, escaped.c_str());
+  std::abort();
+}
 
 class FuzzInput {
  public:

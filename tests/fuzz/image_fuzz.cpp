@@ -49,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                        "a decoded image that is not BGR");
   } else {
     mdock::fuzz::Check(image.bgr.empty(), "an error with an image");
-    mdock::fuzz::Check(image.error.find('\n') == std::string::npos, "an error of two lines");
+    mdock::fuzz::CheckOneLine(image.error, "an error of two lines");
     mdock::fuzz::Check(image.error.rfind("fuzz.img: ", 0) == 0, "an error not naming the file");
   }
   return 0;

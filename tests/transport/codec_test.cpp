@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace mdock::transport {
 namespace {
@@ -72,6 +73,29 @@ TEST(Codec, FeatureMessageRoundTripAndBadState) {
   untouched.seq = 9;
   EXPECT_FALSE(FeatureMessageFromWire(bad, &untouched));
   EXPECT_EQ(untouched.seq, 9u);
+}
+
+// Found by fuzzing (tests/fuzz/corpus/dds_messages): a NaN or infinite feature on the wire
+// was passed on to the mother's task machine.
+TEST(Codec, AFeatureThatIsNotFiniteIsRefused) {
+  control::FeatureMessage m;
+  m.seq = 3;
+  m.features = {true, 319.5, 150.25, -0.0125, 287.0};
+  const mdock_msgs_msg_dds__ImageFeatures_ w = WireFromFeatureMessage(m);
+  const double kBad[] = {std::numeric_limits<double>::quiet_NaN(),
+                         std::numeric_limits<double>::infinity(),
+                         -std::numeric_limits<double>::infinity()};
+  for (double bad : kBad) {
+    for (int field = 0; field < 4; ++field) {
+      mdock_msgs_msg_dds__ImageFeatures_ x = w;
+      double* fields[] = {&x.uh_px, &x.vh_px, &x.kh, &x.su_px};
+      *fields[field] = bad;
+      control::FeatureMessage untouched;
+      untouched.seq = 9;
+      EXPECT_FALSE(FeatureMessageFromWire(x, &untouched)) << "field " << field << " = " << bad;
+      EXPECT_EQ(untouched.seq, 9u);
+    }
+  }
 }
 
 TEST(Codec, TaskStatesRoundTripAndUnknownValuesAreRefused) {

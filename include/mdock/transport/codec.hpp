@@ -31,7 +31,8 @@ geometry_msgs_msg_dds__Twist_ TwistFromMotherOmega(double omega_radps);
 // The features message. frame_id points into static storage ("child_camera"); a received
 // message's strings belong to DDS.
 mdock_msgs_msg_dds__ImageFeatures_ WireFromFeatureMessage(const control::FeatureMessage& m);
-// False (and *out untouched) when the child state on the wire is not one we know.
+// False (and *out untouched) when the child state on the wire is not one we know, or a
+// feature is not a finite number.
 bool FeatureMessageFromWire(const mdock_msgs_msg_dds__ImageFeatures_& w,
                             control::FeatureMessage* out);
 
