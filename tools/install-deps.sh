@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libopencv-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
+  libopencv-dev libeigen3-dev libyaml-cpp-dev libyaml-dev libcli11-dev libfmt-dev libspdlog-dev
   libboost-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev
   python3-matplotlib python3-numpy
@@ -17,6 +17,8 @@ packages=(
   # The aarch64 build's yaml-cpp (mdock::config under qemu-aarch64): the arm64 runtime only,
   # with the host's headers (the same 0.7.0); libyaml-cpp-dev:arm64 conflicts with the host's.
   libyaml-cpp0.7:arm64
+  # libyaml parses the configuration (host and arm64: the runtime, with the host's yaml.h).
+  libyaml-0-2:arm64
 )
 
 missing=()

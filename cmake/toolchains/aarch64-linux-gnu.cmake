@@ -20,3 +20,7 @@ set(CMAKE_CROSSCOMPILING_EMULATOR qemu-aarch64 -L /usr/aarch64-linux-gnu
 # host's -dev) and the host's headers, which are the same version 0.7.0 and arch-independent.
 set(MDOCK_YAML_CPP_LIBRARY /usr/lib/aarch64-linux-gnu/libyaml-cpp.so.0.7)
 set(MDOCK_YAML_CPP_HEADERS /usr/include/yaml-cpp)
+# libyaml, which parses mdock::config's text: Debian's arm64 runtime (libyaml-0-2:arm64,
+# co-installable with the host's) and the host's yaml.h, which the cross compiler finds in
+# /usr/include after its own directories.
+set(MDOCK_LIBYAML_LIBRARY /usr/lib/aarch64-linux-gnu/libyaml-0.so.2)

@@ -7,37 +7,9 @@
 #include <sstream>
 
 #include "mdock/util/printable.hpp"
+#include "yaml_document.hpp"
 
 namespace mdock::config {
-
-namespace {
-
-// A key given twice in one mapping: yaml-cpp keeps both and reads the first, so the second
-// would be silently ignored.
-void FindRepeatedKeys(const YAML::Node& node, const std::string& path,
-                      std::vector<std::string>& problems) {
-  if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i)
-      FindRepeatedKeys(node[i], path + "[" + std::to_string(i) + "]", problems);
-    return;
-  }
-  if (!node.IsMap()) return;
-  std::map<std::string, int> first_line;
-  for (const auto& kv : node) {
-    const std::string key = kv.first.Scalar();
-    const std::string name = util::JoinField(path, key);
-    const int line = kv.first.Mark().line + 1;
-    const auto [it, inserted] = first_line.emplace(key, line);
-    if (!inserted) {
-      problems.push_back(name + ": repeated at line " + std::to_string(line) + " (first at line " +
-                         std::to_string(it->second) + ")");
-      continue;
-    }
-    FindRepeatedKeys(kv.second, name, problems);
-  }
-}
-
-}  // namespace
 
 namespace {
 // The file's own text (keys, values) goes into the problems: one line whatever it holds.
@@ -55,17 +27,12 @@ ConfigError::ConfigError(const std::string& source, const std::vector<std::strin
       problems_(PrintableProblems(problems)) {}
 
 YAML::Node LoadYamlDocument(const std::string& yaml_text, const std::string& source_name) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& ex) {
-    throw ConfigError(source_name, {"YAML syntax error at line " +
-                                    std::to_string(ex.mark.line + 1) + ": " + ex.msg});
-  }
+  std::string error;
+  std::vector<std::string> repeated;
+  const YAML::Node root = ParseYamlText(yaml_text, &error, &repeated);
+  if (!error.empty()) throw ConfigError(source_name, {error});
   if (!root.IsNull() && !root.IsMap())
     throw ConfigError(source_name, {"top level: expected a mapping of sections"});
-  std::vector<std::string> repeated;
-  FindRepeatedKeys(root, "", repeated);
   if (!repeated.empty()) throw ConfigError(source_name, repeated);
   return root;
 }
