@@ -86,9 +86,9 @@ struct Open {
   // per key), a map beyond.
   std::vector<std::pair<std::string, int>> few_key_lines;
   std::map<std::string, int> key_lines;
-  // Where this collection goes once complete, when it was made apart (the parent's
-  // mapping is large, or its key repeated); null when it was made in place.
-  YAML::Node* apart_parent = nullptr;
+  // Made apart (the parent's mapping is large, or its key repeated): it goes into its
+  // parent, then the innermost open collection again, under apart_key once complete.
+  bool apart = false;
   std::string apart_key;
   bool apart_drop = false;  // the value of a repeated key: checked, then dropped
 };
@@ -171,7 +171,7 @@ class Builder {
       Open& o = open_.back();
       if (o.mapping && (o.key_repeated || o.items >= kKeysLookedUp)) {
         c.node = typed;
-        c.apart_parent = &o.node;
+        c.apart = true;
         c.apart_key = o.key;
         c.apart_drop = o.key_repeated;
       } else {
@@ -189,9 +189,7 @@ class Builder {
     if (!done.anchor.empty()) anchors[done.anchor] = done.node;
     if (open_.empty()) return;
     Open& o = open_.back();
-    if (done.apart_parent != nullptr && !done.apart_drop) {
-      done.apart_parent->force_insert(done.apart_key, done.node);
-    }
+    if (done.apart && !done.apart_drop) o.node.force_insert(done.apart_key, done.node);
     EndItem(o);
   }
 

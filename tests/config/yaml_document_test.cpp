@@ -63,7 +63,7 @@ std::string ReadFile(const std::string& path) {
 }
 
 TEST(YamlDocument, BuildsTheTreeYamlCppsLoadBuilds) {
-  const std::vector<std::string> documents = {
+  std::vector<std::string> documents = {
       ReadFile(MDOCK_SOURCE_DIR "/config/world.yaml"),
       ReadFile(MDOCK_SOURCE_DIR "/config/paper.yaml"),
       ReadFile(MDOCK_SOURCE_DIR "/config/calibration.yaml"),
@@ -79,6 +79,13 @@ TEST(YamlDocument, BuildsTheTreeYamlCppsLoadBuilds) {
       "first: 1\n---\nsecond: 2\n",
       "a: {b: {c: {d: [[[1]]]}}}\n",
   };
+  // A mapping of more keys than are looked up, with collections for values (made apart,
+  // then inserted: found by fuzzing, a pointer to the parent that a deeper level moved).
+  std::string wide = "top:\n";
+  for (int i = 0; i < 40; ++i) {
+    wide += "  k" + std::to_string(i) + ": {a: [1, {b: " + std::to_string(i) + "}], c: [[], {}]}\n";
+  }
+  documents.push_back(wide);
   for (const std::string& text : documents) {
     std::string error;
     const YAML::Node ours = Parse(text, &error);
