@@ -29,5 +29,12 @@ void* operator new(std::size_t n) {
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
+// The nothrow forms too (std::stable_sort's buffer is one): a sanitizer's runtime replaces
+// every form it is not given, and its nothrow new then meets the free of this delete.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  if (mdock::testing::g_counting) ++mdock::testing::g_allocations;
+  return std::malloc(n ? n : 1);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
