@@ -43,3 +43,12 @@ target_include_directories(fastdds_peer PRIVATE ${gen_dir})
 target_link_libraries(fastdds_peer PRIVATE fastrtps fastcdr)
 # Our warnings on our code only, not on the generated code.
 set_source_files_properties(fastdds_peer.cpp PROPERTIES COMPILE_OPTIONS "${MDOCK_WARNINGS}")
+
+# Under AddressSanitizer the peer's process starts from tools/sanitizers/fastdds_peer.asan_options
+# (a Fast DDS report that no suppressions file can name; the file says which and why).
+set(asan_options_file ${PROJECT_SOURCE_DIR}/tools/sanitizers/fastdds_peer.asan_options)
+file(STRINGS ${asan_options_file} asan_options REGEX "^[^#]")
+list(JOIN asan_options ":" asan_options)
+target_sources(fastdds_peer PRIVATE asan_default_options.cpp)
+target_compile_definitions(fastdds_peer PRIVATE MDOCK_ASAN_DEFAULT_OPTIONS="${asan_options}")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${asan_options_file})
