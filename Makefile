@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build test demo bench embedded fuzz clean format format-check tidy
+.PHONY: all deps configure build test sanitize demo bench embedded fuzz clean format format-check tidy
 
 all: build
 
@@ -18,6 +18,11 @@ build: configure
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+# Every test under ASan + LSan + UBSan (the asan preset in build-asan, tools/sanitize.sh): any
+# report fails; third-party ones are suppressed by tools/sanitizers/, each entry explained.
+sanitize: deps
+	@JOBS=$(JOBS) bash tools/sanitize.sh
 
 demo: build
 	@bash tools/demo.sh $(BUILD_DIR)
@@ -35,7 +40,7 @@ fuzz: deps
 	@JOBS=$(JOBS) bash tools/fuzz.sh $(SECONDS)
 
 clean:
-	@rm -rf $(BUILD_DIR) build-aarch64 build-fuzz out
+	@rm -rf $(BUILD_DIR) build-aarch64 build-asan build-fuzz out
 
 # The project's formatting (.clang-format); CI runs format-check.
 SOURCES = $(shell git ls-files '*.cpp' '*.hpp' '*.h')
