@@ -94,9 +94,27 @@ profiles:
     mount_offset_error_mm: 3.0   # camera position each +-3 mm
     wheel_speed_noise: 0.05   # relative, fresh every step
     wheel_speed_bias: 0.02    # relative, per wheel per trial
+    wheel_radius_error_fraction: 0  # wheels on the floor as the odometry assumes them
+    wheel_slip_max_fraction: 0
     link_loss: 0.05           # features messages lost
     link_delay_min_ms: 0
     link_delay_max_ms: 50
+  harsh:
+    pixel_noise_sigma: 8      # 8-bit units (8/255)
+    gain_min: 0.4
+    gain_max: 1.6
+    colour_cast: 0.25         # +-25 %
+    blur_max_px: 2.0
+    latency_frames: 2
+    mount_angle_error_deg: 2.0
+    mount_offset_error_mm: 5.0
+    wheel_speed_noise: 0.05
+    wheel_speed_bias: 0.02
+    wheel_radius_error_fraction: 0.02  # each wheel's true radius nominal x U[0.98, 1.02], per trial
+    wheel_slip_max_fraction: 0.05      # each wheel loses U[0, 5 %] of its travel, every step
+    link_loss: 0.2
+    link_delay_min_ms: 0
+    link_delay_max_ms: 100
   ideal:
     pixel_noise_sigma: 0
     gain_min: 1
@@ -108,6 +126,8 @@ profiles:
     mount_offset_error_mm: 0
     wheel_speed_noise: 0
     wheel_speed_bias: 0
+    wheel_radius_error_fraction: 0
+    wheel_slip_max_fraction: 0
     link_loss: 0
     link_delay_min_ms: 0
     link_delay_max_ms: 0
@@ -144,6 +164,13 @@ control:                      # the robots' tuning (README, "Task model and cont
     max_retries: 3
     directed_speed_mps: 0.10
     directed_heading_gain_per_s: 2.0  # directed: hold the heading C3 was met at (encoders)
+    directed_centring_gain_per_m_s: 20  # ... or, the ring seeing both walls 45 deg ahead, steer between them
+    directed_wall_range_m: 0.05   # ... each seen this near
+    directed_wall_time_constant_s: 0.3  # ... their gaps low-passed
+    entry_check_range_m: 0.10     # matching: the ring sees the walls' ends 22.5 deg ahead this near
+    entry_margin_m: 0.0015        # ... the body further off the axis than the entrance's spare less this: back off, retry with the body aligned
+    entry_time_constant_s: 0.3    # ... low-passed
+    entry_lateral_gain: 0.54      # ... lateral offset per (right - left) / 2 (sin 32.5 deg: the beams' cones)
     trim_time_constant_s: 2.0     # wheel-bias trim learned in matching, fed forward when directed
     undock_distance_m: 0.4
     park_lateral_m: 0.45          # team deploy: backed out, then this far to its clearer side

@@ -60,7 +60,9 @@ void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
                   "left, the station entrance faces -x); use --child=-1.2,0.4,150 for negatives")
       ->allow_extra_args(false);
   cmd->add_option("--seed", o.seed, "Seed of every random draw of the run")->check(SeedCheck());
-  cmd->add_option("--profile", o.profile, "Noise profile from the world file: realistic or ideal");
+  cmd->add_option(
+      "--profile", o.profile,
+      "Noise profile from the world file: realistic, harsh or ideal (or any the file defines)");
   cmd->add_option("--max-time", o.max_time_s, "Give up after this many simulated seconds")
       ->check(FiniteInRange(1e-3, 36000.0));
   cmd->add_flag("--json", o.json, "Print one JSON summary object");

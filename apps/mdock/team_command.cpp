@@ -92,7 +92,9 @@ void AddTeamCommand(CLI::App& app, int& exit_code) {
                 "The one-after-another baseline: each child starts when the one before is stowed");
   cmd->add_option("--seed", o->seed, "Seed of every random draw, the drawn starts included")
       ->check(SeedCheck());
-  cmd->add_option("--profile", o->profile, "Noise profile from the world file: realistic or ideal");
+  cmd->add_option(
+      "--profile", o->profile,
+      "Noise profile from the world file: realistic, harsh or ideal (or any the file defines)");
   cmd->add_option("--max-time", o->max_time_s,
                   "Give up after this many simulated seconds (default: max_time_s per child)")
       ->check(FiniteInRange(1e-3, 36000.0));

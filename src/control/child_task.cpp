@@ -103,6 +103,9 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "gains.child_front_half_width_m", gains.child_front_half_width_m, 0.0, 5.0);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
+  CheckRange(e, "directed_front_clearance_m", directed_front_clearance_m, 0.0, 1.0);
+  CheckRange(e, "camera_forward_m", camera_forward_m, -10.0, 10.0);
+  CheckRange(e, "entry_spare_m", entry_spare_m, 0.0, 10.0);
   CheckRange(e, "clear_range_m", clear_range_m, 0.0, 10.0);
   CheckRange(e, "turn_clearance_m", turn_clearance_m, 0.0, 10.0);
   CheckRange(e, "standoff_radius_m", standoff_radius_m, 0.0, 100.0);
@@ -157,6 +160,15 @@ void Enter(ChildStep& step, ChildState to, const char* cause) {
   n.clearing_sign = 0;
   n.blocked_s = 0.0;
   n.detour = false;
+  n.wall_offset_m = 0.0;
+  n.walls_seen = false;
+  n.face_ahead_m = 0.0;
+  n.face_seen = false;
+  n.entry_offset_m = 0.0;
+  n.entry_seen = false;
+  n.entry_range_m = 0.0;
+  n.entry_angle_rad = 0.0;
+  n.entry_aligned = false;
 }
 
 void Fail(ChildStep& step, FailureCause cause, const char* text) {
@@ -360,6 +372,41 @@ void StepApproaching(const ChildTaskParams& p, const ChildInputs& in, bool usabl
   }
 }
 
+// Aligned as the gate asks (GateSpeedLimit): it advances past the gate only so.
+bool AlignedAtGate(const ChildTaskParams& p, const Features& f) {
+  return std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, p.tolerances.seu_px)) <
+         p.gains.gate_dk_ratio * p.tolerances.dk;
+}
+
+// Matching: the ring's gaps to the entrance 22.5 deg ahead, (right - left) / 2 low-passed
+// from 0 once both are seen, and what the camera saw meanwhile (the last usable frame's).
+// True when its camera says aligned but that puts the body too far off the axis for its
+// front corners to clear the walls' ends (it advances only aligned).
+bool EntryOffAxis(const ChildTaskParams& p, const ChildInputs& in, ChildTaskState& n) {
+  const double limit_m = p.entry_spare_m - p.entry_margin_m;
+  if (!(p.entry_lateral_gain > 0.0 && limit_m > 0.0)) return false;
+  if (!(in.clear_22_left_m <= p.entry_check_range_m &&
+        in.clear_22_right_m <= p.entry_check_range_m)) {
+    n.entry_seen = false;
+    n.entry_offset_m = 0.0;
+    n.entry_range_m = 0.0;
+    return false;
+  }
+  const double offset_m = (in.clear_22_right_m - in.clear_22_left_m) / 2.0;
+  const double weight =
+      p.entry_time_constant_s > 0.0 ? std::min(1.0, in.dt_s / p.entry_time_constant_s) : 1.0;
+  n.entry_offset_m += weight * (offset_m - n.entry_offset_m);
+  n.entry_seen = true;
+  const Features& f = in.features;
+  if (FeaturesUsable(f)) {
+    n.entry_range_m = RangeFromSuM(p, f.su_px);
+    n.entry_aligned = AlignedAtGate(p, f);
+    n.entry_angle_rad = CameraEntryAngleRad(p, f);
+  }
+  return n.entry_range_m > 0.0 && n.entry_aligned &&
+         std::fabs(p.entry_lateral_gain * n.entry_offset_m) > limit_m;
+}
+
 void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, ChildStep& step) {
   ChildTaskState& n = step.next;
   if (Elapsed(n.time_in_state_s, p.timeouts.matching_s)) {
@@ -368,6 +415,17 @@ void StepMatching(const ChildTaskParams& p, const ChildInputs& in, bool usable, 
   }
   if (!in.granted) {
     Enter(step, ChildState::kWaiting, "grant withdrawn: waiting at the standoff");
+    return;
+  }
+  if (EntryOffAxis(p, in, n)) {
+    // Its camera says aligned, the walls' ends say its body is not (the camera's
+    // mounting): learned, so that the next approach aligns the body.
+    // The body stands about (range + camera_forward_m) x its camera's entry angle off the
+    // axis, plus what the mounting adds: the camera must stand that much further round.
+    n.entry_bias_rad +=
+        p.entry_lateral_gain * n.entry_offset_m / (n.entry_range_m + p.camera_forward_m) -
+        n.entry_angle_rad;
+    BackOffOrFail(p, step, "retry: off the axis at the entrance (ring)");
     return;
   }
   if (!usable) {
@@ -444,6 +502,16 @@ ChildCommand WaypointCommand(const ChildTaskParams& p, const ChildTaskState& n) 
 
 // Approaching and matching: the laws on usable features; without them, C4's move-on or
 // the last command (never forward near the station), keeping clear of the team.
+// Waiting at the gate for the mother to align while she reports her sweep blocked: her
+// ring sees a robot in it, and from here that may be this one (its estimate of where she
+// is can be off); she will not turn until it backs out.
+void BackOutOfBlockedSweep(const ChildTaskParams& p, const ChildInputs& in, const Features& f,
+                           ChildCommand& c) {
+  if (in.sweep_blocked && c.v_mps <= 0.0 && AtGate(p.gains, p.camera, p.mount, f)) {
+    c.v_mps = std::min(c.v_mps, -p.gains.matching_min_speed_mps);
+  }
+}
+
 ChildCommand ApproachingOrMatchingCommand(const ChildTaskParams& p, const ChildTaskState& prev,
                                           const ChildTaskState& n, const ChildInputs& in,
                                           bool usable) {
@@ -458,6 +526,7 @@ ChildCommand ApproachingOrMatchingCommand(const ChildTaskParams& p, const ChildT
     if (matching) {
       c = MatchingCommand(p.gains, p.camera, p.mount, p.tolerances,
                           p.calibration.criterion_distance_m, f);
+      BackOutOfBlockedSweep(p, in, f, c);
       // Outside the gate another robot may still be in the way; inside, the walls are.
       const double outside_m =
           DistanceToMotherCentreM(p.gains, p.camera, p.mount, f) - p.gains.gate_radius_m;
@@ -466,6 +535,7 @@ ChildCommand ApproachingOrMatchingCommand(const ChildTaskParams& p, const ChildT
     }
     c = ApproachCommand(p.gains, p.camera, p.mount, p.tolerances,
                         p.calibration.criterion_distance_m, f);
+    BackOutOfBlockedSweep(p, in, f, c);
     // Never forward into another robot (or anything) the ring sees just ahead.
     if (in.clear_ahead_m < p.clearing.stop_clearance_m) c.v_mps = std::min(c.v_mps, 0.0);
     KeepClearOfTeam(p, in, c);
@@ -530,11 +600,14 @@ ChildCommand CommandFor(const ChildTaskParams& p, const ChildTaskState& prev,
     case ChildState::kMatching: return ApproachingOrMatchingCommand(p, prev, n, in, usable);
     case ChildState::kDirected:
       if (!n.directed_arrived) {
-        // Blind once the benchmark leaves the view: hold the heading C3 was met at, by the
-        // wheel encoders, with the bias learned in matching fed forward.
+        // Blind once the benchmark leaves the view: between the station's walls by the
+        // ring once it sees both, else holding the heading C3 was met at by the wheel
+        // encoders; the bias learned in matching fed forward.
         c.v_mps = p.directed_speed_mps;
-        c.omega_radps =
-            n.curvature_trim_per_m * c.v_mps - p.directed_heading_gain_per_s * n.odometry.yaw_rad;
+        const double trim_radps = n.curvature_trim_per_m * c.v_mps;
+        c.omega_radps = n.walls_seen && p.directed_centring_gain_per_m_s > 0.0
+                            ? trim_radps - p.directed_centring_gain_per_m_s * n.wall_offset_m
+                            : trim_radps - p.directed_heading_gain_per_s * n.odometry.yaw_rad;
       }
       return c;
     case ChildState::kBackingOff: c.v_mps = -p.backoff_speed_mps; return c;
@@ -625,10 +698,39 @@ void StepWaiting(const ChildTaskParams& p, const ChildInputs& in, bool usable, C
   }
 }
 
+// Directed: the ring's gaps to the station's walls ahead, (right - left) / 2 low-passed,
+// from the first step that sees both walls; the filter starts at that step's reading.
+// And the mother's rear face dead ahead, where the odometry puts it (so that the filter
+// does not lag as the child drives at it).
+void UpdateStationAhead(const ChildTaskParams& p, const ChildInputs& in, ChildTaskState& n) {
+  const double weight = p.directed_wall_time_constant_s > 0.0
+                            ? std::min(1.0, in.dt_s / p.directed_wall_time_constant_s)
+                            : 1.0;
+  if (in.clear_45_left_m <= p.directed_wall_range_m &&
+      in.clear_45_right_m <= p.directed_wall_range_m) {
+    const double offset_m = (in.clear_45_right_m - in.clear_45_left_m) / 2.0;
+    n.wall_offset_m =
+        n.walls_seen ? n.wall_offset_m + weight * (offset_m - n.wall_offset_m) : offset_m;
+    n.walls_seen = true;
+  } else {
+    n.walls_seen = false;
+  }
+  if (in.clear_front_m < 1e8) {
+    const double face_m = in.clear_front_m + n.distance_in_state_m;
+    n.face_ahead_m = n.face_seen ? n.face_ahead_m + weight * (face_m - n.face_ahead_m) : face_m;
+    n.face_seen = true;
+  }
+}
+
 // Directed: blind onto the platform by odometry, then docked once it is raised.
 void StepDirected(const ChildTaskParams& p, const ChildInputs& in, bool stalled, ChildStep& step) {
   ChildTaskState& n = step.next;
+  UpdateStationAhead(p, in, n);
   if (Reached(n.distance_in_state_m, p.directed_distance_m)) n.directed_arrived = true;
+  if (p.directed_front_clearance_m > 0.0 && n.face_seen &&
+      n.face_ahead_m - n.distance_in_state_m <= p.directed_front_clearance_m) {
+    n.directed_arrived = true;  // its ring sees the mother's rear face near enough
+  }
   if (stalled) {
     if (!in.on_platform) {
       Fail(step, FailureCause::kCollision, "collision: blocked before reaching the platform");
@@ -777,6 +879,39 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
   n.last_command = step.command;
   UpdateCurvatureTrim(p, in, usable, step.command, n);
   return step;
+}
+
+double CameraEntryAngleRad(const ChildTaskParams& p, const Features& f) {
+  const double ye_m = RangeFromSuM(p, f.su_px);
+  if (!FeaturesUsable(f) || !(ye_m > 0.0)) return 0.0;
+  const double xe_m = geometry::LateralFromColumn(p.camera, p.mount, f.uh_px, ye_m);
+  const double alpha_rad = geometry::EntryAngleFromSlope(p.camera, p.mount, f.kh, xe_m, ye_m);
+  return std::isfinite(alpha_rad) ? alpha_rad - util::kPi / 2.0 : 0.0;
+}
+
+double RangeFromSuM(const ChildTaskParams& p, double su_px) {
+  if (!(su_px > 0.0)) return 0.0;
+  const double tilt = p.mount.tilt_rad, h = p.mount.benchmark_height_m;
+  const double de = p.calibration.criterion_distance_m;
+  const double depth_m = (de * std::cos(tilt) + h * std::sin(tilt)) * p.tolerances.seu_px / su_px;
+  return std::max(0.0, (depth_m - h * std::sin(tilt)) / std::cos(tilt));
+}
+
+Features BodyAlignedFeatures(const ChildTaskParams& p, double entry_bias_rad, const Features& f) {
+  if (entry_bias_rad == 0.0 || !FeaturesUsable(f)) return f;
+  const double ye_m = RangeFromSuM(p, f.su_px);
+  if (!(ye_m > 0.0)) return f;
+  constexpr double kAnyLengthM = 0.1;  // kh does not depend on H_GS's length
+  const double head_on_alpha = util::kPi / 2.0;
+  const double head_on =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, ye_m, head_on_alpha}, kAnyLengthM).kh;
+  const double off_axis =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, ye_m, head_on_alpha - entry_bias_rad},
+                                kAnyLengthM)
+          .kh;
+  Features out = f;
+  out.kh = f.kh - (off_axis - head_on);
+  return out;
 }
 
 }  // namespace mdock::control

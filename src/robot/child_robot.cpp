@@ -84,15 +84,37 @@ ChildRobot::Captured ChildRobot::ThroughPipeline(double stamp_s,
 
 namespace {
 
+// The reading of the beam nearest bearing_rad (in K, counter-clockwise), 1e9 for none
+// (nothing within reach, or a broken beam).
+double BeamNearest(const RangeScan& ring, double bearing_rad) {
+  int best = -1;
+  double best_off_rad = 0.0;
+  for (int i = 0; i < ring.beams && i < RangeScan::kMaxBeams; ++i) {
+    const double off_rad = std::fabs(util::WrapToPi(ring.BearingRad(i) - bearing_rad));
+    if (best < 0 || off_rad < best_off_rad - 1e-9) {
+      best = i;
+      best_off_rad = off_rad;
+    }
+  }
+  if (best < 0 || !(ring.range_m[best] >= 0.0)) return 1e9;
+  return std::min(1e9, ring.range_m[best]);
+}
+
 // The ring as the task machine reads it: the nearest obstacle, and what lies ahead and
 // behind (within 50 deg of the heading either way, and within 100 deg), left and right
-// (within 50 deg of either side).
+// (within 50 deg of either side), and the single beams nearest dead ahead and 22.5 and 45
+// deg ahead on either side.
 void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
   constexpr double kConeRad = 50.0 * util::kRadPerDeg + 1e-9;
   // The "halves" reach past the sides (a robot passing beside is in both).
   constexpr double kHalfRad = 100.0 * util::kRadPerDeg;
   if (ring.beams <= 0) return;
   task_in.obstacle_m = std::min(1e9, ring.NearestM(&task_in.obstacle_bearing_rad));
+  task_in.clear_front_m = BeamNearest(ring, 0.0);
+  task_in.clear_22_left_m = BeamNearest(ring, 22.5 * util::kRadPerDeg);
+  task_in.clear_22_right_m = BeamNearest(ring, -22.5 * util::kRadPerDeg);
+  task_in.clear_45_left_m = BeamNearest(ring, 45.0 * util::kRadPerDeg);
+  task_in.clear_45_right_m = BeamNearest(ring, -45.0 * util::kRadPerDeg);
   for (int i = 0; i < ring.beams && i < RangeScan::kMaxBeams; ++i) {
     const double bearing_rad = std::fabs(ring.BearingRad(i));
     if (!(ring.range_m[i] >= 0.0)) continue;  // NaN: a broken beam
@@ -115,7 +137,12 @@ void ReadRing(const RangeScan& ring, control::ChildInputs& task_in) {
 
 }  // namespace
 
-void ChildRobot::Act(const ChildInputs& in, const Captured& acting, ChildOutputs& out) {
+void ChildRobot::Act(const ChildInputs& in, const Captured& acting_measured, ChildOutputs& out) {
+  // What it learned at the station's entrance of how its camera sits: the features it
+  // acts on and sends align its body.
+  Captured acting = acting_measured;
+  acting.features =
+      control::BodyAlignedFeatures(params_, task_.entry_bias_rad, acting_measured.features);
   control::ChildInputs task_in;
   task_in.features = acting.features;
   task_in.dt_s = in.dt_s >= 0.0 ? in.dt_s

@@ -73,6 +73,11 @@ control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
   const double stop_distance_m =
       front_to_camera_m + t.benchmark_standoff_m + config.margins.directed_stop_margin_m;
   p.directed_distance_m = calibration.criterion_distance_m - stop_distance_m;
+  // ... or until its ring sees the body's rear face this near: the front as far from the
+  // plate.
+  p.directed_front_clearance_m = t.benchmark_standoff_m + config.margins.directed_stop_margin_m;
+  p.camera_forward_m = t.child_camera_forward_m;
+  p.entry_spare_m = (t.station_entrance_width_m - t.child_width_m) / 2.0;
   const StationLayout station = LayOutStation(t);
   p.gains.mother_centre_behind_ih_m = -station.ih_x_m;
   p.gains.child_front_half_width_m = t.child_width_m / 2.0;

@@ -44,8 +44,11 @@ DriveState StepDrive(const DriveLimits& limits, const DriveState& state, double 
   const double half_base = limits.wheel_base_m / 2.0;
   const double left = (v - w * half_base) * (1.0 + errors.left);
   const double right = (v + w * half_base) * (1.0 + errors.right);
-  const double v_actual = (left + right) / 2.0;
-  const double w_actual = (right - left) / limits.wheel_base_m;
+  // Over the floor: the true radius and the slip, which the encoders do not see.
+  const double left_ground = left * errors.left_ground;
+  const double right_ground = right * errors.right_ground;
+  const double v_actual = (left_ground + right_ground) / 2.0;
+  const double w_actual = (right_ground - left_ground) / limits.wheel_base_m;
   DriveState next;
   next.X_WB = IntegrateArc(state.X_WB, v_actual, w_actual, dt_s);
   // The velocity state stays the commanded one: the errors are the wheels', not the
@@ -54,7 +57,22 @@ DriveState StepDrive(const DriveLimits& limits, const DriveState& state, double 
   next.omega_radps = w;
   next.v_actual_mps = v_actual;
   next.omega_actual_radps = w_actual;
+  next.v_encoder_mps = (left + right) / 2.0;
+  next.omega_encoder_radps = (right - left) / limits.wheel_base_m;
   return next;
+}
+
+double WheelGroundFactor(double radius_error, double slip) {
+  return (1.0 + radius_error) * (1.0 - slip);
+}
+
+double TurnOnTheSpotEncoderGain(const WheelErrors& errors) {
+  return 1.0 + (errors.left + errors.right) / 2.0;
+}
+
+double TurnOnTheSpotGroundGain(const WheelErrors& errors) {
+  const double left = 1.0 + errors.left, right = 1.0 + errors.right;
+  return (left * errors.left_ground + right * errors.right_ground) / (left + right);
 }
 
 DriveLimits ChildDriveLimits(const config::ChildSpec& child) {

@@ -23,6 +23,8 @@ enum Stream : std::uint64_t {
   // 4 is the features link's, 7 the status link's (docking_run.cpp).
   kMotherRing = 5,
   kChildRing = 6,
+  kChildSlip = 8,
+  kMotherSlip = 9,
   kPixelNoise = 1000,
 };
 
@@ -49,6 +51,12 @@ DockingWorld::TrialDraws DockingWorld::DrawTrial(const NoiseProfile& p, std::uin
   d.child_bias_right = r.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
   d.mother_bias_left = r.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
   d.mother_bias_right = r.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
+  // Drawn last, so that the draws above do not depend on whether the profile has them.
+  const double e = p.wheel_radius_error_fraction;
+  d.child_radius_left = r.Uniform(-e, e);
+  d.child_radius_right = r.Uniform(-e, e);
+  d.mother_radius_left = r.Uniform(-e, e);
+  d.mother_radius_right = r.Uniform(-e, e);
   return d;
 }
 
@@ -70,6 +78,8 @@ DockingWorld::DockingWorld(const WorldConfig& config, const RunOptions& options,
       renderer_(config.world, config.system.intrinsics()),
       child_wheel_noise_(util::MixSeed(options.seed, kChildWheels)),
       mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
+      child_wheel_slip_(util::MixSeed(options.seed, kChildSlip)),
+      mother_wheel_slip_(util::MixSeed(options.seed, kMotherSlip)),
       mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
       child_ring_noise_(util::MixSeed(options.seed, kChildRing)),
       clutter_W_(config.world.room.ClutterBoxes()) {
@@ -187,28 +197,43 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
   if (finished_) return true;
   const int substeps = config_.simulation.physics_substeps;
   const double sub_dt_s = dt_s_ / substeps;
-  const WheelErrors child_errors{
-      draws_.child_bias_left + profile_.wheel_speed_noise * child_wheel_noise_.Normal(),
-      draws_.child_bias_right + profile_.wheel_speed_noise * child_wheel_noise_.Normal()};
-  const double mother_error_left =
+  const double slip = profile_.wheel_slip_max_fraction;
+  WheelErrors child_errors;
+  child_errors.left =
+      draws_.child_bias_left + profile_.wheel_speed_noise * child_wheel_noise_.Normal();
+  child_errors.right =
+      draws_.child_bias_right + profile_.wheel_speed_noise * child_wheel_noise_.Normal();
+  child_errors.left_ground =
+      WheelGroundFactor(draws_.child_radius_left, child_wheel_slip_.Uniform(0.0, slip));
+  child_errors.right_ground =
+      WheelGroundFactor(draws_.child_radius_right, child_wheel_slip_.Uniform(0.0, slip));
+  WheelErrors mother_errors;
+  mother_errors.left =
       draws_.mother_bias_left + profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
-  const double mother_error_right =
+  mother_errors.right =
       draws_.mother_bias_right + profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
+  mother_errors.left_ground =
+      WheelGroundFactor(draws_.mother_radius_left, mother_wheel_slip_.Uniform(0.0, slip));
+  mother_errors.right_ground =
+      WheelGroundFactor(draws_.mother_radius_right, mother_wheel_slip_.Uniform(0.0, slip));
+  // She turns on the spot: her wheels run -+omega b/2 with their own errors.
+  const double mother_gain =
+      TurnOnTheSpotEncoderGain(mother_errors) * TurnOnTheSpotGroundGain(mother_errors);
   odometry_distance_m_ = 0.0;
   odometry_yaw_rad_ = 0.0;
   ContactPart contact = ContactPart::kNone;
   for (int s = 0; s < substeps && contact == ContactPart::kNone; ++s) {
     child_ =
         StepDrive(child_limits_, child_, child.v_mps, child.omega_radps, child_errors, sub_dt_s);
-    odometry_distance_m_ += child_.v_actual_mps * sub_dt_s;
-    odometry_yaw_rad_ += child_.omega_actual_radps * sub_dt_s;
+    // The encoders: the wheels' turn at the nominal radius, blind to slip and radius errors.
+    odometry_distance_m_ += child_.v_encoder_mps * sub_dt_s;
+    odometry_yaw_rad_ += child_.omega_encoder_radps * sub_dt_s;
     summary_.child_path_m += std::abs(child_.v_actual_mps) * sub_dt_s;
-    // The mother turns on the spot: her wheels run +-omega b/2 with their own errors.
     double w = mother_omega_radps;
     double unused_v = 0.0;
     LimitCommand(mother_limits_, 0.0, mother_.omega_radps, sub_dt_s, unused_v, w);
     mother_.omega_radps = w;
-    mother_.omega_actual_radps = w * (1.0 + (mother_error_left + mother_error_right) / 2.0);
+    mother_.omega_actual_radps = w * mother_gain;
     mother_.yaw_rad = util::WrapToPi(mother_.yaw_rad + mother_.omega_actual_radps * sub_dt_s);
     summary_.mother_rotation_rad += std::abs(mother_.omega_actual_radps) * sub_dt_s;
     contact = collision_.FirstContact(child_.X_WB, X_WM());

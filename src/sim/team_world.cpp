@@ -21,11 +21,13 @@ using control::kMaxTeamChildren;
 
 // Random streams of a team mission: the trial's constants and the mother's, then a block
 // per child (so that adding a child does not change another's draws). The robots' links,
-// where the caller simulates them, draw from ChildStream(id, 3) and (id, 4).
+// where the caller simulates them, draw from ChildStream(id, 3) and (id, 4); its wheels'
+// slip from (id, 5).
 enum Stream : std::uint64_t {
   kTrialConstants = 1,
   kMotherWheels = 3,
   kMotherRing = 5,
+  kMotherSlip = 9,
   kPixelNoiseBase = 1u << 20,  // + (id << 24) + frame
 };
 
@@ -56,7 +58,8 @@ struct WorldChild {
   bool active = true;    // its robot runs (the sequential baseline holds the later ones)
   CameraMountError mount;
   double bias_left = 0.0, bias_right = 0.0;
-  util::Random wheel_noise{0}, ring_noise{0};
+  double radius_left = 0.0, radius_right = 0.0;  // true radius / nominal - 1
+  util::Random wheel_noise{0}, ring_noise{0}, wheel_slip{0};
   double odometry_distance_m = 0.0, odometry_yaw_rad = 0.0;
   double path_m = 0.0;
   bool entered_directed = false;
@@ -97,9 +100,11 @@ struct TeamWorld::Impl {
         renderer_(config.world, config.system.intrinsics(),
                   std::vector<Box>(options.children.size(), ChildBox(config))),
         mother_wheel_noise_(util::MixSeed(options.seed, kMotherWheels)),
+        mother_wheel_slip_(util::MixSeed(options.seed, kMotherSlip)),
         mother_ring_noise_(util::MixSeed(options.seed, kMotherRing)),
         children_(options.children.size()) {
     mother_yaw_rad_ = options.mother_yaw_rad;
+    mother_encoder_yaw_rad_ = options.mother_yaw_rad;
     start_yaw_rad_ = options.mother_yaw_rad;
     for (std::size_t i = 0; i < options.children.size(); ++i) {
       WorldChild& c = children_[i];
@@ -157,12 +162,15 @@ struct TeamWorld::Impl {
   CameraRenderer renderer_;
   Photometry photometry_;
   double mother_bias_left_ = 0.0, mother_bias_right_ = 0.0;
+  double mother_radius_left_ = 0.0, mother_radius_right_ = 0.0;
   util::Random mother_wheel_noise_;
+  util::Random mother_wheel_slip_;
   util::Random mother_ring_noise_;
   std::vector<WorldChild> children_;                                  // in the options' order
   std::array<std::uint32_t, control::kMaxCapsules> capsule_child_{};  // as the world has them
   double mother_yaw_rad_ = 0.0;
-  double start_yaw_rad_ = 0.0;  // M0, her frame as the mission began: park targets' frame
+  double mother_encoder_yaw_rad_ = 0.0;  // her heading as her encoders see it
+  double start_yaw_rad_ = 0.0;           // M0, her frame as the mission began: park targets' frame
   double mother_omega_radps_ = 0.0;
   double mother_rotation_rad_ = 0.0;
   double platform_position_ = 0.0;
@@ -188,6 +196,10 @@ void TeamWorld::Impl::DrawTrial() {
   photometry_.noise_sigma = p.pixel_noise_sigma;
   mother_bias_left_ = r.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
   mother_bias_right_ = r.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
+  // The radii last, so that the draws before do not depend on whether the profile has them.
+  const double e = p.wheel_radius_error_fraction;
+  mother_radius_left_ = r.Uniform(-e, e);
+  mother_radius_right_ = r.Uniform(-e, e);
   const double a = p.mount_angle_error_deg * util::kRadPerDeg;
   const double o = p.mount_offset_error_mm / 1000.0;
   for (WorldChild& c : children_) {
@@ -197,8 +209,11 @@ void TeamWorld::Impl::DrawTrial() {
                cr.Uniform(-o, o), cr.Uniform(-o, o), cr.Uniform(-o, o)};
     c.bias_left = cr.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
     c.bias_right = cr.Uniform(-p.wheel_speed_bias, p.wheel_speed_bias);
+    c.radius_left = cr.Uniform(-e, e);
+    c.radius_right = cr.Uniform(-e, e);
     c.wheel_noise = util::Random(util::MixSeed(options_.seed, TeamChildStream(id, 1)));
     c.ring_noise = util::Random(util::MixSeed(options_.seed, TeamChildStream(id, 2)));
+    c.wheel_slip = util::Random(util::MixSeed(options_.seed, TeamChildStream(id, 5)));
   }
 }
 
@@ -262,7 +277,7 @@ TeamMotherSensors TeamWorld::Impl::SenseMother() {
   s.platform.position = platform_position_;
   s.platform.raised = platform_target_ > 0.0 && PlatformAtTarget();
   s.platform.lowered = platform_position_ <= 0.0;
-  s.yaw_rad = mother_yaw_rad_;  // her encoders: the wheels' actual turn
+  s.yaw_rad = mother_encoder_yaw_rad_;  // her encoders: blind to her wheels' slip and radii
   for (int k = 0; k < control::kMaxCapsules; ++k)
     s.platform.capsule_child[k] = static_cast<std::uint8_t>(capsule_child_[k]);
   for (const WorldChild& c : children_) {
@@ -352,16 +367,30 @@ void TeamWorld::Impl::Transfer(const TeamStepInputs& in) {
 void TeamWorld::Impl::Advance(const TeamMotherCommand& mother) {
   const int substeps = config_.simulation.physics_substeps;
   const double sub_dt_s = dt_s_ / substeps;
+  const double slip = profile_.wheel_slip_max_fraction;
   std::vector<WheelErrors> errors;
   for (WorldChild& c : children_) {
-    errors.push_back({c.bias_left + profile_.wheel_speed_noise * c.wheel_noise.Normal(),
-                      c.bias_right + profile_.wheel_speed_noise * c.wheel_noise.Normal()});
+    WheelErrors e;
+    e.left = c.bias_left + profile_.wheel_speed_noise * c.wheel_noise.Normal();
+    e.right = c.bias_right + profile_.wheel_speed_noise * c.wheel_noise.Normal();
+    e.left_ground = WheelGroundFactor(c.radius_left, c.wheel_slip.Uniform(0.0, slip));
+    e.right_ground = WheelGroundFactor(c.radius_right, c.wheel_slip.Uniform(0.0, slip));
+    errors.push_back(e);
     c.odometry_distance_m = c.odometry_yaw_rad = 0.0;
   }
+  const double mother_noise_left = profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
+  const double mother_noise_right = profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
   const double mother_error =
-      (mother_bias_left_ + profile_.wheel_speed_noise * mother_wheel_noise_.Normal() +
-       mother_bias_right_ + profile_.wheel_speed_noise * mother_wheel_noise_.Normal()) /
-      2.0;
+      (mother_bias_left_ + mother_noise_left + mother_bias_right_ + mother_noise_right) / 2.0;
+  // Her turn over the floor relative to her encoders' (her wheels' radii and slip).
+  WheelErrors mother_errors;
+  mother_errors.left = mother_bias_left_ + mother_noise_left;
+  mother_errors.right = mother_bias_right_ + mother_noise_right;
+  mother_errors.left_ground =
+      WheelGroundFactor(mother_radius_left_, mother_wheel_slip_.Uniform(0.0, slip));
+  mother_errors.right_ground =
+      WheelGroundFactor(mother_radius_right_, mother_wheel_slip_.Uniform(0.0, slip));
+  const double mother_ground_gain = TurnOnTheSpotGroundGain(mother_errors);
   bool contact = false;
   for (int s = 0; s < substeps && !contact; ++s) {
     for (std::size_t i = 0; i < children_.size(); ++i) {
@@ -369,14 +398,16 @@ void TeamWorld::Impl::Advance(const TeamMotherCommand& mother) {
       if (c.where != Where::kFloor || c.carried) continue;
       c.drive = StepDrive(child_limits_, c.drive, c.command.v_mps, c.command.omega_radps, errors[i],
                           sub_dt_s);
-      c.odometry_distance_m += c.drive.v_actual_mps * sub_dt_s;
-      c.odometry_yaw_rad += c.drive.omega_actual_radps * sub_dt_s;
+      c.odometry_distance_m += c.drive.v_encoder_mps * sub_dt_s;
+      c.odometry_yaw_rad += c.drive.omega_encoder_radps * sub_dt_s;
       c.path_m += std::abs(c.drive.v_actual_mps) * sub_dt_s;
     }
     double w = mother.omega_radps, unused_v = 0.0;
     LimitCommand(mother_limits_, 0.0, mother_omega_radps_, sub_dt_s, unused_v, w);
     mother_omega_radps_ = w;
-    const double turn_rad = w * (1.0 + mother_error) * sub_dt_s;
+    const double encoder_turn_rad = w * (1.0 + mother_error) * sub_dt_s;
+    const double turn_rad = encoder_turn_rad * mother_ground_gain;
+    mother_encoder_yaw_rad_ = util::WrapToPi(mother_encoder_yaw_rad_ + encoder_turn_rad);
     mother_yaw_rad_ = util::WrapToPi(mother_yaw_rad_ + turn_rad);
     mother_rotation_rad_ += std::abs(turn_rad);
     // A child carried on the platform turns with her.

@@ -49,6 +49,7 @@ WorldConfig WorldConfig::Defaults() {
   c.input_timeout_s = team.input_timeout_s;
   c.world.room.clutter = DefaultClutter();
   c.profiles["realistic"] = RealisticProfile();
+  c.profiles["harsh"] = HarshProfile();
   c.profiles["ideal"] = IdealProfile();
   return c;
 }
@@ -61,7 +62,7 @@ const NoiseProfile& WorldConfig::Profile(const std::string& name) const {
 
 std::vector<std::string> WorldConfig::Validate() const {
   std::vector<std::string> p = util::ValidateFields(*this);
-  for (const char* name : {"realistic", "ideal"}) {
+  for (const char* name : {"realistic", "harsh", "ideal"}) {
     if (!profiles.count(name)) p.push_back(std::string("profiles.") + name + ": missing");
   }
   for (std::string& q : config::CheckTeamConsistency(system, world)) p.push_back(std::move(q));

@@ -59,6 +59,28 @@ TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs)
   EXPECT_TRUE(fs::exists(one / "repeatability.png"));
 }
 
+// The harsh profile (slipping wheels of the wrong radius, a camera mounted off by 2 deg /
+// 5 mm, 20 % of the features lost): every grade docks, none by collision. The full
+// 240-trial runs behind the README's table are too long for a test; these 16 stand in.
+TEST(ExperimentCommand, HarshProfileDocksAtEveryGradeWithoutCollisions) {
+  const fs::path dir = TempDir("harsh");
+  const CliResult r = RunMdock("experiment repeatability --profile harsh --trials 2 --seed 14 " +
+                               std::string("--json --out ") + dir.string() + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["profile"], "harsh");
+  EXPECT_EQ(j["trials"], 16);
+  EXPECT_EQ(j["successes"], 16) << j["failures"].dump();
+  EXPECT_FALSE(j["failures"].contains("collision"));
+  // Not the realistic world under another name: the same trials there go otherwise.
+  const fs::path real = TempDir("harsh_vs_realistic");
+  ASSERT_EQ(
+      RunMdock("experiment repeatability --trials 2 --seed 14 --out " + real.string() + kWorld)
+          .exit_code,
+      0);
+  EXPECT_NE(ReadAll((dir / "trials.csv").string()), ReadAll((real / "trials.csv").string()));
+}
+
 TEST(ExperimentCommand, TeamRunsEachMissionAsATeamAndAsTheBaselineWhateverTheJobs) {
   const fs::path a = TempDir("team_j1"), b = TempDir("team_j2");
   const CliResult r1 =

@@ -858,5 +858,156 @@ TEST(ChildTaskTeam, AloneNothingChanges) {
   EXPECT_EQ(h.s.state, ChildState::kApproaching);
 }
 
+// --- What the ring sees at the station (the harsh profile's wheels and camera mounting) ---
+
+TEST(ChildTaskRing, DirectedSteersBetweenTheWallsItSeesAndHoldsTheHeadingWithout) {
+  Harness h(Params());
+  h.ToDirected();
+  // No walls in reach: the heading C3 was met at (here 0), so straight on.
+  h.Step(Lost());
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+  // Both walls 45 deg ahead, 1 cm more room on its right: it turns right (clockwise) at the
+  // centring gain times half the difference, from the first reading on.
+  h.base.clear_45_left_m = 0.02;
+  h.base.clear_45_right_m = 0.04;
+  h.Step(Lost());
+  ASSERT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_TRUE(h.s.walls_seen);
+  EXPECT_NEAR(h.last.command.omega_radps, -h.p.directed_centring_gain_per_m_s * 0.01, 1e-12);
+  // Mirrored: left.
+  Harness m(Params());
+  m.ToDirected();
+  m.base.clear_45_left_m = 0.04;
+  m.base.clear_45_right_m = 0.02;
+  m.Step(Lost());
+  EXPECT_NEAR(m.last.command.omega_radps, m.p.directed_centring_gain_per_m_s * 0.01, 1e-12);
+  // A wall beyond directed_wall_range_m is not the station's: back to the heading.
+  h.base.clear_45_right_m = h.p.directed_wall_range_m + 0.01;
+  h.Step(Lost());
+  EXPECT_FALSE(h.s.walls_seen);
+  EXPECT_NEAR(h.last.command.omega_radps, -h.p.directed_heading_gain_per_s * h.s.odometry.yaw_rad,
+              1e-12);
+}
+
+TEST(ChildTaskRing, DirectedCentringGainZeroKeepsThePapersBlindDrive) {
+  ChildTaskParams p = Params();
+  p.directed_centring_gain_per_m_s = 0.0;
+  Harness h(p);
+  h.ToDirected();
+  h.base.clear_45_left_m = 0.01;
+  h.base.clear_45_right_m = 0.04;
+  h.Steps(Lost(), 3);
+  EXPECT_EQ(h.last.command.omega_radps, 0.0);
+}
+
+TEST(ChildTaskRing, DirectedStopsWhereItsRingSeesTheRearFaceBeforeOdometrySaysSo) {
+  Harness h(Params());
+  h.ToDirected();
+  // The face 10 cm ahead now: it must stop within directed_front_clearance_m of it, well
+  // before directed_distance_m of odometry.
+  const double face_m = 0.10;
+  ASSERT_LT(face_m, h.p.directed_distance_m);
+  for (int i = 0; i < 200 && h.last.command.v_mps > 0.0; ++i) {
+    // Where it will be once this step's odometry is in.
+    h.base.clear_front_m = face_m - (h.s.distance_in_state_m + h.s.last_command.v_mps * kDt);
+    h.Step(Lost());
+  }
+  EXPECT_EQ(h.last.command.v_mps, 0.0);
+  EXPECT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_TRUE(h.s.directed_arrived);
+  const double left_m = face_m - h.s.distance_in_state_m;
+  EXPECT_GE(left_m, h.p.directed_front_clearance_m - h.p.directed_speed_mps * kDt - 1e-9);
+  EXPECT_LE(left_m, h.p.directed_front_clearance_m + 1e-9);
+  EXPECT_LT(h.s.distance_in_state_m, h.p.directed_distance_m);
+}
+
+TEST(ChildTaskRing, AlignedCameraButBodyOffTheAxisAtTheEntranceRetriesAndLearnsTheMounting) {
+  Harness h(Params());
+  h.p.entry_spare_m = 0.01;  // 1 cm each side, as the default station
+  h.ToMatching();
+  // The walls' ends 22.5 deg ahead while it comes in aligned: 4 cm more room on its right,
+  // so its body stands left of the axis by entry_lateral_gain x 2 cm (once the low-pass has
+  // risen), beyond the spare less the margin.
+  h.base.clear_22_left_m = 0.03;
+  h.base.clear_22_right_m = 0.07;
+  ASSERT_GT(h.p.entry_lateral_gain * 0.02, h.p.entry_spare_m - h.p.entry_margin_m);
+  ASSERT_TRUE(h.RunUntil(Near(h.p), ChildState::kBackingOff, 50));
+  EXPECT_TRUE(StartsWith(h.LastCause(), "retry: off the axis at the entrance"));
+  EXPECT_EQ(h.s.retries, 1);
+  // Its camera saw the axis head-on, so the whole offset is the mounting's: the camera must
+  // stand to the right by offset / (range + camera_forward_m).
+  EXPECT_GT(h.s.entry_bias_rad, 0.0);
+  EXPECT_LT(h.s.entry_bias_rad, 0.2);
+}
+
+TEST(ChildTaskRing, CentredAtTheEntranceGoesThroughOnC3) {
+  Harness h(Params());
+  h.ToMatching();
+  h.base.clear_22_left_m = 0.03;
+  h.base.clear_22_right_m = 0.032;  // 1 mm: within the spare
+  h.Steps(AtEntry(h.p), h.p.c3_frames);
+  EXPECT_EQ(h.s.state, ChildState::kDirected);
+  EXPECT_EQ(h.s.entry_bias_rad, 0.0);
+}
+
+TEST(ChildTaskRing, RangeFromSuIsTheCriterionDistanceAtSeuAndInverseInSu) {
+  const ChildTaskParams p = Params();
+  const double de_m = p.calibration.criterion_distance_m;
+  EXPECT_NEAR(RangeFromSuM(p, p.tolerances.seu_px), de_m, 1e-12);
+  // Farther at half the length: the depth along the optical axis doubles, which is
+  // 2 de + h tan(tilt) along the floor.
+  EXPECT_NEAR(RangeFromSuM(p, p.tolerances.seu_px / 2.0),
+              2.0 * de_m + p.mount.benchmark_height_m * std::tan(p.mount.tilt_rad), 1e-12);
+  // Against the projection: a head-on benchmark at 0.8 m is imaged at su, which gives it back.
+  const double length_m = 0.12;
+  const geometry::PredictedFeatures at =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, 0.8, M_PI / 2}, length_m);
+  ChildTaskParams q = p;
+  q.tolerances.seu_px =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, de_m, M_PI / 2}, length_m).su_px;
+  EXPECT_NEAR(RangeFromSuM(q, at.su_px), 0.8, 0.01);
+  for (double bad : {0.0, -5.0, double(NAN), -double(INFINITY)})
+    EXPECT_EQ(RangeFromSuM(p, bad), 0.0) << bad;
+}
+
+TEST(ChildTaskRing, BodyAlignedFeaturesAlignTheBodyWhereTheCameraIsOffItsCentre) {
+  const ChildTaskParams p = Params();
+  const Features f = AtEntry(p);
+  // No bias, or features not usable: unchanged.
+  const Features same = BodyAlignedFeatures(p, 0.0, f);
+  EXPECT_EQ(same.kh, f.kh);
+  EXPECT_EQ(same.uh_px, f.uh_px);
+  EXPECT_EQ(BodyAlignedFeatures(p, 0.05, Lost()).found, false);
+  // The camera standing 0.05 rad round to the right sees kh_off when the body is aligned:
+  // shifted, those features read as aligned (the head-on kh).
+  const double ye_m = RangeFromSuM(p, f.su_px);
+  const double head_on =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, ye_m, M_PI / 2}, 0.1).kh;
+  const double off =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, ye_m, M_PI / 2 - 0.05}, 0.1).kh;
+  ASSERT_GT(std::fabs(off - head_on), 1e-3);
+  Features seen = f;
+  seen.kh = off;
+  EXPECT_NEAR(BodyAlignedFeatures(p, 0.05, seen).kh, head_on, 1e-12);
+  // Only kh moves.
+  EXPECT_EQ(BodyAlignedFeatures(p, 0.05, seen).su_px, f.su_px);
+  EXPECT_EQ(BodyAlignedFeatures(p, 0.05, seen).uh_px, f.uh_px);
+}
+
+TEST(ChildTaskRing, CameraEntryAngleReadsTheAngleItWasImagedAt) {
+  ChildTaskParams p = Params();
+  const double length_m = 0.12, de_m = p.calibration.criterion_distance_m;
+  p.tolerances.seu_px =
+      geometry::PredictFeatures(p.camera, p.mount, {0.0, de_m, M_PI / 2}, length_m).su_px;
+  for (double angle_rad : {-0.15, -0.05, 0.0, 0.05, 0.15}) {
+    const geometry::PredictedFeatures g =
+        geometry::PredictFeatures(p.camera, p.mount, {0.0, 0.5, M_PI / 2 + angle_rad}, length_m);
+    ASSERT_TRUE(g.in_view);
+    const Features f{true, g.uh_px, g.vh_px, g.kh, g.su_px};
+    EXPECT_NEAR(CameraEntryAngleRad(p, f), angle_rad, 0.02) << angle_rad;
+  }
+  EXPECT_EQ(CameraEntryAngleRad(p, Lost()), 0.0);
+}
+
 }  // namespace
 }  // namespace mdock::control

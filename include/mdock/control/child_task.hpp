@@ -98,6 +98,14 @@ struct ChildInputs {
   // The clearance within 50 deg of its left (+90 deg) and of its right: where to park.
   double clear_left_m = 1e9;
   double clear_right_m = 1e9;
+  // The clearance 22.5 and 45 deg ahead on its left and on its right, and dead ahead (each
+  // the beam nearest): at the station's entrance and between its walls, its gaps to their
+  // ends and to the walls ahead of its centre, and to the mother's rear face.
+  double clear_22_left_m = 1e9;
+  double clear_22_right_m = 1e9;
+  double clear_45_left_m = 1e9;
+  double clear_45_right_m = 1e9;
+  double clear_front_m = 1e9;
   // With the release: where the mother asks it to park (in her frame M), if anywhere.
   ParkTarget park_target;
 };
@@ -158,6 +166,34 @@ struct ChildTaskParams {
   double trim_time_constant_s = 2.0;
   // ... and the heading C3 was met at is held by the wheel encoders with this gain.
   double directed_heading_gain_per_s = 2.0;
+  // What neither the camera nor the encoders see (how the camera sits on the body, the
+  // wheels' slip and radii) the ring does: while it sees the station's walls 45 deg ahead
+  // on both sides, each within directed_wall_range_m, the child steers between them
+  // instead, omega = trim - gain x (right - left) / 2 of the gaps, low-passed over
+  // directed_wall_time_constant_s (the beams look ahead of its centre, so this turns it
+  // before it drifts). A gain of 0 keeps the heading C3 was met at throughout.
+  double directed_centring_gain_per_m_s = 20.0;
+  double directed_wall_range_m = 0.05;
+  double directed_wall_time_constant_s = 0.3;
+  // ... and it stops short of the mother's rear face by its ring as well as by odometry:
+  // once the face dead ahead is this near (ChildTaskParamsFor: the benchmark's standoff
+  // plus margins.directed_stop_margin_m; 0: by odometry alone).
+  double directed_front_clearance_m = 0.02;
+  // Matching, at the entrance: once the ring sees its walls' ends 22.5 deg ahead on both
+  // sides (each within entry_check_range_m), (right - left) / 2, low-passed over
+  // entry_time_constant_s, times entry_lateral_gain (a beam's reading is the nearest
+  // return in its cone, which reaches 10 deg past it: sin 32.5 deg) is how far off the
+  // entry axis its body is, a little ahead. Beyond entry_spare_m (ChildTaskParamsFor: half
+  // the entrance less half the child) less entry_margin_m, its front corners would not
+  // clear the walls' ends, whatever its camera says: it backs off and retries (a retry),
+  // its features from then on shifted to put its body, not its camera, on the axis
+  // (BodyAlignedFeatures). A gain of 0: no check.
+  double entry_check_range_m = 0.10;
+  double entry_margin_m = 0.0015;
+  double entry_time_constant_s = 0.3;
+  double entry_lateral_gain = 0.54;
+  double entry_spare_m = 0.01;
+  double camera_forward_m = 0.095;    // its camera ahead of its centre (ChildTaskParamsFor)
   double directed_distance_m = 0.30;  // odometry, then stop and wait for the platform
   double undock_speed_mps = 0.10;     // reverse off the lowered platform
   double undock_distance_m = 0.40;
@@ -262,6 +298,13 @@ struct ChildTaskParams {
     a.Field("directed_speed_mps", directed_speed_mps, In(0.0, 10.0, kOpen));
     a.Field("directed_heading_gain_per_s", directed_heading_gain_per_s, In(0.0, 100.0));
     a.Field("trim_time_constant_s", trim_time_constant_s, In(0.0, 600.0));
+    a.Field("directed_centring_gain_per_m_s", directed_centring_gain_per_m_s, In(0.0, 1000.0));
+    a.Field("directed_wall_range_m", directed_wall_range_m, In(0.0, 1.0, kOpen));
+    a.Field("directed_wall_time_constant_s", directed_wall_time_constant_s, In(0.0, 10.0));
+    a.Field("entry_check_range_m", entry_check_range_m, In(0.0, 1.0, kOpen));
+    a.Field("entry_margin_m", entry_margin_m, In(0.0, 1.0));
+    a.Field("entry_time_constant_s", entry_time_constant_s, In(0.0, 10.0));
+    a.Field("entry_lateral_gain", entry_lateral_gain, In(0.0, 10.0));
     a.Field("undock_distance_m", undock_distance_m, In(0.0, 10.0, kOpen));
     a.Field("park_lateral_m", park_lateral_m, In(0.0, 5.0));
     a.Field("clear_hysteresis_m", clear_hysteresis_m, In(0.0, 1.0));
@@ -337,6 +380,26 @@ struct ChildTaskState {
   FailureCause failure = FailureCause::kNone;
   ChildCommand last_command;          // what was commanded in the previous step
   double curvature_trim_per_m = 0.0;  // learned in matching: omega / v that keeps Ih centred
+  // Directed: (right - left) / 2 of the ring's gaps to the walls ahead, low-passed, and
+  // whether both walls are seen; the mother's rear face in this state's odometry (its
+  // clearance dead ahead plus the distance driven), low-passed, once seen.
+  double wall_offset_m = 0.0;
+  bool walls_seen = false;
+  double face_ahead_m = 0.0;
+  bool face_seen = false;
+  // Matching: (right - left) / 2 of the ring's gaps to the entrance 22.5 deg ahead,
+  // low-passed from 0 once both are seen, and, from the last usable frame since, the range
+  // to Ih (RangeFromSuM), the camera's entry angle (CameraEntryAngleRad) and whether it
+  // was aligned to pass the gate.
+  double entry_offset_m = 0.0;
+  bool entry_seen = false;
+  double entry_range_m = 0.0;
+  double entry_angle_rad = 0.0;
+  bool entry_aligned = false;
+  // Learned at the entrance, kept over retries: the entry angle its camera must see for
+  // its body, not the camera, to be on the axis (the camera's mounting), > 0 with the
+  // camera to the right; BodyAlignedFeatures.
+  double entry_bias_rad = 0.0;
   // Repositioning: its phase, and the waypoint in K at the moment the state was entered.
   RepositionPhase reposition_phase = RepositionPhase::kBackOff;
   OdometryPose reposition_goal;
@@ -370,5 +433,20 @@ bool C4FeaturesLost(const ChildTaskParams& p, int lost_frames);
 
 // One step of the task machine.
 ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in);
+
+// The entry angle the camera sees (alpha - pi / 2, > 0 with the camera left of the axis),
+// at the range su gives (geometry::EntryAngleFromSlope); 0 when not usable.
+double CameraEntryAngleRad(const ChildTaskParams& p, const Features& f);
+
+// The forward distance ye of Ih from su: su is inversely as the depth of Ih along the
+// optical axis (which the camera's pitch hardly changes, unlike vh), seu its value at de
+// head-on. 0 when su is not positive.
+double RangeFromSuM(const ChildTaskParams& p, double su_px);
+
+// The features with kh shifted by what the camera sees when it stands entry_bias_rad to
+// the right of the axis (around Ih, at the range su gives), pointing at Ih: aligning them
+// (kh -> 0) puts it there. The features themselves when the bias is 0 or they are not
+// usable.
+Features BodyAlignedFeatures(const ChildTaskParams& p, double entry_bias_rad, const Features& f);
 
 }  // namespace mdock::control

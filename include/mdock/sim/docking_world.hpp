@@ -91,6 +91,9 @@ class DockingWorld {
     CameraMountError mount;
     double child_bias_left = 0, child_bias_right = 0;
     double mother_bias_left = 0, mother_bias_right = 0;
+    // Each wheel's true radius relative to the nominal one the odometry assumes, minus 1.
+    double child_radius_left = 0, child_radius_right = 0;
+    double mother_radius_left = 0, mother_radius_right = 0;
   };
   static TrialDraws DrawTrial(const NoiseProfile& p, std::uint64_t seed);
   void LogEvent(const std::string& cause);
@@ -112,6 +115,8 @@ class DockingWorld {
   cv::Mat image_;
   util::Random child_wheel_noise_;
   util::Random mother_wheel_noise_;
+  util::Random child_wheel_slip_;
+  util::Random mother_wheel_slip_;
   util::Random mother_ring_noise_;
   util::Random child_ring_noise_;
   std::vector<Box> clutter_W_;

@@ -1,5 +1,5 @@
 // What separates the simulated robots from ideal ones: sensor, actuator and link errors.
-// Named profiles ("realistic", "ideal") live in config/world.yaml.
+// Named profiles ("realistic", "harsh", "ideal") live in config/world.yaml.
 #pragma once
 
 #include <string>
@@ -25,6 +25,12 @@ struct NoiseProfile {
   // fresh Gaussian error of this relative sigma every control step.
   double wheel_speed_noise = 0.05;
   double wheel_speed_bias = 0.02;
+  // Wheels on the floor, which the encoders do not see (the odometry takes every wheel's
+  // turn at the nominal radius): each wheel's true radius is the nominal one
+  // x (1 + U[-e, e]), per trial, and each wheel loses a fraction U[0, s] of its travel to
+  // slip, fresh every control step. Off in the realistic profile.
+  double wheel_radius_error_fraction = 0.0;
+  double wheel_slip_max_fraction = 0.0;
   // The features link from child to mother.
   double link_loss = 0.05;         // probability a message is lost
   double link_delay_min_ms = 0.0;  // delay uniform in [min, max]
@@ -44,6 +50,8 @@ struct NoiseProfile {
     a.Field("mount_offset_error_mm", mount_offset_error_mm, In(0.0, 50.0));
     a.Field("wheel_speed_noise", wheel_speed_noise, In(0.0, 0.5));
     a.Field("wheel_speed_bias", wheel_speed_bias, In(0.0, 0.5));
+    a.Field("wheel_radius_error_fraction", wheel_radius_error_fraction, In(0.0, 0.5));
+    a.Field("wheel_slip_max_fraction", wheel_slip_max_fraction, In(0.0, 0.5));
     a.Field("link_loss", link_loss, In(0.0, 1.0, Bound::kClosed, Bound::kOpen));
     a.Field("link_delay_min_ms", link_delay_min_ms, In(0.0, 10000.0));
     a.Field("link_delay_max_ms", link_delay_max_ms, In(link_delay_min_ms, 10000.0));
@@ -59,5 +67,7 @@ struct NoiseProfile {
 NoiseProfile IdealProfile();
 // The defaults above.
 NoiseProfile RealisticProfile();
+// Every error larger than realistic's, and the wheels slip and are off in radius.
+NoiseProfile HarshProfile();
 
 }  // namespace mdock::sim

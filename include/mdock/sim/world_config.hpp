@@ -44,7 +44,7 @@ struct WorldConfig {
   WorldSpec world;
   SimulationConfig simulation;
   CalibrationSetup calibration;
-  std::map<std::string, NoiseProfile> profiles;  // at least "realistic" and "ideal"
+  std::map<std::string, NoiseProfile> profiles;  // at least "realistic", "harsh" and "ideal"
   // The named profile; throws std::invalid_argument for one the file does not define.
   const NoiseProfile& Profile(const std::string& name) const;
   // The task machines' gains, speeds and timeouts (the `control` section). The camera,
@@ -74,7 +74,8 @@ struct WorldConfig {
         [&](auto& top) {
           top.Section("calibration", [&](auto& c) { calibration.Serialize(c, de_m); });
           top.Map("profiles", profiles, [](const std::string& name) {
-            return name == "ideal" ? IdealProfile() : RealisticProfile();
+            if (name == "ideal") return IdealProfile();
+            return name == "harsh" ? HarshProfile() : RealisticProfile();
           });
         });
   }
