@@ -9,6 +9,10 @@ packages=(
   libboost-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libapriltag-dev
   python3-matplotlib python3-numpy
+  # Real photographs for the real-world accuracy corpus (data/real_world/backgrounds.csv,
+  # mdock accuracy --real-world): scikit-image's sample photos (CC0 / public domain) and the
+  # Ubuntu Touch 16.04 wallpapers (CC-BY / CC-BY-SA / CC0), used where they are installed.
+  python3-skimage lomiri-wallpapers-16.04
   cyclonedds-dev cyclonedds-tools
   libfastrtps-dev fastddsgen nftables iproute2
   clang-format clang-tidy clang libclang-rt-14-dev

@@ -4,6 +4,9 @@ add_library(mdock_synth
   benchmark_scene.cpp
   corpus.cpp
   frame_formats.cpp
+  plate_warp.cpp
+  real_world.cpp
+  accuracy_report.cpp
 )
 add_library(mdock::synth ALIAS mdock_synth)
 target_include_directories(mdock_synth PUBLIC

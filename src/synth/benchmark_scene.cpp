@@ -9,6 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "plate_warp.hpp"
 #include "random.hpp"
 
 namespace mdock::synth {
@@ -524,52 +525,10 @@ void DrawDistractors(cv::Mat& img, const SceneSpec& spec, const Box* keep_out) {
 // The plate: a texture in plate coordinates, point-sampled (INTER_NEAREST) by
 // warpPerspective onto a supersampled canvas, then box-filtered down (INTER_AREA).
 
-// The colour pattern of the plate at plate point (x, y) (inside the checker area):
-// 0 plate, 1 red, 2 green.
-int PatternAt(Decoy decoy, double x, double y) {
-  const bool left = x < 0, top = y < 0;
-  switch (decoy) {
-    case Decoy::kNone: return (left == top) ? 1 : 2;
-    case Decoy::kSwappedChecker: return (left == top) ? 2 : 1;
-    case Decoy::kHalvesLeftRight: return left ? 1 : 2;
-    case Decoy::kHalvesTopBottom: return top ? 1 : 2;
-    case Decoy::kStripesVertical:
-      return (static_cast<int>(std::floor(2 * (x + 1))) % 2 == 0) ? 1 : 2;
-    case Decoy::kStripesHorizontal:
-      return (static_cast<int>(std::floor(2 * (y + 1))) % 2 == 0) ? 1 : 2;
-  }
-  return 0;
-}
-
 void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_to_image) {
   Random rng(MixSeed(spec.seed, kPlate));
   cv::RNG cvrng(MixSeed(spec.seed, kPlate + 100));
-
-  // Plate corners in the image, and the region of the frame they cover.
-  std::array<cv::Point2d, 4> corners;
-  double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
-  double max_edge = 0;
-  for (int i = 0; i < 4; ++i) {
-    const double x = (i == 1 || i == 2) ? kPlateHalfSize : -kPlateHalfSize;
-    const double y = (i >= 2) ? kPlateHalfSize : -kPlateHalfSize;
-    corners[i] = ProjectPlatePoint(plate_to_image, x, y);
-    u_lo = std::min(u_lo, corners[i].x);
-    u_hi = std::max(u_hi, corners[i].x);
-    v_lo = std::min(v_lo, corners[i].y);
-    v_hi = std::max(v_hi, corners[i].y);
-  }
-  for (int i = 0; i < 4; ++i)
-    max_edge = std::max(max_edge, cv::norm(corners[i] - corners[(i + 1) % 4]));
-  const int u0 = std::max(0, static_cast<int>(std::floor(u_lo)) - 1);
-  const int v0 = std::max(0, static_cast<int>(std::floor(v_lo)) - 1);
-  const int u1 = std::min(frame.cols, static_cast<int>(std::ceil(u_hi)) + 2);
-  const int v1 = std::min(frame.rows, static_cast<int>(std::ceil(v_hi)) + 2);
-  if (u1 <= u0 || v1 <= v0) return;
-
-  // Texture: rho texels per plate unit, rho a multiple of 10 so that every pattern edge
-  // (x, y in {-1, -0.5, 0, 0.5, 1}) and the plate's rim fall on texel boundaries.
-  const double px_per_unit = max_edge / (2 * kPlateHalfSize);
-  const int rho = std::clamp(10 * static_cast<int>(std::ceil(px_per_unit / 10.0)), 20, 400);
+  const int rho = detail::PlateTexelsPerUnit(plate_to_image);
   const int n = static_cast<int>(std::lround(2 * kPlateHalfSize * rho));
   // Texel i covers plate x in [-m + i / rho, -m + (i + 1) / rho]; its centre x_i.
   const bool white = rng.Chance(0.6);
@@ -582,8 +541,7 @@ void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_t
     auto* row = texture.ptr<cv::Vec3b>(j);
     for (int i = 0; i < n; ++i) {
       const double x = -kPlateHalfSize + (i + 0.5) / rho;
-      const bool in_checker = std::fabs(x) < 1 && std::fabs(y) < 1;
-      const int p = in_checker ? PatternAt(spec.decoy, x, y) : 0;
+      const int p = detail::PlatePatternAt(spec.decoy, x, y);
       const cv::Scalar& c = p == 1 ? red : p == 2 ? green : plate_colour;
       row[i] = cv::Vec3b(static_cast<std::uint8_t>(c[0]), static_cast<std::uint8_t>(c[1]),
                          static_cast<std::uint8_t>(c[2]));
@@ -598,27 +556,7 @@ void DrawPlate(cv::Mat& frame, const SceneSpec& spec, const cv::Matx33d& plate_t
     t16 += grain;
     t16.convertTo(texture, CV_8UC3);
   }
-  // plate -> texel index: i = rho (x + m) - 0.5.
-  const double rm = rho * kPlateHalfSize - 0.5;
-  const cv::Matx33d plate_to_texel(rho, 0, rm, 0, rho, rm, 0, 0, 1);
-
-  // Supersampling factor: more for small plates, where each edge pixel matters most.
-  const int roi_w = u1 - u0, roi_h = v1 - v0;
-  const int s = std::clamp(static_cast<int>(1600 / std::max(roi_w, roi_h)), 4, 8);
-  // Image pixel (u, v) covers sub-pixels s (u - u0) .. s (u - u0) + s - 1, whose mean
-  // centre is s (u - u0) + (s - 1) / 2.
-  const cv::Matx33d image_to_canvas(s, 0, -s * u0 + 0.5 * (s - 1), 0, s, -s * v0 + 0.5 * (s - 1), 0,
-                                    0, 1);
-  const cv::Matx33d texel_to_canvas = image_to_canvas * plate_to_image * plate_to_texel.inv();
-
-  const cv::Rect roi(u0, v0, roi_w, roi_h);
-  cv::Mat canvas;
-  cv::resize(frame(roi), canvas, cv::Size(roi_w * s, roi_h * s), 0, 0, cv::INTER_NEAREST);
-  cv::warpPerspective(texture, canvas, cv::Mat(texel_to_canvas), canvas.size(), cv::INTER_NEAREST,
-                      cv::BORDER_TRANSPARENT);
-  cv::Mat small;
-  cv::resize(canvas, small, roi.size(), 0, 0, cv::INTER_AREA);
-  small.copyTo(frame(roi));
+  detail::WarpPlateTexture(frame, texture, rho, plate_to_image);
 }
 
 // ---------------------------------------------------------------------------------------
