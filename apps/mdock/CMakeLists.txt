@@ -1,4 +1,4 @@
-add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_command.cpp
+add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_command.cpp accuracy_command.cpp
   calibrate_command.cpp simulate_command.cpp team_command.cpp experiment_command.cpp run_options.cpp team_options.cpp config_command.cpp)
 target_include_directories(mdock PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
 target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::synth mdock::sim mdock::experiments
@@ -10,5 +10,6 @@ if(TARGET mdock_transport)
   target_compile_definitions(mdock PRIVATE MDOCK_HAVE_DDS=1)
 endif()
 target_compile_options(mdock PRIVATE ${MDOCK_WARNINGS})
-target_compile_definitions(mdock PRIVATE MDOCK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(mdock PRIVATE MDOCK_VERSION="${PROJECT_VERSION}"
+  MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS mdock RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

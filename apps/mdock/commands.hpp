@@ -8,6 +8,7 @@ namespace mdock::app {
 void AddFeaturesCommand(CLI::App& app, int& exit_code);
 void AddPrecisionCommand(CLI::App& app, int& exit_code);
 void AddSynthCommand(CLI::App& app, int& exit_code);
+void AddAccuracyCommand(CLI::App& app, int& exit_code);
 void AddCalibrateCommand(CLI::App& app, int& exit_code);
 void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddTeamCommand(CLI::App& app, int& exit_code);

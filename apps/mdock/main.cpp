@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   mdock::app::AddFeaturesCommand(app, exit_code);
   mdock::app::AddPrecisionCommand(app, exit_code);
   mdock::app::AddSynthCommand(app, exit_code);
+  mdock::app::AddAccuracyCommand(app, exit_code);
   mdock::app::AddCalibrateCommand(app, exit_code);
   mdock::app::AddSimulateCommand(app, exit_code);
   mdock::app::AddTeamCommand(app, exit_code);

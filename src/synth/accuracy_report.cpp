@@ -147,6 +147,18 @@ std::string FormatAccuracyTables(const std::vector<FrameRecord>& records,
     return BinLabel(kWidthBinEdgesPx, BinOf(kWidthBinEdgesPx, r.su_true_px));
   });
   out << "\n";
+  if (!positives.empty() && positives.front().light_unevenness >= 0) {
+    out << GroupTable("by uneven light across the plate (1 - darkest / brightest)", positives,
+                      [](const FrameRecord& r) {
+                        return BinLabel(kUnevennessBinEdges,
+                                        BinOf(kUnevennessBinEdges, r.light_unevenness));
+                      });
+    out << "\n";
+    out << GroupTable("by white-balance cast |ln(R/B)|", positives, [](const FrameRecord& r) {
+      return BinLabel(kCastBinEdges, BinOf(kCastBinEdges, r.cast));
+    });
+    out << "\n";
+  }
   out << GroupTable("by red paint", positives, [](const FrameRecord& r) { return r.red; });
   out << "\n";
   out << GroupTable("by green paint", positives, [](const FrameRecord& r) { return r.green; });
@@ -211,18 +223,20 @@ std::string FormatAccuracyTables(const std::vector<FrameRecord>& records,
 
 std::string FormatAccuracyCsv(const std::vector<FrameRecord>& records) {
   std::ostringstream out;
-  out << "index,kind,photo,red,green,decoy,tilt_deg,su_true_px,uh_true_px,vh_true_px,fast,"
-         "reference,same,uh_px,vh_px,su_px\n";
+  out << "index,kind,photo,red,green,decoy,tilt_deg,su_true_px,uh_true_px,vh_true_px,"
+         "light_unevenness,cast,fast,reference,same,uh_px,vh_px,su_px\n";
   char buf[512];
   for (std::size_t i = 0; i < records.size(); ++i) {
     const FrameRecord& r = records[i];
     const char* kind = r.kind == FrameKind::kPositive   ? "positive"
                        : r.kind == FrameKind::kNegative ? "negative"
                                                         : "decoy";
-    std::snprintf(buf, sizeof buf, "%zu,%s,%s,%s,%s,%s,%.3f,%.3f,%.4f,%.4f,%s,%s,%d,%.4f,%.4f,%d\n",
-                  i, kind, r.photo.c_str(), r.red.c_str(), r.green.c_str(), ToString(r.decoy),
-                  r.tilt_deg, r.su_true_px, r.uh_true_px, r.vh_true_px, vision::ToString(r.fast),
-                  vision::ToString(r.reference), r.same ? 1 : 0, r.uh_px, r.vh_px, r.su_px);
+    std::snprintf(buf, sizeof buf,
+                  "%zu,%s,%s,%s,%s,%s,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%s,%s,%d,%.4f,%.4f,%d\n", i,
+                  kind, r.photo.c_str(), r.red.c_str(), r.green.c_str(), ToString(r.decoy),
+                  r.tilt_deg, r.su_true_px, r.uh_true_px, r.vh_true_px, r.light_unevenness, r.cast,
+                  vision::ToString(r.fast), vision::ToString(r.reference), r.same ? 1 : 0, r.uh_px,
+                  r.vh_px, r.su_px);
     out << buf;
   }
   return out.str();

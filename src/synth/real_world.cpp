@@ -162,6 +162,19 @@ double SmoothStep(double t) {  // 0 below -0.5, 1 above 0.5
   return x * x * (3 - 2 * x);
 }
 
+// The light on plate point (x, y) relative to plate_light: the fall-off runs from 1 on one
+// rim of the plate to 1 - depth on the other; the shadow darkens one side of its edge.
+double PlateLightAt(const RealWorldSpec& spec, double x, double y) {
+  const double ga = std::cos(spec.gradient_angle_rad), gb = std::sin(spec.gradient_angle_rad);
+  const double sa = std::cos(spec.shadow_angle_rad), sb = std::sin(spec.shadow_angle_rad);
+  const double softness = std::max(spec.shadow_softness, 1e-3);
+  const double d = std::clamp((x * ga + y * gb) / kPlateHalfSize, -1.0, 1.0);
+  const double gradient = 1.0 - spec.gradient_depth * 0.5 * (d + 1.0);
+  const double shadow =
+      1.0 - spec.shadow_depth * SmoothStep((x * sa + y * sb - spec.shadow_offset) / softness);
+  return gradient * shadow;
+}
+
 // The background: the spec's crop of its photo at the frame's size, linear.
 cv::Mat PhotoBackground(const RealWorldSpec& spec, const BackgroundPhoto& photo) {
   const int w = spec.scene.width_px, h = spec.scene.height_px;
@@ -188,9 +201,6 @@ cv::Mat PlateTexture(const RealWorldSpec& spec, const RealWorldLibrary& lib, int
   const cv::Vec3f white(plate, plate, plate);
   const cv::Vec3f red = Reflectance(lib.reds[spec.red], spec.red_jitter);
   const cv::Vec3f green = Reflectance(lib.greens[spec.green], spec.green_jitter);
-  const double ga = std::cos(spec.gradient_angle_rad), gb = std::sin(spec.gradient_angle_rad);
-  const double sa = std::cos(spec.shadow_angle_rad), sb = std::sin(spec.shadow_angle_rad);
-  const double softness = std::max(spec.shadow_softness, 1e-3);
   cv::Mat texture(n, n, CV_32FC3);
   for (int j = 0; j < n; ++j) {
     const double y = -kPlateHalfSize + (j + 0.5) / rho;
@@ -198,11 +208,7 @@ cv::Mat PlateTexture(const RealWorldSpec& spec, const RealWorldLibrary& lib, int
     for (int i = 0; i < n; ++i) {
       const double x = -kPlateHalfSize + (i + 0.5) / rho;
       const int p = detail::PlatePatternAt(spec.scene.decoy, x, y);
-      // The fall-off runs from 1 on one rim of the plate to 1 - depth on the other.
-      const double d = std::clamp((x * ga + y * gb) / kPlateHalfSize, -1.0, 1.0);
-      double light = spec.plate_light * (1.0 - spec.gradient_depth * 0.5 * (d + 1.0));
-      light *=
-          1.0 - spec.shadow_depth * SmoothStep((x * sa + y * sb - spec.shadow_offset) / softness);
+      const double light = spec.plate_light * PlateLightAt(spec, x, y);
       row[i] = (p == 1 ? red : p == 2 ? green : white) * static_cast<float>(light);
     }
   }
@@ -503,6 +509,24 @@ SyntheticFrame RenderRealWorld(const RealWorldSpec& spec, const RealWorldLibrary
   }
   f.bgr = out;
   return f;
+}
+
+double LightUnevenness(const RealWorldSpec& spec) {
+  double lo = 1e300, hi = 0;
+  for (int j = 0; j <= 20; ++j) {
+    for (int i = 0; i <= 20; ++i) {
+      const double l = PlateLightAt(spec, -1 + 0.1 * i, -1 + 0.1 * j);
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+  }
+  return hi > 0 ? 1.0 - lo / hi : 0.0;
+}
+
+double WhiteBalanceCast(const RealWorldSpec& spec) {
+  const std::array<double, 3> lit = IlluminantRgb(spec.illuminant_k);
+  const std::array<double, 3> wb = IlluminantRgb(spec.white_balance_k);
+  return std::fabs(std::log((lit[0] / wb[0]) / (lit[2] / wb[2])));
 }
 
 std::string Describe(const RealWorldSpec& s, const RealWorldLibrary& lib) {

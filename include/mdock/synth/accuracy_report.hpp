@@ -23,6 +23,11 @@ struct FrameRecord {
   double tilt_deg = 0;    // GroundTruth::max_border_tilt_rad in degrees
   double su_true_px = 0;  // GroundTruth::su_px
   double uh_true_px = 0, vh_true_px = 0;
+  // Real world: how much darker the plate's darkest lit part is than its brightest (0 even,
+  // 0.5 half), and the white-balance error's colour cast |ln((R/G) / (B/G))| of the frame
+  // (0 none, 0.2 about 20 % more red than blue); negative when not applicable.
+  double light_unevenness = -1;
+  double cast = -1;
   vision::DetectStatus fast = vision::DetectStatus::kNoCandidates;
   vision::DetectStatus reference = vision::DetectStatus::kNoCandidates;
   bool same = true;  // reference and fast gave the same detection (every field but the time)
@@ -33,6 +38,8 @@ struct FrameRecord {
 // Tilt bins (deg) and width bins (su, px) of the tables: [lo, next lo), the last open.
 inline constexpr double kTiltBinEdgesDeg[] = {0, 10, 20, 30, 45};
 inline constexpr double kWidthBinEdgesPx[] = {0, 10, 12, 16, 24};
+inline constexpr double kUnevennessBinEdges[] = {0, 0.1, 0.3, 0.5};
+inline constexpr double kCastBinEdges[] = {0, 0.05, 0.1, 0.2};
 
 struct AccuracySummary {
   int positives = 0, found = 0;

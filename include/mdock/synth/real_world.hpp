@@ -129,4 +129,12 @@ SyntheticFrame RenderRealWorld(const RealWorldSpec& spec, const RealWorldLibrary
 // One line describing a spec, for logs of failing cases.
 std::string Describe(const RealWorldSpec& spec, const RealWorldLibrary& library);
 
+// 1 - darkest / brightest light over the checker (the gradient and the shadow together;
+// sampled on a grid of plate points): 0 for even light.
+double LightUnevenness(const RealWorldSpec& spec);
+
+// The colour cast the white-balance error leaves: |ln((R/G) / (B/G))| of the frame's
+// channel factors (0: none).
+double WhiteBalanceCast(const RealWorldSpec& spec);
+
 }  // namespace mdock::synth

@@ -1,0 +1,166 @@
+// The detector on a small real-world corpus (mdock/synth/real_world.hpp, issue #13): the
+// accuracy tables are produced and add up, and what holds for today's detector holds: no
+// false positive on real photographs or decoys, the reference and fast detectors identical
+// on every frame, and the pure (reference) colours found at the tilts and widths the
+// synthetic corpus covers. The issue's targets (>= 99 % of real-paint positives with su
+// >= 10 px and tilt <= 45 deg) are printed, not asserted: today's detector misses them.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "mdock/synth/accuracy_report.hpp"
+#include "mdock/synth/real_world.hpp"
+#include "mdock/vision/detector.hpp"
+
+namespace {
+
+using mdock::synth::FrameKind;
+using mdock::synth::FrameRecord;
+using mdock::synth::RealWorldLibrary;
+using mdock::synth::RealWorldOptions;
+using mdock::vision::Detection;
+using mdock::vision::Detector;
+using mdock::vision::DetectorImpl;
+using mdock::vision::DetectorParams;
+using mdock::vision::DetectStatus;
+
+const RealWorldLibrary& Library() {
+  static const RealWorldLibrary lib = [] {
+    RealWorldLibrary l;
+    std::string error;
+    if (!mdock::synth::LoadPaints(MDOCK_SOURCE_DIR "/data/real_world/paints.csv", &l, &error) ||
+        !mdock::synth::LoadBackgrounds(MDOCK_SOURCE_DIR "/data/real_world/backgrounds.csv", &l,
+                                       &error)) {
+      ADD_FAILURE() << error;
+    }
+    return l;
+  }();
+  return lib;
+}
+
+mdock::vision::ImageView BgrView(const cv::Mat& bgr) {
+  return mdock::vision::ImageView::Packed(bgr.data, bgr.cols, bgr.rows,
+                                          mdock::vision::PixelFormat::kBgr888);
+}
+
+std::vector<FrameRecord> Measure(const RealWorldOptions& o) {
+  const RealWorldLibrary& lib = Library();
+  Detector fast(DetectorParams{}, DetectorImpl::kFast);
+  Detector reference(DetectorParams{}, DetectorImpl::kReference);
+  std::vector<FrameRecord> out;
+  for (const auto& spec : mdock::synth::MakeRealWorldCorpus(o, lib)) {
+    const auto f = mdock::synth::RenderRealWorld(spec, lib);
+    const Detection a = fast.Detect(BgrView(f.bgr));
+    const Detection b = reference.Detect(BgrView(f.bgr));
+    FrameRecord r;
+    r.kind = f.truth.present         ? FrameKind::kPositive
+             : f.spec.with_benchmark ? FrameKind::kDecoy
+                                     : FrameKind::kNegative;
+    r.red = lib.reds[spec.red].id;
+    r.green = lib.greens[spec.green].id;
+    r.photo = std::to_string(spec.photo);
+    r.decoy = f.spec.decoy;
+    r.tilt_deg = f.truth.max_border_tilt_rad * 57.29577951308232;
+    r.su_true_px = f.truth.su_px;
+    r.uh_true_px = f.truth.uh_px;
+    r.vh_true_px = f.truth.vh_px;
+    r.fast = a.status;
+    r.reference = b.status;
+    r.same = a.status == b.status && a.uh_px == b.uh_px && a.vh_px == b.vh_px && a.kh == b.kh &&
+             a.su_px == b.su_px && a.ng == b.ng;
+    r.light_unevenness = mdock::synth::LightUnevenness(spec);
+    r.cast = mdock::synth::WhiteBalanceCast(spec);
+    r.uh_px = a.uh_px;
+    r.vh_px = a.vh_px;
+    r.su_px = a.su_px;
+    if (r.kind != FrameKind::kPositive && a.found())
+      ADD_FAILURE() << "false positive on " << mdock::synth::Describe(spec, lib);
+    out.push_back(r);
+  }
+  return out;
+}
+
+TEST(RealWorldAccuracy, TablesAddUpAndTodaysGuaranteesHold) {
+  RealWorldOptions o;
+  o.positives = 120;
+  o.negatives = 44;  // every photo twice
+  o.decoys = 20;
+  o.seed = 7;
+  const std::vector<FrameRecord> records = Measure(o);
+  const std::string tables = mdock::synth::FormatAccuracyTables(records, "test corpus, seed 7");
+  std::fputs(tables.c_str(), stdout);
+  for (const char* section :
+       {"positives found", "false positives: negatives", "by imaged border tilt (deg)",
+        "by width su (px)", "by uneven light", "by white-balance cast", "by red paint",
+        "by green paint", "by colour pair", "by background"}) {
+    EXPECT_NE(tables.find(section), std::string::npos) << section;
+  }
+  const auto all = mdock::synth::Summarise(records);
+  EXPECT_EQ(all.positives, 120);
+  EXPECT_EQ(all.negatives, 44);
+  EXPECT_EQ(all.decoys, 20);
+  EXPECT_EQ(all.same, all.frames);
+  EXPECT_EQ(all.negative_hits, 0);
+  EXPECT_EQ(all.decoy_hits, 0);
+  // Every positive falls in exactly one tilt bin and one width bin.
+  int tilt_total = 0, width_total = 0, tilt_found = 0, width_found = 0;
+  const int kTiltBins = static_cast<int>(std::size(mdock::synth::kTiltBinEdgesDeg));
+  for (int b = 0; b < kTiltBins; ++b) {
+    const double lo = mdock::synth::kTiltBinEdgesDeg[b];
+    const double hi = b + 1 < kTiltBins ? mdock::synth::kTiltBinEdgesDeg[b + 1] : 1e9;
+    const auto s = mdock::synth::SummariseIf(records, [&](const FrameRecord& r) {
+      return r.kind == FrameKind::kPositive && r.tilt_deg >= lo && r.tilt_deg < hi;
+    });
+    tilt_total += s.positives;
+    tilt_found += s.found;
+  }
+  const int kWidthBins = static_cast<int>(std::size(mdock::synth::kWidthBinEdgesPx));
+  for (int b = 0; b < kWidthBins; ++b) {
+    const double lo = mdock::synth::kWidthBinEdgesPx[b];
+    const double hi = b + 1 < kWidthBins ? mdock::synth::kWidthBinEdgesPx[b + 1] : 1e9;
+    const auto s = mdock::synth::SummariseIf(records, [&](const FrameRecord& r) {
+      return r.kind == FrameKind::kPositive && r.su_true_px >= lo && r.su_true_px < hi;
+    });
+    width_total += s.positives;
+    width_found += s.found;
+  }
+  EXPECT_EQ(tilt_total, all.positives);
+  EXPECT_EQ(width_total, all.positives);
+  EXPECT_EQ(tilt_found, all.found);
+  EXPECT_EQ(width_found, all.found);
+  // Nothing below the corpus's su >= 10 px.
+  EXPECT_EQ(mdock::synth::SummariseIf(records,
+                                      [](const FrameRecord& r) {
+                                        return r.kind == FrameKind::kPositive && r.su_true_px < 10;
+                                      })
+                .positives,
+            0);
+}
+
+// The reference colours (the synthetic corpus's printed red and green) under the real-world
+// camera and light, at the tilts (<= 20 deg) and widths (>= 24 px) the synthetic accuracy
+// test covers: today's detector finds them, and measures them as well as there.
+TEST(RealWorldAccuracy, PureColoursAreFoundWhereTheSyntheticCorpusIs) {
+  RealWorldOptions o;
+  o.positives = 60;
+  o.negatives = 0;
+  o.decoys = 0;
+  o.seed = 8;
+  o.reference_fraction = 1.0;
+  o.min_width_px = 24;
+  o.min_su_px = 24;
+  o.max_roll_deg = 25;
+  o.max_border_tilt_deg = 20;
+  const std::vector<FrameRecord> records = Measure(o);
+  std::fputs(mdock::synth::FormatAccuracyTables(records, "reference colours, seed 8").c_str(),
+             stdout);
+  const auto s = mdock::synth::Summarise(records);
+  EXPECT_EQ(s.positives, 60);
+  EXPECT_EQ(s.found, s.positives);  // measured: 60/60
+  EXPECT_LT(s.median_du_px, 0.3);
+  EXPECT_LT(s.median_dv_px, 0.3);
+}
+
+}  // namespace
