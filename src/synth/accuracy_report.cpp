@@ -163,6 +163,20 @@ std::string FormatAccuracyTables(const std::vector<FrameRecord>& records,
   out << "\n";
   out << GroupTable("by green paint", positives, [](const FrameRecord& r) { return r.green; });
   out << "\n";
+  // The colours alone: the positives at the tilts and widths the synthetic corpus covers,
+  // where the geometry does not miss them.
+  std::vector<FrameRecord> fair;
+  for (const FrameRecord& r : positives)
+    if (r.tilt_deg < kFairMaxTiltDeg && r.su_true_px >= kFairMinSuPx) fair.push_back(r);
+  char fair_title[128];
+  std::snprintf(fair_title, sizeof fair_title, "by green paint, tilt < %g deg and su >= %g px only",
+                kFairMaxTiltDeg, kFairMinSuPx);
+  out << GroupTable(fair_title, fair, [](const FrameRecord& r) { return r.green; });
+  out << "\n";
+  std::snprintf(fair_title, sizeof fair_title, "by red paint, tilt < %g deg and su >= %g px only",
+                kFairMaxTiltDeg, kFairMinSuPx);
+  out << GroupTable(fair_title, fair, [](const FrameRecord& r) { return r.red; });
+  out << "\n";
   out << GroupTable("by background", positives, [](const FrameRecord& r) { return r.photo; });
   out << "\n";
   // The pairs as a matrix of found/total: red paints down, green paints across.

@@ -38,6 +38,9 @@ struct FrameRecord {
 // Tilt bins (deg) and width bins (su, px) of the tables: [lo, next lo), the last open.
 inline constexpr double kTiltBinEdgesDeg[] = {0, 10, 20, 30, 45};
 inline constexpr double kWidthBinEdgesPx[] = {0, 10, 12, 16, 24};
+// The synthetic corpus's regime (detector_accuracy_test): the colour tables within it.
+inline constexpr double kFairMaxTiltDeg = 20;
+inline constexpr double kFairMinSuPx = 24;
 inline constexpr double kUnevennessBinEdges[] = {0, 0.1, 0.3, 0.5};
 inline constexpr double kCastBinEdges[] = {0, 0.05, 0.1, 0.2};
 
