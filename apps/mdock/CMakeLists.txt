@@ -11,5 +11,10 @@ if(TARGET mdock_transport)
 endif()
 target_compile_options(mdock PRIVATE ${MDOCK_WARNINGS})
 target_compile_definitions(mdock PRIVATE MDOCK_VERSION="${PROJECT_VERSION}"
-  MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  MDOCK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MDOCK_INSTALLED_DATA="${CMAKE_INSTALL_DATADIR}/mdock")
 install(TARGETS mdock RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The real-world corpus's paint table and photo list (mdock accuracy --real-world); the
+# photos themselves stay in their Debian packages.
+install(FILES ${PROJECT_SOURCE_DIR}/data/real_world/paints.csv
+  ${PROJECT_SOURCE_DIR}/data/real_world/backgrounds.csv
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/mdock/real_world)

@@ -23,18 +23,34 @@
 #ifndef MDOCK_SOURCE_DIR
 #define MDOCK_SOURCE_DIR "."
 #endif
+#ifndef MDOCK_INSTALLED_DATA
+#define MDOCK_INSTALLED_DATA "share/mdock"
+#endif
 
 namespace mdock::app {
 
 namespace {
+
+// A data file of the real-world corpus: an installed mdock (PREFIX/bin/mdock) has them in
+// PREFIX/share/mdock/real_world; a built one, in the sources it was built from.
+std::string DataPath(const char* name) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        exe.parent_path().parent_path() / MDOCK_INSTALLED_DATA / "real_world" / name;
+    if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
+  }
+  return std::string(MDOCK_SOURCE_DIR) + "/data/real_world/" + name;
+}
 
 struct AccuracyOptions {
   bool real_world = false;
   int positives = 2000, negatives = 330, decoys = 100;
   std::uint64_t seed = 2026;
   double min_width_px = 10, max_roll_deg = 45, max_border_tilt_deg = 45;
-  std::string paints = MDOCK_SOURCE_DIR "/data/real_world/paints.csv";
-  std::string backgrounds = MDOCK_SOURCE_DIR "/data/real_world/backgrounds.csv";
+  std::string paints = DataPath("paints.csv");
+  std::string backgrounds = DataPath("backgrounds.csv");
   std::string out_dir;      // accuracy.txt and frames.csv
   std::string save_misses;  // PNGs of missed positives and false positives
 };
