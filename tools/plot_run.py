@@ -6,8 +6,12 @@ Usage: /usr/bin/python3 tools/plot_run.py RUN_DIR
 Reads RUN_DIR/trajectory.csv, features.csv, states.csv (and summary.json when present) and
 writes into RUN_DIR:
   trajectory.png  the docking trajectory, top-down in W (Fig. 11(a), 13(a))
-  features.png    u* = uh/W, s* = su/W and kh over time, measured and modelled (Fig. 11(b))
-  states.png      c_state and m_state over time (Fig. 14)
+  features.png    u* = uh/W, s* = su/W and kh over time, measured and modelled (Fig. 11(b));
+                  kh labelled raw (the detector's image slope) or roll-corrected (what the
+                  child acts on and sends), as summary.json's features_kh says
+  states.png      the task states over time: Fig. 14's c_state 1-4 and m_state 1-3, carried
+                  on along the success path (c_code, m_code: docked, lifting, holding, ...)
+                  with the time docked shaded
 
 Needs only matplotlib and numpy (Debian's python3-matplotlib). The PNGs carry no
 timestamp or version, so the same run gives the same bytes. A missing or malformed input
@@ -44,6 +48,9 @@ FEATURES_COLUMNS = [
 ]
 STATES_COLUMNS = ["t_s", "child_state", "mother_state", "c_state", "m_state"]
 STATES_TEXT_COLUMNS = {"child_state", "mother_state"}
+# states.csv's codes past Fig. 14's (run_outputs.hpp); derived from the state names when a
+# file has no such columns.
+STATES_CODE_COLUMNS = ["c_code", "m_code"]
 
 # world.hpp's defaults, used when summary.json is absent or lacks a key.
 DEFAULT_WORLD = {
@@ -57,8 +64,14 @@ DEFAULT_WORLD = {
 }
 DEFAULT_IMAGE_WIDTH_PX = 640
 
-C_STATE_NAMES = ["other", "linking", "approaching", "matching", "directed"]
-M_STATE_NAMES = ["other", "linking", "aligning", "directing"]
+# Index = c_code / m_code; 1-4 and 1-3 are Fig. 14's c_state and m_state.
+C_STATE_NAMES = ["other", "linking", "approaching", "matching", "directed", "docked",
+                 "undocking", "undocked"]
+M_STATE_NAMES = ["other", "linking", "aligning", "directing", "lifting", "holding",
+                 "lowering", "idle"]
+C_DOCKED_CODE = 5  # c_code from here up: the child is (or has been) on the platform
+# kh's label by summary.json's features_kh (absent: raw, as `simulate --out` records it).
+KH_LABELS = {"raw": "kh (raw, image)", "roll_corrected": "kh (roll-corrected)"}
 
 # PNG metadata: no 'Software' (matplotlib's version) so the bytes depend on the data only.
 PNG_METADATA = {"Software": None}
@@ -134,6 +147,30 @@ def read_csv(path, columns, text_columns=()):
         bad = int(np.argmax(np.diff(t) < 0)) + 3  # header is line 1, first row line 2
         raise InputError("%s: line %d: t_s goes back in time" % (path, bad))
     return out
+
+
+def optional_columns(path, columns):
+    """The columns of path's header (already checked by read_csv) among columns."""
+    with open(path, newline="", encoding="utf-8") as f:
+        header = [h.strip() for h in next(csv.reader(f), [])]
+    return [c for c in columns if c in header]
+
+
+def state_codes(states, path):
+    """c_code and m_code: states.csv's own, else from the state names (older files)."""
+    present = optional_columns(path, STATES_CODE_COLUMNS)
+    if present == STATES_CODE_COLUMNS:
+        codes = read_csv(path, ["t_s"] + STATES_CODE_COLUMNS)
+        for c, names in zip(STATES_CODE_COLUMNS, (C_STATE_NAMES, M_STATE_NAMES)):
+            v = codes[c]
+            if np.any((v != np.round(v)) | (v < 0) | (v >= len(names))):
+                raise InputError("%s: column %s: not a code 0..%d" % (path, c, len(names) - 1))
+            states[c] = v
+        return
+    for c, text, names in (("c_code", "child_state", C_STATE_NAMES),
+                           ("m_code", "mother_state", M_STATE_NAMES)):
+        states[c] = np.array([names.index(n) if n in names else 0 for n in states[text]],
+                             dtype=float)
 
 
 def read_summary(run_dir):
@@ -312,7 +349,21 @@ def masked(values, keep):
     return out
 
 
-def plot_features(feat, image_width_px, path):
+def kh_label(summary, path):
+    """features.csv's kh as summary.json names it (features_kh)."""
+    source = summary.get("features_kh", "raw")
+    if source not in KH_LABELS:
+        raise InputError("%s: features_kh: '%s' is not one of %s"
+                         % (path, source, ", ".join(sorted(KH_LABELS))))
+    return KH_LABELS[source]
+
+
+def plot_features(feat, image_width_px, kh_name, path):
+    save(features_figure(feat, image_width_px, kh_name), path)
+
+
+def features_figure(feat, image_width_px, kh_name):
+    """The figure of features.png (kh_name: kh's label, kh_label())."""
     t = feat["t_s"]
     found = feat["found"] > 0.5
     model = feat["model_in_view"] > 0.5
@@ -333,7 +384,11 @@ def plot_features(feat, image_width_px, path):
     ax1.legend(loc="best", fontsize=8, ncol=2)
     ax1.grid(True, lw=0.4, alpha=0.5)
 
-    ax2.plot(t, kh, color="tab:green", lw=1.4, label="kh")
+    ax2.plot(t, kh, color="tab:green", lw=1.4, label=kh_name)
+    # Beside the raw slope, the roll-corrected kh the child acted on, when recorded.
+    if "kh_corrected" in feat and kh_name == KH_LABELS["raw"]:
+        ax2.plot(t, masked(feat["kh_corrected"], found), color="tab:purple", lw=1.0,
+                 label=KH_LABELS["roll_corrected"] + ", acted on")
     ax2.plot(t, model_kh, color="tab:green", lw=0.8, ls="--", label="kh model")
     ax2.axhline(0.0, color="0.6", lw=0.6, ls=":")
     ax2.set_ylabel("kh")
@@ -346,7 +401,7 @@ def plot_features(feat, image_width_px, path):
             ax.axvspan(a, b, color="0.9", lw=0)
     ax1.set_title("image features (W = %g px; shaded: not found)" % image_width_px, fontsize=10)
     fig.tight_layout()
-    save(fig, path)
+    return fig
 
 
 def runs(mask, t):
@@ -366,27 +421,41 @@ def runs(mask, t):
 
 
 def plot_states(states, path):
+    save(states_figure(states), path)
+
+
+def states_figure(states):
+    """The figure of states.png, from load_run()'s states (with c_code and m_code)."""
     t = states["t_s"]
+    docked = states["c_code"] >= C_DOCKED_CODE
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 4.6))
-    for ax, values, names, text, label in (
-            (ax1, states["c_state"], C_STATE_NAMES, states["child_state"], "(a) c_state"),
-            (ax2, states["m_state"], M_STATE_NAMES, states["mother_state"], "(b) m_state")):
+    # Both scales reach the docked end of the success path (child docked, mother holding)
+    # even when a run never gets there, and the undocking states only when it does.
+    for ax, values, names, text, label, top in (
+            (ax1, states["c_code"], C_STATE_NAMES, states["child_state"], "(a) c_state", 5),
+            (ax2, states["m_code"], M_STATE_NAMES, states["mother_state"], "(b) m_state", 5)):
+        n = max(top, int(np.max(values))) + 1
+        for a, b in runs(docked, t):
+            ax.axvspan(a, b if b > a else a + 1e-3, color="tab:green", alpha=0.15, lw=0)
         ax.step(t, values, where="post", color="tab:blue", lw=1.5)
-        ax.set_yticks(range(len(names)))
-        ax.set_yticklabels(["%d %s" % (i, n) if i else n for i, n in enumerate(names)])
-        ax.set_ylim(-0.4, len(names) - 0.6)
+        ax.set_yticks(range(n))
+        ax.set_yticklabels(["%d %s" % (i, nm) if i else nm for i, nm in enumerate(names[:n])])
+        ax.set_ylim(-0.4, n - 0.6)
         ax.set_ylabel(label)
         ax.grid(True, axis="y", lw=0.4, alpha=0.5)
-        # Name the states the numbered scale lumps into "other" (docked, backing_off, ...).
+        # Name the states the scale lumps into "other" (backing_off, failed, ...).
         value_is_other = values < 0.5
         for a, _ in runs(value_is_other, t):
             i = int(np.searchsorted(t, a))
             ax.annotate(text[i], (a, 0.0), textcoords="offset points", xytext=(2, 4),
                         fontsize=7, color="0.3")
+    for a, _ in runs(docked, t)[:1]:
+        ax1.annotate("docked", (a, C_DOCKED_CODE), textcoords="offset points", xytext=(3, -11),
+                     fontsize=8, color="tab:green")
     ax2.set_xlabel("t (s)")
-    ax1.set_title("task states", fontsize=10)
+    ax1.set_title("task states (1-4, 1-3: Fig. 14's; shaded: docked)", fontsize=10)
     fig.tight_layout()
-    save(fig, path)
+    return fig
 
 
 def load_run(run_dir):
@@ -396,23 +465,29 @@ def load_run(run_dir):
     """
     traj = read_csv(os.path.join(run_dir, "trajectory.csv"), TRAJECTORY_COLUMNS)
     feat = read_csv(os.path.join(run_dir, "features.csv"), FEATURES_COLUMNS)
-    states = read_csv(os.path.join(run_dir, "states.csv"), STATES_COLUMNS,
-                      STATES_TEXT_COLUMNS)
+    states_path = os.path.join(run_dir, "states.csv")
+    states = read_csv(states_path, STATES_COLUMNS, STATES_TEXT_COLUMNS)
+    state_codes(states, states_path)
+    features_path = os.path.join(run_dir, "features.csv")
+    if optional_columns(features_path, ["kh_corrected"]):
+        feat["kh_corrected"] = read_csv(features_path, ["t_s", "kh_corrected"])["kh_corrected"]
     world, image_width_px, summary = read_summary(run_dir)
+    kh_name = kh_label(summary, os.path.join(run_dir, "summary.json"))
     for name, data in (("trajectory.csv", traj), ("features.csv", feat)):
         for c, v in data.items():
             if c != "t_s" and np.any(np.isinf(v)):
                 raise InputError("%s: column %s: infinite value"
                                  % (os.path.join(run_dir, name), c))
     return {"trajectory": traj, "features": feat, "states": states, "world": world,
-            "image_width_px": image_width_px, "summary": summary}
+            "image_width_px": image_width_px, "summary": summary, "kh_name": kh_name}
 
 
 def write_plots(run, out_dir):
     """Writes trajectory.png, features.png and states.png of a load_run() into out_dir."""
     plot_trajectory(run["trajectory"], run["world"], run["summary"],
                     os.path.join(out_dir, "trajectory.png"))
-    plot_features(run["features"], run["image_width_px"], os.path.join(out_dir, "features.png"))
+    plot_features(run["features"], run["image_width_px"], run["kh_name"],
+                  os.path.join(out_dir, "features.png"))
     plot_states(run["states"], os.path.join(out_dir, "states.png"))
 
 

@@ -64,4 +64,60 @@ write_run "$tmp/empty"
 head -n 1 "$tmp/empty/trajectory.csv" >"$tmp/empty/t" && mv "$tmp/empty/t" "$tmp/empty/trajectory.csv"
 report_error empty "$tmp/empty/trajectory.csv"
 
+# figure_check DIR PYTHON: load_run(DIR) as run, then PYTHON (asserts on the figures that
+# plot_run.py would save); the test fails on a failed assertion.
+figure_check() {
+  "$py" - "$src_dir/tools" "$1" "$2" <<'PYEOF' || fail "figure check failed on $1"
+import sys
+sys.path.insert(0, sys.argv[1])
+import plot_run
+run = plot_run.load_run(sys.argv[2])
+def legend(fig):
+    return [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+def ticks(ax):
+    return [t.get_text() for t in ax.get_yticklabels()]
+exec(sys.argv[3])
+PYEOF
+}
+
+# 9. kh says which kh it is: raw (simulate, and a file without features_kh) with the
+# roll-corrected kh_corrected beside it when recorded; roll-corrected alone (mdock world).
+write_run "$tmp/kh"
+figure_check "$tmp/kh" '
+names = legend(plot_run.features_figure(run["features"], 640, run["kh_name"]))
+assert "kh (raw, image)" in names, names
+assert not any("roll-corrected" in n for n in names), names'
+awk -F, -v OFS=, 'NR == 1 {print $0, "kh_corrected"; next} {print $0, $6 * 0.5}' \
+  "$tmp/kh/features.csv" >"$tmp/kh/f" && mv "$tmp/kh/f" "$tmp/kh/features.csv"
+sed -i 's/"time_s": 5.0,/"time_s": 5.0, "features_kh": "raw",/' "$tmp/kh/summary.json"
+figure_check "$tmp/kh" '
+names = legend(plot_run.features_figure(run["features"], 640, run["kh_name"]))
+assert "kh (raw, image)" in names and "kh (roll-corrected), acted on" in names, names'
+sed -i 's/"features_kh": "raw"/"features_kh": "roll_corrected"/' "$tmp/kh/summary.json"
+figure_check "$tmp/kh" '
+names = legend(plot_run.features_figure(run["features"], 640, run["kh_name"]))
+assert "kh (roll-corrected)" in names and not any("raw" in n for n in names), names'
+"$py" "$script" "$tmp/kh" || fail "plot_run.py failed on a roll-corrected kh"
+sed -i 's/"features_kh": "roll_corrected"/"features_kh": "sideways"/' "$tmp/kh/summary.json"
+report_error kh "$tmp/kh/summary.json"
+
+# 10. Docked reads as success: the child's curve ends on "5 docked", the mother's on
+# "5 holding", from states.csv's c_code and m_code or, without them, the state names.
+write_run "$tmp/docked"
+check_docked='
+fig = plot_run.states_figure(run["states"])
+child, mother = fig.axes
+assert "5 docked" in ticks(child) and "4 lifting" in ticks(mother), (ticks(child), ticks(mother))
+assert child.lines[0].get_ydata()[-1] == 5 and mother.lines[0].get_ydata()[-1] == 5
+assert any(p.get_facecolor()[1] > 0.4 for p in child.patches), "no docked band"'
+figure_check "$tmp/docked" "$check_docked"
+awk -F, -v OFS=, 'NR == 1 {print $0, "c_code", "m_code"; next}
+  {c = $4; m = $5; if ($2 == "docked") c = 5; if ($3 == "lifting") m = 4; if ($3 == "holding") m = 5
+   print $0, c, m}' "$tmp/docked/states.csv" >"$tmp/docked/s" && mv "$tmp/docked/s" "$tmp/docked/states.csv"
+figure_check "$tmp/docked" "$check_docked"
+"$py" "$script" "$tmp/docked" || fail "plot_run.py failed with c_code and m_code"
+sed -i '9s/,5,5$/,9,5/' "$tmp/docked/states.csv"
+report_error docked "$tmp/docked/states.csv"
+grep -qF "c_code" "$tmp/docked.err" || fail "docked: the bad column is not named"
+
 echo "plot_run_test: all checks passed"
