@@ -49,6 +49,25 @@ class CsvFile {
 
 }  // namespace
 
+int ChildStateCode(control::ChildState s) {
+  switch (s) {
+    case control::ChildState::kDocked: return 5;
+    case control::ChildState::kUndocking: return 6;
+    case control::ChildState::kUndocked: return 7;
+    default: return control::PaperCState(s);
+  }
+}
+
+int MotherStateCode(control::MotherState s) {
+  switch (s) {
+    case control::MotherState::kLifting: return 4;
+    case control::MotherState::kHolding: return 5;
+    case control::MotherState::kLowering: return 6;
+    case control::MotherState::kIdle: return 7;
+    default: return control::PaperMState(s);
+  }
+}
+
 nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
                            const RunSummary& s) {
   nlohmann::json j;
@@ -132,11 +151,12 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
     f.Close();
   }
   {
-    CsvFile f(base / "states.csv", "t_s,child_state,mother_state,c_state,m_state");
+    CsvFile f(base / "states.csv", "t_s,child_state,mother_state,c_state,m_state,c_code,m_code");
     for (const StateRow& r : record.states) {
       f.out() << Num(r.t_s, 4) << ',' << control::ToString(r.child) << ','
               << control::ToString(r.mother) << ',' << control::PaperCState(r.child) << ','
-              << control::PaperMState(r.mother) << '\n';
+              << control::PaperMState(r.mother) << ',' << ChildStateCode(r.child) << ','
+              << MotherStateCode(r.mother) << '\n';
     }
     f.Close();
   }
@@ -156,6 +176,9 @@ void WriteRunOutputs(const std::string& dir, const WorldConfig& config, const Ru
   std::ofstream out(summary_path);
   if (!out) throw std::runtime_error(summary_path.string() + ": cannot be written");
   nlohmann::json j = SummaryJson(config, options, summary);
+  // Which kh features.csv holds, for the plot's label: the runs in one process record the
+  // detector's raw slope (and kh_corrected beside it), `mdock world` the child's message.
+  j["features_kh"] = record.features_kh_raw ? "raw" : "roll_corrected";
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(summary_path.string() + ": write failed");
 }

@@ -51,6 +51,7 @@ void RunRecorder::Features(FeatureRow row, const control::Features& sent) {
   row.kh_corrected = sent.kh;
   row.su_px = sent.su_px;
   record_.features.push_back(row);
+  record_.features_kh_raw = false;
 }
 
 void RunRecorder::Transition(double t_s, const char* robot, const char* from, const char* to,

@@ -112,6 +112,9 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
   }
   const int frames = summary["frames"].get<int>();
   EXPECT_EQ(CountLines(ReadAll(out_dir + "/trajectory.csv")), frames + 1);
+  // Its kh is the child's roll-corrected one, and the plot says so.
+  EXPECT_EQ(nlohmann::json::parse(ReadAll(out_dir + "/summary.json"))["features_kh"],
+            "roll_corrected");
   const std::string features_csv = ReadAll(out_dir + "/features.csv");
   EXPECT_GE(CountLines(features_csv), frames - 5) << "features not matched to their frames";
   const std::string events = ReadAll(out_dir + "/events.csv");

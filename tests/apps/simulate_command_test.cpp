@@ -56,8 +56,12 @@ TEST(SimulateCommand, OutWritesTheRecordsAndPlots) {
     EXPECT_GT(fs::file_size(dir / f), 100u) << f;
   }
   const std::string states = ReadAll((dir / "states.csv").string());
-  EXPECT_EQ(states.rfind("t_s,child_state,mother_state,c_state,m_state\n", 0), 0u);
+  EXPECT_EQ(states.rfind("t_s,child_state,mother_state,c_state,m_state,c_code,m_code\n", 0), 0u);
   EXPECT_NE(states.find("directed"), std::string::npos);
+  // Docked reads as the end of the success path, not as Fig. 14's 0 ("other").
+  EXPECT_NE(states.find(",docked,holding,0,0,5,5\n"), std::string::npos);
+  const auto summary = nlohmann::json::parse(ReadAll((dir / "summary.json").string()));
+  EXPECT_EQ(summary["features_kh"], "raw");
   const std::string events = ReadAll((dir / "events.csv").string());
   EXPECT_NE(events.find("C1"), std::string::npos);
   EXPECT_NE(events.find("C2"), std::string::npos);

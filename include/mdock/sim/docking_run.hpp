@@ -17,6 +17,8 @@
 #include "mdock/control/mother_task.hpp"
 #include "mdock/sim/lossy_link.hpp"
 #include "mdock/sim/world_config.hpp"
+#include "mdock/vision/detection.hpp"
+#include "mdock/vision/detector.hpp"
 
 namespace mdock::sim {
 
@@ -82,6 +84,9 @@ struct RunRecord {
   std::vector<FeatureRow> features;
   std::vector<StateRow> states;
   std::vector<EventRow> events;
+  // features.csv's kh column: the detector's raw slope (true), or the roll-corrected kh of
+  // the child's messages (false: `mdock world`, which sees no detection).
+  bool features_kh_raw = true;
 };
 
 // How a run ended: the child's own failure (control::FailureCause), a contact the world
@@ -139,6 +144,12 @@ struct FrameView {
   control::ChildState child;
   control::MotherState mother;
   bool found;
+  // The child's detection on this frame and the detector's border points of it (lateral,
+  // then vertical), for the video's overlay: null when the child did not act on the frame.
+  const vision::Detection* detection = nullptr;
+  const std::vector<vision::PointPx>* border_points = nullptr;
+  const std::vector<vision::PointPx>* vertical_border_points = nullptr;
+  double kh_corrected = 0.0;  // the roll-corrected kh the child acts on (0 when not found)
 };
 using FrameObserver = std::function<void(const FrameView&)>;
 

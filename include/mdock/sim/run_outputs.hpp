@@ -26,6 +26,14 @@ OutputsWritten WriteRunOutputsAndPlots(const std::string& dir, const WorldConfig
                                        const RunOptions& options, const RunSummary& summary,
                                        const RunRecord& record);
 
+// states.csv's c_code and m_code: Fig. 14's c_state (1..4) and m_state (1..3) carried on
+// along the success path, so that a docking ends at the top of the plot rather than in the
+// paper's 0 ("other"): child 5 docked, 6 undocking, 7 undocked; mother 4 lifting,
+// 5 holding, 6 lowering, 7 idle (platform down after an undocking). 0 for the rest
+// (backing off, repositioning, clearing, waiting, parking, failed).
+int ChildStateCode(control::ChildState s);
+int MotherStateCode(control::MotherState s);
+
 // The human-readable summary `mdock simulate` prints (and `mdock world` without --json).
 std::string FormatRunSummary(const RunOptions& options, const RunSummary& summary);
 
