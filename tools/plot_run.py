@@ -449,9 +449,11 @@ def states_figure(states):
             i = int(np.searchsorted(t, a))
             ax.annotate(text[i], (a, 0.0), textcoords="offset points", xytext=(2, 4),
                         fontsize=7, color="0.3")
+    # The moment docked, marked: a run ends there, where its band has no width yet.
     for a, _ in runs(docked, t)[:1]:
-        ax1.annotate("docked", (a, C_DOCKED_CODE), textcoords="offset points", xytext=(3, -11),
-                     fontsize=8, color="tab:green")
+        ax1.plot([a], [C_DOCKED_CODE], "o", color="tab:green", ms=5, zorder=5)
+        ax1.annotate("docked at %.1f s" % a, (a, C_DOCKED_CODE), textcoords="offset points",
+                     xytext=(-6, -12), ha="right", fontsize=8, color="tab:green")
     ax2.set_xlabel("t (s)")
     ax1.set_title("task states (1-4, 1-3: Fig. 14's; shaded: docked)", fontsize=10)
     fig.tight_layout()
