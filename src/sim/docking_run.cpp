@@ -235,8 +235,22 @@ class SimulatedTeam {
                       child_.task().state, mother_.task().state);
     }
     if (observer) {
-      observer(FrameView{t_s, world_.frame(), image, world_.X_WK(), world_.X_WM(),
-                         child_.task().state, mother_.task().state, child.measured.found});
+      FrameView view{t_s,
+                     world_.frame(),
+                     image,
+                     world_.X_WK(),
+                     world_.X_WM(),
+                     child_.task().state,
+                     mother_.task().state,
+                     child.measured.found};
+      if (child.frame == robot::FrameUse::kActed) {
+        const vision::Detector& detector = child_.perception().detector();
+        view.detection = &child.detection;
+        view.border_points = &detector.border_points();
+        view.vertical_border_points = &detector.vertical_border_points();
+        view.kh_corrected = child.measured.kh;
+      }
+      observer(view);
     }
     RobotReports reports;
     reports.child = child_.task().state;

@@ -5,6 +5,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "mdock/sim/proximity.hpp"
+
 namespace mdock::sim {
 
 namespace {
@@ -47,8 +49,16 @@ void TeamVideo::Observe(const TeamFrameView& f) {
   std::size_t first = 0;
   while (first < n && !f.on_floor[first]) ++first;
   const Pose2 hidden{1e3, 1e3, 0.0};
+  // The others on the floor block the first one's view.
+  std::vector<Box> others_W;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == first || !f.on_floor[i]) continue;
+    Box b = ChildFootprintBox(config_.world.child);
+    b.X_PB = f.X_WK[i];
+    others_W.push_back(b);
+  }
   DrawTopDown(config_.world, parts_, f.X_WM, first < n ? f.X_WK[first] : hidden,
-              first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_);
+              first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_, others_W);
   const TopDownMapping map = ComputeTopDownMapping(config_.world, parts_, f.X_WM,
                                                    first < n ? f.X_WK[first] : hidden, {}, style_);
   const Rgb& c = config_.world.child.colour;

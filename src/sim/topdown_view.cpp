@@ -6,6 +6,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "mdock/sim/proximity.hpp"
+
 namespace mdock::sim {
 namespace {
 
@@ -90,26 +92,21 @@ void DrawGrid(const TopDownMapping& map, const TopDownStyle& style, cv::Mat& bgr
   }
 }
 
-// The field-of-view wedge as a translucent fill (blended, so the floor grid shows through)
-// with solid edges.
-void DrawFovWedge(const ChildSpec& child, const Pose2& X_WK, const TopDownMapping& map,
-                  const TopDownStyle& style, cv::Mat& bgr) {
-  if (style.camera_half_fov_rad <= 0.0 || style.fov_range_m <= 0.0) return;
-  const Pose2 X_WCam = Compose(X_WK, CameraGroundInChild(child));
-  std::vector<Point2> wedge{{X_WCam.x_m, X_WCam.y_m}};
-  constexpr int kArcSteps = 16;
-  for (int i = 0; i <= kArcSteps; ++i) {
-    const double a = -style.camera_half_fov_rad + 2.0 * style.camera_half_fov_rad * i / kArcSteps;
-    wedge.push_back(
-        Transform(X_WCam, {style.fov_range_m * std::cos(a), style.fov_range_m * std::sin(a)}));
-  }
-  Painter paint(bgr, map);
+// The field-of-view wedge (FieldOfViewOutline) as a translucent fill, blended so that the
+// floor grid shows through; returns the wedge, whose outline is drawn over the mother.
+std::vector<Point2> DrawFovWedge(const WorldSpec& world, const MotherParts& parts,
+                                 const Pose2& X_WM, const Pose2& X_WK,
+                                 const std::vector<Box>& others_W, const TopDownMapping& map,
+                                 const TopDownStyle& style, cv::Mat& bgr) {
+  if (style.camera_half_fov_rad <= 0.0 || style.fov_rays < 2) return {};
+  std::vector<Point2> wedge =
+      FieldOfViewOutline(world, parts, X_WM, X_WK, style.camera_half_fov_rad, style.fov_max_range_m,
+                         style.fov_rays, others_W);
   cv::Mat filled = bgr.clone();
   Painter paint_filled(filled, map);
   paint_filled.Polygon(wedge, style.fov_bgr, style.fov_bgr);
   cv::addWeighted(filled, style.fov_alpha, bgr, 1.0 - style.fov_alpha, 0.0, bgr);
-  paint.Line(wedge.front(), wedge[1], style.fov_bgr, 1);
-  paint.Line(wedge.front(), wedge.back(), style.fov_bgr, 1);
+  return wedge;
 }
 
 // Height of the caption strip at the top; the text scales with the image width.
@@ -124,6 +121,60 @@ void DrawText(const std::string& text, cv::Point origin_px, double scale, const 
 }
 
 }  // namespace
+
+std::vector<Point2> FieldOfViewOutline(const WorldSpec& world, const MotherParts& parts,
+                                       const Pose2& X_WM, const Pose2& X_WK, double half_fov_rad,
+                                       double max_range_m, int rays,
+                                       const std::vector<Box>& others_W) {
+  const Pose2 X_WCam = Compose(X_WK, CameraGroundInChild(world.child));
+  const Point2 origin_W{X_WCam.x_m, X_WCam.y_m};
+  const double camera_z_m = world.child.camera_height_m;
+  const auto blocks = [camera_z_m](const Box& b) {
+    return b.z_min_m <= camera_z_m && camera_z_m <= b.z_max_m;
+  };
+  // The platform is far below the camera: it sees over it to the benchmark.
+  std::vector<const Box*> mother;
+  for (const Box* b : {&parts.body, &parts.left_wall, &parts.right_wall, &parts.platform}) {
+    if (blocks(*b)) mother.push_back(b);
+  }
+  std::vector<Box> clutter = world.room.ClutterBoxes();
+  clutter.insert(clutter.end(), others_W.begin(), others_W.end());
+  clutter.erase(
+      std::remove_if(clutter.begin(), clutter.end(), [&](const Box& b) { return !blocks(b); }),
+      clutter.end());
+
+  // Bearings about the heading: evenly across, and just either side of each corner of the
+  // mother's parts in view, where the outline jumps from her to what lies behind.
+  std::vector<double> bearings;
+  const int n = std::max(rays, 2);
+  for (int i = 0; i < n; ++i) bearings.push_back(-half_fov_rad + 2.0 * half_fov_rad * i / (n - 1));
+  constexpr double kBeside_rad = 1e-6;
+  for (const Box* b : mother) {
+    for (const Point2& corner_M : FootprintCorners(*b)) {
+      const Point2 c = Transform(Inverse(X_WCam), Transform(X_WM, corner_M));
+      const double bearing = std::atan2(c.y_m, c.x_m);
+      for (const double a : {bearing - kBeside_rad, bearing + kBeside_rad}) {
+        if (std::abs(a) < half_fov_rad) bearings.push_back(a);
+      }
+    }
+  }
+  std::sort(bearings.begin(), bearings.end());
+
+  std::vector<Point2> outline{origin_W};
+  outline.reserve(bearings.size() + 1);
+  for (const double bearing : bearings) {
+    const double direction_rad = X_WCam.yaw_rad + bearing;
+    double range_m = RayToRoomWallM(origin_W, direction_rad, world.room.half_size_m);
+    if (max_range_m > 0.0) range_m = std::min(range_m, max_range_m);
+    for (const Box* b : mother)
+      range_m = std::min(range_m, RayToBoxM(origin_W, direction_rad, *b, X_WM));
+    for (const Box& b : clutter)
+      range_m = std::min(range_m, RayToBoxM(origin_W, direction_rad, b, Pose2{}));
+    outline.push_back(
+        Transform(X_WCam, {range_m * std::cos(bearing), range_m * std::sin(bearing)}));
+  }
+  return outline;
+}
 
 cv::Point2d TopDownMapping::ToPixel(const Point2& p_W) const {
   // Pixel centres are at integer coordinates; the view centre goes to (w/2, h/2), a pixel
@@ -187,7 +238,7 @@ TopDownMapping ComputeTopDownMapping(const WorldSpec& world, const MotherParts& 
 
 void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& X_WM,
                  const Pose2& X_WK, const std::vector<Point2>& child_trail_W,
-                 const TopDownStyle& style, cv::Mat& bgr) {
+                 const TopDownStyle& style, cv::Mat& bgr, const std::vector<Box>& others_W) {
   const TopDownMapping map = ComputeTopDownMapping(world, parts, X_WM, X_WK, child_trail_W, style);
   bgr.create(map.height_px, map.width_px, CV_8UC3);
   bgr.setTo(style.background_bgr);
@@ -205,13 +256,21 @@ void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& 
     paint.Polygon(FootprintCorners(box), ToBgr(box.colour), Darker(ToBgr(box.colour)));
   }
 
-  DrawFovWedge(world.child, X_WK, map, style, bgr);
+  const std::vector<Point2> wedge =
+      DrawFovWedge(world, parts, X_WM, X_WK, others_W, map, style, bgr);
 
   paint.Polyline(child_trail_W, style.trail_bgr, 2);
 
   // Platform first: the walls stand on its sides.
   for (const Box* box : {&parts.platform, &parts.left_wall, &parts.right_wall, &parts.body}) {
     paint.Polygon(BoxCornersIn(X_WM, *box), ToBgr(box->colour), style.outline_bgr);
+  }
+  // The wedge's outline over the platform (the camera sees over it), ending on her outline:
+  // close to the station, where the fill lies under the platform, it shows what is seen.
+  if (!wedge.empty()) {
+    std::vector<Point2> closed = wedge;
+    closed.push_back(wedge.front());
+    paint.Polyline(closed, style.fov_bgr, 1);
   }
 
   // The benchmark seen from above: H_GS across the entry axis at Ih. Seen by the child

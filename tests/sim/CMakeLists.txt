@@ -1,6 +1,7 @@
 # One line per unit: add yours with its own mdock_add_test line.
 mdock_add_test(topdown_view_test SOURCES topdown_view_test.cpp LIBS mdock::sim)
 mdock_add_test(video_recorder_test SOURCES video_recorder_test.cpp LIBS mdock::sim)
+mdock_add_test(run_video_test SOURCES run_video_test.cpp LIBS mdock::sim)
 mdock_add_test(run_outputs_test SOURCES run_outputs_test.cpp LIBS mdock::sim)
 add_test(NAME sim.plot_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_run_test.sh ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
 #include "mdock/sim/topdown_view.hpp"
+#include "mdock/sim/proximity.hpp"
 #include "mdock/util/angles.hpp"
 
 #include <cmath>
@@ -138,6 +139,114 @@ TEST_F(TopDownViewTest, AutoFitKeepsMotherChildAndTrailInView) {
   const TopDownMapping close =
       ComputeTopDownMapping(world_, parts_, X_WM_, {-0.7, 0.0, 0.0}, {}, style);
   EXPECT_GE(close.metres_per_pixel * style.height_px, style.min_view_extent_m - 1e-9);
+}
+
+// The child placed so that its camera's ground point is at (x, y), heading yaw.
+Pose2 ChildWithCameraAt(const WorldSpec& world, double x_m, double y_m, double yaw_rad) {
+  const double forward_m = CameraGroundInChild(world.child).x_m;
+  return {x_m - forward_m * std::cos(yaw_rad), y_m - forward_m * std::sin(yaw_rad), yaw_rad};
+}
+
+TEST(FieldOfViewTest, EndsAtTheMothersOutlineAndTheRoomsWalls) {
+  const WorldSpec world;  // no clutter
+  const MotherParts parts = BuildMotherParts(world);
+  const Pose2 X_WM{};
+  // 0.9 m behind her body's rear face, on the entry axis, looking into the station.
+  const Pose2 X_WK = ChildWithCameraAt(world, parts.rear_x_m - 0.9, 0.0, 0.0);
+  const double half_fov_rad = 0.44;
+  const std::vector<Point2> fov =
+      FieldOfViewOutline(world, parts, X_WM, X_WK, half_fov_rad, 0.0, 96);
+  ASSERT_GE(fov.size(), 97u);
+  EXPECT_NEAR(fov.front().x_m, parts.rear_x_m - 0.9, 1e-12);
+  EXPECT_NEAR(fov.front().y_m, 0.0, 1e-12);
+  const double s = world.room.half_size_m;
+  const double half_body_m = world.mother.body_width_m / 2.0;
+  int at_benchmark = 0, at_entrance = 0, at_room_wall = 0;
+  double last_bearing = -half_fov_rad - 1e-9;
+  for (std::size_t i = 1; i < fov.size(); ++i) {
+    const Point2& p = fov[i];
+    // Right edge to left, within the view.
+    const double bearing = std::atan2(p.y_m - fov[0].y_m, p.x_m - fov[0].x_m);
+    EXPECT_GT(bearing, last_bearing) << i;
+    EXPECT_LE(std::abs(bearing), half_fov_rad + 1e-9) << i;
+    last_bearing = bearing;
+    // Nothing beyond her: where she is across the view, the ray stops at her outline.
+    if (std::abs(p.y_m) < half_body_m - 1e-9) {
+      EXPECT_LE(p.x_m, parts.rear_x_m + 1e-9) << i << ": (" << p.x_m << ", " << p.y_m << ")";
+    }
+    if (std::abs(p.x_m - parts.rear_x_m) < 1e-9 &&
+        std::abs(p.y_m) < world.station.entrance_width_m / 2.0) {
+      ++at_benchmark;  // through the entrance onto the body's rear face, where Ih hangs
+    }
+    if (std::abs(p.x_m - parts.entrance_x_m) < 1e-9) ++at_entrance;
+    if (std::abs(std::abs(p.x_m) - s) < 1e-9 || std::abs(std::abs(p.y_m) - s) < 1e-9) {
+      ++at_room_wall;  // past her sides, as far as the room
+    }
+  }
+  EXPECT_GT(at_benchmark, 5);
+  EXPECT_GT(at_entrance, 5);
+  EXPECT_GT(at_room_wall, 10);
+  // Her outline is followed exactly: rays just beside the walls' outer corners.
+  const Point2 corner_W{parts.entrance_x_m,
+                        world.station.entrance_width_m / 2.0 + world.station.wall_thickness_m};
+  bool beside_corner = false;
+  for (const Point2& p : fov) {
+    beside_corner |= std::hypot(p.x_m - corner_W.x_m, p.y_m - corner_W.y_m) < 1e-4;
+  }
+  EXPECT_TRUE(beside_corner);
+}
+
+TEST(FieldOfViewTest, StandingBoxesAndOthersBlockItFloatingOnesAndTheRangeLimitDoNot) {
+  WorldSpec world;
+  const MotherParts parts = BuildMotherParts(world);
+  // Facing away from the mother, along +x of W from x = 1.
+  const Pose2 X_WK = ChildWithCameraAt(world, 1.0, 0.0, 0.0);
+  const auto centre_ray_x = [&](const std::vector<Box>& others, double max_range_m) {
+    // 97 even rays: the middle one is straight ahead (no corner of hers is in view).
+    const std::vector<Point2> fov =
+        FieldOfViewOutline(world, parts, {}, X_WK, 0.44, max_range_m, 97, others);
+    EXPECT_EQ(fov.size(), 98u);
+    EXPECT_NEAR(fov[49].y_m, 0.0, 1e-12);
+    return fov[49].x_m;
+  };
+  EXPECT_NEAR(centre_ray_x({}, 0.0), world.room.half_size_m, 1e-9);
+  EXPECT_NEAR(centre_ray_x({}, 1.5), 2.5, 1e-9);
+
+  ClutterBox floating;  // from 0.15 m up: the camera (0.08 m) sees under it
+  floating.x_m = 2.0;
+  floating.length_m = 0.2;
+  floating.width_m = 1.0;
+  floating.bottom_m = 0.15;
+  floating.height_m = 0.4;
+  world.room.clutter.push_back(floating);
+  EXPECT_NEAR(centre_ray_x({}, 0.0), world.room.half_size_m, 1e-9);
+  world.room.clutter.back().bottom_m = 0.0;  // standing
+  EXPECT_NEAR(centre_ray_x({}, 0.0), 1.9, 1e-9);
+
+  Box other = ChildFootprintBox(world.child);  // another child, 0.5 m ahead
+  other.X_PB = {1.5, 0.0, 0.0};
+  EXPECT_NEAR(centre_ray_x({other}, 0.0), 1.5 - world.child.length_m / 2.0, 1e-9);
+}
+
+TEST_F(TopDownViewTest, FieldOfViewIsNotDrawnBehindTheMother) {
+  // The child looks at the station from behind: the floor beyond her body is outside its
+  // view, the floor before her inside.
+  const MotherParts parts = BuildMotherParts(world_);
+  const Pose2 X_WM{};
+  const Pose2 X_WK = ChildWithCameraAt(world_, parts.rear_x_m - 0.9, 0.0, 0.0);
+  TopDownStyle style;
+  style.metres_per_pixel = 0.01;
+  style.view_centre_W = Point2{0.0, 0.0};
+  cv::Mat with_fov, without_fov;
+  DrawTopDown(world_, parts, X_WM, X_WK, {}, style, with_fov);
+  style.fov_alpha = 0.0;
+  DrawTopDown(world_, parts, X_WM, X_WK, {}, style, without_fov);
+  const TopDownMapping map = ComputeTopDownMapping(world_, parts, X_WM, X_WK, {}, style);
+  const Point2 before_W{parts.entrance_x_m - 0.15, 0.0};
+  const Point2 beyond_W{world_.mother.body_length_m / 2.0 + 0.4, 0.03};
+  EXPECT_GT(ColourDistance(PixelAt(with_fov, map, before_W), PixelAt(without_fov, map, before_W)),
+            5);
+  EXPECT_EQ(PixelAt(with_fov, map, beyond_W), PixelAt(without_fov, map, beyond_W));
 }
 
 }  // namespace

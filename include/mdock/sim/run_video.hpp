@@ -1,5 +1,6 @@
-// The video of a run (`mdock simulate --video`): the child's camera beside a top-down view
-// with the child's trail and a caption of the time and both task states, one frame per step.
+// The video of a run (`mdock simulate --video`): the child's camera, with what its detector
+// found drawn over it, beside a top-down view with the child's trail, its camera's field of
+// view and a caption of the time and both task states, one frame per step.
 #pragma once
 
 #include <string>
@@ -13,6 +14,14 @@
 #include "mdock/sim/world_config.hpp"
 
 namespace mdock::sim {
+
+// Draws the frame's detection over bgr (its camera image, same size): the lateral border
+// points (cyan) and the vertical ones (yellow), the fitted H_GS through the lateral ones
+// with slope kh (magenta), Ih (a white ring), and the features as text at the top left:
+// uh, vh, su, NG, the raw kh and the roll-corrected kh the child acts on. When the
+// benchmark was not found, "not found" and the detector's reason; with no detection
+// (the frame not acted on), "no detection".
+void DrawCameraOverlay(const FrameView& f, cv::Mat& bgr);
 
 class RunVideo {
  public:
@@ -32,6 +41,7 @@ class RunVideo {
   VideoRecorder video_;
   std::vector<Point2> trail_;
   cv::Mat topdown_;
+  cv::Mat camera_;  // the frame's camera image with the overlay
 };
 
 }  // namespace mdock::sim

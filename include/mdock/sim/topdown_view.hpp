@@ -24,9 +24,11 @@ struct TopDownStyle {
   double margin_m = 0.3;
   double min_view_extent_m = 1.5;  // auto-fit never zooms in closer than this (shorter side)
   double grid_spacing_m = 0.5;
-  // The camera's horizontal half field of view and how far its wedge is drawn.
+  // The camera's horizontal half field of view; its wedge reaches as far as the camera sees
+  // (FieldOfViewOutline), and at most fov_max_range_m (0: no limit but the room's walls).
   double camera_half_fov_rad = 0.4400;  // 25.2 deg: atan(319.5 / 679.1), 61 deg diagonal at 640x480
-  double fov_range_m = 1.2;
+  double fov_max_range_m = 0.0;
+  int fov_rays = 96;        // rays across the field of view (besides those at the mother's corners)
   double fov_alpha = 0.18;  // opacity of the wedge's fill
   // One line drawn at the top (time, states), passed in by the caller each frame.
   std::string caption;
@@ -42,10 +44,25 @@ struct TopDownStyle {
 
 // Draws the scene into bgr, (re)allocated as CV_8UC3 of style.width_px x style.height_px.
 // X_WM and X_WK are the mother's and the child's poses in W; the trail is the child's
-// past centres in W, oldest first.
+// past centres in W, oldest first. others_W: more boxes in W that block the child's view
+// (the other children of a team), not drawn.
 void DrawTopDown(const WorldSpec& world, const MotherParts& parts, const Pose2& X_WM,
                  const Pose2& X_WK, const std::vector<Point2>& child_trail_W,
-                 const TopDownStyle& style, cv::Mat& bgr);
+                 const TopDownStyle& style, cv::Mat& bgr, const std::vector<Box>& others_W = {});
+
+// What the child's camera sees of the floor plan: its horizontal field of view (half angle
+// half_fov_rad about its heading) at the camera's height, as rays from the camera's ground
+// point, each ending where it meets something standing across that height (the mother's
+// body and station walls, the clutter, others_W, the room's walls) or at max_range_m
+// (0: no limit). The low platform and boxes above or below the camera do not block it.
+// Returns the polygon in W: the camera's ground point, then the ray ends from the right
+// edge of the view (-half_fov_rad) to the left; rays is how many cross the view evenly,
+// and two more pass each corner of the mother's parts in view, so that her outline is
+// followed exactly.
+std::vector<Point2> FieldOfViewOutline(const WorldSpec& world, const MotherParts& parts,
+                                       const Pose2& X_WM, const Pose2& X_WK, double half_fov_rad,
+                                       double max_range_m, int rays,
+                                       const std::vector<Box>& others_W = {});
 
 // The mapping DrawTopDown uses: W (x right, y up) to pixel coordinates (u right, v down).
 struct TopDownMapping {
