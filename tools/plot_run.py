@@ -69,7 +69,7 @@ C_STATE_NAMES = ["other", "linking", "approaching", "matching", "directed", "doc
                  "undocking", "undocked"]
 M_STATE_NAMES = ["other", "linking", "aligning", "directing", "lifting", "holding",
                  "lowering", "idle"]
-C_DOCKED_CODE = 5  # c_code from here up: the child is (or has been) on the platform
+C_DOCKED_CODE = 5  # c_code of docked: on the platform, raised
 # kh's label by summary.json's features_kh (absent: raw, as `simulate --out` records it).
 KH_LABELS = {"raw": "kh (raw, image)", "roll_corrected": "kh (roll-corrected)"}
 
@@ -427,7 +427,7 @@ def plot_states(states, path):
 def states_figure(states):
     """The figure of states.png, from load_run()'s states (with c_code and m_code)."""
     t = states["t_s"]
-    docked = states["c_code"] >= C_DOCKED_CODE
+    docked = states["c_code"] == C_DOCKED_CODE
     fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(6.4, 4.6))
     # Both scales reach the docked end of the success path (child docked, mother holding)
     # even when a run never gets there, and the undocking states only when it does.
