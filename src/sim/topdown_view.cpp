@@ -132,7 +132,8 @@ std::vector<Point2> FieldOfViewOutline(const WorldSpec& world, const MotherParts
   const auto blocks = [camera_z_m](const Box& b) {
     return b.z_min_m <= camera_z_m && camera_z_m <= b.z_max_m;
   };
-  // The platform is far below the camera: it sees over it to the benchmark.
+  // Only what stands across the camera's height blocks it: not the low platform, over
+  // which it sees the benchmark.
   std::vector<const Box*> mother;
   for (const Box* b : {&parts.body, &parts.left_wall, &parts.right_wall, &parts.platform}) {
     if (blocks(*b)) mother.push_back(b);
@@ -148,12 +149,12 @@ std::vector<Point2> FieldOfViewOutline(const WorldSpec& world, const MotherParts
   std::vector<double> bearings;
   const int n = std::max(rays, 2);
   for (int i = 0; i < n; ++i) bearings.push_back(-half_fov_rad + 2.0 * half_fov_rad * i / (n - 1));
-  constexpr double kBeside_rad = 1e-6;
+  constexpr double kBesideRad = 1e-6;
   for (const Box* b : mother) {
     for (const Point2& corner_M : FootprintCorners(*b)) {
       const Point2 c = Transform(Inverse(X_WCam), Transform(X_WM, corner_M));
       const double bearing = std::atan2(c.y_m, c.x_m);
-      for (const double a : {bearing - kBeside_rad, bearing + kBeside_rad}) {
+      for (const double a : {bearing - kBesideRad, bearing + kBesideRad}) {
         if (std::abs(a) < half_fov_rad) bearings.push_back(a);
       }
     }
@@ -166,10 +167,12 @@ std::vector<Point2> FieldOfViewOutline(const WorldSpec& world, const MotherParts
     const double direction_rad = X_WCam.yaw_rad + bearing;
     double range_m = RayToRoomWallM(origin_W, direction_rad, world.room.half_size_m);
     if (max_range_m > 0.0) range_m = std::min(range_m, max_range_m);
-    for (const Box* b : mother)
+    for (const Box* b : mother) {
       range_m = std::min(range_m, RayToBoxM(origin_W, direction_rad, *b, X_WM));
-    for (const Box& b : clutter)
+    }
+    for (const Box& b : clutter) {
       range_m = std::min(range_m, RayToBoxM(origin_W, direction_rad, b, Pose2{}));
+    }
     outline.push_back(
         Transform(X_WCam, {range_m * std::cos(bearing), range_m * std::sin(bearing)}));
   }
