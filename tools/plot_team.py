@@ -27,6 +27,13 @@ TRAJECTORY_COLUMNS = ["t_s", "id", "x_m", "y_m", "yaw_rad", "mother_yaw_rad", "v
 STATE_COLUMNS = ["t_s", "id", "state"]
 COLOURS = ["tab:orange", "tab:blue", "tab:green", "tab:red", "tab:purple", "tab:brown",
            "tab:pink", "tab:olive"]
+# The gantt's outcomes in fixed colours, success green and failure red, and the other
+# states from a palette without either, so that a mission's end reads as what it was.
+OUTCOME_COLOURS = {
+    "docked": "#98df8a", "stowed": "#2ca02c", "deployed": "#2ca02c", "done": "#2ca02c",
+    "holding": "#98df8a", "undocked": "#98df8a", "failed": "#d62728",
+}
+GREEN_OR_RED = {4, 5, 6, 7}  # tab20's greens and reds
 
 
 class InputError(Exception):
@@ -86,6 +93,22 @@ def plot_trajectories(run_dir):
 
 
 def plot_gantt(run_dir, end_s):
+    fig, _ = gantt_figure(run_dir, end_s)
+    plot_run.save(fig, os.path.join(run_dir, "gantt.png"))
+
+
+def state_colours(names):
+    """{state name: colour}: OUTCOME_COLOURS's, the others from tab20 (no green, no red)."""
+    palette = [plt.get_cmap("tab20")(i) for i in range(20) if i not in GREEN_OR_RED] + \
+        [plt.get_cmap("tab20b")(i) for i in range(20)]
+    others = [n for n in names if n not in OUTCOME_COLOURS]
+    colour_of = {name: palette[i % len(palette)] for i, name in enumerate(others)}
+    colour_of.update({n: OUTCOME_COLOURS[n] for n in names if n in OUTCOME_COLOURS})
+    return colour_of
+
+
+def gantt_figure(run_dir, end_s):
+    """The figure of gantt.png and its {state name: colour}."""
     path = os.path.join(run_dir, "states.csv")
     rows = read_rows(path, STATE_COLUMNS)
     lanes = {}
@@ -97,9 +120,7 @@ def plot_gantt(run_dir, end_s):
         return state.split(": ", 1)[1] if ": " in state else state
 
     names = sorted({kind(s) for lane in lanes.values() for _, s in lane})
-    palette = [plt.get_cmap("tab20")(i) for i in range(20)] + \
-        [plt.get_cmap("tab20b")(i) for i in range(20)]
-    colour_of = {name: palette[i % len(palette)] for i, name in enumerate(names)}
+    colour_of = state_colours(names)
     fig, ax = plt.subplots(figsize=(9.0, 1.2 + 0.6 * len(lanes)))
     order = sorted(lanes)
     for y, robot in enumerate(reversed(order)):
@@ -118,7 +139,7 @@ def plot_gantt(run_dir, end_s):
     handles = [plt.Rectangle((0, 0), 1, 1, color=colour_of[n]) for n in names]
     ax.legend(handles, names, fontsize=6, ncol=3, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
-    plot_run.save(fig, os.path.join(run_dir, "gantt.png"))
+    return fig, colour_of
 
 
 def plot_experiment(run_dir):

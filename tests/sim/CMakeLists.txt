@@ -5,6 +5,8 @@ mdock_add_test(run_video_test SOURCES run_video_test.cpp LIBS mdock::sim)
 mdock_add_test(run_outputs_test SOURCES run_outputs_test.cpp LIBS mdock::sim)
 add_test(NAME sim.plot_run
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_run_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME sim.plot_team
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plot_team_test.sh ${PROJECT_SOURCE_DIR})
 mdock_add_test(camera_pose_test SOURCES camera_pose_test.cpp LIBS mdock::sim mdock::core)
 mdock_add_test(camera_renderer_test SOURCES camera_renderer_test.cpp LIBS mdock::sim mdock::core)
 # The rasterizer test reads the private src/sim/coverage_raster.hpp; MDOCK_RENDER_DUMP writes PNGs.
