@@ -245,10 +245,8 @@ class SimulatedTeam {
                      child.measured.found};
       if (child.frame == robot::FrameUse::kActed) {
         const vision::Detector& detector = child_.perception().detector();
-        view.detection = &child.detection;
-        view.border_points = &detector.border_points();
-        view.vertical_border_points = &detector.vertical_border_points();
-        view.kh_corrected = child.measured.kh;
+        view.seen = {&child.detection, &detector.border_points(),
+                     &detector.vertical_border_points(), child.measured.kh};
       }
       observer(view);
     }

@@ -18,21 +18,23 @@ void OutlinedText(cv::Mat& bgr, const std::string& text, cv::Point origin_px, do
               cv::LINE_AA);
 }
 
-void Dots(cv::Mat& bgr, const std::vector<vision::PointPx>* points, const cv::Scalar& colour) {
+void Dots(cv::Mat& bgr, const std::vector<vision::PointPx>* points, double k,
+          const cv::Scalar& colour) {
   if (points == nullptr) return;
   for (const vision::PointPx& p : *points) {
-    cv::circle(bgr, cv::Point2f(p.u, p.v), 1, colour, cv::FILLED, cv::LINE_8);
+    cv::circle(bgr, cv::Point2d(p.u * k, p.v * k), 1, colour, cv::FILLED, cv::LINE_8);
   }
 }
 
 }  // namespace
 
-void DrawCameraOverlay(const FrameView& f, cv::Mat& bgr) {
+void DrawCameraOverlay(const CameraDetection& seen, cv::Mat& bgr, double image_to_px, int top_px) {
+  const double k = image_to_px;
   // Text scaled to the image: 0.5 at the paper's 640 px.
   const double scale = std::clamp(bgr.cols / 1280.0, 0.35, 1.0);
   const int line_px = static_cast<int>(std::lround(40.0 * scale));
-  const cv::Point first_line(8, line_px);
-  const vision::Detection* d = f.detection;
+  const cv::Point first_line(8, top_px + line_px);
+  const vision::Detection* d = seen.detection;
   char text[160];
   if (d == nullptr) {
     OutlinedText(bgr, "no detection", first_line, scale);
@@ -47,33 +49,33 @@ void DrawCameraOverlay(const FrameView& f, cv::Mat& bgr) {
   // (su columns); through Ih over su when the points are not at hand.
   double min_u = d->uh_px - d->su_px / 2.0, max_u = d->uh_px + d->su_px / 2.0;
   double mean_u = d->uh_px, mean_v = d->vh_px;
-  if (f.border_points != nullptr && !f.border_points->empty()) {
-    min_u = max_u = f.border_points->front().u;
+  const std::vector<vision::PointPx>* border = seen.border_points;
+  if (border != nullptr && !border->empty()) {
+    min_u = max_u = border->front().u;
     mean_u = mean_v = 0.0;
-    for (const vision::PointPx& p : *f.border_points) {
+    for (const vision::PointPx& p : *border) {
       min_u = std::min<double>(min_u, p.u);
       max_u = std::max<double>(max_u, p.u);
       mean_u += p.u;
       mean_v += p.v;
     }
-    mean_u /= static_cast<double>(f.border_points->size());
-    mean_v /= static_cast<double>(f.border_points->size());
+    mean_u /= static_cast<double>(border->size());
+    mean_v /= static_cast<double>(border->size());
   }
-  cv::line(bgr, cv::Point2d(min_u, mean_v + d->kh * (min_u - mean_u)),
-           cv::Point2d(max_u, mean_v + d->kh * (max_u - mean_u)), cv::Scalar(255, 0, 255), 1,
+  cv::line(bgr, cv::Point2d(min_u, mean_v + d->kh * (min_u - mean_u)) * k,
+           cv::Point2d(max_u, mean_v + d->kh * (max_u - mean_u)) * k, cv::Scalar(255, 0, 255), 1,
            cv::LINE_AA);
+  const cv::Point2d ih_px(d->uh_px * k, d->vh_px * k);
   const int ring_px = std::max(4, static_cast<int>(std::lround(8.0 * scale * 2.0)));
-  cv::circle(bgr, cv::Point2d(d->uh_px, d->vh_px), ring_px + 1, cv::Scalar(0, 0, 0), 3,
-             cv::LINE_AA);
-  cv::circle(bgr, cv::Point2d(d->uh_px, d->vh_px), ring_px, cv::Scalar(255, 255, 255), 1,
-             cv::LINE_AA);
+  cv::circle(bgr, ih_px, ring_px + 1, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+  cv::circle(bgr, ih_px, ring_px, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   // The points over the line and the ring, so that each shows.
-  Dots(bgr, f.vertical_border_points, cv::Scalar(0, 255, 255));
-  Dots(bgr, f.border_points, cv::Scalar(255, 255, 0));
+  Dots(bgr, seen.vertical_border_points, k, cv::Scalar(0, 255, 255));
+  Dots(bgr, border, k, cv::Scalar(255, 255, 0));
   std::snprintf(text, sizeof text, "Ih (%.1f, %.1f) px  su %d px  NG %d", d->uh_px, d->vh_px,
                 d->su_px, d->ng);
   OutlinedText(bgr, text, first_line, scale);
-  std::snprintf(text, sizeof text, "kh %+.4f raw, %+.4f roll-corrected", d->kh, f.kh_corrected);
+  std::snprintf(text, sizeof text, "kh %+.4f raw, %+.4f roll-corrected", d->kh, seen.kh_corrected);
   OutlinedText(bgr, text, {first_line.x, first_line.y + line_px}, scale);
 }
 
@@ -99,7 +101,7 @@ void RunVideo::Observe(const FrameView& f) {
   style_.caption = caption;
   DrawTopDown(config_.world, parts_, f.X_WM, f.X_WK, trail_, style_, topdown_);
   f.camera_bgr.copyTo(camera_);
-  DrawCameraOverlay(f, camera_);
+  DrawCameraOverlay(f.seen, camera_);
   video_.Write(camera_, topdown_);
 }
 

@@ -157,6 +157,8 @@ class TeamMission {
     last_station_state_ = ToString(mother_->task().state);
     world_.RecordState(0, last_station_state_);
     step_.child_commands.resize(children_.size());
+    step_.child_detections.resize(children_.size());
+    detections_.resize(children_.size());
   }
 
   // One control step of every robot and the world. True when the mission is over.
@@ -184,6 +186,7 @@ class TeamMission {
   void StepChild(std::size_t i) {
     LocalChild& c = children_[i];
     step_.child_commands[i] = {};
+    step_.child_detections[i] = {};
     if (!world_.active(i)) return;
     const double t_s = world_.time_s();
     const TeamChildSensors sensors = world_.SenseChild(i);
@@ -214,7 +217,14 @@ class TeamMission {
       world_.RecordState(id, ToString(out.transition.to));
       if (out.transition.to == control::ChildState::kDirected) world_.RecordDirectedEntry(i);
     }
-    if (out.frame == robot::FrameUse::kActed) c.features_link->Send(t_s, out.message);
+    if (out.frame == robot::FrameUse::kActed) {
+      c.features_link->Send(t_s, out.message);
+      // For the video: the detector's points stay valid until this child's next step.
+      detections_[i] = out.detection;
+      const vision::Detector& detector = c.robot->perception().detector();
+      step_.child_detections[i] = {&detections_[i], &detector.border_points(),
+                                   &detector.vertical_border_points(), out.measured.kh};
+    }
   }
 
   robot::StationRobotOutputs StepMother() {
@@ -257,6 +267,7 @@ class TeamMission {
   std::vector<LocalChild> children_;  // in the options' order
   std::unique_ptr<robot::StationRobot> mother_;
   TeamStepInputs step_;
+  std::vector<vision::Detection> detections_;  // this step's, per child (step_ points here)
   std::string last_station_state_;
 };
 

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "mdock/sim/proximity.hpp"
+#include "mdock/sim/run_video.hpp"
 
 namespace mdock::sim {
 
@@ -86,6 +87,11 @@ void TeamVideo::Observe(const TeamFrameView& f) {
         cameras_(cv::Rect(0, static_cast<int>(i) * kTileHeightPx, kTileWidthPx, kTileHeightPx));
     if (f.on_floor[i] && !f.cameras_bgr[i].empty()) {
       cv::resize(f.cameras_bgr[i], tile, tile.size(), 0, 0, cv::INTER_AREA);
+      // Its detection, below the tile's label.
+      if (f.detections != nullptr && i < f.detections->size()) {
+        DrawCameraOverlay((*f.detections)[i], tile,
+                          static_cast<double>(tile.cols) / f.cameras_bgr[i].cols, 20);
+      }
     }
     cv::putText(tile, "child " + std::to_string(i + 1) + (f.on_floor[i] ? "" : " (stowed)"),
                 {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);

@@ -462,7 +462,8 @@ bool TeamWorld::Impl::EndStep(const TeamStepInputs& in, const TeamFrameObserver&
     for (const WorldChild& c : children_) images.push_back(c.image);
     const std::vector<Pose2> poses = Poses();
     const std::vector<bool> floor = OnFloor();
-    observer(TeamFrameView{t_s_, frame_, images, poses, floor, X_WM()});
+    observer(TeamFrameView{t_s_, frame_, images, poses, floor, X_WM(),
+                           in.child_detections.empty() ? nullptr : &in.child_detections});
   }
   if (Judge(*in.station)) return true;
   Transfer(in);

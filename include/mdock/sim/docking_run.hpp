@@ -134,6 +134,16 @@ struct RunSummary {
   double gain = 1.0, cast_r = 1.0, cast_g = 1.0, cast_b = 1.0, blur_sigma_px = 0.0;
 };
 
+// The child's detection on a frame and the detector's border points of it (lateral, then
+// vertical), for the video's overlay (DrawCameraOverlay): null when the child did not act
+// on the frame. Valid while the observer runs.
+struct CameraDetection {
+  const vision::Detection* detection = nullptr;
+  const std::vector<vision::PointPx>* border_points = nullptr;
+  const std::vector<vision::PointPx>* vertical_border_points = nullptr;
+  double kh_corrected = 0.0;  // the roll-corrected kh the child acts on (0 when not found)
+};
+
 // What an observer (the video writer) sees at each control step.
 struct FrameView {
   double t_s;
@@ -144,12 +154,7 @@ struct FrameView {
   control::ChildState child;
   control::MotherState mother;
   bool found;
-  // The child's detection on this frame and the detector's border points of it (lateral,
-  // then vertical), for the video's overlay: null when the child did not act on the frame.
-  const vision::Detection* detection = nullptr;
-  const std::vector<vision::PointPx>* border_points = nullptr;
-  const std::vector<vision::PointPx>* vertical_border_points = nullptr;
-  double kh_corrected = 0.0;  // the roll-corrected kh the child acts on (0 when not found)
+  CameraDetection seen;
 };
 using FrameObserver = std::function<void(const FrameView&)>;
 

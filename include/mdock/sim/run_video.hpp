@@ -15,13 +15,14 @@
 
 namespace mdock::sim {
 
-// Draws the frame's detection over bgr (its camera image, same size): the lateral border
-// points (cyan) and the vertical ones (yellow), the fitted H_GS through the lateral ones
-// with slope kh (magenta), Ih (a white ring), and the features as text at the top left:
-// uh, vh, su, NG, the raw kh and the roll-corrected kh the child acts on. When the
-// benchmark was not found, "not found" and the detector's reason; with no detection
-// (the frame not acted on), "no detection".
-void DrawCameraOverlay(const FrameView& f, cv::Mat& bgr);
+// Draws a frame's detection over bgr, its camera image scaled by image_to_px (1: the
+// camera's size): the lateral border points (cyan) and the vertical ones (yellow), the
+// fitted H_GS through the lateral ones with slope kh (magenta), Ih (a white ring), and the
+// features as text at the top left, top_px down: uh, vh, su, NG, the raw kh and the
+// roll-corrected kh the child acts on. When the benchmark was not found, "not found" and
+// the detector's reason; with no detection (the frame not acted on), "no detection".
+void DrawCameraOverlay(const CameraDetection& seen, cv::Mat& bgr, double image_to_px = 1.0,
+                       int top_px = 0);
 
 class RunVideo {
  public:

@@ -117,6 +117,8 @@ struct TeamFrameView {
   const std::vector<Pose2>& X_WK;
   const std::vector<bool>& on_floor;
   Pose2 X_WM;
+  // Per child, its detection on the frame (null when the runner does not know them).
+  const std::vector<CameraDetection>* detections = nullptr;
 };
 using TeamFrameObserver = std::function<void(const TeamFrameView&)>;
 

@@ -65,6 +65,8 @@ struct TeamStepInputs {
   // The station's state as she reports it: state, current, capsule_child and the
   // children's records (job, capsule, wait_s, serves, failure, finished_s) are read.
   const control::StationTaskState* station = nullptr;
+  // Per child, what it detected on this step's frame, for the video (empty: not known).
+  std::vector<CameraDetection> child_detections;
 };
 
 class TeamWorld {
