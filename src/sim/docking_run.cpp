@@ -235,8 +235,20 @@ class SimulatedTeam {
                       child_.task().state, mother_.task().state);
     }
     if (observer) {
-      observer(FrameView{t_s, world_.frame(), image, world_.X_WK(), world_.X_WM(),
-                         child_.task().state, mother_.task().state, child.measured.found});
+      FrameView view{t_s,
+                     world_.frame(),
+                     image,
+                     world_.X_WK(),
+                     world_.X_WM(),
+                     child_.task().state,
+                     mother_.task().state,
+                     child.measured.found};
+      if (child.frame == robot::FrameUse::kActed) {
+        const vision::Detector& detector = child_.perception().detector();
+        view.seen = {&child.detection, &detector.border_points(),
+                     &detector.vertical_border_points(), child.measured.kh};
+      }
+      observer(view);
     }
     RobotReports reports;
     reports.child = child_.task().state;

@@ -5,6 +5,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "mdock/sim/proximity.hpp"
+#include "mdock/sim/run_video.hpp"
+
 namespace mdock::sim {
 
 namespace {
@@ -47,8 +50,16 @@ void TeamVideo::Observe(const TeamFrameView& f) {
   std::size_t first = 0;
   while (first < n && !f.on_floor[first]) ++first;
   const Pose2 hidden{1e3, 1e3, 0.0};
+  // The others on the floor block the first one's view.
+  std::vector<Box> others_W;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == first || !f.on_floor[i]) continue;
+    Box b = ChildFootprintBox(config_.world.child);
+    b.X_PB = f.X_WK[i];
+    others_W.push_back(b);
+  }
   DrawTopDown(config_.world, parts_, f.X_WM, first < n ? f.X_WK[first] : hidden,
-              first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_);
+              first < n ? trails_[first] : std::vector<Point2>{}, style_, topdown_, others_W);
   const TopDownMapping map = ComputeTopDownMapping(config_.world, parts_, f.X_WM,
                                                    first < n ? f.X_WK[first] : hidden, {}, style_);
   const Rgb& c = config_.world.child.colour;
@@ -76,6 +87,11 @@ void TeamVideo::Observe(const TeamFrameView& f) {
         cameras_(cv::Rect(0, static_cast<int>(i) * kTileHeightPx, kTileWidthPx, kTileHeightPx));
     if (f.on_floor[i] && !f.cameras_bgr[i].empty()) {
       cv::resize(f.cameras_bgr[i], tile, tile.size(), 0, 0, cv::INTER_AREA);
+      // Its detection, below the tile's label.
+      if (f.detections != nullptr && i < f.detections->size()) {
+        DrawCameraOverlay((*f.detections)[i], tile,
+                          static_cast<double>(tile.cols) / f.cameras_bgr[i].cols, 20);
+      }
     }
     cv::putText(tile, "child " + std::to_string(i + 1) + (f.on_floor[i] ? "" : " (stowed)"),
                 {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
