@@ -197,25 +197,16 @@ bool DockingWorld::Advance(const control::ChildCommand& child, double mother_ome
   if (finished_) return true;
   const int substeps = config_.simulation.physics_substeps;
   const double sub_dt_s = dt_s_ / substeps;
-  const double slip = profile_.wheel_slip_max_fraction;
-  WheelErrors child_errors;
-  child_errors.left =
-      draws_.child_bias_left + profile_.wheel_speed_noise * child_wheel_noise_.Normal();
-  child_errors.right =
-      draws_.child_bias_right + profile_.wheel_speed_noise * child_wheel_noise_.Normal();
-  child_errors.left_ground =
-      WheelGroundFactor(draws_.child_radius_left, child_wheel_slip_.Uniform(0.0, slip));
-  child_errors.right_ground =
-      WheelGroundFactor(draws_.child_radius_right, child_wheel_slip_.Uniform(0.0, slip));
-  WheelErrors mother_errors;
-  mother_errors.left =
-      draws_.mother_bias_left + profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
-  mother_errors.right =
-      draws_.mother_bias_right + profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
-  mother_errors.left_ground =
-      WheelGroundFactor(draws_.mother_radius_left, mother_wheel_slip_.Uniform(0.0, slip));
-  mother_errors.right_ground =
-      WheelGroundFactor(draws_.mother_radius_right, mother_wheel_slip_.Uniform(0.0, slip));
+  const WheelErrors child_errors =
+      DrawWheelErrors(profile_,
+                      {draws_.child_bias_left, draws_.child_bias_right, draws_.child_radius_left,
+                       draws_.child_radius_right},
+                      child_wheel_noise_, child_wheel_slip_);
+  const WheelErrors mother_errors =
+      DrawWheelErrors(profile_,
+                      {draws_.mother_bias_left, draws_.mother_bias_right, draws_.mother_radius_left,
+                       draws_.mother_radius_right},
+                      mother_wheel_noise_, mother_wheel_slip_);
   // She turns on the spot: her wheels run -+omega b/2 with their own errors.
   const double mother_gain =
       TurnOnTheSpotEncoderGain(mother_errors) * TurnOnTheSpotGroundGain(mother_errors);

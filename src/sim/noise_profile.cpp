@@ -45,4 +45,16 @@ NoiseProfile HarshProfile() {
   return p;
 }
 
+WheelErrors DrawWheelErrors(const NoiseProfile& p, const WheelTrialDraws& trial,
+                            util::Random& noise, util::Random& slip) {
+  WheelErrors e;
+  e.left = trial.bias_left + p.wheel_speed_noise * noise.Normal();
+  e.right = trial.bias_right + p.wheel_speed_noise * noise.Normal();
+  e.left_ground =
+      WheelGroundFactor(trial.radius_left, slip.Uniform(0.0, p.wheel_slip_max_fraction));
+  e.right_ground =
+      WheelGroundFactor(trial.radius_right, slip.Uniform(0.0, p.wheel_slip_max_fraction));
+  return e;
+}
+
 }  // namespace mdock::sim

@@ -367,29 +367,18 @@ void TeamWorld::Impl::Transfer(const TeamStepInputs& in) {
 void TeamWorld::Impl::Advance(const TeamMotherCommand& mother) {
   const int substeps = config_.simulation.physics_substeps;
   const double sub_dt_s = dt_s_ / substeps;
-  const double slip = profile_.wheel_slip_max_fraction;
   std::vector<WheelErrors> errors;
   for (WorldChild& c : children_) {
-    WheelErrors e;
-    e.left = c.bias_left + profile_.wheel_speed_noise * c.wheel_noise.Normal();
-    e.right = c.bias_right + profile_.wheel_speed_noise * c.wheel_noise.Normal();
-    e.left_ground = WheelGroundFactor(c.radius_left, c.wheel_slip.Uniform(0.0, slip));
-    e.right_ground = WheelGroundFactor(c.radius_right, c.wheel_slip.Uniform(0.0, slip));
-    errors.push_back(e);
+    errors.push_back(DrawWheelErrors(profile_,
+                                     {c.bias_left, c.bias_right, c.radius_left, c.radius_right},
+                                     c.wheel_noise, c.wheel_slip));
     c.odometry_distance_m = c.odometry_yaw_rad = 0.0;
   }
-  const double mother_noise_left = profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
-  const double mother_noise_right = profile_.wheel_speed_noise * mother_wheel_noise_.Normal();
-  const double mother_error =
-      (mother_bias_left_ + mother_noise_left + mother_bias_right_ + mother_noise_right) / 2.0;
   // Her turn over the floor relative to her encoders' (her wheels' radii and slip).
-  WheelErrors mother_errors;
-  mother_errors.left = mother_bias_left_ + mother_noise_left;
-  mother_errors.right = mother_bias_right_ + mother_noise_right;
-  mother_errors.left_ground =
-      WheelGroundFactor(mother_radius_left_, mother_wheel_slip_.Uniform(0.0, slip));
-  mother_errors.right_ground =
-      WheelGroundFactor(mother_radius_right_, mother_wheel_slip_.Uniform(0.0, slip));
+  const WheelErrors mother_errors = DrawWheelErrors(
+      profile_, {mother_bias_left_, mother_bias_right_, mother_radius_left_, mother_radius_right_},
+      mother_wheel_noise_, mother_wheel_slip_);
+  const double mother_error = (mother_errors.left + mother_errors.right) / 2.0;
   const double mother_ground_gain = TurnOnTheSpotGroundGain(mother_errors);
   bool contact = false;
   for (int s = 0; s < substeps && !contact; ++s) {

@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "mdock/sim/diff_drive.hpp"
 #include "mdock/util/fields.hpp"
+#include "mdock/util/random.hpp"
 
 namespace mdock::sim {
 
@@ -69,5 +71,16 @@ NoiseProfile IdealProfile();
 NoiseProfile RealisticProfile();
 // Every error larger than realistic's, and the wheels slip and are off in radius.
 NoiseProfile HarshProfile();
+
+// One robot's per-trial wheel constants: each wheel's speed bias and true radius / nominal - 1.
+struct WheelTrialDraws {
+  double bias_left = 0.0, bias_right = 0.0;
+  double radius_left = 0.0, radius_right = 0.0;
+};
+
+// A control step's wheel errors: the trial's bias plus fresh noise (two Normal() draws from
+// noise, left then right) and the radius with fresh slip (two from slip, left then right).
+WheelErrors DrawWheelErrors(const NoiseProfile& p, const WheelTrialDraws& trial,
+                            util::Random& noise, util::Random& slip);
 
 }  // namespace mdock::sim
