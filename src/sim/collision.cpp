@@ -1,7 +1,9 @@
 #include "mdock/sim/collision.hpp"
 
 // GCC 12 reports a false -Wmaybe-uninitialized inside Boost.Geometry's rescale policy.
+#if defined(__GNUC__) && !defined(__clang__)  // clang has no such warning
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
