@@ -58,6 +58,10 @@ def summarise(path):
         out["dropped_percent"] = 100.0 * sum(r["link"]["dropped"]["packets"] for r in links) / max(arrived, 1)
         out["features_rexmit_bytes_median"] = statistics.median(
             r["child"]["features_writer"].get("rexmit_bytes", 0) for r in links if r.get("child"))
+        # Seconds the features writer spent retransmitting (the child's report converts
+        # Cyclone's nanoseconds, time_rexmit, into time_rexmit_s).
+        out["features_time_rexmit_s_median"] = statistics.median(
+            r["child"]["features_writer"].get("time_rexmit_s", 0.0) for r in links if r.get("child"))
     return out
 
 

@@ -34,6 +34,7 @@ bool MotherRobot::SweepOccupied(const RangeScan& ring) const {
 MotherOutputs MotherRobot::Step(const MotherInputs& in) {
   MotherOutputs out;
   bool arrived = in.message_arrived;
+  if (arrived) ++message_counts_.arrived;
   if (in.platform.docking_id != 0 && in.platform.docking_id != docking_id_) {
     out.restarted = true;
     out.restarted_from = task_.state;
@@ -43,6 +44,7 @@ MotherOutputs MotherRobot::Step(const MotherInputs& in) {
     begun_ = heard_ = false;
     steps_ = 0;
     last_cause_ = "";
+    if (arrived) ++message_counts_.dropped_at_restart;
     arrived = false;  // it may be the last docking's
   }
   if (arrived) {
@@ -68,6 +70,8 @@ MotherOutputs MotherRobot::Step(const MotherInputs& in) {
   m.platform_lowered = in.platform.lowered;
   m.undock_request = in.platform.undock_request;
   const control::MotherStep step = control::StepMother(params_, task_, m);
+  message_counts_.accepted += static_cast<std::uint64_t>(step.next.accepted - task_.accepted);
+  message_counts_.rejected += static_cast<std::uint64_t>(step.next.rejected - task_.rejected);
   task_ = step.next;
   ++steps_;
   out.transitioned = step.transitioned;

@@ -253,6 +253,9 @@ class SimulatedTeam {
     summary.c4_events = child_.task().c4_events;
     summary.retries = child_.task().retries;
     summary.link = link_.stats();
+    summary.mother_messages_counted = true;
+    summary.mother_superseded = superseded_;
+    summary.mother_messages = mother_.message_counts();
   }
 
  private:
@@ -296,6 +299,8 @@ class SimulatedTeam {
   robot::MotherOutputs StepMother(double t_s, const robot::PlatformReading& platform) {
     robot::MotherInputs in;
     link_.Deliver(t_s, [&](const control::FeatureMessage& m) {
+      // Her robot takes one message a step, as her DDS inbox keeps only the newest.
+      if (in.message_arrived) ++superseded_;
       in.message_arrived = true;
       in.message = m;
       in.message_arrival_steady_s = t_s;
@@ -317,6 +322,7 @@ class SimulatedTeam {
   robot::MotherRobot mother_;
   LossyLink<control::FeatureMessage> link_;
   LossyLink<control::MotherStatus> status_link_;
+  std::uint64_t superseded_ = 0;  // delivered, then overwritten by a later one in the same step
   bool status_heard_ = false;
   control::MotherStatus status_;
   std::optional<RunRecorder> recorder_;

@@ -77,7 +77,21 @@ nlohmann::json SummaryJson(const WorldConfig& config, const RunOptions& options,
   j["start"] = {{"x_m", options.child_start_M.x_m},
                 {"y_m", options.child_start_M.y_m},
                 {"yaw_deg", options.child_start_M.yaw_rad * 180.0 / kPi}};
-  j["link"] = {{"sent", s.link.sent}, {"lost", s.link.lost}, {"delivered", s.link.delivered}};
+  // Each count is split exactly by the next: sent = lost + delivered + in_flight;
+  // delivered = superseded + taken; taken = accepted + rejected + dropped_at_restart.
+  j["link"] = {{"sent", s.link.sent},
+               {"lost", s.link.lost},
+               {"delivered", s.link.delivered},
+               {"in_flight", s.link.in_flight}};
+  const robot::MotherMessageCounts& m = s.mother_messages;
+  if (s.mother_messages_counted) {
+    j["mother_messages"] = {{"delivered", s.link.delivered},
+                            {"superseded", s.mother_superseded},
+                            {"taken", m.arrived},
+                            {"accepted", m.accepted},
+                            {"rejected", m.rejected},
+                            {"dropped_at_restart", m.dropped_at_restart}};
+  }
   j["trial"] = {{"gain", s.gain},
                 {"cast_r", s.cast_r},
                 {"cast_g", s.cast_g},

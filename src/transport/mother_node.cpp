@@ -38,6 +38,9 @@ struct FeatureInbox {
   bool fresh = false;                    // arrived since the loop last looked
   double latest_arrival_steady_s = 0.0;  // on this computer's monotonic clock
   std::uint32_t taken = 0, malformed = 0, take_errors = 0;
+  // Taken and overwritten before the loop looked (her robot steps on the newest alone), or
+  // cleared unread when a mission began: what became of every taken message not stepped on.
+  std::uint32_t superseded = 0, cleared = 0;
   std::vector<double> latency_ms;
 
   FeatureInbox() { latency_ms.reserve(1 << 16); }
@@ -69,6 +72,7 @@ struct FeatureInbox {
     if (latency_ms.size() < latency_ms.capacity()) {
       latency_ms.push_back((arrival_s - static_cast<double>(source_ns) * 1e-9) * 1000.0);
     }
+    if (fresh) ++superseded;
     latest = m;
     latest_arrival_steady_s = arrival_steady_s;
     fresh = true;
@@ -603,6 +607,7 @@ class MotherNode {
     have_last_step_ = false;
     for (FeatureInbox& inbox : team_.inboxes) {
       const std::lock_guard<std::mutex> lock(inbox.mutex);
+      if (inbox.fresh) ++inbox.cleared;
       inbox.fresh = false;
     }
     std::fprintf(stderr, "%s: mission %u: retrieve 0x%x, deploy 0x%x, %s\n", log_, m.docking_id,
@@ -735,8 +740,12 @@ class MotherNode {
     const std::lock_guard<std::mutex> lock(inbox_.mutex);
     report->state = robot_.task().state;
     report->messages_taken = inbox_.taken;
-    report->accepted = robot_.task().accepted;
-    report->rejected = robot_.task().rejected;
+    report->superseded = inbox_.superseded;
+    report->pending = inbox_.fresh ? 1 : 0;
+    const robot::MotherMessageCounts& counts = robot_.message_counts();
+    report->accepted = counts.accepted;
+    report->rejected = counts.rejected;
+    report->dropped_at_restart = counts.dropped_at_restart;
     report->malformed = inbox_.malformed;
     report->take_errors = inbox_.take_errors;
     report->latency_ms = inbox_.latency_ms;

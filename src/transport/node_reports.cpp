@@ -13,6 +13,20 @@ std::size_t CountOver(const std::vector<double>& v, double limit) {
       std::count_if(v.begin(), v.end(), [limit](double x) { return x > limit; }));
 }
 
+// Cyclone's writer counters, with its cumulative times ("time_rexmit", "time_throttle",
+// nanoseconds on its monotonic clock) in seconds and named so: "time_rexmit_s".
+nlohmann::json WriterStatisticsJson(const std::map<std::string, std::uint64_t>& stats) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, value] : stats) {
+    if (name.rfind("time_", 0) == 0) {
+      j[name + "_s"] = static_cast<double>(value) * 1e-9;
+    } else {
+      j[name] = value;
+    }
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json ChildReportJson(const ChildNodeReport& r) {
@@ -26,7 +40,7 @@ nlohmann::json ChildReportJson(const ChildNodeReport& r) {
           {"frames_late", r.counts.frames_late},
           {"features_sent", r.counts.features_sent},
           {"detect_ms_median", r.detect_ms_median},
-          {"features_writer", r.features_writer},
+          {"features_writer", WriterStatisticsJson(r.features_writer)},
           {"bad_messages", r.bad_messages}};
 }
 
@@ -35,9 +49,13 @@ nlohmann::json MotherReportJson(const MotherNodeReport& r) {
   nlohmann::json j = {
       {"robot", "mother"},
       {"state", control::ToString(r.state)},
+      // messages_taken = superseded + pending + accepted + rejected + dropped_at_restart.
       {"messages_taken", r.messages_taken},
+      {"superseded", r.superseded},
+      {"pending", r.pending},
       {"accepted", r.accepted},
       {"rejected", r.rejected},
+      {"dropped_at_restart", r.dropped_at_restart},
       {"malformed", r.malformed},
       {"take_errors", r.take_errors},
       {"latency_ms",

@@ -453,7 +453,8 @@ class WorldNode {
     summary.frames_found = static_cast<int>(child.frames_found);
     summary.c4_events = static_cast<int>(child.c4_events);
     summary.retries = static_cast<int>(child.retries);
-    // The features link as the robots count it: sent by the child, taken by the mother.
+    // The features link as the robots count it: sent by the child, taken by the mother
+    // (after the drain: what she never took is lost; nothing is counted as in flight).
     summary.link.sent = child.frames;
     summary.link.delivered = std::min<std::uint64_t>(mother.frames, child.frames);
     summary.link.lost = summary.link.sent - summary.link.delivered;

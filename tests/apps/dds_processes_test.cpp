@@ -157,6 +157,11 @@ TEST(DdsProcesses, ThreeProcessesDockWhereSimulateDocksAndExitCleanlyAndDockAgai
   // Reliable on loopback: every features message the child sent was taken, none twice.
   EXPECT_EQ(mother_stats["messages_taken"], child_stats["features_sent"]);
   EXPECT_EQ(mother_stats["rejected"], 0);
+  // And each one taken is accounted for exactly once, over both dockings.
+  const auto count = [&](const char* key) { return mother_stats.at(key).get<std::uint64_t>(); };
+  EXPECT_EQ(count("messages_taken"), count("superseded") + count("pending") + count("accepted") +
+                                         count("rejected") + count("dropped_at_restart"))
+      << mother_stats.dump();
   EXPECT_GT(mother_stats["latency_ms"]["count"].get<int>(), 100);
 }
 
@@ -370,6 +375,10 @@ TEST(DdsProcesses, MotherActsOnEachFeaturesMessageOnceAndNeverOnALateOne) {
   EXPECT_EQ(stats["messages_taken"], 7);
   EXPECT_EQ(stats["accepted"], 4);
   EXPECT_EQ(stats["rejected"], 3);
+  // 300 ms apart: none superseded, none left unread, no restart.
+  EXPECT_EQ(stats["superseded"], 0);
+  EXPECT_EQ(stats["pending"], 0);
+  EXPECT_EQ(stats["dropped_at_restart"], 0);
 }
 
 TEST(DdsProcesses, MotherWaitsForTheChildWithoutRunningHerTimeouts) {

@@ -120,6 +120,36 @@ TEST(MotherRobot, ANewDockingStartsHerAfresh) {
   EXPECT_EQ(mother.Step(At(0.3, 4)).omega_radps, f.config.mother.link_omega_radps);
 }
 
+TEST(MotherRobot, CountsWhatBecameOfEveryMessageAcrossDockings) {
+  Fixture f;
+  robot::MotherRobot mother(f.config, f.calibration, control::DockingMode::kCoordinated);
+  double t_s = 0.0;
+  const auto step = [&](std::uint32_t seq, std::uint32_t docking_id) {
+    robot::MotherInputs in = At(t_s, seq, control::ChildState::kApproaching, -0.05);
+    in.platform.docking_id = docking_id;
+    mother.Step(in);
+    t_s += kPeriod;
+  };
+  step(1, 4);  // dropped: taking up docking 4, it may be the last docking's
+  step(2, 4);  // accepted
+  step(2, 4);  // rejected: a duplicate
+  step(1, 4);  // rejected: late
+  step(0, 4);  // none arrived
+  step(3, 4);  // accepted
+  step(9, 5);  // dropped: docking 5 restarts her (her machine's counts start afresh)
+  step(4, 5);  // accepted
+  step(4, 5);  // rejected
+  const robot::MotherMessageCounts& c = mother.message_counts();
+  EXPECT_EQ(c.arrived, 8u);
+  EXPECT_EQ(c.dropped_at_restart, 2u);
+  EXPECT_EQ(c.accepted, 3u);
+  EXPECT_EQ(c.rejected, 3u);
+  EXPECT_EQ(c.arrived, c.accepted + c.rejected + c.dropped_at_restart);
+  // Her machine's own counts are this docking's alone.
+  EXPECT_EQ(mother.task().accepted, 1);
+  EXPECT_EQ(mother.task().rejected, 1);
+}
+
 TEST(MotherRobot, StepAllocatesNothing) {
   Fixture f;
   robot::MotherRobot mother(f.config, f.calibration, control::DockingMode::kCoordinated);

@@ -14,6 +14,7 @@
 #include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/sim/camera_pose.hpp"
 #include "mdock/sim/collision.hpp"
+#include "mdock/sim/run_outputs.hpp"
 #include "mdock/util/random.hpp"
 
 namespace mdock::sim {
@@ -121,6 +122,78 @@ TEST_F(DockingRunTest, RealisticProfileDocksFromSeededRandomStarts) {
   // --calibration config/calibration.yaml): 0.817 cm and 2.556 deg.
   EXPECT_LT(max_dxe_cm, 0.817);
   EXPECT_LT(max_dalpha_deg, 2.556);
+}
+
+// Every features message the child sends is accounted for exactly once, in the summary and
+// in its JSON: sent = lost + delivered + in_flight; delivered = superseded + taken (she is
+// handed the last of a step's arrivals); taken = accepted + rejected + dropped_at_restart.
+void ExpectMessageCountsAddUp(const WorldConfig& config, const RunOptions& o, const RunSummary& s,
+                              const std::string& what) {
+  const LinkStats& l = s.link;
+  const robot::MotherMessageCounts& m = s.mother_messages;
+  ASSERT_TRUE(s.mother_messages_counted) << what;
+  EXPECT_EQ(l.sent, static_cast<std::uint64_t>(s.frames)) << what << ": one message a frame";
+  EXPECT_EQ(l.sent, l.lost + l.delivered + l.in_flight) << what;
+  EXPECT_EQ(l.delivered, s.mother_superseded + m.arrived) << what;
+  EXPECT_EQ(m.arrived, m.accepted + m.rejected + m.dropped_at_restart) << what;
+  EXPECT_EQ(m.dropped_at_restart, 0u) << what << ": one docking, no restart";
+  const nlohmann::json j = SummaryJson(config, o, s);
+  const nlohmann::json& jl = j.at("link");
+  const nlohmann::json& jm = j.at("mother_messages");
+  EXPECT_EQ(jl.at("sent").get<std::uint64_t>(), jl.at("lost").get<std::uint64_t>() +
+                                                    jl.at("delivered").get<std::uint64_t>() +
+                                                    jl.at("in_flight").get<std::uint64_t>())
+      << what << ": " << j.dump();
+  EXPECT_EQ(jm.at("delivered"), jl.at("delivered")) << what;
+  EXPECT_EQ(jm.at("delivered").get<std::uint64_t>(),
+            jm.at("superseded").get<std::uint64_t>() + jm.at("taken").get<std::uint64_t>())
+      << what << ": " << j.dump();
+  EXPECT_EQ(jm.at("taken").get<std::uint64_t>(),
+            jm.at("accepted").get<std::uint64_t>() + jm.at("rejected").get<std::uint64_t>() +
+                jm.at("dropped_at_restart").get<std::uint64_t>())
+      << what << ": " << j.dump();
+}
+
+TEST_F(DockingRunTest, MessageCountsAddUpExactly) {
+  // The realistic profile (5 % lost, 0-50 ms delay: one arrival a step) from the README's
+  // start and seeded random ones; then a slower link (0-300 ms, over four steps) on which
+  // messages overtake each other, so that some are superseded and some refused as late.
+  WorldConfig slow = *config_;
+  slow.profiles["realistic"].link_delay_max_ms = 300.0;
+  util::Random random(4242);
+  std::uint64_t in_flight = 0, superseded = 0, rejected = 0;
+  for (int i = 0; i < 8; ++i) {
+    const bool slow_link = i >= 4;
+    RunOptions o;
+    o.seed = 50 + i;
+    o.child_start_M = i % 4 == 0
+                          ? Pose2{-1.6, 0.6, 160.0 * kDeg}
+                          : StartAroundMother(*config_, random.Uniform(0.6, 2.2),
+                                              random.Uniform(-kPi, kPi), random.Uniform(-kPi, kPi));
+    const WorldConfig& config = slow_link ? slow : *config_;
+    const RunSummary s = RunDocking(config, *calibration_, o);
+    const std::string what = std::string(slow_link ? "slow link, " : "") + Describe(o, s);
+    std::printf(
+        "%s: sent %llu = lost %llu + delivered %llu + in flight %llu; superseded %llu, "
+        "accepted %llu, rejected %llu\n",
+        what.c_str(), static_cast<unsigned long long>(s.link.sent),
+        static_cast<unsigned long long>(s.link.lost),
+        static_cast<unsigned long long>(s.link.delivered),
+        static_cast<unsigned long long>(s.link.in_flight),
+        static_cast<unsigned long long>(s.mother_superseded),
+        static_cast<unsigned long long>(s.mother_messages.accepted),
+        static_cast<unsigned long long>(s.mother_messages.rejected));
+    ExpectMessageCountsAddUp(config, o, s, what);
+    if (slow_link) {
+      superseded += s.mother_superseded;
+      rejected += s.mother_messages.rejected;
+    }
+    in_flight += s.link.in_flight;
+  }
+  // Each category occurs, so each term of the sums is exercised.
+  EXPECT_GT(in_flight, 0u);
+  EXPECT_GT(superseded, 0u);
+  EXPECT_GT(rejected, 0u);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -52,6 +52,18 @@ struct MotherOutputs {
   control::MotherStatus status;  // for the children
 };
 
+// What became of the features messages handed to Step (message_arrived), over her whole
+// life (her machine's own counts start afresh with each docking): each is exactly one of
+// accepted, rejected or dropped_at_restart, so arrived == accepted + rejected +
+// dropped_at_restart.
+struct MotherMessageCounts {
+  std::uint64_t arrived = 0;
+  std::uint64_t accepted = 0;  // acted on by her machine
+  std::uint64_t rejected = 0;  // refused by her machine: a duplicate or late sequence number
+  // Arrived in the step a new docking id restarted her: it may be the last docking's.
+  std::uint64_t dropped_at_restart = 0;
+};
+
 class MotherRobot {
  public:
   // Throws std::invalid_argument naming every bad parameter.
@@ -62,6 +74,7 @@ class MotherRobot {
 
   const control::MotherTaskParams& params() const { return params_; }
   const control::MotherTaskState& task() const { return task_; }
+  const MotherMessageCounts& message_counts() const { return message_counts_; }
   control::DockingMode mode() const { return params_.mode; }
   bool begun() const { return begun_; }
   std::uint32_t steps() const { return steps_; }
@@ -88,6 +101,7 @@ class MotherRobot {
   const char* last_cause_ = "";
   std::uint32_t served_child_id_ = 0;
   std::uint32_t status_seq_ = 0;
+  MotherMessageCounts message_counts_;
 };
 
 }  // namespace mdock::robot

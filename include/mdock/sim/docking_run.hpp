@@ -15,6 +15,7 @@
 #include "mdock/control/calibration.hpp"
 #include "mdock/control/child_task.hpp"
 #include "mdock/control/mother_task.hpp"
+#include "mdock/robot/mother_robot.hpp"
 #include "mdock/sim/lossy_link.hpp"
 #include "mdock/sim/world_config.hpp"
 
@@ -123,7 +124,14 @@ struct RunSummary {
   int retries = 0;
   int frames = 0;
   int frames_found = 0;
+  // The features messages, sent to taken: link.sent == link.lost + link.delivered +
+  // link.in_flight; of those delivered, several may arrive between two of her steps and she
+  // is handed the last (link.delivered == mother_superseded + mother_messages.arrived); of
+  // those, mother_messages says what her machine did with each.
   LinkStats link;
+  bool mother_messages_counted = false;  // false: not known here (the DDS world's summary)
+  std::uint64_t mother_superseded = 0;
+  robot::MotherMessageCounts mother_messages;
   double wall_time_s = 0.0;  // for the realtime factor; not part of the result
   // The trial's draws from the profile, reported for reproduction.
   double gain = 1.0, cast_r = 1.0, cast_g = 1.0, cast_b = 1.0, blur_sigma_px = 0.0;

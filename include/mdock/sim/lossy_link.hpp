@@ -11,10 +11,13 @@
 
 namespace mdock::sim {
 
+// Every message sent is exactly one of: lost, delivered, or still in flight (sent, not yet
+// due): sent == lost + delivered + in_flight at any moment.
 struct LinkStats {
   std::uint64_t sent = 0;
   std::uint64_t lost = 0;
   std::uint64_t delivered = 0;
+  std::uint64_t in_flight = 0;  // sent and not lost, not yet delivered (at the end of a run)
 };
 
 template <class Message>
@@ -55,7 +58,11 @@ class LossyLink {
     in_flight_.erase(in_flight_.begin(), in_flight_.begin() + static_cast<std::ptrdiff_t>(due));
   }
 
-  const LinkStats& stats() const { return stats_; }
+  LinkStats stats() const {
+    LinkStats s = stats_;
+    s.in_flight = in_flight_.size();
+    return s;
+  }
 
  private:
   struct InFlight {

@@ -28,8 +28,13 @@ struct MotherNodeOptions {
 
 struct MotherNodeReport {
   control::MotherState state = control::MotherState::kLinking;
-  std::uint32_t messages_taken = 0;  // features messages taken from DDS (lifetime)
-  int accepted = 0, rejected = 0;    // by her machine, this docking (duplicate or late)
+  // The features messages, over her lifetime; each taken from DDS is exactly one of:
+  // messages_taken == superseded + pending + accepted + rejected + dropped_at_restart.
+  std::uint32_t messages_taken = 0;  // taken from DDS, well formed and hers
+  std::uint32_t superseded = 0;      // overwritten by a newer one before her step read it
+  std::uint32_t pending = 0;         // taken, not yet read by a step when she stopped (0 or 1)
+  std::uint64_t accepted = 0, rejected = 0;  // by her machine (rejected: duplicate or late)
+  std::uint64_t dropped_at_restart = 0;      // read in the step a new docking restarted her
   std::uint32_t malformed = 0, take_errors = 0;
   std::vector<double> latency_ms;  // write to take, per message (the first 65536)
   // A team's: features messages from children on their own namespaces, the last mission
