@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 
 namespace mdock::transport {
 
@@ -16,10 +17,17 @@ dds_entity_t Check(dds_entity_t result, const std::string& what) {
   return result;
 }
 
+// A QoS deleted however its scope ends: a create call that fails throws past the caller.
+struct QosDeleter {
+  void operator()(dds_qos_t* qos) const { dds_delete_qos(qos); }
+};
+using Qos = std::unique_ptr<dds_qos_t, QosDeleter>;
+
 // ROS 2's profiles (rmw_qos_profile_default, rmw_qos_profile_sensor_data and rcl_action's
 // status profile), with the endpoint's USER_DATA.
-dds_qos_t* MakeQos(QosProfile profile, const std::string& user_data) {
-  dds_qos_t* qos = dds_create_qos();
+Qos MakeQos(QosProfile profile, const std::string& user_data) {
+  Qos owned(dds_create_qos());
+  dds_qos_t* qos = owned.get();
   dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
   if (profile == QosProfile::kReliable10) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
@@ -39,7 +47,7 @@ dds_qos_t* MakeQos(QosProfile profile, const std::string& user_data) {
   // ROS 2 sends XCDR1.
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(qos, 1, &xcdr1);
-  return qos;
+  return owned;
 }
 
 }  // namespace
@@ -94,11 +102,9 @@ namespace {
 
 dds_entity_t CreateParticipant(dds_domainid_t domain) {
   static const char kEnclave[] = "enclave=/;";
-  dds_qos_t* qos = dds_create_qos();
-  dds_qset_userdata(qos, kEnclave, sizeof kEnclave - 1);
-  const dds_entity_t p = dds_create_participant(domain, qos, nullptr);
-  dds_delete_qos(qos);
-  return Check(p, "dds_create_participant");
+  const Qos qos(dds_create_qos());
+  dds_qset_userdata(qos.get(), kEnclave, sizeof kEnclave - 1);
+  return Check(dds_create_participant(domain, qos.get(), nullptr), "dds_create_participant");
 }
 
 }  // namespace
@@ -127,13 +133,14 @@ WriterBase::WriterBase(const Participant& participant, const dds_topic_descripto
                        const std::string& ros_name, QosProfile qos_profile,
                        const std::string& user_data, bool wire_name)
     : topic_name_(wire_name ? ros_name : RosTopicName(ros_name)) {
-  dds_qos_t* qos = MakeQos(qos_profile, user_data);
-  topic_ =
-      Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
-                   "dds_create_topic " + topic_name_));
-  writer_ = Entity(Check(dds_create_writer(participant.get(), topic_.get(), qos, nullptr),
+  // When a call below throws, the QoS and the entities created so far (members) are
+  // deleted on the way out.
+  const Qos qos = MakeQos(qos_profile, user_data);
+  topic_ = Entity(
+      Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos.get(), nullptr),
+            "dds_create_topic " + topic_name_));
+  writer_ = Entity(Check(dds_create_writer(participant.get(), topic_.get(), qos.get(), nullptr),
                          "dds_create_writer " + topic_name_));
-  dds_delete_qos(qos);
 }
 
 void WriterBase::WriteSample(const void* sample) const {
@@ -174,13 +181,13 @@ ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descripto
                        const std::string& ros_name, QosProfile qos_profile,
                        const std::string& user_data, bool wire_name)
     : topic_name_(wire_name ? ros_name : RosTopicName(ros_name)) {
-  dds_qos_t* qos = MakeQos(qos_profile, user_data);
-  topic_ =
-      Entity(Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos, nullptr),
-                   "dds_create_topic " + topic_name_));
-  reader_ = Entity(Check(dds_create_reader(participant.get(), topic_.get(), qos, nullptr),
+  // As the writer's: nothing created here outlives a call that throws.
+  const Qos qos = MakeQos(qos_profile, user_data);
+  topic_ = Entity(
+      Check(dds_create_topic(participant.get(), desc, topic_name_.c_str(), qos.get(), nullptr),
+            "dds_create_topic " + topic_name_));
+  reader_ = Entity(Check(dds_create_reader(participant.get(), topic_.get(), qos.get(), nullptr),
                          "dds_create_reader " + topic_name_));
-  dds_delete_qos(qos);
   waitset_ = Entity(Check(dds_create_waitset(participant.get()), "dds_create_waitset"));
   condition_ =
       Entity(Check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "readcondition"));

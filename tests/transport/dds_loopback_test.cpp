@@ -2,12 +2,14 @@
 // QoS, and the values of every field after the round trip.
 #include "mdock/transport/dds.hpp"
 #include "mdock/transport/dds_types.hpp"
+#include "mdock/transport/node_reports.hpp"
 #include "mdock/transport/topics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
 #include <string>
 
 #include "geometry_msgs/msg/Twist.h"
@@ -59,6 +61,59 @@ TEST(Dds, LoopbackConfigUnlessTheUserGivesOne) {
   EXPECT_TRUE(UseLoopbackUnlessConfigured());
   EXPECT_NE(std::string(std::getenv("CYCLONEDDS_URI")).find("<NetworkInterface name=\"lo\"/>"),
             std::string::npos);
+}
+
+// The entities directly under a participant (its topics, readers, writers, waitsets...).
+dds_return_t ChildCount(const Participant& p) { return dds_get_children(p.get(), nullptr, 0); }
+
+TEST(Dds, ACreationThatFailsMidwayLeavesNothingBehind) {
+  // A name Cyclone refuses ('*' and ' ' are not allowed): dds_create_topic fails after the
+  // endpoint's QoS was made. Everything made so far must go with the exception; the QoS
+  // alone (408 bytes) leaked before, which only LeakSanitizer shows (the asan preset,
+  // tools/sanitize.sh): run there, this test fails on a leak report.
+  ::unsetenv("CYCLONEDDS_URI");
+  UseLoopbackUnlessConfigured();
+  const Participant p(kTestDomain);
+  const dds_return_t before = ChildCount(p);
+  ASSERT_GE(before, 0);
+  for (QosProfile qos :
+       {QosProfile::kReliable10, QosProfile::kBestEffort5, QosProfile::kActionStatus}) {
+    try {
+      const Writer<wire::Twist> w(p, "rt/no such* topic", qos, "serviceid=1;", true);
+      ADD_FAILURE() << "a writer on a topic name Cyclone refuses";
+    } catch (const DdsError& e) {
+      EXPECT_NE(std::string(e.what()).find("dds_create_topic rt/no such* topic"), std::string::npos)
+          << e.what();
+    }
+    EXPECT_THROW(Reader<wire::ImageFeatures>(p, "rt/no such* topic", qos, "", true), DdsError);
+    EXPECT_EQ(ChildCount(p), before);
+  }
+  // The participant is still whole: a good pair made after the failures works.
+  const Reader<wire::Twist> in(p, "child/cmd_vel", QosProfile::kReliable10);
+  const Writer<wire::Twist> out(p, "child/cmd_vel", QosProfile::kReliable10);
+  EXPECT_GT(ChildCount(p), before);
+}
+
+TEST(Dds, WriterTimesAreReportedInSeconds) {
+  // Cyclone's writer counts its times in nanoseconds under "time_rexmit" and
+  // "time_throttle"; the child's report names them with their unit, in seconds.
+  ::unsetenv("CYCLONEDDS_URI");
+  UseLoopbackUnlessConfigured();
+  const Participant p(kTestDomain);
+  const Writer<wire::ImageFeatures> w(p, "child/features", QosProfile::kReliable10);
+  const std::map<std::string, std::uint64_t> stats = w.Statistics();
+  ASSERT_EQ(stats.count("time_rexmit"), 1u) << "Cyclone's counter names changed";
+  ASSERT_EQ(stats.count("time_throttle"), 1u);
+  ChildNodeReport r;
+  r.features_writer = stats;
+  r.features_writer["time_rexmit"] = 1'500'000'000;  // 1.5 s
+  r.features_writer["rexmit_bytes"] = 2600;
+  const nlohmann::json j = ChildReportJson(r).at("features_writer");
+  EXPECT_DOUBLE_EQ(j.at("time_rexmit_s").get<double>(), 1.5) << j.dump();
+  EXPECT_TRUE(j.contains("time_throttle_s")) << j.dump();
+  EXPECT_FALSE(j.contains("time_rexmit")) << j.dump();
+  EXPECT_FALSE(j.contains("time_throttle")) << j.dump();
+  EXPECT_EQ(j.at("rexmit_bytes").get<std::uint64_t>(), 2600u) << "counts stay counts";
 }
 
 TEST(Dds, TwistAndFeaturesMakeTheRoundTrip) {
