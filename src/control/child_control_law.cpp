@@ -7,6 +7,36 @@
 
 namespace mdock::control {
 
+namespace {
+
+// The laws command only from finite inputs: anything else (a NaN from a broken sensor or a
+// division, an infinite reading) must stop the child, never steer it.
+bool LawInputsFinite(const geometry::CameraIntrinsics& camera, const geometry::CameraMount& mount,
+                     const Features& f) {
+  return std::isfinite(camera.kx_px) && std::isfinite(camera.ky_px) &&
+         std::isfinite(camera.u0_px) && std::isfinite(camera.v0_px) &&
+         std::isfinite(mount.tilt_rad) && std::isfinite(mount.benchmark_height_m) &&
+         std::isfinite(f.uh_px) && std::isfinite(f.vh_px) && std::isfinite(f.kh) &&
+         std::isfinite(f.su_px);
+}
+
+bool TolerancesFinite(const geometry::EntryTolerances& tol, double de_m) {
+  return std::isfinite(tol.du_px) && std::isfinite(tol.dk) && std::isfinite(tol.seu_px) &&
+         std::isfinite(de_m);
+}
+
+// A command that came out not finite (an overflow of huge finite inputs) stops the child.
+ChildCommand StopUnlessFinite(const ChildCommand& c) {
+  return std::isfinite(c.v_mps) && std::isfinite(c.omega_radps) ? c : ChildCommand{};
+}
+
+// (W - 1) / 2 in double: W - 1 in int overflows for W = INT_MIN.
+double CentreColumnPx(const geometry::CameraIntrinsics& camera) {
+  return 0.5 * (static_cast<double>(camera.width_px) - 1.0);
+}
+
+}  // namespace
+
 OdometryPose IntegrateOdometry(const OdometryPose& pose, double distance_m, double yaw_rad) {
   const double mid = pose.yaw_rad + 0.5 * yaw_rad;
   return {pose.x_m + distance_m * std::cos(mid), pose.y_m + distance_m * std::sin(mid),
@@ -38,28 +68,37 @@ OdometryPose ParkGoalInK(const ParkTarget& target_M, double docked_x_M_m, double
 
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px) {
   const double omega = g.k_bearing_per_s * geometry::BearingOfIhRad(camera, uh_px);
+  // No column to steer by (an infinite one would saturate the turn); std::clamp would pass
+  // a NaN through.
+  if (!std::isfinite(uh_px) || std::isnan(omega)) return 0.0;
   return std::clamp(omega, -g.max_omega_radps, g.max_omega_radps);
 }
 
 double BearingSpeedScale(const ChildGains& g, double bearing_rad) {
-  return std::clamp(1.0 - std::fabs(bearing_rad) / g.bearing_slowdown_rad, 0.0, 1.0);
+  const double scale = 1.0 - std::fabs(bearing_rad) / g.bearing_slowdown_rad;
+  return std::isnan(scale) ? 0.0 : std::clamp(scale, 0.0, 1.0);  // no bearing: do not advance
 }
 
 double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double de_m,
                     double v_min_mps, double v_max_mps) {
-  return std::clamp(k_advance_per_s * (seu_px / su_px - 1.0) * de_m, v_min_mps, v_max_mps);
+  // su not positive or not finite (seu / su infinite or NaN): no speed to go by.
+  if (!(su_px > 0.0)) return 0.0;
+  const double v_mps =
+      std::clamp(k_advance_per_s * (seu_px / su_px - 1.0) * de_m, v_min_mps, v_max_mps);
+  return std::isfinite(v_mps) ? v_mps : 0.0;
 }
 
 ChildCommand ApproachCommand(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                              const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f) {
   ChildCommand c;
+  if (!LawInputsFinite(camera, mount, f) || !TolerancesFinite(tol, de_m)) return c;
   c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
   c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, g.approach_min_speed_mps,
                          g.approach_max_speed_mps) *
             BearingSpeedScale(g, geometry::BearingOfIhRad(camera, f.uh_px));
   c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
-  return c;
+  return StopUnlessFinite(c);
 }
 
 double SlopeAtCriterionDistance(double kh, double su_px, double seu_px) {
@@ -108,8 +147,9 @@ ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsi
                              const geometry::CameraMount& mount,
                              const geometry::EntryTolerances& tol, double de_m, const Features& f) {
   ChildCommand c;
+  if (!LawInputsFinite(camera, mount, f) || !TolerancesFinite(tol, de_m)) return c;
   c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
-  const double centre_u = 0.5 * (camera.width_px - 1);
+  const double centre_u = CentreColumnPx(camera);
   const bool centred = std::fabs(f.uh_px - centre_u) < g.matching_centre_first_px;
   const bool reached = f.su_px >= tol.seu_px;
   if (centred && !reached) {
@@ -117,11 +157,11 @@ ChildCommand MatchingCommand(const ChildGains& g, const geometry::CameraIntrinsi
                            g.matching_max_speed_mps);
   }
   c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
-  return c;
+  return StopUnlessFinite(c);
 }
 
 double FovLimitRad(const ChildGains& g, const geometry::CameraIntrinsics& camera, double su_px) {
-  const double half_width_px = 0.5 * (camera.width_px - 1);
+  const double half_width_px = CentreColumnPx(camera);
   return std::atan(std::max(0.0, half_width_px - 0.5 * su_px - g.fov_margin_px) / camera.kx_px);
 }
 
@@ -156,6 +196,7 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
                                 const geometry::EntryTolerances& tol, double de_m,
                                 const Features& f, bool matching) {
   ChildCommand c;
+  if (!LawInputsFinite(camera, mount, f) || !TolerancesFinite(tol, de_m)) return c;
   if (matching && AtGate(g, camera, mount, f)) {  // at the gate: as coordinated
     return MatchingCommand(g, camera, mount, tol, de_m, f);
   }
@@ -168,7 +209,7 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
   c.v_mps = AdvanceSpeed(g.k_advance_per_s, tol.seu_px, f.su_px, de_m, v_min, v_max) *
             BearingSpeedScale(g, aim.heading_change_rad);
   c.v_mps = std::min(c.v_mps, GateSpeedLimit(g, camera, mount, tol, f));
-  return c;
+  return StopUnlessFinite(c);
 }
 
 ChildCommand ClearingCommand(const ClearingGains& g, double obstacle_m, double obstacle_bearing_rad,
@@ -177,6 +218,12 @@ ChildCommand ClearingCommand(const ClearingGains& g, double obstacle_m, double o
   constexpr double kAheadRad = util::kPi / 3.0;  // within 60 deg of the heading
   const double away_rad = util::WrapToPi(obstacle_bearing_rad + util::kPi);
   ChildCommand c;
+  // No direction to clear in, or a clearance that is not a number: stand still. (An
+  // infinite clearance is a valid "nothing there".)
+  if (std::isnan(away_rad) || std::isnan(obstacle_m) || std::isnan(turn_clearance_m) ||
+      std::isnan(clear_ahead_m) || std::isnan(clear_behind_m)) {
+    return c;
+  }
   if (std::fabs(away_rad) <= kAheadRad) {
     c.v_mps = g.speed_mps;
     c.omega_radps = g.turn_gain_per_s * away_rad;
@@ -200,6 +247,10 @@ ChildCommand WaitingCommand(const ChildGains& g, const geometry::CameraIntrinsic
                             const geometry::CameraMount& mount, double standoff_radius_m,
                             double standoff_band_m, const Features& f) {
   ChildCommand c;
+  if (!LawInputsFinite(camera, mount, f) || !std::isfinite(standoff_radius_m) ||
+      !std::isfinite(standoff_band_m)) {
+    return c;
+  }
   c.omega_radps = SteerTowardIh(g, camera, f.uh_px);
   const double distance_m = DistanceToMotherCentreM(g, camera, mount, f);
   if (distance_m > standoff_radius_m + standoff_band_m) {
@@ -210,7 +261,7 @@ ChildCommand WaitingCommand(const ChildGains& g, const geometry::CameraIntrinsic
   } else if (distance_m < standoff_radius_m) {
     c.v_mps = -g.matching_max_speed_mps;
   }
-  return c;
+  return StopUnlessFinite(c);
 }
 
 }  // namespace mdock::control

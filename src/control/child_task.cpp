@@ -736,7 +736,13 @@ void StepBackingOffOrUndocking(const ChildTaskParams& p, const ChildInputs& in, 
 
 }  // namespace
 
-ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& in) {
+ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const ChildInputs& raw) {
+  // A non-finite step time or odometry is no reading (0): it would otherwise stay in the
+  // state (timers, odometry, the learned trim) and steer every later step by a NaN.
+  ChildInputs in = raw;
+  if (!std::isfinite(in.dt_s)) in.dt_s = 0.0;
+  if (!std::isfinite(in.odometry_distance_m)) in.odometry_distance_m = 0.0;
+  if (!std::isfinite(in.odometry_yaw_rad)) in.odometry_yaw_rad = 0.0;
   ChildStep step;
   step.next = s;
   ChildTaskState& n = step.next;
@@ -774,6 +780,10 @@ ChildStep StepChild(const ChildTaskParams& p, const ChildTaskState& s, const Chi
     }
   }
   step.command = CommandFor(p, s, n, in, usable);
+  // Whatever else overflowed on the way: a command that is not finite stops the child.
+  if (!std::isfinite(step.command.v_mps) || !std::isfinite(step.command.omega_radps)) {
+    step.command = ChildCommand{};
+  }
   n.last_command = step.command;
   UpdateCurvatureTrim(p, in, usable, step.command, n);
   return step;

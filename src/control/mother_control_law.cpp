@@ -11,6 +11,9 @@ double NormalisedSlope(const MotherGains& g, double kh, double su_px, double seu
 }
 
 double AlignOmega(const MotherGains& g, double kh, double su_px, double seu_px) {
+  // su or seu not finite: no scale to trust (NormalisedSlope takes max_su_scale for a NaN
+  // su, and seu / su saturates there for an infinite seu).
+  if (!std::isfinite(su_px) || !std::isfinite(seu_px)) return 0.0;
   const double kh_n = NormalisedSlope(g, kh, su_px, seu_px);
   if (!std::isfinite(kh_n) || std::fabs(kh_n) < g.dead_band) return 0.0;
   const double magnitude =

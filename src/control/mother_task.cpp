@@ -1,5 +1,7 @@
 #include "mdock/control/mother_task.hpp"
 
+#include <cmath>
+
 #include "mdock/util/range_check.hpp"
 #include "thresholds.hpp"
 
@@ -194,7 +196,11 @@ MotherCommand CommandFor(const MotherTaskParams& p, const MotherTaskState& n) {
 
 }  // namespace
 
-MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s, const MotherInputs& in) {
+MotherStep StepMother(const MotherTaskParams& p, const MotherTaskState& s,
+                      const MotherInputs& raw) {
+  // A non-finite step time is no time: it would stay in every timer (a NaN never times out).
+  MotherInputs in = raw;
+  if (!std::isfinite(in.dt_s)) in.dt_s = 0.0;
   MotherStep step;
   step.next = s;
   MotherTaskState& n = step.next;

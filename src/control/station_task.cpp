@@ -214,7 +214,8 @@ void Finish(StationTaskState& n, int i, ChildJob job, FailureCause failure) {
 // is its angle off the axis seen from E (eqs. 1-6 inverted from its features).
 void RememberBearing(const StationParams& p, const StationInputs& in, ChildRecord& c) {
   const Features& f = c.last.features;
-  if (!FeaturesUsable(f)) return;
+  // Without a heading of her own there is no bearing to remember.
+  if (!FeaturesUsable(f) || !std::isfinite(in.yaw_rad)) return;
   const geometry::PoseEstimate pose =
       geometry::EstimatePose(p.camera, p.mount, f.uh_px, f.vh_px, f.kh);
   if (!pose.valid) return;
@@ -362,7 +363,8 @@ void StepServing(const StationParams& p, const StationInputs& in, StationStep& s
         std::clamp(p.turn_to_gain_per_s * error_rad, -p.turn_to_max_radps, p.turn_to_max_radps);
     n.at_bearing_s = std::fabs(error_rad) < 0.05 ? n.at_bearing_s + in.dt_s : 0.0;
     if (Elapsed(n.at_bearing_s, p.turn_to_give_up_s)) n.bearing_given_up = true;
-    step.command.omega_radps = std::fabs(error_rad) < 0.02 ? 0.0 : omega;
+    // No heading this step (a NaN yaw): hold still rather than turn by a NaN.
+    step.command.omega_radps = std::isnan(error_rad) || std::fabs(error_rad) < 0.02 ? 0.0 : omega;
   }
   step.command.platform = ms.command.platform;
   step.command.platform_capsule = n.target_capsule;

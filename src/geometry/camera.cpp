@@ -8,8 +8,9 @@ CameraIntrinsics IntrinsicsFromDiagonalFov(int width_px, int height_px, double f
   CameraIntrinsics c;
   const double half_diagonal_px = 0.5 * std::hypot(width_px, height_px);
   c.kx_px = c.ky_px = half_diagonal_px / std::tan(0.5 * fov_diagonal_rad);
-  c.u0_px = 0.5 * (width_px - 1);
-  c.v0_px = 0.5 * (height_px - 1);
+  // In double: W - 1 in int overflows for W = INT_MIN.
+  c.u0_px = 0.5 * (static_cast<double>(width_px) - 1.0);
+  c.v0_px = 0.5 * (static_cast<double>(height_px) - 1.0);
   c.width_px = width_px;
   c.height_px = height_px;
   return c;

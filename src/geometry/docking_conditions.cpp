@@ -7,7 +7,8 @@ namespace mdock::geometry {
 bool EntryConditionHolds(double uh_px, double kh, double su_px, int image_width_px,
                          const EntryTolerances& tol) {
   // W/2 of the paper's continuous image coordinates is (W - 1)/2 in pixel indices.
-  const double centre_u = 0.5 * (image_width_px - 1);
+  // In double: W - 1 in int overflows for W = INT_MIN.
+  const double centre_u = 0.5 * (static_cast<double>(image_width_px) - 1.0);
   return std::fabs(kh) < tol.dk && std::fabs(uh_px - centre_u) < tol.du_px && su_px >= tol.seu_px;
 }
 

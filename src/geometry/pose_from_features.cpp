@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mdock/util/angles.hpp"
+
 namespace mdock::geometry {
 
 double HorizonRowPx(const CameraIntrinsics& camera, const CameraMount& mount) {
@@ -50,7 +52,10 @@ PoseEstimate EstimatePose(const CameraIntrinsics& camera, const CameraMount& mou
   if (!(p.ye_m > 0.0) || !std::isfinite(p.ye_m)) return p;
   p.xe_m = LateralFromColumn(camera, mount, uh_px, p.ye_m);
   p.alpha_rad = EntryAngleFromSlope(camera, mount, kh, p.xe_m, p.ye_m);
-  p.valid = std::isfinite(p.alpha_rad) && BenchmarkFacesCamera(p.pose());
+  // xe overflows for a degenerate camera (kx near 0), and atan2 rounds to 0 or pi for an
+  // edge-on slope: neither is a pose to steer by.
+  p.valid = std::isfinite(p.xe_m) && p.alpha_rad > 0.0 && p.alpha_rad < util::kPi &&
+            BenchmarkFacesCamera(p.pose());
   return p;
 }
 

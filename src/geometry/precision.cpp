@@ -1,6 +1,7 @@
 #include "mdock/geometry/precision.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "mdock/geometry/docking_conditions.hpp"
 
@@ -19,12 +20,11 @@ double BorderRowVariance(double border_offset_px) {
 }
 
 double SlopeStdDev(double dvi_px2, int su_px) {
-  double sum = 0.0;
-  for (int i = 1; i <= su_px; ++i) {
-    const double x = i - 0.5 * su_px;
-    sum += x * x;
-  }
-  return std::sqrt(dvi_px2 / sum);
+  // No column, no fitted slope. (A loop over i <= su_px overflowed for su_px = INT_MAX.)
+  if (su_px < 1) return std::numeric_limits<double>::quiet_NaN();
+  // sum_{i=1..n} (i - n/2)^2 = n (n^2 + 2) / 12, in double.
+  const double n = su_px;
+  return std::sqrt(dvi_px2 / (n * (n * n + 2.0) / 12.0));
 }
 
 double HeadingOffsetBoundRad(double eu_px, double du_px, int width_px, int height_px,

@@ -1,6 +1,10 @@
 // The child's control laws: small pure functions of the image features (the paper gives
 // none). Commands are (v forward, omega counter-clockwise = left positive); the robot
 // applies its own saturations and acceleration limits.
+//
+// Every command is finite: a law given a non-finite feature, camera, mount, tolerance or
+// distance commands zero (stop), as it does when its result overflows
+// (tests/control/non_finite_inputs_property_test.cpp).
 #pragma once
 
 #include "mdock/control/features.hpp"
@@ -87,14 +91,15 @@ OdometryPose PreDockWaypoint(const geometry::PoseEstimate& pose, double predock_
 OdometryPose ParkGoalInK(const ParkTarget& target_M, double docked_x_M_m, double docked_y_M_m,
                          const OdometryPose& undocked);
 
-// Steering by uh: omega = k * atan((u0 - uh) / kx), saturated (turn toward Ih).
+// Steering by uh: omega = k * atan((u0 - uh) / kx), saturated (turn toward Ih); 0 when uh
+// is not finite or the turn is NaN.
 double SteerTowardIh(const ChildGains& g, const geometry::CameraIntrinsics& camera, double uh_px);
 
-// Turn before advancing: 1 - |bearing| / slowdown, in [0, 1].
+// Turn before advancing: 1 - |bearing| / slowdown, in [0, 1]; 0 (do not advance) for a NaN.
 double BearingSpeedScale(const ChildGains& g, double bearing_rad);
 
 // Advancing by su: v = clamp(k (seu / su - 1) de, v_min, v_max); seu / su ~ d / de, so this
-// is k (d - de) for a head-on approach.
+// is k (d - de) for a head-on approach. 0 when su is not positive or the speed is not finite.
 double AdvanceSpeed(double k_advance_per_s, double seu_px, double su_px, double de_m,
                     double v_min_mps, double v_max_mps);
 
@@ -177,7 +182,8 @@ ChildCommand IndependentCommand(const ChildGains& g, const geometry::CameraIntri
 // beside: straight on, since turning on the spot swings the corners into it. Steering
 // turns the direction of travel away from it, but only once the obstacle is no nearer than
 // turn_clearance_m (the corners swing out when turning); never into less than
-// stop_clearance_m ahead or behind.
+// stop_clearance_m ahead or behind. Zero when the bearing is not finite or a distance is
+// NaN (an infinite clearance means nothing there).
 struct ClearingGains {
   double speed_mps = 0.08;
   double turn_gain_per_s = 1.0;

@@ -19,7 +19,8 @@ double NormalisedSlope(const MotherGains& g, double kh, double su_px, double seu
 
 // Remark 1: kh < 0 means alpha < pi/2, and turning the mother counter-clockwise turns V_E
 // counter-clockwise in {R} (alpha grows), so omega = -k kh_n (positive for kh < 0), with
-// the dead band, the minimum speed outside it and the saturation.
+// the dead band, the minimum speed outside it and the saturation. 0 when kh, su or seu is
+// not finite.
 double AlignOmega(const MotherGains& g, double kh, double su_px, double seu_px);
 
 }  // namespace mdock::control

@@ -42,7 +42,7 @@ double EntryAngleFromSlope(const CameraIntrinsics& camera, const CameraMount& mo
 
 // All three. valid is false when vh is at or below the horizon, ye is not positive, the
 // slope gives no alpha in (0, pi), or the result violates eq. 2 (the benchmark seen from
-// behind), or any input is not finite.
+// behind), or any input or xe is not finite; when valid, xe, ye and alpha are finite.
 PoseEstimate EstimatePose(const CameraIntrinsics& camera, const CameraMount& mount, double uh_px,
                           double vh_px, double kh);
 

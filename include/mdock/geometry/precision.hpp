@@ -14,7 +14,8 @@ double UhStdDevBound(double duf_px2, double min_group_size);
 // (4/3 for b = 2).
 double BorderRowVariance(double border_offset_px);
 
-// Eq. 14: Ek ~= sqrt(Dvi / sum_{i=1..su} (i - su/2)^2).
+// Eq. 14: Ek ~= sqrt(Dvi / sum_{i=1..su} (i - su/2)^2) = sqrt(12 Dvi / (su (su^2 + 2)));
+// NaN (no slope fitted) for su < 1.
 double SlopeStdDev(double dvi_px2, int su_px);
 
 // Eq. 11: |d_eps| <= arctan((3 Eu + du) / (sqrt(H^2 + W^2) / 2) tan(theta_f / 2) + tan(d_delta)).
