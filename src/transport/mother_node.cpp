@@ -41,6 +41,7 @@ struct FeatureInbox {
   // Taken and overwritten before the loop looked (her robot steps on the newest alone), or
   // cleared unread when a mission began: what became of every taken message not stepped on.
   std::uint32_t superseded = 0, cleared = 0;
+  std::uint32_t stepped = 0;  // read by her station's step (a team child's inbox)
   std::vector<double> latency_ms;
 
   FeatureInbox() { latency_ms.reserve(1 << 16); }
@@ -656,6 +657,7 @@ class MotherNode {
         in.arrived[i] = true;
         in.messages[i] = inbox.latest;
         inbox.fresh = false;
+        ++inbox.stepped;
         Observe(i, inbox.latest, inbox.latest_arrival_steady_s, now);
       } else if (actions_.seen.child[i].heard) {
         actions_.seen.child[i].age_s = now - inbox.latest_arrival_steady_s;
@@ -753,6 +755,10 @@ class MotherNode {
     for (FeatureInbox& inbox : team_.inboxes) {
       const std::lock_guard<std::mutex> team_lock(inbox.mutex);
       report->team_messages_taken += inbox.taken;
+      report->team_superseded += inbox.superseded;
+      report->team_cleared += inbox.cleared;
+      report->team_pending += inbox.fresh ? 1 : 0;
+      report->team_stepped += inbox.stepped;
       report->malformed += inbox.malformed;
       report->take_errors += inbox.take_errors;
     }

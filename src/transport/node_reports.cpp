@@ -71,7 +71,12 @@ nlohmann::json MotherReportJson(const MotherNodeReport& r) {
   if (r.mission_id != 0) {
     j["team"] = {{"mission_id", r.mission_id},
                  {"station_state", control::ToString(r.station_state)},
-                 {"messages_taken", r.team_messages_taken}};
+                 // messages_taken = superseded + cleared + pending + stepped.
+                 {"messages_taken", r.team_messages_taken},
+                 {"superseded", r.team_superseded},
+                 {"cleared", r.team_cleared},
+                 {"pending", r.team_pending},
+                 {"stepped", r.team_stepped}};
   }
   return j;
 }

@@ -99,6 +99,12 @@ TEST(DdsTeam, TwoChildrenDockWhereTheTeamDocksAndEveryProcessExitsCleanly) {
   EXPECT_EQ(stats[2]["team"]["station_state"], "done") << stats[2].dump();
   EXPECT_EQ(stats[2]["team"]["mission_id"], summary["transport"]["docking_id"]);
   EXPECT_GT(stats[2]["team"]["messages_taken"].get<int>(), 100);
+  // Each taken is accounted for exactly once.
+  const nlohmann::json& team = stats[2]["team"];
+  EXPECT_EQ(team["messages_taken"].get<int>(),
+            team["superseded"].get<int>() + team["cleared"].get<int>() +
+                team["pending"].get<int>() + team["stepped"].get<int>())
+      << team.dump();
   EXPECT_EQ(stats[2]["malformed"], 0);
 }
 

@@ -40,6 +40,13 @@ struct MotherNodeReport {
   // A team's: features messages from children on their own namespaces, the last mission
   // (0 none) and where her station ended.
   std::uint32_t team_messages_taken = 0;
+  // Each exactly one of: team_messages_taken == team_superseded + team_cleared +
+  // team_pending + team_stepped (read by a step of her station, which refuses one no newer
+  // than that child's last by its sequence number).
+  std::uint32_t team_superseded = 0;  // overwritten by a newer one before a step read it
+  std::uint32_t team_cleared = 0;     // unread when a mission began (its inbox cleared)
+  std::uint32_t team_pending = 0;     // unread when she stopped
+  std::uint32_t team_stepped = 0;
   std::uint32_t mission_id = 0;
   control::StationState station_state = control::StationState::kIdle;
   std::uint64_t bad_messages = 0;  // a proximity scan or mission she could not read
