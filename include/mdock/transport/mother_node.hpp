@@ -28,13 +28,25 @@ struct MotherNodeOptions {
 
 struct MotherNodeReport {
   control::MotherState state = control::MotherState::kLinking;
-  std::uint32_t messages_taken = 0;  // features messages taken from DDS (lifetime)
-  int accepted = 0, rejected = 0;    // by her machine, this docking (duplicate or late)
+  // The features messages, over her lifetime; each taken from DDS is exactly one of:
+  // messages_taken == superseded + pending + accepted + rejected + dropped_at_restart.
+  std::uint32_t messages_taken = 0;  // taken from DDS, well formed and hers
+  std::uint32_t superseded = 0;      // overwritten by a newer one before her step read it
+  std::uint32_t pending = 0;         // taken, not yet read by a step when she stopped (0 or 1)
+  std::uint64_t accepted = 0, rejected = 0;  // by her machine (rejected: duplicate or late)
+  std::uint64_t dropped_at_restart = 0;      // read in the step a new docking restarted her
   std::uint32_t malformed = 0, take_errors = 0;
   std::vector<double> latency_ms;  // write to take, per message (the first 65536)
   // A team's: features messages from children on their own namespaces, the last mission
   // (0 none) and where her station ended.
   std::uint32_t team_messages_taken = 0;
+  // Each exactly one of: team_messages_taken == team_superseded + team_cleared +
+  // team_pending + team_stepped (read by a step of her station, which refuses one no newer
+  // than that child's last by its sequence number).
+  std::uint32_t team_superseded = 0;  // overwritten by a newer one before a step read it
+  std::uint32_t team_cleared = 0;     // unread when a mission began (its inbox cleared)
+  std::uint32_t team_pending = 0;     // unread when she stopped
+  std::uint32_t team_stepped = 0;
   std::uint32_t mission_id = 0;
   control::StationState station_state = control::StationState::kIdle;
   std::uint64_t bad_messages = 0;  // a proximity scan or mission she could not read
