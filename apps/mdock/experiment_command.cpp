@@ -110,7 +110,8 @@ bool LoadExperimentInputs(const ExperimentArgs& a, std::optional<sim::WorldConfi
   world = LoadWorldOrReport(a.config, "experiment");
   if (world && !world->profiles.count(a.profile)) {
     std::cerr << "mdock experiment: --profile: '" << a.profile << "' is not a profile of "
-              << (a.config.empty() ? "the built-in world" : a.config) << "\n";
+              << (a.config.empty() ? "the built-in world" : a.config) << " (it has "
+              << world->ProfileNames() << ")\n";
     return false;
   }
   calibration =

@@ -73,7 +73,8 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
   if (!world) return std::nullopt;
   if (!world->profiles.count(o.profile)) {
     std::cerr << "mdock " << command << ": --profile: '" << o.profile << "' is not a profile of "
-              << (o.config.empty() ? "the built-in world" : o.config) << "\n";
+              << (o.config.empty() ? "the built-in world" : o.config) << " (it has "
+              << world->ProfileNames() << ")\n";
     return std::nullopt;
   }
   PreparedRun run{std::move(*world), {}};

@@ -115,7 +115,8 @@ std::optional<PreparedTeam> PrepareTeam(const TeamCommandOptions& o, const char*
   team.sequential = o.sequential;
   std::string error;
   if (!world->profiles.count(o.profile)) {
-    error = "--profile: '" + o.profile + "' is not a profile of the world";
+    error = "--profile: '" + o.profile + "' is not a profile of the world (it has " +
+            world->ProfileNames() + ")";
   } else if (!control::GrantPolicyFromString(o.policy, &team.mission.policy)) {
     error = "--policy: '" + o.policy + "' is not fifo, nearest or priority";
   } else if (o.children > world->world.station.capsules) {

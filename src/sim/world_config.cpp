@@ -60,6 +60,12 @@ const NoiseProfile& WorldConfig::Profile(const std::string& name) const {
   return it->second;
 }
 
+std::string WorldConfig::ProfileNames() const {
+  std::string names;
+  for (const auto& [name, profile] : profiles) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
 std::vector<std::string> WorldConfig::Validate() const {
   std::vector<std::string> p = util::ValidateFields(*this);
   for (const char* name : {"realistic", "harsh", "ideal"}) {

@@ -132,7 +132,9 @@ TEST(SimulateCommand, BadInputIsOneLineAndNonZero) {
       {"simulate --child=1,x,3" + kWorld, "'x' is not a finite number"},
       {"simulate --child=nan,1,3" + kWorld, "is not a finite number"},
       {"simulate --child=1,1,1e9" + kWorld, "--child: 1e9 is out of range"},
-      {"simulate --profile foggy" + kWorld, "'foggy' is not a profile"},
+      {"simulate --profile foggy" + kWorld,
+       "'foggy' is not a profile of " MDOCK_SOURCE_DIR "/config/world.yaml (it has harsh, ideal, "
+       "realistic)"},
       {"simulate --config " + bad_world, "world.child.length_m: must be in"},
       {"simulate --config " + no_calibration, "missing.yaml: cannot open the file"},
       {"simulate --calibration " + bad_calibration + kWorld, "calibration.flist[0].su_px: missing"},

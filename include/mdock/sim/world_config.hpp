@@ -47,6 +47,8 @@ struct WorldConfig {
   std::map<std::string, NoiseProfile> profiles;  // at least "realistic", "harsh" and "ideal"
   // The named profile; throws std::invalid_argument for one the file does not define.
   const NoiseProfile& Profile(const std::string& name) const;
+  // The profiles' names, ", "-separated in order ("harsh, ideal, realistic"), for messages.
+  std::string ProfileNames() const;
   // The task machines' gains, speeds and timeouts (the `control` section). The camera,
   // mount, tolerances, calibration and the station's geometry are filled in from the rest
   // of the world by robot::ChildTaskParamsFor / MotherTaskParamsFor; what is set here is
