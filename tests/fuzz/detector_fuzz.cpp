@@ -27,16 +27,23 @@ using mdock::fuzz::FuzzInput;
 bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // Every field a caller reads, but the wall time and whether the window held it.
-bool SameResult(const Detection& a, const Detection& b) {
+// Every field of the benchmark found: what a tracked detection must share with the full
+// search (its candidate and group counts are the window's search, not the frame's).
+bool SameBenchmark(const Detection& a, const Detection& b) {
   return a.status == b.status && SameBits(a.uh_px, b.uh_px) && SameBits(a.vh_px, b.vh_px) &&
          SameBits(a.kh, b.kh) && a.su_px == b.su_px && a.ng == b.ng &&
-         a.num_candidates == b.num_candidates && a.num_groups == b.num_groups &&
          a.border_left == b.border_left && a.border_right == b.border_right &&
          SameBits(a.fit_rms_px, b.fit_rms_px) && SameBits(a.kv, b.kv) &&
          a.kv_measured == b.kv_measured && a.vertical_points == b.vertical_points &&
          SameBits(a.vertical_fit_rms_px, b.vertical_fit_rms_px) &&
          SameBits(a.kh_roll_corrected, b.kh_roll_corrected) &&
          a.capacity_exceeded == b.capacity_exceeded;
+}
+
+// ... and the search's own counts as well.
+bool SameResult(const Detection& a, const Detection& b) {
+  return SameBenchmark(a, b) && a.num_candidates == b.num_candidates &&
+         a.num_groups == b.num_groups;
 }
 
 struct Detectors {
@@ -91,7 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Check(SameResult(fast->Detect(view), expected), "fast detector differs from the reference");
   }
   // The window's arithmetic is the same at every level: the best one's.
-  Check(SameResult(detectors.fast.back()->DetectTracked(view, previous), expected),
+  // Accepted in the window, it counts only the window's candidates and groups; fallen back
+  // to the full frame, it is that search's result whole.
+  const Detection tracked = detectors.fast.back()->DetectTracked(view, previous);
+  Check(tracked.tracked ? SameBenchmark(tracked, expected) : SameResult(tracked, expected),
         "tracked detection differs from the full search");
   if (view.Check() == ImageViewError::kOk &&
       StreamingDetector::Validate(DetectorParams{}, width, height, format, {}).empty()) {

@@ -45,7 +45,8 @@ class Detector {
   Detection Detect(const ImageView& image);
 
   // Searches a window around the previous detection first and falls back to the whole
-  // frame; identical to Detect() when the benchmark lies inside the window.
+  // frame; identical to Detect() when the benchmark lies inside the window, but for
+  // num_candidates and num_groups, which count the window's search when `tracked` is set.
   Detection DetectTracked(const ImageView& image, const Detection& previous);
 
   // Grows the working memory for frames up to this size, so that even the first such
