@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <opencv2/core/utils/logger.hpp>
@@ -164,27 +165,51 @@ Header ParseBmp(const std::vector<std::uint8_t>& b) {
   return h;
 }
 
+// The next number of a PNM header, read as OpenCV 4.6's PxM decoder reads it (so that the
+// sizes checked here are the ones it will allocate): whitespace and '#' comments (to the end
+// of the line) are skipped before the digits, and the one character after them is consumed,
+// even a '#' ("882#85" is 882, then 85). Anything else, or past the end: -1. A number
+// beyond int64 saturates (no overflow; the side check below refuses it).
+long long ReadPnmNumber(const std::vector<std::uint8_t>& b, std::size_t& at) {
+  const auto space = [](int c) { return c == ' ' || (c >= '\t' && c <= '\r'); };
+  while (at < b.size() && !std::isdigit(b[at])) {
+    if (b[at] == '#') {
+      while (at < b.size() && b[at] != '\n' && b[at] != '\r') ++at;
+      ++at;  // the end of the comment
+    } else if (space(b[at])) {
+      ++at;
+    } else {
+      return -1;
+    }
+  }
+  if (at >= b.size()) return -1;
+  long long value = 0;
+  constexpr long long kMax = std::numeric_limits<long long>::max();
+  for (; at < b.size() && std::isdigit(b[at]); ++at) {
+    const int digit = b[at] - '0';
+    value = value > (kMax - digit) / 10 ? kMax : value * 10 + digit;
+  }
+  ++at;  // the character after the digits, whatever it is
+  return value;
+}
+
 Header ParsePnm(const std::vector<std::uint8_t>& b) {
   Header h;
   h.kind = "pnm";
-  std::string text(b.begin(),
-                   b.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(b.size(), 512)));
-  // Drop comments, then read magic, width, height, maxval.
-  std::string cleaned;
-  bool comment = false;
-  for (char c : text) {
-    if (c == '#') comment = true;
-    if (c == '\n') comment = false;
-    cleaned += comment ? ' ' : c;
+  const char magic = static_cast<char>(b[1]);  // '1'..'6', checked by the caller
+  const bool bitmap = magic == '1' || magic == '4';
+  std::size_t at = 2;
+  if (at < b.size() && !std::isspace(b[at]) && b[at] != '#') {
+    h.problem = "corrupt PPM/PGM header";
+    return h;
   }
-  std::istringstream in(cleaned);
-  std::string magic;
-  long long maxval = 0;
+  h.width = ReadPnmNumber(b, at);
+  h.height = ReadPnmNumber(b, at);
+  const long long maxval = bitmap ? 1 : ReadPnmNumber(b, at);
   // A side beyond 2^24 px is no camera's, and bounds the byte count below well inside
   // int64 (2^24 * 2^24 * 3 * 2 < 2^63): nothing can overflow.
   constexpr long long kMaxSidePx = 1LL << 24;
-  if (!(in >> magic >> h.width >> h.height >> maxval) || h.width <= 0 || h.height <= 0 ||
-      maxval <= 0 || maxval > 65535) {
+  if (h.width <= 0 || h.height <= 0 || maxval <= 0 || maxval > 65535) {
     h.problem = "corrupt PPM/PGM header";
     return h;
   }
@@ -194,12 +219,19 @@ Header ParsePnm(const std::vector<std::uint8_t>& b) {
     return h;
   }
   h.size_known = true;
-  if (magic == "P6" || magic == "P5") {
-    const long long channels = magic == "P6" ? 3 : 1;
-    const long long bytes = h.width * h.height * channels * (maxval > 255 ? 2 : 1);
-    if (static_cast<long long>(b.size()) < bytes)
-      h.problem = "truncated PPM/PGM (pixel data short)";
+  // The raw formats' pixel data has a known size: a file shorter than that is refused
+  // before anything is allocated for it (a 50-byte file must not claim 60 Mpx).
+  long long bytes = 0;
+  if (magic == '6' || magic == '5') {
+    const long long channels = magic == '6' ? 3 : 1;
+    bytes = h.width * h.height * channels * (maxval > 255 ? 2 : 1);
+  } else if (magic == '4') {
+    bytes = (h.width + 7) / 8 * h.height;
+  } else {
+    bytes = h.width * h.height * (magic == '3' ? 3 : 1);  // ASCII: at least a digit each
   }
+  if (static_cast<long long>(b.size()) - static_cast<long long>(std::min(at, b.size())) < bytes)
+    h.problem = "truncated PPM/PGM (pixel data short)";
   return h;
 }
 

@@ -154,6 +154,33 @@ TEST_F(FeaturesCommand, APpmHeaderOfAbsurdSizeIsRefusedWithoutOverflow) {
       << r.err;
 }
 
+TEST_F(FeaturesCommand, APnmHeaderIsReadAsOpenCvReadsItAndShortPixelDataIsRefused) {
+  // OpenCV's PxM reader ends a number at any character and consumes it, so "882#855257"
+  // is 882 wide and 855257 high there (a '#' right after digits starts no comment): the
+  // check must see the size OpenCV would allocate (a fuzz finding: 52 bytes that decoded
+  // to hundreds of MB).
+  std::ofstream(dir_ / "bomb.pbm") << "P4 882#855257P3 8\n6 5\n";
+  // Within the size caps but far more pixels than the file holds: refused unread.
+  std::ofstream(dir_ / "short.pbm") << "P4 4000#5000\n" << std::string(100, '\xff');
+  std::ofstream(dir_ / "short.pgm") << "P5\n# a comment line\n640 480\n255\n"
+                                    << std::string(1000, 'x');
+  // A comment line between the fields, and the data in full: decodes.
+  std::ofstream(dir_ / "ok.pgm") << "P5\n# a comment line\n8 8\n255\n" << std::string(64, 'x');
+  const CliResult r = RunMdock("features " + P("bomb.pbm") + " " + P("short.pbm") + " " +
+                               P("short.pgm") + " " + P("ok.pgm"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(CountLines(r.err), 3) << r.err;
+  EXPECT_NE(r.err.find(P("bomb.pbm") + ": image too large (882x855257;"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(P("short.pbm") + ": truncated PPM/PGM (pixel data short)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(P("short.pgm") + ": truncated PPM/PGM (pixel data short)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find(P("ok.pgm")), std::string::npos) << r.err;
+}
+
 TEST_F(FeaturesCommand, VideoGivesOneLinePerFrame) {
   const std::string video = P("clip.avi");
   cv::VideoWriter writer(video, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10,
