@@ -99,17 +99,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // The window's arithmetic is the same at every level: the best one's.
   // Accepted in the window, it counts only the window's candidates and groups, and where
-  // the frame holds groups the window did not see, it keeps the benchmark it follows (the
-  // full search may choose another as large); fallen back to the full frame, it is that
+  // the frame holds candidates the window did not see, it keeps the benchmark it follows
+  // (the full search may choose another group); fallen back to the full frame, it is that
   // search's result whole.
   const Detection tracked = detectors.fast.back()->DetectTracked(view, previous);
   if (!tracked.tracked) {
     Check(SameResult(tracked, expected), "tracked detection differs from the full search");
-  } else if (tracked.num_groups == expected.num_groups) {
+  } else if (tracked.num_candidates == expected.num_candidates) {
     Check(SameBenchmark(tracked, expected), "tracked detection differs from the full search");
   } else {
-    Check(tracked.found() && tracked.num_groups < expected.num_groups,
-          "a tracked detection saw groups the full search did not");
+    Check(tracked.found() && tracked.num_candidates < expected.num_candidates,
+          "a tracked detection saw candidates the full search did not");
   }
   if (view.Check() == ImageViewError::kOk &&
       StreamingDetector::Validate(DetectorParams{}, width, height, format, {}).empty()) {

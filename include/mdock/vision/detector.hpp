@@ -47,8 +47,8 @@ class Detector {
   // Searches a window around the previous detection first and falls back to the whole
   // frame; identical to Detect() when the benchmark lies inside the window, but for
   // num_candidates and num_groups, which count the window's search when `tracked` is set.
-  // A frame with another benchmark-like group outside the window: the one inside is kept
-  // (tracking follows the benchmark it had, where Detect() may choose the other).
+  // A frame with candidates outside the window: the benchmark inside is kept (tracking
+  // follows the benchmark it had, where Detect() may choose another group).
   Detection DetectTracked(const ImageView& image, const Detection& previous);
 
   // Grows the working memory for frames up to this size, so that even the first such
