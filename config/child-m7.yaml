@@ -5,3 +5,8 @@
 # compares them). A frame with more groups says capacity_exceeded.
 detector:
   max_groups: 64
+  rotated_check: false        # the streaming detector has the axis-aligned check only
+  small_check_offset_px: 0    # and searches at check_offset_px only
+  white_balance: false        # and classifies rows before the frame's white balance is known
+  check_blocks: false         # and keeps no pixels of the blocks to look at
+  subpixel_ends: false        # nor beyond the border's ends

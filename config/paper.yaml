@@ -24,6 +24,7 @@ detector:
   border_max_gap_px: 2        # columns without a border point before a side stops
   min_border_points_per_side: 3
   max_fit_rms_px: 1.2         # border points must fit one line to this RMS
+  colours: paper              # section 3.1's colour rule: one ratio, one minimum
   dominance_ratio: 1.5        # main component exceeds both others by this ratio
   min_intensity: 40           # main component at least this bright (0-255)
   max_candidates: 8192        # fixed capacities: no allocation per frame

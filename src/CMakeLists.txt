@@ -2,7 +2,9 @@
 add_library(mdock_core
   vision/image_view.cpp
   vision/frame_spec.cpp
+  vision/colour_calibration.cpp
   vision/colour_rule.cpp
+  vision/white_balance.cpp
   vision/detector.cpp
   vision/mask_classify.cpp
   vision/classify_portable.cpp

@@ -164,7 +164,7 @@ Frame Convert(const Frame& rgb, PixelFormat to) {
 void PrintJson(const std::string& file, const char* kernel, const Detection& d) {
   std::printf(
       "{\"file\":\"%s\",\"simd\":\"%s\",\"status\":\"%s\",\"found\":%s,\"uh_px\":%.17g,"
-      "\"vh_px\":%.17g,\"kh\":%.17g,\"su_px\":%d,\"ng\":%d,\"num_candidates\":%d,"
+      "\"vh_px\":%.17g,\"kh\":%.17g,\"su_px\":%.17g,\"ng\":%d,\"num_candidates\":%d,"
       "\"num_groups\":%d,\"border_left\":%d,\"border_right\":%d,\"fit_rms_px\":%.17g,"
       "\"kv\":%.17g,\"kv_measured\":%s,\"vertical_points\":%d,\"vertical_fit_rms_px\":%.17g,"
       "\"kh_roll_corrected\":%.17g,\"capacity_exceeded\":%s}\n",
@@ -324,8 +324,8 @@ int main(int argc, char** argv) {
     if (!streaming || streaming->width_px() != f.width_px ||
         streaming->height_px() != f.height_px || streaming->format() != f.format) {
       if (streaming) ReportStreamingPeaks(*streaming);
-      streaming = std::make_unique<mdock::vision::StreamingDetector>(DetectorParams{}, f.width_px,
-                                                                     f.height_px, f.format);
+      streaming = std::make_unique<mdock::vision::StreamingDetector>(
+          mdock::vision::StreamingParams({}), f.width_px, f.height_px, f.format);
     }
     PrintJson(path, "stream", streaming->Detect(view));
   }

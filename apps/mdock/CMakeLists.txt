@@ -1,5 +1,5 @@
 add_executable(mdock main.cpp features_command.cpp precision_command.cpp synth_command.cpp accuracy_command.cpp
-  calibrate_command.cpp simulate_command.cpp team_command.cpp experiment_command.cpp run_options.cpp team_options.cpp config_command.cpp)
+  calibrate_command.cpp calibrate_colours_command.cpp simulate_command.cpp team_command.cpp experiment_command.cpp run_options.cpp team_options.cpp config_command.cpp)
 target_include_directories(mdock PRIVATE ${PROJECT_SOURCE_DIR}/apps/common)
 target_link_libraries(mdock PRIVATE mdock::core mdock::config mdock::io mdock::synth mdock::sim mdock::experiments
   CLI11::CLI11 nlohmann_json::nlohmann_json)

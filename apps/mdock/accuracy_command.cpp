@@ -14,43 +14,26 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "commands.hpp"
+#include "config_option.hpp"
+#include "data_path.hpp"
 #include "mdock/synth/accuracy_report.hpp"
 #include "mdock/synth/benchmark_scene.hpp"
 #include "mdock/synth/real_world.hpp"
 #include "mdock/vision/detector.hpp"
 #include "option_checks.hpp"
 
-#ifndef MDOCK_SOURCE_DIR
-#define MDOCK_SOURCE_DIR "."
-#endif
-#ifndef MDOCK_INSTALLED_DATA
-#define MDOCK_INSTALLED_DATA "share/mdock"
-#endif
-
 namespace mdock::app {
 
 namespace {
-
-// A data file of the real-world corpus: an installed mdock (PREFIX/bin/mdock) has them in
-// PREFIX/share/mdock/real_world; a built one, in the sources it was built from.
-std::string DataPath(const char* name) {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path installed =
-        exe.parent_path().parent_path() / MDOCK_INSTALLED_DATA / "real_world" / name;
-    if (std::filesystem::is_regular_file(installed, ec)) return installed.string();
-  }
-  return std::string(MDOCK_SOURCE_DIR) + "/data/real_world/" + name;
-}
 
 struct AccuracyOptions {
   bool real_world = false;
   int positives = 2000, negatives = 330, decoys = 100;
   std::uint64_t seed = 2026;
   double min_width_px = 10, max_roll_deg = 45, max_border_tilt_deg = 45;
-  std::string paints = DataPath("paints.csv");
-  std::string backgrounds = DataPath("backgrounds.csv");
+  std::string paints = RealWorldDataPath("paints.csv");
+  std::string backgrounds = RealWorldDataPath("backgrounds.csv");
+  std::string config;       // the detector's parameters (default: the built-in ones)
   std::string out_dir;      // accuracy.txt and frames.csv
   std::string save_misses;  // PNGs of missed positives and false positives
 };
@@ -70,9 +53,29 @@ bool SameDetection(const vision::Detection& a, const vision::Detection& b) {
 }
 
 struct Detectors {
-  vision::Detector fast{vision::DetectorParams{}, vision::DetectorImpl::kFast};
-  vision::Detector reference{vision::DetectorParams{}, vision::DetectorImpl::kReference};
+  explicit Detectors(const vision::DetectorParams& p)
+      : fast(p, vision::DetectorImpl::kFast), reference(p, vision::DetectorImpl::kReference) {}
+  vision::Detector fast;
+  vision::Detector reference;
 };
+
+// What the title says of the detector's parameters.
+std::string DescribeParams(const vision::DetectorParams& p, const std::string& config) {
+  char buf[256];
+  if (p.colours == "paper") {
+    std::snprintf(buf, sizeof buf, "colours paper (ratio %g, min %d)", p.dominance_ratio,
+                  p.min_intensity);
+  } else {
+    std::snprintf(buf, sizeof buf, "colours paints (R/G %g R/B %g G/R %g G/B %g, min %d/%d)",
+                  p.red_over_green, p.red_over_blue, p.green_over_red, p.green_over_blue,
+                  p.red_min_intensity, p.green_min_intensity);
+  }
+  std::string s = std::string(config.empty() ? "built-in DetectorParams" : config) + ": " + buf;
+  s += p.rotated_check ? ", rotated check" : ", axis-aligned check only";
+  s += ", offsets " + std::to_string(p.check_offset_px);
+  if (p.small_check_offset_px > 0) s += " and " + std::to_string(p.small_check_offset_px);
+  return s;
+}
 
 synth::FrameRecord Measure(Detectors& d, const synth::SyntheticFrame& f) {
   synth::FrameRecord r;
@@ -118,7 +121,11 @@ int Run(const AccuracyOptions& opt) {
       return 2;
     }
   }
-  Detectors detectors;
+  const auto cfg = LoadConfigOrReport(opt.config, "accuracy");
+  if (!cfg) return 2;
+  const vision::DetectorParams& params = cfg->system.detector;
+  Detectors detectors(params);
+  const std::string described = DescribeParams(params, opt.config);
   std::vector<synth::FrameRecord> records;
   std::string title;
   auto progress = [](std::size_t done, std::size_t total) {
@@ -157,15 +164,15 @@ int Run(const AccuracyOptions& opt) {
       records.push_back(r);
       progress(i + 1, specs.size());
     }
-    char buf[512];
+    char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "real-world corpus, seed %llu: %d positives (su >= %g px, roll <= %g deg, border "
                   "tilt <= %g deg), %d negatives, %d decoys; %zu photos, %zu reds, %zu greens "
-                  "(%s, %s); default DetectorParams, fast (%s) and reference detectors",
+                  "(%s, %s); %s; fast (%s) and reference detectors",
                   static_cast<unsigned long long>(opt.seed), opt.positives, opt.min_width_px,
                   opt.max_roll_deg, opt.max_border_tilt_deg, opt.negatives, opt.decoys,
                   library.photos.size(), library.reds.size(), library.greens.size(),
-                  opt.paints.c_str(), opt.backgrounds.c_str(),
+                  opt.paints.c_str(), opt.backgrounds.c_str(), described.c_str(),
                   vision::ToString(detectors.fast.simd_level()));
     title = buf;
   } else {
@@ -190,13 +197,13 @@ int Run(const AccuracyOptions& opt) {
       records.push_back(r);
       progress(i + 1, specs.size());
     }
-    char buf[512];
+    char buf[1024];
     std::snprintf(buf, sizeof buf,
                   "synthetic corpus (mdock synth), seed %llu: %d positives (border tilt <= %g "
-                  "deg), %d negatives, %d decoys; default DetectorParams, fast (%s) and "
-                  "reference detectors",
+                  "deg), %d negatives, %d decoys; %s; fast (%s) and reference detectors",
                   static_cast<unsigned long long>(opt.seed), opt.positives, opt.max_border_tilt_deg,
-                  opt.negatives, opt.decoys, vision::ToString(detectors.fast.simd_level()));
+                  opt.negatives, opt.decoys, described.c_str(),
+                  vision::ToString(detectors.fast.simd_level()));
     title = buf;
   }
   const std::string tables = synth::FormatAccuracyTables(records, title);
@@ -245,6 +252,9 @@ void AddAccuracyCommand(CLI::App& app, int& exit_code) {
       ->check(FiniteInRange(0, 90));
   cmd->add_option("--paints", opt->paints, "Real world: the paint table (CSV)");
   cmd->add_option("--backgrounds", opt->backgrounds, "Real world: the photo list (CSV)");
+  cmd->add_option("--config", opt->config,
+                  "The detector's parameters (a YAML file with a detector section, as `mdock "
+                  "calibrate colours --out` writes; config/paper.yaml for the paper's rule)");
   cmd->add_option("--out", opt->out_dir, "Directory for accuracy.txt and frames.csv");
   cmd->add_option("--save-misses", opt->save_misses,
                   "Directory for PNGs of missed positives and false positives");

@@ -63,7 +63,11 @@ void AddCalibrateCommand(CLI::App& app, int& exit_code) {
                   "World file (default: the built-in config/world.yaml values)");
   cmd->add_option("--out", o->out, "Write the calibration YAML here (default: print it)");
   cmd->add_flag("--json", o->json, "Print the samples as one JSON object instead of a table");
-  cmd->callback([o, &exit_code] { exit_code = Calibrate(*o); });
+  CLI::App* colours = AddCalibrateColoursCommand(*cmd, exit_code);
+  // `calibrate colours` is its own command: the world's calibration does not run after it.
+  cmd->callback([o, colours, &exit_code] {
+    if (!colours->parsed()) exit_code = Calibrate(*o);
+  });
 }
 
 }  // namespace mdock::app

@@ -10,6 +10,8 @@ void AddPrecisionCommand(CLI::App& app, int& exit_code);
 void AddSynthCommand(CLI::App& app, int& exit_code);
 void AddAccuracyCommand(CLI::App& app, int& exit_code);
 void AddCalibrateCommand(CLI::App& app, int& exit_code);
+// `calibrate colours`, under the calibrate command; returns it.
+CLI::App* AddCalibrateColoursCommand(CLI::App& calibrate, int& exit_code);
 void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddTeamCommand(CLI::App& app, int& exit_code);
 void AddExperimentCommand(CLI::App& app, int& exit_code);

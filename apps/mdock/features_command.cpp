@@ -89,7 +89,7 @@ class FrameProcessor {
   // The table's header (not with --json).
   void PrintHeader() const {
     if (opt_.json) return;
-    std::printf("%-32s %5s %5s %8s %8s %9s %5s %4s  %s\n", "file", "frame", "found", "uh", "vh",
+    std::printf("%-32s %5s %5s %8s %8s %9s %6s %4s  %s\n", "file", "frame", "found", "uh", "vh",
                 "kh", "su", "NG", "status");
   }
 
@@ -104,10 +104,10 @@ class FrameProcessor {
           "%s\n",
           ToJson(f, d, control::FeaturesFromDetection(d, camera_, tilt_rad_)).dump().c_str());
     } else if (d.found()) {
-      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %5d %4d  %s\n", f.file.c_str(), f.frame, "yes",
+      std::printf("%-32s %5d %5s %8.2f %8.2f %9.5f %6.2f %4d  %s\n", f.file.c_str(), f.frame, "yes",
                   d.uh_px, d.vh_px, d.kh, d.su_px, d.ng, vision::ToString(d.status));
     } else {
-      std::printf("%-32s %5d %5s %8s %8s %9s %5s %4d  %s\n", f.file.c_str(), f.frame, "no", "-",
+      std::printf("%-32s %5d %5s %8s %8s %9s %6s %4d  %s\n", f.file.c_str(), f.frame, "no", "-",
                   "-", "-", "-", d.ng, vision::ToString(d.status));
     }
     std::fflush(stdout);

@@ -39,7 +39,7 @@ cv::Mat DrawDetectionOverlay(const cv::Mat& bgr, const vision::Detection& d,
     const cv::Point2d a(min_u, mean_v + d.kh * (min_u - mean_u));
     const cv::Point2d b(max_u, mean_v + d.kh * (max_u - mean_u));
     cv::line(out, a, b, cv::Scalar(255, 0, 255), 1, cv::LINE_AA);
-    std::snprintf(text, sizeof text, "uh=%.1f su=%d kh=%.4f NG=%d", d.uh_px, d.su_px, d.kh, d.ng);
+    std::snprintf(text, sizeof text, "uh=%.1f su=%.1f kh=%.4f NG=%d", d.uh_px, d.su_px, d.kh, d.ng);
   } else {
     std::snprintf(text, sizeof text, "not found (%s, NG=%d)", vision::ToString(d.status), d.ng);
   }

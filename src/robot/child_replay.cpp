@@ -140,6 +140,8 @@ class KeyValueWriter {
       return std::to_string(static_cast<long long>(value));
     } else if constexpr (std::is_integral_v<T>) {
       return std::to_string(static_cast<long long>(value));
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      return value;  // a name from a field's choices: one word
     } else {
       static_assert(sizeof(T) == 0, "a field type robot.txt does not write");
     }
@@ -163,6 +165,13 @@ class KeyValueReader {
     const auto it = values_.find(key);
     if (it == values_.end()) {
       problem_ = "robot.txt: no '" + key + "'";
+      return;
+    }
+    if constexpr (std::is_same_v<T, std::string>) {
+      value = it->second;
+      if (value.empty() || value.find_first_of(" \t") != std::string::npos) {
+        problem_ = "robot.txt: '" + key + "' is not a value";
+      }
       return;
     }
     Fields f{it->second.c_str()};

@@ -72,7 +72,7 @@ void DrawCameraOverlay(const CameraDetection& seen, cv::Mat& bgr, double image_t
   // The points over the line and the ring, so that each shows.
   Dots(bgr, seen.vertical_border_points, k, cv::Scalar(0, 255, 255));
   Dots(bgr, border, k, cv::Scalar(255, 255, 0));
-  std::snprintf(text, sizeof text, "Ih (%.1f, %.1f) px  su %d px  NG %d", d->uh_px, d->vh_px,
+  std::snprintf(text, sizeof text, "Ih (%.1f, %.1f) px  su %.1f px  NG %d", d->uh_px, d->vh_px,
                 d->su_px, d->ng);
   OutlinedText(bgr, text, first_line, scale);
   std::snprintf(text, sizeof text, "kh %+.4f raw, %+.4f roll-corrected", d->kh, seen.kh_corrected);

@@ -44,27 +44,28 @@ std::string BinLabel(const double (&edges)[N], int bin) {
 // what was found, and why the rest were missed.
 std::string Row(const std::string& label, const std::vector<FrameRecord>& rows) {
   const AccuracySummary s = Summarise(rows);
-  int misses[6] = {};
+  int misses[7] = {};
   for (const FrameRecord& r : rows)
     if (r.kind == FrameKind::kPositive && r.fast != DetectStatus::kFound)
       ++misses[static_cast<int>(r.fast)];
   char buf[256];
   const double rate = s.positives > 0 ? 100.0 * s.found / s.positives : 0.0;
   std::snprintf(buf, sizeof buf,
-                "  %-24s %5d/%-5d %6.1f %%  %7.3f  %7.3f  %6.2f %%   %4d %4d %4d %4d\n",
+                "  %-24s %5d/%-5d %6.1f %%  %7.3f  %7.3f  %6.2f %%   %4d %4d %4d %4d %4d\n",
                 label.c_str(), s.found, s.positives, rate, s.median_du_px, s.median_dv_px,
                 100.0 * s.median_su_rel_err, misses[static_cast<int>(DetectStatus::kNoCandidates)],
                 misses[static_cast<int>(DetectStatus::kGroupTooSmall)],
                 misses[static_cast<int>(DetectStatus::kTooFewBorderPoints)],
-                misses[static_cast<int>(DetectStatus::kPoorBorderFit)]);
+                misses[static_cast<int>(DetectStatus::kPoorBorderFit)],
+                misses[static_cast<int>(DetectStatus::kNotAChecker)]);
   return buf;
 }
 
 std::string Header(const std::string& what) {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%s\n  %-24s %11s %8s  %7s  %7s  %8s   %4s %4s %4s %4s\n",
+  std::snprintf(buf, sizeof buf, "%s\n  %-24s %11s %8s  %7s  %7s  %8s   %4s %4s %4s %4s %4s\n",
                 what.c_str(), "", "found", "rate", "med|du|", "med|dv|", "med|dsu|", "noc", "tiny",
-                "bord", "fit");
+                "bord", "fit", "chk");
   return buf;
 }
 

@@ -3,8 +3,8 @@
 // RGB888/BGR888, 32 pixels (96 bytes) a block: three loads, vperm2i128 so that each
 // 128-bit lane holds 48 consecutive bytes (16 pixels), then three pshufb and two ors a
 // channel deinterleave in pixel order. Bytes classify as in the SSE2 kernel: c dominates
-// iff c > t(m) = max(min(255, floor(ratio_q5 * m / 32)), min_intensity - 1), with
-// floor(ratio_q5 * m / 32) from mulhi_epu16 on the even and odd bytes.
+// x and y iff c > max(T(qx, x), T(qy, y), min - 1), T(q, x) = min(255, floor(q x / 32))
+// from mulhi_epu16 on the even and odd bytes.
 // RGB565 and YUYV decode in 16-bit lanes, as in the SSE2 kernel.
 #include <immintrin.h>
 
@@ -13,7 +13,7 @@
 namespace mdock::vision {
 namespace {
 
-using classify_detail::ClampedMinIntensity;
+using classify_detail::ClampedMin;
 using classify_detail::RowBytes;
 
 inline __m256i Load(const std::uint8_t* p) {
@@ -45,18 +45,27 @@ constexpr Shuffles MakeShuffles() {
 
 constexpr Shuffles kShuffles = MakeShuffles();
 
+inline __m256i MinMinusOne8(int min_intensity) {
+  const int mi = ClampedMin(min_intensity);
+  return _mm256_set1_epi8(static_cast<char>(mi > 0 ? mi - 1 : 0));
+}
+
 struct Rule8 {
   __m256i s[3][3];
-  __m256i q8, mi8, hi_byte, c255;
+  __m256i q8_rg, q8_rb, q8_gr, q8_gb;  // the pairs' ratio_q5 * 8 in u16 lanes
+  __m256i mi8_red, mi8_grn, hi_byte, c255;
   explicit Rule8(const ColourRule& rule) {
     for (int o = 0; o < 3; ++o) {
       for (int j = 0; j < 3; ++j) {
         s[o][j] = _mm256_load_si256(reinterpret_cast<const __m256i*>(kShuffles.s[o][j]));
       }
     }
-    q8 = Set16(rule.ratio_q5 * 8);
-    const int mi = ClampedMinIntensity(rule);
-    mi8 = _mm256_set1_epi8(static_cast<char>(mi > 0 ? mi - 1 : 0));
+    q8_rg = Set16(rule.red_over_green_q5 * 8);
+    q8_rb = Set16(rule.red_over_blue_q5 * 8);
+    q8_gr = Set16(rule.green_over_red_q5 * 8);
+    q8_gb = Set16(rule.green_over_blue_q5 * 8);
+    mi8_red = MinMinusOne8(rule.red_min);
+    mi8_grn = MinMinusOne8(rule.green_min);
     hi_byte = Set16(0xFF00);
     c255 = Set16(255);
   }
@@ -68,14 +77,19 @@ inline __m256i Channel(__m256i x0, __m256i x1, __m256i x2, const __m256i* s) {
       _mm256_shuffle_epi8(x2, s[2]));
 }
 
-// Movemask of the pixels where c does NOT dominate x and y.
-inline std::uint32_t NotDominant8(__m256i c, __m256i x, __m256i y, const Rule8& k) {
-  const __m256i m = _mm256_max_epu8(x, y);
-  const __m256i t_even = _mm256_mulhi_epu16(_mm256_slli_epi16(m, 8), k.q8);
-  const __m256i t_odd = _mm256_mulhi_epu16(_mm256_and_si256(m, k.hi_byte), k.q8);
-  __m256i t = _mm256_or_si256(_mm256_min_epi16(t_even, k.c255),
-                              _mm256_slli_epi16(_mm256_min_epi16(t_odd, k.c255), 8));
-  t = _mm256_max_epu8(t, k.mi8);
+// min(255, floor(q x / 32)) in bytes, q8 = q * 8 in u16 lanes.
+inline __m256i Threshold8(__m256i x, __m256i q8, const Rule8& k) {
+  const __m256i t_even = _mm256_mulhi_epu16(_mm256_slli_epi16(x, 8), q8);
+  const __m256i t_odd = _mm256_mulhi_epu16(_mm256_and_si256(x, k.hi_byte), q8);
+  return _mm256_or_si256(_mm256_min_epi16(t_even, k.c255),
+                         _mm256_slli_epi16(_mm256_min_epi16(t_odd, k.c255), 8));
+}
+
+// Movemask of the pixels where c does NOT dominate x (by qx) and y (by qy).
+inline std::uint32_t NotDominant8(__m256i c, __m256i x, __m256i qx, __m256i y, __m256i qy,
+                                  __m256i mi8, const Rule8& k) {
+  const __m256i t =
+      _mm256_max_epu8(_mm256_max_epu8(Threshold8(x, qx, k), Threshold8(y, qy, k)), mi8);
   return static_cast<std::uint32_t>(
       _mm256_movemask_epi8(_mm256_cmpeq_epi8(_mm256_max_epu8(c, t), t)));  // c <= t
 }
@@ -94,8 +108,10 @@ inline void WordRgb(const std::uint8_t* p, const Rule8& k, std::uint64_t* red,
     const __m256i r = Channel(x0, x1, x2, k.s[kR]);
     const __m256i g = Channel(x0, x1, x2, k.s[1]);
     const __m256i bl = Channel(x0, x1, x2, k.s[kB]);
-    not_red |= static_cast<std::uint64_t>(NotDominant8(r, g, bl, k)) << (32 * blk);
-    not_green |= static_cast<std::uint64_t>(NotDominant8(g, r, bl, k)) << (32 * blk);
+    not_red |= static_cast<std::uint64_t>(NotDominant8(r, g, k.q8_rg, bl, k.q8_rb, k.mi8_red, k))
+               << (32 * blk);
+    not_green |= static_cast<std::uint64_t>(NotDominant8(g, r, k.q8_gr, bl, k.q8_gb, k.mi8_grn, k))
+                 << (32 * blk);
   }
   *red = ~not_red;
   *green = ~not_green;
@@ -115,20 +131,29 @@ void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule, std::
 // ---- 16-bit lanes: RGB565 and YUYV ----
 
 struct Rule16 {
-  __m256i q;     // ratio_q5
-  __m256i mi16;  // 32 * min_intensity - 1
+  __m256i q_rg, q_rb, q_gr, q_gb;  // the pairs' ratio_q5
+  __m256i mi16_red, mi16_grn;      // 32 * min - 1
   explicit Rule16(const ColourRule& rule)
-      : q(Set16(rule.ratio_q5)), mi16(Set16(32 * ClampedMinIntensity(rule) - 1)) {}
+      : q_rg(Set16(rule.red_over_green_q5)),
+        q_rb(Set16(rule.red_over_blue_q5)),
+        q_gr(Set16(rule.green_over_red_q5)),
+        q_gb(Set16(rule.green_over_blue_q5)),
+        mi16_red(Set16(32 * ClampedMin(rule.red_min) - 1)),
+        mi16_grn(Set16(32 * ClampedMin(rule.green_min) - 1)) {}
 };
+
+// 0xFFFF where 32 c > max(qx x, qy y, 32 min - 1).
+inline __m256i Dominant16(__m256i c, __m256i x, __m256i qx, __m256i y, __m256i qy, __m256i mi16) {
+  return _mm256_cmpgt_epi16(
+      _mm256_slli_epi16(c, 5),
+      _mm256_max_epi16(_mm256_max_epi16(_mm256_mullo_epi16(x, qx), _mm256_mullo_epi16(y, qy)),
+                       mi16));
+}
 
 inline void Classify16(__m256i r, __m256i g, __m256i b, const Rule16& k, __m256i& red,
                        __m256i& green) {
-  red =
-      _mm256_cmpgt_epi16(_mm256_slli_epi16(r, 5),
-                         _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(g, b), k.q), k.mi16));
-  green =
-      _mm256_cmpgt_epi16(_mm256_slli_epi16(g, 5),
-                         _mm256_max_epi16(_mm256_mullo_epi16(_mm256_max_epi16(r, b), k.q), k.mi16));
+  red = Dominant16(r, g, k.q_rg, b, k.q_rb, k.mi16_red);
+  green = Dominant16(g, r, k.q_gr, b, k.q_gb, k.mi16_grn);
 }
 
 inline void Decode565(__m256i x, __m256i& r, __m256i& g, __m256i& b) {

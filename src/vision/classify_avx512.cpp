@@ -6,14 +6,14 @@
 // RGB888/BGR888 with VBMI, 64 pixels (192 bytes) a word:
 //  - each channel in pixel order is one vpermt2b over the first 128 bytes and one merging
 //    vpermb over the last 64;
-//  - c dominates iff c > t(m), m the larger other channel, with
-//    t(m) = max(min(255, floor(ratio_q5 * m / 32)), min_intensity - 1) (exact, c being
-//    an integer). t is a 256-byte table built per row in four registers and looked up
-//    with two vpermt2b (index bits 0..6) and a blend on bit 7; an unsigned byte compare
-//    then gives the word's 64 bits directly.
+//  - c dominates x and y iff c > max(t_x(x), t_y(y)), with, for each pair's ratio,
+//    t(m) = max(min(255, floor(q * m / 32)), min - 1) (exact, c being an integer). Each t
+//    is a 256-byte table built per row in four registers and looked up with two vpermt2b
+//    (index bits 0..6) and a blend on bit 7; an unsigned byte compare then gives the
+//    word's 64 bits directly.
 // RGB888/BGR888 without VBMI, 32 pixels (96 bytes) a block: two vpermt2w gather the words
 // holding bytes 3 i .. 3 i + 3, a masked shift and an and extract each channel to 16-bit
-// lanes, which classify as 32 c > max(ratio_q5 * m, 32 min_intensity - 1).
+// lanes, which classify as 32 c > max(qx x, qy y, 32 min - 1).
 // RGB565 and YUYV decode in 16-bit lanes as in the SSE2 kernel.
 // Partial words at a row's end go through a zero-padded copy made with masked loads.
 #include <immintrin.h>
@@ -23,7 +23,7 @@
 namespace mdock::vision {
 namespace {
 
-using classify_detail::ClampedMinIntensity;
+using classify_detail::ClampedMin;
 using classify_detail::RowBytes;
 using classify_detail::ValidBits;
 
@@ -49,17 +49,30 @@ inline void CopyTail(std::uint8_t* buf, const std::uint8_t* src, int n) {
 // ---- 16-bit lanes ----
 
 struct Rule16 {
-  __m512i q;     // ratio_q5
-  __m512i mi16;  // 32 * min_intensity - 1
+  __m512i q_rg, q_rb, q_gr, q_gb;  // the pairs' ratio_q5
+  __m512i mi16_red, mi16_grn;      // 32 * min - 1
   explicit Rule16(const ColourRule& rule)
-      : q(Set16(rule.ratio_q5)), mi16(Set16(32 * ClampedMinIntensity(rule) - 1)) {}
+      : q_rg(Set16(rule.red_over_green_q5)),
+        q_rb(Set16(rule.red_over_blue_q5)),
+        q_gr(Set16(rule.green_over_red_q5)),
+        q_gb(Set16(rule.green_over_blue_q5)),
+        mi16_red(Set16(32 * ClampedMin(rule.red_min) - 1)),
+        mi16_grn(Set16(32 * ClampedMin(rule.green_min) - 1)) {}
 };
 
-// Lanes where c dominates x and y; all in [0, 255].
-inline __mmask32 Dominant16(__m512i c, __m512i x, __m512i y, const Rule16& k) {
+// Lanes where 32 c > max(qx x, qy y, 32 min - 1); c, x, y in [0, 255].
+inline __mmask32 Dominant16(__m512i c, __m512i x, __m512i qx, __m512i y, __m512i qy, __m512i mi16) {
   return _mm512_cmpgt_epi16_mask(
       _mm512_slli_epi16(c, 5),
-      _mm512_max_epi16(_mm512_mullo_epi16(_mm512_max_epi16(x, y), k.q), k.mi16));
+      _mm512_max_epi16(_mm512_max_epi16(_mm512_mullo_epi16(x, qx), _mm512_mullo_epi16(y, qy)),
+                       mi16));
+}
+
+inline __mmask32 Red16(__m512i r, __m512i g, __m512i b, const Rule16& k) {
+  return Dominant16(r, g, k.q_rg, b, k.q_rb, k.mi16_red);
+}
+inline __mmask32 Green16(__m512i r, __m512i g, __m512i b, const Rule16& k) {
+  return Dominant16(g, r, k.q_gr, b, k.q_gb, k.mi16_grn);
 }
 
 inline void Decode565(__m512i x, __m512i& r, __m512i& g, __m512i& b) {
@@ -108,8 +121,8 @@ inline void Word16(const std::uint8_t* p, const Rule16& k, std::uint64_t* red,
     } else {
       DecodeYuyv(x, r, g, b);
     }
-    rw |= static_cast<std::uint64_t>(Dominant16(r, g, b, k)) << (32 * h);
-    gw |= static_cast<std::uint64_t>(Dominant16(g, r, b, k)) << (32 * h);
+    rw |= static_cast<std::uint64_t>(Red16(r, g, b, k)) << (32 * h);
+    gw |= static_cast<std::uint64_t>(Green16(r, g, b, k)) << (32 * h);
   }
   *red = rw;
   *green = gw;
@@ -180,8 +193,8 @@ inline void BlockBw(const std::uint8_t* p, const RuleBw& k, __mmask32& red, __mm
   const __m512i c2 = _mm512_and_si512(_mm512_mask_srli_epi16(w2, kOddLanes, w2, 8), k.lo_byte);
   const __m512i r = kBgr ? c2 : c0;
   const __m512i b = kBgr ? c0 : c2;
-  red = Dominant16(r, c1, b, k.r16);
-  green = Dominant16(c1, r, b, k.r16);
+  red = Red16(r, c1, b, k.r16);
+  green = Green16(r, c1, b, k.r16);
 }
 
 template <bool kBgr>
@@ -244,28 +257,39 @@ constexpr VbmiTables kVbmiTables = MakeVbmiTables();
 // Lanes k whose byte 3 k + o lies in the word's last 64 bytes.
 constexpr std::uint64_t LastThirdLanes(int o) { return ~std::uint64_t{0} << ((128 - o + 2) / 3); }
 
-struct RuleVbmi {
-  __m512i channel[3];
-  __m512i table[4];  // t(m) for m = 0..255
-  explicit RuleVbmi(const ColourRule& rule) {
-    for (int o = 0; o < 3; ++o) channel[o] = _mm512_load_si512(kVbmiTables.channel[o]);
-    const __m512i q8 = Set16(rule.ratio_q5 * 8);
-    const int mi = ClampedMinIntensity(rule);
+// t(m) = max(min(255, floor(q m / 32)), min - 1) for m = 0..255, in four registers.
+struct ThresholdTable {
+  __m512i t[4];
+  ThresholdTable(int ratio_q5, int min_intensity) {
+    const __m512i q8 = Set16(ratio_q5 * 8);
+    const int mi = ClampedMin(min_intensity);
     const __m512i mi8 = _mm512_set1_epi8(static_cast<char>(mi > 0 ? mi - 1 : 0));
     for (int j = 0; j < 4; ++j) {
       // floor(ratio_q5 * m / 32) <= 1020, saturated to 255 by the pack.
       const __m512i lo = _mm512_mulhi_epu16(_mm512_load_si512(kVbmiTables.seed[2 * j]), q8);
       const __m512i hi = _mm512_mulhi_epu16(_mm512_load_si512(kVbmiTables.seed[2 * j + 1]), q8);
-      table[j] = _mm512_max_epu8(_mm512_packus_epi16(lo, hi), mi8);
+      t[j] = _mm512_max_epu8(_mm512_packus_epi16(lo, hi), mi8);
     }
+  }
+};
+
+struct RuleVbmi {
+  __m512i channel[3];
+  ThresholdTable rg, rb, gr, gb;  // red over green, red over blue, green over red, over blue
+  explicit RuleVbmi(const ColourRule& rule)
+      : rg(rule.red_over_green_q5, rule.red_min),
+        rb(rule.red_over_blue_q5, rule.red_min),
+        gr(rule.green_over_red_q5, rule.green_min),
+        gb(rule.green_over_blue_q5, rule.green_min) {
+    for (int o = 0; o < 3; ++o) channel[o] = _mm512_load_si512(kVbmiTables.channel[o]);
   }
 };
 
 #define MDOCK_VBMI __attribute__((target("avx512vbmi")))
 
-MDOCK_VBMI inline __m512i Threshold(__m512i m, const RuleVbmi& k) {
-  const __m512i lo = _mm512_permutex2var_epi8(k.table[0], m, k.table[1]);
-  const __m512i hi = _mm512_permutex2var_epi8(k.table[2], m, k.table[3]);
+MDOCK_VBMI inline __m512i Threshold(__m512i m, const ThresholdTable& k) {
+  const __m512i lo = _mm512_permutex2var_epi8(k.t[0], m, k.t[1]);
+  const __m512i hi = _mm512_permutex2var_epi8(k.t[2], m, k.t[3]);
   return _mm512_mask_blend_epi8(_mm512_movepi8_mask(m), lo, hi);
 }
 
@@ -283,8 +307,8 @@ MDOCK_VBMI inline void WordVbmi(const std::uint8_t* p, const RuleVbmi& k, std::u
   const __m512i r = ChannelVbmi < kBgr ? 2 : 0 > (a, b, c, k);
   const __m512i g = ChannelVbmi<1>(a, b, c, k);
   const __m512i bl = ChannelVbmi < kBgr ? 0 : 2 > (a, b, c, k);
-  *red = _mm512_cmpgt_epu8_mask(r, Threshold(_mm512_max_epu8(g, bl), k));
-  *green = _mm512_cmpgt_epu8_mask(g, Threshold(_mm512_max_epu8(r, bl), k));
+  *red = _mm512_cmpgt_epu8_mask(r, _mm512_max_epu8(Threshold(g, k.rg), Threshold(bl, k.rb)));
+  *green = _mm512_cmpgt_epu8_mask(g, _mm512_max_epu8(Threshold(r, k.gr), Threshold(bl, k.gb)));
 }
 
 template <bool kBgr>

@@ -1,9 +1,9 @@
 // SIMD kernel (NEON, aarch64) of the fast detector's classification; see mask_classify.hpp.
 //
 // RGB888/BGR888: vld3q_u8 deinterleaves 16 pixels into R, G and B; each channel c is
-// tested against m, the larger of the other two, in 16-bit lanes exactly as Dominates
-// does (32 c > ratio_q5 m and c >= min_intensity; ratio_q5 * m <= 128 * 255 fits), red
-// first as ClassifyPixel orders them. RGB565 decodes 8 pixels in 16-bit lanes as
+// tested against the other two, x and y, in 16-bit lanes exactly as Dominates does
+// (32 c > qx x, 32 c > qy y and c >= min; q * 255 <= 128 * 255 fits), red first as
+// ClassifyPixel orders them. RGB565 decodes 8 pixels in 16-bit lanes as
 // DecodePixel does; YUYV 16 pixels through vld4_u8 in 32-bit lanes (BT.601 as YuvToRgb,
 // clamped by two saturating narrows). The 16 lane masks become 16 bits by weights 1..128
 // and vaddv_u8.
@@ -16,18 +16,33 @@
 namespace mdock::vision {
 namespace {
 
-using classify_detail::ClampedMinIntensity;
+using classify_detail::ClampedMin;
 using classify_detail::RowBytes;
 using classify_detail::SimdCanUse;
 
-struct RuleLanes {
-  uint16x8_t ratio;    // ratio_q5 in every lane
-  uint16x8_t minimum;  // min_intensity clamped to [0, 256]
+// One colour's test: c over x by qx / 32, over y by qy / 32, c >= minimum.
+struct DominanceLanes {
+  uint16x8_t qx, qy;   // the pairs' ratio_q5 in every lane
+  uint16x8_t minimum;  // clamped to [0, 256]
 };
 
-// Lanes where c dominates m: 32 c > ratio_q5 m and c >= min_intensity, in 16 bits.
-inline uint16x8_t Dominates16(uint16x8_t c, uint16x8_t m, const RuleLanes& r) {
-  return vandq_u16(vcgtq_u16(vshlq_n_u16(c, 5), vmulq_u16(m, r.ratio)), vcgeq_u16(c, r.minimum));
+struct RuleLanes {
+  DominanceLanes red, green;  // red over (green, blue), green over (red, blue)
+  explicit RuleLanes(const ColourRule& rule)
+      : red{vdupq_n_u16(static_cast<std::uint16_t>(rule.red_over_green_q5)),
+            vdupq_n_u16(static_cast<std::uint16_t>(rule.red_over_blue_q5)),
+            vdupq_n_u16(static_cast<std::uint16_t>(ClampedMin(rule.red_min)))},
+        green{vdupq_n_u16(static_cast<std::uint16_t>(rule.green_over_red_q5)),
+              vdupq_n_u16(static_cast<std::uint16_t>(rule.green_over_blue_q5)),
+              vdupq_n_u16(static_cast<std::uint16_t>(ClampedMin(rule.green_min)))} {}
+};
+
+// Lanes where 32 c > qx x, 32 c > qy y and c >= minimum, in 16 bits.
+inline uint16x8_t Dominates16(uint16x8_t c, uint16x8_t x, uint16x8_t y, const DominanceLanes& d) {
+  const uint16x8_t c32 = vshlq_n_u16(c, 5);
+  return vandq_u16(
+      vandq_u16(vcgtq_u16(c32, vmulq_u16(x, d.qx)), vcgtq_u16(c32, vmulq_u16(y, d.qy))),
+      vcgeq_u16(c, d.minimum));
 }
 
 // 16 lane masks (0xFF / 0) to 16 bits, lane i to bit i.
@@ -42,14 +57,14 @@ inline std::uint16_t MaskBits(uint8x16_t mask) {
 // Red and green lane masks of 16 pixels given as R, G and B bytes.
 inline void Classify16(uint8x16_t r, uint8x16_t g, uint8x16_t b, const RuleLanes& rule,
                        uint8x16_t* red, uint8x16_t* green) {
-  const uint8x16_t gb = vmaxq_u8(g, b), rb = vmaxq_u8(r, b);
-  auto half = [&](uint8x8_t c, uint8x8_t m) {
-    return vmovn_u16(Dominates16(vmovl_u8(c), vmovl_u8(m), rule));
+  auto half = [](uint8x8_t c, uint8x8_t x, uint8x8_t y, const DominanceLanes& d) {
+    return vmovn_u16(Dominates16(vmovl_u8(c), vmovl_u8(x), vmovl_u8(y), d));
   };
-  *red =
-      vcombine_u8(half(vget_low_u8(r), vget_low_u8(gb)), half(vget_high_u8(r), vget_high_u8(gb)));
+  *red = vcombine_u8(half(vget_low_u8(r), vget_low_u8(g), vget_low_u8(b), rule.red),
+                     half(vget_high_u8(r), vget_high_u8(g), vget_high_u8(b), rule.red));
   const uint8x16_t green_any =
-      vcombine_u8(half(vget_low_u8(g), vget_low_u8(rb)), half(vget_high_u8(g), vget_high_u8(rb)));
+      vcombine_u8(half(vget_low_u8(g), vget_low_u8(r), vget_low_u8(b), rule.green),
+                  half(vget_high_u8(g), vget_high_u8(r), vget_high_u8(b), rule.green));
   *green = vbicq_u8(green_any, *red);
 }
 
@@ -85,8 +100,8 @@ inline void Rgb565Word(const std::uint8_t* p, const RuleLanes& rule, std::uint64
       const uint16x8_t r = vorrq_u16(vshlq_n_u16(r5, 3), vshrq_n_u16(r5, 2));
       const uint16x8_t g = vorrq_u16(vshlq_n_u16(g6, 2), vshrq_n_u16(g6, 4));
       const uint16x8_t b = vorrq_u16(vshlq_n_u16(b5, 3), vshrq_n_u16(b5, 2));
-      const uint16x8_t is_red = Dominates16(r, vmaxq_u16(g, b), rule);
-      const uint16x8_t is_green = vbicq_u16(Dominates16(g, vmaxq_u16(r, b), rule), is_red);
+      const uint16x8_t is_red = Dominates16(r, g, b, rule.red);
+      const uint16x8_t is_green = vbicq_u16(Dominates16(g, r, b, rule.green), is_red);
       halves_r[h] = vmovn_u16(is_red);
       halves_g[h] = vmovn_u16(is_green);
     }
@@ -152,8 +167,7 @@ void ClassifyRowNeon(const std::uint8_t* row, int width_px, PixelFormat format,
     ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
     return;
   }
-  const RuleLanes lanes{vdupq_n_u16(static_cast<std::uint16_t>(rule.ratio_q5)),
-                        vdupq_n_u16(static_cast<std::uint16_t>(ClampedMinIntensity(rule)))};
+  const RuleLanes lanes(rule);
   const int row_bytes = RowBytes(format, width_px);
   if (format == PixelFormat::kYuyv || format == PixelFormat::kRgb565) {  // 128 bytes a word
     const bool yuyv = format == PixelFormat::kYuyv;

@@ -1,8 +1,8 @@
 // The portable kernel: plain C++ for any core without one of the SIMD kernels (Cortex-M7,
-// RISC-V). ClassifyPixel's red test becomes one table lookup and one compare: red is the
-// main component over the larger m of green and blue exactly when r >= min_main[m]; the
-// formats decode by DecodeRowPixel (RGB565) or five 256-entry tables (YUYV); RGB and BGR
-// look their two other channels up as one 16-bit index (MakeRedPairOffsets). Per 64-pixel
+// RISC-V). ClassifyPixel's red test becomes table lookups and one compare: red is the
+// main component exactly when r >= max(min_over_green[g], min_over_blue[b]); the formats
+// decode by DecodeRowPixel (RGB565) or five 256-entry tables (YUYV); RGB and BGR look
+// their two other channels up as one 16-bit index (MakeRedPairOffsets). Per 64-pixel
 // word straight into the red mask (FindCandidatesRedFirst tests green where needed), a
 // pixel's bit added in from bit 8 of a sum: 6 operations a pixel for RGB and BGR on x86.
 #include <algorithm>
@@ -13,21 +13,27 @@
 
 namespace mdock::vision {
 
+namespace {
+// The least c with c >= min and 32 c > q x; 256 when none. Monotone in c: bisect.
+std::uint16_t LeastDominant(int x, int q, int min) {
+  int lo = 0, hi = 256;
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (Dominates(mid, x, q, 0, 0, min)) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return static_cast<std::uint16_t>(lo);
+}
+}  // namespace
+
 PortableRule MakePortableRule(const ColourRule& rule) {
   PortableRule t;
   for (int m = 0; m < 256; ++m) {
-    // Dominates(c, m) is monotone in c (both of its terms grow with c): bisect for the
-    // first c that passes; 256 when none does.
-    int lo = 0, hi = 256;
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (Dominates(mid, m, rule)) {
-        hi = mid;
-      } else {
-        lo = mid + 1;
-      }
-    }
-    t.min_main[m] = static_cast<std::uint16_t>(lo);
+    t.min_over_green[m] = LeastDominant(m, rule.red_over_green_q5, rule.red_min);
+    t.min_over_blue[m] = LeastDominant(m, rule.red_over_blue_q5, rule.red_min);
   }
   return t;
 }
@@ -57,9 +63,10 @@ const YuvTerms& Yuv() {
 
 using image_view_detail::Clamp255;
 
-// Red, as bit 8 of r + (256 - min_main[m]) (at most 255 + 255): no compare and set.
+// Red, as bit 8 of r + (256 - least red) (at most 255 + 255): no compare and set.
 inline std::uint64_t RedBit(const PortableRule& t, int r, int g, int b) {
-  return static_cast<unsigned>(r + 256 - t.min_main[g > b ? g : b]) >> 8;
+  const int least = std::max(t.min_over_green[g], t.min_over_blue[b]);
+  return static_cast<unsigned>(r + 256 - least) >> 8;
 }
 inline std::uint64_t RedBit(const PortableRule& t, const Rgb& c) {
   return RedBit(t, c.r, c.g, c.b);
@@ -92,12 +99,15 @@ inline void ForEachRedWord(int width_px, std::uint64_t* red_row, Pixel red_bit) 
 }  // namespace
 
 std::vector<std::uint8_t> MakeRedPairOffsets(const PortableRule& t) {
-  std::vector<std::uint8_t> offsets(65536);
+  std::vector<std::uint8_t> offsets(2 * 65536);
   for (int hi = 0; hi < 256; ++hi) {
     for (int lo = 0; lo < 256; ++lo) {
-      // min_main is in [1, 256]: 32 c > ratio_q5 * m needs c >= 1 even for m = 0.
+      // The least red is in [1, 256]: 32 c > q * m needs c >= 1 even for m = 0.
+      // RGB's pair is (G, B), BGR's (B, G).
       offsets[static_cast<std::size_t>(lo | hi << 8)] =
-          static_cast<std::uint8_t>(256 - t.min_main[std::max(lo, hi)]);
+          static_cast<std::uint8_t>(256 - std::max(t.min_over_green[lo], t.min_over_blue[hi]));
+      offsets[65536 + static_cast<std::size_t>(lo | hi << 8)] =
+          static_cast<std::uint8_t>(256 - std::max(t.min_over_green[hi], t.min_over_blue[lo]));
     }
   }
   return offsets;
@@ -123,7 +133,7 @@ void ClassifyRowRedPortable(const std::uint8_t* row, int width_px, PixelFormat f
       if (pair_offsets != nullptr) {
         ForEachRedWord(width_px, red_row, [&](int u) {
           const std::uint8_t* p = row + 3 * u;
-          return RedBitByPair(pair_offsets, p, p[2]);
+          return RedBitByPair(pair_offsets + 65536, p, p[2]);
         });
         return;
       }

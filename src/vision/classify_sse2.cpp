@@ -7,12 +7,12 @@
 //    with three constant lane masks give R, G and B with the same pixel in each lane,
 //    the pixels in a fixed scrambled order that two 256-entry tables undo on the
 //    16-bit movemask.
-//  - Classifying in bytes: channel c dominates iff c > t(m), m the larger other channel,
-//    t(m) = max(min(255, floor(ratio_q5 * m / 32)), min_intensity - 1) (exact, since c is
-//    an integer). floor(ratio_q5 * m / 32) is one mulhi_epu16 of m * 256 by ratio_q5 * 8
-//    for the even and the odd bytes each.
+//  - Classifying in bytes: channel c dominates the others x and y iff c > t, with
+//    t = max(T(qx, x), T(qy, y), min - 1) and T(q, x) = min(255, floor(q x / 32)) (exact,
+//    since c is an integer). floor(q x / 32) is one mulhi_epu16 of x * 256 by q * 8 for
+//    the even and the odd bytes each.
 // RGB565 and YUYV decode in 16-bit lanes (bit-exact with DecodePixel) and test
-// 32 c > max(ratio_q5 * m, 32 min_intensity - 1) directly.
+// 32 c > max(qx x, qy y, 32 min - 1) directly.
 #include <emmintrin.h>
 
 #include <cstring>
@@ -22,7 +22,7 @@
 namespace mdock::vision {
 namespace {
 
-using classify_detail::ClampedMinIntensity;
+using classify_detail::ClampedMin;
 using classify_detail::RowBytes;
 using classify_detail::ValidBits;
 
@@ -89,19 +89,28 @@ inline __m128i Set16(int x) { return _mm_set1_epi16(static_cast<short>(x)); }
 
 // ---- RGB888 / BGR888 ----
 
+inline __m128i MinMinusOne8(int min_intensity) {
+  const int mi = ClampedMin(min_intensity);
+  return _mm_set1_epi8(static_cast<char>(mi > 0 ? mi - 1 : 0));
+}
+
 struct Rule8 {
-  __m128i m0, m1, m2;  // lane masks of the gather
-  __m128i q8;          // ratio_q5 * 8 in u16 lanes
-  __m128i mi8;         // max(min_intensity - 1, 0) in bytes
-  __m128i hi_byte;     // 0xFF00 in u16 lanes
-  __m128i c255;        // 255 in u16 lanes
+  __m128i m0, m1, m2;        // lane masks of the gather
+  __m128i q8_rg, q8_rb;      // red over green / blue: ratio_q5 * 8 in u16 lanes
+  __m128i q8_gr, q8_gb;      // green over red / blue
+  __m128i mi8_red, mi8_grn;  // max(min - 1, 0) in bytes
+  __m128i hi_byte;           // 0xFF00 in u16 lanes
+  __m128i c255;              // 255 in u16 lanes
   explicit Rule8(const ColourRule& rule) {
     m0 = _mm_load_si128(reinterpret_cast<const __m128i*>(kLaneMasks.m[0]));
     m1 = _mm_load_si128(reinterpret_cast<const __m128i*>(kLaneMasks.m[1]));
     m2 = _mm_load_si128(reinterpret_cast<const __m128i*>(kLaneMasks.m[2]));
-    q8 = Set16(rule.ratio_q5 * 8);
-    const int mi = ClampedMinIntensity(rule);
-    mi8 = _mm_set1_epi8(static_cast<char>(mi > 0 ? mi - 1 : 0));
+    q8_rg = Set16(rule.red_over_green_q5 * 8);
+    q8_rb = Set16(rule.red_over_blue_q5 * 8);
+    q8_gr = Set16(rule.green_over_red_q5 * 8);
+    q8_gb = Set16(rule.green_over_blue_q5 * 8);
+    mi8_red = MinMinusOne8(rule.red_min);
+    mi8_grn = MinMinusOne8(rule.green_min);
     hi_byte = Set16(0xFF00);
     c255 = Set16(255);
   }
@@ -119,14 +128,18 @@ inline __m128i Gather(const std::uint8_t* p, const Rule8& k) {
                       _mm_and_si128(v2, k.m2));
 }
 
-// Movemask (lane order) of the lanes where c does NOT dominate x and y.
-inline int NotDominant8(__m128i c, __m128i x, __m128i y, const Rule8& k) {
-  const __m128i m = _mm_max_epu8(x, y);
-  const __m128i t_even = _mm_mulhi_epu16(_mm_slli_epi16(m, 8), k.q8);
-  const __m128i t_odd = _mm_mulhi_epu16(_mm_and_si128(m, k.hi_byte), k.q8);
-  __m128i t =
-      _mm_or_si128(_mm_min_epi16(t_even, k.c255), _mm_slli_epi16(_mm_min_epi16(t_odd, k.c255), 8));
-  t = _mm_max_epu8(t, k.mi8);
+// min(255, floor(q x / 32)) in bytes, q8 = q * 8 in u16 lanes.
+inline __m128i Threshold8(__m128i x, __m128i q8, const Rule8& k) {
+  const __m128i t_even = _mm_mulhi_epu16(_mm_slli_epi16(x, 8), q8);
+  const __m128i t_odd = _mm_mulhi_epu16(_mm_and_si128(x, k.hi_byte), q8);
+  return _mm_or_si128(_mm_min_epi16(t_even, k.c255),
+                      _mm_slli_epi16(_mm_min_epi16(t_odd, k.c255), 8));
+}
+
+// Movemask (lane order) of the lanes where c does NOT dominate x (by qx) and y (by qy).
+inline int NotDominant8(__m128i c, __m128i x, __m128i qx, __m128i y, __m128i qy, __m128i mi8,
+                        const Rule8& k) {
+  const __m128i t = _mm_max_epu8(_mm_max_epu8(Threshold8(x, qx, k), Threshold8(y, qy, k)), mi8);
   return _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_max_epu8(c, t), t));  // c <= t
 }
 
@@ -151,8 +164,8 @@ inline void WordRgb(const std::uint8_t* p, const Rule8& k, std::uint64_t* red,
       g = Gather<1, false>(b, k);
       bl = Gather<kB, false>(b, k);
     }
-    not_red |= ToPixelOrder(NotDominant8(r, g, bl, k)) << (16 * blk);
-    not_green |= ToPixelOrder(NotDominant8(g, r, bl, k)) << (16 * blk);
+    not_red |= ToPixelOrder(NotDominant8(r, g, k.q8_rg, bl, k.q8_rb, k.mi8_red, k)) << (16 * blk);
+    not_green |= ToPixelOrder(NotDominant8(g, r, k.q8_gr, bl, k.q8_gb, k.mi8_grn, k)) << (16 * blk);
   }
   *red = ~not_red;
   *green = ~not_green;
@@ -184,19 +197,29 @@ void RowRgb(const std::uint8_t* row, int width_px, const ColourRule& rule, std::
 // ---- 16-bit lanes: RGB565 and YUYV ----
 
 struct Rule16 {
-  __m128i q;     // ratio_q5
-  __m128i mi16;  // 32 * min_intensity - 1
+  __m128i q_rg, q_rb, q_gr, q_gb;  // the pairs' ratio_q5
+  __m128i mi16_red, mi16_grn;      // 32 * min - 1
   explicit Rule16(const ColourRule& rule)
-      : q(Set16(rule.ratio_q5)), mi16(Set16(32 * ClampedMinIntensity(rule) - 1)) {}
+      : q_rg(Set16(rule.red_over_green_q5)),
+        q_rb(Set16(rule.red_over_blue_q5)),
+        q_gr(Set16(rule.green_over_red_q5)),
+        q_gb(Set16(rule.green_over_blue_q5)),
+        mi16_red(Set16(32 * ClampedMin(rule.red_min) - 1)),
+        mi16_grn(Set16(32 * ClampedMin(rule.green_min) - 1)) {}
 };
+
+// 0xFFFF where 32 c > max(qx x, qy y, 32 min - 1).
+inline __m128i Dominant16(__m128i c, __m128i x, __m128i qx, __m128i y, __m128i qy, __m128i mi16) {
+  return _mm_cmpgt_epi16(
+      _mm_slli_epi16(c, 5),
+      _mm_max_epi16(_mm_max_epi16(_mm_mullo_epi16(x, qx), _mm_mullo_epi16(y, qy)), mi16));
+}
 
 // 0xFFFF in the lanes where r (resp. g) dominates; r, g, b in [0, 255].
 inline void Classify16(__m128i r, __m128i g, __m128i b, const Rule16& k, __m128i& red,
                        __m128i& green) {
-  red = _mm_cmpgt_epi16(_mm_slli_epi16(r, 5),
-                        _mm_max_epi16(_mm_mullo_epi16(_mm_max_epi16(g, b), k.q), k.mi16));
-  green = _mm_cmpgt_epi16(_mm_slli_epi16(g, 5),
-                          _mm_max_epi16(_mm_mullo_epi16(_mm_max_epi16(r, b), k.q), k.mi16));
+  red = Dominant16(r, g, k.q_rg, b, k.q_rb, k.mi16_red);
+  green = Dominant16(g, r, k.q_gr, b, k.q_gb, k.mi16_grn);
 }
 
 // (r5 << 3) | (r5 >> 2) = floor(33 r5 / 4), (g6 << 2) | (g6 >> 4) = floor(65 g6 / 16).

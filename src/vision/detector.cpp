@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <string>
 
 #include "detector_pipeline.hpp"
@@ -17,6 +18,7 @@ const char* ToString(DetectStatus status) {
     case DetectStatus::kGroupTooSmall: return "group_too_small";
     case DetectStatus::kTooFewBorderPoints: return "too_few_border_points";
     case DetectStatus::kPoorBorderFit: return "poor_border_fit";
+    case DetectStatus::kNotAChecker: return "not_a_checker";
   }
   return "unknown";
 }
@@ -97,7 +99,7 @@ void FillCentreFromGroup(std::int64_t sum_u, std::int64_t sum_v, int count, int 
 
 void FillFromGroup(Detector::Workspace& ws, int group_index, Detection& d) {
   const CandidateGroup& grp = ws.groups[group_index];
-  FillCentreFromGroup(grp.sum_u, grp.sum_v, grp.count, ws.params.check_offset_px, d);
+  FillCentreFromGroup(grp.sum_u, grp.sum_v, grp.count, ws.offset, d);
   ws.chosen_group.clear();
   for (const Candidate& c : ws.candidates) {
     if (c.group != group_index) continue;
@@ -111,7 +113,7 @@ int VerticalTraceSkipRows(const DetectorParams& p, double kh) {
 }
 
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
-  const int o = ws.params.check_offset_px;
+  const int o = ws.offset;
   const PixelQuery pixels{{&image, 0, 0}, ws.rule};
   auto main_component = [&](int u, int v) { return pixels.ComponentAt(u, v); };
   // Section 3.1: from the upper left, a red pixel (u, v) passes when (u + o, v),
@@ -125,9 +127,159 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
       ws.AddCandidate(u, v);
     }
   }
+  if (!RotatedCheckRuns(ws.params, o)) return;
+  // The same four points turned by 45 deg about the square's centre (u, v): a border tilted
+  // by +45 deg puts the red blocks above and below it, one tilted by -45 deg the green.
+  const int a = RotatedArm(o), h = o / 2;
+  for (const MainComponent vertical : {MainComponent::kRed, MainComponent::kGreen}) {
+    const MainComponent lateral =
+        vertical == MainComponent::kRed ? MainComponent::kGreen : MainComponent::kRed;
+    for (int v = a; v + a < image.height_px; ++v) {
+      for (int u = a; u + a < image.width_px; ++u) {
+        if (main_component(u, v - a) != vertical) continue;
+        if (main_component(u + a, v) != lateral) continue;
+        if (main_component(u, v + a) != vertical) continue;
+        if (main_component(u - a, v) != lateral) continue;
+        ws.AddCandidate(u - h, v - h);
+      }
+    }
+  }
 }
 
 namespace {
+
+// The candidate search at ws.offset (the masks classified already on the fast path), in
+// frame coordinates, grouped; the chosen group's index (-1: no candidates).
+int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v) {
+  ws.candidates.clear();
+  ws.groups.clear();
+  ws.capacity_exceeded = false;
+  if (ws.impl == DetectorImpl::kReference) {
+    FindCandidatesReference(ws, image);
+  } else if (ws.simd == SimdLevel::kScalar) {
+    FindCandidatesRedFirst(ws, image);
+  } else {
+    FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+  }
+  for (Candidate& c : ws.candidates) {
+    c.u += origin_u;
+    c.v += origin_v;
+  }
+  if (ws.candidates.empty()) return -1;
+  GroupCandidates(ws);
+  return ChooseGroup(ws);
+}
+
+// Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
+// geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv or,
+// unmeasured, -kh), holds no pixel of the other colour. Points outside
+// [u0, u1) x [v0, v1) are not looked at.
+template <class ClassQuery>
+bool BlocksAreAChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1, int v1) {
+  const double half = 0.5 * d.su_px;
+  const double kv = d.kv_measured ? d.kv : -d.kh;
+  constexpr double kAt[3] = {0.25, 0.45, 0.65};
+  for (int k = 0; k < 9; ++k) {
+    for (const int sx : {-1, 1}) {
+      for (const int sy : {-1, 1}) {
+        const double x = sx * kAt[k % 3], y = sy * kAt[k / 3];
+        const int u = RoundToInt(d.uh_px + half * (x + kv * y));
+        const int v = RoundToInt(d.vh_px + half * (d.kh * x + y));
+        if (u < u0 || v < v0 || u >= u1 || v >= v1) continue;
+        const bool red_block = (sx < 0) == (sy < 0);  // upper left and lower right
+        if (red_block ? q.Green(u, v) : q.Red(u, v)) return false;
+      }
+    }
+  }
+  return true;
+}
+
+// Where the contrast across H_GS ends, beyond the outermost border point `end_u` (dir -1
+// left, +1 right): the sub-pixel u at which c(u) = sign (R-G above - R-G below), the two
+// pixels border_offset_px + 1 off the fitted line along its normal (so that both leave a
+// block's end together, however the border is turned), falls to half its mean over the
+// three outermost columns; NaN when it does not within a few columns.
+template <class ClassQuery>
+double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, int end_u,
+                   int dir, int u0, int v0, int u1, int v1) {
+  const double norm = std::sqrt(1.0 + line.slope * line.slope);
+  const double off_u = (p.border_offset_px + 1) * line.slope / norm;
+  const double off_v = (p.border_offset_px + 1) / norm;
+  const int sign = dir < 0 ? 1 : -1;  // left of Ih red is above H_GS, right of it below
+  bool ok = true;
+  auto contrast = [&](int u) {
+    const double v = line.mean_across + line.slope * (u - line.mean_along);
+    const int ua = RoundToInt(u + off_u), va = RoundToInt(v - off_v);  // above
+    const int ub = RoundToInt(u - off_u), vb = RoundToInt(v + off_v);  // below
+    if (std::min(ua, ub) < u0 || std::max(ua, ub) >= u1 || va < v0 || vb >= v1) {
+      ok = false;
+      return 0.0;
+    }
+    return static_cast<double>(sign * (q.RedMinusGreen(ua, va) - q.RedMinusGreen(ub, vb)));
+  };
+  const double inside = (contrast(end_u) + contrast(end_u - dir) + contrast(end_u - 2 * dir)) / 3;
+  if (!ok || !(inside > 0)) return std::nan("");
+  const double half = 0.5 * inside;
+  // From two columns inside the end outwards: the first step across half.
+  double prev = contrast(end_u - 2 * dir);
+  for (int k = -1; k <= 4 && ok; ++k) {
+    const int u = end_u + k * dir;
+    const double c = contrast(u);
+    if (!ok) break;
+    if (prev >= half && c < half) return (u - dir) + dir * (prev - half) / (prev - c);
+    prev = c;
+  }
+  return std::nan("");
+}
+
+// su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen.
+template <class ClassQuery>
+void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const std::vector<PointPx>& pts,
+                    int origin_u, int origin_v, const ImageView& view, Detection& d) {
+  if (!d.found() || !p.subpixel_ends || pts.size() < 2) return;
+  const auto [lo, hi] = std::minmax_element(
+      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
+  const LineFit line = FitLine(pts, /*transposed=*/false);
+  const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
+  const double left =
+      SubpixelEnd(q, p, line, static_cast<int>(lo->u), -1, origin_u, origin_v, u1, v1);
+  const double right =
+      SubpixelEnd(q, p, line, static_cast<int>(hi->u), +1, origin_u, origin_v, u1, v1);
+  if (std::isfinite(left) && std::isfinite(right) && right > left) d.su_px = right - left;
+}
+
+// Beside the checker, at plate points (+-1.2, b) for b in {-0.5, -0.25, 0.25, 0.5}, at
+// most two of the eight pixels are red or green: the benchmark sits on a plate. (A red and
+// a green patch on a wall of one of the colours can make a checker's crossing.)
+template <class ClassQuery>
+bool PlateAroundTheChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1,
+                           int v1) {
+  const double half = 0.5 * d.su_px;
+  const double kv = d.kv_measured ? d.kv : -d.kh;
+  int coloured = 0;
+  for (const int sx : {-1, 1}) {
+    for (const double y : {-0.5, -0.25, 0.25, 0.5}) {
+      const double x = 1.2 * sx;
+      const int u = RoundToInt(d.uh_px + half * (x + kv * y));
+      const int v = RoundToInt(d.vh_px + half * (d.kh * x + y));
+      if (u < u0 || v < v0 || u >= u1 || v >= v1) continue;
+      coloured += q.Red(u, v) || q.Green(u, v);
+    }
+  }
+  return coloured <= 2;
+}
+
+// A found detection whose blocks are not a checker's (DetectorParams::check_blocks).
+template <class ClassQuery>
+void CheckBlocks(const DetectorParams& p, const ClassQuery& q, int origin_u, int origin_v,
+                 const ImageView& view, Detection& d) {
+  if (!d.found() || !p.check_blocks) return;
+  const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
+  if (!BlocksAreAChecker(q, d, origin_u, origin_v, u1, v1) ||
+      (p.check_plate && !PlateAroundTheChecker(q, d, origin_u, origin_v, u1, v1))) {
+    d.status = DetectStatus::kNotAChecker;
+  }
+}
 
 // The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
 // Everything after the candidate search works in frame coordinates, so that a window and
@@ -135,38 +287,39 @@ namespace {
 Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int origin_u,
                        int origin_v) {
   Detection d;
-  ws.candidates.clear();
-  ws.groups.clear();
   ws.chosen = -1;
   ws.chosen_group.clear();
   ws.border_points.clear();
   ws.vertical_points.clear();
-  ws.capacity_exceeded = false;
-  if (ws.impl == DetectorImpl::kReference) {
-    FindCandidatesReference(ws, image);
-  } else {
-    ClassifyIntoMasks(ws, image);
-    if (ws.simd == SimdLevel::kScalar) {
-      FindCandidatesRedFirst(ws, image);
+  const DetectorParams& p = ws.params;
+  if (ws.impl == DetectorImpl::kFast) ClassifyIntoMasks(ws, image);
+  ws.offset = p.check_offset_px;
+  ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
+  int min_group = p.min_group_size;
+  // Too far for the check offset: the smaller one, on the same classification. Unless its
+  // largest group reaches small_min_group_size, the first search's outcome stands.
+  const int small = p.small_check_offset_px;
+  if (small > 0 && small < p.check_offset_px &&
+      (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < p.min_group_size)) {
+    ws.offset = small;
+    ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
+    if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= p.small_min_group_size) {
+      min_group = p.small_min_group_size;
     } else {
-      FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+      ws.offset = p.check_offset_px;
+      ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
     }
   }
-  for (Candidate& c : ws.candidates) {
-    c.u += origin_u;
-    c.v += origin_v;
-  }
   d.num_candidates = static_cast<int>(ws.candidates.size());
-  if (ws.candidates.empty()) {
+  d.check_offset_px = ws.offset;
+  if (ws.chosen < 0) {
     d.status = DetectStatus::kNoCandidates;
     d.capacity_exceeded = ws.capacity_exceeded;
     return d;
   }
-  GroupCandidates(ws);
   d.num_groups = static_cast<int>(ws.groups.size());
-  ws.chosen = ChooseGroup(ws);
   FillFromGroup(ws, ws.chosen, d);
-  if (d.ng < ws.params.min_group_size) {
+  if (d.ng < min_group) {
     d.status = DetectStatus::kGroupTooSmall;
   } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
     // The portable level has no green mask: its traces classify the pixels they read.
@@ -174,15 +327,43 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
     TraceAndFit(ws.params, query, Transposed<PixelQuery>{query}, ws.border_points,
                 ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
                 origin_v + image.height_px, d);
+    RefineSuByEnds(p, query, ws.border_points, origin_u, origin_v, image, d);
+    CheckBlocks(p, query, origin_u, origin_v, image, d);
   } else {
     const MaskQuery query{
         {&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row};
     TraceAndFit(ws.params, query, Transposed<MaskQuery>{query}, ws.border_points,
                 ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
                 origin_v + image.height_px, d);
+    RefineSuByEnds(p, query, ws.border_points, origin_u, origin_v, image, d);
+    CheckBlocks(p, query, origin_u, origin_v, image, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;
+}
+
+// The least a ratio falls to when adapted to a frame's white balance.
+constexpr double kAdaptedRatioFloor = 1.1;
+
+// This frame's colour rule: the parameters' adapted to the white balance of the whole
+// frame (a window's search classifies as the frame's would).
+void PrepareFrameRule(Detector::Workspace& ws, const ImageView& frame) {
+  const DetectorParams& p = ws.params;
+  ws.white_balance = p.white_balance ? EstimateWhiteBalance(frame, p.white_balance_step_px,
+                                                            p.white_balance_max_gain)
+                                     : WhiteBalance{};
+  const ColourRule rule = AdaptColourRule(ws.base_rule, ws.white_balance, kAdaptedRatioFloor);
+  if (rule == ws.rule) return;
+  ws.rule = rule;
+  // Only the portable level reads the tables (4 x 256 bisections: a few microseconds).
+  if (ws.impl == DetectorImpl::kFast && ws.simd == SimdLevel::kScalar) {
+    ws.portable_rule = rule == ws.base_rule ? ws.base_portable_rule : MakePortableRule(rule);
+  }
+}
+
+void SetWhiteBalance(const Detector::Workspace& ws, Detection& d) {
+  d.white_balance_r = ws.white_balance.gain_r;
+  d.white_balance_b = ws.white_balance.gain_b;
 }
 
 double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
@@ -209,12 +390,14 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
                               " is not supported by this CPU or build");
   }
   ws_->params = params;
-  ws_->rule = params.colour_rule();
-  ws_->portable_rule = MakePortableRule(ws_->rule);
+  ws_->base_rule = params.colour_rule();
+  ws_->base_portable_rule = MakePortableRule(ws_->base_rule);
+  ws_->rule = ws_->base_rule;
+  ws_->portable_rule = ws_->base_portable_rule;
   ws_->impl = impl;
   ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;
   if (impl == DetectorImpl::kFast && simd == SimdLevel::kScalar) {
-    ws_->red_pair_offsets = MakeRedPairOffsets(ws_->portable_rule);
+    ws_->red_pair_offsets = MakeRedPairOffsets(ws_->base_portable_rule);
   }
   ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));
   ws_->groups.reserve(static_cast<std::size_t>(params.max_groups));
@@ -236,7 +419,9 @@ Detection Detector::Detect(const ImageView& image) {
     return d;
   }
   ws_->Grow(image.width_px, image.height_px);
+  PrepareFrameRule(*ws_, image);
   Detection d = DetectInView(*ws_, image, 0, 0);
+  SetWhiteBalance(*ws_, d);
   d.time_us = MicrosecondsSince(start);
   return d;
 }
@@ -269,8 +454,10 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
   if (u1 - u0 < 2 * p.check_offset_px || v1 - v0 < 2 * p.check_offset_px) return Detect(image);
 
   ws_->Grow(image.width_px, image.height_px);
+  PrepareFrameRule(*ws_, image);
   const ImageView window = image.Crop(u0, v0, u1 - u0, v1 - v0);
   Detection d = DetectInView(*ws_, window, u0, v0);
+  SetWhiteBalance(*ws_, d);
   bool inside = d.found();
   if (inside) {
     // Whatever decided the result must lie clear of the window's cut edges, or a pixel
@@ -278,7 +465,8 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     // check offset) and both ends of the border trace (with the gap it may bridge).
     const CandidateGroup& grp = ws_->groups[ws_->chosen];
     const int group_margin = p.group_radius_px + p.check_offset_px + 1;
-    const int trace_margin = p.border_max_gap_px + 2;
+    // (the sub-pixel ends look up to 4 columns past the outermost points).
+    const int trace_margin = p.border_max_gap_px + 2 + (p.subpixel_ends ? 5 : 0);
     const int row_margin = p.border_offset_px + p.border_search_rows + 1;
     const int w = window.width_px, h = window.height_px;
     // Frame coordinates below are taken relative to the window.

@@ -10,6 +10,7 @@
 
 #include "mask_classify.hpp"
 #include "mdock/vision/detector.hpp"
+#include "mdock/vision/white_balance.hpp"
 
 namespace mdock::vision {
 
@@ -26,8 +27,11 @@ struct CandidateGroup {
 
 struct Detector::Workspace {
   DetectorParams params;
-  ColourRule rule;
-  PortableRule portable_rule;                  // the rule as the portable kernel's table
+  ColourRule base_rule;                        // the parameters' colour model
+  PortableRule base_portable_rule;             // as the portable kernel's tables
+  ColourRule rule;                             // this frame's: base_rule adapted to the light
+  PortableRule portable_rule;                  // the frame's rule as the portable kernel's table
+  WhiteBalance white_balance;                  // this frame's
   std::vector<std::uint8_t> red_pair_offsets;  // the portable kernel's RGB/BGR table (64 KiB)
   DetectorImpl impl = DetectorImpl::kFast;
   SimdLevel simd = SimdLevel::kScalar;
@@ -37,6 +41,7 @@ struct Detector::Workspace {
   int words_per_row = 0;
   int capacity_width = 0, capacity_height = 0;
 
+  int offset = 0;                      // the check offset of the search that ran
   std::vector<Candidate> candidates;   // capacity params.max_candidates
   std::vector<CandidateGroup> groups;  // capacity params.max_groups
   int chosen = -1;                     // index of the chosen group, -1 if none
@@ -156,13 +161,15 @@ bool NearestRunCentre(const ClassQuery& query, int u, int v_lo, int v_hi, int di
 // Traces H_GS from Ih along one side (dir -1 left, +1 right) column by column, inside
 // [u_begin, u_end) x [v_begin, v_end) in frame coordinates, starting skip_steps columns
 // out from Ih, and appends the lateral border points (u, v) to out (as query.ToPoint(u, v)).
+// Until its first point the border is looked for on the line through Ih with slope
+// `initial_slope` (dv/du), then near the last point found.
 // `query` answers Red(u, v), Green(u, v) and RedMinusGreen(u, v). Returns how many points
 // it appended. On a Transposed query (u and v swapped throughout) it traces the vertical
 // border row by row instead: dir -1 up (red left of it), +1 down (green left).
 template <class ClassQuery, class Points>
 int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, int v_end,
                 const DetectorParams& p, double uh, double vh, int dir, int skip_steps,
-                Points& out) {
+                double initial_slope, Points& out) {
   const int b = p.border_offset_px;
   const int w = p.border_search_rows;
   int u = static_cast<int>(std::floor(uh)) + (dir < 0 ? -skip_steps : 1 + skip_steps);
@@ -170,6 +177,7 @@ int TraceBorder(const ClassQuery& query, int u_begin, int v_begin, int u_end, in
   int gap = 0;
   int found = 0;
   for (; u >= u_begin && u < u_end; u += dir) {
+    if (found == 0 && initial_slope != 0.0) v_pred = vh + initial_slope * (u - uh);
     const int centre = RoundToInt(v_pred);
     const int v_lo = std::max(v_begin + b, centre - w);
     const int v_hi = std::min(v_end - 1 - b, centre + w);
@@ -245,9 +253,13 @@ void FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
   const LineFit fit = FitLine(pts, /*transposed=*/false);
   d.kh = fit.slope;  // eq. 5
   d.fit_rms_px = fit.rms_px;
-  d.su_px = static_cast<int>(max_it->u - min_it->u) + 1;
+  d.su_px = static_cast<double>(static_cast<int>(max_it->u - min_it->u) + 1);
+  // Steeper than max_border_tilt_deg: the border nearer the vertical, not H_GS.
+  const bool too_steep =
+      std::fabs(std::atan(d.kh)) * (180.0 / 3.14159265358979323846) > params.max_border_tilt_deg;
+  const double max_rms = std::min(params.max_fit_rms_px, params.max_fit_rms_per_su * d.su_px);
   d.status =
-      d.fit_rms_px <= params.max_fit_rms_px ? DetectStatus::kFound : DetectStatus::kPoorBorderFit;
+      d.fit_rms_px <= max_rms && !too_steep ? DetectStatus::kFound : DetectStatus::kPoorBorderFit;
 }
 
 // Fits kv from the vertical border's points (above, below: how many of them lie on each
@@ -279,7 +291,18 @@ void FitVerticalBorder(const DetectorParams& params, const Points& pts, int abov
 // border, may still see H_GS, tilted by kh, or its blur.
 int VerticalTraceSkipRows(const DetectorParams& p, double kh);
 
-// Candidate search of each implementation (raster order into ws.candidates).
+// The rotated check's arm for a check offset o: round(o / sqrt 2), where the axis-aligned
+// square's corners lie from its centre.
+constexpr int RotatedArm(int o) { return (o * 181 + 128) >> 8; }
+// Whether the rotated check runs at offset o: asked for, and o even (its candidates are
+// kept as the axis-aligned square whose centre they share, at corner = centre - o / 2).
+inline bool RotatedCheckRuns(const DetectorParams& p, int o) {
+  return p.rotated_check && o % 2 == 0;
+}
+
+// Candidate search of each implementation at ws.offset, into ws.candidates: the
+// axis-aligned check in raster order, then (RotatedCheckRuns) the rotated check with red
+// above and below in raster order of its centres, then with green above and below.
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image);
 void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px);
@@ -342,19 +365,21 @@ void TraceAndFit(const DetectorParams& params, const ClassQuery& query,
                  int u_begin, int v_begin, int u_end, int v_end, Detection& d) {
   border_points.clear();
   d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, -1,
-                              0, border_points);
+                              0, 0.0, border_points);
   d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, +1,
-                               0, border_points);
+                               0, 0.0, border_points);
   FitBorder(params, border_points, d);
   d.kh_roll_corrected = d.kh;
   if (!d.found()) return;
-  // The vertical border, row by row: the same trace on the transposed frame.
+  // The vertical border, row by row: the same trace on the transposed frame, looked for
+  // first where the perpendicular of H_GS runs (du/dv = -kh: a turned benchmark's,
+  // skip rows out, lies skip |kh| columns aside).
   const int skip = VerticalTraceSkipRows(params, d.kh);
   vertical_points.clear();
   const int above = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, params, d.vh_px,
-                                d.uh_px, -1, skip, vertical_points);
+                                d.uh_px, -1, skip, -d.kh, vertical_points);
   const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, params, d.vh_px,
-                                d.uh_px, +1, skip, vertical_points);
+                                d.uh_px, +1, skip, -d.kh, vertical_points);
   FitVerticalBorder(params, vertical_points, above, below, d);
 }
 

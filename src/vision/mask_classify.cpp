@@ -107,8 +107,10 @@ inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift, 
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
   const ClassifyRowFn kernel = KernelFor(ws.simd);
   const bool portable = ws.simd == SimdLevel::kScalar;
+  // The pair table is the parameters' rule's: a frame adapted to its light goes by the
+  // portable rule's tables, made for it.
   const std::uint8_t* pair_offsets =
-      ws.red_pair_offsets.empty() ? nullptr : ws.red_pair_offsets.data();
+      ws.red_pair_offsets.empty() || ws.rule != ws.base_rule ? nullptr : ws.red_pair_offsets.data();
   const int words = ws.words_per_row;
   for (int v = 0; v < image.height_px; ++v) {
     std::uint64_t* red_row = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
@@ -126,8 +128,20 @@ void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
   }
 }
 
+namespace {
+
+// Word `word` of a row shifted up by `shift` < 64 bits (bit i of the result is bit
+// 64 word + i - shift of the row), zeros before the row's start.
+inline std::uint64_t ShiftedWordBack(const std::uint64_t* row, int word, int shift) {
+  if (shift == 0) return row[word];
+  const std::uint64_t high = row[word] << shift;
+  return word == 0 ? high : high | (row[word - 1] >> (64 - shift));
+}
+
+}  // namespace
+
 void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
-  const int o = ws.params.check_offset_px;
+  const int o = ws.offset;
   const int words = ws.words_per_row;
   const int used = (image.width_px + 63) / 64;
   const int shift_words = o >> 6;
@@ -147,10 +161,42 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
       }
     }
   }
+  if (!RotatedCheckRuns(ws.params, o)) return;
+  const int a = RotatedArm(o), h = o / 2;
+  const int width = image.width_px;
+  // Red above and below the centre (u, v), green left and right: the red pair from the
+  // mask, green from the pixels.
+  for (int v = a; v + a < image.height_px; ++v) {
+    const std::uint64_t* top = ws.red_bits.data() + static_cast<std::size_t>(v - a) * words;
+    const std::uint64_t* bottom = top + static_cast<std::size_t>(2 * a) * words;
+    for (int w = 0; w < used; ++w) {
+      std::uint64_t pass = top[w] & bottom[w];
+      while (pass != 0) {
+        const int u = 64 * w + __builtin_ctzll(pass);
+        pass &= pass - 1;
+        if (u - a >= 0 && u + a < width && pixels.Green(u + a, v) && pixels.Green(u - a, v)) {
+          ws.AddCandidate(u - h, v - h);
+        }
+      }
+    }
+  }
+  // Green above and below, red left and right: the red pair from the mask shifted both ways.
+  for (int v = a; v + a < image.height_px; ++v) {
+    const std::uint64_t* mid = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
+    for (int w = 0; w < used; ++w) {
+      std::uint64_t pass =
+          ShiftedWordBack(mid, w, a) & ShiftedWord(mid, w + (a >> 6), a & 63, words);
+      while (pass != 0) {
+        const int u = 64 * w + __builtin_ctzll(pass);
+        pass &= pass - 1;
+        if (pixels.Green(u, v - a) && pixels.Green(u, v + a)) ws.AddCandidate(u - h, v - h);
+      }
+    }
+  }
 }
 
 void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px) {
-  const int o = ws.params.check_offset_px;
+  const int o = ws.offset;
   const int words = ws.words_per_row;
   const int used = (width_px + 63) / 64;
   const int shift_words = o >> 6;
@@ -175,6 +221,30 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
         const int bit = __builtin_ctzll(pass);
         ws.AddCandidate(64 * w + bit, v);
         pass &= pass - 1;
+      }
+    }
+  }
+  if (!RotatedCheckRuns(ws.params, o)) return;
+  // The rotated check about centre (u, v): one colour at (u, v -+ a), the other at
+  // (u -+ a, v). Bits past the row's end and before its start read zeros.
+  const int a = RotatedArm(o), h = o / 2;
+  for (int pattern = 0; pattern < 2; ++pattern) {
+    const std::uint64_t* vertical = pattern == 0 ? ws.red_bits.data() : ws.green_bits.data();
+    const std::uint64_t* lateral = pattern == 0 ? ws.green_bits.data() : ws.red_bits.data();
+    for (int v = a; v + a < height_px; ++v) {
+      const std::uint64_t* top = vertical + static_cast<std::size_t>(v - a) * words;
+      const std::uint64_t* bottom = top + static_cast<std::size_t>(2 * a) * words;
+      const std::uint64_t* mid = lateral + static_cast<std::size_t>(v) * words;
+      for (int w = 0; w < used; ++w) {
+        const std::uint64_t column_pair = top[w] & bottom[w];
+        if (column_pair == 0) continue;
+        std::uint64_t pass = column_pair & ShiftedWordBack(mid, w, a) &
+                             ShiftedWord(mid, w + (a >> 6), a & 63, words);
+        while (pass != 0) {
+          const int bit = __builtin_ctzll(pass);
+          ws.AddCandidate(64 * w + bit - h, v - h);
+          pass &= pass - 1;
+        }
       }
     }
   }

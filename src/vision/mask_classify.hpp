@@ -23,17 +23,18 @@ using ClassifyRowFn = void (*)(const std::uint8_t* row, int width_px, PixelForma
 void ClassifyRowScalar(const std::uint8_t* row, int width_px, PixelFormat format,
                        const ColourRule& rule, std::uint64_t* red_row, std::uint64_t* green_row);
 
-// The portable kernel (classify_portable.cpp), for a core without a SIMD kernel: a rule
-// as a table, built once per detector. A channel c is the main component over the larger
-// m of the other two exactly when c >= min_main[m] (256: never).
+// The portable kernel (classify_portable.cpp), for a core without a SIMD kernel: the red
+// test as tables, built once per detector. A pixel is red exactly when
+// r >= max(min_over_green[g], min_over_blue[b]) (256: never).
 struct PortableRule {
-  std::uint16_t min_main[256];
+  std::uint16_t min_over_green[256];
+  std::uint16_t min_over_blue[256];
 };
 PortableRule MakePortableRule(const ColourRule& rule);
 // RGB and BGR's red test by one look-up of the two channels that are not red, which lie
-// side by side in memory (B G in BGR, G B in RGB; the test is symmetric in them): a pixel
-// is red exactly when bit 8 of r + offsets[lo | hi << 8] is set, the offset being
-// 256 - min_main[max(lo, hi)]. 64 KiB, made once by a detector that runs this kernel.
+// side by side in memory (G B in RGB, B G in BGR): a pixel is red exactly when bit 8 of
+// r + offsets[lo | hi << 8] is set, the offset being 256 - its least red. RGB's table,
+// then BGR's at 65536: 128 KiB, made once by a detector that runs this kernel.
 std::vector<std::uint8_t> MakeRedPairOffsets(const PortableRule& rule);
 // Red only (green left to a test of the few pixels that need it, FindCandidatesRedFirst).
 // pair_offsets: MakeRedPairOffsets(rule), or null (RGB and BGR then go by min_main).
@@ -74,15 +75,20 @@ void ClassifyRowNeon(const std::uint8_t* row, int width_px, PixelFormat format,
 namespace classify_detail {
 
 // The SIMD kernels compute in 16-bit lanes and rely on red and green excluding each
-// other, both of which hold for ratio_q5 in [32, 128] (the range DetectorParams allows);
-// for any other rule they hand the row to the scalar kernel.
+// other, both of which hold for every ratio in [32, 128] (the range DetectorParams
+// allows); for any other rule they hand the row to the scalar kernel.
 static inline bool SimdCanUse(const ColourRule& rule) {
-  return rule.ratio_q5 >= 32 && rule.ratio_q5 <= 128;
+  for (int q : {rule.red_over_green_q5, rule.red_over_blue_q5, rule.green_over_red_q5,
+                rule.green_over_blue_q5}) {
+    if (q < 32 || q > 128) return false;
+  }
+  return true;
 }
 
-// min_intensity clamped to [0, 256]: below 0 it passes every channel, from 256 on none.
-static inline int ClampedMinIntensity(const ColourRule& rule) {
-  return rule.min_intensity < 0 ? 0 : (rule.min_intensity > 256 ? 256 : rule.min_intensity);
+// A minimum intensity clamped to [0, 256]: below 0 it passes every channel, from 256 on
+// none.
+static inline int ClampedMin(int min_intensity) {
+  return min_intensity < 0 ? 0 : (min_intensity > 256 ? 256 : min_intensity);
 }
 
 // Bytes of a row that DecodePixel reads for pixels 0 .. width - 1.

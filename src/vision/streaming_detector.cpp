@@ -248,19 +248,17 @@ bool NearestRunCentre(const VRunQuery& q, int v, int u_lo, int u_hi, int dir, in
       u_hi, dir, u_pred, centre);
 }
 
-// Red and green bits of one row, as ClassifyPixel says (the two exclude each other),
-// through the portable rule's table.
+// Red and green bits of one row, as ClassifyPixel says (the two exclude each other).
 template <PixelFormat kFormat>
-void ClassifyRowAs(const std::uint8_t* row, int width, const PortableRule& t, Word* red_row,
+void ClassifyRowAs(const std::uint8_t* row, int width, const ColourRule& rule, Word* red_row,
                    Word* green_row) {
   for (int k = 0; k * kWordBits < width; ++k) {
     Word red_word = 0, green_word = 0;
     const int n = std::min(kWordBits, width - k * kWordBits);
     for (int i = 0; i < n; ++i) {
       const Rgb c = DecodeRowPixel<kFormat>(row, k * kWordBits + i);
-      const int r = c.r, g = c.g, b = c.b;
-      red_word |= static_cast<Word>(r >= t.min_main[g > b ? g : b]) << i;
-      green_word |= static_cast<Word>(g >= t.min_main[r > b ? r : b]) << i;
+      red_word |= static_cast<Word>(IsRed(c.r, c.g, c.b, rule)) << i;
+      green_word |= static_cast<Word>(IsGreen(c.r, c.g, c.b, rule)) << i;
     }
     red_row[k] = red_word;
     green_row[k] = green_word;
@@ -353,7 +351,8 @@ constexpr Rgb565Classes MakeRgb565Classes(const ColourRule& rule) {
   FillRgb565Classes(rule, t.words);
   return t;
 }
-// The default rule's (DetectorParams{}), computed by the compiler: flash, not RAM, on a board.
+// The default rule's (DetectorParams{}, whose colour model is ColourRule{}), computed by the
+// compiler: flash, not RAM, on a board.
 constexpr ColourRule kDefaultRule{};
 constexpr Rgb565Classes kDefaultRgb565Classes = MakeRgb565Classes(kDefaultRule);
 
@@ -374,15 +373,13 @@ std::size_t BandBytes(const DetectorParams& p, int width_px, int height_px, Pixe
   return std::max(rows, points);
 }
 
-bool IsDefaultRule(const ColourRule& rule) {
-  return rule.ratio_q5 == kDefaultRule.ratio_q5 && rule.min_intensity == kDefaultRule.min_intensity;
-}
+bool IsDefaultRule(const ColourRule& rule) { return rule == kDefaultRule; }
 
 }  // namespace
 
 void StreamingDetector::State::ClassifyRow(const std::uint8_t* row, Word* red_row,
                                            Word* green_row) {
-  const PortableRule& t = ws.portable_rule;
+  const ColourRule& t = ws.rule;
   switch (format) {  // each writes every word of the two rows
     case PixelFormat::kRgb888:
       return ClassifyRowAs<PixelFormat::kRgb888>(row, width, t, red_row, green_row);
@@ -561,6 +558,32 @@ std::vector<std::string> StreamingDetector::Validate(const DetectorParams& param
                                                      int height_px, PixelFormat format,
                                                      const StreamingLimits& limits) {
   std::vector<std::string> e = params.Validate();
+  // The rows it keeps hold the axis-aligned check at check_offset_px alone.
+  if (params.rotated_check) {
+    e.push_back(
+        "rotated_check: the streaming detector has the axis-aligned check only "
+        "(set it false)");
+  }
+  if (params.subpixel_ends) {
+    e.push_back(
+        "subpixel_ends: the streaming detector keeps no pixels beyond the border's "
+        "ends (set it false)");
+  }
+  if (params.check_blocks) {
+    e.push_back(
+        "check_blocks: the streaming detector keeps no pixels of the blocks to look at "
+        "(set it false)");
+  }
+  if (params.white_balance) {
+    e.push_back(
+        "white_balance: the streaming detector classifies each row as it comes in, "
+        "before the frame's white balance is known (set it false)");
+  }
+  if (params.small_check_offset_px != 0) {
+    e.push_back(
+        "small_check_offset_px: the streaming detector searches at check_offset_px "
+        "only (set it 0)");
+  }
   for (const std::string& p : limits.Validate()) e.push_back("limits." + p);
   if (!(width_px >= 1 && width_px <= 8192 && height_px >= 1 && height_px <= 8192)) {
     e.push_back("frame size: width and height must be within [1, 8192] px (int16 coordinates)");
@@ -620,7 +643,6 @@ StreamingDetector::StreamingDetector(const DetectorParams& params, int width_px,
   State& s = *s_;
   s.ws.params = params;
   s.ws.rule = params.colour_rule();
-  s.ws.portable_rule = MakePortableRule(s.ws.rule);
   s.ws.impl = DetectorImpl::kReference;
   s.width = width_px;
   s.height = height_px;
@@ -745,6 +767,7 @@ Detection StreamingDetector::EndFrame() {
     }
     const StreamGroup& g = s.groups[chosen];
     FillCentreFromGroup(g.sum_u, g.sum_v, g.count, s.ws.params.check_offset_px, d);
+    d.check_offset_px = s.ws.params.check_offset_px;
     if (d.ng < s.ws.params.min_group_size) {
       d.status = DetectStatus::kGroupTooSmall;
     } else {

@@ -1,7 +1,7 @@
 # End-to-end tests of the mdock tool: they run the real binary on real files.
 foreach(name features_command_test precision_command_test simulate_command_test experiment_command_test
     pinned_outputs_test config_command_test team_command_test main_test synth_command_test
-    accuracy_command_test)
+    accuracy_command_test calibrate_colours_command_test)
   mdock_add_test(${name} SOURCES ${name}.cpp cli_runner.hpp LIBS opencv_core opencv_imgcodecs
     opencv_imgproc opencv_videoio nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE MDOCK_EXE="$<TARGET_FILE:mdock>")

@@ -26,7 +26,16 @@ TEST(SystemConfig, PaperYamlIsTable1) {
   EXPECT_DOUBLE_EQ(c.geometry.child_width_cm, 17);
   EXPECT_EQ(c.docking.criterion_su_px, 203);
   EXPECT_EQ(c.detector.min_group_size, 32);
+  EXPECT_EQ(c.detector.colours, "paper");  // section 3.1's colour rule
+  EXPECT_EQ(c.detector.colour_rule(), vision::ColourRule::FromRatio(1.5, 40));
   EXPECT_TRUE(c.Validate().empty());
+}
+
+TEST(SystemConfig, AnUnknownColourModelIsNamedWithTheChoices) {
+  const std::string e = ErrorOf("detector:\n  colours: rainbow\n");
+  EXPECT_NE(e.find("detector.colours: must be one of paints, paper, got 'rainbow'"),
+            std::string::npos)
+      << e;
 }
 
 TEST(SystemConfig, EmptyFileGivesTheDefaults) {

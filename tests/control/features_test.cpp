@@ -34,7 +34,7 @@ TEST(Features, NotFoundGivesNothing) {
   for (vision::DetectStatus status :
        {vision::DetectStatus::kNoCandidates, vision::DetectStatus::kGroupTooSmall,
         vision::DetectStatus::kTooFewBorderPoints, vision::DetectStatus::kPoorBorderFit,
-        vision::DetectStatus::kInvalidImage}) {
+        vision::DetectStatus::kNotAChecker, vision::DetectStatus::kInvalidImage}) {
     d.status = status;
     const Features f = FeaturesFromDetection(d, Camera(), kTilt);
     EXPECT_FALSE(f.found) << vision::ToString(status);

@@ -48,6 +48,8 @@ bool SameResult(const Detection& a, const Detection& b) {
 
 struct Detectors {
   Detector reference{DetectorParams{}, DetectorImpl::kReference};
+  // What the streaming detector runs: the axis-aligned check at one offset.
+  Detector streaming_reference{StreamingParams({}), DetectorImpl::kReference};
   std::vector<std::unique_ptr<Detector>> fast;
   Detectors() {
     for (SimdLevel level : AvailableSimdLevels()) {
@@ -102,9 +104,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // the frame holds candidates the window did not see, it keeps the benchmark it follows
   // (the full search may choose another group); fallen back to the full frame, it is that
   // search's result whole.
+  // A window whose check found no group large enough searches again at the small offset
+  // on its own: its counts are then of another search than the frame's.
   const Detection tracked = detectors.fast.back()->DetectTracked(view, previous);
   if (!tracked.tracked) {
     Check(SameResult(tracked, expected), "tracked detection differs from the full search");
+  } else if (tracked.check_offset_px != expected.check_offset_px) {
+    Check(tracked.found(), "a tracked detection was accepted without being found");
   } else if (tracked.num_candidates == expected.num_candidates) {
     Check(SameBenchmark(tracked, expected), "tracked detection differs from the full search");
   } else {
@@ -112,13 +118,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           "a tracked detection saw candidates the full search did not");
   }
   if (view.Check() == ImageViewError::kOk &&
-      StreamingDetector::Validate(DetectorParams{}, width, height, format, {}).empty()) {
-    StreamingDetector streaming(DetectorParams{}, width, height, format);
+      StreamingDetector::Validate(StreamingParams({}), width, height, format, {}).empty()) {
+    StreamingDetector streaming(StreamingParams({}), width, height, format);
     streaming.BeginFrame();
     for (int v = 0; v < height; ++v) streaming.PushRow(view.Row(v));
     const Detection streamed = streaming.EndFrame();
-    if (!streamed.capacity_exceeded && !expected.capacity_exceeded) {
-      Check(SameResult(streamed, expected), "streaming detector differs from the full frame");
+    const Detection frame = detectors.streaming_reference.Detect(view);
+    if (!streamed.capacity_exceeded && !frame.capacity_exceeded) {
+      Check(SameResult(streamed, frame), "streaming detector differs from the full frame");
     }
   } else {
     Check(expected.status == DetectStatus::kInvalidImage || view.Check() == ImageViewError::kOk,

@@ -57,6 +57,7 @@ TEST(ChildRobot, ActsOnEachFrameAndSendsItsFeatures) {
 // frames does (the same state, message and command), and it holds no detector.
 TEST(ChildRobot, GivenAStreamingDetectorsDetectionsItActsAsOnTheFrames) {
   Fixture f;
+  f.config.detector = vision::StreamingParams(f.config.detector);  // what a board runs
   robot::ChildRobot on_frames(f.config, f.calibration, control::DockingMode::kCoordinated);
   robot::ChildRobot on_detections(f.config, f.calibration, control::DockingMode::kCoordinated,
                                   robot::FrameSource::kDetections);

@@ -79,7 +79,7 @@ ImageView BgrView(const cv::Mat& bgr) {
 std::string Show(const Detection& d) {
   char buf[400];
   std::snprintf(buf, sizeof buf,
-                "status=%s uh=%.3f vh=%.3f kh=%.5f su=%d ng=%d cand=%d groups=%d border=%d/%d "
+                "status=%s uh=%.3f vh=%.3f kh=%.5f su=%.2f ng=%d cand=%d groups=%d border=%d/%d "
                 "rms=%.3f kv=%.5f vertical=%d vrms=%.3f kh_rc=%.5f cap=%d tracked=%d",
                 mdock::vision::ToString(d.status), d.uh_px, d.vh_px, d.kh, d.su_px, d.ng,
                 d.num_candidates, d.num_groups, d.border_left, d.border_right, d.fit_rms_px, d.kv,

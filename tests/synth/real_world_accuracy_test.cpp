@@ -1,9 +1,10 @@
 // The detector on a small real-world corpus (mdock/synth/real_world.hpp, issue #13): the
 // accuracy tables are produced and add up, and what holds for today's detector holds: no
 // false positive on real photographs or decoys, the reference and fast detectors identical
-// on every frame, and the pure (reference) colours found at the tilts and widths the
-// synthetic corpus covers. The issue's targets (>= 99 % of real-paint positives with su
-// >= 10 px and tilt <= 45 deg) are printed, not asserted: today's detector misses them.
+// on every frame, the pure (reference) colours found at the tilts and widths the synthetic
+// corpus covers, and real paints over the whole range found far more often than the
+// paper's rule finds them. The issue's target (>= 99 % of real-paint positives with su
+// >= 10 px and tilt <= 45 deg) is printed, not asserted: the detector misses it.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -45,10 +46,11 @@ mdock::vision::ImageView BgrView(const cv::Mat& bgr) {
                                           mdock::vision::PixelFormat::kBgr888);
 }
 
-std::vector<FrameRecord> Measure(const RealWorldOptions& o) {
+std::vector<FrameRecord> Measure(const RealWorldOptions& o,
+                                 const DetectorParams& params = DetectorParams{}) {
   const RealWorldLibrary& lib = Library();
-  Detector fast(DetectorParams{}, DetectorImpl::kFast);
-  Detector reference(DetectorParams{}, DetectorImpl::kReference);
+  Detector fast(params, DetectorImpl::kFast);
+  Detector reference(params, DetectorImpl::kReference);
   std::vector<FrameRecord> out;
   for (const auto& spec : mdock::synth::MakeRealWorldCorpus(o, lib)) {
     const auto f = mdock::synth::RenderRealWorld(spec, lib);
@@ -137,6 +139,48 @@ TEST(RealWorldAccuracy, TablesAddUpAndTodaysGuaranteesHold) {
                                       })
                 .positives,
             0);
+}
+
+// Real paints over the corpus's whole range (su from 10 px, border tilt to 45 deg): the
+// paints model with the rotated check, the small offset and the block check finds far more
+// than the paper's rule and axis-aligned check did, steep and narrow ones included, with
+// no false positive; su within a few per cent (sub-pixel ends).
+TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
+  RealWorldOptions o;
+  o.positives = 300;
+  o.negatives = 60;
+  o.decoys = 40;
+  o.seed = 31;
+  o.reference_fraction = 0.0;
+  const std::vector<FrameRecord> records = Measure(o);
+  std::fputs(mdock::synth::FormatAccuracyTables(records, "real paints, seed 31").c_str(), stdout);
+  const auto all = mdock::synth::Summarise(records);
+  const auto steep = mdock::synth::SummariseIf(records, [](const FrameRecord& r) {
+    return r.kind == FrameKind::kPositive && r.tilt_deg >= 30;
+  });
+  const auto narrow = mdock::synth::SummariseIf(records, [](const FrameRecord& r) {
+    return r.kind == FrameKind::kPositive && r.su_true_px < 16;
+  });
+  EXPECT_EQ(all.negative_hits + all.decoy_hits, 0);
+  EXPECT_EQ(all.same, all.frames);
+  // Measured: 196/300 found, 72 with tilt >= 30 deg, 23 with su < 16 px.
+  EXPECT_GE(all.found, 190);
+  EXPECT_GE(steep.found, 68);
+  EXPECT_GE(narrow.found, 20);
+  EXPECT_LT(all.median_su_rel_err, 0.03);
+  EXPECT_LT(all.median_du_px, 0.15);
+  EXPECT_LT(all.median_dv_px, 0.15);
+  // The paper's rule and check on the same frames.
+  DetectorParams paper;
+  paper.colours = "paper";
+  paper.rotated_check = false;
+  paper.small_check_offset_px = 0;
+  paper.subpixel_ends = false;
+  paper.check_blocks = false;
+  const auto before = mdock::synth::Summarise(Measure(o, paper));
+  std::printf("paints model %d/%d, paper's rule %d/%d\n", all.found, all.positives, before.found,
+              before.positives);
+  EXPECT_GE(all.found, before.found + 100);  // measured: 78/300 with the paper's
 }
 
 // The reference colours (the synthetic corpus's printed red and green) under the real-world

@@ -50,11 +50,25 @@ TEST(ColourRule, DefaultHoldsOverGainAndColourCast) {
 }
 
 TEST(ColourRule, RatioIsQuantisedToThirtySeconds) {
-  EXPECT_EQ(ColourRule::FromRatio(1.5, 0).ratio_q5, 48);
-  EXPECT_DOUBLE_EQ(ColourRule::FromRatio(1.5, 0).ratio(), 1.5);
+  EXPECT_EQ(ColourRule::FromRatio(1.5, 0).red_over_green_q5, 48);
+  EXPECT_TRUE(ColourRule::FromRatio(1.5, 0).IsUniform());
   const ColourRule r = ColourRule::FromRatio(2.0, 0);
   EXPECT_EQ(ClassifyPixel(201, 100, 0, r), MainComponent::kRed);
   EXPECT_EQ(ClassifyPixel(200, 100, 0, r), MainComponent::kNone);  // strictly greater
+}
+
+// Each pair has its own ratio: a bluish green passes over blue by less than over red, and
+// the minimum is the colour's own.
+TEST(ColourRule, EachPairHasItsOwnRatioAndEachColourItsMinimum) {
+  const ColourRule r = ColourRule::FromRatios(1.5, 2.0, 1.4, 1.1, 50, 20);
+  EXPECT_EQ(ClassifyPixel(47, 69, 56, r), MainComponent::kGreen);  // RAL 6005: G/R 1.47, G/B 1.23
+  EXPECT_EQ(ClassifyPixel(69, 47, 56, r), MainComponent::kNone);   // R/G 1.47 < 1.5
+  EXPECT_EQ(ClassifyPixel(150, 90, 75, r), MainComponent::kNone);  // R/B exactly 2: not over it
+  EXPECT_EQ(ClassifyPixel(150, 90, 74, r), MainComponent::kRed);   // R/G 1.67, R/B 2.03
+  EXPECT_EQ(ClassifyPixel(30, 60, 40, r), MainComponent::kGreen);  // dark, above green's 20
+  EXPECT_EQ(ClassifyPixel(45, 5, 5, r), MainComponent::kNone);     // below red's 50
+  // The paper's form is the special case of equal ratios and minimums.
+  EXPECT_EQ(ColourRule::FromRatios(1.5, 1.5, 1.5, 1.5, 40, 40), ColourRule::FromRatio(1.5, 40));
 }
 
 }  // namespace

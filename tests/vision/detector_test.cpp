@@ -155,8 +155,10 @@ TEST(Detector, EmptyFrameHasNoCandidates) {
   EXPECT_EQ(d.status, DetectStatus::kNoCandidates);
 }
 
-TEST(Detector, BlocksOfHalfTheCheckOffsetOrLessAreNotSeen) {
-  Detector detector(DetectorParams{});
+TEST(Detector, AtTheCheckOffsetAloneBlocksOfHalfItOrLessAreNotSeen) {
+  DetectorParams p;
+  p.small_check_offset_px = 0;  // the paper's one offset
+  Detector detector(p);
   EXPECT_EQ(detector.Detect(Checker(320, 240, 4).view()).status, DetectStatus::kNoCandidates);
   // 5 px blocks pass for 2 x 2 corners only: NG = 16 < TN = 32.
   Detection d = detector.Detect(Checker(320, 240, 5).view());
@@ -168,9 +170,89 @@ TEST(Detector, BlocksOfHalfTheCheckOffsetOrLessAreNotSeen) {
   EXPECT_TRUE(d.found()) << ToString(d.status);
 }
 
+// Range: a benchmark too narrow for the check offset is found by the search at the small
+// offset, on the same classification, and says so.
+TEST(Detector, BlocksTooSmallForTheCheckOffsetAreFoundAtTheSmallOffset) {
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    for (int block : {5, 6, 8}) {
+      const Detection d = detector.Detect(Checker(320, 240, block).view());
+      ASSERT_TRUE(d.found()) << block << " " << ToString(d.status);
+      EXPECT_EQ(d.check_offset_px, block >= 6 ? 8 : 4) << block;
+      EXPECT_DOUBLE_EQ(d.uh_px, 319.5) << block;
+      EXPECT_DOUBLE_EQ(d.vh_px, 239.5) << block;
+      EXPECT_EQ(d.su_px, 2 * block) << block;
+    }
+    // 2 px blocks pass for no corner at either offset.
+    EXPECT_EQ(detector.Detect(Checker(320, 240, 2).view()).status, DetectStatus::kNoCandidates);
+  }
+}
+
+// A checker turned by `deg` about (cu, cv), blocks of `half` px, on grey, each pixel the
+// mean of 4 x 4 samples (an imaged edge's mixed pixels).
+Frame TurnedChecker(double cu, double cv, double half, double deg, bool swapped = false) {
+  Frame f;
+  const double c = std::cos(deg * 3.14159265358979 / 180.0);
+  const double s = std::sin(deg * 3.14159265358979 / 180.0);
+  for (int v = 0; v < f.height; ++v) {
+    for (int u = 0; u < f.width; ++u) {
+      double acc[3] = {0, 0, 0};
+      for (int i = 0; i < 16; ++i) {
+        const double du = u + (i % 4 + 0.5) / 4 - 0.5 - cu, dv = v + (i / 4 + 0.5) / 4 - 0.5 - cv;
+        const double x = c * du + s * dv, y = -s * du + c * dv;  // into the checker's frame
+        const std::uint8_t* col = kGrey;
+        if (std::fabs(x) < half && std::fabs(y) < half) {
+          col = ((x < 0) == (y < 0)) != swapped ? kRed : kGreen;
+        }
+        for (int k = 0; k < 3; ++k) acc[k] += col[k];
+      }
+      const std::uint8_t px[3] = {static_cast<std::uint8_t>(std::lround(acc[0] / 16)),
+                                  static_cast<std::uint8_t>(std::lround(acc[1] / 16)),
+                                  static_cast<std::uint8_t>(std::lround(acc[2] / 16))};
+      f.Set(u, v, px);
+    }
+  }
+  return f;
+}
+
+// Steep views: the rotated check finds a checker turned to 45 deg either way, with kh and
+// the roll-corrected slope as for a small turn; the axis-aligned check alone does not.
+TEST(Detector, RotatedCheckFindsACheckerTurnedTo45Degrees) {
+  for (double deg : {-45.0, -38.0, -30.0, -22.0, 15.0, 26.0, 34.0, 41.0, 45.0}) {
+    const Frame f = TurnedChecker(320.3, 240.6, 40, deg);
+    const double t = std::tan(deg * 3.14159265358979 / 180.0);
+    for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+      Detector detector(DetectorParams{}, impl);
+      const Detection d = detector.Detect(f.view());
+      ASSERT_TRUE(d.found()) << deg << " " << ToString(d.status);
+      EXPECT_NEAR(d.uh_px, 320.3, 0.6) << deg;
+      EXPECT_NEAR(d.vh_px, 240.6, 0.6) << deg;
+      EXPECT_NEAR(d.kh, t, 0.03) << deg;
+      EXPECT_NEAR(d.kh_roll_corrected, 0.0, 0.03) << deg;
+      // su: H_GS's horizontal extent, 2 x 40 cos(deg).
+      EXPECT_NEAR(d.su_px, 80 * std::cos(deg * 3.14159265358979 / 180.0), 2.5) << deg;
+    }
+    if (std::fabs(deg) >= 38) {
+      DetectorParams axis_only;
+      axis_only.rotated_check = false;
+      EXPECT_FALSE(Detector(axis_only).Detect(f.view()).found()) << deg;
+    }
+  }
+}
+
+// Turned by 90 deg a checker is its colour-swapped twin: beyond 45 deg what the detector
+// would trace as H_GS is the steeper border, which it refuses.
+TEST(Detector, ASwappedCheckerTurnedBelow45DegreesIsNotTheBenchmark) {
+  for (double deg : {-40.0, -20.0, 0.0, 10.0, 30.0, 42.0}) {
+    Detector detector(DetectorParams{});
+    EXPECT_FALSE(detector.Detect(TurnedChecker(320, 240, 40, deg, true).view()).found()) << deg;
+  }
+}
+
 TEST(Detector, GroupBelowTnIsRejected) {
   DetectorParams p;
-  p.min_group_size = 257;  // more than the 4 x 64 a crisp crossing gives
+  p.min_group_size = 257;       // more than the 4 x 64 a crisp crossing gives
+  p.small_check_offset_px = 0;  // TN of the paper's one search
   Detector detector(p);
   const Detection d = detector.Detect(Checker(320, 240, 40).view());
   EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);

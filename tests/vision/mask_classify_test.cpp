@@ -38,14 +38,15 @@ void PortableRedAs(const std::uint8_t* row, int width, PixelFormat format, const
   std::vector<std::uint64_t> unused(static_cast<std::size_t>(words));
   ClassifyRowScalar(row, width, format, rule, unused.data(), green_row);
   // A detector makes its tables once; here once per rule (64 KiB each, slow under qemu).
-  static std::map<std::pair<int, int>, std::pair<PortableRule, std::vector<std::uint8_t>>> tables;
-  auto it = tables.find({rule.ratio_q5, rule.min_intensity});
+  static std::map<std::vector<int>, std::pair<PortableRule, std::vector<std::uint8_t>>> tables;
+  const std::vector<int> key = {rule.red_over_green_q5, rule.red_over_blue_q5,
+                                rule.green_over_red_q5, rule.green_over_blue_q5,
+                                rule.blue_q5,           rule.red_min,
+                                rule.green_min,         rule.blue_min};
+  auto it = tables.find(key);
   if (it == tables.end()) {
     const PortableRule table = MakePortableRule(rule);
-    it = tables
-             .emplace(std::make_pair(rule.ratio_q5, rule.min_intensity),
-                      std::make_pair(table, MakeRedPairOffsets(table)))
-             .first;
+    it = tables.emplace(key, std::make_pair(table, MakeRedPairOffsets(table))).first;
   }
   ClassifyRowRedPortable(row, width, format, it->second.first,
                          pair_table ? it->second.second.data() : nullptr, red_row);
@@ -92,16 +93,25 @@ std::vector<ColourRule> Rules() {
       rules.push_back(ColourRule::FromRatio(ratio, min_intensity));
   }
   // Ratios whose products are not multiples of 16, and other intensities.
-  rules.push_back(ColourRule{33, 1});
-  rules.push_back(ColourRule{77, 128});
-  rules.push_back(ColourRule{127, 254});
+  rules.push_back(ColourRule::FromRatio(33 / 32.0, 1));
+  rules.push_back(ColourRule::FromRatio(77 / 32.0, 128));
+  rules.push_back(ColourRule::FromRatio(127 / 32.0, 254));
+  // A ratio per pair and a minimum per colour (the paints model), the extremes mixed.
+  rules.push_back(ColourRule::FromRatios(37 / 32.0, 1.75, 35 / 32.0, 41 / 32.0, 20, 27));
+  rules.push_back(ColourRule::FromRatios(1.0, 4.0, 4.0, 1.0, 0, 255));
+  rules.push_back(ColourRule::FromRatios(4.0, 1.0, 1.0, 4.0, 255, 0));
+  rules.push_back(ColourRule::FromRatios(127 / 32.0, 33 / 32.0, 77 / 32.0, 99 / 32.0, 41, 39));
+  rules.push_back(ColourRule{});
   return rules;
 }
 
 std::string Describe(const char* kernel, PixelFormat f, const ColourRule& r, int width,
                      std::size_t offset) {
-  return std::string(kernel) + " " + ToString(f) + " ratio_q5=" + std::to_string(r.ratio_q5) +
-         " min=" + std::to_string(r.min_intensity) + " width=" + std::to_string(width) +
+  return std::string(kernel) + " " + ToString(f) +
+         " q5 rg/rb/gr/gb=" + std::to_string(r.red_over_green_q5) + "/" +
+         std::to_string(r.red_over_blue_q5) + "/" + std::to_string(r.green_over_red_q5) + "/" +
+         std::to_string(r.green_over_blue_q5) + " min r/g=" + std::to_string(r.red_min) + "/" +
+         std::to_string(r.green_min) + " width=" + std::to_string(width) +
          " offset=" + std::to_string(offset);
 }
 
@@ -134,24 +144,33 @@ constexpr std::uint64_t kSentinel = 0xA5A5A5A5A5A5A5A5ull;
   return ::testing::AssertionSuccess();
 }
 
-// Channel values around the thresholds of `rule`: c near floor(ratio_q5 * m / 32) (so
-// 32 c lies within a few units of ratio_q5 * m), near min_intensity, and the extremes.
+// Channel values around the thresholds of `rule`: for one of its pairs (main channel c
+// over channel m by ratio q), c near floor(q m / 32) (so 32 c lies within a few units of
+// q m), near the main colour's minimum, and the extremes.
 void FillNearThreshold(std::uint8_t* rgb, int pixels, const ColourRule& rule, std::mt19937& rng) {
   auto uni = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
   auto clamp = [](int x) { return static_cast<std::uint8_t>(std::clamp(x, 0, 255)); };
+  struct Pair {
+    int main, second, q, min;  // channels 0 R, 1 G, 2 B
+  };
+  const Pair pairs[] = {{0, 1, rule.red_over_green_q5, rule.red_min},
+                        {0, 2, rule.red_over_blue_q5, rule.red_min},
+                        {1, 0, rule.green_over_red_q5, rule.green_min},
+                        {1, 2, rule.green_over_blue_q5, rule.green_min}};
   for (int i = 0; i < pixels; ++i) {
+    const Pair& pair = pairs[uni(0, 3)];
     int c, m;
     switch (uni(0, 3)) {
       case 0:  // the ratio threshold
         m = uni(0, 255);
-        c = rule.ratio_q5 * m / 32 + uni(-1, 2);
+        c = pair.q * m / 32 + uni(-1, 2);
         break;
       case 1:  // the ratio threshold, from the dominant side
         c = uni(0, 255);
-        m = 32 * c / rule.ratio_q5 + uni(-1, 1);
+        m = 32 * c / pair.q + uni(-1, 1);
         break;
       case 2:  // the intensity threshold
-        c = rule.min_intensity + uni(-1, 1);
+        c = pair.min + uni(-1, 1);
         m = uni(0, std::max(0, c / 2));
         break;
       default:  // extremes
@@ -162,8 +181,10 @@ void FillNearThreshold(std::uint8_t* rgb, int pixels, const ColourRule& rule, st
     const std::uint8_t cc = clamp(c), mm = clamp(m);
     const std::uint8_t other = uni(0, 3) == 0 ? mm : static_cast<std::uint8_t>(uni(0, mm));
     std::uint8_t px[3];
-    const int main = uni(0, 2);
-    const int second = (main + uni(1, 2)) % 3;
+    // Mostly the pair's own channels (RGB order; BGR reads them swapped), else any.
+    const bool own = uni(0, 3) != 0;
+    const int main = own ? pair.main : uni(0, 2);
+    const int second = own ? pair.second : (main + uni(1, 2)) % 3;
     px[main] = cc;
     px[second] = mm;
     px[3 - main - second] = other;
@@ -477,11 +498,12 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
     for (PixelFormat format : kFormats) {
       const std::vector<std::uint8_t> bytes = Encode(rgb, s.width, s.height, format);
       const ImageView view = ImageView::Packed(bytes.data(), s.width, s.height, format);
-      for (const ColourRule& rule :
-           {ColourRule::FromRatio(1.5, 40), ColourRule::FromRatio(1.2, 0)}) {
-        DetectorParams params;
-        params.dominance_ratio = rule.ratio();
-        params.min_intensity = rule.min_intensity;
+      DetectorParams paper, loose, paints;
+      paper.colours = "paper";
+      loose.colours = "paper";
+      loose.dominance_ratio = 1.2;
+      loose.min_intensity = 0;
+      for (const DetectorParams& params : {paper, loose, paints}) {
         Detector reference(params, DetectorImpl::kReference);
         const Detection want = reference.Detect(view);
         found += want.found() ? 1 : 0;
@@ -491,7 +513,8 @@ TEST(MaskClassify, FastDetectorAtEveryLevelEqualsReference) {
           const std::string what = std::string(ToString(level)) + " " + ToString(format) + " " +
                                    std::to_string(s.width) + "x" + std::to_string(s.height) +
                                    " at " + std::to_string(s.cu) + "," + std::to_string(s.cv) +
-                                   " ratio " + std::to_string(rule.ratio());
+                                   " colours " + params.colours + " ratio " +
+                                   std::to_string(params.dominance_ratio);
           ExpectSame(fast.Detect(view), want, what);
           EXPECT_TRUE(SamePoints(fast.chosen_group(), reference.chosen_group())) << what;
           EXPECT_TRUE(SamePoints(fast.border_points(), reference.border_points())) << what;

@@ -125,7 +125,7 @@ class StreamingMatchesDetector : public ::testing::TestWithParam<PixelFormat> {}
 
 TEST_P(StreamingMatchesDetector, OnRandomScenesBitForBit) {
   const PixelFormat format = GetParam();
-  const DetectorParams params;
+  const DetectorParams params = StreamingParams({});
   Detector reference(params, DetectorImpl::kReference);
   Detector fast(params, DetectorImpl::kFast);
   int found = 0;
@@ -159,14 +159,15 @@ INSTANTIATE_TEST_SUITE_P(AllFormats, StreamingMatchesDetector,
 
 TEST(StreamingDetector, AnotherColourRuleClassifiesRgb565AsTheReference) {
   // Not the default rule: its RGB565 table is built at start-up, not taken from flash.
-  DetectorParams params;
+  DetectorParams params = StreamingParams({});
+  params.colours = "paper";
   params.dominance_ratio = 1.3;
   params.min_intensity = 25;
   Detector reference(params, DetectorImpl::kReference);
   StreamingDetector streaming(params, 640, 480, PixelFormat::kRgb565);
   EXPECT_GT(
       streaming.memory().band,
-      StreamingDetector::MemoryFor(DetectorParams{}, 640, 480, PixelFormat::kRgb565, {}).band);
+      StreamingDetector::MemoryFor(StreamingParams({}), 640, 480, PixelFormat::kRgb565, {}).band);
   int found = 0;
   for (std::uint32_t seed = 500; seed < 520; ++seed) {
     SCOPED_TRACE(testing::Message() << "seed " << seed);
@@ -185,7 +186,7 @@ TEST(StreamingDetector, RowsWrittenInPlaceEqualRowsPushed) {
   const Scene scene = RandomScene(11, 640, 480);
   const std::vector<std::uint8_t> bytes = Encode(scene, PixelFormat::kYuyv);
   const ImageView view = ImageView::Packed(bytes.data(), 640, 480, PixelFormat::kYuyv);
-  StreamingDetector streaming(DetectorParams{}, 640, 480, PixelFormat::kYuyv);
+  StreamingDetector streaming(StreamingParams({}), 640, 480, PixelFormat::kYuyv);
   const Detection pushed = streaming.Detect(view);
   streaming.BeginFrame();
   for (int v = 0; v < 480; ++v) {
@@ -199,14 +200,14 @@ TEST(StreamingDetector, AFrameIsReusedAndRepeatsItsAnswer) {
   const Scene scene = RandomScene(7, 640, 480);
   const std::vector<std::uint8_t> bytes = Encode(scene, PixelFormat::kRgb565);
   const ImageView view = ImageView::Packed(bytes.data(), 640, 480, PixelFormat::kRgb565);
-  StreamingDetector streaming(DetectorParams{}, 640, 480, PixelFormat::kRgb565);
+  StreamingDetector streaming(StreamingParams({}), 640, 480, PixelFormat::kRgb565);
   const Detection first = streaming.Detect(view);
   ExpectSame(streaming.Detect(view), first);
 }
 
 TEST(StreamingDetector, AFrameWithTooFewOrTooManyRowsIsInvalid) {
   std::vector<std::uint8_t> row(640 * 2, 0);
-  StreamingDetector streaming(DetectorParams{}, 640, 480, PixelFormat::kRgb565);
+  StreamingDetector streaming(StreamingParams({}), 640, 480, PixelFormat::kRgb565);
   streaming.BeginFrame();
   for (int v = 0; v < 479; ++v) streaming.PushRow(row.data());
   EXPECT_EQ(streaming.EndFrame().status, DetectStatus::kInvalidImage);
@@ -223,14 +224,14 @@ TEST(StreamingDetector, TooFewRunsIsSaidNotHidden) {
   Scene scene;
   std::uint32_t seed = 1;
   Detection full;
-  Detector reference(DetectorParams{}, DetectorImpl::kReference);
+  Detector reference(StreamingParams({}), DetectorImpl::kReference);
   do {  // the first seeded scene where the benchmark is found
     scene = RandomScene(seed++, 640, 480);
     full = reference.Detect(ImageView::Packed(scene.rgb.data(), 640, 480, PixelFormat::kRgb888));
   } while (!full.found() || full.su_px < 100);
   StreamingLimits limits;
   limits.max_runs = 40;
-  StreamingDetector streaming(DetectorParams{}, 640, 480, PixelFormat::kRgb888, limits);
+  StreamingDetector streaming(StreamingParams({}), 640, 480, PixelFormat::kRgb888, limits);
   const Detection d =
       streaming.Detect(ImageView::Packed(scene.rgb.data(), 640, 480, PixelFormat::kRgb888));
   EXPECT_TRUE(d.capacity_exceeded);
@@ -238,7 +239,7 @@ TEST(StreamingDetector, TooFewRunsIsSaidNotHidden) {
 }
 
 TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
-  DetectorParams params;
+  DetectorParams params = StreamingParams({});
   params.check_offset_px = 0;
   StreamingLimits limits;
   limits.max_runs = -3;
@@ -250,12 +251,29 @@ TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
   EXPECT_THROW(StreamingDetector(params, 0, 480, PixelFormat::kYuyv, limits),
                std::invalid_argument);
   EXPECT_TRUE(
-      StreamingDetector::Validate(DetectorParams{}, 641, 480, PixelFormat::kYuyv, {}).size() == 1);
+      StreamingDetector::Validate(StreamingParams({}), 641, 480, PixelFormat::kYuyv, {}).size() ==
+      1);
+}
+
+// What needs the whole frame (the rotated check and the small offset, the white balance,
+// the blocks' pixels and the ends' sub-pixel contrast) is refused by name, not run half.
+TEST(StreamingDetector, FrameOnlyFeaturesAreRefusedByName) {
+  const auto problems =
+      StreamingDetector::Validate(DetectorParams{}, 640, 480, PixelFormat::kRgb565, {});
+  std::string all;
+  for (const std::string& p : problems) all += p + "\n";
+  for (const char* field : {"rotated_check", "small_check_offset_px", "white_balance",
+                            "check_blocks", "subpixel_ends"}) {
+    EXPECT_NE(all.find(std::string(field) + ":"), std::string::npos) << field << "\n" << all;
+  }
+  EXPECT_EQ(problems.size(), 5u) << all;
+  EXPECT_TRUE(
+      StreamingDetector::Validate(StreamingParams({}), 640, 480, PixelFormat::kRgb565, {}).empty());
 }
 
 TEST(StreamingDetector, MemoryGrowsWithTheSidesNotTheArea) {
   // No frame buffer: doubling both sides (four times the pixels) about doubles the memory.
-  const DetectorParams params;
+  const DetectorParams params = StreamingParams({});
   const std::size_t vga =
       StreamingDetector::MemoryFor(params, 640, 480, PixelFormat::kRgb565, {}).total();
   const std::size_t twice =

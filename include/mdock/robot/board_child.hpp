@@ -7,11 +7,12 @@
 #include "mdock/control/child_task.hpp"
 #include "mdock/robot/robot_config.hpp"
 #include "mdock/vision/detector_params.hpp"
+#include "mdock/vision/streaming_detector.hpp"
 
 namespace mdock::robot {
 
 inline vision::DetectorParams BoardDetectorParams() {
-  vision::DetectorParams p;
+  vision::DetectorParams p = vision::StreamingParams({});
   p.max_groups = 64;
   return p;
 }

@@ -13,6 +13,7 @@
 // another program's reader owns).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <map>
@@ -32,10 +33,17 @@ struct Range {
   Bound low = Bound::kClosed;
   Bound high = Bound::kClosed;
   bool bounded = false;
-  bool required = false;  // a file must give it (there is no default)
+  bool required = false;             // a file must give it (there is no default)
+  std::vector<std::string> choices;  // a text field's allowed values; any when empty
 };
 inline Range In(double lo, double hi, Bound low = Bound::kClosed, Bound high = Bound::kClosed) {
-  return {lo, hi, low, high, true, false};
+  return {lo, hi, low, high, true, false, {}};
+}
+// A text field that must be one of `choices`.
+inline Range OneOf(std::vector<std::string> choices) {
+  Range range;
+  range.choices = std::move(choices);
+  return range;
 }
 inline Range Required(Range range = {}) {
   range.required = true;
@@ -69,6 +77,16 @@ class FieldValidator {
       if (range.bounded) {
         CheckRange(problems_, JoinField(prefix_, name), static_cast<double>(value), range.lo,
                    range.hi, range.low, range.high);
+      }
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!range.choices.empty() &&
+          std::find(range.choices.begin(), range.choices.end(), value) == range.choices.end()) {
+        std::string allowed;
+        for (std::size_t i = 0; i < range.choices.size(); ++i) {
+          allowed += (i ? ", " : "") + range.choices[i];
+        }
+        problems_.push_back(JoinField(prefix_, name) + ": must be one of " + allowed + ", got '" +
+                            value + "'");
       }
     } else if constexpr (std::is_same_v<T, std::array<int, 3>>) {
       for (std::size_t i = 0; i < value.size(); ++i) {

@@ -11,7 +11,10 @@ enum class DetectStatus : std::uint8_t {
   kNoCandidates,        // no pixel passed the four-pixel check
   kGroupTooSmall,       // the largest group has NG < TN
   kTooFewBorderPoints,  // H_GS not traced on both sides of Ih
-  kPoorBorderFit,       // the border points do not lie on one line (fit RMS too large)
+  kPoorBorderFit,       // the border points do not lie on one line (fit RMS too large), or
+                        // that line is steeper than max_border_tilt_deg
+  kNotAChecker,         // a block holds a pixel of the other colour, or no plate lies beside
+                        // the checker (DetectorParams::check_blocks)
 };
 
 const char* ToString(DetectStatus status);
@@ -25,15 +28,20 @@ struct Detection {
 
   double uh_px = 0.0;  // Ih, the midpoint of H_GS (mean of the candidate squares' centres)
   double vh_px = 0.0;
-  double kh = 0.0;  // imaged slope of H_GS, dv/du (eq. 5)
-  int su_px = 0;    // horizontal length of H_GS: columns from the leftmost to the
-                    // rightmost lateral border point
+  double kh = 0.0;     // imaged slope of H_GS, dv/du (eq. 5)
+  double su_px = 0.0;  // horizontal length of H_GS: between its ends, each where the
+                       // red/green contrast across the fitted border falls to half
+                       // (DetectorParams::subpixel_ends), else the columns from the
+                       // leftmost to the rightmost lateral border point
 
-  int ng = 0;              // NG, pixel points in the chosen candidate group: four per
-                           // passing check (its "sub-team", section 3.4)
-  int num_candidates = 0;  // corner pixels that passed the four-pixel check
-  int num_groups = 0;      // candidate groups formed
-  int border_left = 0;     // lateral border points found left and right of Ih
+  int ng = 0;               // NG, pixel points in the chosen candidate group: four per
+                            // passing check (its "sub-team", section 3.4)
+  int num_candidates = 0;   // corner pixels that passed the four-pixel check
+  int check_offset_px = 0;  // the check's offset in the search that gave them: the
+                            // parameters' check_offset_px, or small_check_offset_px when
+                            // no group was large enough at the first
+  int num_groups = 0;       // candidate groups formed
+  int border_left = 0;      // lateral border points found left and right of Ih
   int border_right = 0;
   double fit_rms_px = 0.0;  // RMS of v residuals about the fitted H_GS line
 
@@ -54,6 +62,10 @@ struct Detection {
   // camera tilted about its X axis); control::FeaturesFromDetection corrects for the
   // perspective of a tilted camera elsewhere.
   double kh_roll_corrected = 0.0;
+  // The white balance the colour rule was adapted to (DetectorParams::white_balance): the
+  // gains on R and B, 1 and 1 for none.
+  double white_balance_r = 1.0;
+  double white_balance_b = 1.0;
   bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
   bool tracked = false;            // found inside the tracking window (no full-frame search)
   double time_us = 0.0;            // wall time of the call

@@ -12,9 +12,35 @@ namespace mdock::vision {
 struct DetectorParams {
   // Candidate check: pixel (u, v) red, (u + o, v) green, (u + o, v + o) red, (u, v + o) green.
   int check_offset_px = 8;
+  // Steep views: also the check rotated by 45 deg, (u, v - a) and (u, v + a) one colour,
+  // (u - a, v) and (u + a, v) the other, a = round(check_offset_px / sqrt 2), so that a
+  // benchmark whose imaged borders are tilted up to 45 deg is found (the axis-aligned
+  // check alone holds to about 20 deg).
+  bool rotated_check = true;
   // TN: the chosen candidate group must hold at least this many pixel points (NG counts
   // four per passing check, so 32 means 8 passing squares).
   int min_group_size = 32;
+  // Range: when no group reaches min_group_size, the search runs again with this smaller
+  // offset (0: never), whose group must reach small_min_group_size: a benchmark too
+  // narrow for check_offset_px (su below about 2 check_offset_px) is found with it.
+  int small_check_offset_px = 4;
+  int small_min_group_size = 12;
+  // H_GS is the border nearer the horizontal: a fitted |atan kh| beyond this is not it
+  // (at 45 deg a checker and its colour-swapped twin turned by 90 deg look alike).
+  double max_border_tilt_deg = 45.0;
+  // Each block, looked at where the found geometry puts it (a 3 x 3 grid of plate points
+  // at 0.25 to 0.65 of the checker's half-size), must hold no pixel of the other colour:
+  // stripes and finer patterns that pass the checks at a small scale are not a checker.
+  // check_plate: and beside the checker (at 1.2 of its half-width, 8 points) at most 2
+  // pixels may be red or green: the benchmark sits on a plate, not on a wall of one of its
+  // colours.
+  bool check_blocks = true;
+  bool check_plate = false;  // off: with green over red at 1.25 it only cost positives
+  // su between sub-pixel ends of H_GS: along the fitted border, where the contrast between
+  // the pixels border_offset_px + 1 rows above and below it falls to half its value at the
+  // outermost border points (a plate around the checker has none). Off: su counts the
+  // columns of border points, which stops a pixel or two short of a blurred end.
+  bool subpixel_ends = true;
   // A passing pixel joins the nearest group whose centroid lies within this distance
   // (Chebyshev, pixels); otherwise it starts a new group.
   int group_radius_px = 8;
@@ -30,9 +56,33 @@ struct DetectorParams {
   // The border points must fit a line to this RMS (pixels), or what was traced is not
   // one straight H_GS (stripes under perspective, clutter).
   double max_fit_rms_px = 1.2;
-  // Loose colour attributes: see ColourRule.
-  double dominance_ratio = 1.5;
-  int min_intensity = 40;
+  // ... and to this fraction of su: on a benchmark a few pixels wide a fit 1 px off is no
+  // straight border (finer stripes crossed at a slant give such fits).
+  double max_fit_rms_per_su = 0.08;
+  // Loose colour attributes (ColourRule). "paints": a ratio per pair of channels and a
+  // minimum per colour, fitted to real paints under real light (`mdock calibrate colours`
+  // fits them to a user's own benchmark); "paper": section 3.1's one dominance ratio and one
+  // minimum intensity for every colour, for reproducing the paper.
+  std::string colours = "paints";
+  double dominance_ratio = 1.5;  // paper
+  int min_intensity = 40;        // paper
+  // paints: red exceeds green by red_over_green and blue by red_over_blue, green red by
+  // green_over_red and blue by green_over_blue; multiples of 1/32 (rounded to them).
+  double red_over_green = ColourRule{}.red_over_green_q5 / 32.0;
+  double red_over_blue = ColourRule{}.red_over_blue_q5 / 32.0;
+  double green_over_red = ColourRule{}.green_over_red_q5 / 32.0;
+  double green_over_blue = ColourRule{}.green_over_blue_q5 / 32.0;
+  int red_min_intensity = ColourRule{}.red_min;
+  int green_min_intensity = ColourRule{}.green_min;
+  // Adaptation to the light, each frame: the white balance of its near-grey pixels
+  // (every white_balance_step_px-th pixel of every white_balance_step_px-th row), each gain
+  // within [1 / white_balance_max_gain, white_balance_max_gain], folded into the ratios,
+  // none of which then falls below 1.1 (vision/white_balance.hpp); `mdock calibrate
+  // colours` fits the model on frames so corrected when it is on. Off by default: on the
+  // real-world corpus the photos' own colours bias the estimate as much as it corrects.
+  bool white_balance = false;
+  double white_balance_max_gain = 2.0;
+  int white_balance_step_px = 16;
   // Fixed capacities, so that a frame never allocates: candidate pixels kept and groups.
   int max_candidates = 8192;
   int max_groups = 512;
@@ -46,15 +96,33 @@ struct DetectorParams {
   void Serialize(Archive& a) {
     using util::In;
     a.Field("check_offset_px", check_offset_px, In(1, 64));
+    a.Field("rotated_check", rotated_check);
     a.Field("min_group_size", min_group_size, In(1, 1 << 20));
+    a.Field("small_check_offset_px", small_check_offset_px, In(0, 64));
+    a.Field("small_min_group_size", small_min_group_size, In(1, 1 << 20));
+    a.Field("max_border_tilt_deg", max_border_tilt_deg, In(0.0, 90.0));
+    a.Field("check_blocks", check_blocks);
+    a.Field("check_plate", check_plate);
+    a.Field("subpixel_ends", subpixel_ends);
     a.Field("group_radius_px", group_radius_px, In(1, 256));
     a.Field("border_offset_px", border_offset_px, In(1, 32));
     a.Field("border_search_rows", border_search_rows, In(0, 64));
     a.Field("border_max_gap_px", border_max_gap_px, In(0, 64));
     a.Field("min_border_points_per_side", min_border_points_per_side, In(1, 4096));
     a.Field("max_fit_rms_px", max_fit_rms_px, In(0.0, 1000.0));
+    a.Field("max_fit_rms_per_su", max_fit_rms_per_su, In(0.0, 1000.0));
+    a.Field("colours", colours, util::OneOf({"paints", "paper"}));
     a.Field("dominance_ratio", dominance_ratio, In(1.0, 4.0));
     a.Field("min_intensity", min_intensity, In(0, 255));
+    a.Field("red_over_green", red_over_green, In(1.0, 4.0));
+    a.Field("red_over_blue", red_over_blue, In(1.0, 4.0));
+    a.Field("green_over_red", green_over_red, In(1.0, 4.0));
+    a.Field("green_over_blue", green_over_blue, In(1.0, 4.0));
+    a.Field("red_min_intensity", red_min_intensity, In(0, 255));
+    a.Field("green_min_intensity", green_min_intensity, In(0, 255));
+    a.Field("white_balance", white_balance);
+    a.Field("white_balance_max_gain", white_balance_max_gain, In(1.0, 8.0));
+    a.Field("white_balance_step_px", white_balance_step_px, In(1, 256));
     a.Field("max_candidates", max_candidates, In(1, 1 << 22));
     a.Field("max_groups", max_groups, In(1, 1 << 16));
     a.Field("tracking_window_scale", tracking_window_scale, In(0.5, 100.0));
@@ -63,7 +131,12 @@ struct DetectorParams {
 
   // Every problem, one message each, naming the field; empty when valid.
   std::vector<std::string> Validate() const { return util::ValidateFields(*this); }
-  ColourRule colour_rule() const { return ColourRule::FromRatio(dominance_ratio, min_intensity); }
+  // The rule the `colours` model gives (the paper's blue test either way).
+  ColourRule colour_rule() const {
+    if (colours == "paper") return ColourRule::FromRatio(dominance_ratio, min_intensity);
+    return ColourRule::FromRatios(red_over_green, red_over_blue, green_over_red, green_over_blue,
+                                  red_min_intensity, green_min_intensity);
+  }
 };
 
 }  // namespace mdock::vision

@@ -7,9 +7,12 @@
 // one look-up of a 16 KiB table a pixel (in flash for the default colour rule). At the frame's end
 // it groups, traces and fits exactly as Detector does, on those runs instead of pixels.
 //
-// Same answer as Detector, bit for bit, whenever capacity_exceeded is false (the tests
-// compare them frame by frame); no extra latency: a frame's result is ready when its last
-// row is in. Working memory is allocated once, by the constructor; nothing after it.
+// It runs section 3.1's axis-aligned check at check_offset_px alone: parameters with
+// rotated_check, a small_check_offset_px or white_balance are refused (StreamingParams()
+// clears them).
+// Same answer as Detector with those parameters, bit for bit, whenever capacity_exceeded
+// is false (the tests compare them frame by frame); no extra latency: a frame's result is ready
+// when its last row is in. Working memory is allocated once, by the constructor; nothing after it.
 #pragma once
 
 #include <cstddef>
@@ -23,6 +26,18 @@
 #include "mdock/vision/image_view.hpp"
 
 namespace mdock::vision {
+
+// The parameters with what the streaming detector does not run turned off: the rotated
+// check, the search at the small offset and the white balance (whose frame it has not seen
+// when its rows come in).
+inline DetectorParams StreamingParams(DetectorParams p) {
+  p.rotated_check = false;
+  p.small_check_offset_px = 0;
+  p.white_balance = false;
+  p.check_blocks = false;
+  p.subpixel_ends = false;
+  return p;
+}
 
 // Fixed capacities of what a frame may hold; beyond them a run is dropped and the
 // detection says capacity_exceeded (and may then differ from Detector's).
