@@ -131,7 +131,7 @@ void PrintDetection(const char* file, const vision::Detection& d, const control:
     j.Key("uh"), j.Double(d.uh_px);
     j.Key("vh"), j.Double(d.vh_px);
     j.Key("kh"), j.Double(d.kh);
-    j.Key("su"), j.Int(d.su_px);
+    j.Key("su"), j.Double(d.su_px);
     j.Key("kh_corrected"), j.Double(f.kh);
   } else {
     for (const char* key : {"uh", "vh", "kh", "su", "kh_corrected"}) j.Key(key), j.Null();
