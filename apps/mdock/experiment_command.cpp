@@ -229,7 +229,8 @@ int RunExperiment(const ExperimentArgs& a) {
   const std::vector<experiments::TrialSpec> trials =
       experiments::PlanExperiment(*world, {experiment, a.trials, a.seed, a.profile});
   for (const experiments::TrialSpec& t : trials) {
-    const std::vector<std::string> problems = sim::CheckStartPose(*world, t.options.child_start_M);
+    const std::vector<std::string> problems =
+        sim::CheckStartPose(experiments::TrialWorld(*world, t), t.options.child_start_M);
     if (!problems.empty()) {
       std::cerr << "mdock experiment: trial " << t.index << " (group " << t.group + 1
                 << "): " << problems.front() << "; this world does not allow the experiment\n";

@@ -65,6 +65,10 @@ void AddRunOptions(CLI::App* cmd, RunCommandOptions& o) {
       "Noise profile from the world file: realistic, harsh or ideal (or any the file defines)");
   cmd->add_option("--max-time", o.max_time_s, "Give up after this many simulated seconds")
       ->check(FiniteInRange(1e-3, 36000.0));
+  cmd->add_option("--room-moved-out", o.room_moved_out_m,
+                  "Move the room's walls this far out (m) and each clutter box as far away from "
+                  "the mother, as the repeatability experiment's range grade does (1.3)")
+      ->check(FiniteInRange(0.0, 10.0));
   cmd->add_flag("--json", o.json, "Print one JSON summary object");
 }
 
@@ -77,7 +81,9 @@ std::optional<PreparedRun> PrepareRun(const RunCommandOptions& o, const char* co
               << world->ProfileNames() << ")\n";
     return std::nullopt;
   }
-  PreparedRun run{std::move(*world), {}};
+  PreparedRun run{o.room_moved_out_m > 0.0 ? sim::WithRoomMovedOut(*world, o.room_moved_out_m)
+                                           : std::move(*world),
+                  {}};
   std::string error;
   if (!ParsePose(o.child, run.options.child_start_M, error)) {
     std::cerr << "mdock " << command << ": " << error << "\n";

@@ -20,6 +20,7 @@ struct RunCommandOptions {
   std::string config, mode = "coordinated", child = "-1.6,0.6,160", profile = "realistic";
   std::uint64_t seed = 1;
   double max_time_s = 0.0;
+  double room_moved_out_m = 0.0;  // sim::WithRoomMovedOut
   bool json = false;
 };
 
@@ -27,7 +28,7 @@ struct RunCommandOptions {
 bool ParsePose(const std::string& text, sim::Pose2& pose, std::string& error,
                const std::string& option = "--child");
 
-// --config, --mode, --child, --seed, --profile, --max-time, --json.
+// --config, --mode, --child, --seed, --profile, --max-time, --room-moved-out, --json.
 void AddRunOptions(CLI::App* cmd, RunCommandOptions& o);
 
 struct PreparedRun {

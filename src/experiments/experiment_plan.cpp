@@ -59,8 +59,25 @@ std::vector<double> ComparisonBearingsDeg() {
 
 std::vector<double> RepeatabilityGradesM() {
   std::vector<double> out;
-  for (int i = 0; i < 8; ++i) out.push_back(0.5 + 0.3 * i);
+  for (int i = 0; i < kRepeatabilityPaperGrades; ++i) out.push_back(0.5 + 0.3 * i);
+  // To the millimetre, as a user would write it (3.9, not 3.9000000000000004).
+  out.push_back(std::round(kRepeatabilityRangeFactor * out.back() * 1000.0) / 1000.0);
   return out;
+}
+
+double RepeatabilityRoomMovedOutM(int grade_index) {
+  const std::vector<double> grades = RepeatabilityGradesM();
+  if (grade_index < kRepeatabilityPaperGrades || grade_index >= static_cast<int>(grades.size())) {
+    return 0.0;
+  }
+  // To the millimetre: the same value as `mdock simulate --room-moved-out 1.3` takes.
+  return std::round((grades[grade_index] - grades[kRepeatabilityPaperGrades - 1]) * 1000.0) /
+         1000.0;
+}
+
+sim::WorldConfig TrialWorld(const sim::WorldConfig& config, const TrialSpec& trial) {
+  return trial.room_moved_out_m > 0.0 ? sim::WithRoomMovedOut(config, trial.room_moved_out_m)
+                                      : config;
 }
 
 std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const PlanOptions& options) {
@@ -117,15 +134,18 @@ std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const Plan
       break;
     }
     case Experiment::kRepeatability: {
+      // The grades in order, so that the paper's keep their trials' indices and seeds.
       const std::vector<double> grades = RepeatabilityGradesM();
       for (std::size_t g = 0; g < grades.size(); ++g) {
+        const double moved_out_m = RepeatabilityRoomMovedOutM(static_cast<int>(g));
         for (int k = 0; k < n; ++k) {
           util::Random r = random_for(static_cast<int>(out.size()));
           const double bearing = r.Uniform(-kPi, kPi);
           const double heading = r.Uniform(-kPi, kPi);
           add(static_cast<int>(g), grades[g],
               sim::StartAroundMother(config, grades[g], bearing, heading),
-              control::DockingMode::kCoordinated);
+              control::DockingMode::kCoordinated)
+              ->room_moved_out_m = moved_out_m;
         }
       }
       break;

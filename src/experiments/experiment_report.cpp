@@ -116,7 +116,8 @@ nlohmann::ordered_json SummarizeExperiment(const std::string& experiment,
                       {"wilson_low", lo},
                       {"wilson_high", hi},
                       {"mean_time_s", NumberOrNull(t.MeanTime())},
-                      {"failures", FailuresJson(t.failures)}});
+                      {"failures", FailuresJson(t.failures)},
+                      {"room_moved_out_m", RepeatabilityRoomMovedOutM(g)}});
     }
     j["grades"] = list;
   } else if (experiment == "comparison") {
@@ -226,6 +227,15 @@ std::string FormatReport(const nlohmann::ordered_json& s, const std::string& com
              Fmt("%.1f", 100.0 * g["wilson_low"].get<double>()) + "-" +
              Fmt("%.1f %%", 100.0 * g["wilson_high"].get<double>()) + " | " +
              cell(g["mean_time_s"], "%.1f") + " | " + (failures.empty() ? "-" : failures) + " |\n";
+    }
+    for (const auto& g : s["grades"]) {
+      const double moved_m = g.value("room_moved_out_m", 0.0);
+      if (moved_m <= 0.0) continue;
+      out += "\nThe " + Fmt("%.1f", g["distance_m"].get<double>()) +
+             " m grade (beyond the paper's) runs in the room moved out by " + Fmt("%g", moved_m) +
+             " m: its walls that much farther on every side, each clutter box as far away "
+             "from the mother. Replay one of its trials with `mdock simulate --room-moved-out " +
+             Fmt("%g", moved_m) + " --child=X,Y,YAW --seed SEED`.\n";
     }
     out += "\nThe paper's lowest grade: 26/30 = 86.7 %.\n\n![repeatability](repeatability.png)\n";
   } else if (experiment == "comparison") {

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -19,6 +20,17 @@ std::vector<TrialRow> RunTrials(const sim::WorldConfig& config,
   for (const TrialSpec& t : trials) {
     if (t.index % options.shard_count == options.shard_index) mine.push_back(&t);
   }
+  // The worlds the trials run in (TrialWorld), each built once: the configured one, and
+  // one for each room moved out.
+  std::map<double, sim::WorldConfig> moved_out;
+  for (const TrialSpec* t : mine) {
+    if (t->room_moved_out_m > 0.0 && !moved_out.count(t->room_moved_out_m)) {
+      moved_out.emplace(t->room_moved_out_m, TrialWorld(config, *t));
+    }
+  }
+  auto world_of = [&](const TrialSpec& t) -> const sim::WorldConfig& {
+    return t.room_moved_out_m > 0.0 ? moved_out.at(t.room_moved_out_m) : config;
+  };
   std::vector<TrialRow> rows(mine.size());
   std::atomic<std::size_t> next{0};
   std::mutex mutex;  // progress and the first error
@@ -34,10 +46,11 @@ std::vector<TrialRow> RunTrials(const sim::WorldConfig& config,
       const TrialSpec& t = *mine[i];
       try {
         sim::RunRecord record;
+        const sim::WorldConfig& world = world_of(t);
         const sim::RunSummary s =
-            sim::RunDocking(config, calibration, t.options, t.record ? &record : nullptr);
+            sim::RunDocking(world, calibration, t.options, t.record ? &record : nullptr);
         if (t.record && !options.records_dir.empty()) {
-          sim::WriteRunOutputs(options.records_dir + "/runs/" + std::to_string(t.index), config,
+          sim::WriteRunOutputs(options.records_dir + "/runs/" + std::to_string(t.index), world,
                                t.options, s, record);
         }
         rows[i] = MakeRow(experiment, t, s);

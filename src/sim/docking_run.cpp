@@ -78,6 +78,33 @@ Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bea
   return {hi * c, hi * s, util::WrapToPi(heading_rad)};
 }
 
+WorldConfig WithRoomMovedOut(const WorldConfig& config, double by_m) {
+  if (!(by_m >= 0.0) || !std::isfinite(by_m)) {
+    throw std::invalid_argument("WithRoomMovedOut: by_m must be finite and >= 0");
+  }
+  WorldConfig out = config;
+  if (by_m == 0.0) return out;
+  out.world.room.half_size_m += by_m;
+  const CollisionModel collision(config.world, BuildMotherParts(config.world));
+  for (ClutterBox& box : out.world.room.clutter) {
+    // Straight away from the mother's footprint: the gradient of the distance to it.
+    constexpr double h = 1e-4;
+    const double x = box.x_m, y = box.y_m;
+    const double gx = collision.DistanceToMother({x + h, y}, Pose2{}) -
+                      collision.DistanceToMother({x - h, y}, Pose2{});
+    const double gy = collision.DistanceToMother({x, y + h}, Pose2{}) -
+                      collision.DistanceToMother({x, y - h}, Pose2{});
+    const double norm = std::hypot(gx, gy);
+    // A box centred on the footprint (no direction away from it): away from her centre.
+    const double r = std::hypot(x, y);
+    const double ux = norm > 0.0 ? gx / norm : (r > 0.0 ? x / r : 1.0);
+    const double uy = norm > 0.0 ? gy / norm : (r > 0.0 ? y / r : 0.0);
+    box.x_m = x + by_m * ux;
+    box.y_m = y + by_m * uy;
+  }
+  return out;
+}
+
 std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& child_start_M) {
   std::vector<std::string> problems;
   if (!std::isfinite(child_start_M.x_m) || !std::isfinite(child_start_M.y_m) ||

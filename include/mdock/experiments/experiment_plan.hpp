@@ -33,8 +33,14 @@ struct TrialSpec {
   int group = 0;             // grade or location index (0-based); 0 otherwise
   double group_value = 0.0;  // the grade's distance (m) or the location's number
   bool record = false;       // keep the run's records (trajectory plots)
+  // The trial runs in the world with its room moved out this far (sim::WithRoomMovedOut);
+  // 0: the configured world.
+  double room_moved_out_m = 0.0;
   sim::RunOptions options;
 };
+
+// The world a trial runs in: config itself, or its room moved out (TrialSpec).
+sim::WorldConfig TrialWorld(const sim::WorldConfig& config, const TrialSpec& trial);
 
 // Every trial of the experiment, in index order.
 std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const PlanOptions& options);
@@ -44,7 +50,16 @@ std::vector<TrialSpec> PlanExperiment(const sim::WorldConfig& config, const Plan
 std::vector<double> ComparisonBearingsDeg();
 inline constexpr double kComparisonDistanceM = 1.2;
 
-// The repeatability grades: 0.5, 0.8, ..., 2.6 m.
+// The repeatability grades: the paper's 8 (0.5, 0.8, ..., 2.6 m), then the range grade at
+// kRepeatabilityRangeFactor times the farthest of them (3.9 m, issue 13).
 std::vector<double> RepeatabilityGradesM();
+inline constexpr int kRepeatabilityPaperGrades = 8;
+inline constexpr double kRepeatabilityRangeFactor = 1.5;
+// How far the room is moved out (sim::WithRoomMovedOut) for the grade of this index: 0 for
+// the paper's grades, which run in the configured room; the range grade's distance less
+// the farthest paper grade's (1.3 m), so that its starts have the walls and the clutter as
+// near as the 2.6 m grade's have them (the default room, [-4, 4]^2 m, cannot hold a child
+// 3.9 m from the mother at any bearing).
+double RepeatabilityRoomMovedOutM(int grade_index);
 
 }  // namespace mdock::experiments

@@ -178,6 +178,13 @@ std::vector<std::string> CheckStartPose(const WorldConfig& config, const Pose2& 
 Pose2 StartAroundMother(const WorldConfig& config, double distance_m, double bearing_rad,
                         double heading_rad);
 
+// The world with its room moved out by by_m (finite, >= 0): the walls by_m farther on
+// every side and each clutter box by_m straight away from the mother's footprint (the
+// gradient of the distance to it, her start pose), so that starts by_m farther from her
+// have the walls and the clutter about as near as before. The repeatability experiment's
+// grades beyond the configured room run in it. by_m == 0 gives the world unchanged.
+WorldConfig WithRoomMovedOut(const WorldConfig& config, double by_m);
+
 class DockingWorld;
 // What the simulated robots are configured with: the world's robot configuration, with the
 // run's time limit as the child's whole-task limit and the profile's pipeline latency.
