@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mdock/geometry/benchmark_projection.hpp"
 #include "mdock/util/angles.hpp"
 
 namespace mdock::control {
@@ -115,9 +116,31 @@ double RangeToIhM(const geometry::CameraIntrinsics& camera, const geometry::Came
   return pose.valid ? std::hypot(pose.xe_m, pose.ye_m) : 0.0;
 }
 
+// The pose with E's range from su (head-on, ChildGains::su_depth_px_m), its column and slope
+// as EstimatePose takes them; not valid when su_depth_px_m is not known.
+geometry::PoseEstimate PoseFromSu(const ChildGains& g, const geometry::CameraIntrinsics& camera,
+                                  const geometry::CameraMount& mount, const Features& f) {
+  geometry::PoseEstimate p;
+  if (!(g.su_depth_px_m > 0.0) || !(f.su_px > 0.0)) return p;
+  const double depth_m = g.su_depth_px_m / f.su_px;
+  p.ye_m =
+      (depth_m - mount.benchmark_height_m * std::sin(mount.tilt_rad)) / std::cos(mount.tilt_rad);
+  if (!(p.ye_m > 0.0) || !std::isfinite(p.ye_m)) return p;
+  p.xe_m = geometry::LateralFromColumn(camera, mount, f.uh_px, p.ye_m);
+  p.alpha_rad = geometry::EntryAngleFromSlope(camera, mount, f.kh, p.xe_m, p.ye_m);
+  p.valid = std::isfinite(p.xe_m) && p.alpha_rad > 0.0 && p.alpha_rad < util::kPi &&
+            geometry::BenchmarkFacesCamera(p.pose());
+  return p;
+}
+
 double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                const geometry::CameraMount& mount, const Features& f) {
-  const geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
+  geometry::PoseEstimate pose = geometry::EstimatePose(camera, mount, f.uh_px, f.vh_px, f.kh);
+  if (!pose.valid && std::isfinite(f.uh_px) && std::isfinite(f.vh_px) && std::isfinite(f.kh)) {
+    // The row at or beyond the horizon (ye not positive), or farther than su says: far.
+    const geometry::PoseEstimate by_su = PoseFromSu(g, camera, mount, f);
+    if (by_su.valid && !(pose.ye_m > 0.0 && pose.ye_m < by_su.ye_m)) pose = by_su;
+  }
   if (!pose.valid) return 0.0;
   const double d = g.mother_centre_behind_ih_m;
   // The mother's centre in {R}; the child's front corners are +-w along X_R.

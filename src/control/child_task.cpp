@@ -102,6 +102,7 @@ std::vector<std::string> ChildTaskParams::Validate() const {
   CheckRange(e, "gains.gate_radius_m", gains.gate_radius_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "gains.child_front_half_width_m", gains.child_front_half_width_m, 0.0, 5.0);
   CheckRange(e, "gains.mother_centre_behind_ih_m", gains.mother_centre_behind_ih_m, 0.0, 10.0);
+  CheckRange(e, "gains.su_depth_px_m", gains.su_depth_px_m, 0.0, 1e6);
   CheckRange(e, "directed_distance_m", directed_distance_m, 0.0, 10.0, Bound::kOpen);
   CheckRange(e, "directed_front_clearance_m", directed_front_clearance_m, 0.0, 1.0);
   CheckRange(e, "camera_forward_m", camera_forward_m, -10.0, 10.0);

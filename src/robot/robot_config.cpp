@@ -81,6 +81,9 @@ control::ChildTaskParams ChildTaskParamsFor(const RobotConfig& config,
   const StationLayout station = LayOutStation(t);
   p.gains.mother_centre_behind_ih_m = -station.ih_x_m;
   p.gains.child_front_half_width_m = t.child_width_m / 2.0;
+  p.gains.su_depth_px_m =
+      calibration.seu_px * (calibration.criterion_distance_m * std::cos(p.mount.tilt_rad) +
+                            p.mount.benchmark_height_m * std::sin(p.mount.tilt_rad));
   p.gains.gate_radius_m = GateRadiusM(config);
   // Clearing: a child this far from the mother's body is outside the gate's band (the
   // nearest that body gets to its centre is its half width or half length).

@@ -2,8 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,28 +44,73 @@ TEST(ExperimentCommand, RepeatabilityHasGradesWithWilsonIntervalsAndIgnoresJobs)
   EXPECT_EQ(ReadAll((one / "summary.json").string()), ReadAll((two / "summary.json").string()));
   const nlohmann::json s = Summary(one);
   EXPECT_EQ(s["experiment"], "repeatability");
-  ASSERT_EQ(s["grades"].size(), 8u);
+  // The paper's 8 grades, 0.5 to 2.6 m in the configured room, then the range grade at 1.5x
+  // the farthest, in the room moved out by the difference.
+  ASSERT_EQ(s["grades"].size(), 9u);
   double distance = 0.5;
   for (const auto& g : s["grades"]) {
     for (const char* k : {"distance_m", "trials", "successes", "rate", "wilson_low", "wilson_high",
-                          "mean_time_s"}) {
+                          "mean_time_s", "room_moved_out_m"}) {
       EXPECT_TRUE(g.contains(k)) << k;
     }
-    EXPECT_NEAR(g["distance_m"].get<double>(), distance, 1e-9);
+    const bool range = distance > 2.7;
+    EXPECT_NEAR(g["distance_m"].get<double>(), range ? 3.9 : distance, 1e-9);
+    EXPECT_NEAR(g["room_moved_out_m"].get<double>(), range ? 1.3 : 0.0, 1e-12);
     EXPECT_EQ(g["trials"], 2);
     EXPECT_LE(g["wilson_low"].get<double>(), g["rate"].get<double>());
     EXPECT_GE(g["wilson_high"].get<double>(), g["rate"].get<double>());
     distance += 0.3;
   }
-  // 16 trials, one row each, and the report and the plot.
-  EXPECT_EQ(CountLines(ReadAll((one / "trials.csv").string())), 17);
+  // 18 trials, one row each, and the report and the plot.
+  EXPECT_EQ(CountLines(ReadAll((one / "trials.csv").string())), 19);
   EXPECT_NE(ReadAll((one / "report.md").string()).find("| distance (m) |"), std::string::npos);
   EXPECT_TRUE(fs::exists(one / "repeatability.png"));
 }
 
+// The range grade (issue 13): 1.5x the farthest of the paper's grades, 3.9 m from the mother,
+// where the benchmark is imaged about 21 px wide. A handful of seeded random starts there
+// dock, and so do the starts close to the mother (0.5 m) of the same run; the starts lie
+// where the configured room has no space (4.15 m or more from her centre), in the room
+// moved out by 1.3 m.
+TEST(ExperimentCommand, TheRangeGradeDocksFromRandomStartsAtOneAndAHalfTimesTheFarthest) {
+  const fs::path dir = TempDir("range");
+  const CliResult r = RunMdock("experiment repeatability --trials 5 --seed 11 --json --out " +
+                               dir.string() + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["grades"].size(), 9u);
+  const auto& close = j["grades"][0];
+  const auto& range = j["grades"][8];
+  EXPECT_NEAR(close["distance_m"].get<double>(), 0.5, 1e-12);
+  EXPECT_EQ(close["successes"], 5) << close["failures"].dump();
+  EXPECT_NEAR(range["distance_m"].get<double>(), 3.9, 1e-12);
+  EXPECT_NEAR(range["room_moved_out_m"].get<double>(), 1.3, 1e-12);
+  EXPECT_EQ(range["trials"], 5);
+  EXPECT_EQ(range["successes"], 5) << range["failures"].dump();
+  // The starts: 3.9 m from her footprint, so at least 3.9 m + her half width (0.25 m) from
+  // her centre, at bearings all round.
+  std::istringstream csv(ReadAll((dir / "trials.csv").string()));
+  std::string line;
+  std::getline(csv, line);
+  int far = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    ASSERT_GT(cells.size(), 10u);
+    if (cells[3] != "8") continue;
+    ++far;
+    EXPECT_GE(std::hypot(std::stod(cells[7]), std::stod(cells[8])), 4.15 - 1e-3) << line;
+    EXPECT_EQ(cells[10], "1") << line;
+  }
+  EXPECT_EQ(far, 5);
+  EXPECT_NE(ReadAll((dir / "report.md").string()).find("--room-moved-out 1.3"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 // The harsh profile (slipping wheels of the wrong radius, a camera mounted off by 2 deg /
 // 5 mm, 20 % of the features lost): every grade docks, none by collision. The full
-// 240-trial runs behind the README's table are too long for a test; these 16 stand in.
+// 270-trial runs behind the README's table are too long for a test; these 18 stand in.
 TEST(ExperimentCommand, HarshProfileDocksAtEveryGradeWithoutCollisions) {
   const fs::path dir = TempDir("harsh");
   const CliResult r = RunMdock("experiment repeatability --profile harsh --trials 2 --seed 14 " +
@@ -69,8 +118,8 @@ TEST(ExperimentCommand, HarshProfileDocksAtEveryGradeWithoutCollisions) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["profile"], "harsh");
-  EXPECT_EQ(j["trials"], 16);
-  EXPECT_EQ(j["successes"], 16) << j["failures"].dump();
+  EXPECT_EQ(j["trials"], 18);
+  EXPECT_EQ(j["successes"], 18) << j["failures"].dump();
   EXPECT_FALSE(j["failures"].contains("collision"));
   // Not the realistic world under another name: the same trials there go otherwise.
   const fs::path real = TempDir("harsh_vs_realistic");

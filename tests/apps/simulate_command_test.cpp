@@ -37,6 +37,17 @@ TEST(SimulateCommand, JsonSummaryHasTheDocumentedKeysAndDocks) {
   EXPECT_NEAR(j["start"]["yaw_deg"].get<double>(), 150.0, 1e-9);
 }
 
+// The repeatability experiment's range grade replayed: a start 3.9 m behind the station
+// fits only the room moved out by 1.3 m, and docks there.
+TEST(SimulateCommand, RoomMovedOutHoldsTheRangeGradesStartsAndDocks) {
+  const CliResult r =
+      RunMdock("simulate --json --seed 4 --room-moved-out 1.3 --child=-4.46,0.2,30" + kWorld);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["success"].get<bool>()) << r.out;
+  EXPECT_GT(j["child_path_m"].get<double>(), 3.5);
+}
+
 TEST(SimulateCommand, SameSeedSameResult) {
   const std::string args = "simulate --json --seed 11 --child=-1.4,-0.3,-120" + kWorld;
   auto a = nlohmann::json::parse(RunMdock(args).out);
@@ -144,6 +155,12 @@ TEST(SimulateCommand, BadInputIsOneLineAndNonZero) {
       {"simulate --config " + dir.string(), "is a directory, not a file"},
       {"simulate --max-time nan" + kWorld, "--max-time: must be a number in"},
       {"simulate --max-time 0" + kWorld, "--max-time: must be a number in"},
+      {"simulate --room-moved-out -1" + kWorld, "--room-moved-out: must be a number in"},
+      {"simulate --room-moved-out nan" + kWorld, "--room-moved-out: must be a number in"},
+      // 3.9 m behind the station: outside the configured room, and outside the room moved
+      // out by less than it takes.
+      {"simulate --child=-4.46,0,0" + kWorld, "outside the room"},
+      {"simulate --room-moved-out 0.5 --child=-4.46,0,0" + kWorld, "outside the room"},
       {"simulate --calibration " + far_calibration + kWorld,
        "calibration.criterion_distance_m: 0.400000 is not the world's"},
   };

@@ -111,6 +111,42 @@ TEST(ChildControlLaw, MatchingAdvancesRotatesAndWaits) {
   EXPECT_EQ(MatchingCommand(g, c, Mount(), tol, 0.3, At(319.5, 0.0, 203)).v_mps, 0.0);
 }
 
+// Far away the row says little of the range (H_GS 12 cm above the camera is 1.8 deg above
+// its horizon at 3.9 m): a camera pitched up 2 deg more than its mount says (the harsh
+// profile's mount error) images H_GS below the horizon it assumes, and the row's inversion
+// fails. The distance to the mother then comes from su, and the child keeps approaching;
+// without su's scale such a failed inversion counts as close, and the gate's limit drove
+// the child backwards, away from the mother, into the clutter behind it.
+TEST(ChildControlLaw, AFarBenchmarkImagedBelowTheHorizonIsFarBySu) {
+  ChildGains g;  // gate 0.62 m, the mother's centre 0.305 m behind Ih
+  const geometry::CameraIntrinsics c = Cam();
+  const double de_m = 0.3;
+  // seu as the calibration measures it for this benchmark: head-on at de.
+  const geometry::EntryTolerances tol{
+      5, 0.02, geometry::PredictFeatures(c, Mount(), {0.0, de_m, M_PI / 2}, kLength).su_px};
+  const geometry::PredictedFeatures seen = geometry::PredictFeatures(
+      c, geometry::CameraMount{17 * kDeg, 0.12}, {0.0, 3.9, M_PI / 2}, kLength);
+  // Misaligned at the criterion distance's scale (|kh seu / su| > dk / 2): the gate applies.
+  const Features f{true, seen.uh_px, seen.vh_px, 0.004, seen.su_px};
+  ASSERT_GT(std::fabs(SlopeAtCriterionDistance(f.kh, f.su_px, tol.seu_px)), tol.dk);
+  ASSERT_FALSE(geometry::EstimatePose(c, Mount(), f.uh_px, f.vh_px, f.kh).valid);
+
+  ASSERT_EQ(g.su_depth_px_m, 0.0);  // not known: close
+  EXPECT_EQ(DistanceToMotherCentreM(g, c, Mount(), f), 0.0);
+  EXPECT_EQ(ApproachCommand(g, c, Mount(), tol, de_m, f).v_mps, -g.matching_min_speed_mps);
+
+  g.su_depth_px_m = tol.seu_px * (de_m * std::cos(15 * kDeg) + 0.12 * std::sin(15 * kDeg));
+  EXPECT_NEAR(DistanceToMotherCentreM(g, c, Mount(), f), 3.9 + 0.305, 0.1);
+  EXPECT_FALSE(AtGate(g, c, Mount(), f));
+  EXPECT_EQ(ApproachCommand(g, c, Mount(), tol, de_m, f).v_mps, g.approach_max_speed_mps);
+  // Near the mother the row still rules: inside the gate, misaligned, it reverses (the
+  // tolerances and the gate of MatchingAdvancesRotatesAndWaits).
+  g.gate_radius_m = 0.4;
+  g.mother_centre_behind_ih_m = 0.0;
+  EXPECT_EQ(ApproachCommand(g, c, Mount(), {5, 0.02, 203}, de_m, At(319.5, 0.05, 190)).v_mps,
+            -g.matching_min_speed_mps);
+}
+
 TEST(ChildControlLaw, AxisAimTurnsTowardTheEntryAxis) {
   const ChildGains g;
   const geometry::CameraIntrinsics c = Cam();

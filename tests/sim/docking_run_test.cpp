@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -394,6 +395,81 @@ TEST_F(DockingRunTest, StartsCloseBesideAndInFrontOfTheMotherDock) {
     EXPECT_TRUE(s.success) << Describe(o, s);
   }
   EXPECT_GE(inside_sweep, 7);  // most start where her turn would sweep into them
+}
+
+// The repeatability experiment's range grade (3.9 m, 1.5x the farthest of the paper's)
+// does not fit the configured room: it runs with the room moved out by 1.3 m, its walls
+// and its clutter as near to those starts as they are to the 2.6 m starts here.
+TEST_F(DockingRunTest, WithRoomMovedOutMovesTheWallsAndEveryClutterBoxOut) {
+  EXPECT_EQ(DumpWorldConfig(WithRoomMovedOut(*config_, 0.0)), DumpWorldConfig(*config_));
+  EXPECT_THROW(WithRoomMovedOut(*config_, -0.1), std::invalid_argument);
+  const WorldConfig moved = WithRoomMovedOut(*config_, 1.3);
+  EXPECT_DOUBLE_EQ(moved.world.room.half_size_m, config_->world.room.half_size_m + 1.3);
+  const CollisionModel collision(config_->world, BuildMotherParts(config_->world));
+  const std::vector<ClutterBox>& before = config_->world.room.clutter;
+  const std::vector<ClutterBox>& after = moved.world.room.clutter;
+  ASSERT_EQ(after.size(), before.size());
+  ASSERT_FALSE(before.empty());
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    SCOPED_TRACE(i);
+    // 1.3 m farther from the mother's footprint (to the millimetre: the footprint, body and
+    // station, is not convex, and the box at (-2.2, 3.65) is nearly as near the station's
+    // corner as the body's), and nothing else changed.
+    EXPECT_NEAR(collision.DistanceToMother({after[i].x_m, after[i].y_m}, Pose2{}),
+                collision.DistanceToMother({before[i].x_m, before[i].y_m}, Pose2{}) + 1.3, 1e-3);
+    EXPECT_EQ(after[i].yaw_deg, before[i].yaw_deg);
+    EXPECT_EQ(after[i].length_m, before[i].length_m);
+    EXPECT_EQ(after[i].colour, before[i].colour);
+  }
+  EXPECT_TRUE(moved.Validate().empty());
+  // Every bearing and heading: a 3.9 m start fits the moved room as a 2.6 m start fits the
+  // configured one; the configured one refuses most of them, every one behind her.
+  int refused_here = 0;
+  for (int i = 0; i < 360; ++i) {
+    const double bearing = -kPi + 2.0 * kPi * i / 360.0;
+    for (double heading : {0.0, 1.0, 2.0, -2.5}) {
+      EXPECT_TRUE(CheckStartPose(moved, StartAroundMother(moved, 3.9, bearing, heading)).empty())
+          << bearing;
+      EXPECT_TRUE(
+          CheckStartPose(*config_, StartAroundMother(*config_, 2.6, bearing, heading)).empty())
+          << bearing;
+      const bool refused =
+          !CheckStartPose(*config_, StartAroundMother(*config_, 3.9, bearing, heading)).empty();
+      refused_here += refused;
+      if (std::fabs(bearing) >= 160.0 * kDeg) EXPECT_TRUE(refused) << bearing;
+    }
+  }
+  EXPECT_GT(refused_here, 360 * 4 / 2);
+}
+
+// The range grade under the harsh profile. A camera pitched up 2 deg more than its mount
+// says images a benchmark 3.9 m away below the horizon it assumes; the child took that for
+// "at the gate", reversed, and hit the clutter behind it (the first start here, trial 244
+// of `mdock experiment repeatability --profile harsh`). The distance now comes from su
+// there (control::DistanceToMotherCentreM). Seeded random starts at 3.9 m, and one close.
+TEST_F(DockingRunTest, HarshStartsAtTheRangeGradeDockInTheRoomMovedOut) {
+  const WorldConfig moved = WithRoomMovedOut(*config_, 1.3);
+  std::vector<RunOptions> runs;
+  RunOptions o;
+  o.profile = "harsh";
+  o.child_start_M = {0.9315, 4.0985, 124.987 * kDeg};
+  o.seed = 6368995274019226376u;
+  runs.push_back(o);
+  util::Random random(1313);
+  for (int i = 0; i < 6; ++i) {
+    const double bearing = random.Uniform(-kPi, kPi), heading = random.Uniform(-kPi, kPi);
+    o.child_start_M = StartAroundMother(moved, 3.9, bearing, heading);
+    o.seed = 3900 + i;
+    runs.push_back(o);
+  }
+  o.child_start_M = StartAroundMother(moved, 0.5, 2.0, -1.0);
+  o.seed = 500;
+  runs.push_back(o);
+  for (const RunOptions& r : runs) {
+    ASSERT_TRUE(CheckStartPose(moved, r.child_start_M).empty());
+    const RunSummary s = RunDocking(moved, *calibration_, r);
+    EXPECT_TRUE(s.success) << Describe(r, s);
+  }
 }
 
 TEST_F(DockingRunTest, SameSeedGivesBitIdenticalRecords) {

@@ -50,6 +50,13 @@ struct ChildGains {
   // The gate is kept by the camera and by the child's front corners, this far to either
   // side of it (bc / 2).
   double child_front_half_width_m = 0.085;
+  // su times the depth of H_GS head-on (px m): seu (de cos theta + h sin theta), from the
+  // calibration. Far away the row vh says little of the range (H_GS 12 cm above the camera
+  // is 1.8 deg above its horizon at 3.9 m), and a camera pitched down by a mount error of
+  // that much puts H_GS at or below the horizon, where the row's inversion fails; the
+  // distance to the mother is then taken from su (DistanceToMotherCentreM). 0: not known
+  // (such a failed inversion counts as close).
+  double su_depth_px_m = 0.0;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.
   double lookahead_fraction = 0.3;
@@ -129,7 +136,9 @@ double RangeToIhM(const geometry::CameraIntrinsics& camera, const geometry::Came
 
 // The distance to the mother's centre, E + V_E * mother_centre_behind_ih_m, from the nearest
 // of the camera's ground point and the child's two front corners, from the features by the
-// inverse model (geometry::EstimatePose); 0 when the inversion is not valid (treated as close).
+// inverse model (geometry::EstimatePose). Where that inversion is not valid because the row
+// puts H_GS at or beyond the horizon (or farther than su does), E's range comes from su
+// instead (ChildGains::su_depth_px_m); 0 when neither is valid (treated as close).
 double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                const geometry::CameraMount& mount, const Features& f);
 
