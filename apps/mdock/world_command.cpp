@@ -110,6 +110,11 @@ int RunTeamWorld(const WorldOptions& o) {
 }
 
 int RunWorld(WorldOptions o) {
+  if (o.children > 0 && o.run.room_moved_out_m > 0.0) {
+    std::cerr << "mdock world: --room-moved-out is a single child's (the repeatability "
+                 "experiment's range grade), not a team's\n";
+    return 2;
+  }
   if (o.children > 0) return RunTeamWorld(o);
   if (o.node.serve) {
     std::cerr << "mdock world: --serve is a team's (give --children N); a child alone docks "

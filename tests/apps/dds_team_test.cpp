@@ -138,6 +138,7 @@ TEST(DdsTeam, TheWorldRefusesABadTeamInOneLine) {
       {"--children 2 --retrieve 3", "--retrieve: child 3 is not in the team"},
       {"--children 2 --policy fastest", "--policy: 'fastest' is not fifo, nearest or priority"},
       {"--children 2 --undock", "--undock is for one child"},
+      {"--children 2 --room-moved-out 1.3", "--room-moved-out is a single child's"},
       {"--retrieve 1", "--retrieve and --deploy are a team's"},
       {"--child=-1.2,0.5,170 --child=-1.6,0.6,160", "--child given 2 times for one child"},
   };
