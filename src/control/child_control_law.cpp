@@ -116,6 +116,8 @@ double RangeToIhM(const geometry::CameraIntrinsics& camera, const geometry::Came
   return pose.valid ? std::hypot(pose.xe_m, pose.ye_m) : 0.0;
 }
 
+namespace {
+
 // The pose with E's range from su (head-on, ChildGains::su_depth_px_m), its column and slope
 // as EstimatePose takes them; not valid when su_depth_px_m is not known.
 geometry::PoseEstimate PoseFromSu(const ChildGains& g, const geometry::CameraIntrinsics& camera,
@@ -132,6 +134,8 @@ geometry::PoseEstimate PoseFromSu(const ChildGains& g, const geometry::CameraInt
             geometry::BenchmarkFacesCamera(p.pose());
   return p;
 }
+
+}  // namespace
 
 double DistanceToMotherCentreM(const ChildGains& g, const geometry::CameraIntrinsics& camera,
                                const geometry::CameraMount& mount, const Features& f) {

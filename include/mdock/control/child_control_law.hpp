@@ -52,10 +52,10 @@ struct ChildGains {
   double child_front_half_width_m = 0.085;
   // su times the depth of H_GS head-on (px m): seu (de cos theta + h sin theta), from the
   // calibration. Far away the row vh says little of the range (H_GS 12 cm above the camera
-  // is 1.8 deg above its horizon at 3.9 m), and a camera pitched down by a mount error of
-  // that much puts H_GS at or below the horizon, where the row's inversion fails; the
-  // distance to the mother is then taken from su (DistanceToMotherCentreM). 0: not known
-  // (such a failed inversion counts as close).
+  // is 1.8 deg above its horizon at 3.9 m), and a camera pitched up by a mount error of
+  // that much images H_GS at or below the horizon it assumes, where the row's inversion
+  // fails; the distance to the mother is then taken from su (DistanceToMotherCentreM).
+  // 0: not known (such a failed inversion counts as close).
   double su_depth_px_m = 0.0;
   // Independent mode: aim at the entry axis this far ahead of the child's projection on it,
   // max(fraction * distance along the axis to E, min), never beyond E.

@@ -59,7 +59,7 @@ inline constexpr double kRepeatabilityRangeFactor = 1.5;
 // the paper's grades, which run in the configured room; the range grade's distance less
 // the farthest paper grade's (1.3 m), so that its starts have the walls and the clutter as
 // near as the 2.6 m grade's have them (the default room, [-4, 4]^2 m, cannot hold a child
-// 3.9 m from the mother at any bearing).
+// 3.9 m from the mother at most bearings, none behind her).
 double RepeatabilityRoomMovedOutM(int grade_index);
 
 }  // namespace mdock::experiments
