@@ -25,6 +25,11 @@ detector:
   min_border_points_per_side: 3
   max_fit_rms_px: 1.2         # border points must fit one line to this RMS
   colours: paper              # section 3.1's colour rule: one ratio, one minimum
+  rotated_check: false        # section 3.1's check is axis-aligned ...
+  small_check_offset_px: 0    # ... at one offset
+  subpixel_ends: false        # su: columns of border points
+  check_blocks: false
+  max_fit_rms_per_su: 1000    # max_fit_rms_px alone
   dominance_ratio: 1.5        # main component exceeds both others by this ratio
   min_intensity: 40           # main component at least this bright (0-255)
   max_candidates: 8192        # fixed capacities: no allocation per frame

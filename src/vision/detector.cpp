@@ -171,13 +171,12 @@ int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u
 }
 
 // Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
-// geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv or,
-// unmeasured, -kh), holds no pixel of the other colour. Points outside
-// [u0, u1) x [v0, v1) are not looked at.
+// geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv),
+// holds no pixel of the other colour. Points outside [u0, u1) x [v0, v1) are not looked at.
 template <class ClassQuery>
-bool BlocksAreAChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1, int v1) {
+bool BlocksAreACheckerWith(const ClassQuery& q, const Detection& d, double kv, int u0, int v0,
+                           int u1, int v1) {
   const double half = 0.5 * d.su_px;
-  const double kv = d.kv_measured ? d.kv : -d.kh;
   constexpr double kAt[3] = {0.25, 0.45, 0.65};
   for (int k = 0; k < 9; ++k) {
     for (const int sx : {-1, 1}) {
@@ -246,6 +245,15 @@ void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const std::vec
   const double right =
       SubpixelEnd(q, p, line, static_cast<int>(hi->u), +1, origin_u, origin_v, u1, v1);
   if (std::isfinite(left) && std::isfinite(right) && right > left) d.su_px = right - left;
+}
+
+// ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
+// turn it (perpendicular to H_GS) or as perspective leaves it (upright): a checker fits one.
+template <class ClassQuery>
+bool BlocksAreAChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1, int v1) {
+  if (d.kv_measured) return BlocksAreACheckerWith(q, d, d.kv, u0, v0, u1, v1);
+  return BlocksAreACheckerWith(q, d, -d.kh, u0, v0, u1, v1) ||
+         BlocksAreACheckerWith(q, d, 0.0, u0, v0, u1, v1);
 }
 
 // Beside the checker, at plate points (+-1.2, b) for b in {-0.5, -0.25, 0.25, 0.5}, at

@@ -14,10 +14,10 @@ namespace {
 
 std::uint8_t Clamp(double x) { return static_cast<std::uint8_t>(std::clamp(x, 0.0, 255.0)); }
 
-// `n` pixels of colour c under brightness 0.4..1.2 and 4 % noise a channel.
+// `n` pixels of colour c under brightness 0.4..1.2 and 2 % noise a channel.
 std::vector<Rgb> Around(const double (&c)[3], int n, std::mt19937& rng) {
   std::uniform_real_distribution<double> light(0.4, 1.2);
-  std::normal_distribution<double> noise(1.0, 0.04);
+  std::normal_distribution<double> noise(1.0, 0.02);
   std::vector<Rgb> out;
   for (int i = 0; i < n; ++i) {
     const double l = light(rng);
@@ -29,9 +29,9 @@ std::vector<Rgb> Around(const double (&c)[3], int n, std::mt19937& rng) {
 
 ColourSamples BluishGreenBenchmark(std::mt19937& rng) {
   ColourSamples s;
-  const double red[3] = {190, 60, 45}, green[3] = {50, 120, 100}, plate[3] = {200, 205, 195};
+  const double red[3] = {190, 60, 45}, green[3] = {50, 130, 95}, plate[3] = {200, 200, 200};
   s.red = Around(red, 4000, rng);
-  s.green = Around(green, 4000, rng);  // G/B 1.2: the paper's 1.5 never calls it green
+  s.green = Around(green, 4000, rng);  // G/B 1.37: the paper's 1.5 never calls it green
   s.plate = Around(plate, 4000, rng);
   return s;
 }

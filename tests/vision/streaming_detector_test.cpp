@@ -258,8 +258,9 @@ TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
 // What needs the whole frame (the rotated check and the small offset, the white balance,
 // the blocks' pixels and the ends' sub-pixel contrast) is refused by name, not run half.
 TEST(StreamingDetector, FrameOnlyFeaturesAreRefusedByName) {
-  const auto problems =
-      StreamingDetector::Validate(DetectorParams{}, 640, 480, PixelFormat::kRgb565, {});
+  DetectorParams params;
+  params.white_balance = true;  // off by default
+  const auto problems = StreamingDetector::Validate(params, 640, 480, PixelFormat::kRgb565, {});
   std::string all;
   for (const std::string& p : problems) all += p + "\n";
   for (const char* field : {"rotated_check", "small_check_offset_px", "white_balance",
