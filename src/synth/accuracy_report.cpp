@@ -136,7 +136,7 @@ std::string FormatAccuracyTables(const std::vector<FrameRecord>& records,
   out << buf;
   out << "(columns: found/total, rate, median |uh|, |vh| errors in px and |su| error of the found;"
          " misses by status: no_candidates, group_too_small, too_few_border_points, "
-         "poor_border_fit)\n\n";
+         "poor_border_fit, not_a_checker)\n\n";
   out << Row("all positives", positives) << "\n";
   out << GroupTable("by imaged border tilt (deg)", positives, [](const FrameRecord& r) {
     return BinLabel(kTiltBinEdgesDeg, BinOf(kTiltBinEdgesDeg, r.tilt_deg));

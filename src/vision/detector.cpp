@@ -309,13 +309,21 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   const int small = p.small_check_offset_px;
   if (small > 0 && small < p.check_offset_px &&
       (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < p.min_group_size)) {
+    // The first search's outcome kept aside (swapped: both reserved, nothing allocated).
+    ws.first_candidates.swap(ws.candidates);
+    ws.first_groups.swap(ws.groups);
+    const int first_chosen = ws.chosen;
+    const bool first_exceeded = ws.capacity_exceeded;
     ws.offset = small;
     ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
     if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= p.small_min_group_size) {
       min_group = p.small_min_group_size;
     } else {
+      ws.candidates.swap(ws.first_candidates);
+      ws.groups.swap(ws.first_groups);
+      ws.chosen = first_chosen;
+      ws.capacity_exceeded = first_exceeded;
       ws.offset = p.check_offset_px;
-      ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
     }
   }
   d.num_candidates = static_cast<int>(ws.candidates.size());
@@ -409,6 +417,10 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   }
   ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));
   ws_->groups.reserve(static_cast<std::size_t>(params.max_groups));
+  if (params.small_check_offset_px > 0) {
+    ws_->first_candidates.reserve(static_cast<std::size_t>(params.max_candidates));
+    ws_->first_groups.reserve(static_cast<std::size_t>(params.max_groups));
+  }
   ws_->chosen_group.reserve(static_cast<std::size_t>(params.max_candidates));
   Reserve(640, 480);
 }

@@ -44,7 +44,10 @@ struct Detector::Workspace {
   int offset = 0;                      // the check offset of the search that ran
   std::vector<Candidate> candidates;   // capacity params.max_candidates
   std::vector<CandidateGroup> groups;  // capacity params.max_groups
-  int chosen = -1;                     // index of the chosen group, -1 if none
+  // The first search's, while the search at the small offset runs (the same capacities).
+  std::vector<Candidate> first_candidates;
+  std::vector<CandidateGroup> first_groups;
+  int chosen = -1;  // index of the chosen group, -1 if none
   std::vector<PointPx> chosen_group, border_points;
   std::vector<PointPx> vertical_points;  // the vertical border's points, above then below Ih
   bool capacity_exceeded = false;
