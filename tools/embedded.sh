@@ -167,9 +167,15 @@ transitions=$(grep -vc '"transition":""' "$raw/host_child.jsonl" || true)
 # A recorded docking (mdock simulate --record-frames: the child's frames, inputs, outputs
 # and configuration) replayed through the firmware's child robot: the same states and
 # transitions at the same steps, wheel commands within 1e-9.
+# The child runs the board's detector (config/child-m7.yaml's: what the streaming detector
+# runs), in the default world.
 replay_out="$corpus/docking"
 rm -rf "$replay_out"
-"$host/apps/mdock/mdock" simulate --out "$replay_out" --record-frames --seed 3 >/dev/null
+mkdir -p "$replay_out"
+cp config/calibration.yaml "$replay_out/"
+{ cat config/world.yaml; sed -n '/^detector:/,$p' config/child-m7.yaml; } >"$replay_out/world.yaml"
+"$host/apps/mdock/mdock" simulate --config "$replay_out/world.yaml" --out "$replay_out" \
+  --record-frames --seed 3 >/dev/null
 (cd "$replay_out" && "${qemu_m7[@]}" -append "--replay replay") >"$replay_out/m7_outputs.txt" \
   2>"$replay_out/m7.err" || { cat "$replay_out/m7.err" >&2; exit 1; }
 replay_result=$(python3 tools/compare_replay.py "$replay_out/replay/outputs.txt" \
@@ -233,7 +239,8 @@ printf ' size of the corpus, against mdock features --config config/child-m7.yam
 printf ' every key but time_us; %d of them kh_corrected within 1e-12 (newlib and glibc libm). Child:\n' "$m7_close"
 printf ' the VGA frames as a 15 Hz sequence through the child robot, against mdock-detect --child:\n'
 printf ' states and transitions (tr) equal at every frame, wheel commands within 1e-9. Replay: a\n'
-printf ' docking recorded by mdock simulate --record-frames --seed 3, replayed through the child\n'
+printf ' docking recorded by mdock simulate --record-frames --seed 3 (the board detector of\n'
+printf ' config/child-m7.yaml), replayed through the child\n'
 printf ' robot on the board (frames streamed), against the recording, as for child. Link\n'
 printf ' checks: deliberately bad images refused. Static RAM: .data + .bss of the firmware (its\n'
 printf ' command-line buffer included). Detector: its state and row band + its worst stack (%d B,\n' "$detector_stack"

@@ -510,6 +510,15 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     // H_GS is traced along u and searched along v, the vertical border the other way.
     if (near_cut(ws_->border_points, trace_margin, row_margin)) inside = false;
     if (near_cut(ws_->vertical_points, row_margin, trace_margin)) inside = false;
+    // The block (and plate) check looks up to reach px from Ih: clear of the cut edges too.
+    if (p.check_blocks) {
+      const double slope = std::max(std::fabs(d.kh), d.kv_measured ? std::fabs(d.kv) : 0.0);
+      const double reach = 0.5 * d.su_px * ((p.check_plate ? 1.2 : 0.65) + 0.65 * slope) + 2.0;
+      if ((cut_left && d.uh_px - reach < u0) || (cut_right && d.uh_px + reach > u1 - 1) ||
+          (cut_top && d.vh_px - reach < v0) || (cut_bottom && d.vh_px + reach > v1 - 1)) {
+        inside = false;
+      }
+    }
   }
   if (!inside) {
     Detection full = Detect(image);

@@ -13,7 +13,6 @@
 // another program's reader owns).
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <limits>
 #include <map>
@@ -34,15 +33,20 @@ struct Range {
   Bound high = Bound::kClosed;
   bool bounded = false;
   bool required = false;             // a file must give it (there is no default)
-  std::vector<std::string> choices;  // a text field's allowed values; any when empty
+  // A text field's allowed values (static storage), any when none: plain pointers, so that
+  // a Range stays trivially destructible (no code at every field of every Serialize).
+  const char* const* choices = nullptr;
+  int num_choices = 0;
 };
 inline Range In(double lo, double hi, Bound low = Bound::kClosed, Bound high = Bound::kClosed) {
-  return {lo, hi, low, high, true, false, {}};
+  return {lo, hi, low, high, true, false, nullptr, 0};
 }
-// A text field that must be one of `choices`.
-inline Range OneOf(std::vector<std::string> choices) {
+// A text field that must be one of `choices` (an array of static storage).
+template <std::size_t N>
+Range OneOf(const char* const (&choices)[N]) {
   Range range;
-  range.choices = std::move(choices);
+  range.choices = choices;
+  range.num_choices = static_cast<int>(N);
   return range;
 }
 inline Range Required(Range range = {}) {
@@ -79,13 +83,14 @@ class FieldValidator {
                    range.hi, range.low, range.high);
       }
     } else if constexpr (std::is_same_v<T, std::string>) {
-      if (!range.choices.empty() &&
-          std::find(range.choices.begin(), range.choices.end(), value) == range.choices.end()) {
-        std::string allowed;
-        for (std::size_t i = 0; i < range.choices.size(); ++i) {
-          allowed += (i ? ", " : "") + range.choices[i];
+      bool allowed = range.num_choices == 0;
+      for (int i = 0; i < range.num_choices && !allowed; ++i) allowed = value == range.choices[i];
+      if (!allowed) {
+        std::string list;
+        for (int i = 0; i < range.num_choices; ++i) {
+          list += std::string(i ? ", " : "") + range.choices[i];
         }
-        problems_.push_back(JoinField(prefix_, name) + ": must be one of " + allowed + ", got '" +
+        problems_.push_back(JoinField(prefix_, name) + ": must be one of " + list + ", got '" +
                             value + "'");
       }
     } else if constexpr (std::is_same_v<T, std::array<int, 3>>) {

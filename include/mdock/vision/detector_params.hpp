@@ -111,7 +111,8 @@ struct DetectorParams {
     a.Field("min_border_points_per_side", min_border_points_per_side, In(1, 4096));
     a.Field("max_fit_rms_px", max_fit_rms_px, In(0.0, 1000.0));
     a.Field("max_fit_rms_per_su", max_fit_rms_per_su, In(0.0, 1000.0));
-    a.Field("colours", colours, util::OneOf({"paints", "paper"}));
+    static constexpr const char* kColourModels[] = {"paints", "paper"};
+    a.Field("colours", colours, util::OneOf(kColourModels));
     a.Field("dominance_ratio", dominance_ratio, In(1.0, 4.0));
     a.Field("min_intensity", min_intensity, In(0, 255));
     a.Field("red_over_green", red_over_green, In(1.0, 4.0));
