@@ -32,7 +32,7 @@ struct Range {
   Bound low = Bound::kClosed;
   Bound high = Bound::kClosed;
   bool bounded = false;
-  bool required = false;             // a file must give it (there is no default)
+  bool required = false;  // a file must give it (there is no default)
   // A text field's allowed values (static storage), any when none: plain pointers, so that
   // a Range stays trivially destructible (no code at every field of every Serialize).
   const char* const* choices = nullptr;
