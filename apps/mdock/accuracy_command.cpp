@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,109 @@ void SaveIfWrong(const std::string& dir, std::size_t index, const synth::FrameRe
   cv::imwrite((std::filesystem::path(dir) / name).string(), bgr);
 }
 
+void Progress(std::size_t done, std::size_t total) {
+  if (done % 250 == 0 || done == total)
+    std::fprintf(stderr, "mdock accuracy: %zu/%zu frames\n", done, total);
+}
+
+// The real-world corpus measured into `records`; its title, or nullopt when its library
+// cannot be loaded (said on stderr).
+std::optional<std::string> MeasureRealWorld(const AccuracyOptions& opt, Detectors& detectors,
+                                            const std::string& described,
+                                            std::vector<synth::FrameRecord>& records) {
+  synth::RealWorldLibrary library;
+  if (!LoadRealWorldLibraryOrReport(opt.paints, opt.backgrounds, "accuracy", &library)) {
+    return std::nullopt;
+  }
+  synth::RealWorldOptions o;
+  o.positives = opt.positives;
+  o.negatives = opt.negatives;
+  o.decoys = opt.decoys;
+  o.seed = opt.seed;
+  o.min_width_px = opt.min_width_px;
+  o.min_su_px = opt.min_width_px;
+  o.max_roll_deg = opt.max_roll_deg;
+  o.max_border_tilt_deg = opt.max_border_tilt_deg;
+  const std::vector<synth::RealWorldSpec> specs = synth::MakeRealWorldCorpus(o, library);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const synth::SyntheticFrame f = synth::RenderRealWorld(specs[i], library);
+    synth::FrameRecord r = Measure(detectors, f);
+    r.photo = std::filesystem::path(library.photos[specs[i].photo].path).stem().string();
+    if (r.kind != synth::FrameKind::kNegative) {
+      r.red = library.reds[specs[i].red].id;
+      r.green = library.greens[specs[i].green].id;
+    }
+    r.light_unevenness = synth::LightUnevenness(specs[i]);
+    r.cast = synth::WhiteBalanceCast(specs[i]);
+    SaveIfWrong(opt.save_misses, i, r, f.bgr);
+    records.push_back(r);
+    Progress(i + 1, specs.size());
+  }
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "real-world corpus, seed %llu: %d positives (su >= %g px, roll <= %g deg, border "
+                "tilt <= %g deg), %d negatives, %d decoys; %zu photos, %zu reds, %zu greens "
+                "(%s, %s); %s; fast (%s) and reference detectors",
+                static_cast<unsigned long long>(opt.seed), opt.positives, opt.min_width_px,
+                opt.max_roll_deg, opt.max_border_tilt_deg, opt.negatives, opt.decoys,
+                library.photos.size(), library.reds.size(), library.greens.size(),
+                opt.paints.c_str(), opt.backgrounds.c_str(), described.c_str(),
+                vision::ToString(detectors.fast.simd_level()));
+  return std::string(buf);
+}
+
+// The synthetic corpus (mdock synth's) measured into `records`; its title.
+std::string MeasureSynthetic(const AccuracyOptions& opt, Detectors& detectors,
+                             const std::string& described,
+                             std::vector<synth::FrameRecord>& records) {
+  synth::CorpusOptions o;
+  o.positives = opt.positives;
+  o.negatives = opt.negatives;
+  o.decoys = opt.decoys;
+  o.seed = opt.seed;
+  o.max_border_tilt_deg = opt.max_border_tilt_deg;
+  const std::vector<synth::SceneSpec> specs = synth::MakeCorpus(o);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const synth::SyntheticFrame f = synth::RenderScene(specs[i]);
+    synth::FrameRecord r = Measure(detectors, f);
+    r.photo = synth::ToString(static_cast<synth::Background>(
+        ((specs[i].background % synth::kNumBackgrounds) + synth::kNumBackgrounds) %
+        synth::kNumBackgrounds));
+    if (r.kind != synth::FrameKind::kNegative) {
+      r.red = "synth-printed";
+      r.green = "synth-printed";
+    }
+    SaveIfWrong(opt.save_misses, i, r, f.bgr);
+    records.push_back(r);
+    Progress(i + 1, specs.size());
+  }
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "synthetic corpus (mdock synth), seed %llu: %d positives (border tilt <= %g "
+                "deg), %d negatives, %d decoys; %s; fast (%s) and reference detectors",
+                static_cast<unsigned long long>(opt.seed), opt.positives, opt.max_border_tilt_deg,
+                opt.negatives, opt.decoys, described.c_str(),
+                vision::ToString(detectors.fast.simd_level()));
+  return buf;
+}
+
+// accuracy.txt and frames.csv into `dir`; false after a line on stderr.
+bool WriteOutputs(const std::string& dir_path, const std::string& tables,
+                  const std::vector<synth::FrameRecord>& records) {
+  const std::filesystem::path dir(dir_path);
+  for (const auto& [name, text] :
+       {std::pair<const char*, std::string>{"accuracy.txt", tables},
+        std::pair<const char*, std::string>{"frames.csv", synth::FormatAccuracyCsv(records)}}) {
+    const std::string path = (dir / name).string();
+    std::ofstream out(path);
+    if (!(out << text)) {
+      std::cerr << "mdock accuracy: " << path << ": cannot write\n";
+      return false;
+    }
+  }
+  return true;
+}
+
 int Run(const AccuracyOptions& opt) {
   for (const std::string* dir : {&opt.out_dir, &opt.save_misses}) {
     if (dir->empty()) continue;
@@ -128,99 +232,16 @@ int Run(const AccuracyOptions& opt) {
   const std::string described = DescribeParams(params, opt.config);
   std::vector<synth::FrameRecord> records;
   std::string title;
-  auto progress = [](std::size_t done, std::size_t total) {
-    if (done % 250 == 0 || done == total)
-      std::fprintf(stderr, "mdock accuracy: %zu/%zu frames\n", done, total);
-  };
   if (opt.real_world) {
-    synth::RealWorldLibrary library;
-    std::string error;
-    if (!synth::LoadPaints(opt.paints, &library, &error) ||
-        !synth::LoadBackgrounds(opt.backgrounds, &library, &error)) {
-      std::cerr << "mdock accuracy: " << error << "\n";
-      return 2;
-    }
-    synth::RealWorldOptions o;
-    o.positives = opt.positives;
-    o.negatives = opt.negatives;
-    o.decoys = opt.decoys;
-    o.seed = opt.seed;
-    o.min_width_px = opt.min_width_px;
-    o.min_su_px = opt.min_width_px;
-    o.max_roll_deg = opt.max_roll_deg;
-    o.max_border_tilt_deg = opt.max_border_tilt_deg;
-    const std::vector<synth::RealWorldSpec> specs = synth::MakeRealWorldCorpus(o, library);
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-      const synth::SyntheticFrame f = synth::RenderRealWorld(specs[i], library);
-      synth::FrameRecord r = Measure(detectors, f);
-      r.photo = std::filesystem::path(library.photos[specs[i].photo].path).stem().string();
-      if (r.kind != synth::FrameKind::kNegative) {
-        r.red = library.reds[specs[i].red].id;
-        r.green = library.greens[specs[i].green].id;
-      }
-      r.light_unevenness = synth::LightUnevenness(specs[i]);
-      r.cast = synth::WhiteBalanceCast(specs[i]);
-      SaveIfWrong(opt.save_misses, i, r, f.bgr);
-      records.push_back(r);
-      progress(i + 1, specs.size());
-    }
-    char buf[1024];
-    std::snprintf(buf, sizeof buf,
-                  "real-world corpus, seed %llu: %d positives (su >= %g px, roll <= %g deg, border "
-                  "tilt <= %g deg), %d negatives, %d decoys; %zu photos, %zu reds, %zu greens "
-                  "(%s, %s); %s; fast (%s) and reference detectors",
-                  static_cast<unsigned long long>(opt.seed), opt.positives, opt.min_width_px,
-                  opt.max_roll_deg, opt.max_border_tilt_deg, opt.negatives, opt.decoys,
-                  library.photos.size(), library.reds.size(), library.greens.size(),
-                  opt.paints.c_str(), opt.backgrounds.c_str(), described.c_str(),
-                  vision::ToString(detectors.fast.simd_level()));
-    title = buf;
+    const std::optional<std::string> t = MeasureRealWorld(opt, detectors, described, records);
+    if (!t) return 2;
+    title = *t;
   } else {
-    synth::CorpusOptions o;
-    o.positives = opt.positives;
-    o.negatives = opt.negatives;
-    o.decoys = opt.decoys;
-    o.seed = opt.seed;
-    o.max_border_tilt_deg = opt.max_border_tilt_deg;
-    const std::vector<synth::SceneSpec> specs = synth::MakeCorpus(o);
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-      const synth::SyntheticFrame f = synth::RenderScene(specs[i]);
-      synth::FrameRecord r = Measure(detectors, f);
-      r.photo = synth::ToString(static_cast<synth::Background>(
-          ((specs[i].background % synth::kNumBackgrounds) + synth::kNumBackgrounds) %
-          synth::kNumBackgrounds));
-      if (r.kind != synth::FrameKind::kNegative) {
-        r.red = "synth-printed";
-        r.green = "synth-printed";
-      }
-      SaveIfWrong(opt.save_misses, i, r, f.bgr);
-      records.push_back(r);
-      progress(i + 1, specs.size());
-    }
-    char buf[1024];
-    std::snprintf(buf, sizeof buf,
-                  "synthetic corpus (mdock synth), seed %llu: %d positives (border tilt <= %g "
-                  "deg), %d negatives, %d decoys; %s; fast (%s) and reference detectors",
-                  static_cast<unsigned long long>(opt.seed), opt.positives, opt.max_border_tilt_deg,
-                  opt.negatives, opt.decoys, described.c_str(),
-                  vision::ToString(detectors.fast.simd_level()));
-    title = buf;
+    title = MeasureSynthetic(opt, detectors, described, records);
   }
   const std::string tables = synth::FormatAccuracyTables(records, title);
   std::fputs(tables.c_str(), stdout);
-  if (!opt.out_dir.empty()) {
-    const std::filesystem::path dir(opt.out_dir);
-    for (const auto& [name, text] :
-         {std::pair<const char*, std::string>{"accuracy.txt", tables},
-          std::pair<const char*, std::string>{"frames.csv", synth::FormatAccuracyCsv(records)}}) {
-      const std::string path = (dir / name).string();
-      std::ofstream out(path);
-      if (!(out << text)) {
-        std::cerr << "mdock accuracy: " << path << ": cannot write\n";
-        return 2;
-      }
-    }
-  }
+  if (!opt.out_dir.empty() && !WriteOutputs(opt.out_dir, tables, records)) return 2;
   return 0;
 }
 

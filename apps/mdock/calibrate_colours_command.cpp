@@ -94,10 +94,7 @@ int Run(const ColoursOptions& o) {
   std::string source;
   if (o.real_world) {
     synth::RealWorldLibrary library;
-    std::string error;
-    if (!synth::LoadPaints(o.paints, &library, &error) ||
-        !synth::LoadBackgrounds(o.backgrounds, &library, &error)) {
-      std::cerr << "mdock calibrate colours: " << error << "\n";
+    if (!LoadRealWorldLibraryOrReport(o.paints, o.backgrounds, "calibrate colours", &library)) {
       return 2;
     }
     synth::RealWorldOptions ro;

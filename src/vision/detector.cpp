@@ -170,23 +170,32 @@ int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u
   return ChooseGroup(ws);
 }
 
+// The pixel at plate point (x, y) (the checker [-1, 1]^2) as a found detection places it:
+// H_GS through Ih with slope kh over su, the vertical border with slope kv (du/dv).
+struct PlatePixel {
+  int u, v;
+  PlatePixel(const Detection& d, double kv, double x, double y)
+      : u(RoundToInt(d.uh_px + 0.5 * d.su_px * (x + kv * y))),
+        v(RoundToInt(d.vh_px + 0.5 * d.su_px * (d.kh * x + y))) {}
+  bool Inside(int u0, int v0, int u1, int v1) const {
+    return u >= u0 && v >= v0 && u < u1 && v < v1;
+  }
+};
+
 // Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
 // geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv),
 // holds no pixel of the other colour. Points outside [u0, u1) x [v0, v1) are not looked at.
 template <class ClassQuery>
 bool BlocksAreACheckerWith(const ClassQuery& q, const Detection& d, double kv, int u0, int v0,
                            int u1, int v1) {
-  const double half = 0.5 * d.su_px;
   constexpr double kAt[3] = {0.25, 0.45, 0.65};
   for (int k = 0; k < 9; ++k) {
     for (const int sx : {-1, 1}) {
       for (const int sy : {-1, 1}) {
-        const double x = sx * kAt[k % 3], y = sy * kAt[k / 3];
-        const int u = RoundToInt(d.uh_px + half * (x + kv * y));
-        const int v = RoundToInt(d.vh_px + half * (d.kh * x + y));
-        if (u < u0 || v < v0 || u >= u1 || v >= v1) continue;
+        const PlatePixel px(d, kv, sx * kAt[k % 3], sy * kAt[k / 3]);
+        if (!px.Inside(u0, v0, u1, v1)) continue;
         const bool red_block = (sx < 0) == (sy < 0);  // upper left and lower right
-        if (red_block ? q.Green(u, v) : q.Red(u, v)) return false;
+        if (red_block ? q.Green(px.u, px.v) : q.Red(px.u, px.v)) return false;
       }
     }
   }
@@ -231,19 +240,15 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
   return std::nan("");
 }
 
-// su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen.
+// su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen;
+// `fit` is the border's, as FitBorder made it.
 template <class ClassQuery>
-void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const std::vector<PointPx>& pts,
+void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
                     int origin_u, int origin_v, const ImageView& view, Detection& d) {
-  if (!d.found() || !p.subpixel_ends || pts.size() < 2) return;
-  const auto [lo, hi] = std::minmax_element(
-      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
-  const LineFit line = FitLine(pts, /*transposed=*/false);
+  if (!d.found() || !p.subpixel_ends) return;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  const double left =
-      SubpixelEnd(q, p, line, static_cast<int>(lo->u), -1, origin_u, origin_v, u1, v1);
-  const double right =
-      SubpixelEnd(q, p, line, static_cast<int>(hi->u), +1, origin_u, origin_v, u1, v1);
+  const double left = SubpixelEnd(q, p, fit.line, fit.min_u, -1, origin_u, origin_v, u1, v1);
+  const double right = SubpixelEnd(q, p, fit.line, fit.max_u, +1, origin_u, origin_v, u1, v1);
   if (std::isfinite(left) && std::isfinite(right) && right > left) d.su_px = right - left;
 }
 
@@ -262,16 +267,13 @@ bool BlocksAreAChecker(const ClassQuery& q, const Detection& d, int u0, int v0, 
 template <class ClassQuery>
 bool PlateAroundTheChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1,
                            int v1) {
-  const double half = 0.5 * d.su_px;
   const double kv = d.kv_measured ? d.kv : -d.kh;
   int coloured = 0;
   for (const int sx : {-1, 1}) {
     for (const double y : {-0.5, -0.25, 0.25, 0.5}) {
-      const double x = 1.2 * sx;
-      const int u = RoundToInt(d.uh_px + half * (x + kv * y));
-      const int v = RoundToInt(d.vh_px + half * (d.kh * x + y));
-      if (u < u0 || v < v0 || u >= u1 || v >= v1) continue;
-      coloured += q.Red(u, v) || q.Green(u, v);
+      const PlatePixel px(d, kv, 1.2 * sx, y);
+      if (!px.Inside(u0, v0, u1, v1)) continue;
+      coloured += q.Red(px.u, px.v) || q.Green(px.u, px.v);
     }
   }
   return coloured <= 2;
@@ -340,18 +342,18 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
     // The portable level has no green mask: its traces classify the pixels they read.
     const PixelQuery query{{&image, origin_u, origin_v}, ws.rule};
-    TraceAndFit(ws.params, query, Transposed<PixelQuery>{query}, ws.border_points,
-                ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
-                origin_v + image.height_px, d);
-    RefineSuByEnds(p, query, ws.border_points, origin_u, origin_v, image, d);
+    const BorderFit fit = TraceAndFit(ws.params, query, Transposed<PixelQuery>{query},
+                                      ws.border_points, ws.vertical_points, origin_u, origin_v,
+                                      origin_u + image.width_px, origin_v + image.height_px, d);
+    RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
     CheckBlocks(p, query, origin_u, origin_v, image, d);
   } else {
     const MaskQuery query{
         {&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row};
-    TraceAndFit(ws.params, query, Transposed<MaskQuery>{query}, ws.border_points,
-                ws.vertical_points, origin_u, origin_v, origin_u + image.width_px,
-                origin_v + image.height_px, d);
-    RefineSuByEnds(p, query, ws.border_points, origin_u, origin_v, image, d);
+    const BorderFit fit = TraceAndFit(ws.params, query, Transposed<MaskQuery>{query},
+                                      ws.border_points, ws.vertical_points, origin_u, origin_v,
+                                      origin_u + image.width_px, origin_v + image.height_px, d);
+    RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
     CheckBlocks(p, query, origin_u, origin_v, image, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;

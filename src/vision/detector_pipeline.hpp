@@ -243,17 +243,28 @@ LineFit FitLine(const Points& pts, bool transposed) {
   return fit;
 }
 
-// Fits kh (eq. 5) and su from the lateral border points; sets the status.
+// The fitted H_GS and the columns of its outermost border points.
+struct BorderFit {
+  LineFit line;
+  int min_u = 0, max_u = 0;
+};
+
+// Fits kh (eq. 5) and su from the lateral border points; sets the status. Returns the fit
+// (default when a side had too few points).
 template <class Points>
-void FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
+BorderFit FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
+  BorderFit b;
   if (d.border_left < params.min_border_points_per_side ||
       d.border_right < params.min_border_points_per_side) {
     d.status = DetectStatus::kTooFewBorderPoints;
-    return;
+    return b;
   }
   const auto [min_it, max_it] = std::minmax_element(
       pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
-  const LineFit fit = FitLine(pts, /*transposed=*/false);
+  b.line = FitLine(pts, /*transposed=*/false);
+  b.min_u = static_cast<int>(min_it->u);
+  b.max_u = static_cast<int>(max_it->u);
+  const LineFit& fit = b.line;
   d.kh = fit.slope;  // eq. 5
   d.fit_rms_px = fit.rms_px;
   d.su_px = static_cast<double>(static_cast<int>(max_it->u - min_it->u) + 1);
@@ -263,6 +274,7 @@ void FitBorder(const DetectorParams& params, const Points& pts, Detection& d) {
   const double max_rms = std::min(params.max_fit_rms_px, params.max_fit_rms_per_su * d.su_px);
   d.status =
       d.fit_rms_px <= max_rms && !too_steep ? DetectStatus::kFound : DetectStatus::kPoorBorderFit;
+  return b;
 }
 
 // Fits kv from the vertical border's points (above, below: how many of them lie on each
@@ -361,19 +373,21 @@ struct Transposed {
 
 // H_GS traced both ways from Ih and fitted, then (when found) the vertical border: the
 // same trace on `transposed`, the query with u and v swapped. Points: std::vector or
-// util::FixedVector of PointPx, with room reserved (a trace never grows it).
+// util::FixedVector of PointPx, with room reserved (a trace never grows it). Returns H_GS's
+// fit.
 template <class ClassQuery, class TransposedQuery, class Points>
-void TraceAndFit(const DetectorParams& params, const ClassQuery& query,
-                 const TransposedQuery& transposed, Points& border_points, Points& vertical_points,
-                 int u_begin, int v_begin, int u_end, int v_end, Detection& d) {
+BorderFit TraceAndFit(const DetectorParams& params, const ClassQuery& query,
+                      const TransposedQuery& transposed, Points& border_points,
+                      Points& vertical_points, int u_begin, int v_begin, int u_end, int v_end,
+                      Detection& d) {
   border_points.clear();
   d.border_left = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, -1,
                               0, 0.0, border_points);
   d.border_right = TraceBorder(query, u_begin, v_begin, u_end, v_end, params, d.uh_px, d.vh_px, +1,
                                0, 0.0, border_points);
-  FitBorder(params, border_points, d);
+  const BorderFit fit = FitBorder(params, border_points, d);
   d.kh_roll_corrected = d.kh;
-  if (!d.found()) return;
+  if (!d.found()) return fit;
   // The vertical border, row by row: the same trace on the transposed frame, looked for
   // first where the perpendicular of H_GS runs (du/dv = -kh: a turned benchmark's,
   // skip rows out, lies skip |kh| columns aside).
@@ -384,6 +398,7 @@ void TraceAndFit(const DetectorParams& params, const ClassQuery& query,
   const int below = TraceBorder(transposed, v_begin, u_begin, v_end, u_end, params, d.vh_px,
                                 d.uh_px, +1, skip, -d.kh, vertical_points);
   FitVerticalBorder(params, vertical_points, above, below, d);
+  return fit;
 }
 
 }  // namespace mdock::vision
