@@ -312,9 +312,8 @@ MDOCK_VBMI inline void WordVbmi(const std::uint8_t* p, const RuleVbmi& k, std::u
 }
 
 template <bool kBgr>
-MDOCK_VBMI void RowRgbVbmi(const std::uint8_t* row, int width_px, const ColourRule& rule,
+MDOCK_VBMI void RowRgbVbmi(const std::uint8_t* row, int width_px, const RuleVbmi& k,
                            std::uint64_t* red_row, std::uint64_t* green_row) {
-  const RuleVbmi k(rule);
   const int row_bytes = RowBytes(PixelFormat::kRgb888, width_px);
   const int words = (width_px + 63) / 64;
   int w = 0;
@@ -360,14 +359,49 @@ void ClassifyRowAvx512Vbmi(const std::uint8_t* row, int width_px, PixelFormat fo
     return;
   }
   switch (format) {
-    case PixelFormat::kRgb888: RowRgbVbmi<false>(row, width_px, rule, red_row, green_row); return;
-    case PixelFormat::kBgr888: RowRgbVbmi<true>(row, width_px, rule, red_row, green_row); return;
+    case PixelFormat::kRgb888:
+      RowRgbVbmi<false>(row, width_px, RuleVbmi(rule), red_row, green_row);
+      return;
+    case PixelFormat::kBgr888:
+      RowRgbVbmi<true>(row, width_px, RuleVbmi(rule), red_row, green_row);
+      return;
     case PixelFormat::kRgb565:
     case PixelFormat::kYuyv:
       ClassifyRowAvx512(row, width_px, format, rule, red_row, green_row);
       return;
   }
   ClassifyRowScalar(row, width_px, format, rule, red_row, green_row);
+}
+
+namespace {
+
+template <bool kBgr>
+MDOCK_VBMI void ViewRgbVbmi(const ImageView& image, const ColourRule& rule, std::uint64_t* red,
+                            std::uint64_t* green, int words_per_row) {
+  const RuleVbmi k(rule);
+  classify_detail::ForEachRowPrefetched(image, [&](int v) {
+    const std::size_t at = static_cast<std::size_t>(v) * words_per_row;
+    RowRgbVbmi<kBgr>(image.Row(v), image.width_px, k, red + at, green + at);
+  });
+}
+
+}  // namespace
+
+void ClassifyViewAvx512Vbmi(const ImageView& image, const ColourRule& rule, std::uint64_t* red,
+                            std::uint64_t* green, int words_per_row) {
+  const bool rgb = image.format == PixelFormat::kRgb888 || image.format == PixelFormat::kBgr888;
+  if (!rgb || !classify_detail::SimdCanUse(rule)) {
+    classify_detail::ForEachRowPrefetched(image, [&](int v) {
+      const std::size_t at = static_cast<std::size_t>(v) * words_per_row;
+      ClassifyRowAvx512Vbmi(image.Row(v), image.width_px, image.format, rule, red + at, green + at);
+    });
+    return;
+  }
+  if (image.format == PixelFormat::kBgr888) {
+    ViewRgbVbmi<true>(image, rule, red, green, words_per_row);
+  } else {
+    ViewRgbVbmi<false>(image, rule, red, green, words_per_row);
+  }
 }
 
 #undef MDOCK_VBMI

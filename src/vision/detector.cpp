@@ -118,7 +118,7 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
   auto main_component = [&](int u, int v) { return pixels.ComponentAt(u, v); };
   // Section 3.1: from the upper left, a red pixel (u, v) passes when (u + o, v),
   // (u + o, v + o) and (u, v + o) are green, red and green.
-  for (int v = 0; v + o < image.height_px; ++v) {
+  for (int v = 0; ws.pass == CheckPass::kAxisAligned && v + o < image.height_px; ++v) {
     for (int u = 0; u + o < image.width_px; ++u) {
       if (main_component(u, v) != MainComponent::kRed) continue;
       if (main_component(u + o, v) != MainComponent::kGreen) continue;
@@ -127,7 +127,7 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
       ws.AddCandidate(u, v);
     }
   }
-  if (!RotatedCheckRuns(ws.params, o)) return;
+  if (ws.pass != CheckPass::kRotated || !RotatedCheckRuns(ws.params, o)) return;
   // The same four points turned by 45 deg about the square's centre (u, v): a border tilted
   // by +45 deg puts the red blocks above and below it, one tilted by -45 deg the green.
   const int a = RotatedArm(o), h = o / 2;
@@ -149,25 +149,41 @@ void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image) {
 namespace {
 
 // The candidate search at ws.offset (the masks classified already on the fast path), in
-// frame coordinates, grouped; the chosen group's index (-1: no candidates).
-int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v) {
+// frame coordinates, grouped; the chosen group's index (-1: no candidates). The
+// axis-aligned check first; the rotated one only when no group of that reaches
+// min_group (4 points a candidate), its candidates then joining the list and all grouped
+// again. Where the paper's check finds the benchmark, a turned one would add candidates
+// to the same group; skipping it is most of a frame's candidate search (bench/README.md).
+int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v,
+                   int min_group) {
   ws.candidates.clear();
-  ws.groups.clear();
   ws.capacity_exceeded = false;
-  if (ws.impl == DetectorImpl::kReference) {
-    FindCandidatesReference(ws, image);
-  } else if (ws.simd == SimdLevel::kScalar) {
-    FindCandidatesRedFirst(ws, image);
-  } else {
-    FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+  const auto search = [&](CheckPass pass) {
+    ws.pass = pass;
+    ws.groups.clear();
+    const std::size_t first_new = ws.candidates.size();
+    if (ws.impl == DetectorImpl::kReference) {
+      FindCandidatesReference(ws, image);
+    } else if (ws.simd == SimdLevel::kScalar) {
+      FindCandidatesRedFirst(ws, image);
+    } else {
+      FindCandidatesFromMasks(ws, image.width_px, image.height_px);
+    }
+    for (std::size_t i = first_new; i < ws.candidates.size(); ++i) {
+      ws.candidates[i].u += origin_u;
+      ws.candidates[i].v += origin_v;
+    }
+    if (ws.candidates.empty()) return -1;
+    for (Candidate& c : ws.candidates) c.group = -1;
+    GroupCandidates(ws);
+    return ChooseGroup(ws);
+  };
+  const int chosen = search(CheckPass::kAxisAligned);
+  if (!RotatedCheckRuns(ws.params, ws.offset) ||
+      (chosen >= 0 && 4 * ws.groups[chosen].count >= min_group)) {
+    return chosen;
   }
-  for (Candidate& c : ws.candidates) {
-    c.u += origin_u;
-    c.v += origin_v;
-  }
-  if (ws.candidates.empty()) return -1;
-  GroupCandidates(ws);
-  return ChooseGroup(ws);
+  return search(CheckPass::kRotated);
 }
 
 // The pixel at plate point (x, y) (the checker [-1, 1]^2) as a found detection places it:
@@ -304,7 +320,7 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   const DetectorParams& p = ws.params;
   if (ws.impl == DetectorImpl::kFast) ClassifyIntoMasks(ws, image);
   ws.offset = p.check_offset_px;
-  ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
+  ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.min_group_size);
   int min_group = p.min_group_size;
   // Too far for the check offset: the smaller one, on the same classification. Unless its
   // largest group reaches small_min_group_size, the first search's outcome stands.
@@ -317,7 +333,7 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
     const int first_chosen = ws.chosen;
     const bool first_exceeded = ws.capacity_exceeded;
     ws.offset = small;
-    ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v);
+    ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.small_min_group_size);
     if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= p.small_min_group_size) {
       min_group = p.small_min_group_size;
     } else {

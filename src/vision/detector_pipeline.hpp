@@ -19,6 +19,11 @@ struct Candidate {
   std::int32_t group = -1;  // set by GroupCandidates; -1 when dropped for capacity
 };
 
+// The candidate search's two checks: the paper's axis-aligned four points, or those
+// turned by 45 deg (DetectorParams::rotated_check), which DetectInView runs only where
+// the axis-aligned check's largest group falls short.
+enum class CheckPass { kAxisAligned, kRotated };
+
 struct CandidateGroup {
   std::int64_t sum_u = 0, sum_v = 0;
   std::int32_t count = 0;
@@ -41,7 +46,9 @@ struct Detector::Workspace {
   int words_per_row = 0;
   int capacity_width = 0, capacity_height = 0;
 
-  int offset = 0;                      // the check offset of the search that ran
+  int offset = 0;  // the check offset of the search that ran
+  // Which of the checks a candidate search runs (the rotated one appends to the list).
+  CheckPass pass = CheckPass::kAxisAligned;
   std::vector<Candidate> candidates;   // capacity params.max_candidates
   std::vector<CandidateGroup> groups;  // capacity params.max_groups
   // The first search's, while the search at the small offset runs (the same capacities).
@@ -260,7 +267,7 @@ BorderFit FitBorder(const DetectorParams& params, const Points& pts, Detection& 
     return b;
   }
   const auto [min_it, max_it] = std::minmax_element(
-      pts.begin(), pts.end(), [](const PointPx& a, const PointPx& b) { return a.u < b.u; });
+      pts.begin(), pts.end(), [](const PointPx& p, const PointPx& q) { return p.u < q.u; });
   b.line = FitLine(pts, /*transposed=*/false);
   b.min_u = static_cast<int>(min_it->u);
   b.max_u = static_cast<int>(max_it->u);
@@ -315,9 +322,10 @@ inline bool RotatedCheckRuns(const DetectorParams& p, int o) {
   return p.rotated_check && o % 2 == 0;
 }
 
-// Candidate search of each implementation at ws.offset, into ws.candidates: the
-// axis-aligned check in raster order, then (RotatedCheckRuns) the rotated check with red
-// above and below in raster order of its centres, then with green above and below.
+// Candidate search of each implementation at ws.offset, appended to ws.candidates: for
+// ws.pass kAxisAligned the axis-aligned check in raster order, for kRotated (where
+// RotatedCheckRuns) the rotated check with red above and below in raster order of its
+// centres, then with green above and below.
 void FindCandidatesReference(Detector::Workspace& ws, const ImageView& image);
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image);
 void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_px);

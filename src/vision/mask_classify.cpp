@@ -105,26 +105,48 @@ inline std::uint64_t ShiftedWord(const std::uint64_t* row, int word, int shift, 
 }  // namespace
 
 void ClassifyIntoMasks(Detector::Workspace& ws, const ImageView& image) {
-  const ClassifyRowFn kernel = KernelFor(ws.simd);
   const bool portable = ws.simd == SimdLevel::kScalar;
   // The pair table is the parameters' rule's: a frame adapted to its light goes by the
   // portable rule's tables, made for it.
   const std::uint8_t* pair_offsets =
       ws.red_pair_offsets.empty() || ws.rule != ws.base_rule ? nullptr : ws.red_pair_offsets.data();
   const int words = ws.words_per_row;
+  const auto red_row = [&](int v) {
+    return ws.red_bits.data() + static_cast<std::size_t>(v) * words;
+  };
+  const auto green_row = [&](int v) {
+    return ws.green_bits.data() + static_cast<std::size_t>(v) * words;
+  };
+  const ClassifyRowFn kernel = KernelFor(ws.simd);
+#if defined(MDOCK_X86_KERNELS_DECLARED)
+  if (kernel == &ClassifyRowAvx512Vbmi) {
+    ClassifyViewAvx512Vbmi(image, ws.rule, red_row(0), green_row(0), words);
+  } else
+#endif
+  {
+    classify_detail::ForEachRowPrefetched(image, [&](int v) {
+      if (portable) {
+        ClassifyRowRedPortable(image.Row(v), image.width_px, image.format, ws.portable_rule,
+                               pair_offsets, red_row(v));
+      } else {
+        kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row(v), green_row(v));
+      }
+    });
+  }
+  // Zero the words past each row, which the shifted reads touch: for a whole frame the
+  // one padding word, stored directly (a memset call a row and colour cost 3 % of a
+  // frame); a window leaves more.
+  const int used = (image.width_px + 63) / 64;
   for (int v = 0; v < image.height_px; ++v) {
-    std::uint64_t* red_row = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
-    std::uint64_t* green_row = ws.green_bits.data() + static_cast<std::size_t>(v) * words;
-    if (portable) {
-      ClassifyRowRedPortable(image.Row(v), image.width_px, image.format, ws.portable_rule,
-                             pair_offsets, red_row);
+    std::uint64_t* red_tail = red_row(v) + used;
+    std::uint64_t* green_tail = green_row(v) + used;
+    if (words - used == 1) {
+      *red_tail = 0;
+      *green_tail = 0;
     } else {
-      kernel(image.Row(v), image.width_px, image.format, ws.rule, red_row, green_row);
+      std::fill(red_tail, red_row(v) + words, 0);
+      std::fill(green_tail, green_row(v) + words, 0);
     }
-    // Zero the words past the row, which the shifted reads touch.
-    const int used = (image.width_px + 63) / 64;
-    std::fill(red_row + used, red_row + words, 0);
-    std::fill(green_row + used, green_row + words, 0);
   }
 }
 
@@ -147,7 +169,7 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
   const int shift_words = o >> 6;
   const int shift_bits = o & 63;
   const PixelQuery pixels{{&image, 0, 0}, ws.rule};
-  for (int v = 0; v + o < image.height_px; ++v) {
+  for (int v = 0; ws.pass == CheckPass::kAxisAligned && v + o < image.height_px; ++v) {
     const std::uint64_t* r0 = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     const std::uint64_t* r1 = r0 + static_cast<std::size_t>(o) * words;
     for (int w = 0; w < used; ++w) {
@@ -161,7 +183,7 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
       }
     }
   }
-  if (!RotatedCheckRuns(ws.params, o)) return;
+  if (ws.pass != CheckPass::kRotated || !RotatedCheckRuns(ws.params, o)) return;
   const int a = RotatedArm(o), h = o / 2;
   const int width = image.width_px;
   // Red above and below the centre (u, v), green left and right: the red pair from the
@@ -201,7 +223,7 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
   const int used = (width_px + 63) / 64;
   const int shift_words = o >> 6;
   const int shift_bits = o & 63;
-  for (int v = 0; v + o < height_px; ++v) {
+  for (int v = 0; ws.pass == CheckPass::kAxisAligned && v + o < height_px; ++v) {
     const std::uint64_t* r0 = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
     const std::uint64_t* g0 = ws.green_bits.data() + static_cast<std::size_t>(v) * words;
     const std::uint64_t* r1 = r0 + static_cast<std::size_t>(o) * words;
@@ -224,7 +246,7 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
       }
     }
   }
-  if (!RotatedCheckRuns(ws.params, o)) return;
+  if (ws.pass != CheckPass::kRotated || !RotatedCheckRuns(ws.params, o)) return;
   // The rotated check about centre (u, v): one colour at (u, v -+ a), the other at
   // (u -+ a, v). Bits past the row's end and before its start read zeros.
   const int a = RotatedArm(o), h = o / 2;

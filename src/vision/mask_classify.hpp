@@ -60,6 +60,11 @@ void ClassifyRowAvx512(const std::uint8_t* row, int width_px, PixelFormat format
 void ClassifyRowAvx512Vbmi(const std::uint8_t* row, int width_px, PixelFormat format,
                            const ColourRule& rule, std::uint64_t* red_row,
                            std::uint64_t* green_row);
+// The same over every row of a view (row v's words at red + v * words_per_row), the
+// threshold tables built once for all rows instead of once a row; rows prefetched as in
+// ForEachRowPrefetched.
+void ClassifyViewAvx512Vbmi(const ImageView& image, const ColourRule& rule, std::uint64_t* red,
+                            std::uint64_t* green, int words_per_row);
 #endif
 
 // NEON (aarch64, where Advanced SIMD is part of the base ISA): RGB888/BGR888 16 pixels a
@@ -131,6 +136,26 @@ static inline void ForEachWordPadded(const std::uint8_t* row, int width_px, int 
   if (words > 0) {
     red_row[words - 1] &= ValidBits(width_px, words - 1);
     green_row[words - 1] &= ValidBits(width_px, words - 1);
+  }
+}
+
+// Rows this far below the one being classified are asked for ahead: on a frame not in
+// the cache the fetch from memory then overlaps the classification instead of following
+// it (the hardware prefetcher alone left them in sequence; bench/README.md).
+constexpr int kPrefetchRowsAhead = 4;
+
+// Runs row_fn(v) for each row v of the view, after asking for row v + kPrefetchRowsAhead's
+// bytes (those DecodePixel reads: a cropped view's own, not its parent's).
+template <class RowFn>
+static inline void ForEachRowPrefetched(const ImageView& image, RowFn row_fn) {
+  const int bytes = RowBytes(image.format, image.width_px);
+  for (int v = 0; v < image.height_px; ++v) {
+    if (v + kPrefetchRowsAhead < image.height_px && bytes > 0) {
+      const std::uint8_t* ahead = image.Row(v + kPrefetchRowsAhead);
+      for (int b = 0; b < bytes; b += 64) __builtin_prefetch(ahead + b);
+      __builtin_prefetch(ahead + bytes - 1);  // the last line, when the row starts mid-line
+    }
+    row_fn(v);
   }
 }
 
