@@ -709,9 +709,11 @@ void UpdateStationAhead(const ChildTaskParams& p, const ChildInputs& in, ChildTa
                             : 1.0;
   if (in.clear_45_left_m <= p.directed_wall_range_m &&
       in.clear_45_right_m <= p.directed_wall_range_m) {
+    // Low-passed from zero: C3 has just put the child on the entry axis by vision, and the
+    // first readings, at the station's mouth, are one beam at a wall's end (a first reading
+    // taken whole turned a child 6 mm off the axis at 0.25 rad/s into the right wall).
     const double offset_m = (in.clear_45_right_m - in.clear_45_left_m) / 2.0;
-    n.wall_offset_m =
-        n.walls_seen ? n.wall_offset_m + weight * (offset_m - n.wall_offset_m) : offset_m;
+    n.wall_offset_m += weight * (offset_m - n.wall_offset_m);
     n.walls_seen = true;
   } else {
     n.walls_seen = false;

@@ -247,7 +247,7 @@ std::string FormatAccuracyCsv(const std::vector<FrameRecord>& records) {
                        : r.kind == FrameKind::kNegative ? "negative"
                                                         : "decoy";
     std::snprintf(buf, sizeof buf,
-                  "%zu,%s,%s,%s,%s,%s,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%s,%s,%d,%.4f,%.4f,%d\n", i,
+                  "%zu,%s,%s,%s,%s,%s,%.3f,%.3f,%.4f,%.4f,%.3f,%.3f,%s,%s,%d,%.4f,%.4f,%.4f\n", i,
                   kind, r.photo.c_str(), r.red.c_str(), r.green.c_str(), ToString(r.decoy),
                   r.tilt_deg, r.su_true_px, r.uh_true_px, r.vh_true_px, r.light_unevenness, r.cast,
                   vision::ToString(r.fast), vision::ToString(r.reference), r.same ? 1 : 0, r.uh_px,

@@ -219,16 +219,28 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const Detection& d, double kv, i
 }
 
 // Where the contrast across H_GS ends, beyond the outermost border point `end_u` (dir -1
-// left, +1 right): the sub-pixel u at which c(u) = sign (R-G above - R-G below), the two
-// pixels border_offset_px + 1 off the fitted line along its normal (so that both leave a
-// block's end together, however the border is turned), falls to half its mean over the
-// three outermost columns; NaN when it does not within a few columns.
+// left, +1 right). c(u) = sign (R-G above - R-G below) at two pixels off the fitted line,
+// border_offset_px + 1 from it, along the vertical border's direction when that was
+// measured (kv, du/dv) and along H_GS's normal else (which is the vertical border's
+// direction under a roll): so that both leave a block's end at the same u. The end is
+// first placed where c falls to half its mean over the three outermost columns, then
+// measured as the sum of the normalised c over kEndWindowColumns columns either side of
+// that: a step's position from its area, into which noise enters linearly, where the
+// first step across half is pulled inwards by it (measured on the real-world corpus:
+// median |su| error 1.09 % -> 0.89 % with both). NaN when no end is seen within a few
+// columns or the window leaves the view.
 template <class ClassQuery>
-double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, int end_u,
-                   int dir, int u0, int v0, int u1, int v1) {
+double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, double kv,
+                   bool kv_measured, int end_u, int dir, int u0, int v0, int u1, int v1) {
+  constexpr int kEndWindowColumns = 3;
   const double norm = std::sqrt(1.0 + line.slope * line.slope);
-  const double off_u = (p.border_offset_px + 1) * line.slope / norm;
-  const double off_v = (p.border_offset_px + 1) / norm;
+  const double off = p.border_offset_px + 1;
+  // Along (-kv, -1) upwards, scaled to `off` from the line; not where the two borders are
+  // near parallel (no checker looks so).
+  const double skew = std::fabs(1.0 - line.slope * kv);
+  const bool along_kv = kv_measured && skew > 0.3;
+  const double off_v = along_kv ? off * norm / skew : off / norm;
+  const double off_u = along_kv ? -kv * off_v : off * line.slope / norm;
   const int sign = dir < 0 ? 1 : -1;  // left of Ih red is above H_GS, right of it below
   bool ok = true;
   auto contrast = [&](int u) {
@@ -250,7 +262,17 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
     const int u = end_u + k * dir;
     const double c = contrast(u);
     if (!ok) break;
-    if (prev >= half && c < half) return (u - dir) + dir * (prev - half) / (prev - c);
+    if (prev >= half && c < half) {
+      const double crossing = (u - dir) + dir * (prev - half) / (prev - c);
+      // Columns first .. first + dir (2 kEndWindowColumns - 1), inside to outside; each
+      // pixel covers [u - 1/2, u + 1/2], so a sharp end at x sums to |x - first| + 1/2.
+      const int first = dir > 0 ? static_cast<int>(std::floor(crossing)) - (kEndWindowColumns - 1)
+                                : static_cast<int>(std::ceil(crossing)) + (kEndWindowColumns - 1);
+      double covered = 0;
+      for (int j = 0; j < 2 * kEndWindowColumns; ++j) covered += contrast(first + dir * j);
+      if (!ok) return std::nan("");
+      return first + dir * (covered / inside - 0.5);
+    }
     prev = c;
   }
   return std::nan("");
@@ -263,8 +285,10 @@ void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFi
                     int origin_u, int origin_v, const ImageView& view, Detection& d) {
   if (!d.found() || !p.subpixel_ends) return;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  const double left = SubpixelEnd(q, p, fit.line, fit.min_u, -1, origin_u, origin_v, u1, v1);
-  const double right = SubpixelEnd(q, p, fit.line, fit.max_u, +1, origin_u, origin_v, u1, v1);
+  const double left =
+      SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, origin_u, origin_v, u1, v1);
+  const double right =
+      SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, origin_u, origin_v, u1, v1);
   if (std::isfinite(left) && std::isfinite(right) && right > left) d.su_px = right - left;
 }
 

@@ -867,20 +867,34 @@ TEST(ChildTaskRing, DirectedSteersBetweenTheWallsItSeesAndHoldsTheHeadingWithout
   h.Step(Lost());
   EXPECT_EQ(h.last.command.omega_radps, 0.0);
   // Both walls 45 deg ahead, 1 cm more room on its right: it turns right (clockwise) at the
-  // centring gain times half the difference, from the first reading on.
+  // centring gain times half the difference, low-passed from zero (C3 has just put it on
+  // the axis): the first reading counts dt / time constant of itself.
   h.base.clear_45_left_m = 0.02;
   h.base.clear_45_right_m = 0.04;
   h.Step(Lost());
   ASSERT_EQ(h.s.state, ChildState::kDirected);
   EXPECT_TRUE(h.s.walls_seen);
-  EXPECT_NEAR(h.last.command.omega_radps, -h.p.directed_centring_gain_per_m_s * 0.01, 1e-12);
+  const double weight = kDt / h.p.directed_wall_time_constant_s;
+  ASSERT_LT(weight, 1.0);
+  const double full_radps = -h.p.directed_centring_gain_per_m_s * 0.01;
+  EXPECT_NEAR(h.last.command.omega_radps, weight * full_radps, 1e-12);
+  // The same reading held: the filter's exponential approach to all of it.
+  double expected_m = weight * 0.01;
+  for (int i = 0; i < 10; ++i) {
+    h.Step(Lost());
+    ASSERT_EQ(h.s.state, ChildState::kDirected);
+    expected_m += weight * (0.01 - expected_m);
+  }
+  EXPECT_NEAR(h.s.wall_offset_m, expected_m, 1e-12);
+  EXPECT_NEAR(h.last.command.omega_radps, -h.p.directed_centring_gain_per_m_s * expected_m, 1e-12);
+  EXPECT_LT(std::fabs(h.last.command.omega_radps - full_radps), 0.05 * std::fabs(full_radps));
   // Mirrored: left.
   Harness m(Params());
   m.ToDirected();
   m.base.clear_45_left_m = 0.04;
   m.base.clear_45_right_m = 0.02;
   m.Step(Lost());
-  EXPECT_NEAR(m.last.command.omega_radps, m.p.directed_centring_gain_per_m_s * 0.01, 1e-12);
+  EXPECT_NEAR(m.last.command.omega_radps, -weight * full_radps, 1e-12);
   // A wall beyond directed_wall_range_m is not the station's: back to the heading.
   h.base.clear_45_right_m = h.p.directed_wall_range_m + 0.01;
   h.Step(Lost());

@@ -170,8 +170,8 @@ struct ChildTaskParams {
   // wheels' slip and radii) the ring does: while it sees the station's walls 45 deg ahead
   // on both sides, each within directed_wall_range_m, the child steers between them
   // instead, omega = trim - gain x (right - left) / 2 of the gaps, low-passed over
-  // directed_wall_time_constant_s (the beams look ahead of its centre, so this turns it
-  // before it drifts). A gain of 0 keeps the heading C3 was met at throughout.
+  // directed_wall_time_constant_s from zero at C3 (the beams look ahead of its centre, so
+  // this turns it before it drifts). A gain of 0 keeps the heading C3 was met at throughout.
   double directed_centring_gain_per_m_s = 20.0;
   double directed_wall_range_m = 0.05;
   double directed_wall_time_constant_s = 0.3;

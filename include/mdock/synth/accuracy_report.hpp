@@ -32,7 +32,7 @@ struct FrameRecord {
   vision::DetectStatus reference = vision::DetectStatus::kNoCandidates;
   bool same = true;  // reference and fast gave the same detection (every field but the time)
   double uh_px = 0, vh_px = 0;  // the fast detector's, when found
-  int su_px = 0;
+  double su_px = 0;             // as the detector gives it (sub-pixel ends: not a whole number)
 };
 
 // Tilt bins (deg) and width bins (su, px) of the tables: [lo, next lo), the last open.
