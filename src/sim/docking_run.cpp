@@ -269,7 +269,8 @@ class SimulatedTeam {
                      world_.X_WM(),
                      child_.task().state,
                      mother_.task().state,
-                     child.measured.found};
+                     child.measured.found,
+                     {}};
       if (child.frame == robot::FrameUse::kActed) {
         const vision::Detector& detector = child_.perception().detector();
         view.seen = {&child.detection, &detector.border_points(),

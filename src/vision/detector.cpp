@@ -346,16 +346,21 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   ws.offset = p.check_offset_px;
   ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.min_group_size);
   int min_group = p.min_group_size;
-  // Too far for the check offset: the smaller one, on the same classification. Unless its
-  // largest group reaches small_min_group_size, the first search's outcome stands.
-  const int small = p.small_check_offset_px;
-  if (small > 0 && small < p.check_offset_px &&
-      (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < p.min_group_size)) {
-    // The first search's outcome kept aside (swapped: both reserved, nothing allocated).
+  // Too far (or too blurred, or too pale) for the check offset: the smaller ones, on the
+  // same classification, largest first. A search's outcome stands unless a later one's
+  // largest group reaches small_min_group_size.
+  const int smallest = p.small_check_offset_px;
+  for (int small = std::max(smallest, p.check_offset_px - p.small_check_offset_step_px);
+       smallest > 0 && small < p.check_offset_px &&
+       (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
+       small -= p.small_check_offset_step_px) {
+    small = std::max(small, smallest);
+    // The outcome so far kept aside (swapped: both reserved, nothing allocated).
     ws.first_candidates.swap(ws.candidates);
     ws.first_groups.swap(ws.groups);
     const int first_chosen = ws.chosen;
     const bool first_exceeded = ws.capacity_exceeded;
+    const int first_offset = ws.offset;
     ws.offset = small;
     ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.small_min_group_size);
     if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= p.small_min_group_size) {
@@ -365,8 +370,9 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
       ws.groups.swap(ws.first_groups);
       ws.chosen = first_chosen;
       ws.capacity_exceeded = first_exceeded;
-      ws.offset = p.check_offset_px;
+      ws.offset = first_offset;
     }
+    if (small == smallest) break;
   }
   d.num_candidates = static_cast<int>(ws.candidates.size());
   d.check_offset_px = ws.offset;

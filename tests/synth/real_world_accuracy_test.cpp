@@ -144,7 +144,7 @@ TEST(RealWorldAccuracy, TablesAddUpAndTodaysGuaranteesHold) {
 // Real paints over the corpus's whole range (su from 10 px, border tilt to 45 deg): the
 // paints model with the rotated check, the small offset and the block check finds far more
 // than the paper's rule and axis-aligned check did, steep and narrow ones included, with
-// no false positive; su within a few per cent (sub-pixel ends).
+// no false positive; su within about 1 % (sub-pixel ends by area).
 TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   RealWorldOptions o;
   o.positives = 300;
@@ -163,11 +163,13 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   });
   EXPECT_EQ(all.negative_hits + all.decoy_hits, 0);
   EXPECT_EQ(all.same, all.frames);
-  // Measured: 196/300 found, 72 with tilt >= 30 deg, 23 with su < 16 px.
-  EXPECT_GE(all.found, 190);
-  EXPECT_GE(steep.found, 68);
-  EXPECT_GE(narrow.found, 20);
-  EXPECT_LT(all.median_su_rel_err, 0.03);
+  // Measured: 210/300 found, 76 with tilt >= 30 deg, 34 with su < 16 px (offsets 8, 6
+  // and 4; 196, 72 and 23 with 8 and 4); median |su| error 1.07 % (su's ends by area,
+  // along the vertical border).
+  EXPECT_GE(all.found, 202);
+  EXPECT_GE(steep.found, 70);
+  EXPECT_GE(narrow.found, 30);
+  EXPECT_LT(all.median_su_rel_err, 0.015);
   EXPECT_LT(all.median_du_px, 0.15);
   EXPECT_LT(all.median_dv_px, 0.15);
   // The paper's rule and check on the same frames.

@@ -172,13 +172,16 @@ TEST(Detector, AtTheCheckOffsetAloneBlocksOfHalfItOrLessAreNotSeen) {
 
 // Range: a benchmark too narrow for the check offset is found by the search at the small
 // offset, on the same classification, and says so.
+// The search steps down 8, 6, 4 and stops at the first offset whose group reaches TN
+// (32 points at 8, 12 below, 4 a square): with blocks of b px, min(o, 2 b - o) corners
+// a row pass at offset o, so b >= 6 is found at 8, b 4-5 at 6 and b 3 at 4.
 TEST(Detector, BlocksTooSmallForTheCheckOffsetAreFoundAtTheSmallOffset) {
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
     Detector detector(DetectorParams{}, impl);
-    for (int block : {5, 6, 8}) {
+    for (int block : {3, 4, 5, 6, 8}) {
       const Detection d = detector.Detect(Checker(320, 240, block).view());
       ASSERT_TRUE(d.found()) << block << " " << ToString(d.status);
-      EXPECT_EQ(d.check_offset_px, block >= 6 ? 8 : 4) << block;
+      EXPECT_EQ(d.check_offset_px, block >= 6 ? 8 : block >= 4 ? 6 : 4) << block;
       EXPECT_DOUBLE_EQ(d.uh_px, 319.5) << block;
       EXPECT_DOUBLE_EQ(d.vh_px, 239.5) << block;
       EXPECT_EQ(d.su_px, 2 * block) << block;

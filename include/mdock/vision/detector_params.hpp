@@ -20,10 +20,14 @@ struct DetectorParams {
   // TN: the chosen candidate group must hold at least this many pixel points (NG counts
   // four per passing check, so 32 means 8 passing squares).
   int min_group_size = 32;
-  // Range: when no group reaches min_group_size, the search runs again with this smaller
-  // offset (0: never), whose group must reach small_min_group_size: a benchmark too
-  // narrow for check_offset_px (su below about 2 check_offset_px) is found with it.
+  // Range: when no group reaches min_group_size, the search runs again at smaller
+  // offsets, check_offset_px - small_check_offset_step_px, and so on down to
+  // small_check_offset_px (0: never; 8, 2 and 4: at 6, then at 4), each until a group
+  // reaches small_min_group_size: a benchmark too narrow for check_offset_px (su below
+  // about 2 check_offset_px), or so blurred or pale that few squares pass at it, is found
+  // at one of them.
   int small_check_offset_px = 4;
+  int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
   // H_GS is the border nearer the horizontal: a fitted |atan kh| beyond this is not it
   // (at 45 deg a checker and its colour-swapped twin turned by 90 deg look alike).
@@ -99,6 +103,7 @@ struct DetectorParams {
     a.Field("rotated_check", rotated_check);
     a.Field("min_group_size", min_group_size, In(1, 1 << 20));
     a.Field("small_check_offset_px", small_check_offset_px, In(0, 64));
+    a.Field("small_check_offset_step_px", small_check_offset_step_px, In(1, 64));
     a.Field("small_min_group_size", small_min_group_size, In(1, 1 << 20));
     a.Field("max_border_tilt_deg", max_border_tilt_deg, In(0.0, 90.0));
     a.Field("check_blocks", check_blocks);
