@@ -200,11 +200,18 @@ struct PlatePixel {
 
 // Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
 // geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv),
-// holds no pixel of the other colour. Points outside [u0, u1) x [v0, v1) are not looked at.
+// holds no pixel of the other colour, and the two blocks of each colour look like one
+// paint: the mean chromaticities (r or g over r + g + b) of their points of that colour
+// differ by at most max_block_chroma_difference. Points outside [u0, u1) x [v0, v1) are
+// not looked at, nor a pair one of whose blocks has fewer than 4 points of its colour.
 template <class ClassQuery>
-bool BlocksAreACheckerWith(const ClassQuery& q, const Detection& d, double kv, int u0, int v0,
-                           int u1, int v1) {
+bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const Detection& d,
+                           double kv, int u0, int v0, int u1, int v1) {
   constexpr double kAt[3] = {0.25, 0.45, 0.65};
+  // Per block, 0 upper left, 1 upper right, 2 lower left, 3 lower right: sums of r, g, b
+  // of its points of its colour, and how many.
+  double sum[4][3] = {};
+  int count[4] = {};
   for (int k = 0; k < 9; ++k) {
     for (const int sx : {-1, 1}) {
       for (const int sy : {-1, 1}) {
@@ -212,10 +219,31 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const Detection& d, double kv, i
         if (!px.Inside(u0, v0, u1, v1)) continue;
         const bool red_block = (sx < 0) == (sy < 0);  // upper left and lower right
         if (red_block ? q.Green(px.u, px.v) : q.Red(px.u, px.v)) return false;
+        // Only the block's own colour: a point of plate (the geometry's edge, blur) is not
+        // its paint.
+        if (!(red_block ? q.Red(px.u, px.v) : q.Green(px.u, px.v))) continue;
+        const Rgb c = q.At(px.u, px.v);
+        const int index = (sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0);
+        ++count[index];
+        double* block = sum[index];
+        block[0] += c.r;
+        block[1] += c.g;
+        block[2] += c.b;
       }
     }
   }
-  return true;
+  // One paint a colour; the chromaticity leaves the light's level out, as a shadow across
+  // the plate changes it.
+  // Compared on 4 points a block or more: a dark paint's chromaticity is noisy pixel by
+  // pixel (phthalo green's two blocks in shade, 2 and 3 points, differed by 0.16).
+  constexpr int kMinPoints = 4;
+  const auto unlike = [&](int a, int b, int channel) {
+    const double ta = sum[a][0] + sum[a][1] + sum[a][2];
+    const double tb = sum[b][0] + sum[b][1] + sum[b][2];
+    if (count[a] < kMinPoints || count[b] < kMinPoints || !(ta > 0 && tb > 0)) return false;
+    return std::fabs(sum[a][channel] / ta - sum[b][channel] / tb) > p.max_block_chroma_difference;
+  };
+  return !unlike(0, 3, 0) && !unlike(1, 2, 1);
 }
 
 // Where the contrast across H_GS ends, beyond the outermost border point `end_u` (dir -1
@@ -295,10 +323,11 @@ void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFi
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
 // turn it (perpendicular to H_GS) or as perspective leaves it (upright): a checker fits one.
 template <class ClassQuery>
-bool BlocksAreAChecker(const ClassQuery& q, const Detection& d, int u0, int v0, int u1, int v1) {
-  if (d.kv_measured) return BlocksAreACheckerWith(q, d, d.kv, u0, v0, u1, v1);
-  return BlocksAreACheckerWith(q, d, -d.kh, u0, v0, u1, v1) ||
-         BlocksAreACheckerWith(q, d, 0.0, u0, v0, u1, v1);
+bool BlocksAreAChecker(const ClassQuery& q, const DetectorParams& p, const Detection& d, int u0,
+                       int v0, int u1, int v1) {
+  if (d.kv_measured) return BlocksAreACheckerWith(q, p, d, d.kv, u0, v0, u1, v1);
+  return BlocksAreACheckerWith(q, p, d, -d.kh, u0, v0, u1, v1) ||
+         BlocksAreACheckerWith(q, p, d, 0.0, u0, v0, u1, v1);
 }
 
 // Beside the checker, at plate points (+-1.2, b) for b in {-0.5, -0.25, 0.25, 0.5}, at
@@ -325,7 +354,7 @@ void CheckBlocks(const DetectorParams& p, const ClassQuery& q, int origin_u, int
                  const ImageView& view, Detection& d) {
   if (!d.found() || !p.check_blocks) return;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  if (!BlocksAreAChecker(q, d, origin_u, origin_v, u1, v1) ||
+  if (!BlocksAreAChecker(q, p, d, origin_u, origin_v, u1, v1) ||
       (p.check_plate && !PlateAroundTheChecker(q, d, origin_u, origin_v, u1, v1))) {
     d.status = DetectStatus::kNotAChecker;
   }

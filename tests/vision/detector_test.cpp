@@ -172,6 +172,30 @@ TEST(Detector, AtTheCheckOffsetAloneBlocksOfHalfItOrLessAreNotSeen) {
 
 // Range: a benchmark too narrow for the check offset is found by the search at the small
 // offset, on the same classification, and says so.
+// A checker whose upper right block is a pale green (plate colour under a green cast:
+// green by the colour model, chromaticity g 0.40 against the other green block's 0.63)
+// is two paints, not the benchmark; with the chromaticity test off it passes every other
+// check.
+TEST(Detector, BlocksOfOneColourInTwoPaintsAreNotAChecker) {
+  constexpr std::uint8_t kPaleGreen[3] = {150, 200, 150};
+  Frame f = Checker(301, 201, 40);
+  for (int v = 201 - 40; v < 201; ++v) {
+    for (int u = 301; u < 301 + 40; ++u) f.Set(u, v, kPaleGreen);
+  }
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector strict(DetectorParams{}, impl);
+    EXPECT_EQ(strict.Detect(f.view()).status, DetectStatus::kNotAChecker);
+    DetectorParams off;
+    off.max_block_chroma_difference = 1.0;
+    Detector loose(off, impl);
+    const Detection d = loose.Detect(f.view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
+    // The same checker in one green: found with the test on.
+    EXPECT_TRUE(strict.Detect(Checker(301, 201, 40).view()).found());
+  }
+}
+
 // The search steps down 8, 6, 4 and stops at the first offset whose group reaches TN
 // (32 points at 8, 12 below, 4 a square): with blocks of b px, min(o, 2 b - o) corners
 // a row pass at offset o, so b >= 6 is found at 8, b 4-5 at 6 and b 3 at 4.

@@ -39,6 +39,12 @@ struct DetectorParams {
   // pixels may be red or green: the benchmark sits on a plate, not on a wall of one of its
   // colours.
   bool check_blocks = true;
+  // ... and the two blocks of each colour must look like one paint: their mean
+  // chromaticities there (r, or g, over r + g + b; each block's points of its colour, 4 or
+  // more) may differ by at most this (measured: positives at most 0.12 on the real-world
+  // corpus but one, phthalo green in shade at 0.16, and 0.06 on the synthetic one; a
+  // checker with one green block of plate colour under a green cast, 0.22).
+  double max_block_chroma_difference = 0.15;
   bool check_plate = false;  // off: with green over red at 1.25 it only cost positives
   // su between sub-pixel ends of H_GS: along the fitted border, where the contrast between
   // the pixels border_offset_px + 1 rows above and below it falls to half its value at the
@@ -107,6 +113,7 @@ struct DetectorParams {
     a.Field("small_min_group_size", small_min_group_size, In(1, 1 << 20));
     a.Field("max_border_tilt_deg", max_border_tilt_deg, In(0.0, 90.0));
     a.Field("check_blocks", check_blocks);
+    a.Field("max_block_chroma_difference", max_block_chroma_difference, In(0.0, 1.0));
     a.Field("check_plate", check_plate);
     a.Field("subpixel_ends", subpixel_ends);
     a.Field("group_radius_px", group_radius_px, In(1, 256));
