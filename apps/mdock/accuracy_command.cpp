@@ -3,7 +3,6 @@
 // --real-world: the benchmark in real paints' colours pasted into real photographs under a
 // camera model (mdock/synth/real_world.hpp, issue #13); otherwise the synthetic corpus of
 // `mdock synth` and the accuracy test.
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -75,13 +74,8 @@ std::string DescribeParams(const vision::DetectorParams& p, const std::string& c
   std::string s = std::string(config.empty() ? "built-in DetectorParams" : config) + ": " + buf;
   s += p.rotated_check ? ", rotated check" : ", axis-aligned check only";
   s += ", offsets " + std::to_string(p.check_offset_px);
-  if (p.small_check_offset_px > 0 && p.small_check_offset_px < p.check_offset_px) {
-    for (int o =
-             std::max(p.small_check_offset_px, p.check_offset_px - p.small_check_offset_step_px);
-         ; o = std::max(p.small_check_offset_px, o - p.small_check_offset_step_px)) {
-      s += (o == p.small_check_offset_px ? " and " : ", ") + std::to_string(o);
-      if (o == p.small_check_offset_px) break;
-    }
+  for (int o = p.NextCheckOffsetPx(p.check_offset_px); o > 0; o = p.NextCheckOffsetPx(o)) {
+    s += (p.NextCheckOffsetPx(o) == 0 ? " and " : ", ") + std::to_string(o);
   }
   return s;
 }

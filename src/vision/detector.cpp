@@ -71,11 +71,6 @@ void JoinNearestGroup(Detector::Workspace& ws, Candidate& c) {
   grp.max_v = std::max(grp.max_v, c.v);
 }
 
-void GroupCandidates(Detector::Workspace& ws) {
-  ws.groups.clear();
-  for (Candidate& c : ws.candidates) JoinNearestGroup(ws, c);
-}
-
 int ChooseGroup(const Detector::Workspace& ws) {
   int best = -1;
   for (int g = 0; g < static_cast<int>(ws.groups.size()); ++g) {
@@ -157,10 +152,12 @@ namespace {
 int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v,
                    int min_group) {
   ws.candidates.clear();
+  ws.groups.clear();
   ws.capacity_exceeded = false;
+  // The rotated check's candidates come after the axis-aligned ones, so joining them to the
+  // groups already made is grouping the whole list in raster order.
   const auto search = [&](CheckPass pass) {
     ws.pass = pass;
-    ws.groups.clear();
     const std::size_t first_new = ws.candidates.size();
     if (ws.impl == DetectorImpl::kReference) {
       FindCandidatesReference(ws, image);
@@ -172,11 +169,9 @@ int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u
     for (std::size_t i = first_new; i < ws.candidates.size(); ++i) {
       ws.candidates[i].u += origin_u;
       ws.candidates[i].v += origin_v;
+      JoinNearestGroup(ws, ws.candidates[i]);
     }
-    if (ws.candidates.empty()) return -1;
-    for (Candidate& c : ws.candidates) c.group = -1;
-    GroupCandidates(ws);
-    return ChooseGroup(ws);
+    return ws.candidates.empty() ? -1 : ChooseGroup(ws);
   };
   const int chosen = search(CheckPass::kAxisAligned);
   if (!RotatedCheckRuns(ws.params, ws.offset) ||
@@ -378,12 +373,9 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   // Too far (or too blurred, or too pale) for the check offset: the smaller ones, on the
   // same classification, largest first. A search's outcome stands unless a later one's
   // largest group reaches small_min_group_size.
-  const int smallest = p.small_check_offset_px;
-  for (int small = std::max(smallest, p.check_offset_px - p.small_check_offset_step_px);
-       smallest > 0 && small < p.check_offset_px &&
-       (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
-       small -= p.small_check_offset_step_px) {
-    small = std::max(small, smallest);
+  for (int small = p.NextCheckOffsetPx(p.check_offset_px);
+       small > 0 && (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
+       small = p.NextCheckOffsetPx(small)) {
     // The outcome so far kept aside (swapped: both reserved, nothing allocated).
     ws.first_candidates.swap(ws.candidates);
     ws.first_groups.swap(ws.groups);
@@ -401,7 +393,6 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
       ws.capacity_exceeded = first_exceeded;
       ws.offset = first_offset;
     }
-    if (small == smallest) break;
   }
   d.num_candidates = static_cast<int>(ws.candidates.size());
   d.check_offset_px = ws.offset;

@@ -16,7 +16,7 @@ namespace mdock::vision {
 
 struct Candidate {
   std::int32_t u, v;        // corner pixel of a passing four-pixel square
-  std::int32_t group = -1;  // set by GroupCandidates; -1 when dropped for capacity
+  std::int32_t group = -1;  // set by JoinNearestGroup; -1 when dropped for capacity
 };
 
 // The candidate search's two checks: the paper's axis-aligned four points, or those
@@ -70,10 +70,6 @@ struct Detector::Workspace {
   }
 };
 
-// Groups candidates in raster order: each joins the group whose centroid is nearest
-// (Chebyshev) if within radius, else starts a new group. Integer arithmetic, so the
-// result depends on nothing but the candidate list.
-void GroupCandidates(Detector::Workspace& ws);
 // The group whose centroid lies nearest (u, v) (Chebyshev) and within radius, the first on
 // ties; -1 when none. Integer arithmetic (distance num / den compared by cross products).
 // Group: anything with sum_u, sum_v and count (the streaming detector's are smaller).
@@ -97,8 +93,10 @@ int NearestGroup(const Group* groups, int num_groups, std::int64_t u, std::int64
   return best;
 }
 
-// One candidate of the raster order into ws.groups (what GroupCandidates does for each),
-// so that a detector fed row by row groups as the whole-frame one does.
+// One candidate of the raster order into ws.groups: it joins the group whose centroid is
+// nearest (Chebyshev) if within radius, else starts a new one. Integer arithmetic, so the
+// groups depend on nothing but the candidate list; a detector fed row by row groups as
+// the whole-frame one does.
 void JoinNearestGroup(Detector::Workspace& ws, Candidate& c);
 
 // Index of the largest group (the first on ties), or -1.

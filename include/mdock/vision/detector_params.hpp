@@ -29,6 +29,12 @@ struct DetectorParams {
   int small_check_offset_px = 4;
   int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
+  // The offset searched after `offset_px` when no group reached TN there (0: none left).
+  int NextCheckOffsetPx(int offset_px) const {
+    if (small_check_offset_px <= 0 || offset_px <= small_check_offset_px) return 0;
+    const int next = offset_px - small_check_offset_step_px;
+    return next > small_check_offset_px ? next : small_check_offset_px;
+  }
   // H_GS is the border nearer the horizontal: a fitted |atan kh| beyond this is not it
   // (at 45 deg a checker and its colour-swapped twin turned by 90 deg look alike).
   double max_border_tilt_deg = 45.0;
