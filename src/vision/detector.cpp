@@ -148,7 +148,7 @@ namespace {
 // axis-aligned check first; the rotated one only when no group of that reaches
 // min_group (4 points a candidate), its candidates then joining the list and all grouped
 // again. Where the paper's check finds the benchmark, a turned one would add candidates
-// to the same group; skipping it is most of a frame's candidate search (bench/README.md).
+// to the same group; skipping it is most of a frame's candidate search (README.md, "Performance").
 int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v,
                    int min_group) {
   ws.candidates.clear();
