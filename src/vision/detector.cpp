@@ -146,9 +146,9 @@ namespace {
 // The candidate search at ws.offset (the masks classified already on the fast path), in
 // frame coordinates, grouped; the chosen group's index (-1: no candidates). The
 // axis-aligned check first; the rotated one only when no group of that reaches
-// min_group (4 points a candidate), its candidates then joining the list and all grouped
-// again. Where the paper's check finds the benchmark, a turned one would add candidates
-// to the same group; skipping it is most of a frame's candidate search (README.md, "Performance").
+// min_group (4 points a candidate), its candidates then joining the list and the groups.
+// Where the paper's check finds the benchmark, a turned one would add candidates to the
+// same group; skipping it is most of a frame's candidate search (README.md, Performance).
 int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v,
                    int min_group) {
   ws.candidates.clear();

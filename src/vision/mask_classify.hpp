@@ -141,7 +141,7 @@ static inline void ForEachWordPadded(const std::uint8_t* row, int width_px, int 
 
 // Rows this far below the one being classified are asked for ahead: on a frame not in
 // the cache the fetch from memory then overlaps the classification instead of following
-// it (the hardware prefetcher alone left them in sequence; README.md, "Performance").
+// it (the hardware prefetcher alone left them in sequence; README.md, Performance).
 constexpr int kPrefetchRowsAhead = 4;
 
 // Runs row_fn(v) for each row v of the view, after asking for row v + kPrefetchRowsAhead's
