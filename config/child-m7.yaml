@@ -7,6 +7,8 @@ detector:
   max_groups: 64
   rotated_check: false        # the streaming detector has the axis-aligned check only
   small_check_offset_px: 0    # and searches at check_offset_px only
+  large_check_offset_px: 0
   white_balance: false        # and classifies rows before the frame's white balance is known
   check_blocks: false         # and keeps no pixels of the blocks to look at
   subpixel_ends: false        # nor beyond the border's ends
+  second_look: false          # nor the frame, for a second look at it

@@ -27,8 +27,10 @@ detector:
   colours: paper              # section 3.1's colour rule: one ratio, one minimum
   rotated_check: false        # section 3.1's check is axis-aligned ...
   small_check_offset_px: 0    # ... at one offset
+  large_check_offset_px: 0
   subpixel_ends: false        # su: columns of border points
   check_blocks: false
+  second_look: false          # one look, with the paper's colours
   max_fit_rms_per_su: 1000    # max_fit_rms_px alone
   dominance_ratio: 1.5        # main component exceeds both others by this ratio
   min_intensity: 40           # main component at least this bright (0-255)

@@ -199,20 +199,63 @@ struct PlatePixel {
 // paint: the mean chromaticities (r or g over r + g + b) of their points of that colour
 // differ by at most max_block_chroma_difference. Points outside [u0, u1) x [v0, v1) are
 // not looked at, nor a pair one of whose blocks has fewer than 4 points of its colour.
+// The plate's colour about the checker: the median, channel by channel, of the points
+// (+-1.2, y) and (x, +-1.2), x and y in {-0.6, -0.3, 0, 0.3, 0.6}, that lie in view (the
+// plate reaches 1.4; a median, so that a few points off it, in blur or past a cut edge of
+// the plate, do not move it). False when fewer than 8 are in view.
+template <class ClassQuery>
+bool PlateColour(const ClassQuery& q, const Detection& d, double kv, int u0, int v0, int u1,
+                 int v1, double plate[3]) {
+  constexpr double kAlong[5] = {-0.6, -0.3, 0.0, 0.3, 0.6};
+  constexpr int kMinPoints = 8;
+  int channel[3][20];
+  int n = 0;
+  for (const double side : {-1.2, 1.2}) {
+    for (const double t : kAlong) {
+      for (const bool beside : {true, false}) {
+        const PlatePixel px = beside ? PlatePixel(d, kv, side, t) : PlatePixel(d, kv, t, side);
+        if (!px.Inside(u0, v0, u1, v1)) continue;
+        const Rgb c = q.At(px.u, px.v);
+        channel[0][n] = c.r;
+        channel[1][n] = c.g;
+        channel[2][n] = c.b;
+        ++n;
+      }
+    }
+  }
+  if (n < kMinPoints) return false;
+  for (int k = 0; k < 3; ++k) {
+    std::nth_element(channel[k], channel[k] + n / 2, channel[k] + n);
+    plate[k] = std::max(1, channel[k][n / 2]);  // a black plate: no division by zero
+  }
+  return true;
+}
+
+// The block's mean colour (r, g, b sums over `count` points), as the plate's white balance
+// sees it, has `main` (0 red, 1 green) exceeding both other channels by min_plate_contrast.
+inline bool StandsOutFromPlate(const double sum[3], const double plate[3], int main,
+                               double min_plate_contrast) {
+  const double r = sum[0] / plate[0], g = sum[1] / plate[1], b = sum[2] / plate[2];
+  const double c = main == 0 ? r : g, other = main == 0 ? g : r;
+  return c >= min_plate_contrast * other && c >= min_plate_contrast * b;
+}
+
 template <class ClassQuery>
 bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const Detection& d,
-                           double kv, int u0, int v0, int u1, int v1) {
+                           double kv, bool against_plate, int u0, int v0, int u1, int v1) {
   constexpr double kAt[3] = {0.25, 0.45, 0.65};
   // Per block, 0 upper left, 1 upper right, 2 lower left, 3 lower right: sums of r, g, b
   // of its points of its colour, and how many.
   double sum[4][3] = {};
   int count[4] = {};
+  int in_view[4] = {};
   for (int k = 0; k < 9; ++k) {
     for (const int sx : {-1, 1}) {
       for (const int sy : {-1, 1}) {
         const PlatePixel px(d, kv, sx * kAt[k % 3], sy * kAt[k / 3]);
         if (!px.Inside(u0, v0, u1, v1)) continue;
         const bool red_block = (sx < 0) == (sy < 0);  // upper left and lower right
+        ++in_view[(sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0)];
         if (red_block ? q.Green(px.u, px.v) : q.Red(px.u, px.v)) return false;
         // Only the block's own colour: a point of plate (the geometry's edge, blur) is not
         // its paint.
@@ -232,13 +275,31 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
   // Compared on 4 points a block or more: a dark paint's chromaticity is noisy pixel by
   // pixel (phthalo green's two blocks in shade, 2 and 3 points, differed by 0.16).
   constexpr int kMinPoints = 4;
+  // A block in view must be of its colour: three blocks and a gap of plate or wall are no
+  // checker.
+  for (int block = 0; block < 4; ++block) {
+    if (in_view[block] >= 6 && count[block] < kMinPoints) return false;
+  }
   const auto unlike = [&](int a, int b, int channel) {
     const double ta = sum[a][0] + sum[a][1] + sum[a][2];
     const double tb = sum[b][0] + sum[b][1] + sum[b][2];
     if (count[a] < kMinPoints || count[b] < kMinPoints || !(ta > 0 && tb > 0)) return false;
     return std::fabs(sum[a][channel] / ta - sum[b][channel] / tb) > p.max_block_chroma_difference;
   };
-  return !unlike(0, 3, 0) && !unlike(1, 2, 1);
+  if (unlike(0, 3, 0) || unlike(1, 2, 1)) return false;
+  if (!against_plate) return true;
+  // The second look: every block seen, on 4 points of its colour or more, and standing out
+  // from a plate in view.
+  double plate[3];
+  if (!PlateColour(q, d, kv, u0, v0, u1, v1, plate)) return false;
+  for (int block = 0; block < 4; ++block) {
+    const int main = block == 0 || block == 3 ? 0 : 1;
+    if (count[block] < kMinPoints ||
+        !StandsOutFromPlate(sum[block], plate, main, p.min_plate_contrast)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 // Where the contrast across H_GS ends, beyond the outermost border point `end_u` (dir -1
@@ -318,11 +379,11 @@ void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFi
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
 // turn it (perpendicular to H_GS) or as perspective leaves it (upright): a checker fits one.
 template <class ClassQuery>
-bool BlocksAreAChecker(const ClassQuery& q, const DetectorParams& p, const Detection& d, int u0,
-                       int v0, int u1, int v1) {
-  if (d.kv_measured) return BlocksAreACheckerWith(q, p, d, d.kv, u0, v0, u1, v1);
-  return BlocksAreACheckerWith(q, p, d, -d.kh, u0, v0, u1, v1) ||
-         BlocksAreACheckerWith(q, p, d, 0.0, u0, v0, u1, v1);
+bool BlocksAreAChecker(const ClassQuery& q, const DetectorParams& p, const Detection& d,
+                       bool against_plate, int u0, int v0, int u1, int v1) {
+  if (d.kv_measured) return BlocksAreACheckerWith(q, p, d, d.kv, against_plate, u0, v0, u1, v1);
+  return BlocksAreACheckerWith(q, p, d, -d.kh, against_plate, u0, v0, u1, v1) ||
+         BlocksAreACheckerWith(q, p, d, 0.0, against_plate, u0, v0, u1, v1);
 }
 
 // Beside the checker, at plate points (+-1.2, b) for b in {-0.5, -0.25, 0.25, 0.5}, at
@@ -343,13 +404,14 @@ bool PlateAroundTheChecker(const ClassQuery& q, const Detection& d, int u0, int 
   return coloured <= 2;
 }
 
-// A found detection whose blocks are not a checker's (DetectorParams::check_blocks).
+// A found detection whose blocks are not a checker's (DetectorParams::check_blocks; the
+// second look's always, against the plate).
 template <class ClassQuery>
-void CheckBlocks(const DetectorParams& p, const ClassQuery& q, int origin_u, int origin_v,
-                 const ImageView& view, Detection& d) {
-  if (!d.found() || !p.check_blocks) return;
+void CheckBlocks(const DetectorParams& p, const ClassQuery& q, bool second_look, int origin_u,
+                 int origin_v, const ImageView& view, Detection& d) {
+  if (!d.found() || !(p.check_blocks || second_look)) return;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  if (!BlocksAreAChecker(q, p, d, origin_u, origin_v, u1, v1) ||
+  if (!BlocksAreAChecker(q, p, d, second_look, origin_u, origin_v, u1, v1) ||
       (p.check_plate && !PlateAroundTheChecker(q, d, origin_u, origin_v, u1, v1))) {
     d.status = DetectStatus::kNotAChecker;
   }
@@ -359,33 +421,38 @@ void CheckBlocks(const DetectorParams& p, const ClassQuery& q, int origin_u, int
 // Everything after the candidate search works in frame coordinates, so that a window and
 // the full frame do the same arithmetic and agree bit for bit.
 Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int origin_u,
-                       int origin_v) {
+                       int origin_v, bool second_look) {
   Detection d;
+  d.second_look = second_look;
   ws.chosen = -1;
   ws.chosen_group.clear();
   ws.border_points.clear();
   ws.vertical_points.clear();
   const DetectorParams& p = ws.params;
-  if (ws.impl == DetectorImpl::kFast) ClassifyIntoMasks(ws, image);
+  // The portable level's masks hold red alone, which the second look tests as the first.
+  if (ws.impl == DetectorImpl::kFast && !(second_look && ws.simd == SimdLevel::kScalar)) {
+    ClassifyIntoMasks(ws, image);
+  }
   ws.offset = p.check_offset_px;
   ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.min_group_size);
   int min_group = p.min_group_size;
-  // Too far (or too blurred, or too pale) for the check offset: the smaller ones, on the
-  // same classification, largest first. A search's outcome stands unless a later one's
-  // largest group reaches small_min_group_size.
-  for (int small = p.NextCheckOffsetPx(p.check_offset_px);
-       small > 0 && (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
-       small = p.NextCheckOffsetPx(small)) {
+  // Too blurred or skewed for the check offset: the large one; too far (or too pale): the
+  // smaller ones, largest first; all on the same classification. A search's outcome stands
+  // unless a later one's largest group reaches that one's TN.
+  for (int next = p.NextCheckOffsetPx(p.check_offset_px);
+       next > 0 && (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
+       next = p.NextCheckOffsetPx(next)) {
     // The outcome so far kept aside (swapped: both reserved, nothing allocated).
     ws.first_candidates.swap(ws.candidates);
     ws.first_groups.swap(ws.groups);
     const int first_chosen = ws.chosen;
     const bool first_exceeded = ws.capacity_exceeded;
     const int first_offset = ws.offset;
-    ws.offset = small;
-    ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.small_min_group_size);
-    if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= p.small_min_group_size) {
-      min_group = p.small_min_group_size;
+    ws.offset = next;
+    const int next_min_group = p.MinGroupSizeAt(next);
+    ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, next_min_group);
+    if (ws.chosen >= 0 && 4 * ws.groups[ws.chosen].count >= next_min_group) {
+      min_group = next_min_group;
     } else {
       ws.candidates.swap(ws.first_candidates);
       ws.groups.swap(ws.first_groups);
@@ -412,7 +479,7 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
                                       ws.border_points, ws.vertical_points, origin_u, origin_v,
                                       origin_u + image.width_px, origin_v + image.height_px, d);
     RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
-    CheckBlocks(p, query, origin_u, origin_v, image, d);
+    CheckBlocks(p, query, second_look, origin_u, origin_v, image, d);
   } else {
     const MaskQuery query{
         {&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row};
@@ -420,10 +487,24 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
                                       ws.border_points, ws.vertical_points, origin_u, origin_v,
                                       origin_u + image.width_px, origin_v + image.height_px, d);
     RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
-    CheckBlocks(p, query, origin_u, origin_v, image, d);
+    CheckBlocks(p, query, second_look, origin_u, origin_v, image, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;
+}
+
+// The first look, and when it finds nothing the second (DetectorParams::second_look): the
+// second's result when it finds the benchmark, else the first's (whose status says why
+// the paints' wedge missed it; the diagnostics are then the second's).
+Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& image, int origin_u,
+                            int origin_v) {
+  Detection first = DetectInView(ws, image, origin_u, origin_v, false);
+  if (first.found() || !ws.params.second_look) return first;
+  const ColourRule first_rule = ws.rule;
+  ws.rule = ws.second_rule;
+  Detection second = DetectInView(ws, image, origin_u, origin_v, true);
+  ws.rule = first_rule;
+  return second.found() ? second : first;
 }
 
 // The least a ratio falls to when adapted to a frame's white balance.
@@ -437,6 +518,7 @@ void PrepareFrameRule(Detector::Workspace& ws, const ImageView& frame) {
                                                             p.white_balance_max_gain)
                                      : WhiteBalance{};
   const ColourRule rule = AdaptColourRule(ws.base_rule, ws.white_balance, kAdaptedRatioFloor);
+  ws.second_rule = AdaptColourRule(ws.base_second_rule, ws.white_balance, kAdaptedRatioFloor);
   if (rule == ws.rule) return;
   ws.rule = rule;
   // Only the portable level reads the tables (4 x 256 bisections: a few microseconds).
@@ -477,6 +559,8 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   ws_->base_rule = params.colour_rule();
   ws_->base_portable_rule = MakePortableRule(ws_->base_rule);
   ws_->rule = ws_->base_rule;
+  ws_->base_second_rule = params.second_look_rule();
+  ws_->second_rule = ws_->base_second_rule;
   ws_->portable_rule = ws_->base_portable_rule;
   ws_->impl = impl;
   ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;
@@ -485,7 +569,7 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   }
   ws_->candidates.reserve(static_cast<std::size_t>(params.max_candidates));
   ws_->groups.reserve(static_cast<std::size_t>(params.max_groups));
-  if (params.small_check_offset_px > 0) {
+  if (params.small_check_offset_px > 0 || params.large_check_offset_px > params.check_offset_px) {
     ws_->first_candidates.reserve(static_cast<std::size_t>(params.max_candidates));
     ws_->first_groups.reserve(static_cast<std::size_t>(params.max_groups));
   }
@@ -508,7 +592,7 @@ Detection Detector::Detect(const ImageView& image) {
   }
   ws_->Grow(image.width_px, image.height_px);
   PrepareFrameRule(*ws_, image);
-  Detection d = DetectInView(*ws_, image, 0, 0);
+  Detection d = DetectInViewLooks(*ws_, image, 0, 0);
   SetWhiteBalance(*ws_, d);
   d.time_us = MicrosecondsSince(start);
   return d;
@@ -544,7 +628,7 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
   ws_->Grow(image.width_px, image.height_px);
   PrepareFrameRule(*ws_, image);
   const ImageView window = image.Crop(u0, v0, u1 - u0, v1 - v0);
-  Detection d = DetectInView(*ws_, window, u0, v0);
+  Detection d = DetectInViewLooks(*ws_, window, u0, v0);
   SetWhiteBalance(*ws_, d);
   bool inside = d.found();
   if (inside) {
@@ -552,7 +636,8 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     // outside could have changed it: the chosen group (with its grouping radius and the
     // check offset) and both ends of the border trace (with the gap it may bridge).
     const CandidateGroup& grp = ws_->groups[ws_->chosen];
-    const int group_margin = p.group_radius_px + p.check_offset_px + 1;
+    const int offset_px = std::max(p.check_offset_px, d.check_offset_px);
+    const int group_margin = p.group_radius_px + offset_px + 1;
     // (the sub-pixel ends look up to 4 columns past the outermost points).
     const int trace_margin = p.border_max_gap_px + 2 + (p.subpixel_ends ? 5 : 0);
     const int row_margin = p.border_offset_px + p.border_search_rows + 1;
@@ -562,8 +647,8 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     const bool cut_top = v0 > 0, cut_bottom = v1 < image.height_px;
     if (cut_left && grp.min_u - u0 < group_margin) inside = false;
     if (cut_top && grp.min_v - v0 < group_margin) inside = false;
-    if (cut_right && grp.max_u - u0 + p.check_offset_px > w - 1 - group_margin) inside = false;
-    if (cut_bottom && grp.max_v - v0 + p.check_offset_px > h - 1 - group_margin) inside = false;
+    if (cut_right && grp.max_u - u0 + offset_px > w - 1 - group_margin) inside = false;
+    if (cut_bottom && grp.max_v - v0 + offset_px > h - 1 - group_margin) inside = false;
     // Points within margin_u / margin_v of a cut edge: the trace there may have been
     // stopped, or its search and refinement cut, by the window.
     const auto near_cut = [&](const std::vector<PointPx>& points, int margin_u, int margin_v) {
@@ -579,9 +664,11 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     if (near_cut(ws_->border_points, trace_margin, row_margin)) inside = false;
     if (near_cut(ws_->vertical_points, row_margin, trace_margin)) inside = false;
     // The block (and plate) check looks up to reach px from Ih: clear of the cut edges too.
-    if (p.check_blocks) {
+    if (p.check_blocks || d.second_look) {
       const double slope = std::max(std::fabs(d.kh), d.kv_measured ? std::fabs(d.kv) : 0.0);
-      const double reach = 0.5 * d.su_px * ((p.check_plate ? 1.2 : 0.65) + 0.65 * slope) + 2.0;
+      // The plate's points lie at 1.2 beside and above the checker, 0.6 along it.
+      const double reach = d.second_look ? 0.5 * d.su_px * (1.2 + 1.2 * slope) + 2.0
+                           : 0.5 * d.su_px * ((p.check_plate ? 1.2 : 0.65) + 0.65 * slope) + 2.0;
       if ((cut_left && d.uh_px - reach < u0) || (cut_right && d.uh_px + reach > u1 - 1) ||
           (cut_top && d.vh_px - reach < v0) || (cut_bottom && d.vh_px + reach > v1 - 1)) {
         inside = false;

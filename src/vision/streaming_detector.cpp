@@ -574,10 +574,20 @@ std::vector<std::string> StreamingDetector::Validate(const DetectorParams& param
         "check_blocks: the streaming detector keeps no pixels of the blocks to look at "
         "(set it false)");
   }
+  if (params.second_look) {
+    e.push_back(
+        "second_look: the streaming detector keeps no frame to look at a second time "
+        "(set it false)");
+  }
   if (params.white_balance) {
     e.push_back(
         "white_balance: the streaming detector classifies each row as it comes in, "
         "before the frame's white balance is known (set it false)");
+  }
+  if (params.large_check_offset_px > params.check_offset_px) {
+    e.push_back(
+        "large_check_offset_px: the streaming detector searches at check_offset_px "
+        "only (set it 0)");
   }
   if (params.small_check_offset_px != 0) {
     e.push_back(

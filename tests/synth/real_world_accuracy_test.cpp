@@ -163,12 +163,12 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   });
   EXPECT_EQ(all.negative_hits + all.decoy_hits, 0);
   EXPECT_EQ(all.same, all.frames);
-  // Measured: 210/300 found, 76 with tilt >= 30 deg, 34 with su < 16 px (offsets 8, 6
-  // and 4; 196, 72 and 23 with 8 and 4); median |su| error 1.07 % (su's ends by area,
-  // along the vertical border).
-  EXPECT_GE(all.found, 202);
-  EXPECT_GE(steep.found, 70);
-  EXPECT_GE(narrow.found, 30);
+  // Measured: 266/300 found, 96 with tilt >= 30 deg, 38 with su < 16 px (offsets 8, 12,
+  // 6 and 4 and the second look; 210, 76 and 34 with one look at 8, 6 and 4); median |su|
+  // error 1.11 % (su's ends by area, along the vertical border).
+  EXPECT_GE(all.found, 256);
+  EXPECT_GE(steep.found, 90);
+  EXPECT_GE(narrow.found, 34);
   EXPECT_LT(all.median_su_rel_err, 0.015);
   EXPECT_LT(all.median_du_px, 0.15);
   EXPECT_LT(all.median_dv_px, 0.15);
@@ -177,8 +177,10 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   paper.colours = "paper";
   paper.rotated_check = false;
   paper.small_check_offset_px = 0;
+  paper.large_check_offset_px = 0;
   paper.subpixel_ends = false;
   paper.check_blocks = false;
+  paper.second_look = false;
   const auto before = mdock::synth::Summarise(Measure(o, paper));
   std::printf("paints model %d/%d, paper's rule %d/%d\n", all.found, all.positives, before.found,
               before.positives);

@@ -158,6 +158,7 @@ TEST(Detector, EmptyFrameHasNoCandidates) {
 TEST(Detector, AtTheCheckOffsetAloneBlocksOfHalfItOrLessAreNotSeen) {
   DetectorParams p;
   p.small_check_offset_px = 0;  // the paper's one offset
+  p.large_check_offset_px = 0;
   Detector detector(p);
   EXPECT_EQ(detector.Detect(Checker(320, 240, 4).view()).status, DetectStatus::kNoCandidates);
   // 5 px blocks pass for 2 x 2 corners only: NG = 16 < TN = 32.
@@ -193,6 +194,109 @@ TEST(Detector, BlocksOfOneColourInTwoPaintsAreNotAChecker) {
     EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
     // The same checker in one green: found with the test on.
     EXPECT_TRUE(strict.Detect(Checker(301, 201, 40).view()).found());
+  }
+}
+
+// A plate of `plate` colour 1.4 x `block` about the crossing at (cu, cv), and on it a
+// checker of `red` and `green` blocks.
+Frame CheckerOnPlate(int cu, int cv, int block, const std::uint8_t* plate,
+                     const std::uint8_t* red, const std::uint8_t* green) {
+  Frame f;
+  const int margin = block * 14 / 10;
+  for (int v = cv - margin; v < cv + margin; ++v) {
+    for (int u = cu - margin; u < cu + margin; ++u) {
+      const bool inside = u >= cu - block && u < cu + block && v >= cv - block && v < cv + block;
+      f.Set(u, v, !inside ? plate : (v < cv) == (u < cu) ? red : green);
+    }
+  }
+  return f;
+}
+
+// RAL 6019 pastel green (G/R 1.25) falls just short of the paints' wedge (1.25, strictly
+// above); the second look's wider one takes it, and the blocks stand out from the white
+// plate as green by 1.25 and 1.3 (>= min_plate_contrast).
+TEST(Detector, PastelGreenOnAWhitePlateIsFoundByTheSecondLook) {
+  constexpr std::uint8_t kPastelGreen[3] = {189, 236, 182};
+  constexpr std::uint8_t kWhite[3] = {230, 230, 230};
+  const Frame f = CheckerOnPlate(301, 201, 40, kWhite, kRed, kPastelGreen);
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    const Detection d = detector.Detect(f.view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_TRUE(d.second_look);
+    EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
+    EXPECT_DOUBLE_EQ(d.vh_px, 200.5);
+    // Tracking keeps it, in the window as in the frame.
+    const Detection t = detector.DetectTracked(f.view(), d);
+    EXPECT_TRUE(t.tracked && t.found() && t.second_look);
+    EXPECT_DOUBLE_EQ(t.su_px, d.su_px);
+    DetectorParams one;
+    one.second_look = false;
+    Detector first_look_only(one, impl);
+    EXPECT_FALSE(first_look_only.Detect(f.view()).found());
+    // A detection of the first look says so.
+    Detector normal(DetectorParams{}, impl);
+    EXPECT_FALSE(normal.Detect(Checker(301, 201, 40).view()).second_look);
+  }
+}
+
+// The second look takes the light green of a plate under a green cast for green: two red
+// blocks on it make a checker's crossing, which the plate test refuses (its "green" blocks
+// are the plate), and which it alone refuses.
+TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
+  constexpr std::uint8_t kCastPlate[3] = {200, 230, 195};  // G/R 1.15, G/B 1.18
+  const Frame f = CheckerOnPlate(301, 201, 40, kCastPlate, kRed, kCastPlate);
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    EXPECT_FALSE(detector.Detect(f.view()).found());
+    DetectorParams no_test;
+    no_test.min_plate_contrast = 1.0;
+    Detector without(no_test, impl);
+    const Detection d = without.Detect(f.view());
+    EXPECT_TRUE(d.found() && d.second_look) << ToString(d.status);
+    // Nor is a checker on a wall of its green taken (no plate of its own to stand out from).
+    constexpr std::uint8_t kPaleGreen[3] = {190, 225, 180};
+    EXPECT_FALSE(detector.Detect(CheckerOnPlate(301, 201, 40, kPaleGreen, kRed, kPaleGreen).view())
+                     .found());
+  }
+}
+
+// Blurred so that the squares between the blurred borders are too few at 8, a large
+// checker is found at large_check_offset_px, and not without it.
+TEST(Detector, ABlurredLargeCheckerIsFoundAtTheLargeOffset) {
+  // Sheared (H_GS at slope 0.3, the vertical border upright: a yawed plate seen from above).
+  Frame f = Checker(321, 241, 60, 0.3);
+  // A 9 x 9 box blur, twice: every border a ramp some 16 px wide.
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<std::uint8_t> src = f.rgb;
+    for (int v = 4; v < f.height - 4; ++v) {
+      for (int u = 4; u < f.width - 4; ++u) {
+        for (int c = 0; c < 3; ++c) {
+          int sum = 0;
+          for (int dv = -4; dv <= 4; ++dv)
+            for (int du = -4; du <= 4; ++du)
+              sum += src[(static_cast<std::size_t>(v + dv) * f.width + u + du) * 3 + c];
+          f.rgb[(static_cast<std::size_t>(v) * f.width + u) * 3 + c] =
+              static_cast<std::uint8_t>((sum + 40) / 81);
+        }
+      }
+    }
+  }
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    const Detection d = detector.Detect(f.view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_EQ(d.check_offset_px, 12);
+    EXPECT_NEAR(d.uh_px, 320.5, 0.5);
+    EXPECT_NEAR(d.vh_px, 240.5, 0.5);
+    // su from the border points' columns (8 px short): under a 16 px ramp the sub-pixel
+    // ends lie beyond the 4 columns they are looked for past the last border point.
+    EXPECT_NEAR(d.su_px, 112.0, 1.0);
+    DetectorParams p;
+    p.large_check_offset_px = 0;
+    Detector without(p, impl);
+    const Detection w = without.Detect(f.view());
+    EXPECT_TRUE(!w.found() || w.check_offset_px != 8) << ToString(w.status);
   }
 }
 
@@ -280,6 +384,7 @@ TEST(Detector, GroupBelowTnIsRejected) {
   DetectorParams p;
   p.min_group_size = 257;       // more than the 4 x 64 a crisp crossing gives
   p.small_check_offset_px = 0;  // TN of the paper's one search
+  p.large_check_offset_px = 0;
   Detector detector(p);
   const Detection d = detector.Detect(Checker(320, 240, 40).view());
   EXPECT_EQ(d.status, DetectStatus::kGroupTooSmall);

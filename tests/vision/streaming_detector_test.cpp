@@ -255,19 +255,20 @@ TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
       1);
 }
 
-// What needs the whole frame (the rotated check and the small offset, the white balance,
-// the blocks' pixels and the ends' sub-pixel contrast) is refused by name, not run half.
+// What needs the whole frame (the rotated check and the other offsets, the white balance,
+// the blocks' pixels, the ends' sub-pixel contrast and a second look) is refused by name,
+// not run half.
 TEST(StreamingDetector, FrameOnlyFeaturesAreRefusedByName) {
   DetectorParams params;
   params.white_balance = true;  // off by default
   const auto problems = StreamingDetector::Validate(params, 640, 480, PixelFormat::kRgb565, {});
   std::string all;
   for (const std::string& p : problems) all += p + "\n";
-  for (const char* field : {"rotated_check", "small_check_offset_px", "white_balance",
-                            "check_blocks", "subpixel_ends"}) {
+  for (const char* field : {"rotated_check", "small_check_offset_px", "large_check_offset_px",
+                            "white_balance", "check_blocks", "subpixel_ends", "second_look"}) {
     EXPECT_NE(all.find(std::string(field) + ":"), std::string::npos) << field << "\n" << all;
   }
-  EXPECT_EQ(problems.size(), 5u) << all;
+  EXPECT_EQ(problems.size(), 7u) << all;
   EXPECT_TRUE(
       StreamingDetector::Validate(StreamingParams({}), 640, 480, PixelFormat::kRgb565, {}).empty());
 }

@@ -68,6 +68,8 @@ struct Detection {
   double white_balance_b = 1.0;
   bool capacity_exceeded = false;  // candidates or groups beyond the fixed capacity were dropped
   bool tracked = false;            // found inside the tracking window (no full-frame search)
+  bool second_look = false;        // found by the second look, against the plate
+                                   // (DetectorParams::second_look)
   double time_us = 0.0;            // wall time of the call
 };
 

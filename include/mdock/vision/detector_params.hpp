@@ -29,11 +29,25 @@ struct DetectorParams {
   int small_check_offset_px = 4;
   int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
-  // The offset searched after `offset_px` when no group reached TN there (0: none left).
+  // ... and before the smaller ones, at large_check_offset_px (0: never) with TN
+  // min_group_size: a large benchmark so blurred, or imaged so skewed (a yawed plate seen
+  // from above turns H_GS and not the vertical border), that the squares between its
+  // blurred borders are too few at check_offset_px.
+  int large_check_offset_px = 12;
+  // The offset searched after `offset_px` when no group reached its TN there (0: none
+  // left): check_offset_px, then large_check_offset_px, then the smaller ones.
   int NextCheckOffsetPx(int offset_px) const {
+    if (offset_px == check_offset_px && large_check_offset_px > check_offset_px) {
+      return large_check_offset_px;
+    }
+    if (offset_px > check_offset_px) offset_px = check_offset_px;  // after the large one
     if (small_check_offset_px <= 0 || offset_px <= small_check_offset_px) return 0;
     const int next = offset_px - small_check_offset_step_px;
     return next > small_check_offset_px ? next : small_check_offset_px;
+  }
+  // TN of the search at `offset_px`: the paper's at check_offset_px and above.
+  int MinGroupSizeAt(int offset_px) const {
+    return offset_px >= check_offset_px ? min_group_size : small_min_group_size;
   }
   // H_GS is the border nearer the horizontal: a fitted |atan kh| beyond this is not it
   // (at 45 deg a checker and its colour-swapped twin turned by 90 deg look alike).
@@ -52,6 +66,21 @@ struct DetectorParams {
   // checker with one green block of plate colour under a green cast, 0.22).
   double max_block_chroma_difference = 0.15;
   bool check_plate = false;  // off: with green over red at 1.25 it only cost positives
+  // Pale and dark paints: when the first look finds no benchmark, a second classifies
+  // green by a wider wedge (second_look_green_over_red, _over_blue, _min_intensity) and
+  // accepts what it finds only where the blocks stand out from their own plate: each
+  // block's mean colour (its points of its colour, 4 or more), divided channel by channel
+  // by the plate's (the median of up to 20 points around the checker at 1.2 of its
+  // half-size, 8 or more of them in view), exceeds both other channels by
+  // min_plate_contrast. The light falls on plate and blocks alike, so the test is the
+  // blocks' colour as the plate's white balance sees it: a pastel green (RAL 6019) that
+  // no fixed wedge tells from a white plate under a cast, or a moss green (RAL 6005) a
+  // few counts above blue, passes; a "block" of plate colour, or of a wall's, does not.
+  bool second_look = true;
+  double second_look_green_over_red = 1.09375;   // 35 / 32
+  double second_look_green_over_blue = 1.0625;   // 34 / 32
+  int second_look_green_min_intensity = 8;
+  double min_plate_contrast = 1.12;
   // su between sub-pixel ends of H_GS: along the fitted border, where the contrast between
   // the pixels border_offset_px + 1 rows above and below it falls to half its value at the
   // outermost border points (a plate around the checker has none). Off: su counts the
@@ -117,10 +146,16 @@ struct DetectorParams {
     a.Field("small_check_offset_px", small_check_offset_px, In(0, 64));
     a.Field("small_check_offset_step_px", small_check_offset_step_px, In(1, 64));
     a.Field("small_min_group_size", small_min_group_size, In(1, 1 << 20));
+    a.Field("large_check_offset_px", large_check_offset_px, In(0, 64));
     a.Field("max_border_tilt_deg", max_border_tilt_deg, In(0.0, 90.0));
     a.Field("check_blocks", check_blocks);
     a.Field("max_block_chroma_difference", max_block_chroma_difference, In(0.0, 1.0));
     a.Field("check_plate", check_plate);
+    a.Field("second_look", second_look);
+    a.Field("second_look_green_over_red", second_look_green_over_red, In(1.0, 4.0));
+    a.Field("second_look_green_over_blue", second_look_green_over_blue, In(1.0, 4.0));
+    a.Field("second_look_green_min_intensity", second_look_green_min_intensity, In(0, 255));
+    a.Field("min_plate_contrast", min_plate_contrast, In(1.0, 4.0));
     a.Field("subpixel_ends", subpixel_ends);
     a.Field("group_radius_px", group_radius_px, In(1, 256));
     a.Field("border_offset_px", border_offset_px, In(1, 32));
@@ -155,6 +190,17 @@ struct DetectorParams {
     if (colours == "paper") return ColourRule::FromRatio(dominance_ratio, min_intensity);
     return ColourRule::FromRatios(red_over_green, red_over_blue, green_over_red, green_over_blue,
                                   red_min_intensity, green_min_intensity);
+  }
+  // The second look's: colour_rule() with its green test widened (red and blue the same).
+  ColourRule second_look_rule() const {
+    ColourRule r = colour_rule();
+    const ColourRule green = ColourRule::FromRatios(
+        1.0, 1.0, second_look_green_over_red, second_look_green_over_blue, 0,
+        second_look_green_min_intensity);
+    r.green_over_red_q5 = green.green_over_red_q5;
+    r.green_over_blue_q5 = green.green_over_blue_q5;
+    r.green_min = green.green_min;
+    return r;
   }
 };
 

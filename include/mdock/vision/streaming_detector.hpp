@@ -8,8 +8,8 @@
 // it groups, traces and fits exactly as Detector does, on those runs instead of pixels.
 //
 // It runs section 3.1's axis-aligned check at check_offset_px alone: parameters with
-// rotated_check, a small_check_offset_px or white_balance are refused (StreamingParams()
-// clears them).
+// rotated_check, a small or large check offset, white_balance or second_look are refused
+// (StreamingParams() clears them).
 // Same answer as Detector with those parameters, bit for bit, whenever capacity_exceeded
 // is false (the tests compare them frame by frame); no extra latency: a frame's result is ready
 // when its last row is in. Working memory is allocated once, by the constructor; nothing after it.
@@ -33,9 +33,11 @@ namespace mdock::vision {
 inline DetectorParams StreamingParams(DetectorParams p) {
   p.rotated_check = false;
   p.small_check_offset_px = 0;
+  p.large_check_offset_px = 0;
   p.white_balance = false;
   p.check_blocks = false;
   p.subpixel_ends = false;
+  p.second_look = false;
   return p;
 }
 
