@@ -275,10 +275,13 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
   // Compared on 4 points a block or more: a dark paint's chromaticity is noisy pixel by
   // pixel (phthalo green's two blocks in shade, 2 and 3 points, differed by 0.16).
   constexpr int kMinPoints = 4;
-  // A block in view must be of its colour: three blocks and a gap of plate or wall are no
-  // checker.
+  // Beyond the paper's search (at the large offset, or in the second look) a block in view
+  // must be of its colour: three blocks and a gap of plate or wall are no checker. (Not at
+  // the paper's offset: the calibration's close views at 20-25 deg, found before, have a
+  // lower block with no point of its colour where the geometry puts them.)
+  const bool all_blocks = against_plate || d.check_offset_px > p.check_offset_px;
   for (int block = 0; block < 4; ++block) {
-    if (in_view[block] >= 6 && count[block] < kMinPoints) return false;
+    if (all_blocks && in_view[block] >= 6 && count[block] < kMinPoints) return false;
   }
   const auto unlike = [&](int a, int b, int channel) {
     const double ta = sum[a][0] + sum[a][1] + sum[a][2];
