@@ -77,6 +77,13 @@ std::string DescribeParams(const vision::DetectorParams& p, const std::string& c
   for (int o = p.NextCheckOffsetPx(p.check_offset_px); o > 0; o = p.NextCheckOffsetPx(o)) {
     s += (p.NextCheckOffsetPx(o) == 0 ? " and " : ", ") + std::to_string(o);
   }
+  if (p.second_look) {
+    std::snprintf(buf, sizeof buf, ", second look (G/R %g G/B %g, min %d%s; plate contrast %g)",
+                  p.second_look_green_over_red, p.second_look_green_over_blue,
+                  p.second_look_green_min_intensity,
+                  p.second_look_white_balance ? ", white-balanced" : "", p.min_plate_contrast);
+    s += buf;
+  }
   return s;
 }
 

@@ -62,6 +62,8 @@ nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d,
   j["border_left"] = d.border_left;
   j["border_right"] = d.border_right;
   j["fit_rms_px"] = d.fit_rms_px;
+  j["check_offset_px"] = d.check_offset_px;
+  j["second_look"] = d.second_look;
   j["tracked"] = d.tracked;
   j["time_us"] = d.time_us;
   return j;

@@ -295,6 +295,9 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
   // from a plate in view.
   double plate[3];
   if (!PlateColour(q, d, kv, u0, v0, u1, v1, plate)) return false;
+  // A plate is white or light grey paint; a dark one is clutter in shadow, whose colours
+  // are noise.
+  if (std::max({plate[0], plate[1], plate[2]}) < p.min_plate_intensity) return false;
   for (int block = 0; block < 4; ++block) {
     const int main = block == 0 || block == 3 ? 0 : 1;
     if (count[block] < kMinPoints ||
@@ -499,12 +502,22 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
 // The first look, and when it finds nothing the second (DetectorParams::second_look): the
 // second's result when it finds the benchmark, else the first's (whose status says why
 // the paints' wedge missed it; the diagnostics are then the second's).
-Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& image, int origin_u,
-                            int origin_v) {
+Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& frame,
+                            const ImageView& image, int origin_u, int origin_v) {
   Detection first = DetectInView(ws, image, origin_u, origin_v, false);
-  if (first.found() || !ws.params.second_look) return first;
+  const DetectorParams& p = ws.params;
+  if (first.found() || !p.second_look) return first;
   const ColourRule first_rule = ws.rule;
   ws.rule = ws.second_rule;
+  if (p.second_look_white_balance) {
+    // Green's ratios to the frame's greys (red's as the first look had them, which the
+    // portable level's masks hold): the plate test, not a floor, keeps it from clutter.
+    const WhiteBalance wb =
+        EstimateWhiteBalance(frame, p.white_balance_step_px, p.white_balance_max_gain);
+    const ColourRule adapted = AdaptColourRule(ws.second_rule, wb, 1.0);
+    ws.rule.green_over_red_q5 = adapted.green_over_red_q5;
+    ws.rule.green_over_blue_q5 = adapted.green_over_blue_q5;
+  }
   Detection second = DetectInView(ws, image, origin_u, origin_v, true);
   ws.rule = first_rule;
   return second.found() ? second : first;
@@ -595,7 +608,7 @@ Detection Detector::Detect(const ImageView& image) {
   }
   ws_->Grow(image.width_px, image.height_px);
   PrepareFrameRule(*ws_, image);
-  Detection d = DetectInViewLooks(*ws_, image, 0, 0);
+  Detection d = DetectInViewLooks(*ws_, image, image, 0, 0);
   SetWhiteBalance(*ws_, d);
   d.time_us = MicrosecondsSince(start);
   return d;
@@ -631,7 +644,7 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
   ws_->Grow(image.width_px, image.height_px);
   PrepareFrameRule(*ws_, image);
   const ImageView window = image.Crop(u0, v0, u1 - u0, v1 - v0);
-  Detection d = DetectInViewLooks(*ws_, window, u0, v0);
+  Detection d = DetectInViewLooks(*ws_, image, window, u0, v0);
   SetWhiteBalance(*ws_, d);
   bool inside = d.found();
   if (inside) {

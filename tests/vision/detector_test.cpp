@@ -261,6 +261,51 @@ TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
   }
 }
 
+// A "plate" darker than min_plate_intensity is clutter in shadow: its colours are noise.
+TEST(Detector, TheSecondLookRefusesADarkPlate) {
+  constexpr std::uint8_t kDarkPlate[3] = {50, 50, 50};
+  constexpr std::uint8_t kDimRed[3] = {120, 20, 20};
+  constexpr std::uint8_t kDimGreen[3] = {25, 29, 25};  // G/R 1.16: the second look's only
+  const Frame f = CheckerOnPlate(301, 201, 40, kDarkPlate, kDimRed, kDimGreen);
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    EXPECT_FALSE(detector.Detect(f.view()).found());
+    DetectorParams any_plate;
+    any_plate.min_plate_intensity = 0;
+    Detector lenient(any_plate, impl);
+    const Detection d = lenient.Detect(f.view());
+    EXPECT_TRUE(d.found() && d.second_look) << ToString(d.status);
+  }
+}
+
+// Under a blue light (the whole frame's greys bluish) a bluish green has blue within 3 % of
+// green: the second look's green ratios, adapted to the frame's greys, take it; the plate
+// test then sees it green by 1.19 and more.
+TEST(Detector, TheSecondLookAdaptsGreenToTheFramesLight) {
+  constexpr std::uint8_t kBluishGrey[3] = {100, 108, 125};
+  constexpr std::uint8_t kBluishPlate[3] = {200, 215, 250};
+  constexpr std::uint8_t kBluishGreen[3] = {60, 80, 78};
+  constexpr std::uint8_t kRedUnderBlue[3] = {190, 40, 50};
+  Frame f;
+  for (int v = 0; v < f.height; ++v)
+    for (int u = 0; u < f.width; ++u) f.Set(u, v, kBluishGrey);
+  const Frame checker = CheckerOnPlate(301, 201, 40, kBluishPlate, kRedUnderBlue, kBluishGreen);
+  for (int v = 201 - 56; v < 201 + 56; ++v)
+    for (int u = 301 - 56; u < 301 + 56; ++u)
+      f.Set(u, v, &checker.rgb[(static_cast<std::size_t>(v) * checker.width + u) * 3]);
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    const Detection d = detector.Detect(f.view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_TRUE(d.second_look);
+    EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
+    DetectorParams fixed;
+    fixed.second_look_white_balance = false;
+    Detector unadapted(fixed, impl);
+    EXPECT_FALSE(unadapted.Detect(f.view()).found());
+  }
+}
+
 // Blurred so that the squares between the blurred borders are too few at 8, a large
 // checker is found at large_check_offset_px, and not without it.
 TEST(Detector, ABlurredLargeCheckerIsFoundAtTheLargeOffset) {

@@ -81,6 +81,11 @@ struct DetectorParams {
   double second_look_green_over_blue = 1.0625;   // 34 / 32
   int second_look_green_min_intensity = 8;
   double min_plate_contrast = 1.12;
+  // ... and the plate's brightest channel (its median) at least this, 0-255.
+  int min_plate_intensity = 64;
+  // The second look's green ratios adapted to the frame's white balance (as white_balance
+  // does, from the frame's near-grey pixels; red's left as the first look's).
+  bool second_look_white_balance = true;
   // su between sub-pixel ends of H_GS: along the fitted border, where the contrast between
   // the pixels border_offset_px + 1 rows above and below it falls to half its value at the
   // outermost border points (a plate around the checker has none). Off: su counts the
@@ -156,6 +161,8 @@ struct DetectorParams {
     a.Field("second_look_green_over_blue", second_look_green_over_blue, In(1.0, 4.0));
     a.Field("second_look_green_min_intensity", second_look_green_min_intensity, In(0, 255));
     a.Field("min_plate_contrast", min_plate_contrast, In(1.0, 4.0));
+    a.Field("min_plate_intensity", min_plate_intensity, In(0, 255));
+    a.Field("second_look_white_balance", second_look_white_balance);
     a.Field("subpixel_ends", subpixel_ends);
     a.Field("group_radius_px", group_radius_px, In(1, 256));
     a.Field("border_offset_px", border_offset_px, In(1, 32));
