@@ -161,7 +161,7 @@ int SearchAndGroup(Detector::Workspace& ws, const ImageView& image, int origin_u
     const std::size_t first_new = ws.candidates.size();
     if (ws.impl == DetectorImpl::kReference) {
       FindCandidatesReference(ws, image);
-    } else if (ws.simd == SimdLevel::kScalar) {
+    } else if (ws.red_first) {
       FindCandidatesRedFirst(ws, image);
     } else {
       FindCandidatesFromMasks(ws, image.width_px, image.height_px);
@@ -435,19 +435,25 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   ws.border_points.clear();
   ws.vertical_points.clear();
   const DetectorParams& p = ws.params;
-  // The portable level's masks hold red alone, which the second look tests as the first.
-  if (ws.impl == DetectorImpl::kFast && !(second_look && ws.simd == SimdLevel::kScalar)) {
-    ClassifyIntoMasks(ws, image);
-  }
+  // The second look keeps the first's red mask (its red is the same) and tests green at
+  // the pixels the checks ask about, as the portable level always does: no second pass over
+  // the frame's pixels (its searches over the mask remain: some 33 us on a VGA frame with
+  // much red and no benchmark).
+  ws.red_first = ws.simd == SimdLevel::kScalar || second_look;
+  if (ws.impl == DetectorImpl::kFast && !second_look) ClassifyIntoMasks(ws, image);
   ws.offset = p.check_offset_px;
   ws.chosen = SearchAndGroup(ws, image, origin_u, origin_v, p.min_group_size);
   int min_group = p.min_group_size;
   // Too blurred or skewed for the check offset: the large one; too far (or too pale): the
   // smaller ones, largest first; all on the same classification. A search's outcome stands
   // unless a later one's largest group reaches that one's TN.
+  // (The large offset only where the first search had candidates: a checker whose blurred
+  // borders leave few squares at check_offset_px leaves some.)
+  const bool first_had_candidates = !ws.candidates.empty();
   for (int next = p.NextCheckOffsetPx(p.check_offset_px);
        next > 0 && (ws.chosen < 0 || 4 * ws.groups[ws.chosen].count < min_group);
        next = p.NextCheckOffsetPx(next)) {
+    if (next > p.check_offset_px && !first_had_candidates) continue;
     // The outcome so far kept aside (swapped: both reserved, nothing allocated).
     ws.first_candidates.swap(ws.candidates);
     ws.first_groups.swap(ws.groups);
@@ -478,8 +484,9 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   FillFromGroup(ws, ws.chosen, d);
   if (d.ng < min_group) {
     d.status = DetectStatus::kGroupTooSmall;
-  } else if (ws.impl == DetectorImpl::kReference || ws.simd == SimdLevel::kScalar) {
-    // The portable level has no green mask: its traces classify the pixels they read.
+  } else if (ws.impl == DetectorImpl::kReference || ws.red_first) {
+    // The portable level (and a second look) has no green mask: its traces classify the
+    // pixels they read.
     const PixelQuery query{{&image, origin_u, origin_v}, ws.rule};
     const BorderFit fit = TraceAndFit(ws.params, query, Transposed<PixelQuery>{query},
                                       ws.border_points, ws.vertical_points, origin_u, origin_v,

@@ -48,6 +48,9 @@ struct Detector::Workspace {
   int words_per_row = 0;
   int capacity_width = 0, capacity_height = 0;
 
+  // Candidates from the red mask, green tested pixel by pixel (FindCandidatesRedFirst):
+  // the portable level's way, and every level's in the second look.
+  bool red_first = false;
   int offset = 0;  // the check offset of the search that ran
   // Which of the checks a candidate search runs (the rotated one appends to the list).
   CheckPass pass = CheckPass::kAxisAligned;
@@ -319,7 +322,7 @@ constexpr int RotatedArm(int o) { return (o * 181 + 128) >> 8; }
 // Whether the rotated check runs at offset o: asked for, and o even (its candidates are
 // kept as the axis-aligned square whose centre they share, at corner = centre - o / 2).
 inline bool RotatedCheckRuns(const DetectorParams& p, int o) {
-  return p.rotated_check && o % 2 == 0;
+  return p.rotated_check && o % 2 == 0 && o <= p.check_offset_px;
 }
 
 // Candidate search of each implementation at ws.offset, appended to ws.candidates: for

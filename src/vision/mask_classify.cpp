@@ -176,6 +176,9 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
       if (r0[w] == 0) continue;
       // Red at (u, v) and at (u + o, v + o); zeros past the row as in the mask search.
       std::uint64_t pass = r0[w] & ShiftedWord(r1, w + shift_words, shift_bits, words);
+      if (pass == 0) continue;
+      // A red pixel is not green: the pairs inside a red area go without a pixel test.
+      pass &= ~ShiftedWord(r0, w + shift_words, shift_bits, words) & ~r1[w];
       while (pass != 0) {
         const int u = 64 * w + __builtin_ctzll(pass);
         pass &= pass - 1;
@@ -191,8 +194,11 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
   for (int v = a; v + a < image.height_px; ++v) {
     const std::uint64_t* top = ws.red_bits.data() + static_cast<std::size_t>(v - a) * words;
     const std::uint64_t* bottom = top + static_cast<std::size_t>(2 * a) * words;
+    const std::uint64_t* mid = top + static_cast<std::size_t>(a) * words;
     for (int w = 0; w < used; ++w) {
       std::uint64_t pass = top[w] & bottom[w];
+      if (pass == 0) continue;
+      pass &= ~ShiftedWordBack(mid, w, a) & ~ShiftedWord(mid, w + (a >> 6), a & 63, words);
       while (pass != 0) {
         const int u = 64 * w + __builtin_ctzll(pass);
         pass &= pass - 1;
@@ -205,9 +211,13 @@ void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image) {
   // Green above and below, red left and right: the red pair from the mask shifted both ways.
   for (int v = a; v + a < image.height_px; ++v) {
     const std::uint64_t* mid = ws.red_bits.data() + static_cast<std::size_t>(v) * words;
+    const std::uint64_t* top = mid - static_cast<std::size_t>(a) * words;
+    const std::uint64_t* bottom = mid + static_cast<std::size_t>(a) * words;
     for (int w = 0; w < used; ++w) {
       std::uint64_t pass =
           ShiftedWordBack(mid, w, a) & ShiftedWord(mid, w + (a >> 6), a & 63, words);
+      if (pass == 0) continue;
+      pass &= ~top[w] & ~bottom[w];
       while (pass != 0) {
         const int u = 64 * w + __builtin_ctzll(pass);
         pass &= pass - 1;

@@ -163,12 +163,12 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   });
   EXPECT_EQ(all.negative_hits + all.decoy_hits, 0);
   EXPECT_EQ(all.same, all.frames);
-  // Measured: 266/300 found, 96 with tilt >= 30 deg, 38 with su < 16 px (offsets 8, 12,
-  // 6 and 4 and the second look; 210, 76 and 34 with one look at 8, 6 and 4); median |su|
-  // error 1.11 % (su's ends by area, along the vertical border).
-  EXPECT_GE(all.found, 256);
-  EXPECT_GE(steep.found, 90);
-  EXPECT_GE(narrow.found, 34);
+  // Measured: 219/300 found, 77 with tilt >= 30 deg, 34 with su < 16 px (offsets 8,
+  // 12, 6 and 4; 210, 76 and 34 at 8, 6 and 4); median |su| error 1.08 % (su's ends by
+  // area, along the vertical border).
+  EXPECT_GE(all.found, 210);
+  EXPECT_GE(steep.found, 72);
+  EXPECT_GE(narrow.found, 30);
   EXPECT_LT(all.median_su_rel_err, 0.015);
   EXPECT_LT(all.median_du_px, 0.15);
   EXPECT_LT(all.median_dv_px, 0.15);
@@ -185,6 +185,15 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   std::printf("paints model %d/%d, paper's rule %d/%d\n", all.found, all.positives, before.found,
               before.positives);
   EXPECT_GE(all.found, before.found + 100);  // measured: 78/300 with the paper's
+  // The second look (DetectorParams::second_look) on the same frames: the pale and dark
+  // greens found against their plate, nothing more taken for the benchmark.
+  DetectorParams second;
+  second.second_look = true;
+  const auto with_second = mdock::synth::Summarise(Measure(o, second));
+  std::printf("with the second look %d/%d, fp %d + %d\n", with_second.found,
+              with_second.positives, with_second.negative_hits, with_second.decoy_hits);
+  EXPECT_EQ(with_second.negative_hits + with_second.decoy_hits, 0);
+  EXPECT_GE(with_second.found, all.found + 40);  // measured: 267 (+48)
 }
 
 // The reference colours (the synthetic corpus's printed red and green) under the real-world

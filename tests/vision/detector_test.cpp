@@ -212,6 +212,13 @@ Frame CheckerOnPlate(int cu, int cv, int block, const std::uint8_t* plate,
   return f;
 }
 
+// The second look on (DetectorParams::second_look, off by default).
+DetectorParams SecondLook() {
+  DetectorParams p;
+  p.second_look = true;
+  return p;
+}
+
 // RAL 6019 pastel green (G/R 1.25) falls just short of the paints' wedge (1.25, strictly
 // above); the second look's wider one takes it, and the blocks stand out from the white
 // plate as green by 1.25 and 1.3 (>= min_plate_contrast).
@@ -220,7 +227,7 @@ TEST(Detector, PastelGreenOnAWhitePlateIsFoundByTheSecondLook) {
   constexpr std::uint8_t kWhite[3] = {230, 230, 230};
   const Frame f = CheckerOnPlate(301, 201, 40, kWhite, kRed, kPastelGreen);
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
-    Detector detector(DetectorParams{}, impl);
+    Detector detector(SecondLook(), impl);
     const Detection d = detector.Detect(f.view());
     ASSERT_TRUE(d.found()) << ToString(d.status);
     EXPECT_TRUE(d.second_look);
@@ -230,13 +237,10 @@ TEST(Detector, PastelGreenOnAWhitePlateIsFoundByTheSecondLook) {
     const Detection t = detector.DetectTracked(f.view(), d);
     EXPECT_TRUE(t.tracked && t.found() && t.second_look);
     EXPECT_DOUBLE_EQ(t.su_px, d.su_px);
-    DetectorParams one;
-    one.second_look = false;
-    Detector first_look_only(one, impl);
+    Detector first_look_only(DetectorParams{}, impl);  // off by default
     EXPECT_FALSE(first_look_only.Detect(f.view()).found());
     // A detection of the first look says so.
-    Detector normal(DetectorParams{}, impl);
-    EXPECT_FALSE(normal.Detect(Checker(301, 201, 40).view()).second_look);
+    EXPECT_FALSE(detector.Detect(Checker(301, 201, 40).view()).second_look);
   }
 }
 
@@ -247,9 +251,9 @@ TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
   constexpr std::uint8_t kCastPlate[3] = {200, 230, 195};  // G/R 1.15, G/B 1.18
   const Frame f = CheckerOnPlate(301, 201, 40, kCastPlate, kRed, kCastPlate);
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
-    Detector detector(DetectorParams{}, impl);
+    Detector detector(SecondLook(), impl);
     EXPECT_FALSE(detector.Detect(f.view()).found());
-    DetectorParams no_test;
+    DetectorParams no_test = SecondLook();
     no_test.min_plate_contrast = 1.0;
     Detector without(no_test, impl);
     const Detection d = without.Detect(f.view());
@@ -268,9 +272,9 @@ TEST(Detector, TheSecondLookRefusesADarkPlate) {
   constexpr std::uint8_t kDimGreen[3] = {25, 29, 25};  // G/R 1.16: the second look's only
   const Frame f = CheckerOnPlate(301, 201, 40, kDarkPlate, kDimRed, kDimGreen);
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
-    Detector detector(DetectorParams{}, impl);
+    Detector detector(SecondLook(), impl);
     EXPECT_FALSE(detector.Detect(f.view()).found());
-    DetectorParams any_plate;
+    DetectorParams any_plate = SecondLook();
     any_plate.min_plate_intensity = 0;
     Detector lenient(any_plate, impl);
     const Detection d = lenient.Detect(f.view());
@@ -294,25 +298,27 @@ TEST(Detector, TheSecondLookAdaptsGreenToTheFramesLight) {
     for (int u = 301 - 56; u < 301 + 56; ++u)
       f.Set(u, v, &checker.rgb[(static_cast<std::size_t>(v) * checker.width + u) * 3]);
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
-    Detector detector(DetectorParams{}, impl);
+    Detector detector(SecondLook(), impl);
     const Detection d = detector.Detect(f.view());
     ASSERT_TRUE(d.found()) << ToString(d.status);
     EXPECT_TRUE(d.second_look);
     EXPECT_DOUBLE_EQ(d.uh_px, 300.5);
-    DetectorParams fixed;
+    DetectorParams fixed = SecondLook();
     fixed.second_look_white_balance = false;
     Detector unadapted(fixed, impl);
     EXPECT_FALSE(unadapted.Detect(f.view()).found());
   }
 }
 
-// Blurred so that the squares between the blurred borders are too few at 8, a large
-// checker is found at large_check_offset_px, and not without it.
+// Sheared and blurred so that the squares between the blurred borders are too few at 8
+// (some pass, too few for TN), a large checker is found at large_check_offset_px, and not
+// without it. (Blurred twice as much, it has no candidate at 8, and the large offset is
+// not tried: DetectorParams::large_check_offset_px.)
 TEST(Detector, ABlurredLargeCheckerIsFoundAtTheLargeOffset) {
   // Sheared (H_GS at slope 0.3, the vertical border upright: a yawed plate seen from above).
   Frame f = Checker(321, 241, 60, 0.3);
-  // A 9 x 9 box blur, twice: every border a ramp some 16 px wide.
-  for (int pass = 0; pass < 2; ++pass) {
+  // A 9 x 9 box blur: every border a ramp 8 px wide.
+  for (int pass = 0; pass < 1; ++pass) {
     const std::vector<std::uint8_t> src = f.rgb;
     for (int v = 4; v < f.height - 4; ++v) {
       for (int u = 4; u < f.width - 4; ++u) {
@@ -334,9 +340,7 @@ TEST(Detector, ABlurredLargeCheckerIsFoundAtTheLargeOffset) {
     EXPECT_EQ(d.check_offset_px, 12);
     EXPECT_NEAR(d.uh_px, 320.5, 0.5);
     EXPECT_NEAR(d.vh_px, 240.5, 0.5);
-    // su from the border points' columns (8 px short): under a 16 px ramp the sub-pixel
-    // ends lie beyond the 4 columns they are looked for past the last border point.
-    EXPECT_NEAR(d.su_px, 112.0, 1.0);
+    EXPECT_NEAR(d.su_px, 120.0, 0.02 * 120);
     DetectorParams p;
     p.large_check_offset_px = 0;
     Detector without(p, impl);

@@ -261,6 +261,7 @@ TEST(StreamingDetector, BadArgumentsAreNamedTogether) {
 TEST(StreamingDetector, FrameOnlyFeaturesAreRefusedByName) {
   DetectorParams params;
   params.white_balance = true;  // off by default
+  params.second_look = true;    // off by default
   const auto problems = StreamingDetector::Validate(params, 640, 480, PixelFormat::kRgb565, {});
   std::string all;
   for (const std::string& p : problems) all += p + "\n";

@@ -30,9 +30,12 @@ struct DetectorParams {
   int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
   // ... and before the smaller ones, at large_check_offset_px (0: never) with TN
-  // min_group_size: a large benchmark so blurred, or imaged so skewed (a yawed plate seen
-  // from above turns H_GS and not the vertical border), that the squares between its
-  // blurred borders are too few at check_offset_px.
+  // min_group_size, axis-aligned only, where the search at check_offset_px had candidates:
+  // a large benchmark so blurred, or imaged so skewed (a yawed plate seen from above turns
+  // H_GS and not the vertical border), that the squares between its blurred borders are
+  // too few at check_offset_px. (Not where it had none: on the bench's frames without the
+  // benchmark that search cost 0.07 of the memory floor, for 7 more found of the
+  // real-world corpus's 2000; nor turned, to keep the cost.)
   int large_check_offset_px = 12;
   // The offset searched after `offset_px` when no group reached its TN there (0: none
   // left): check_offset_px, then large_check_offset_px, then the smaller ones.
@@ -76,7 +79,14 @@ struct DetectorParams {
   // blocks' colour as the plate's white balance sees it: a pastel green (RAL 6019) that
   // no fixed wedge tells from a white plate under a cast, or a moss green (RAL 6005) a
   // few counts above blue, passes; a "block" of plate colour, or of a wall's, does not.
-  bool second_look = true;
+  // Off by default, for its cost: on a frame where the first look finds nothing its
+  // searches run again (some 33 us on a VGA frame with much red; the bench's AVX-512 cold
+  // ratio 1.9 -> 2.5 of the memory floor, its 3 frames in 12 without the benchmark); on
+  // the real-world corpus it finds 89 % where the first look alone finds 77 %, with no
+  // false positive on 2200 photos and 600 decoys (README "In the real world"). A user
+  // whose paint `mdock calibrate colours` cannot fit, or who must find any paint, turns
+  // it on.
+  bool second_look = false;
   double second_look_green_over_red = 1.09375;   // 35 / 32
   double second_look_green_over_blue = 1.0625;   // 34 / 32
   int second_look_green_min_intensity = 8;
