@@ -204,8 +204,8 @@ struct PlatePixel {
 // plate reaches 1.4; a median, so that a few points off it, in blur or past a cut edge of
 // the plate, do not move it). False when fewer than 8 are in view.
 template <class ClassQuery>
-bool PlateColour(const ClassQuery& q, const Detection& d, double kv, int u0, int v0, int u1,
-                 int v1, double plate[3]) {
+bool PlateColour(const ClassQuery& q, const Detection& d, double kv, int u0, int v0, int u1, int v1,
+                 double plate[3]) {
   constexpr double kAlong[5] = {-0.6, -0.3, 0.0, 0.3, 0.6};
   constexpr int kMinPoints = 8;
   int channel[3][20];
@@ -426,8 +426,8 @@ void CheckBlocks(const DetectorParams& p, const ClassQuery& q, bool second_look,
 // The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
 // Everything after the candidate search works in frame coordinates, so that a window and
 // the full frame do the same arithmetic and agree bit for bit.
-Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int origin_u,
-                       int origin_v, bool second_look) {
+Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int origin_u, int origin_v,
+                       bool second_look) {
   Detection d;
   d.second_look = second_look;
   ws.chosen = -1;
@@ -509,8 +509,8 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
 // The first look, and when it finds nothing the second (DetectorParams::second_look): the
 // second's result when it finds the benchmark, else the first's (whose status says why
 // the paints' wedge missed it; the diagnostics are then the second's).
-Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& frame,
-                            const ImageView& image, int origin_u, int origin_v) {
+Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& frame, const ImageView& image,
+                            int origin_u, int origin_v) {
   Detection first = DetectInView(ws, image, origin_u, origin_v, false);
   const DetectorParams& p = ws.params;
   if (first.found() || !p.second_look) return first;
@@ -690,8 +690,9 @@ Detection Detector::DetectTracked(const ImageView& image, const Detection& previ
     if (p.check_blocks || d.second_look) {
       const double slope = std::max(std::fabs(d.kh), d.kv_measured ? std::fabs(d.kv) : 0.0);
       // The plate's points lie at 1.2 beside and above the checker, 0.6 along it.
-      const double reach = d.second_look ? 0.5 * d.su_px * (1.2 + 1.2 * slope) + 2.0
-                           : 0.5 * d.su_px * ((p.check_plate ? 1.2 : 0.65) + 0.65 * slope) + 2.0;
+      const double reach =
+          d.second_look ? 0.5 * d.su_px * (1.2 + 1.2 * slope) + 2.0
+                        : 0.5 * d.su_px * ((p.check_plate ? 1.2 : 0.65) + 0.65 * slope) + 2.0;
       if ((cut_left && d.uh_px - reach < u0) || (cut_right && d.uh_px + reach > u1 - 1) ||
           (cut_top && d.vh_px - reach < v0) || (cut_bottom && d.vh_px + reach > v1 - 1)) {
         inside = false;

@@ -190,8 +190,8 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   DetectorParams second;
   second.second_look = true;
   const auto with_second = mdock::synth::Summarise(Measure(o, second));
-  std::printf("with the second look %d/%d, fp %d + %d\n", with_second.found,
-              with_second.positives, with_second.negative_hits, with_second.decoy_hits);
+  std::printf("with the second look %d/%d, fp %d + %d\n", with_second.found, with_second.positives,
+              with_second.negative_hits, with_second.decoy_hits);
   EXPECT_EQ(with_second.negative_hits + with_second.decoy_hits, 0);
   EXPECT_GE(with_second.found, all.found + 40);  // measured: 267 (+48)
 }

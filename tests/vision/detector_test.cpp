@@ -199,8 +199,8 @@ TEST(Detector, BlocksOfOneColourInTwoPaintsAreNotAChecker) {
 
 // A plate of `plate` colour 1.4 x `block` about the crossing at (cu, cv), and on it a
 // checker of `red` and `green` blocks.
-Frame CheckerOnPlate(int cu, int cv, int block, const std::uint8_t* plate,
-                     const std::uint8_t* red, const std::uint8_t* green) {
+Frame CheckerOnPlate(int cu, int cv, int block, const std::uint8_t* plate, const std::uint8_t* red,
+                     const std::uint8_t* green) {
   Frame f;
   const int margin = block * 14 / 10;
   for (int v = cv - margin; v < cv + margin; ++v) {
@@ -260,8 +260,8 @@ TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
     EXPECT_TRUE(d.found() && d.second_look) << ToString(d.status);
     // Nor is a checker on a wall of its green taken (no plate of its own to stand out from).
     constexpr std::uint8_t kPaleGreen[3] = {190, 225, 180};
-    EXPECT_FALSE(detector.Detect(CheckerOnPlate(301, 201, 40, kPaleGreen, kRed, kPaleGreen).view())
-                     .found());
+    EXPECT_FALSE(
+        detector.Detect(CheckerOnPlate(301, 201, 40, kPaleGreen, kRed, kPaleGreen).view()).found());
   }
 }
 

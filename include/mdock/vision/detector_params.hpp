@@ -87,8 +87,8 @@ struct DetectorParams {
   // whose paint `mdock calibrate colours` cannot fit, or who must find any paint, turns
   // it on.
   bool second_look = false;
-  double second_look_green_over_red = 1.09375;   // 35 / 32
-  double second_look_green_over_blue = 1.0625;   // 34 / 32
+  double second_look_green_over_red = 1.09375;  // 35 / 32
+  double second_look_green_over_blue = 1.0625;  // 34 / 32
   int second_look_green_min_intensity = 8;
   double min_plate_contrast = 1.12;
   // ... and the plate's brightest channel (its median) at least this, 0-255.
@@ -211,9 +211,9 @@ struct DetectorParams {
   // The second look's: colour_rule() with its green test widened (red and blue the same).
   ColourRule second_look_rule() const {
     ColourRule r = colour_rule();
-    const ColourRule green = ColourRule::FromRatios(
-        1.0, 1.0, second_look_green_over_red, second_look_green_over_blue, 0,
-        second_look_green_min_intensity);
+    const ColourRule green =
+        ColourRule::FromRatios(1.0, 1.0, second_look_green_over_red, second_look_green_over_blue, 0,
+                               second_look_green_min_intensity);
     r.green_over_red_q5 = green.green_over_red_q5;
     r.green_over_blue_q5 = green.green_over_blue_q5;
     r.green_min = green.green_min;
