@@ -247,19 +247,28 @@ TEST(Detector, PastelGreenOnAWhitePlateIsFoundByTheSecondLook) {
 // The second look takes the light green of a plate under a green cast for green: two red
 // blocks on it make a checker's crossing, which the plate test refuses (its "green" blocks
 // are the plate), and which it alone refuses.
-TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
-  constexpr std::uint8_t kCastPlate[3] = {200, 230, 195};  // G/R 1.15, G/B 1.18
-  const Frame f = CheckerOnPlate(301, 201, 40, kCastPlate, kRed, kCastPlate);
+// The second look refuses the frame, and `lenient` (the second look with one of its
+// tests relaxed) takes it: that test alone refuses it.
+void ExpectRefusedByTheSecondLookOnlyFor(const Frame& f, const DetectorParams& lenient) {
   for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
     Detector detector(SecondLook(), impl);
     EXPECT_FALSE(detector.Detect(f.view()).found());
-    DetectorParams no_test = SecondLook();
-    no_test.min_plate_contrast = 1.0;
-    Detector without(no_test, impl);
+    Detector without(lenient, impl);
     const Detection d = without.Detect(f.view());
     EXPECT_TRUE(d.found() && d.second_look) << ToString(d.status);
-    // Nor is a checker on a wall of its green taken (no plate of its own to stand out from).
-    constexpr std::uint8_t kPaleGreen[3] = {190, 225, 180};
+  }
+}
+
+TEST(Detector, PlateColouredBlocksAreRefusedByThePlateTest) {
+  constexpr std::uint8_t kCastPlate[3] = {200, 230, 195};  // G/R 1.15, G/B 1.18
+  DetectorParams no_test = SecondLook();
+  no_test.min_plate_contrast = 1.0;
+  ExpectRefusedByTheSecondLookOnlyFor(CheckerOnPlate(301, 201, 40, kCastPlate, kRed, kCastPlate),
+                                      no_test);
+  // Nor is a checker on a wall of its green taken (no plate of its own to stand out from).
+  constexpr std::uint8_t kPaleGreen[3] = {190, 225, 180};
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(SecondLook(), impl);
     EXPECT_FALSE(
         detector.Detect(CheckerOnPlate(301, 201, 40, kPaleGreen, kRed, kPaleGreen).view()).found());
   }
@@ -270,16 +279,10 @@ TEST(Detector, TheSecondLookRefusesADarkPlate) {
   constexpr std::uint8_t kDarkPlate[3] = {50, 50, 50};
   constexpr std::uint8_t kDimRed[3] = {120, 20, 20};
   constexpr std::uint8_t kDimGreen[3] = {25, 29, 25};  // G/R 1.16: the second look's only
-  const Frame f = CheckerOnPlate(301, 201, 40, kDarkPlate, kDimRed, kDimGreen);
-  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
-    Detector detector(SecondLook(), impl);
-    EXPECT_FALSE(detector.Detect(f.view()).found());
-    DetectorParams any_plate = SecondLook();
-    any_plate.min_plate_intensity = 0;
-    Detector lenient(any_plate, impl);
-    const Detection d = lenient.Detect(f.view());
-    EXPECT_TRUE(d.found() && d.second_look) << ToString(d.status);
-  }
+  DetectorParams any_plate = SecondLook();
+  any_plate.min_plate_intensity = 0;
+  ExpectRefusedByTheSecondLookOnlyFor(CheckerOnPlate(301, 201, 40, kDarkPlate, kDimRed, kDimGreen),
+                                      any_plate);
 }
 
 // Under a blue light (the whole frame's greys bluish) a bluish green has blue within 3 % of
