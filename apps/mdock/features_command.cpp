@@ -62,6 +62,7 @@ nlohmann::ordered_json ToJson(const io::FrameRef& f, const vision::Detection& d,
   j["border_left"] = d.border_left;
   j["border_right"] = d.border_right;
   j["fit_rms_px"] = d.fit_rms_px;
+  j["su_subpixel"] = d.su_subpixel;
   j["check_offset_px"] = d.check_offset_px;
   j["second_look"] = d.second_look;
   j["tracked"] = d.tracked;

@@ -193,12 +193,6 @@ struct PlatePixel {
   }
 };
 
-// Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
-// geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv),
-// holds no pixel of the other colour, and the two blocks of each colour look like one
-// paint: the mean chromaticities (r or g over r + g + b) of their points of that colour
-// differ by at most max_block_chroma_difference. Points outside [u0, u1) x [v0, v1) are
-// not looked at, nor a pair one of whose blocks has fewer than 4 points of its colour.
 // The plate's colour about the checker: the median, channel by channel, of the points
 // (+-1.2, y) and (x, +-1.2), x and y in {-0.6, -0.3, 0, 0.3, 0.6}, that lie in view (the
 // plate reaches 1.4; a median, so that a few points off it, in blur or past a cut edge of
@@ -240,6 +234,15 @@ inline bool StandsOutFromPlate(const double sum[3], const double plate[3], int m
   return c >= min_plate_contrast * other && c >= min_plate_contrast * b;
 }
 
+// Each block, at the plate points (+-a, +-b) for a, b in {0.25, 0.45, 0.65} of the found
+// geometry (H_GS through Ih with slope kh over su, the vertical border with slope kv),
+// holds no pixel of the other colour, and the two blocks of each colour look like one
+// paint: the mean chromaticities (r or g over r + g + b) of their points of that colour
+// differ by at most max_block_chroma_difference. Points outside [u0, u1) x [v0, v1) are
+// not looked at, nor a pair one of whose blocks has fewer than 4 points of its colour.
+// Beyond the paper's search (the large offset, the second look) a block with 6 or more
+// points in view must have 4 of its colour; `against_plate` (the second look): every
+// block 4 of its colour, and each standing out from the plate (StandsOutFromPlate).
 template <class ClassQuery>
 bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const Detection& d,
                            double kv, bool against_plate, int u0, int v0, int u1, int v1) {
@@ -379,7 +382,10 @@ void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFi
       SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, origin_u, origin_v, u1, v1);
   const double right =
       SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, origin_u, origin_v, u1, v1);
-  if (std::isfinite(left) && std::isfinite(right) && right > left) d.su_px = right - left;
+  if (std::isfinite(left) && std::isfinite(right) && right > left) {
+    d.su_px = right - left;
+    d.su_subpixel = true;
+  }
 }
 
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
@@ -519,9 +525,12 @@ Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& frame, con
   if (p.second_look_white_balance) {
     // Green's ratios to the frame's greys (red's as the first look had them, which the
     // portable level's masks hold): the plate test, not a floor, keeps it from clutter.
-    const WhiteBalance wb =
-        EstimateWhiteBalance(frame, p.white_balance_step_px, p.white_balance_max_gain);
-    const ColourRule adapted = AdaptColourRule(ws.second_rule, wb, 1.0);
+    // (From the parameters' rule: with white_balance on, ws.second_rule is already the
+    // frame's, and its estimate is this one.)
+    const WhiteBalance wb = p.white_balance ? ws.white_balance
+                                            : EstimateWhiteBalance(frame, p.white_balance_step_px,
+                                                                   p.white_balance_max_gain);
+    const ColourRule adapted = AdaptColourRule(ws.base_second_rule, wb, 1.0);
     ws.rule.green_over_red_q5 = adapted.green_over_red_q5;
     ws.rule.green_over_blue_q5 = adapted.green_over_blue_q5;
   }

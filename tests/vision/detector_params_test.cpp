@@ -32,6 +32,35 @@ TEST(DetectorParams, EveryBadFieldIsReportedByName) {
   EXPECT_NE(errors[3].find("min_intensity"), std::string::npos);
 }
 
+// A large offset at or below the check offset would be silently skipped: refused by name.
+TEST(DetectorParams, TheLargeOffsetMustExceedTheCheckOffset) {
+  DetectorParams p;
+  p.check_offset_px = 12;
+  const auto errors = p.Validate();
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("large_check_offset_px"), std::string::npos) << errors[0];
+  p.large_check_offset_px = 0;
+  EXPECT_TRUE(p.Validate().empty());
+  p.large_check_offset_px = 16;
+  EXPECT_TRUE(p.Validate().empty());
+}
+
+// The second look's green is never narrower than the first's, whatever a calibration set.
+TEST(DetectorParams, TheSecondLooksGreenIsAtLeastAsWideAsTheFirsts) {
+  DetectorParams p;
+  p.green_over_red = 1.03125;
+  p.green_over_blue = 1.0;
+  p.green_min_intensity = 4;
+  const ColourRule first = p.colour_rule(), second = p.second_look_rule();
+  EXPECT_EQ(second.green_over_red_q5, first.green_over_red_q5);
+  EXPECT_EQ(second.green_over_blue_q5, first.green_over_blue_q5);
+  EXPECT_EQ(second.green_min, first.green_min);
+  const ColourRule defaults = DetectorParams{}.second_look_rule();
+  EXPECT_EQ(defaults.green_over_red_q5, 35);
+  EXPECT_EQ(defaults.green_over_blue_q5, 34);
+  EXPECT_EQ(defaults.red_over_green_q5, DetectorParams{}.colour_rule().red_over_green_q5);
+}
+
 TEST(DetectorParams, DetectorRefusesInvalidParameters) {
   DetectorParams p;
   p.dominance_ratio = 0.5;

@@ -82,6 +82,7 @@ TEST(Detector, AxisAlignedCheckerGivesTheExactCrossing) {
     EXPECT_EQ(d.num_candidates, 64);
     EXPECT_EQ(d.num_groups, 1);
     EXPECT_EQ(d.su_px, 80);  // every column of both blocks
+    EXPECT_TRUE(d.su_subpixel);
     EXPECT_EQ(d.border_left, 40);
     EXPECT_EQ(d.border_right, 40);
     EXPECT_DOUBLE_EQ(d.fit_rms_px, 0.0);
@@ -146,6 +147,19 @@ TEST(Detector, SlopedBorderGivesItsSlope) {
     EXPECT_NEAR(d.uh_px, 319.5, 1.0);
     EXPECT_NEAR(d.vh_px, 239.5, 1.0);
   }
+}
+
+// A detection says where its su comes from: between the sub-pixel ends, or from the
+// columns of border points.
+TEST(Detector, SuSaysWhetherItLiesBetweenSubpixelEnds) {
+  DetectorParams columns;
+  columns.subpixel_ends = false;
+  Detector detector(columns);
+  const Detection d = detector.Detect(Checker(301, 201, 40).view());
+  ASSERT_TRUE(d.found());
+  EXPECT_EQ(d.su_px, 80);
+  EXPECT_FALSE(d.su_subpixel);
+  EXPECT_FALSE(Detector(columns).Detect(Frame{}.view()).su_subpixel);
 }
 
 TEST(Detector, EmptyFrameHasNoCandidates) {
@@ -310,6 +324,13 @@ TEST(Detector, TheSecondLookAdaptsGreenToTheFramesLight) {
     fixed.second_look_white_balance = false;
     Detector unadapted(fixed, impl);
     EXPECT_FALSE(unadapted.Detect(f.view()).found());
+    // With the first look's white balance on too, the second adapts green once, as here.
+    DetectorParams both = SecondLook();
+    both.white_balance = true;
+    Detector balanced(both, impl);
+    const Detection b = balanced.Detect(f.view());
+    EXPECT_TRUE(b.found() && b.second_look) << ToString(b.status);
+    EXPECT_DOUBLE_EQ(b.uh_px, 300.5);
   }
 }
 

@@ -34,6 +34,11 @@ struct Detection {
                        // (DetectorParams::subpixel_ends), else the columns from the
                        // leftmost to the rightmost lateral border point
 
+  // su is between the sub-pixel ends (else the columns of border points: the ends were
+  // not both seen, or subpixel_ends is off; on the real-world corpus such an su was 5 % or
+  // more off on 44 of 46 finds, where the trace had stopped early).
+  bool su_subpixel = false;
+
   int ng = 0;               // NG, pixel points in the chosen candidate group: four per
                             // passing check (its "sub-team", section 3.4)
   int num_candidates = 0;   // corner pixels that passed the four-pixel check

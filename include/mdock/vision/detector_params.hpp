@@ -1,6 +1,7 @@
 // Parameters of the benchmark detector (section 3.1), with defaults and validation.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,8 @@ struct DetectorParams {
   int small_check_offset_px = 4;
   int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
-  // ... and before the smaller ones, at large_check_offset_px (0: never) with TN
+  // ... and before the smaller ones, at large_check_offset_px (0: never; else above
+  // check_offset_px) with TN
   // min_group_size, axis-aligned only, where the search at check_offset_px had candidates:
   // a large benchmark so blurred, or imaged so skewed (a yawed plate seen from above turns
   // H_GS and not the vertical border), that the squares between its blurred borders are
@@ -201,22 +203,31 @@ struct DetectorParams {
   }
 
   // Every problem, one message each, naming the field; empty when valid.
-  std::vector<std::string> Validate() const { return util::ValidateFields(*this); }
+  std::vector<std::string> Validate() const {
+    std::vector<std::string> e = util::ValidateFields(*this);
+    if (large_check_offset_px != 0 && large_check_offset_px <= check_offset_px) {
+      e.push_back("large_check_offset_px: must be 0 (off) or above check_offset_px (" +
+                  std::to_string(check_offset_px) + "), is " +
+                  std::to_string(large_check_offset_px));
+    }
+    return e;
+  }
   // The rule the `colours` model gives (the paper's blue test either way).
   ColourRule colour_rule() const {
     if (colours == "paper") return ColourRule::FromRatio(dominance_ratio, min_intensity);
     return ColourRule::FromRatios(red_over_green, red_over_blue, green_over_red, green_over_blue,
                                   red_min_intensity, green_min_intensity);
   }
-  // The second look's: colour_rule() with its green test widened (red and blue the same).
+  // The second look's: colour_rule() with its green test widened to the second look's
+  // (each green ratio and the minimum the lesser of the two; red and blue the same).
   ColourRule second_look_rule() const {
     ColourRule r = colour_rule();
     const ColourRule green =
         ColourRule::FromRatios(1.0, 1.0, second_look_green_over_red, second_look_green_over_blue, 0,
                                second_look_green_min_intensity);
-    r.green_over_red_q5 = green.green_over_red_q5;
-    r.green_over_blue_q5 = green.green_over_blue_q5;
-    r.green_min = green.green_min;
+    r.green_over_red_q5 = std::min(r.green_over_red_q5, green.green_over_red_q5);
+    r.green_over_blue_q5 = std::min(r.green_over_blue_q5, green.green_over_blue_q5);
+    r.green_min = std::min(r.green_min, green.green_min);
     return r;
   }
 };
