@@ -142,6 +142,9 @@ void PrintDetection(const char* file, const vision::Detection& d, const control:
   j.Key("border_left"), j.Int(d.border_left);
   j.Key("border_right"), j.Int(d.border_right);
   j.Key("fit_rms_px"), j.Double(d.fit_rms_px);
+  j.Key("su_subpixel"), j.Bool(d.su_subpixel);
+  j.Key("check_offset_px"), j.Int(d.check_offset_px);
+  j.Key("second_look"), j.Bool(d.second_look);
   j.Key("tracked"), j.Bool(d.tracked);
   j.Key("time_us"), j.Double(time_us);
   std::size_t size = 0;

@@ -767,6 +767,7 @@ Detection StreamingDetector::EndFrame() {
   s.peak_runs = std::max(s.peak_runs, static_cast<int>(s.runs.size()));
   s.peak_samples = std::max(s.peak_samples, static_cast<int>(s.samples.size()));
   d.num_candidates = s.num_candidates;
+  d.check_offset_px = s.ws.params.check_offset_px;  // its one search's, found or not
   if (s.num_candidates == 0) {
     d.status = DetectStatus::kNoCandidates;
   } else {
@@ -777,7 +778,6 @@ Detection StreamingDetector::EndFrame() {
     }
     const StreamGroup& g = s.groups[chosen];
     FillCentreFromGroup(g.sum_u, g.sum_v, g.count, s.ws.params.check_offset_px, d);
-    d.check_offset_px = s.ws.params.check_offset_px;
     if (d.ng < s.ws.params.min_group_size) {
       d.status = DetectStatus::kGroupTooSmall;
     } else {
