@@ -32,17 +32,17 @@ TEST(DetectorParams, EveryBadFieldIsReportedByName) {
   EXPECT_NE(errors[3].find("min_intensity"), std::string::npos);
 }
 
-// A large offset at or below the check offset would be silently skipped: refused by name.
-TEST(DetectorParams, TheLargeOffsetMustExceedTheCheckOffset) {
+// A large offset not above the check offset is no large offset: the search steps down.
+TEST(DetectorParams, ALargeOffsetNotAboveTheCheckOffsetIsNotSearched) {
   DetectorParams p;
   p.check_offset_px = 12;
-  const auto errors = p.Validate();
-  ASSERT_EQ(errors.size(), 1u);
-  EXPECT_NE(errors[0].find("large_check_offset_px"), std::string::npos) << errors[0];
+  EXPECT_TRUE(p.Validate().empty());
+  EXPECT_EQ(p.NextCheckOffsetPx(12), 10);
+  p.check_offset_px = 8;
+  EXPECT_EQ(p.NextCheckOffsetPx(8), 12);
+  EXPECT_EQ(p.NextCheckOffsetPx(12), 6);
   p.large_check_offset_px = 0;
-  EXPECT_TRUE(p.Validate().empty());
-  p.large_check_offset_px = 16;
-  EXPECT_TRUE(p.Validate().empty());
+  EXPECT_EQ(p.NextCheckOffsetPx(8), 6);
 }
 
 // The second look's green is never narrower than the first's, whatever a calibration set.

@@ -30,8 +30,8 @@ struct DetectorParams {
   int small_check_offset_px = 4;
   int small_check_offset_step_px = 2;
   int small_min_group_size = 12;
-  // ... and before the smaller ones, at large_check_offset_px (0: never; else above
-  // check_offset_px) with TN
+  // ... and before the smaller ones, at large_check_offset_px (0, or not above
+  // check_offset_px: never) with TN
   // min_group_size, axis-aligned only, where the search at check_offset_px had candidates:
   // a large benchmark so blurred, or imaged so skewed (a yawed plate seen from above turns
   // H_GS and not the vertical border), that the squares between its blurred borders are
@@ -203,15 +203,7 @@ struct DetectorParams {
   }
 
   // Every problem, one message each, naming the field; empty when valid.
-  std::vector<std::string> Validate() const {
-    std::vector<std::string> e = util::ValidateFields(*this);
-    if (large_check_offset_px != 0 && large_check_offset_px <= check_offset_px) {
-      e.push_back("large_check_offset_px: must be 0 (off) or above check_offset_px (" +
-                  std::to_string(check_offset_px) + "), is " +
-                  std::to_string(large_check_offset_px));
-    }
-    return e;
-  }
+  std::vector<std::string> Validate() const { return util::ValidateFields(*this); }
   // The rule the `colours` model gives (the paper's blue test either way).
   ColourRule colour_rule() const {
     if (colours == "paper") return ColourRule::FromRatio(dominance_ratio, min_intensity);
