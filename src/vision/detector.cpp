@@ -512,6 +512,9 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
   return d;
 }
 
+// The least a ratio falls to when adapted to a frame's white balance.
+constexpr double kAdaptedRatioFloor = 1.1;
+
 // The first look, and when it finds nothing the second (DetectorParams::second_look): the
 // second's result when it finds the benchmark, else the first's (whose status says why
 // the paints' wedge missed it; the diagnostics are then the second's).
@@ -521,26 +524,24 @@ Detection DetectInViewLooks(Detector::Workspace& ws, const ImageView& frame, con
   const DetectorParams& p = ws.params;
   if (first.found() || !p.second_look) return first;
   const ColourRule first_rule = ws.rule;
-  ws.rule = ws.second_rule;
-  if (p.second_look_white_balance) {
-    // Green's ratios to the frame's greys (red's as the first look had them, which the
-    // portable level's masks hold): the plate test, not a floor, keeps it from clutter.
-    // (From the parameters' rule: with white_balance on, ws.second_rule is already the
-    // frame's, and its estimate is this one.)
-    const WhiteBalance wb = p.white_balance ? ws.white_balance
-                                            : EstimateWhiteBalance(frame, p.white_balance_step_px,
-                                                                   p.white_balance_max_gain);
-    const ColourRule adapted = AdaptColourRule(ws.base_second_rule, wb, 1.0);
-    ws.rule.green_over_red_q5 = adapted.green_over_red_q5;
-    ws.rule.green_over_blue_q5 = adapted.green_over_blue_q5;
-  }
+  // The first look's rule (red as its masks hold it) with the second look's green, adapted
+  // to the frame's light as the first look's (white_balance), or with
+  // second_look_white_balance to the frame's greys, floored at 1 rather than 1.1: the plate
+  // test, not a floor, keeps it from clutter.
+  const bool balance = p.second_look_white_balance;
+  const WhiteBalance wb =
+      balance && !p.white_balance
+          ? EstimateWhiteBalance(frame, p.white_balance_step_px, p.white_balance_max_gain)
+          : ws.white_balance;
+  const ColourRule green =
+      AdaptColourRule(ws.base_second_rule, wb, balance ? 1.0 : kAdaptedRatioFloor);
+  ws.rule.green_over_red_q5 = green.green_over_red_q5;
+  ws.rule.green_over_blue_q5 = green.green_over_blue_q5;
+  ws.rule.green_min = green.green_min;
   Detection second = DetectInView(ws, image, origin_u, origin_v, true);
   ws.rule = first_rule;
   return second.found() ? second : first;
 }
-
-// The least a ratio falls to when adapted to a frame's white balance.
-constexpr double kAdaptedRatioFloor = 1.1;
 
 // This frame's colour rule: the parameters' adapted to the white balance of the whole
 // frame (a window's search classifies as the frame's would).
@@ -550,7 +551,6 @@ void PrepareFrameRule(Detector::Workspace& ws, const ImageView& frame) {
                                                             p.white_balance_max_gain)
                                      : WhiteBalance{};
   const ColourRule rule = AdaptColourRule(ws.base_rule, ws.white_balance, kAdaptedRatioFloor);
-  ws.second_rule = AdaptColourRule(ws.base_second_rule, ws.white_balance, kAdaptedRatioFloor);
   if (rule == ws.rule) return;
   ws.rule = rule;
   // Only the portable level reads the tables (4 x 256 bisections: a few microseconds).
@@ -592,7 +592,6 @@ Detector::Detector(const DetectorParams& params, DetectorImpl impl, SimdLevel si
   ws_->base_portable_rule = MakePortableRule(ws_->base_rule);
   ws_->rule = ws_->base_rule;
   ws_->base_second_rule = params.second_look_rule();
-  ws_->second_rule = ws_->base_second_rule;
   ws_->portable_rule = ws_->base_portable_rule;
   ws_->impl = impl;
   ws_->simd = impl == DetectorImpl::kFast ? simd : SimdLevel::kScalar;

@@ -37,7 +37,6 @@ struct Detector::Workspace {
   ColourRule rule;                             // this frame's: base_rule adapted to the light
   PortableRule portable_rule;                  // the frame's rule as the portable kernel's table
   ColourRule base_second_rule;                 // the second look's (its green wider)
-  ColourRule second_rule;                      // ... adapted to this frame's light
   WhiteBalance white_balance;                  // this frame's
   std::vector<std::uint8_t> red_pair_offsets;  // the portable kernel's RGB/BGR table (64 KiB)
   DetectorImpl impl = DetectorImpl::kFast;
