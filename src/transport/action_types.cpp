@@ -65,11 +65,6 @@ std::vector<ActionEndpoint> ActionEndpoints(const ActionEndpointInfo& a, const s
 
 namespace mdock::transport::detail {
 
-void WaitForReader(const WriterBase& writer, double timeout_s) {
-  const double until = util::SteadySeconds() + timeout_s;
-  while (writer.MatchedReaders() == 0 && util::SteadySeconds() < until) SleepSeconds(0.005);
-}
-
 GoalId GoalIdFromWire(const std::uint8_t (&uuid)[16]) {
   GoalId id;
   for (int i = 0; i < 16; ++i) id[i] = uuid[i];

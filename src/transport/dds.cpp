@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 namespace mdock::transport {
 
@@ -127,6 +128,19 @@ std::string Participant::NextServiceClientId() const {
   return out;
 }
 
+std::string UserDataValue(const std::string& user_data, const std::string& key) {
+  std::size_t at = 0;
+  while (at < user_data.size()) {
+    std::size_t end = user_data.find(';', at);
+    if (end == std::string::npos) end = user_data.size();
+    const std::size_t eq = user_data.find('=', at);
+    if (eq < end && user_data.compare(at, eq - at, key) == 0)
+      return user_data.substr(eq + 1, end - eq - 1);
+    at = end + 1;
+  }
+  return "";
+}
+
 namespace detail {
 
 WriterBase::WriterBase(const Participant& participant, const dds_topic_descriptor_t* desc,
@@ -152,6 +166,37 @@ std::uint32_t WriterBase::MatchedReaders() const {
   Check(dds_get_publication_matched_status(writer_.get(), &status),
         "matched status " + topic_name_);
   return status.current_count;
+}
+
+namespace {
+
+// The owner of a matched endpoint, from its discovery data (null: none).
+EndpointOwner OwnerOf(dds_builtintopic_endpoint_t* endpoint) {
+  EndpointOwner owner;
+  if (!endpoint) return owner;
+  for (int i = 0; i < 16; ++i) owner.participant_guid[i] = endpoint->participant_key.v[i];
+  void* data = nullptr;
+  size_t size = 0;
+  if (endpoint->qos && dds_qget_userdata(endpoint->qos, &data, &size) && data)
+    owner.client_id = UserDataValue(std::string(static_cast<const char*>(data), size), "clientid");
+  dds_free(data);
+  dds_builtintopic_free_endpoint(endpoint);
+  return owner;
+}
+
+}  // namespace
+
+bool WriterBase::MatchesReaderOf(const EndpointOwner& owner) const {
+  std::vector<dds_instance_handle_t> handles(16);
+  dds_return_t n = dds_get_matched_subscriptions(writer_.get(), handles.data(), handles.size());
+  if (n > static_cast<dds_return_t>(handles.size())) {
+    handles.resize(static_cast<std::size_t>(n));
+    n = dds_get_matched_subscriptions(writer_.get(), handles.data(), handles.size());
+  }
+  for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(handles.size()); ++i) {
+    if (OwnerOf(dds_get_matched_subscription_data(writer_.get(), handles[i])) == owner) return true;
+  }
+  return false;
 }
 
 std::uint64_t WriterBase::InstanceHandle() const {
@@ -194,7 +239,8 @@ ReaderBase::ReaderBase(const Participant& participant, const dds_topic_descripto
   Check(dds_waitset_attach(waitset_.get(), condition_.get(), reader_.get()), "dds_waitset_attach");
 }
 
-bool ReaderBase::TakeSample(void* sample, dds_time_t* source_timestamp_ns) const {
+bool ReaderBase::TakeSample(void* sample, dds_time_t* source_timestamp_ns,
+                            EndpointOwner* writer_owner) const {
   void* samples[1] = {sample};
   dds_sample_info_t info;
   // Skips the sample-less notices (a writer gone), which carry no data.
@@ -204,6 +250,9 @@ bool ReaderBase::TakeSample(void* sample, dds_time_t* source_timestamp_ns) const
     if (n <= 0) return false;
     if (info.valid_data) {
       *source_timestamp_ns = info.source_timestamp;
+      if (writer_owner)
+        *writer_owner =
+            OwnerOf(dds_get_matched_publication_data(reader_.get(), info.publication_handle));
       return true;
     }
   }

@@ -3,6 +3,7 @@ mdock_add_test(codec_test SOURCES codec_test.cpp LIBS mdock::transport)
 mdock_add_test(team_codec_test SOURCES team_codec_test.cpp LIBS mdock::transport)
 mdock_add_test(goal_state_test SOURCES goal_state_test.cpp LIBS mdock::transport)
 mdock_add_test(mission_goal_test SOURCES mission_goal_test.cpp LIBS mdock::transport)
+mdock_add_test(action_server_test SOURCES action_server_test.cpp LIBS mdock::transport)
 # A ROS 2 action client on the raw Cyclone C API, from the public wire layout only
 # (tests/apps/dds_actions_test runs it against the mother).
 add_subdirectory(action_wire)

@@ -11,9 +11,18 @@
 // it calls Execute, PublishFeedback and Finish. A result is kept for result_timeout_s
 // after the goal ends (get_result before the end is answered at the end). Not
 // thread-safe: one loop calls it all.
+//
+// A reply is written once the client's own reply reader is matched, not merely some
+// reader: DDS announces a client's readers apart from its writers, so its request can
+// arrive before its reply reader is known here, and a reply written then reaches only the
+// other clients. rmw_cyclonedds waits up to 100 ms for that reader inside the call; here the
+// reply waits (up to reply_wait_s) and a later Poll writes it, so the caller's loop is never
+// held up.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <string>
@@ -30,9 +39,6 @@
 namespace mdock::transport {
 
 namespace detail {
-// Waits up to timeout_ns for the writer to match a reader (rmw_cyclonedds waits 100 ms for
-// the client's reply reader before it answers).
-void WaitForReader(const WriterBase& writer, double timeout_s);
 GoalId GoalIdFromWire(const std::uint8_t (&uuid)[16]);
 void GoalIdToWire(const GoalId& id, std::uint8_t (&uuid)[16]);
 }  // namespace detail
@@ -46,7 +52,10 @@ class ActionServer {
   // Returns true to accept the cancel of an active goal (it goes to canceling).
   using CancelHandler = std::function<bool(const GoalId&)>;
 
-  ActionServer(const Participant& p, const std::string& ros_action, double result_timeout_s = 900.0)
+  // reply_wait_s: how long a reply waits for its client's reply reader before it is dropped
+  // (a client that never shows its reader, or is gone).
+  ActionServer(const Participant& p, const std::string& ros_action, double result_timeout_s = 900.0,
+               double reply_wait_s = 10.0)
       : names_(ActionTopics(ros_action)),
         id_(p.NextServiceClientId()),
         user_data_("serviceid=" + id_ + ";"),
@@ -58,16 +67,24 @@ class ActionServer {
         result_out_(p, names_.get_result_reply, QosProfile::kReliable10, user_data_, true),
         feedback_out_(p, names_.feedback, QosProfile::kReliable10, "", true),
         status_out_(p, names_.status, QosProfile::kActionStatus, "", true),
-        result_timeout_s_(result_timeout_s) {}
+        result_timeout_s_(result_timeout_s),
+        reply_wait_s_(reply_wait_s) {}
 
   // Takes every request that arrived: new goals (on_goal decides), cancels (on_cancel
   // decides for each active goal covered), result requests. Ends expired results.
   void Poll(const GoalHandler& on_goal, const CancelHandler& on_cancel) {
-    while (goal_in_.Take(goal_msg_.get())) HandleGoal(*goal_msg_, on_goal);
-    while (cancel_in_.Take(cancel_msg_.get())) HandleCancel(*cancel_msg_, on_cancel);
-    while (result_in_.Take(result_msg_.get())) HandleResultRequest(*result_msg_);
+    WritePendingReplies();
+    EndpointOwner client;
+    while (goal_in_.TakeFrom(goal_msg_.get(), &client)) HandleGoal(*goal_msg_, client, on_goal);
+    while (cancel_in_.TakeFrom(cancel_msg_.get(), &client))
+      HandleCancel(*cancel_msg_, client, on_cancel);
+    while (result_in_.TakeFrom(result_msg_.get(), &client))
+      HandleResultRequest(*result_msg_, client);
     Expire();
   }
+
+  // Replies waiting for their client's reply reader.
+  std::size_t PendingReplies() const { return pending_.size(); }
 
   bool Execute(const GoalId& id) { return Move(id, GoalEvent::kExecute); }
 
@@ -79,7 +96,7 @@ class ActionServer {
     GoalRecord& g = it->second;
     g.result = result;
     g.finished_wall_s = util::WallSeconds();
-    for (const auto& req : g.waiting) Reply(req.first, req.second, g);
+    for (const ResultRequest& req : g.waiting) Reply(req, g);
     g.waiting.clear();
     return true;
   }
@@ -92,16 +109,56 @@ class ActionServer {
   }
 
  private:
+  struct ResultRequest {
+    std::uint64_t client_guid;
+    std::int64_t sequence;
+    EndpointOwner client;
+  };
   struct GoalRecord {
     GoalStatus status = GoalStatus::kAccepted;
     std::int32_t stamp_sec = 0;
     std::uint32_t stamp_nanosec = 0;
     MissionResult result;
     double finished_wall_s = 0.0;
-    std::vector<std::pair<std::uint64_t, std::int64_t>> waiting;  // get_result requests
+    std::vector<ResultRequest> waiting;  // get_result requests
+  };
+  struct PendingReply {
+    const detail::WriterBase* writer;
+    EndpointOwner client;
+    double until_s;
+    std::function<void(ActionServer&)> write;
   };
 
-  void HandleGoal(const typename A::SendGoalRequest& req, const GoalHandler& on_goal) {
+  // Writes now if the client's reply reader is matched (or the client is unknown: its
+  // writer is gone) and nothing is waiting before it; else keeps the reply for Poll.
+  void Answer(const detail::WriterBase& writer, const EndpointOwner& client,
+              std::function<void(ActionServer&)> write) {
+    const bool queued_before = std::any_of(pending_.begin(), pending_.end(), [&](const auto& r) {
+      return r.writer == &writer && r.client == client;
+    });
+    if (!queued_before && (!client.known() || writer.MatchesReaderOf(client))) {
+      write(*this);
+      return;
+    }
+    pending_.push_back({&writer, client, util::SteadySeconds() + reply_wait_s_, std::move(write)});
+  }
+
+  void WritePendingReplies() {
+    const double now = util::SteadySeconds();
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      if (it->writer->MatchesReaderOf(it->client)) {
+        it->write(*this);
+        it = pending_.erase(it);
+      } else if (now > it->until_s) {
+        it = pending_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+
+  void HandleGoal(const typename A::SendGoalRequest& req, const EndpointOwner& client,
+                  const GoalHandler& on_goal) {
     const GoalId id = detail::GoalIdFromWire(req.goal_id.uuid);
     typename A::SendGoalResponse reply{};
     reply.rmw_client_guid = req.rmw_client_guid;
@@ -119,12 +176,12 @@ class ActionServer {
       reply.stamp.sec = sec;
       reply.stamp.nanosec = nanosec;
     }
-    detail::WaitForReader(goal_out_, 0.1);
-    goal_out_.Write(reply);
     if (reply.accepted) PublishStatus();
+    Answer(goal_out_, client, [reply](ActionServer& s) { s.goal_out_.Write(reply); });
   }
 
-  void HandleCancel(const wire::CancelRequest& req, const CancelHandler& on_cancel) {
+  void HandleCancel(const wire::CancelRequest& req, const EndpointOwner& client,
+                    const CancelHandler& on_cancel) {
     const GoalId id = detail::GoalIdFromWire(req.goal_info.goal_id.uuid);
     const std::int64_t stamp_ns = StampNs(req.goal_info.stamp.sec, req.goal_info.stamp.nanosec);
     std::vector<wire::GoalInfo> canceling;
@@ -161,36 +218,40 @@ class ActionServer {
       }
     }
     reply.return_code = static_cast<std::int8_t>(code);
-    reply.goals_canceling._buffer = canceling.data();
-    reply.goals_canceling._length = reply.goals_canceling._maximum =
-        static_cast<std::uint32_t>(canceling.size());
-    reply.goals_canceling._release = false;
-    detail::WaitForReader(cancel_out_, 0.1);
-    cancel_out_.Write(reply);
+    Answer(cancel_out_, client, [reply, canceling](ActionServer& s) mutable {
+      reply.goals_canceling._buffer = canceling.data();
+      reply.goals_canceling._length = reply.goals_canceling._maximum =
+          static_cast<std::uint32_t>(canceling.size());
+      reply.goals_canceling._release = false;
+      s.cancel_out_.Write(reply);
+    });
   }
 
-  void HandleResultRequest(const typename A::GetResultRequest& req) {
+  void HandleResultRequest(const typename A::GetResultRequest& req, const EndpointOwner& client) {
     const GoalId id = detail::GoalIdFromWire(req.goal_id.uuid);
+    const ResultRequest request{req.rmw_client_guid, req.rmw_sequence, client};
     auto it = goals_.find(id);
     if (it == goals_.end()) {
       GoalRecord unknown;
       unknown.status = GoalStatus::kUnknown;
-      Reply(req.rmw_client_guid, req.rmw_sequence, unknown);
+      Reply(request, unknown);
     } else if (IsTerminal(it->second.status)) {
-      Reply(req.rmw_client_guid, req.rmw_sequence, it->second);
+      Reply(request, it->second);
     } else {
-      it->second.waiting.emplace_back(req.rmw_client_guid, req.rmw_sequence);
+      it->second.waiting.push_back(request);
     }
   }
 
-  void Reply(std::uint64_t guid, std::int64_t seq, const GoalRecord& g) {
-    typename A::GetResultResponse reply{};
-    reply.rmw_client_guid = guid;
-    reply.rmw_sequence = seq;
-    reply.status = static_cast<std::int8_t>(g.status);
-    FillWireResult(g.result, result_store_, &reply.result);
-    detail::WaitForReader(result_out_, 0.1);
-    result_out_.Write(reply);
+  void Reply(const ResultRequest& req, const GoalRecord& g) {
+    const auto status = static_cast<std::int8_t>(g.status);
+    Answer(result_out_, req.client, [req, status, result = g.result](ActionServer& s) {
+      typename A::GetResultResponse reply{};
+      reply.rmw_client_guid = req.client_guid;
+      reply.rmw_sequence = req.sequence;
+      reply.status = status;
+      FillWireResult(result, s.result_store_, &reply.result);
+      s.result_out_.Write(reply);
+    });
   }
 
   bool Move(const GoalId& id, GoalEvent event) {
@@ -251,6 +312,8 @@ class ActionServer {
   std::map<GoalId, GoalRecord> goals_;
   WireChildren feedback_store_, result_store_;
   double result_timeout_s_;
+  double reply_wait_s_;
+  std::deque<PendingReply> pending_;
 };
 
 }  // namespace mdock::transport

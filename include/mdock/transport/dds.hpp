@@ -9,6 +9,7 @@
 
 #include <dds/dds.h>
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
@@ -89,6 +90,22 @@ class Participant {
   mutable std::uint32_t service_client_count_ = 0;
 };
 
+// Whose endpoint a sample came from or goes to: its participant's GUID and the "clientid"
+// in the endpoint's USER_DATA ("clientid=<id>;", a ROS 2 service client's request writer
+// and reply reader alike; other keys such as "typehash=" differ between the two). As
+// rmw_cyclonedds, a service finds its client's reply reader by these two.
+struct EndpointOwner {
+  std::array<std::uint8_t, 16> participant_guid{};
+  std::string client_id;  // "" when the USER_DATA holds none
+  bool known() const { return participant_guid != std::array<std::uint8_t, 16>{}; }
+  bool operator==(const EndpointOwner& o) const {
+    return participant_guid == o.participant_guid && client_id == o.client_id;
+  }
+};
+
+// The value of `key` in USER_DATA of the form "k1=v1;k2=v2;" ("" when absent).
+std::string UserDataValue(const std::string& user_data, const std::string& key);
+
 namespace detail {
 
 // The untyped halves of Writer<T> and Reader<T>: a topic of one IDL type and its writer or
@@ -102,6 +119,10 @@ class WriterBase {
              const std::string& ros_name, QosProfile qos, const std::string& user_data = "",
              bool wire_name = false);
   std::uint32_t MatchedReaders() const;
+  // True if a reader of `owner` (participant and client id) is matched: a reply written now
+  // reaches it. A reader is matched when this process has heard of it, which can be after
+  // its participant's writers were heard of (DDS announces readers and writers apart).
+  bool MatchesReaderOf(const EndpointOwner& owner) const;
   // Cyclone's 64-bit handle of this writer: rmw_cyclonedds's client id in a request header.
   std::uint64_t InstanceHandle() const;
   // Waits until every matched reliable reader has acknowledged what was written (at most
@@ -133,7 +154,9 @@ class ReaderBase {
   const std::string& topic_name() const { return topic_name_; }
 
  protected:
-  bool TakeSample(void* sample, dds_time_t* source_timestamp_ns) const;
+  // *writer_owner, when given, is who wrote it (unknown when its writer is already gone).
+  bool TakeSample(void* sample, dds_time_t* source_timestamp_ns,
+                  EndpointOwner* writer_owner = nullptr) const;
   // Calls on_data(context) on DDS's receive thread as soon as samples arrive (null: off).
   void SetListener(void (*on_data)(void* context), void* context);
 
@@ -173,6 +196,11 @@ class Reader : public detail::ReaderBase {
   bool Take(T* sample, dds_time_t* source_timestamp_ns = nullptr) const {
     dds_time_t unused;
     return TakeSample(sample, source_timestamp_ns ? source_timestamp_ns : &unused);
+  }
+  // As Take, and *writer_owner says who wrote it (a service answers its client by it).
+  bool TakeFrom(T* sample, EndpointOwner* writer_owner) const {
+    dds_time_t unused;
+    return TakeSample(sample, &unused, writer_owner);
   }
   // Calls on_data(*this, context) on DDS's receive thread as soon as samples arrive, to
   // take them there: the sample's arrival is then one thread wake-up sooner than through
