@@ -245,11 +245,13 @@ inline bool StandsOutFromPlate(const double sum[3], const double plate[3], int m
 // block 4 of its colour, and each standing out from the plate (StandsOutFromPlate).
 template <class ClassQuery>
 bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const Detection& d,
-                           double kv, bool against_plate, int u0, int v0, int u1, int v1) {
+                           double kv, bool against_plate, bool ends_beyond_trace, int u0, int v0,
+                           int u1, int v1) {
   constexpr double kAt[3] = {0.25, 0.45, 0.65};
   // Per block, 0 upper left, 1 upper right, 2 lower left, 3 lower right: sums of r, g, b
   // of its points of its colour, and how many.
   double sum[4][3] = {};
+  double sum_in_view[4][3] = {};  // of all its points in view, whatever their colour
   int count[4] = {};
   int in_view[4] = {};
   for (int k = 0; k < 9; ++k) {
@@ -258,13 +260,16 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
         const PlatePixel px(d, kv, sx * kAt[k % 3], sy * kAt[k / 3]);
         if (!px.Inside(u0, v0, u1, v1)) continue;
         const bool red_block = (sx < 0) == (sy < 0);  // upper left and lower right
-        ++in_view[(sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0)];
+        const int index = (sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0);
+        ++in_view[index];
         if (red_block ? q.Green(px.u, px.v) : q.Red(px.u, px.v)) return false;
+        const Rgb c = q.At(px.u, px.v);
+        sum_in_view[index][0] += c.r;
+        sum_in_view[index][1] += c.g;
+        sum_in_view[index][2] += c.b;
         // Only the block's own colour: a point of plate (the geometry's edge, blur) is not
         // its paint.
         if (!(red_block ? q.Red(px.u, px.v) : q.Green(px.u, px.v))) continue;
-        const Rgb c = q.At(px.u, px.v);
-        const int index = (sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0);
         ++count[index];
         double* block = sum[index];
         block[0] += c.r;
@@ -283,8 +288,22 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
   // the paper's offset: the calibration's close views at 20-25 deg, found before, have a
   // lower block with no point of its colour where the geometry puts them.)
   const bool all_blocks = against_plate || d.check_offset_px > p.check_offset_px;
+  // At the paper's offset such a block passes (an occluder in front of a lower block), but
+  // not, where su reaches beyond the trace's ends, one of the plate's own colour: the
+  // trace stops where a paint fading in uneven light no longer classifies, while that
+  // paint still stands out from its plate; a gap of plate does not.
+  double plate[3];
+  int plate_known = 0;  // 0 not measured, 1 measured, -1 not in view
   for (int block = 0; block < 4; ++block) {
-    if (all_blocks && in_view[block] >= 6 && count[block] < kMinPoints) return false;
+    if (in_view[block] < 6 || count[block] >= kMinPoints) continue;
+    if (all_blocks) return false;
+    if (!ends_beyond_trace) continue;
+    if (plate_known == 0) plate_known = PlateColour(q, d, kv, u0, v0, u1, v1, plate) ? 1 : -1;
+    const int main = block == 0 || block == 3 ? 0 : 1;
+    if (plate_known > 0 &&
+        !StandsOutFromPlate(sum_in_view[block], plate, main, p.min_plate_contrast)) {
+      return false;
+    }
   }
   const auto unlike = [&](int a, int b, int channel) {
     const double ta = sum[a][0] + sum[a][1] + sum[a][2];
@@ -296,8 +315,8 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
   if (!against_plate) return true;
   // The second look: every block seen, on 4 points of its colour or more, and standing out
   // from a plate in view.
-  double plate[3];
-  if (!PlateColour(q, d, kv, u0, v0, u1, v1, plate)) return false;
+  if (plate_known == 0) plate_known = PlateColour(q, d, kv, u0, v0, u1, v1, plate) ? 1 : -1;
+  if (plate_known < 0) return false;
   // A plate is white or light grey paint; a dark one is clutter in shadow, whose colours
   // are noise.
   if (std::max({plate[0], plate[1], plate[2]}) < p.min_plate_intensity) return false;
@@ -320,11 +339,15 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
 // measured as the sum of the normalised c over kEndWindowColumns columns either side of
 // that: a step's position from its area, into which noise enters linearly, where the
 // first step across half is pulled inwards by it (measured on the real-world corpus:
-// median |su| error 1.09 % -> 0.89 % with both). NaN when no end is seen within a few
-// columns or the window leaves the view.
+// median |su| error 1.09 % -> 0.89 % with both). NaN when the contrast does not end inside
+// the view, or the window leaves it.
+// The end is looked for within kTraceEndColumns beyond the trace's end, or, with
+// beyond_trace, as far as the contrast goes.
+constexpr int kTraceEndColumns = 4;
 template <class ClassQuery>
 double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, double kv,
-                   bool kv_measured, int end_u, int dir, int u0, int v0, int u1, int v1) {
+                   bool kv_measured, int end_u, int dir, bool beyond_trace, int u0, int v0, int u1,
+                   int v1) {
   constexpr int kEndWindowColumns = 3;
   const double norm = std::sqrt(1.0 + line.slope * line.slope);
   const double off = p.border_offset_px + 1;
@@ -348,13 +371,19 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
   };
   const double inside = (contrast(end_u) + contrast(end_u - dir) + contrast(end_u - 2 * dir)) / 3;
   if (!ok || !(inside > 0)) return std::nan("");
-  const double half = 0.5 * inside;
-  // From two columns inside the end outwards: the first step across half.
+  // From two columns inside the end outwards: the first step across half the level. Beyond
+  // a few columns the trace stopped short (a paint that no longer classifies, fading in
+  // uneven light, while its contrast goes on): the level is then re-measured 4 to 6
+  // columns inside each column, so that the end is a step from the paint's own level there.
+  double level = inside;
   double prev = contrast(end_u - 2 * dir);
-  for (int k = -1; k <= 4 && ok; ++k) {
+  for (int k = -1; ok && (beyond_trace || k <= kTraceEndColumns); ++k) {
     const int u = end_u + k * dir;
+    if (k > kTraceEndColumns)
+      level = (contrast(u - 4 * dir) + contrast(u - 5 * dir) + contrast(u - 6 * dir)) / 3;
+    const double half = 0.5 * level;
     const double c = contrast(u);
-    if (!ok) break;
+    if (!ok || !(level > 0)) break;
     if (prev >= half && c < half) {
       const double crossing = (u - dir) + dir * (prev - half) / (prev - c);
       // Columns first .. first + dir (2 kEndWindowColumns - 1), inside to outside; each
@@ -364,7 +393,7 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
       double covered = 0;
       for (int j = 0; j < 2 * kEndWindowColumns; ++j) covered += contrast(first + dir * j);
       if (!ok) return std::nan("");
-      return first + dir * (covered / inside - 0.5);
+      return first + dir * (covered / level - 0.5);
     }
     prev = c;
   }
@@ -372,30 +401,34 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
 }
 
 // su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen;
-// `fit` is the border's, as FitBorder made it.
+// `fit` is the border's, as FitBorder made it. True when an end lies beyond the trace's
+// (beyond_trace: more than kTraceEndColumns out, where the contrast alone placed it).
 template <class ClassQuery>
-void RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
-                    int origin_u, int origin_v, const ImageView& view, Detection& d) {
-  if (!d.found() || !p.subpixel_ends) return;
+bool RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
+                    bool beyond_trace, int origin_u, int origin_v, const ImageView& view,
+                    Detection& d) {
+  if (!d.found() || !p.subpixel_ends) return false;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  const double left =
-      SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, origin_u, origin_v, u1, v1);
-  const double right =
-      SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, origin_u, origin_v, u1, v1);
-  if (std::isfinite(left) && std::isfinite(right) && right > left) {
-    d.su_px = right - left;
-    d.su_subpixel = true;
-  }
+  const double left = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, beyond_trace,
+                                  origin_u, origin_v, u1, v1);
+  const double right = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, beyond_trace,
+                                   origin_u, origin_v, u1, v1);
+  if (!(std::isfinite(left) && std::isfinite(right) && right > left)) return false;
+  d.su_px = right - left;
+  d.su_subpixel = true;
+  return left < fit.min_u - kTraceEndColumns - 1 || right > fit.max_u + kTraceEndColumns + 1;
 }
 
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
 // turn it (perpendicular to H_GS) or as perspective leaves it (upright): a checker fits one.
 template <class ClassQuery>
 bool BlocksAreAChecker(const ClassQuery& q, const DetectorParams& p, const Detection& d,
-                       bool against_plate, int u0, int v0, int u1, int v1) {
-  if (d.kv_measured) return BlocksAreACheckerWith(q, p, d, d.kv, against_plate, u0, v0, u1, v1);
-  return BlocksAreACheckerWith(q, p, d, -d.kh, against_plate, u0, v0, u1, v1) ||
-         BlocksAreACheckerWith(q, p, d, 0.0, against_plate, u0, v0, u1, v1);
+                       bool against_plate, bool ends_beyond_trace, int u0, int v0, int u1, int v1) {
+  const auto with = [&](double kv) {
+    return BlocksAreACheckerWith(q, p, d, kv, against_plate, ends_beyond_trace, u0, v0, u1, v1);
+  };
+  if (d.kv_measured) return with(d.kv);
+  return with(-d.kh) || with(0.0);
 }
 
 // Beside the checker, at plate points (+-1.2, b) for b in {-0.5, -0.25, 0.25, 0.5}, at
@@ -419,14 +452,32 @@ bool PlateAroundTheChecker(const ClassQuery& q, const Detection& d, int u0, int 
 // A found detection whose blocks are not a checker's (DetectorParams::check_blocks; the
 // second look's always, against the plate).
 template <class ClassQuery>
-void CheckBlocks(const DetectorParams& p, const ClassQuery& q, bool second_look, int origin_u,
-                 int origin_v, const ImageView& view, Detection& d) {
+void CheckBlocks(const DetectorParams& p, const ClassQuery& q, bool second_look,
+                 bool ends_beyond_trace, int origin_u, int origin_v, const ImageView& view,
+                 Detection& d) {
   if (!d.found() || !(p.check_blocks || second_look)) return;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  if (!BlocksAreAChecker(q, p, d, second_look, origin_u, origin_v, u1, v1) ||
+  if (!BlocksAreAChecker(q, p, d, second_look, ends_beyond_trace, origin_u, origin_v, u1, v1) ||
       (p.check_plate && !PlateAroundTheChecker(q, d, origin_u, origin_v, u1, v1))) {
     d.status = DetectStatus::kNotAChecker;
   }
+}
+
+// su from H_GS's ends, then the block check. An su whose ends reach beyond the trace's
+// stands only where the blocks it puts the points in pass; else su and the check are as
+// the trace's ends give them (within kTraceEndColumns).
+template <class ClassQuery>
+void MeasureSuAndCheckBlocks(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
+                             bool second_look, int origin_u, int origin_v, const ImageView& view,
+                             Detection& d) {
+  const Detection traced = d;
+  if (RefineSuByEnds(p, q, fit, true, origin_u, origin_v, view, d)) {
+    CheckBlocks(p, q, second_look, true, origin_u, origin_v, view, d);
+    if (d.found()) return;
+    d = traced;
+    RefineSuByEnds(p, q, fit, false, origin_u, origin_v, view, d);
+  }
+  CheckBlocks(p, q, second_look, false, origin_u, origin_v, view, d);
 }
 
 // The whole pipeline on one view whose pixel (0, 0) is (origin_u, origin_v) of the frame.
@@ -497,16 +548,14 @@ Detection DetectInView(Detector::Workspace& ws, const ImageView& image, int orig
     const BorderFit fit = TraceAndFit(ws.params, query, Transposed<PixelQuery>{query},
                                       ws.border_points, ws.vertical_points, origin_u, origin_v,
                                       origin_u + image.width_px, origin_v + image.height_px, d);
-    RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
-    CheckBlocks(p, query, second_look, origin_u, origin_v, image, d);
+    MeasureSuAndCheckBlocks(p, query, fit, second_look, origin_u, origin_v, image, d);
   } else {
     const MaskQuery query{
         {&image, origin_u, origin_v}, ws.red_bits.data(), ws.green_bits.data(), ws.words_per_row};
     const BorderFit fit = TraceAndFit(ws.params, query, Transposed<MaskQuery>{query},
                                       ws.border_points, ws.vertical_points, origin_u, origin_v,
                                       origin_u + image.width_px, origin_v + image.height_px, d);
-    RefineSuByEnds(p, query, fit, origin_u, origin_v, image, d);
-    CheckBlocks(p, query, second_look, origin_u, origin_v, image, d);
+    MeasureSuAndCheckBlocks(p, query, fit, second_look, origin_u, origin_v, image, d);
   }
   d.capacity_exceeded = ws.capacity_exceeded;
   return d;

@@ -7,6 +7,7 @@
 // >= 10 px and tilt <= 45 deg) is printed, not asserted: the detector misses it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -163,15 +164,25 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   });
   EXPECT_EQ(all.negative_hits + all.decoy_hits, 0);
   EXPECT_EQ(all.same, all.frames);
-  // Measured: 219/300 found, 77 with tilt >= 30 deg, 34 with su < 16 px (offsets 8,
-  // 12, 6 and 4; 210, 76 and 34 at 8, 6 and 4); median |su| error 1.08 % (su's ends by
-  // area, along the vertical border).
+  // Measured: 222/300 found, 77 with tilt >= 30 deg, 34 with su < 16 px (offsets 8,
+  // 12, 6 and 4; 210, 76 and 34 at 8, 6 and 4 before the ends were sought beyond the
+  // trace); median |su| error 0.99 % (su's ends by area, along the vertical border).
   EXPECT_GE(all.found, 210);
   EXPECT_GE(steep.found, 72);
   EXPECT_GE(narrow.found, 30);
   EXPECT_LT(all.median_su_rel_err, 0.015);
   EXPECT_LT(all.median_du_px, 0.15);
   EXPECT_LT(all.median_dv_px, 0.15);
+  // su reaches the blocks' ends where a fading paint stops the border trace short: finds
+  // with su more than 20 % off, 1 (7 with the ends sought only a few columns
+  // beyond the trace's, su then from the trace's columns).
+  int far_off = 0;
+  for (const FrameRecord& r : records) {
+    far_off += r.kind == FrameKind::kPositive && r.fast == DetectStatus::kFound &&
+               std::fabs(r.su_px - r.su_true_px) > 0.2 * r.su_true_px;
+  }
+  std::printf("finds with su more than 20 %% off: %d\n", far_off);
+  EXPECT_LE(far_off, 2);
   // The paper's rule and check on the same frames.
   DetectorParams paper;
   paper.colours = "paper";
@@ -193,7 +204,7 @@ TEST(RealWorldAccuracy, PaintsSteepViewsAndNarrowBenchmarksAreFound) {
   std::printf("with the second look %d/%d, fp %d + %d\n", with_second.found, with_second.positives,
               with_second.negative_hits, with_second.decoy_hits);
   EXPECT_EQ(with_second.negative_hits + with_second.decoy_hits, 0);
-  EXPECT_GE(with_second.found, all.found + 40);  // measured: 267 (+48)
+  EXPECT_GE(with_second.found, all.found + 40);  // measured: 273 (+51)
 }
 
 // The reference colours (the synthetic corpus's printed red and green) under the real-world

@@ -226,6 +226,30 @@ Frame CheckerOnPlate(int cu, int cv, int block, const std::uint8_t* plate, const
   return f;
 }
 
+// Green that fades towards the blocks' outer ends (a dull paint in uneven light) stops the
+// trace of H_GS where it no longer classifies as green; the red-green contrast across H_GS
+// goes on to the blocks' real ends, and su is measured there, not at the trace's ends.
+TEST(Detector, SuReachesTheBlocksEndsWhereTheTraceStopsEarly) {
+  constexpr std::uint8_t kDullGreen[3] = {60, 70, 62};  // G/R 1.17: not green
+  constexpr std::uint8_t kGrey[3] = {128, 128, 128};
+  Frame f = CheckerOnPlate(301, 201, 40, kGrey, kRed, kGreen);
+  for (int v = 161; v < 241; ++v) {
+    for (int u = 261; u < 341; ++u) {
+      const bool green = (v < 201) != (u < 301);
+      if (green && std::abs(u - 300.5) > 12) f.Set(u, v, kDullGreen);
+    }
+  }
+  for (DetectorImpl impl : {DetectorImpl::kReference, DetectorImpl::kFast}) {
+    Detector detector(DetectorParams{}, impl);
+    const Detection d = detector.Detect(f.view());
+    ASSERT_TRUE(d.found()) << ToString(d.status);
+    EXPECT_LT(d.border_left, 20);  // the trace stopped where the green fades
+    EXPECT_LT(d.border_right, 20);
+    EXPECT_TRUE(d.su_subpixel);
+    EXPECT_NEAR(d.su_px, 80.0, 1.0);
+  }
+}
+
 // The second look on (DetectorParams::second_look, off by default).
 DetectorParams SecondLook() {
   DetectorParams p;
