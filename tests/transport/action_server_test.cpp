@@ -20,7 +20,12 @@ namespace {
 
 // A domain of its own, so the test neither sees nor disturbs a ROS 2 system nearby.
 constexpr dds_domainid_t kTestDomain = 79;
-constexpr const char* kAction = "/action_server_test/retrieve";
+
+// An action of each test's own: ctest runs the tests of this file side by side.
+std::string TestAction() {
+  return std::string("/action_server_test/") +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
 
 // Polls until done() or timeout_s; true if done.
 bool PollUntil(ActionServer<RetrieveAction>& server, const std::function<bool()>& done,
@@ -48,7 +53,7 @@ TEST(DdsActionServer, UserDataValueFindsItsKeyAmongOthers) {
 struct LateClient {
   explicit LateClient(const Participant& p)
       : participant(p),
-        names(ActionTopics(kAction)),
+        names(ActionTopics(TestAction())),
         user_data("clientid=" + p.NextServiceClientId() + ";typehash=RIHS01_0;"),
         goal_out(p, names.send_goal_request, QosProfile::kReliable10, user_data, true),
         result_out(p, names.get_result_request, QosProfile::kReliable10, user_data, true) {}
@@ -80,9 +85,9 @@ struct LateClient {
 TEST(DdsActionServer, AReplyWaitsForItsOwnClientsReaderNotAnyReader) {
   UseLoopbackUnlessConfigured();
   const Participant server_p(kTestDomain), other_p(kTestDomain), late_p(kTestDomain);
-  ActionServer<RetrieveAction> server(server_p, kAction);
+  ActionServer<RetrieveAction> server(server_p, TestAction());
   // Another client first: the server's reply writers then have a matched reader.
-  ActionClient<RetrieveAction> other(other_p, kAction);
+  ActionClient<RetrieveAction> other(other_p, TestAction());
   ASSERT_TRUE(PollUntil(
       server, [&] { return other.ServerAvailable(); }, 10.0));
 
@@ -128,7 +133,7 @@ TEST(DdsActionServer, AReplyWaitsForItsOwnClientsReaderNotAnyReader) {
 TEST(DdsActionServer, AReplyWhoseClientNeverShowsItsReaderIsDroppedInTime) {
   UseLoopbackUnlessConfigured();
   const Participant server_p(kTestDomain), late_p(kTestDomain);
-  ActionServer<RetrieveAction> server(server_p, kAction, 900.0, /*reply_wait_s=*/0.5);
+  ActionServer<RetrieveAction> server(server_p, TestAction(), 900.0, /*reply_wait_s=*/0.5);
   LateClient late(late_p);
   ASSERT_TRUE(PollUntil(
       server, [&] { return late.goal_out.MatchedReaders() > 0; }, 10.0));
@@ -144,8 +149,8 @@ TEST(DdsActionServer, AReplyWhoseClientNeverShowsItsReaderIsDroppedInTime) {
 TEST(DdsActionServer, AStockClientIsAnsweredAtOnce) {
   UseLoopbackUnlessConfigured();
   const Participant server_p(kTestDomain), client_p(kTestDomain);
-  ActionServer<RetrieveAction> server(server_p, kAction);
-  ActionClient<RetrieveAction> client(client_p, kAction);
+  ActionServer<RetrieveAction> server(server_p, TestAction());
+  ActionClient<RetrieveAction> client(client_p, TestAction());
   ASSERT_TRUE(PollUntil(
       server, [&] { return client.ServerAvailable(); }, 10.0));
   // The server polls on a thread of its own while the client waits for the answer.
