@@ -300,7 +300,8 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
     if (!ends_beyond_trace) continue;
     if (plate_known == 0) plate_known = PlateColour(q, d, kv, u0, v0, u1, v1, plate) ? 1 : -1;
     const int main = block == 0 || block == 3 ? 0 : 1;
-    if (plate_known > 0 &&
+    // No plate in view to judge by: refused too (su then falls back to the trace's ends).
+    if (plate_known < 0 ||
         !StandsOutFromPlate(sum_in_view[block], plate, main, p.min_plate_contrast)) {
       return false;
     }
@@ -342,12 +343,16 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
 // median |su| error 1.09 % -> 0.89 % with both). NaN when the contrast does not end inside
 // the view, or the window leaves it.
 // The end is looked for within kTraceEndColumns beyond the trace's end, or, with
-// beyond_trace, as far as the contrast goes.
+// beyond_trace, as far as the contrast goes while its level stays above
+// kMinBeyondTraceLevel of the trace's (below that it is noise: no end is seen);
+// *found_beyond then says whether it lies further out than kTraceEndColumns.
 constexpr int kTraceEndColumns = 4;
+constexpr double kMinBeyondTraceLevel = 0.25;
 template <class ClassQuery>
 double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, double kv,
-                   bool kv_measured, int end_u, int dir, bool beyond_trace, int u0, int v0, int u1,
-                   int v1) {
+                   bool kv_measured, int end_u, int dir, bool beyond_trace, bool* found_beyond,
+                   int u0, int v0, int u1, int v1) {
+  *found_beyond = false;
   constexpr int kEndWindowColumns = 3;
   const double norm = std::sqrt(1.0 + line.slope * line.slope);
   const double off = p.border_offset_px + 1;
@@ -383,8 +388,9 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
       level = (contrast(u - 4 * dir) + contrast(u - 5 * dir) + contrast(u - 6 * dir)) / 3;
     const double half = 0.5 * level;
     const double c = contrast(u);
-    if (!ok || !(level > 0)) break;
+    if (!ok || !(level > kMinBeyondTraceLevel * inside)) break;
     if (prev >= half && c < half) {
+      *found_beyond = k > kTraceEndColumns;
       const double crossing = (u - dir) + dir * (prev - half) / (prev - c);
       // Columns first .. first + dir (2 kEndWindowColumns - 1), inside to outside; each
       // pixel covers [u - 1/2, u + 1/2], so a sharp end at x sums to |x - first| + 1/2.
@@ -401,22 +407,23 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
 }
 
 // su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen;
-// `fit` is the border's, as FitBorder made it. True when an end lies beyond the trace's
-// (beyond_trace: more than kTraceEndColumns out, where the contrast alone placed it).
+// `fit` is the border's, as FitBorder made it. True when an end was found beyond the
+// trace's (beyond_trace: more than kTraceEndColumns out, where the contrast alone placed it).
 template <class ClassQuery>
 bool RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
                     bool beyond_trace, int origin_u, int origin_v, const ImageView& view,
                     Detection& d) {
   if (!d.found() || !p.subpixel_ends) return false;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
+  bool left_beyond = false, right_beyond = false;
   const double left = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, beyond_trace,
-                                  origin_u, origin_v, u1, v1);
+                                  &left_beyond, origin_u, origin_v, u1, v1);
   const double right = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, beyond_trace,
-                                   origin_u, origin_v, u1, v1);
+                                   &right_beyond, origin_u, origin_v, u1, v1);
   if (!(std::isfinite(left) && std::isfinite(right) && right > left)) return false;
   d.su_px = right - left;
   d.su_subpixel = true;
-  return left < fit.min_u - kTraceEndColumns - 1 || right > fit.max_u + kTraceEndColumns + 1;
+  return left_beyond || right_beyond;
 }
 
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
@@ -464,14 +471,15 @@ void CheckBlocks(const DetectorParams& p, const ClassQuery& q, bool second_look,
 }
 
 // su from H_GS's ends, then the block check. An su whose ends reach beyond the trace's
-// stands only where the blocks it puts the points in pass; else su and the check are as
-// the trace's ends give them (within kTraceEndColumns).
+// stands only where the blocks it puts the points in pass; else, and without the block
+// check, su and the check are as the trace's ends give them (within kTraceEndColumns).
 template <class ClassQuery>
 void MeasureSuAndCheckBlocks(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
                              bool second_look, int origin_u, int origin_v, const ImageView& view,
                              Detection& d) {
   const Detection traced = d;
-  if (RefineSuByEnds(p, q, fit, true, origin_u, origin_v, view, d)) {
+  const bool checked = p.check_blocks || second_look;
+  if (checked && RefineSuByEnds(p, q, fit, true, origin_u, origin_v, view, d)) {
     CheckBlocks(p, q, second_look, true, origin_u, origin_v, view, d);
     if (d.found()) return;
     d = traced;

@@ -137,13 +137,13 @@ TEST(DdsActionServer, AReplyWhoseClientNeverShowsItsReaderIsDroppedInTime) {
   LateClient late(late_p);
   ASSERT_TRUE(PollUntil(
       server, [&] { return late.goal_out.MatchedReaders() > 0; }, 10.0));
+  const double sent_s = util::SteadySeconds();
   late.SendGoal(0x43);
   ASSERT_TRUE(PollUntil(
       server, [&] { return server.PendingReplies() == 1; }, 10.0));
-  const double since = util::SteadySeconds();
   ASSERT_TRUE(PollUntil(
       server, [&] { return server.PendingReplies() == 0; }, 10.0));
-  EXPECT_GE(util::SteadySeconds() - since, 0.3);
+  EXPECT_GE(util::SteadySeconds() - sent_s, 0.5);  // reply_wait_s
 }
 
 TEST(DdsActionServer, AStockClientIsAnsweredAtOnce) {

@@ -69,6 +69,9 @@ class ActionServer {
         status_out_(p, names_.status, QosProfile::kActionStatus, "", true),
         result_timeout_s_(result_timeout_s),
         reply_wait_s_(reply_wait_s) {}
+  // Its waiting replies point at its writers: it stays where it was made.
+  ActionServer(const ActionServer&) = delete;
+  ActionServer& operator=(const ActionServer&) = delete;
 
   // Takes every request that arrived: new goals (on_goal decides), cancels (on_cancel
   // decides for each active goal covered), result requests. Ends expired results.
@@ -129,29 +132,37 @@ class ActionServer {
     std::function<void(ActionServer&)> write;
   };
 
-  // Writes now if the client's reply reader is matched (or the client is unknown: its
-  // writer is gone) and nothing is waiting before it; else keeps the reply for Poll.
+  // Writes now if the client's reply reader is matched and nothing is waiting before it,
+  // or if the client cannot be told apart (its writer is gone, or it gives no clientid:
+  // rmw_cyclonedds then writes at once too); else keeps the reply for Poll.
   void Answer(const detail::WriterBase& writer, const EndpointOwner& client,
               std::function<void(ActionServer&)> write) {
     const bool queued_before = std::any_of(pending_.begin(), pending_.end(), [&](const auto& r) {
       return r.writer == &writer && r.client == client;
     });
-    if (!queued_before && (!client.known() || writer.MatchesReaderOf(client))) {
+    if (!queued_before &&
+        (!client.known() || client.client_id.empty() || writer.MatchesReaderOf(client))) {
       write(*this);
       return;
     }
     pending_.push_back({&writer, client, util::SteadySeconds() + reply_wait_s_, std::move(write)});
   }
 
+  // In order: a reply behind one still waiting for the same reader waits too.
   void WritePendingReplies() {
     const double now = util::SteadySeconds();
+    std::vector<std::pair<const detail::WriterBase*, EndpointOwner>> waiting;
     for (auto it = pending_.begin(); it != pending_.end();) {
-      if (it->writer->MatchesReaderOf(it->client)) {
+      const bool behind = std::any_of(waiting.begin(), waiting.end(), [&](const auto& w) {
+        return w.first == it->writer && w.second == it->client;
+      });
+      if (!behind && it->writer->MatchesReaderOf(it->client)) {
         it->write(*this);
         it = pending_.erase(it);
       } else if (now > it->until_s) {
         it = pending_.erase(it);
       } else {
+        if (!behind) waiting.emplace_back(it->writer, it->client);
         ++it;
       }
     }

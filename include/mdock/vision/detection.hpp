@@ -30,9 +30,9 @@ struct Detection {
   double vh_px = 0.0;
   double kh = 0.0;     // imaged slope of H_GS, dv/du (eq. 5)
   double su_px = 0.0;  // horizontal length of H_GS: between its ends, each where the
-                       // red/green contrast across the fitted border falls to half
-                       // (DetectorParams::subpixel_ends), else the columns from the
-                       // leftmost to the rightmost lateral border point
+                       // red/green contrast across the fitted border falls to half its
+                       // level near the end (DetectorParams::subpixel_ends), else the
+                       // columns from the leftmost to the rightmost lateral border point
 
   // su is between the sub-pixel ends (else the columns of border points: the ends were
   // not both seen, or subpixel_ends is off; on the real-world corpus such an su was 5 % or

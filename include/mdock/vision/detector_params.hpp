@@ -99,9 +99,10 @@ struct DetectorParams {
   // does, from the frame's near-grey pixels; red's left as the first look's).
   bool second_look_white_balance = true;
   // su between sub-pixel ends of H_GS: along the fitted border, where the contrast between
-  // the pixels border_offset_px + 1 rows above and below it falls to half its value at the
-  // outermost border points (a plate around the checker has none). Off: su counts the
-  // columns of border points, which stops a pixel or two short of a blurred end.
+  // the pixels border_offset_px + 1 rows above and below it falls to half its level near
+  // the end (a plate around the checker has none), sought past the border points as far
+  // as the contrast goes (README "The detector", step 6). Off: su counts the columns of
+  // border points, which stops a pixel or two short of a blurred end.
   bool subpixel_ends = true;
   // A passing pixel joins the nearest group whose centroid lies within this distance
   // (Chebyshev, pixels); otherwise it starts a new group.
