@@ -263,13 +263,15 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
         const int index = (sx > 0 ? 1 : 0) + (sy > 0 ? 2 : 0);
         ++in_view[index];
         if (red_block ? q.Green(px.u, px.v) : q.Red(px.u, px.v)) return false;
+        // Only the block's own colour: a point of plate (the geometry's edge, blur) is not
+        // its paint (all its points in view only for the test of an su beyond the trace).
+        const bool own = red_block ? q.Red(px.u, px.v) : q.Green(px.u, px.v);
+        if (!own && !ends_beyond_trace) continue;
         const Rgb c = q.At(px.u, px.v);
         sum_in_view[index][0] += c.r;
         sum_in_view[index][1] += c.g;
         sum_in_view[index][2] += c.b;
-        // Only the block's own colour: a point of plate (the geometry's edge, blur) is not
-        // its paint.
-        if (!(red_block ? q.Red(px.u, px.v) : q.Green(px.u, px.v))) continue;
+        if (!own) continue;
         ++count[index];
         double* block = sum[index];
         block[0] += c.r;
@@ -343,15 +345,15 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
 // median |su| error 1.09 % -> 0.89 % with both). NaN when the contrast does not end inside
 // the view, or the window leaves it.
 // The end is looked for within kTraceEndColumns beyond the trace's end, or, with
-// beyond_trace, as far as the contrast goes while its level stays above
+// kBeyondTrace, as far as the contrast goes while its level stays above
 // kMinBeyondTraceLevel of the trace's (below that it is noise: no end is seen);
 // *found_beyond then says whether it lies further out than kTraceEndColumns.
 constexpr int kTraceEndColumns = 4;
 constexpr double kMinBeyondTraceLevel = 0.25;
-template <class ClassQuery>
+template <bool kBeyondTrace, class ClassQuery>
 double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, double kv,
-                   bool kv_measured, int end_u, int dir, bool beyond_trace, bool* found_beyond,
-                   int u0, int v0, int u1, int v1) {
+                   bool kv_measured, int end_u, int dir, bool* found_beyond, int u0, int v0, int u1,
+                   int v1) {
   *found_beyond = false;
   constexpr int kEndWindowColumns = 3;
   const double norm = std::sqrt(1.0 + line.slope * line.slope);
@@ -382,13 +384,14 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
   // columns inside each column, so that the end is a step from the paint's own level there.
   double level = inside;
   double prev = contrast(end_u - 2 * dir);
-  for (int k = -1; ok && (beyond_trace || k <= kTraceEndColumns); ++k) {
+  for (int k = -1; ok && (kBeyondTrace || k <= kTraceEndColumns); ++k) {
     const int u = end_u + k * dir;
-    if (k > kTraceEndColumns)
+    if (kBeyondTrace && k > kTraceEndColumns)
       level = (contrast(u - 4 * dir) + contrast(u - 5 * dir) + contrast(u - 6 * dir)) / 3;
     const double half = 0.5 * level;
     const double c = contrast(u);
-    if (!ok || !(level > kMinBeyondTraceLevel * inside)) break;
+    if (!ok) break;
+    if (kBeyondTrace && !(level > kMinBeyondTraceLevel * inside)) break;
     if (prev >= half && c < half) {
       *found_beyond = k > kTraceEndColumns;
       const double crossing = (u - dir) + dir * (prev - half) / (prev - c);
@@ -415,11 +418,17 @@ bool RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFi
                     Detection& d) {
   if (!d.found() || !p.subpixel_ends) return false;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
+  // The few columns past the trace first (most ends are there), then past them.
+  const auto end = [&](int end_u, int dir, bool* beyond) {
+    const double near = SubpixelEnd<false>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, beyond,
+                                           origin_u, origin_v, u1, v1);
+    if (!beyond_trace || std::isfinite(near)) return near;
+    return SubpixelEnd<true>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, beyond, origin_u,
+                             origin_v, u1, v1);
+  };
   bool left_beyond = false, right_beyond = false;
-  const double left = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.min_u, -1, beyond_trace,
-                                  &left_beyond, origin_u, origin_v, u1, v1);
-  const double right = SubpixelEnd(q, p, fit.line, d.kv, d.kv_measured, fit.max_u, +1, beyond_trace,
-                                   &right_beyond, origin_u, origin_v, u1, v1);
+  const double left = end(fit.min_u, -1, &left_beyond);
+  const double right = end(fit.max_u, +1, &right_beyond);
   if (!(std::isfinite(left) && std::isfinite(right) && right > left)) return false;
   d.su_px = right - left;
   d.su_subpixel = true;

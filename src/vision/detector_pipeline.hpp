@@ -335,11 +335,15 @@ void FindCandidatesFromMasks(Detector::Workspace& ws, int width_px, int height_p
 // green tested at the two pixels of each red pair; the same candidates in the same order.
 void FindCandidatesRedFirst(Detector::Workspace& ws, const ImageView& image);
 
-// Pixels of a view addressed in frame coordinates; what both class queries share.
+// Pixels of a view addressed in frame coordinates; what both class queries share. At is
+// always inlined: the traces and the sub-pixel steps read a few pixels per border point,
+// and a call each (GCC stops inlining it once detector.cpp grows) cost the bench 5 %.
 struct FramePixels {
   const ImageView* image;
   int origin_u, origin_v;  // frame coordinates of the view's pixel (0, 0)
-  Rgb At(int u, int v) const { return DecodePixel(*image, u - origin_u, v - origin_v); }
+  [[gnu::always_inline]] Rgb At(int u, int v) const {
+    return DecodePixel(*image, u - origin_u, v - origin_v);
+  }
   int RedMinusGreen(int u, int v) const {
     const Rgb c = At(u, v);
     return c.r - c.g;
