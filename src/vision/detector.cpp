@@ -346,15 +346,14 @@ bool BlocksAreACheckerWith(const ClassQuery& q, const DetectorParams& p, const D
 // the view, or the window leaves it.
 // The end is looked for within kTraceEndColumns beyond the trace's end, or, with
 // kBeyondTrace, as far as the contrast goes while its level stays above
-// kMinBeyondTraceLevel of the trace's (below that it is noise: no end is seen);
-// *found_beyond then says whether it lies further out than kTraceEndColumns.
+// kMinBeyondTraceLevel of the trace's (below that it is noise: no end is seen). Where the
+// first finds none, the second's end lies further out than kTraceEndColumns (the columns
+// up to there are the same arithmetic).
 constexpr int kTraceEndColumns = 4;
 constexpr double kMinBeyondTraceLevel = 0.25;
 template <bool kBeyondTrace, class ClassQuery>
 double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& line, double kv,
-                   bool kv_measured, int end_u, int dir, bool* found_beyond, int u0, int v0, int u1,
-                   int v1) {
-  *found_beyond = false;
+                   bool kv_measured, int end_u, int dir, int u0, int v0, int u1, int v1) {
   constexpr int kEndWindowColumns = 3;
   const double norm = std::sqrt(1.0 + line.slope * line.slope);
   const double off = p.border_offset_px + 1;
@@ -393,7 +392,6 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
     if (!ok) break;
     if (kBeyondTrace && !(level > kMinBeyondTraceLevel * inside)) break;
     if (prev >= half && c < half) {
-      *found_beyond = k > kTraceEndColumns;
       const double crossing = (u - dir) + dir * (prev - half) / (prev - c);
       // Columns first .. first + dir (2 kEndWindowColumns - 1), inside to outside; each
       // pixel covers [u - 1/2, u + 1/2], so a sharp end at x sums to |x - first| + 1/2.
@@ -409,30 +407,39 @@ double SubpixelEnd(const ClassQuery& q, const DetectorParams& p, const LineFit& 
   return std::nan("");
 }
 
-// su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are seen;
-// `fit` is the border's, as FitBorder made it. True when an end was found beyond the
-// trace's (beyond_trace: more than kTraceEndColumns out, where the contrast alone placed it).
+// su between the sub-pixel ends of H_GS (DetectorParams::subpixel_ends), when both are
+// seen: `near` with each end within kTraceEndColumns of the trace's, `beyond` (where a near
+// end is missing) with that end sought as far as the contrast goes. NaN: not seen. `fit`
+// is the border's, as FitBorder made it.
+struct SuByEnds {
+  double near_px = std::nan("");
+  double beyond_px = std::nan("");
+};
 template <class ClassQuery>
-bool RefineSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
-                    bool beyond_trace, int origin_u, int origin_v, const ImageView& view,
-                    Detection& d) {
-  if (!d.found() || !p.subpixel_ends) return false;
+SuByEnds MeasureSuByEnds(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
+                         bool beyond_trace, int origin_u, int origin_v, const ImageView& view,
+                         const Detection& d) {
+  SuByEnds su;
   const int u1 = origin_u + view.width_px, v1 = origin_v + view.height_px;
-  // The few columns past the trace first (most ends are there), then past them.
-  const auto end = [&](int end_u, int dir, bool* beyond) {
-    const double near = SubpixelEnd<false>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, beyond,
-                                           origin_u, origin_v, u1, v1);
-    if (!beyond_trace || std::isfinite(near)) return near;
-    return SubpixelEnd<true>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, beyond, origin_u,
-                             origin_v, u1, v1);
+  const auto near = [&](int end_u, int dir) {
+    return SubpixelEnd<false>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, origin_u, origin_v,
+                              u1, v1);
   };
-  bool left_beyond = false, right_beyond = false;
-  const double left = end(fit.min_u, -1, &left_beyond);
-  const double right = end(fit.max_u, +1, &right_beyond);
-  if (!(std::isfinite(left) && std::isfinite(right) && right > left)) return false;
-  d.su_px = right - left;
-  d.su_subpixel = true;
-  return left_beyond || right_beyond;
+  const auto far = [&](int end_u, int dir) {
+    return SubpixelEnd<true>(q, p, fit.line, d.kv, d.kv_measured, end_u, dir, origin_u, origin_v,
+                             u1, v1);
+  };
+  const auto length = [](double left, double right) {
+    return std::isfinite(left) && std::isfinite(right) && right > left ? right - left
+                                                                       : std::nan("");
+  };
+  const double left = near(fit.min_u, -1), right = near(fit.max_u, +1);
+  su.near_px = length(left, right);
+  if (beyond_trace && !(std::isfinite(left) && std::isfinite(right))) {
+    su.beyond_px = length(std::isfinite(left) ? left : far(fit.min_u, -1),
+                          std::isfinite(right) ? right : far(fit.max_u, +1));
+  }
+  return su;
 }
 
 // ... with the vertical border's slope as measured, or, unmeasured, either as a roll would
@@ -486,13 +493,23 @@ template <class ClassQuery>
 void MeasureSuAndCheckBlocks(const DetectorParams& p, const ClassQuery& q, const BorderFit& fit,
                              bool second_look, int origin_u, int origin_v, const ImageView& view,
                              Detection& d) {
-  const Detection traced = d;
-  const bool checked = p.check_blocks || second_look;
-  if (checked && RefineSuByEnds(p, q, fit, true, origin_u, origin_v, view, d)) {
-    CheckBlocks(p, q, second_look, true, origin_u, origin_v, view, d);
-    if (d.found()) return;
-    d = traced;
-    RefineSuByEnds(p, q, fit, false, origin_u, origin_v, view, d);
+  if (d.found() && p.subpixel_ends) {
+    const bool checked = p.check_blocks || second_look;
+    const SuByEnds su = MeasureSuByEnds(p, q, fit, checked, origin_u, origin_v, view, d);
+    if (std::isfinite(su.beyond_px)) {
+      Detection beyond = d;
+      beyond.su_px = su.beyond_px;
+      beyond.su_subpixel = true;
+      CheckBlocks(p, q, second_look, true, origin_u, origin_v, view, beyond);
+      if (beyond.found()) {
+        d = beyond;
+        return;
+      }
+    }
+    if (std::isfinite(su.near_px)) {
+      d.su_px = su.near_px;
+      d.su_subpixel = true;
+    }
   }
   CheckBlocks(p, q, second_look, false, origin_u, origin_v, view, d);
 }

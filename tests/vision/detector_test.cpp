@@ -160,6 +160,12 @@ TEST(Detector, SuSaysWhetherItLiesBetweenSubpixelEnds) {
   EXPECT_EQ(d.su_px, 80);
   EXPECT_FALSE(d.su_subpixel);
   EXPECT_FALSE(Detector(columns).Detect(Frame{}.view()).su_subpixel);
+  // Sub-pixel ends do not depend on the block check.
+  DetectorParams unchecked;
+  unchecked.check_blocks = false;
+  const Detection e = Detector(unchecked).Detect(Checker(301, 201, 40).view());
+  ASSERT_TRUE(e.found());
+  EXPECT_TRUE(e.su_subpixel);
 }
 
 TEST(Detector, EmptyFrameHasNoCandidates) {
